@@ -1,0 +1,36 @@
+# Thin wrapper over CMake: the README's two commands, each working alone on a fresh machine.
+BUILD ?= build
+JOBS ?= $(shell nproc)
+SCENARIO ?= scenarios/paper.yaml
+DEMO_OUT ?= out/demo
+DEMO_SEEDS ?= 1-30
+
+.PHONY: all deps configure build test demo bench clean format
+
+all: build
+
+deps:
+	bash scripts/install-deps.sh
+
+$(BUILD)/build.ninja: | deps
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
+
+configure: $(BUILD)/build.ninja
+
+build: deps configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+demo: build
+	$(BUILD)/bin/skyroute train $(SCENARIO) --algo qlearning,sarsa,optimal --seeds $(DEMO_SEEDS) --inproc --out $(DEMO_OUT)
+
+bench: build
+	$(BUILD)/bin/bench_training --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+
+clean:
+	rm -rf $(BUILD)
+
+format:
+	git ls-files '*.h' '*.cc' | xargs clang-format -i

@@ -1,0 +1,13 @@
+# The command-line front end: a library with the commands (so tests can drive them)
+# and a thin main.
+add_library(skyroute_app
+  experiment.cc
+  report.cc
+  train_command.cc
+)
+target_link_libraries(skyroute_app
+  PUBLIC skyroute_learner skyroute_channel skyroute_world skyroute_common
+  PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+
+add_executable(skyroute main.cc)
+target_link_libraries(skyroute PRIVATE skyroute_app CLI11::CLI11)

@@ -1,0 +1,25 @@
+// skyroute: the command-line front end. Each subcommand lives in its own file.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/train_command.h"
+#include "common/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "skyroute: connectivity-aware path planning for cellular-connected drones (BVLoS).\n"
+      "Learns routes that are short and stay in reliable LTE/5G coverage, and compares them\n"
+      "with the exact optimum."};
+  app.require_subcommand(1);
+  skyroute::TrainOptions train_options;
+  CLI::App* train = skyroute::addTrainCommand(app, train_options);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int status = app.exit(e);
+    return status == 0 ? 0 : skyroute::kExitBadInput;
+  }
+  if (train->parsed()) return skyroute::runTrain(train_options, std::cout, std::cerr);
+  return skyroute::kExitBadInput;
+}

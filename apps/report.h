@@ -1,0 +1,41 @@
+// The results of an experiment as people read them: the paper's Table II on the
+// terminal, and summary.json, curves.csv and paths.csv for scripts and plots.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "apps/experiment.h"
+#include "common/stats.h"
+
+namespace skyroute {
+
+// One row of Table II: the greedy path of an algorithm across seeds.
+struct AlgorithmSummary {
+  std::string algorithm;
+  MeanInterval steps;
+  MeanInterval length_km;
+  MeanInterval coverage_reliability;  // fraction 0..1
+  MeanInterval episode_return;
+  MeanInterval gap;  // return minus the optimal return
+  double optimal_return = 0.0;
+  double reached_goal_fraction = 0.0;
+  std::vector<const RunResult*> runs;
+};
+
+std::vector<AlgorithmSummary> summarise(const Experiment& experiment,
+                                        const std::vector<std::string>& algorithms);
+
+void printTable(std::ostream& out, const Scenario& scenario, const Experiment& experiment,
+                const std::vector<AlgorithmSummary>& rows);
+
+// Writes summary.json, curves.csv and paths.csv into `directory` (created if needed).
+// Each file is written to a temporary name and renamed, so a reader never sees half.
+void writeOutputs(const std::string& directory, const Scenario& scenario,
+                  const Experiment& experiment, const std::vector<AlgorithmSummary>& rows);
+
+// Shortest decimal text that reads back as the same double.
+std::string exactNumber(double value);
+
+}  // namespace skyroute

@@ -1,0 +1,88 @@
+#include "cellular_channel/empirical_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/yaml_node.h"
+
+namespace skyroute {
+namespace {
+
+LogDistanceFit readFit(const ConfigNode& parameters, const char* key, LogDistanceFit fit) {
+  const auto node = parameters.optionalChild(key);
+  if (!node) return fit;
+  node->allowOnlyKeys({"intercept_db", "log_distance_db", "height_db_per_m"});
+  fit.intercept_db = node->number("intercept_db", fit.intercept_db, -300.0, 100.0);
+  fit.log_distance_db = node->number("log_distance_db", fit.log_distance_db, -200.0, 0.0,
+                                     false, true);
+  fit.height_db_per_m = node->number("height_db_per_m", fit.height_db_per_m, -10.0, 10.0);
+  return fit;
+}
+
+}  // namespace
+
+double LogDistanceFit::at(double distance_m, double height_m) const {
+  return intercept_db + log_distance_db * std::log10(distance_m) + height_db_per_m * height_m;
+}
+
+double LogDistanceFit::distanceAtLevel(double level_db, double height_m) const {
+  return std::pow(10.0, (level_db - intercept_db - height_db_per_m * height_m) / log_distance_db);
+}
+
+EmpiricalParameters EmpiricalModel::readParameters(const ChannelSpec& spec) {
+  EmpiricalParameters p;
+  if (!spec.parameters) return p;
+  const ConfigNode& node = *spec.parameters;
+  node.allowOnlyKeys({"rsrp", "rsrq", "reference_tx_power_dbm", "reference_frequency_mhz",
+                      "min_distance_m"});
+  p.rsrp = readFit(node, "rsrp", p.rsrp);
+  p.rsrq = readFit(node, "rsrq", p.rsrq);
+  p.reference_tx_power_dbm =
+      node.number("reference_tx_power_dbm", p.reference_tx_power_dbm, -30.0, 80.0);
+  p.reference_frequency_mhz =
+      node.number("reference_frequency_mhz", p.reference_frequency_mhz, 400.0, 100000.0);
+  p.min_distance_m = node.number("min_distance_m", p.min_distance_m, 0.0, 10000.0, true);
+  return p;
+}
+
+double EmpiricalModel::rsrpOffset(const Site& site) const {
+  return site.tx_power_dbm - p_.reference_tx_power_dbm -
+         20.0 * std::log10(site.frequency_mhz / p_.reference_frequency_mhz);
+}
+
+LinkMeasurement EmpiricalModel::link(const std::vector<Site>& sites, int site, Point uav,
+                                     double altitude_m) const {
+  const Site& s = sites[static_cast<std::size_t>(site)];
+  const double d = distance(uav, s.position);
+  const double d_fit = std::max(d, p_.min_distance_m);
+  LinkMeasurement m;
+  m.site = site;
+  m.distance_m = d;
+  m.rsrp_dbm = p_.rsrp.at(d_fit, altitude_m) + rsrpOffset(s);
+  m.rsrq_db = p_.rsrq.at(d_fit, altitude_m);
+  return m;
+}
+
+std::vector<Disc> EmpiricalModel::reliableZone(const std::vector<Site>& sites,
+                                               double altitude_m,
+                                               const ReliableZoneSpec& spec) const {
+  std::vector<Disc> zone;
+  if (altitude_m > spec.max_altitude_m) return zone;
+  // Within the clamp distance the level is flat: the whole clamp disc meets a threshold
+  // or none of the zone does.
+  const auto radiusFor = [&](const LogDistanceFit& fit, double level_db) {
+    if (fit.at(p_.min_distance_m, altitude_m) < level_db) return 0.0;
+    return std::max(p_.min_distance_m, fit.distanceAtLevel(level_db, altitude_m));
+  };
+  for (const Site& site : sites) {
+    double radius = spec.max_distance_m;
+    if (spec.min_rsrp_dbm) {
+      radius = std::min(radius, radiusFor(p_.rsrp, *spec.min_rsrp_dbm - rsrpOffset(site)));
+    }
+    if (spec.min_rsrq_db) radius = std::min(radius, radiusFor(p_.rsrq, *spec.min_rsrq_db));
+    if (radius > 0.0) zone.push_back({site.position, radius});
+  }
+  return zone;
+}
+
+}  // namespace skyroute

@@ -1,0 +1,12 @@
+add_library(skyroute_common
+  error.cc
+  geometry.cc
+  rng.cc
+  scenario.cc
+  scenario_reader.cc
+  seeds.cc
+  stats.cc
+  yaml_node.cc
+)
+target_include_directories(skyroute_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(skyroute_common PUBLIC yaml-cpp)

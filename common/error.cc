@@ -1,0 +1,26 @@
+#include "common/error.h"
+
+namespace skyroute {
+namespace {
+
+std::string formatConfigError(const SourceLocation& where, const std::string& key_path,
+                              const std::string& message) {
+  std::string text = where.file;
+  if (where.line > 0) {
+    text += ":" + std::to_string(where.line);
+    if (where.column > 0) text += ":" + std::to_string(where.column);
+  }
+  text += ": ";
+  if (!key_path.empty()) text += key_path + ": ";
+  return text + message;
+}
+
+}  // namespace
+
+ConfigError::ConfigError(SourceLocation where, std::string key_path, std::string message)
+    : std::runtime_error(formatConfigError(where, key_path, message)),
+      where_(std::move(where)),
+      key_path_(std::move(key_path)),
+      message_(std::move(message)) {}
+
+}  // namespace skyroute

@@ -1,0 +1,36 @@
+// The radio map: what the channel says about every cell of the grid at the flight
+// altitude. The channel component builds it; the world reads it to give rewards and
+// observations, so the world never depends on a particular channel model.
+#pragma once
+
+#include <vector>
+
+#include "common/geometry.h"
+
+namespace skyroute {
+
+// One site's link as the UAV measures it.
+struct LinkMeasurement {
+  int site = -1;            // index into Scenario::sites
+  double rsrp_dbm = 0.0;    // reference signal received power
+  double rsrq_db = 0.0;     // reference signal received quality
+  double distance_m = 0.0;  // horizontal distance to the site
+};
+
+struct RadioMap {
+  Grid grid;
+  int neighbours = 0;                  // links per cell, nearest site first
+  std::vector<LinkMeasurement> links;  // cellCount() * neighbours
+  std::vector<int> serving_site;       // per cell: the strongest RSRP over all sites
+  std::vector<char> reliable;          // per cell: its centre lies in the reliable zone
+  // The reliable zone at the flight altitude as a union of discs, so coverage along a
+  // segment (eq. 4) is measured exactly rather than only at cell centres.
+  std::vector<Disc> reliable_zone;
+
+  const LinkMeasurement* linksOf(int cell) const {
+    return links.data() + static_cast<std::size_t>(cell) * static_cast<std::size_t>(neighbours);
+  }
+  bool isReliable(int cell) const { return reliable[static_cast<std::size_t>(cell)] != 0; }
+};
+
+}  // namespace skyroute

@@ -1,0 +1,30 @@
+#include "common/scenario.h"
+
+#include <fstream>
+#include <sstream>
+
+namespace skyroute {
+
+Scenario loadScenario(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError({path, 0, 0}, "", "cannot open the scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ConfigError({path, 0, 0}, "", "cannot read the scenario file");
+  return parseScenario(text.str(), path);
+}
+
+const char* epsilonScheduleName(EpsilonSchedule schedule) {
+  switch (schedule) {
+    case EpsilonSchedule::kConstant: return "constant";
+    case EpsilonSchedule::kLinear: return "linear";
+    case EpsilonSchedule::kExponential: return "exponential";
+  }
+  return "?";
+}
+
+const char* stateEncodingName(StateEncoding encoding) {
+  return encoding == StateEncoding::kCell ? "cell" : "cell_heading";
+}
+
+}  // namespace skyroute

@@ -1,0 +1,107 @@
+// The scenario: everything one experiment needs, read from one YAML file. The defaults
+// are the paper's (reward Table I, 250 m cells, the 500 m / 85 m reliable-coverage
+// constraint of its reference [14]). See docs/scenario.md for every key.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/actions.h"
+#include "common/error.h"
+#include "common/geometry.h"
+
+namespace skyroute {
+
+class ConfigNode;
+
+struct Site {
+  std::string name;
+  Point position;                 // metres on the map
+  double antenna_height_m = 30.0;  // above ground
+  double tx_power_dbm = 46.0;      // reference-signal power budget of the site
+  double frequency_mhz = 1800.0;   // carrier
+};
+
+// The paper's Table I. Move costs are per cell of length, so a diagonal move costs
+// sqrt(2) times a straight one; the goal reward replaces the move cost of the last move.
+struct RewardTable {
+  double goal = 10.0;           // the move that reaches the destination
+  double move = -1.0;           // a move to a valid cell outside the reliable zone
+  double invalid = -10.0;       // a move off the grid or into a no-fly cell; the UAV stays
+  double reliable_move = -0.3;  // a move to a valid cell inside the reliable zone
+};
+
+// A point is in the reliable zone when some site is within max_distance_m horizontally,
+// the UAV flies at most max_altitude_m high, and that site's RSRP / RSRQ meet the
+// optional thresholds (the paper's constraint from its reference [14]).
+struct ReliableZoneSpec {
+  double max_distance_m = 500.0;
+  double max_altitude_m = 85.0;
+  std::optional<double> min_rsrp_dbm;
+  std::optional<double> min_rsrq_db;
+};
+
+struct ChannelSpec {
+  std::string model = "empirical";
+  SourceLocation model_location;  // where `channel.model` was given, for messages
+  int neighbours = 3;  // nearest sites reported in an observation
+  ReliableZoneSpec reliable_zone;
+  // The model's own parameters (`channel.parameters`), read by the model's factory so
+  // that errors still name file, line and key. Null when absent.
+  std::shared_ptr<const ConfigNode> parameters;
+};
+
+enum class EpsilonSchedule { kConstant, kLinear, kExponential };
+
+// Epsilon for episode k: constant = start; linear goes from start to end over
+// decay_episodes; exponential multiplies by a constant factor so it reaches end after
+// decay_episodes. After decay_episodes it stays at end.
+struct EpsilonSpec {
+  double start = 1.0;
+  double end = 0.01;
+  EpsilonSchedule schedule = EpsilonSchedule::kExponential;
+  int decay_episodes = 1000;
+};
+
+enum class StateEncoding { kCell, kCellHeading };
+
+struct LearningSpec {
+  double alpha = 0.1;  // step size of eq. 1 and 2
+  double gamma = 1.0;  // discount factor
+  int episodes = 2000;
+  double q_init = 0.0;
+  StateEncoding state = StateEncoding::kCell;
+  EpsilonSpec epsilon;
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string source_file;  // as given on the command line
+  Grid grid;
+  double altitude_m = 80.0;
+  double speed_mps = 15.0;
+  std::vector<Site> sites;
+  Cell start;
+  Cell goal;
+  std::vector<Cell> no_fly;
+  ActionSet actions = ActionSet::kStandard;
+  RewardTable rewards;
+  int max_steps = 1000;
+  ChannelSpec channel;
+  LearningSpec learning;
+  std::vector<std::uint64_t> seeds = {1};
+};
+
+// Reads and validates a scenario. Throws ConfigError naming file, line, column and key.
+Scenario loadScenario(const std::string& path);
+// The same for YAML text; `source_name` is used in messages.
+Scenario parseScenario(const std::string& yaml_text, const std::string& source_name);
+
+const char* epsilonScheduleName(EpsilonSchedule schedule);
+const char* stateEncodingName(StateEncoding encoding);
+
+}  // namespace skyroute

@@ -1,0 +1,293 @@
+// Reads a scenario from YAML and validates every key, value and the map as a whole.
+#include <cmath>
+#include <deque>
+#include <set>
+
+#include "common/scenario.h"
+#include "common/seeds.h"
+#include "common/yaml_node.h"
+
+namespace skyroute {
+namespace {
+
+constexpr long long kMaxCells = 4'000'000;
+
+Cell readCell(const ConfigNode& node) {
+  if (!node.isSequence() || node.size() != 2) {
+    node.fail("expected a cell as [x, y], got something else");
+  }
+  return {static_cast<int>(node.at(0).asInteger()), static_cast<int>(node.at(1).asInteger())};
+}
+
+void requireOnGrid(const ConfigNode& node, Cell cell, const Grid& grid) {
+  if (!grid.contains(cell)) {
+    node.fail("cell [" + std::to_string(cell.x) + ", " + std::to_string(cell.y) +
+              "] is off the grid (columns 0.." + std::to_string(grid.cols() - 1) + ", rows 0.." +
+              std::to_string(grid.rows() - 1) + ")");
+  }
+}
+
+Grid readArea(const ConfigNode& root) {
+  const ConfigNode area = root.child("area");
+  area.allowOnlyKeys({"width_m", "height_m", "cell_size_m"});
+  const double cell = area.number("cell_size_m", 250.0, 0.0, 1e5, true);
+  const double width = area.child("width_m").asNumber();
+  const double height = area.child("height_m").asNumber();
+  const auto cellsAlong = [&](const char* key, double extent) {
+    const ConfigNode node = area.child(key);
+    if (extent <= 0.0) node.fail(rangeMessage(extent, 0.0, 1e7, true, false));
+    const double cells = extent / cell;
+    if (std::fabs(cells - std::round(cells)) > 1e-9 || cells < 1.0) {
+      node.fail("must be a whole number of cells of cell_size_m = " +
+                std::to_string(static_cast<int>(cell)) + " m");
+    }
+    return static_cast<long long>(std::round(cells));
+  };
+  const long long cols = cellsAlong("width_m", width);
+  const long long rows = cellsAlong("height_m", height);
+  if (cols * rows > kMaxCells) {
+    area.fail("the grid has " + std::to_string(cols * rows) + " cells, more than " +
+              std::to_string(kMaxCells));
+  }
+  return Grid(static_cast<int>(cols), static_cast<int>(rows), cell);
+}
+
+std::vector<Site> readSites(const ConfigNode& root) {
+  const ConfigNode list = root.child("sites");
+  list.requireSequence();
+  if (list.size() == 0) list.fail("at least one base-station site is needed");
+  std::vector<Site> sites;
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const ConfigNode node = list.at(i);
+    node.allowOnlyKeys(
+        {"name", "x_m", "y_m", "antenna_height_m", "tx_power_dbm", "frequency_mhz"});
+    Site site;
+    site.name = node.string("name", "BS" + std::to_string(i + 1));
+    if (!names.insert(site.name).second) {
+      node.child("name").fail("site name '" + site.name + "' is used twice");
+    }
+    site.position = {node.child("x_m").asNumber(), node.child("y_m").asNumber()};
+    site.antenna_height_m = node.number("antenna_height_m", 30.0, 0.0, 500.0);
+    site.tx_power_dbm = node.number("tx_power_dbm", 46.0, -30.0, 80.0);
+    site.frequency_mhz = node.number("frequency_mhz", 1800.0, 400.0, 100000.0);
+    sites.push_back(site);
+  }
+  return sites;
+}
+
+std::vector<Cell> readNoFly(const ConfigNode& root, const Grid& grid) {
+  std::vector<Cell> cells;
+  const auto list = root.optionalChild("no_fly");
+  if (!list) return cells;
+  list->requireSequence();
+  std::vector<char> seen(static_cast<std::size_t>(grid.cellCount()), 0);
+  const auto add = [&](Cell c) {
+    auto& flag = seen[static_cast<std::size_t>(grid.index(c))];
+    if (!flag) cells.push_back(c);
+    flag = 1;
+  };
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const ConfigNode item = list->at(i);
+    if (item.isMap()) {  // an inclusive rectangle of cells
+      item.allowOnlyKeys({"from", "to"});
+      const Cell from = readCell(item.child("from"));
+      const Cell to = readCell(item.child("to"));
+      requireOnGrid(item.child("from"), from, grid);
+      requireOnGrid(item.child("to"), to, grid);
+      if (to.x < from.x || to.y < from.y) item.fail("'to' must not be west or south of 'from'");
+      for (int y = from.y; y <= to.y; ++y)
+        for (int x = from.x; x <= to.x; ++x) add({x, y});
+    } else {
+      const Cell c = readCell(item);
+      requireOnGrid(item, c, grid);
+      add(c);
+    }
+  }
+  return cells;
+}
+
+RewardTable readRewards(const ConfigNode& root) {
+  RewardTable r;
+  const auto node = root.optionalChild("rewards");
+  if (!node) return r;
+  node->allowOnlyKeys({"goal", "move", "invalid", "reliable_move"});
+  r.goal = node->number("goal", r.goal, -1e6, 1e6);
+  r.move = node->number("move", r.move, -1e6, 1e6);
+  r.invalid = node->number("invalid", r.invalid, -1e6, 1e6);
+  r.reliable_move = node->number("reliable_move", r.reliable_move, -1e6, 1e6);
+  return r;
+}
+
+ChannelSpec readChannel(const ConfigNode& root) {
+  ChannelSpec spec;
+  spec.model_location = root.location();
+  const auto node = root.optionalChild("channel");
+  if (!node) return spec;
+  node->allowOnlyKeys({"model", "neighbours", "reliable_zone", "parameters"});
+  spec.model = node->string("model", spec.model);
+  spec.model_location = node->has("model") ? node->child("model").location() : node->location();
+  spec.neighbours = static_cast<int>(node->integer("neighbours", spec.neighbours, 1, 64));
+  if (const auto zone = node->optionalChild("reliable_zone")) {
+    zone->allowOnlyKeys({"max_distance_m", "max_altitude_m", "min_rsrp_dbm", "min_rsrq_db"});
+    auto& z = spec.reliable_zone;
+    z.max_distance_m = zone->number("max_distance_m", z.max_distance_m, 0.0, 1e6);
+    z.max_altitude_m = zone->number("max_altitude_m", z.max_altitude_m, 0.0, 1e5);
+    if (zone->has("min_rsrp_dbm")) z.min_rsrp_dbm = zone->number("min_rsrp_dbm", 0, -200, 0);
+    if (zone->has("min_rsrq_db")) z.min_rsrq_db = zone->number("min_rsrq_db", 0, -60, 0);
+  }
+  if (const auto parameters = node->optionalChild("parameters")) {
+    parameters->requireMap();
+    spec.parameters = std::make_shared<const ConfigNode>(*parameters);
+  }
+  return spec;
+}
+
+EpsilonSpec readEpsilon(const ConfigNode& learning) {
+  EpsilonSpec e;
+  const auto node = learning.optionalChild("epsilon");
+  if (!node) return e;
+  node->allowOnlyKeys({"start", "end", "schedule", "decay_episodes"});
+  e.start = node->number("start", e.start, 0.0, 1.0);
+  e.end = node->number("end", e.end, 0.0, 1.0);
+  if (e.end > e.start) node->child("end").fail("must not exceed epsilon.start");
+  const std::string schedule = node->string("schedule", "exponential");
+  if (schedule == "constant") {
+    e.schedule = EpsilonSchedule::kConstant;
+  } else if (schedule == "linear") {
+    e.schedule = EpsilonSchedule::kLinear;
+  } else if (schedule == "exponential") {
+    e.schedule = EpsilonSchedule::kExponential;
+    if (e.end <= 0.0 && e.start > 0.0) {
+      node->child("end").fail("must be above 0 for the exponential schedule");
+    }
+  } else {
+    node->child("schedule")
+        .fail("unknown schedule '" + schedule + "' (expected constant, linear or exponential)");
+  }
+  e.decay_episodes =
+      static_cast<int>(node->integer("decay_episodes", e.decay_episodes, 1, 100'000'000));
+  return e;
+}
+
+LearningSpec readLearning(const ConfigNode& root) {
+  LearningSpec l;
+  const auto node = root.optionalChild("learning");
+  if (!node) return l;
+  node->allowOnlyKeys({"alpha", "gamma", "episodes", "q_init", "state", "epsilon"});
+  l.alpha = node->number("alpha", l.alpha, 0.0, 1.0, true);
+  l.gamma = node->number("gamma", l.gamma, 0.0, 1.0);
+  l.episodes = static_cast<int>(node->integer("episodes", l.episodes, 1, 100'000'000));
+  l.q_init = node->number("q_init", l.q_init, -1e6, 1e6);
+  const std::string state = node->string("state", "cell");
+  if (state == "cell") {
+    l.state = StateEncoding::kCell;
+  } else if (state == "cell_heading") {
+    l.state = StateEncoding::kCellHeading;
+  } else {
+    node->child("state").fail("unknown state encoding '" + state +
+                              "' (expected cell or cell_heading)");
+  }
+  l.epsilon = readEpsilon(*node);
+  return l;
+}
+
+std::vector<std::uint64_t> readSeeds(const ConfigNode& root) {
+  const auto node = root.optionalChild("seeds");
+  if (!node) return {1};
+  try {
+    if (node->isScalar()) return parseSeedList(node->asString());
+    node->requireSequence();
+    std::string joined;
+    for (std::size_t i = 0; i < node->size(); ++i) {
+      if (node->at(i).asInteger() < 0) node->at(i).fail("a seed must not be negative");
+      joined += (i ? "," : "") + std::to_string(node->at(i).asInteger());
+    }
+    if (joined.empty()) node->fail("at least one seed is needed");
+    return parseSeedList(joined);
+  } catch (const UsageError& e) {
+    node->fail(e.what());
+  }
+}
+
+// Breadth-first search over valid cells with the scenario's move set.
+bool goalReachable(const Scenario& s) {
+  const Grid& grid = s.grid;
+  std::vector<char> blocked(static_cast<std::size_t>(grid.cellCount()), 0);
+  for (Cell c : s.no_fly) blocked[static_cast<std::size_t>(grid.index(c))] = 1;
+  std::vector<char> seen(blocked.size(), 0);
+  std::deque<Cell> frontier = {s.start};
+  seen[static_cast<std::size_t>(grid.index(s.start))] = 1;
+  const int moves = actionCount(s.actions);
+  while (!frontier.empty()) {
+    const Cell c = frontier.front();
+    frontier.pop_front();
+    if (c == s.goal) return true;
+    for (int a = 0; a < moves; ++a) {
+      const Cell n{c.x + kMoves[static_cast<std::size_t>(a)].dx,
+                   c.y + kMoves[static_cast<std::size_t>(a)].dy};
+      if (!grid.contains(n)) continue;
+      const auto i = static_cast<std::size_t>(grid.index(n));
+      if (blocked[i] || seen[i]) continue;
+      seen[i] = 1;
+      frontier.push_back(n);
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+Scenario parseScenario(const std::string& yaml_text, const std::string& source_name) {
+  const ConfigNode root = ConfigNode::parse(yaml_text, source_name);
+  root.allowOnlyKeys({"name", "description", "seeds", "area", "flight", "sites", "start",
+                      "goal", "no_fly", "actions", "rewards", "episode", "channel",
+                      "learning"});
+  Scenario s;
+  s.source_file = source_name;
+  s.name = root.string("name", "scenario");
+  s.description = root.string("description", "");
+  s.grid = readArea(root);
+  if (const auto flight = root.optionalChild("flight")) {
+    flight->allowOnlyKeys({"altitude_m", "speed_mps"});
+    s.altitude_m = flight->number("altitude_m", s.altitude_m, 0.0, 10000.0, true);
+    s.speed_mps = flight->number("speed_mps", s.speed_mps, 0.0, 500.0, true);
+  }
+  s.sites = readSites(root);
+  s.no_fly = readNoFly(root, s.grid);
+
+  const std::string actions = root.string("actions", "standard");
+  const auto action_set = parseActionSet(actions);
+  if (!action_set) {
+    root.child("actions").fail("unknown action set '" + actions +
+                               "' (expected standard or kings)");
+  }
+  s.actions = *action_set;
+  s.rewards = readRewards(root);
+  if (const auto episode = root.optionalChild("episode")) {
+    episode->allowOnlyKeys({"max_steps"});
+    s.max_steps = static_cast<int>(episode->integer("max_steps", s.max_steps, 1, 100'000'000));
+  }
+  s.channel = readChannel(root);
+  s.learning = readLearning(root);
+  s.seeds = readSeeds(root);
+
+  const ConfigNode start = root.child("start");
+  const ConfigNode goal = root.child("goal");
+  s.start = readCell(start);
+  s.goal = readCell(goal);
+  requireOnGrid(start, s.start, s.grid);
+  requireOnGrid(goal, s.goal, s.grid);
+  for (Cell c : s.no_fly) {
+    if (c == s.start) start.fail("the take-off cell is a no-fly cell");
+    if (c == s.goal) goal.fail("the destination cell is a no-fly cell");
+  }
+  if (s.start == s.goal) goal.fail("the destination must differ from the take-off cell");
+  if (!goalReachable(s)) {
+    goal.fail(std::string("unreachable from the take-off cell with the '") +
+              actionSetName(s.actions) + "' action set: no-fly cells block every route");
+  }
+  return s;
+}
+
+}  // namespace skyroute

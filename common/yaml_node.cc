@@ -1,0 +1,168 @@
+#include "common/yaml_node.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace skyroute {
+namespace {
+
+std::string describe(const YAML::Node& node) {
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsMap()) return "a map";
+  if (node.IsSequence()) return "a list";
+  return "nothing";
+}
+
+std::string formatNumber(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+ConfigNode::ConfigNode(YAML::Node node, std::string key_path,
+                       std::shared_ptr<const std::string> file)
+    : node_(std::move(node)), key_path_(std::move(key_path)), file_(std::move(file)) {
+  if (node_.IsDefined()) mark_ = node_.Mark();
+}
+
+ConfigNode ConfigNode::parse(const std::string& text, const std::string& source_name) {
+  auto file = std::make_shared<const std::string>(source_name);
+  try {
+    YAML::Node root = YAML::Load(text);
+    ConfigNode node(root, "", file);
+    if (!root.IsMap()) {
+      throw ConfigError({source_name, node.mark_.line + 1, node.mark_.column + 1}, "",
+                        "the scenario must be a YAML map of keys, got " + describe(root));
+    }
+    return node;
+  } catch (const YAML::Exception& e) {
+    throw ConfigError({source_name, e.mark.line + 1, e.mark.column + 1}, "",
+                      "YAML syntax error: " + e.msg);
+  }
+}
+
+SourceLocation ConfigNode::location() const {
+  if (mark_.line < 0) return {*file_, 0, 0};
+  return {*file_, mark_.line + 1, mark_.column + 1};
+}
+
+void ConfigNode::fail(const std::string& message) const {
+  throw ConfigError(location(), key_path_, message);
+}
+
+bool ConfigNode::has(const std::string& key) const {
+  return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
+}
+
+ConfigNode ConfigNode::child(const std::string& key) const {
+  requireMap();
+  const std::string path = key_path_.empty() ? key : key_path_ + "." + key;
+  if (!has(key)) {
+    ConfigNode missing(YAML::Node(), path, file_);
+    missing.mark_ = mark_;
+    missing.fail("missing required key");
+  }
+  return ConfigNode(node_[key], path, file_);
+}
+
+std::optional<ConfigNode> ConfigNode::optionalChild(const std::string& key) const {
+  requireMap();
+  if (!has(key)) return std::nullopt;
+  return child(key);
+}
+
+void ConfigNode::allowOnlyKeys(std::initializer_list<const char*> allowed) const {
+  requireMap();
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    bool known = false;
+    for (const char* name : allowed) known = known || key == name;
+    if (known) continue;
+    std::string list;
+    for (const char* name : allowed) list += (list.empty() ? "" : ", ") + std::string(name);
+    ConfigNode at_key(it->first, key_path_.empty() ? key : key_path_ + "." + key, file_);
+    at_key.fail("unknown key (expected one of: " + list + ")");
+  }
+}
+
+void ConfigNode::requireMap() const {
+  if (!node_.IsMap()) fail("expected a map of keys, got " + describe(node_));
+}
+
+void ConfigNode::requireSequence() const {
+  if (!node_.IsSequence()) fail("expected a list, got " + describe(node_));
+}
+
+ConfigNode ConfigNode::at(std::size_t i) const {
+  requireSequence();
+  return ConfigNode(node_[i], key_path_ + "[" + std::to_string(i) + "]", file_);
+}
+
+double ConfigNode::asNumber() const {
+  if (!node_.IsScalar()) fail("expected a number, got " + describe(node_));
+  double value = 0.0;
+  if (!YAML::convert<double>::decode(node_, value)) {
+    fail("expected a number, got " + describe(node_));
+  }
+  if (!std::isfinite(value)) fail("expected a finite number, got " + describe(node_));
+  return value;
+}
+
+long long ConfigNode::asInteger() const {
+  if (!node_.IsScalar()) fail("expected an integer, got " + describe(node_));
+  long long value = 0;
+  if (!YAML::convert<long long>::decode(node_, value)) {
+    fail("expected an integer, got " + describe(node_));
+  }
+  return value;
+}
+
+bool ConfigNode::asBool() const {
+  bool value = false;
+  if (!node_.IsScalar() || !YAML::convert<bool>::decode(node_, value)) {
+    fail("expected true or false, got " + describe(node_));
+  }
+  return value;
+}
+
+std::string ConfigNode::asString() const {
+  if (!node_.IsScalar()) fail("expected a string, got " + describe(node_));
+  return node_.Scalar();
+}
+
+double ConfigNode::number(const std::string& key, double fallback, double min, double max,
+                          bool min_open, bool max_open) const {
+  const auto node = optionalChild(key);
+  if (!node) return fallback;
+  const double value = node->asNumber();
+  const bool below = min_open ? value <= min : value < min;
+  const bool above = max_open ? value >= max : value > max;
+  if (below || above) node->fail(rangeMessage(value, min, max, min_open, max_open));
+  return value;
+}
+
+long long ConfigNode::integer(const std::string& key, long long fallback, long long min,
+                              long long max) const {
+  const auto node = optionalChild(key);
+  if (!node) return fallback;
+  const long long value = node->asInteger();
+  if (value < min || value > max) {
+    node->fail("must be in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " +
+               std::to_string(value));
+  }
+  return value;
+}
+
+std::string ConfigNode::string(const std::string& key, const std::string& fallback) const {
+  const auto node = optionalChild(key);
+  return node ? node->asString() : fallback;
+}
+
+std::string rangeMessage(double value, double min, double max, bool min_open, bool max_open) {
+  return std::string("must be in ") + (min_open ? "(" : "[") + formatNumber(min) + ", " +
+         formatNumber(max) + (max_open ? ")" : "]") + ", got " + formatNumber(value);
+}
+
+}  // namespace skyroute

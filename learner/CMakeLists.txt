@@ -1,0 +1,9 @@
+add_library(skyroute_learner
+  exploration.cc
+  learner_factory.cc
+  optimal_planner.cc
+  rollout.cc
+  td_learner.cc
+  training.cc
+)
+target_link_libraries(skyroute_learner PUBLIC skyroute_world skyroute_common)

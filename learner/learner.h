@@ -1,0 +1,63 @@
+// The interface of a learning agent, driven one step at a time by observations, so the
+// same object learns in one process or behind DDS topics. Learners are chosen by name
+// (makeLearner) from the command line.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/scenario.h"
+#include "learner/q_table.h"
+#include "sim_world/grid_world.h"
+
+namespace skyroute {
+
+class Learner {
+ public:
+  virtual ~Learner() = default;
+
+  virtual std::string name() const = 0;
+
+  // Starts 0-based episode `episode` at `first`; returns the first action.
+  virtual int beginEpisode(int episode, const Observation& first) = 0;
+
+  // Learns from the outcome of the last action; returns the next action, or -1 when
+  // the episode is over (terminated or truncated).
+  virtual int observe(double reward, const Observation& next, bool terminated,
+                      bool truncated) = 0;
+
+  // The action of the learned greedy policy (no exploration, no learning).
+  virtual int greedyAction(const Observation& observation) const = 0;
+
+  virtual double epsilon() const = 0;
+  virtual const QTable& qTable() const = 0;
+};
+
+// Dense state index of an observation for a tabular learner.
+class StateEncoder {
+ public:
+  StateEncoder(StateEncoding encoding, int cells, int actions)
+      : encoding_(encoding), cells_(cells), actions_(actions) {}
+  int stateCount() const { return encoding_ == StateEncoding::kCell ? cells_ : cells_ * (actions_ + 1); }
+  // With headings, "no heading yet" is the extra value `actions`.
+  int encode(const Observation& o) const {
+    if (encoding_ == StateEncoding::kCell) return o.cell;
+    return o.cell * (actions_ + 1) + (o.heading < 0 ? actions_ : o.heading);
+  }
+
+ private:
+  StateEncoding encoding_;
+  int cells_;
+  int actions_;
+};
+
+// The learner names makeLearner knows: qlearning, sarsa, expected_sarsa.
+std::vector<std::string> learnerNames();
+
+// Throws UsageError for an unknown name.
+std::unique_ptr<Learner> makeLearner(const std::string& name, const LearningSpec& spec,
+                                     const GridWorld& world, std::uint64_t seed);
+
+}  // namespace skyroute

@@ -1,0 +1,66 @@
+#include "learner/td_learner.h"
+
+namespace skyroute {
+
+TdLearner::TdLearner(TdTarget target, const LearningSpec& spec, StateEncoder encoder,
+                     int actions, std::uint64_t seed)
+    : target_(target),
+      spec_(spec),
+      encoder_(encoder),
+      actions_(actions),
+      q_(encoder.stateCount(), actions, spec.q_init),
+      policy_(seed, "learner.exploration") {}
+
+std::string TdLearner::name() const {
+  switch (target_) {
+    case TdTarget::kQLearning: return "qlearning";
+    case TdTarget::kSarsa: return "sarsa";
+    case TdTarget::kExpectedSarsa: return "expected_sarsa";
+  }
+  return "?";
+}
+
+int TdLearner::beginEpisode(int episode, const Observation& first) {
+  policy_.setEpsilon(epsilonAt(spec_.epsilon, episode));
+  state_ = encoder_.encode(first);
+  action_ = policy_.choose(q_.row(state_), actions_);
+  return action_;
+}
+
+int TdLearner::observe(double reward, const Observation& next, bool terminated,
+                       bool truncated) {
+  const int next_state = encoder_.encode(next);
+  int next_action = -1;
+  double target = reward;
+  if (!terminated) {
+    const double* q_next = q_.row(next_state);
+    switch (target_) {
+      case TdTarget::kQLearning:
+        target += spec_.gamma * q_.maxValue(next_state);
+        break;
+      case TdTarget::kSarsa:
+        next_action = policy_.choose(q_next, actions_);
+        target += spec_.gamma * q_next[next_action];
+        break;
+      case TdTarget::kExpectedSarsa: {
+        double mean = 0.0;
+        for (int a = 0; a < actions_; ++a) mean += q_next[a];
+        mean /= actions_;
+        const double eps = policy_.epsilon();
+        target += spec_.gamma * ((1.0 - eps) * q_.maxValue(next_state) + eps * mean);
+        break;
+      }
+    }
+  }
+  double& q = q_.at(state_, action_);
+  q += spec_.alpha * (target - q);
+
+  if (terminated || truncated) return -1;
+  // Q-learning and Expected SARSA choose after the update, from the updated table.
+  if (next_action < 0) next_action = policy_.choose(q_.row(next_state), actions_);
+  state_ = next_state;
+  action_ = next_action;
+  return next_action;
+}
+
+}  // namespace skyroute

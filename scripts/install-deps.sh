@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs every Debian package skyroute needs to build, test and run its demo.
+# Quick when everything is present: apt-get update runs only if a package is missing.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  g++ cmake ninja-build make pkg-config git
+  # DDS runtime and code generator (issue 3 onwards)
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  # maths, images, config, storage, JSON
+  libeigen3-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+  libyaml-cpp-dev libsqlite3-dev sqlite3 nlohmann-json3-dev
+  # command line, tests, benchmarks
+  libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
+  [ "$status" = "installed" ] || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,4 @@
+add_library(skyroute_world
+  grid_world.cc
+)
+target_link_libraries(skyroute_world PUBLIC skyroute_common)

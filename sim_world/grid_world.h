@@ -1,0 +1,109 @@
+// The paper's MDP: a UAV on a grid flies from the take-off cell to the destination,
+// paid by reward Table I, with Gymnasium-like semantics: reset(seed) gives the first
+// observation, step(action) gives observation, reward, terminated, truncated.
+//
+//      y ^   . . . . . . . . G      S take-off, G destination, # no-fly (invalid),
+//        |   . . ( o ) . # # .      (o) reliable zone around a site (500 m, 85 m)
+//        |   . . . . . . # # .
+//        |   S . . . ( o ) . .      A move off the grid or into a no-fly cell costs
+//        +------------------> x     `invalid` and leaves the UAV where it was.
+//
+// Rewards of a move to cell c: `goal` if c is the destination (the episode terminates),
+// else `reliable_move` if c's centre is in the reliable zone, else `move`; move costs
+// scale with the move's length in cells (a diagonal is sqrt(2)). The episode is
+// truncated after `episode.max_steps` steps. The world is deterministic, as the paper's;
+// reset takes a seed so stochastic variants keep the same interface.
+//
+// Every (cell, action) outcome is precomputed once, so a step is a table look-up: the
+// exact planner reads the same table, which is what makes it the optimum of this MDP.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+#include "common/radio_map.h"
+#include "common/scenario.h"
+
+namespace skyroute {
+
+struct Observation {
+  int cell = 0;        // grid index of the UAV's cell
+  Cell position;       // the same as column and row
+  int heading = -1;    // the last move that changed the cell (kMoves index), -1 before any
+  double speed_mps = 0.0;  // flight speed after a move, 0 while it has not moved
+  bool reliable = false;   // the cell's centre is in the reliable zone
+  int serving_site = -1;
+  const LinkMeasurement* links = nullptr;  // the nearest sites' links, nearest first
+  int link_count = 0;
+};
+
+// What one (cell, action) does, precomputed.
+struct Transition {
+  int next = 0;                    // next cell (the same cell for an invalid move)
+  double reward = 0.0;
+  double length_m = 0.0;           // distance flown
+  double reliable_length_m = 0.0;  // of which inside the reliable zone (eq. 4)
+  bool reaches_goal = false;
+  bool invalid = false;
+};
+
+struct StepResult {
+  Observation observation;
+  double reward = 0.0;
+  bool terminated = false;  // reached the destination
+  bool truncated = false;   // hit the step limit first
+  bool invalid = false;     // the move was refused
+};
+
+// Totals of the episode so far; coverage reliability is eq. 4.
+struct EpisodeStats {
+  int steps = 0;
+  double episode_return = 0.0;
+  double length_m = 0.0;
+  double reliable_length_m = 0.0;
+  bool reached_goal = false;
+
+  double coverageReliability() const { return length_m > 0.0 ? reliable_length_m / length_m : 0.0; }
+};
+
+class GridWorld {
+ public:
+  GridWorld(const Scenario& scenario, const RadioMap& radio);
+
+  Observation reset(std::uint64_t seed);
+  StepResult step(int action);
+
+  const EpisodeStats& stats() const { return stats_; }
+  bool done() const { return done_; }
+
+  int cellCount() const { return grid_.cellCount(); }
+  int actionCount() const { return action_count_; }
+  int startCell() const { return start_; }
+  int goalCell() const { return goal_; }
+  int maxSteps() const { return max_steps_; }
+  const Grid& grid() const { return grid_; }
+  bool isNoFly(int cell) const { return no_fly_[static_cast<std::size_t>(cell)] != 0; }
+  const Transition& transition(int cell, int action) const {
+    return table_[static_cast<std::size_t>(cell * action_count_ + action)];
+  }
+  Observation observe(int cell, int heading, double speed_mps) const;
+
+ private:
+  const RadioMap& radio_;
+  Grid grid_;
+  int action_count_;
+  int start_;
+  int goal_;
+  int max_steps_;
+  double speed_mps_;
+  std::vector<char> no_fly_;
+  std::vector<Transition> table_;
+
+  int cell_ = 0;
+  int heading_ = -1;
+  bool done_ = true;
+  EpisodeStats stats_;
+};
+
+}  // namespace skyroute
