@@ -1,6 +1,7 @@
 #include "common/yaml_node.h"
 
 #include <cmath>
+#include <set>
 #include <sstream>
 
 namespace skyroute {
@@ -75,8 +76,14 @@ std::optional<ConfigNode> ConfigNode::optionalChild(const std::string& key) cons
 
 void ConfigNode::allowOnlyKeys(std::initializer_list<const char*> allowed) const {
   requireMap();
+  std::set<std::string> seen;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string key = it->first.Scalar();
+    if (!seen.insert(key).second) {
+      // yaml-cpp keeps the first of duplicate keys silently; a user meant one of them.
+      ConfigNode(it->first, key_path_.empty() ? key : key_path_ + "." + key, file_)
+          .fail("duplicate key");
+    }
     bool known = false;
     for (const char* name : allowed) known = known || key == name;
     if (known) continue;

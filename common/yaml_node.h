@@ -35,7 +35,7 @@ class ConfigNode {
   bool has(const std::string& key) const;
   ConfigNode child(const std::string& key) const;
   std::optional<ConfigNode> optionalChild(const std::string& key) const;
-  // Fails on the first key not in `allowed`, at that key's position.
+  // Fails on the first key not in `allowed` or given twice, at that key's position.
   void allowOnlyKeys(std::initializer_list<const char*> allowed) const;
   void requireMap() const;
 

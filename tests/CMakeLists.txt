@@ -1,1 +1,37 @@
+# Unit tests per component (mirroring the source folders) and end-to-end tests of the
+# command line. Every test asserts exact expected behaviour; none asserts a duration.
+include(GoogleTest)
 
+function(skyroute_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SKYROUTE_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+skyroute_test(common_test
+  SOURCES common/scenario_test.cc common/geometry_test.cc common/rng_test.cc
+          common/seeds_stats_test.cc
+  LIBS skyroute_common)
+
+skyroute_test(cellular_channel_test
+  SOURCES cellular_channel/empirical_model_test.cc
+  LIBS skyroute_channel)
+
+skyroute_test(sim_world_test
+  SOURCES sim_world/grid_world_test.cc
+  LIBS skyroute_world skyroute_channel)
+
+skyroute_test(learner_test
+  SOURCES learner/td_learner_test.cc learner/optimal_planner_test.cc
+          learner/paper_scenario_test.cc
+  LIBS skyroute_learner skyroute_channel)
+
+skyroute_test(apps_test
+  SOURCES apps/train_command_test.cc
+  LIBS skyroute_app nlohmann_json::nlohmann_json)
+add_dependencies(apps_test skyroute)

@@ -1,0 +1,134 @@
+// `skyroute train` as a user runs it: the real binary, its exit status, its files.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+struct Outcome {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+Outcome run(const std::string& arguments) {
+  const std::string command = std::string(SKYROUTE_BIN_DIR) + "/skyroute " + arguments + " 2>&1";
+  Outcome outcome;
+  FILE* pipe = popen(command.c_str(), "r");
+  char buffer[4096];
+  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) outcome.output.append(buffer, n);
+  const int status = pclose(pipe);
+  outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return outcome;
+}
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class TrainCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("skyroute_train_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    scenario_ = (dir_ / "tiny.yaml").string();
+    std::ofstream(scenario_) << R"(name: tiny
+area: {width_m: 1000, height_m: 750, cell_size_m: 250}
+sites: [{name: A, x_m: 125, y_m: 125}]
+start: [0, 0]
+goal: [3, 2]
+learning: {episodes: 50, alpha: 0.5}
+)";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+  std::string scenario_;
+};
+
+TEST_F(TrainCommand, HelpExitsZero) {
+  const Outcome top = run("--help");
+  EXPECT_EQ(top.status, 0);
+  EXPECT_THAT(top.output, HasSubstr("train"));
+  const Outcome train = run("train --help");
+  EXPECT_EQ(train.status, 0);
+  EXPECT_THAT(train.output, HasSubstr("--seeds"));
+}
+
+TEST_F(TrainCommand, WritesTheTableAndTheThreeFiles) {
+  const fs::path out = dir_ / "out";
+  const Outcome o = run("train " + scenario_ + " --algo qlearning,sarsa,optimal --seeds 1-3 --inproc --out " + out.string());
+  ASSERT_EQ(o.status, 0) << o.output;
+  EXPECT_THAT(o.output, HasSubstr("Table II"));
+  EXPECT_THAT(o.output, HasSubstr("qlearning"));
+
+  const auto summary = nlohmann::json::parse(readFile(out / "summary.json"));
+  EXPECT_EQ(summary["scenario"]["name"], "tiny");
+  for (const char* algorithm : {"qlearning", "sarsa", "optimal"}) {
+    const auto& a = summary["algorithms"][algorithm];
+    ASSERT_TRUE(a.is_object()) << algorithm;
+    EXPECT_EQ(a["per_seed"].size(), 3u);
+    for (const char* key : {"steps", "length_km", "coverage_reliability", "return", "optimal_return"})
+      EXPECT_TRUE(a[key].is_number()) << algorithm << " " << key;
+  }
+  // The optimum on tiny: 5 moves from (0,0) to (3,2). The 500 m zone around (125,125)
+  // holds the centres of (1,0), (2,0), (0,1), (1,1), (0,2) but none of (3,0), (2,1),
+  // (3,1), (1,2), (2,2), so at most two of the four moves before the goal are reliable:
+  // -0.3 - 0.3 - 1 - 1 + 10 = 7.4.
+  EXPECT_NEAR(summary["algorithms"]["optimal"]["return"].get<double>(), 7.4, 1e-9);
+  EXPECT_EQ(summary["algorithms"]["optimal"]["steps"].get<double>(), 5.0);
+
+  // curves.csv: a header and one row per learner, seed and episode (2 x 3 x 50).
+  const std::string curves = readFile(out / "curves.csv");
+  EXPECT_EQ(std::count(curves.begin(), curves.end(), '\n'), 1 + 300);
+  EXPECT_THAT(curves, ::testing::StartsWith(
+                          "algorithm,seed,episode,return,steps,coverage_reliability,epsilon\n"));
+  const std::string paths = readFile(out / "paths.csv");
+  EXPECT_THAT(paths, HasSubstr("optimal,1,0,0,0\n"));
+  EXPECT_THAT(paths, HasSubstr("optimal,1,5,3,2\n"));
+}
+
+TEST_F(TrainCommand, SameSeedsGiveIdenticalFilesWhateverTheThreadCount) {
+  const Outcome a = run("train " + scenario_ + " --seeds 1-4 --jobs 1 --out " + (dir_ / "a").string());
+  const Outcome b = run("train " + scenario_ + " --seeds 1-4 --jobs 3 --out " + (dir_ / "b").string());
+  ASSERT_EQ(a.status, 0) << a.output;
+  ASSERT_EQ(b.status, 0) << b.output;
+  for (const char* file : {"curves.csv", "paths.csv", "summary.json"}) {
+    EXPECT_EQ(readFile(dir_ / "a" / file), readFile(dir_ / "b" / file)) << file;
+  }
+}
+
+TEST_F(TrainCommand, BadScenarioExitsTwoNamingTheKeyAndWritesNothing) {
+  std::ofstream(scenario_, std::ios::app) << "rewards:\n  gaol: 3\n";
+  const fs::path out = dir_ / "out";
+  const Outcome o = run("train " + scenario_ + " --out " + out.string());
+  EXPECT_EQ(o.status, 2);
+  EXPECT_THAT(o.output, HasSubstr(scenario_ + ":8:3: rewards.gaol: unknown key"));
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(TrainCommand, BadArgumentsExitTwo) {
+  const fs::path out = dir_ / "out";
+  EXPECT_EQ(run("train " + scenario_ + " --algo dqn --out " + out.string()).status, 2);
+  EXPECT_EQ(run("train " + scenario_ + " --seeds 9-1 --out " + out.string()).status, 2);
+  EXPECT_EQ(run("train").status, 2);
+  EXPECT_EQ(run("fly").status, 2);
+  EXPECT_EQ(run("train /nonexistent.yaml").status, 2);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace

@@ -1,0 +1,200 @@
+// Scenario loading: the defaults of the paper, and one located message per kind of
+// bad input (file, line, column, key path).
+#include "common/scenario.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "tests/test_scenarios.h"
+
+namespace skyroute {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+std::string errorOf(const std::string& yaml) {
+  try {
+    parseScenario(yaml, "bad.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::string tinyWith(const std::string& extra) { return std::string(testing::kTinyYaml) + extra; }
+
+TEST(Scenario, TinyScenarioGetsThePapersDefaults) {
+  const Scenario s = testing::tinyScenario();
+  EXPECT_EQ(s.name, "tiny");
+  EXPECT_EQ(s.grid.cols(), 4);
+  EXPECT_EQ(s.grid.rows(), 3);
+  EXPECT_EQ(s.grid.cellSize(), 250.0);
+  EXPECT_EQ(s.start, (Cell{0, 0}));
+  EXPECT_EQ(s.goal, (Cell{3, 2}));
+  EXPECT_EQ(s.rewards.goal, 10.0);
+  EXPECT_EQ(s.rewards.move, -1.0);
+  EXPECT_EQ(s.rewards.invalid, -10.0);
+  EXPECT_EQ(s.rewards.reliable_move, -0.3);
+  EXPECT_EQ(s.channel.reliable_zone.max_distance_m, 500.0);
+  EXPECT_EQ(s.channel.reliable_zone.max_altitude_m, 85.0);
+  EXPECT_FALSE(s.channel.reliable_zone.min_rsrp_dbm.has_value());
+  EXPECT_EQ(s.actions, ActionSet::kStandard);
+  ASSERT_EQ(s.sites.size(), 1u);
+  EXPECT_EQ(s.sites[0].tx_power_dbm, 46.0);
+  EXPECT_EQ(s.seeds, (std::vector<std::uint64_t>{1}));
+}
+
+TEST(Scenario, ReadsEveryKey) {
+  const Scenario s = testing::tinyScenario(R"(seeds: [3, 5]
+flight: {altitude_m: 60, speed_mps: 12}
+no_fly:
+  - [1, 1]
+  - {from: [2, 0], to: [2, 1]}
+actions: kings
+rewards: {goal: 5, move: -2, invalid: -20, reliable_move: -0.5}
+episode: {max_steps: 50}
+channel:
+  neighbours: 1
+  reliable_zone: {max_distance_m: 300, max_altitude_m: 70, min_rsrp_dbm: -90, min_rsrq_db: -12}
+learning:
+  alpha: 0.5
+  gamma: 0.9
+  episodes: 10
+  q_init: 1.5
+  state: cell_heading
+  epsilon: {start: 0.5, end: 0.1, schedule: linear, decay_episodes: 4}
+)");
+  EXPECT_EQ(s.seeds, (std::vector<std::uint64_t>{3, 5}));
+  EXPECT_EQ(s.altitude_m, 60.0);
+  EXPECT_EQ(s.no_fly, (std::vector<Cell>{{1, 1}, {2, 0}, {2, 1}}));
+  EXPECT_EQ(s.actions, ActionSet::kKings);
+  EXPECT_EQ(s.rewards.reliable_move, -0.5);
+  EXPECT_EQ(s.max_steps, 50);
+  EXPECT_EQ(s.channel.neighbours, 1);
+  EXPECT_EQ(*s.channel.reliable_zone.min_rsrp_dbm, -90.0);
+  EXPECT_EQ(*s.channel.reliable_zone.min_rsrq_db, -12.0);
+  EXPECT_EQ(s.learning.gamma, 0.9);
+  EXPECT_EQ(s.learning.state, StateEncoding::kCellHeading);
+  EXPECT_EQ(s.learning.epsilon.schedule, EpsilonSchedule::kLinear);
+  EXPECT_EQ(s.learning.epsilon.decay_episodes, 4);
+}
+
+TEST(ScenarioErrors, UnknownTopLevelKey) {
+  EXPECT_THAT(errorOf(tinyWith("speed: 3\n")),
+              StartsWith("bad.yaml:10:1: speed: unknown key (expected one of: name, "));
+}
+
+TEST(ScenarioErrors, UnknownNestedKeyNamesItsPath) {
+  EXPECT_EQ(errorOf(tinyWith("rewards:\n  gaol: 1\n")),
+            "bad.yaml:11:3: rewards.gaol: unknown key (expected one of: goal, move, invalid, "
+            "reliable_move)");
+}
+
+TEST(ScenarioErrors, WrongType) {
+  EXPECT_EQ(errorOf(tinyWith("learning:\n  alpha: fast\n")),
+            "bad.yaml:11:10: learning.alpha: expected a number, got 'fast'");
+  EXPECT_EQ(errorOf(tinyWith("episode:\n  max_steps: 2.5\n")),
+            "bad.yaml:11:14: episode.max_steps: expected an integer, got '2.5'");
+  EXPECT_EQ(errorOf(tinyWith("rewards: [1, 2]\n")),
+            "bad.yaml:10:10: rewards: expected a map of keys, got a list");
+}
+
+TEST(ScenarioErrors, NotANumber) {
+  EXPECT_EQ(errorOf(tinyWith("learning:\n  gamma: .nan\n")),
+            "bad.yaml:11:10: learning.gamma: expected a finite number, got '.nan'");
+}
+
+TEST(ScenarioErrors, OutOfRange) {
+  EXPECT_EQ(errorOf(tinyWith("learning:\n  alpha: 1.5\n")),
+            "bad.yaml:11:10: learning.alpha: must be in (0, 1], got 1.5");
+  EXPECT_EQ(errorOf(tinyWith("learning:\n  alpha: 0\n")),
+            "bad.yaml:11:10: learning.alpha: must be in (0, 1], got 0");
+  EXPECT_EQ(errorOf(tinyWith("episode: {max_steps: 0}\n")),
+            "bad.yaml:10:22: episode.max_steps: must be in [1, 100000000], got 0");
+}
+
+TEST(ScenarioErrors, UnknownEnumValues) {
+  EXPECT_EQ(errorOf(tinyWith("actions: queens\n")),
+            "bad.yaml:10:10: actions: unknown action set 'queens' (expected standard or kings)");
+  EXPECT_EQ(errorOf(tinyWith("learning:\n  epsilon: {schedule: cosine}\n")),
+            "bad.yaml:11:23: learning.epsilon.schedule: unknown schedule 'cosine' (expected "
+            "constant, linear or exponential)");
+}
+
+TEST(ScenarioErrors, StartOffTheGrid) {
+  std::string yaml = testing::kTinyYaml;
+  yaml.replace(yaml.find("start: [0, 0]"), 13, "start: [4, 0]");
+  EXPECT_EQ(errorOf(yaml),
+            "bad.yaml:8:8: start: cell [4, 0] is off the grid (columns 0..3, rows 0..2)");
+}
+
+TEST(ScenarioErrors, GoalOnANoFlyCell) {
+  EXPECT_EQ(errorOf(tinyWith("no_fly: [[3, 2]]\n")),
+            "bad.yaml:9:7: goal: the destination cell is a no-fly cell");
+}
+
+TEST(ScenarioErrors, UnreachableGoal) {
+  // A wall down column 2 cuts the grid in two.
+  EXPECT_EQ(errorOf(tinyWith("no_fly:\n  - {from: [2, 0], to: [2, 2]}\n")),
+            "bad.yaml:9:7: goal: unreachable from the take-off cell with the 'standard' action "
+            "set: no-fly cells block every route");
+}
+
+TEST(ScenarioErrors, DiagonalMovesSlipThroughACornerGap) {
+  // Blocks (1,0), (0,1): no standard route, but the kings move (0,0) -> (1,1) exists.
+  const std::string blocked = "no_fly: [[1, 0], [0, 1]]\n";
+  EXPECT_THAT(errorOf(tinyWith(blocked)), HasSubstr("goal: unreachable"));
+  EXPECT_NO_THROW(parseScenario(tinyWith(blocked + "actions: kings\n"), "ok.yaml"));
+}
+
+TEST(ScenarioErrors, MissingRequiredKey) {
+  std::string yaml = testing::kTinyYaml;
+  yaml.erase(yaml.find("sites:"), yaml.find("start:") - yaml.find("sites:"));
+  EXPECT_EQ(errorOf(yaml), "bad.yaml:1:1: sites: missing required key");
+}
+
+TEST(ScenarioErrors, AreaNotAWholeNumberOfCells) {
+  std::string yaml = testing::kTinyYaml;
+  yaml.replace(yaml.find("width_m: 1000"), 13, "width_m: 1100");
+  EXPECT_EQ(errorOf(yaml),
+            "bad.yaml:3:12: area.width_m: must be a whole number of cells of cell_size_m = 250 m");
+}
+
+TEST(ScenarioErrors, YamlSyntaxError) {
+  EXPECT_THAT(errorOf(tinyWith("learning: {alpha: 0.1\n")),
+              StartsWith("bad.yaml:11:1: YAML syntax error: "));
+}
+
+TEST(ScenarioErrors, DuplicateSiteName) {
+  std::string yaml = testing::kTinyYaml;
+  yaml.insert(yaml.find("start:"), "  - {name: A, x_m: 500, y_m: 500}\n");
+  EXPECT_EQ(errorOf(yaml), "bad.yaml:8:12: sites[1].name: site name 'A' is used twice");
+}
+
+TEST(ScenarioErrors, EpsilonEndAboveStart) {
+  EXPECT_EQ(errorOf(tinyWith("learning:\n  epsilon: {start: 0.1, end: 0.5}\n")),
+            "bad.yaml:11:30: learning.epsilon.end: must not exceed epsilon.start");
+}
+
+TEST(ScenarioErrors, BadSeedList) {
+  EXPECT_EQ(errorOf(tinyWith("seeds: 5-2\n")),
+            "bad.yaml:10:8: seeds: bad seed list '5-2': range '5-2' is reversed");
+}
+
+TEST(ScenarioErrors, DuplicateKey) {
+  EXPECT_EQ(errorOf(tinyWith("learning:\n  alpha: 0.1\n  alpha: 0.2\n")),
+            "bad.yaml:12:3: learning.alpha: duplicate key");
+}
+
+TEST(ScenarioErrors, MissingFile) {
+  try {
+    loadScenario("/nonexistent/scenario.yaml");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/scenario.yaml: cannot open the scenario file");
+  }
+}
+
+}  // namespace
+}  // namespace skyroute

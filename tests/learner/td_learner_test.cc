@@ -1,0 +1,156 @@
+// Q-learning and SARSA: the optimal path where it is known, the cliff-walking result,
+// bit-identical tables for the same seed, and the shared exploration schedule.
+#include "learner/td_learner.h"
+
+#include <algorithm>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "learner/training.h"
+#include "tests/test_world.h"
+#include "tests/test_scenarios.h"
+
+namespace skyroute {
+namespace {
+
+// 5 x 3 cells of 100 m; the site's 100 m zone covers (2, 2), (1, 2), (3, 2), (2, 1).
+// From (0, 1) to (4, 1) the only 4-step path is straight, through reliable (2, 1):
+// -1 - 0.3 - 1 + 10 = 7.7, better than any longer path.
+const char* const kCorridor = R"(name: corridor
+area: {width_m: 500, height_m: 300, cell_size_m: 100}
+sites: [{name: A, x_m: 250, y_m: 250}]
+start: [0, 1]
+goal: [4, 1]
+channel: {reliable_zone: {max_distance_m: 100}}
+episode: {max_steps: 200}
+learning:
+  alpha: 0.5
+  episodes: 400
+  epsilon: {start: 1.0, end: 0.01, schedule: exponential, decay_episodes: 300}
+)";
+
+std::vector<Cell> straightPath() { return {{0, 1}, {1, 1}, {2, 1}, {3, 1}, {4, 1}}; }
+
+TEST(TdLearner, QLearningFindsTheKnownOptimalPath) {
+  testing::TestWorld s(kCorridor);
+  const RunResult run = trainLearner("qlearning", s.scenario, s.world, 1);
+  EXPECT_EQ(run.greedy.path, straightPath());
+  EXPECT_NEAR(run.greedy.stats.episode_return, 7.7, 1e-12);
+}
+
+TEST(TdLearner, SarsaFindsTheKnownOptimalPath) {
+  testing::TestWorld s(kCorridor);
+  const RunResult run = trainLearner("sarsa", s.scenario, s.world, 1);
+  EXPECT_EQ(run.greedy.path, straightPath());
+  EXPECT_NEAR(run.greedy.stats.episode_return, 7.7, 1e-12);
+}
+
+TEST(TdLearner, SameSeedGivesBitIdenticalTablesAndCurves) {
+  testing::TestWorld s(kCorridor);
+  for (const char* algorithm : {"qlearning", "sarsa", "expected_sarsa"}) {
+    const RunResult a = trainLearner(algorithm, s.scenario, s.world, 7);
+    const RunResult b = trainLearner(algorithm, s.scenario, s.world, 7);
+    const RunResult c = trainLearner(algorithm, s.scenario, s.world, 8);
+    ASSERT_TRUE(a.q_table && b.q_table && c.q_table);
+    EXPECT_TRUE(*a.q_table == *b.q_table) << algorithm;
+    EXPECT_FALSE(*a.q_table == *c.q_table) << algorithm;
+    ASSERT_EQ(a.curve.size(), b.curve.size());
+    for (std::size_t i = 0; i < a.curve.size(); ++i) {
+      ASSERT_EQ(a.curve[i].episode_return, b.curve[i].episode_return);
+      ASSERT_EQ(a.curve[i].steps, b.curve[i].steps);
+    }
+  }
+}
+
+// Sutton and Barto's cliff walk (Example 6.6) on a 12 x 6 grid: the cliff is the bottom
+// row between start (0, 0) and goal (11, 0); stepping into it or off the grid costs 100
+// and every move 1. With constant epsilon = 0.1, Q-learning learns the optimal path
+// along the cliff edge (13 steps, all ten edge cells); SARSA, which learns the value of
+// the exploring policy, keeps a margin and only touches the edge near the ends.
+const char* const kCliff = R"(name: cliff
+area: {width_m: 1200, height_m: 600, cell_size_m: 100}
+sites: [{name: far, x_m: 0, y_m: 0}]
+start: [0, 0]
+goal: [11, 0]
+no_fly: [{from: [1, 0], to: [10, 0]}]
+rewards: {goal: -1, move: -1, invalid: -100, reliable_move: -1}
+channel: {reliable_zone: {max_distance_m: 0}}
+episode: {max_steps: 1000}
+learning:
+  alpha: 0.1
+  gamma: 1.0
+  episodes: 10000
+  epsilon: {start: 0.1, end: 0.1, schedule: constant}
+)";
+
+int cellsOnTheCliffEdge(const std::vector<Cell>& path) {
+  return static_cast<int>(std::count_if(path.begin(), path.end(), [](Cell c) {
+    return c.y == 1 && c.x >= 1 && c.x <= 10;
+  }));
+}
+
+TEST(TdLearner, CliffWalkingQLearningHugsTheEdgeSarsaKeepsAMargin) {
+  testing::TestWorld s(kCliff);
+  int sarsa_reached = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const RunResult q = trainLearner("qlearning", s.scenario, s.world, seed);
+    ASSERT_TRUE(q.greedy.stats.reached_goal) << "seed " << seed;
+    EXPECT_EQ(q.greedy.stats.steps, 13) << "seed " << seed;
+    EXPECT_EQ(cellsOnTheCliffEdge(q.greedy.path), 10) << "seed " << seed;
+
+    const RunResult sarsa = trainLearner("sarsa", s.scenario, s.world, seed);
+    // SARSA's values carry the noise of rare -100 falls (alpha * 100 = 10 against a
+    // 2-step difference), so its greedy policy can loop; most seeds still get through.
+    if (!sarsa.greedy.stats.reached_goal) continue;
+    ++sarsa_reached;
+    EXPECT_GT(sarsa.greedy.stats.steps, 13) << "seed " << seed;
+    EXPECT_LE(cellsOnTheCliffEdge(sarsa.greedy.path), 3) << "seed " << seed;
+  }
+  EXPECT_GE(sarsa_reached, 8);
+}
+
+TEST(Exploration, Schedules) {
+  EpsilonSpec e{1.0, 0.01, EpsilonSchedule::kExponential, 2};
+  EXPECT_DOUBLE_EQ(epsilonAt(e, 0), 1.0);
+  EXPECT_DOUBLE_EQ(epsilonAt(e, 1), 0.1);  // 1 * (0.01 / 1)^(1/2)
+  EXPECT_DOUBLE_EQ(epsilonAt(e, 2), 0.01);
+  EXPECT_DOUBLE_EQ(epsilonAt(e, 50), 0.01);
+  e.schedule = EpsilonSchedule::kLinear;
+  EXPECT_DOUBLE_EQ(epsilonAt(e, 1), 0.505);
+  e.schedule = EpsilonSchedule::kConstant;
+  EXPECT_DOUBLE_EQ(epsilonAt(e, 7), 1.0);
+}
+
+TEST(Exploration, GreedyWithoutEpsilonAndTiesSpreadOverTheBest) {
+  EpsilonGreedy policy(3, "test");
+  policy.setEpsilon(0.0);
+  const double q[4] = {0.0, 2.0, 1.0, 2.0};
+  int chose1 = 0, chose3 = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const int a = policy.choose(q, 4);
+    ASSERT_TRUE(a == 1 || a == 3);
+    (a == 1 ? chose1 : chose3)++;
+  }
+  EXPECT_GT(chose1, 0);
+  EXPECT_GT(chose3, 0);
+  const double strict[4] = {0.0, 2.0, 3.0, 2.0};
+  for (int i = 0; i < 100; ++i) ASSERT_EQ(policy.choose(strict, 4), 2);
+}
+
+TEST(StateEncoder, CellTimesHeading) {
+  const StateEncoder cell(StateEncoding::kCell, 10, 4);
+  const StateEncoder heading(StateEncoding::kCellHeading, 10, 4);
+  EXPECT_EQ(cell.stateCount(), 10);
+  EXPECT_EQ(heading.stateCount(), 50);
+  Observation o;
+  o.cell = 3;
+  o.heading = -1;
+  EXPECT_EQ(cell.encode(o), 3);
+  EXPECT_EQ(heading.encode(o), 3 * 5 + 4);
+  o.heading = 2;
+  EXPECT_EQ(heading.encode(o), 17);
+}
+
+}  // namespace
+}  // namespace skyroute

@@ -1,0 +1,127 @@
+// The reward table, move semantics and episode metrics on a hand-built 3 x 3 grid.
+#include "sim_world/grid_world.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "tests/test_scenarios.h"
+#include "tests/test_world.h"
+
+namespace skyroute {
+namespace {
+
+constexpr int kE = 0, kN = 1, kW = 2, kNE = 4;  // kMoves order
+
+struct HandWorld : testing::TestWorld {
+  explicit HandWorld(const std::string& extra)
+      : TestWorld(std::string(testing::kHandYaml) + extra, "hand.yaml") {}
+};
+
+TEST(GridWorld, ResetObservesTheTakeOffCell) {
+  HandWorld h("");
+  const Observation o = h.world.reset(1);
+  EXPECT_EQ(o.cell, 0);
+  EXPECT_EQ(o.position, (Cell{0, 0}));
+  EXPECT_EQ(o.heading, -1);
+  EXPECT_EQ(o.speed_mps, 0.0);
+  EXPECT_TRUE(o.reliable);
+  EXPECT_EQ(o.serving_site, 0);
+  ASSERT_EQ(o.link_count, 1);  // three neighbours asked for, one site exists
+  EXPECT_EQ(o.links[0].site, 0);
+  EXPECT_EQ(o.links[0].distance_m, 0.0);
+}
+
+TEST(GridWorld, RewardTableOnAHandBuiltEpisode) {
+  HandWorld h("no_fly: [[1, 1]]\nepisode: {max_steps: 6}\n");
+  GridWorld& w = h.world;
+  w.reset(1);
+
+  StepResult r = w.step(kW);  // off the grid: refused, -10, stays
+  EXPECT_EQ(r.reward, -10.0);
+  EXPECT_TRUE(r.invalid);
+  EXPECT_EQ(r.observation.position, (Cell{0, 0}));
+  EXPECT_EQ(r.observation.speed_mps, 0.0);
+
+  r = w.step(kE);  // to (1, 0), reliable: -0.3
+  EXPECT_DOUBLE_EQ(r.reward, -0.3);
+  EXPECT_EQ(r.observation.position, (Cell{1, 0}));
+  EXPECT_EQ(r.observation.heading, kE);
+  EXPECT_EQ(r.observation.speed_mps, 15.0);
+
+  r = w.step(kN);  // into the no-fly cell (1, 1): refused, -10, heading kept
+  EXPECT_EQ(r.reward, -10.0);
+  EXPECT_TRUE(r.invalid);
+  EXPECT_EQ(r.observation.position, (Cell{1, 0}));
+  EXPECT_EQ(r.observation.heading, kE);
+
+  r = w.step(kE);  // to (2, 0), 200 m from A: -1
+  EXPECT_EQ(r.reward, -1.0);
+  EXPECT_FALSE(r.observation.reliable);
+  r = w.step(kN);  // (2, 1): -1
+  EXPECT_EQ(r.reward, -1.0);
+  EXPECT_FALSE(r.terminated);
+
+  r = w.step(kN);  // the destination on the last allowed step: +10, terminated, not truncated
+  EXPECT_EQ(r.reward, 10.0);
+  EXPECT_TRUE(r.terminated);
+  EXPECT_FALSE(r.truncated);
+  EXPECT_TRUE(w.done());
+
+  const EpisodeStats& s = w.stats();
+  EXPECT_EQ(s.steps, 6);
+  EXPECT_NEAR(s.episode_return, -12.3, 1e-12);
+  EXPECT_DOUBLE_EQ(s.length_m, 400.0);
+  // Only the first segment, (50,50)-(150,50), lies in the 100 m disc around (50, 50).
+  EXPECT_DOUBLE_EQ(s.reliable_length_m, 100.0);
+  EXPECT_DOUBLE_EQ(s.coverageReliability(), 0.25);
+  EXPECT_TRUE(s.reached_goal);
+  EXPECT_THROW(w.step(kE), std::logic_error);
+}
+
+TEST(GridWorld, TruncatesAtTheStepLimit) {
+  HandWorld h("episode: {max_steps: 3}\n");
+  h.world.reset(1);
+  EXPECT_FALSE(h.world.step(kW).truncated);
+  EXPECT_FALSE(h.world.step(kW).truncated);
+  const StepResult r = h.world.step(kW);
+  EXPECT_TRUE(r.truncated);
+  EXPECT_FALSE(r.terminated);
+  EXPECT_EQ(h.world.stats().episode_return, -30.0);
+  EXPECT_EQ(h.world.stats().length_m, 0.0);
+  EXPECT_EQ(h.world.stats().coverageReliability(), 0.0);
+}
+
+TEST(GridWorld, DiagonalMovesAreSqrt2Long) {
+  HandWorld h("actions: kings\n");
+  h.world.reset(1);
+  const StepResult r = h.world.step(kNE);  // (0,0) -> (1,1), not reliable
+  EXPECT_EQ(r.observation.position, (Cell{1, 1}));
+  EXPECT_DOUBLE_EQ(r.reward, -std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(h.world.stats().length_m, 100.0 * std::sqrt(2.0));
+  // (50,50)-(150,150) leaves the 100 m disc at t = 1/sqrt(2): 100 m of 141.4 m inside.
+  EXPECT_NEAR(h.world.stats().reliable_length_m, 100.0, 1e-9);
+  EXPECT_NEAR(h.world.stats().coverageReliability(), 1.0 / std::sqrt(2.0), 1e-12);
+}
+
+TEST(GridWorld, DiagonalIntoTheReliableZoneCostsSqrt2TimesTheReliableRate) {
+  HandWorld h("actions: kings\n");
+  h.world.reset(1);
+  h.world.step(kE);                                 // (1, 0), reliable: -0.3
+  const StepResult r = h.world.step(5);             // NW to (0, 1), reliable
+  EXPECT_EQ(r.observation.position, (Cell{0, 1}));
+  EXPECT_DOUBLE_EQ(r.reward, -0.3 * std::sqrt(2.0));
+  // (150,50)-(50,150): both ends 100 m from A, the middle 70.7 m: wholly inside.
+  EXPECT_NEAR(h.world.stats().reliable_length_m, 100.0 + 100.0 * std::sqrt(2.0), 1e-9);
+  EXPECT_DOUBLE_EQ(h.world.stats().coverageReliability(), 1.0);
+}
+
+TEST(GridWorld, ActionsOutsideTheSetAreRefused) {
+  HandWorld h("");
+  h.world.reset(1);
+  EXPECT_THROW(h.world.step(4), std::out_of_range);  // a diagonal under `standard`
+  EXPECT_THROW(h.world.step(-1), std::out_of_range);
+}
+
+}  // namespace
+}  // namespace skyroute
