@@ -1,1 +1,92 @@
-int main() { return 0; }
+// Environment steps per second of training on scenarios/paper.yaml in one process, one
+// core: the library's Q-learning and SARSA through the Learner interface, against a
+// bare hand-written Q-learning loop over the same transition table (the ceiling).
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "cellular_channel/channel_model.h"
+#include "common/rng.h"
+#include "learner/exploration.h"
+#include "learner/training.h"
+
+namespace skyroute {
+namespace {
+
+struct Paper {
+  Paper()
+      : scenario(loadScenario(std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/paper.yaml")),
+        radio(buildRadioMap(scenario, *makeChannelModel(scenario.channel))),
+        world(scenario, radio) {}
+  Scenario scenario;
+  RadioMap radio;
+  GridWorld world;
+};
+
+const Paper& paper() {
+  static const Paper instance;
+  return instance;
+}
+
+void trainBenchmark(benchmark::State& state, const char* algorithm) {
+  const Paper& p = paper();
+  long long steps = 0;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    const RunResult run = trainLearner(algorithm, p.scenario, p.world, seed++);
+    for (const EpisodeRecord& e : run.curve) steps += e.steps;
+    benchmark::DoNotOptimize(run.greedy.stats.episode_return);
+  }
+  state.counters["env_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+
+void BM_TrainQLearning(benchmark::State& state) { trainBenchmark(state, "qlearning"); }
+void BM_TrainSarsa(benchmark::State& state) { trainBenchmark(state, "sarsa"); }
+
+// The same algorithm written as one tight loop over the precomputed transitions, with
+// no observation, no interface and no per-episode records.
+void BM_BareQLearningLoop(benchmark::State& state) {
+  const Paper& p = paper();
+  const GridWorld& w = p.world;
+  const LearningSpec& l = p.scenario.learning;
+  const int actions = w.actionCount();
+  long long steps = 0;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    std::vector<double> q(static_cast<std::size_t>(w.cellCount() * actions), l.q_init);
+    EpsilonGreedy policy(seed++, "learner.exploration");
+    for (int episode = 0; episode < l.episodes; ++episode) {
+      policy.setEpsilon(epsilonAt(l.epsilon, episode));
+      int cell = w.startCell();
+      for (int step = 0; step < w.maxSteps(); ++step) {
+        const int a = policy.choose(&q[static_cast<std::size_t>(cell * actions)], actions);
+        const Transition& t = w.transition(cell, a);
+        double target = t.reward;
+        if (!t.reaches_goal) {
+          const double* next = &q[static_cast<std::size_t>(t.next * actions)];
+          double best = next[0];
+          for (int b = 1; b < actions; ++b) best = next[b] > best ? next[b] : best;
+          target += l.gamma * best;
+        }
+        double& value = q[static_cast<std::size_t>(cell * actions + a)];
+        value += l.alpha * (target - value);
+        ++steps;
+        cell = t.next;
+        if (t.reaches_goal) break;
+      }
+    }
+    benchmark::DoNotOptimize(q.data());
+  }
+  state.counters["env_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK(BM_TrainQLearning)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrainSarsa)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BareQLearningLoop)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace skyroute
+
+BENCHMARK_MAIN();
