@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <atomic>
-#include <optional>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <mutex>
+#include <optional>
 #include <ostream>
 #include <thread>
 
@@ -59,9 +59,11 @@ class ProgressLine {
     const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
     const double left = rate > 0 ? static_cast<double>(total_ - done) / rate : 0.0;
     char line[160];
-    std::snprintf(line, sizeof line, "\rtraining: %lld/%lld episodes (%3.0f%%)  %.0f episodes/s  "
+    std::snprintf(line, sizeof line,
+                  "\rtraining: %lld/%lld episodes (%3.0f%%)  %.0f episodes/s  "
                   "elapsed %s  left %s   ",
-                  done, total_, total_ ? 100.0 * static_cast<double>(done) / static_cast<double>(total_) : 100.0,
+                  done, total_,
+                  total_ ? 100.0 * static_cast<double>(done) / static_cast<double>(total_) : 100.0,
                   rate, formatDuration(elapsed).c_str(), formatDuration(left).c_str());
     out_ << line << std::flush;
   }

@@ -15,7 +15,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-double km(const RunResult& run) { return run.greedy.stats.length_m / 1000.0; }
+double km(const RunResult& run) {
+  return run.greedy.stats.length_m / 1000.0;
+}
 
 void writeFileAtomically(const fs::path& path, const std::string& content) {
   const fs::path temporary = path.string() + ".tmp";
@@ -102,8 +104,8 @@ void printTable(std::ostream& out, const Scenario& scenario, const Experiment& e
       << " cells of " << scenario.grid.cellSize() << " m, " << seeds << " seed"
       << (seeds == 1 ? "" : "s") << ", " << scenario.learning.episodes
       << " episodes; greedy path, mean ± 95% CI\n";
-  out << pad("algorithm", 16) << pad("steps", 17) << pad("length km", 19)
-      << pad("coverage %", 17) << pad("return", 19) << pad("gap to optimum", 25) << "reached\n";
+  out << pad("algorithm", 16) << pad("steps", 17) << pad("length km", 19) << pad("coverage %", 17)
+      << pad("return", 19) << pad("gap to optimum", 25) << "reached\n";
   for (const AlgorithmSummary& row : rows) {
     const double percent =
         row.optimal_return != 0.0 ? 100.0 * row.gap.mean / std::fabs(row.optimal_return) : 0.0;
@@ -120,8 +122,8 @@ void printTable(std::ostream& out, const Scenario& scenario, const Experiment& e
                 "%lld learner steps in %.2f s\n",
                 experiment.optimum.greedy.stats.episode_return,
                 experiment.optimum.greedy.stats.steps, km(experiment.optimum),
-                100.0 * experiment.optimum.greedy.stats.coverageReliability(),
-                experiment.episodes, experiment.learner_steps, experiment.seconds);
+                100.0 * experiment.optimum.greedy.stats.coverageReliability(), experiment.episodes,
+                experiment.learner_steps, experiment.seconds);
   out << line;
 }
 
@@ -134,8 +136,10 @@ void writeOutputs(const std::string& directory, const Scenario& scenario,
   summary["scenario"] = {
       {"name", scenario.name},
       {"file", scenario.source_file},
-      {"grid", {{"cols", scenario.grid.cols()}, {"rows", scenario.grid.rows()},
-                {"cell_size_m", scenario.grid.cellSize()}}},
+      {"grid",
+       {{"cols", scenario.grid.cols()},
+        {"rows", scenario.grid.rows()},
+        {"cell_size_m", scenario.grid.cellSize()}}},
       {"altitude_m", scenario.altitude_m},
       {"sites", scenario.sites.size()},
       {"start", {scenario.start.x, scenario.start.y}},
@@ -188,8 +192,8 @@ void writeOutputs(const std::string& directory, const Scenario& scenario,
                 exactNumber(e.epsilon) + "\n";
     }
     for (std::size_t step = 0; step < run.greedy.path.size(); ++step) {
-      paths += prefix + std::to_string(step) + "," + std::to_string(run.greedy.path[step].x) +
-               "," + std::to_string(run.greedy.path[step].y) + "\n";
+      paths += prefix + std::to_string(step) + "," + std::to_string(run.greedy.path[step].x) + "," +
+               std::to_string(run.greedy.path[step].y) + "\n";
     }
   }
   writeFileAtomically(dir / "curves.csv", curves);

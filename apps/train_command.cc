@@ -34,8 +34,9 @@ CLI::App* addTrainCommand(CLI::App& app, TrainOptions& options) {
   CLI::App* train = app.add_subcommand(
       "train", "Train learners on a scenario and compare them with the exact optimum");
   train->add_option("scenario", options.scenario, "Scenario YAML file")->required();
-  train->add_option("--algo", options.algorithms,
-                    "Comma-separated algorithms: qlearning, sarsa, expected_sarsa, optimal")
+  train
+      ->add_option("--algo", options.algorithms,
+                   "Comma-separated algorithms: qlearning, sarsa, expected_sarsa, optimal")
       ->capture_default_str();
   train->add_option("--seeds", options.seeds,
                     "Seeds, e.g. 1-30 or 1,2,5 (default: the scenario's `seeds`)");

@@ -12,13 +12,13 @@ class App;
 namespace skyroute {
 
 struct TrainOptions {
-  std::string scenario;                        // path of the scenario YAML
+  std::string scenario;  // path of the scenario YAML
   std::string algorithms = "qlearning,sarsa,optimal";
-  std::string seeds;                           // empty: the scenario's `seeds`
-  std::string out;                             // empty: print only
-  bool inproc = false;                         // one process (the only mode until DDS)
-  int jobs = 0;                                // 0: one per core
-  bool quiet = false;                          // no progress line
+  std::string seeds;    // empty: the scenario's `seeds`
+  std::string out;      // empty: print only
+  bool inproc = false;  // one process (the only mode until DDS)
+  int jobs = 0;         // 0: one per core
+  bool quiet = false;   // no progress line
 };
 
 // Registers the subcommand and its options on `app`.

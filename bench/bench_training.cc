@@ -41,8 +41,12 @@ void trainBenchmark(benchmark::State& state, const char* algorithm) {
       benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 
-void BM_TrainQLearning(benchmark::State& state) { trainBenchmark(state, "qlearning"); }
-void BM_TrainSarsa(benchmark::State& state) { trainBenchmark(state, "sarsa"); }
+void BM_TrainQLearning(benchmark::State& state) {
+  trainBenchmark(state, "qlearning");
+}
+void BM_TrainSarsa(benchmark::State& state) {
+  trainBenchmark(state, "sarsa");
+}
 
 // The same algorithm written as one tight loop over the precomputed transitions, with
 // no observation, no interface and no per-episode records.

@@ -13,8 +13,8 @@ LogDistanceFit readFit(const ConfigNode& parameters, const char* key, LogDistanc
   if (!node) return fit;
   node->allowOnlyKeys({"intercept_db", "log_distance_db", "height_db_per_m"});
   fit.intercept_db = node->number("intercept_db", fit.intercept_db, -300.0, 100.0);
-  fit.log_distance_db = node->number("log_distance_db", fit.log_distance_db, -200.0, 0.0,
-                                     false, true);
+  fit.log_distance_db =
+      node->number("log_distance_db", fit.log_distance_db, -200.0, 0.0, false, true);
   fit.height_db_per_m = node->number("height_db_per_m", fit.height_db_per_m, -10.0, 10.0);
   return fit;
 }
@@ -33,8 +33,8 @@ EmpiricalParameters EmpiricalModel::readParameters(const ChannelSpec& spec) {
   EmpiricalParameters p;
   if (!spec.parameters) return p;
   const ConfigNode& node = *spec.parameters;
-  node.allowOnlyKeys({"rsrp", "rsrq", "reference_tx_power_dbm", "reference_frequency_mhz",
-                      "min_distance_m"});
+  node.allowOnlyKeys(
+      {"rsrp", "rsrq", "reference_tx_power_dbm", "reference_frequency_mhz", "min_distance_m"});
   p.rsrp = readFit(node, "rsrp", p.rsrp);
   p.rsrq = readFit(node, "rsrq", p.rsrq);
   p.reference_tx_power_dbm =
@@ -63,8 +63,7 @@ LinkMeasurement EmpiricalModel::link(const std::vector<Site>& sites, int site, P
   return m;
 }
 
-std::vector<Disc> EmpiricalModel::reliableZone(const std::vector<Site>& sites,
-                                               double altitude_m,
+std::vector<Disc> EmpiricalModel::reliableZone(const std::vector<Site>& sites, double altitude_m,
                                                const ReliableZoneSpec& spec) const {
   std::vector<Disc> zone;
   if (altitude_m > spec.max_altitude_m) return zone;

@@ -27,14 +27,16 @@ RadioMap buildRadioMap(const Scenario& scenario, const ChannelModel& model) {
     // Serving site: strongest RSRP; the lower index wins a tie.
     int serving = 0;
     for (int s = 1; s < site_count; ++s) {
-      if (all[static_cast<std::size_t>(s)].rsrp_dbm > all[static_cast<std::size_t>(serving)].rsrp_dbm)
+      if (all[static_cast<std::size_t>(s)].rsrp_dbm >
+          all[static_cast<std::size_t>(serving)].rsrp_dbm)
         serving = s;
     }
     map.serving_site.push_back(serving);
     // Neighbours: nearest first; stable sort keeps the lower index first on a tie.
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-      return all[static_cast<std::size_t>(a)].distance_m < all[static_cast<std::size_t>(b)].distance_m;
+      return all[static_cast<std::size_t>(a)].distance_m <
+             all[static_cast<std::size_t>(b)].distance_m;
     });
     for (int k = 0; k < map.neighbours; ++k) {
       map.links.push_back(all[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])]);

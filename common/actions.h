@@ -34,7 +34,9 @@ inline constexpr std::array<Move, 8> kMoves = {{
     {1, -1, kSqrt2, "SE"},
 }};
 
-inline int actionCount(ActionSet set) { return set == ActionSet::kStandard ? 4 : 8; }
+inline int actionCount(ActionSet set) {
+  return set == ActionSet::kStandard ? 4 : 8;
+}
 
 inline const char* actionSetName(ActionSet set) {
   return set == ActionSet::kStandard ? "standard" : "kings";

@@ -6,7 +6,9 @@
 
 namespace skyroute {
 
-double distance(Point a, Point b) { return std::hypot(a.x - b.x, a.y - b.y); }
+double distance(Point a, Point b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
 
 bool insideAnyDisc(Point p, const std::vector<Disc>& discs) {
   return std::any_of(discs.begin(), discs.end(),

@@ -16,9 +16,12 @@ Scenario loadScenario(const std::string& path) {
 
 const char* epsilonScheduleName(EpsilonSchedule schedule) {
   switch (schedule) {
-    case EpsilonSchedule::kConstant: return "constant";
-    case EpsilonSchedule::kLinear: return "linear";
-    case EpsilonSchedule::kExponential: return "exponential";
+    case EpsilonSchedule::kConstant:
+      return "constant";
+    case EpsilonSchedule::kLinear:
+      return "linear";
+    case EpsilonSchedule::kExponential:
+      return "exponential";
   }
   return "?";
 }

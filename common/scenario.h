@@ -19,7 +19,7 @@ class ConfigNode;
 
 struct Site {
   std::string name;
-  Point position;                 // metres on the map
+  Point position;                  // metres on the map
   double antenna_height_m = 30.0;  // above ground
   double tx_power_dbm = 46.0;      // reference-signal power budget of the site
   double frequency_mhz = 1800.0;   // carrier
@@ -47,7 +47,7 @@ struct ReliableZoneSpec {
 struct ChannelSpec {
   std::string model = "empirical";
   SourceLocation model_location;  // where `channel.model` was given, for messages
-  int neighbours = 3;  // nearest sites reported in an observation
+  int neighbours = 3;             // nearest sites reported in an observation
   ReliableZoneSpec reliable_zone;
   // The model's own parameters (`channel.parameters`), read by the model's factory so
   // that errors still name file, line and key. Null when absent.

@@ -60,8 +60,7 @@ std::vector<Site> readSites(const ConfigNode& root) {
   std::set<std::string> names;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const ConfigNode node = list.at(i);
-    node.allowOnlyKeys(
-        {"name", "x_m", "y_m", "antenna_height_m", "tx_power_dbm", "frequency_mhz"});
+    node.allowOnlyKeys({"name", "x_m", "y_m", "antenna_height_m", "tx_power_dbm", "frequency_mhz"});
     Site site;
     site.name = node.string("name", "BS" + std::to_string(i + 1));
     if (!names.insert(site.name).second) {
@@ -240,9 +239,8 @@ bool goalReachable(const Scenario& s) {
 
 Scenario parseScenario(const std::string& yaml_text, const std::string& source_name) {
   const ConfigNode root = ConfigNode::parse(yaml_text, source_name);
-  root.allowOnlyKeys({"name", "description", "seeds", "area", "flight", "sites", "start",
-                      "goal", "no_fly", "actions", "rewards", "episode", "channel",
-                      "learning"});
+  root.allowOnlyKeys({"name", "description", "seeds", "area", "flight", "sites", "start", "goal",
+                      "no_fly", "actions", "rewards", "episode", "channel", "learning"});
   Scenario s;
   s.source_file = source_name;
   s.name = root.string("name", "scenario");
@@ -259,8 +257,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
   const std::string actions = root.string("actions", "standard");
   const auto action_set = parseActionSet(actions);
   if (!action_set) {
-    root.child("actions").fail("unknown action set '" + actions +
-                               "' (expected standard or kings)");
+    root.child("actions").fail("unknown action set '" + actions + "' (expected standard or kings)");
   }
   s.actions = *action_set;
   s.rewards = readRewards(root);

@@ -34,7 +34,8 @@ std::vector<std::uint64_t> parseSeedList(const std::string& text) {
     } else {
       first = parseSeed(item.substr(0, dash), text);
       last = parseSeed(item.substr(dash + 1), text);
-      if (last < first) throw UsageError("bad seed list '" + text + "': range '" + item + "' is reversed");
+      if (last < first)
+        throw UsageError("bad seed list '" + text + "': range '" + item + "' is reversed");
     }
     if (last - first >= kMaxSeeds || seeds.size() + (last - first) >= kMaxSeeds) {
       throw UsageError("bad seed list '" + text + "': more than " + std::to_string(kMaxSeeds) +

@@ -53,8 +53,7 @@ class ConfigNode {
   // Convenience: an optional number in [min, max] (bounds inclusive unless *_open).
   double number(const std::string& key, double fallback, double min, double max,
                 bool min_open = false, bool max_open = false) const;
-  long long integer(const std::string& key, long long fallback, long long min,
-                    long long max) const;
+  long long integer(const std::string& key, long long fallback, long long min, long long max) const;
   std::string string(const std::string& key, const std::string& fallback) const;
 
   const YAML::Node& raw() const { return node_; }

@@ -25,8 +25,7 @@ class Learner {
 
   // Learns from the outcome of the last action; returns the next action, or -1 when
   // the episode is over (terminated or truncated).
-  virtual int observe(double reward, const Observation& next, bool terminated,
-                      bool truncated) = 0;
+  virtual int observe(double reward, const Observation& next, bool terminated, bool truncated) = 0;
 
   // The action of the learned greedy policy (no exploration, no learning).
   virtual int greedyAction(const Observation& observation) const = 0;
@@ -40,7 +39,9 @@ class StateEncoder {
  public:
   StateEncoder(StateEncoding encoding, int cells, int actions)
       : encoding_(encoding), cells_(cells), actions_(actions) {}
-  int stateCount() const { return encoding_ == StateEncoding::kCell ? cells_ : cells_ * (actions_ + 1); }
+  int stateCount() const {
+    return encoding_ == StateEncoding::kCell ? cells_ : cells_ * (actions_ + 1);
+  }
   // With headings, "no heading yet" is the extra value `actions`.
   int encode(const Observation& o) const {
     if (encoding_ == StateEncoding::kCell) return o.cell;

@@ -4,7 +4,9 @@
 
 namespace skyroute {
 
-std::vector<std::string> learnerNames() { return {"qlearning", "sarsa", "expected_sarsa"}; }
+std::vector<std::string> learnerNames() {
+  return {"qlearning", "sarsa", "expected_sarsa"};
+}
 
 std::unique_ptr<Learner> makeLearner(const std::string& name, const LearningSpec& spec,
                                      const GridWorld& world, std::uint64_t seed) {

@@ -27,7 +27,8 @@ OptimalPlan solveOptimal(const GridWorld& world, double gamma) {
     for (int cell = 0; cell < cells; ++cell) {
       double best = -std::numeric_limits<double>::infinity();
       if (cell != world.goalCell() && !world.isNoFly(cell)) {
-        for (int a = 0; a < actions; ++a) best = std::max(best, actionValue(world, plan.values, cell, a, gamma));
+        for (int a = 0; a < actions; ++a)
+          best = std::max(best, actionValue(world, plan.values, cell, a, gamma));
       } else {
         best = 0.0;  // terminal, or never entered
       }

@@ -17,7 +17,7 @@ struct OptimalPlan {
   std::vector<double> values;  // V(s) per cell
   std::vector<int> policy;     // greedy action per cell (lowest index on a tie)
   int sweeps = 0;
-  bool converged = false;      // V stopped changing before max_steps sweeps
+  bool converged = false;  // V stopped changing before max_steps sweeps
 };
 
 OptimalPlan solveOptimal(const GridWorld& world, double gamma);

@@ -2,8 +2,8 @@
 
 namespace skyroute {
 
-TdLearner::TdLearner(TdTarget target, const LearningSpec& spec, StateEncoder encoder,
-                     int actions, std::uint64_t seed)
+TdLearner::TdLearner(TdTarget target, const LearningSpec& spec, StateEncoder encoder, int actions,
+                     std::uint64_t seed)
     : target_(target),
       spec_(spec),
       encoder_(encoder),
@@ -13,9 +13,12 @@ TdLearner::TdLearner(TdTarget target, const LearningSpec& spec, StateEncoder enc
 
 std::string TdLearner::name() const {
   switch (target_) {
-    case TdTarget::kQLearning: return "qlearning";
-    case TdTarget::kSarsa: return "sarsa";
-    case TdTarget::kExpectedSarsa: return "expected_sarsa";
+    case TdTarget::kQLearning:
+      return "qlearning";
+    case TdTarget::kSarsa:
+      return "sarsa";
+    case TdTarget::kExpectedSarsa:
+      return "expected_sarsa";
   }
   return "?";
 }
@@ -27,8 +30,7 @@ int TdLearner::beginEpisode(int episode, const Observation& first) {
   return action_;
 }
 
-int TdLearner::observe(double reward, const Observation& next, bool terminated,
-                       bool truncated) {
+int TdLearner::observe(double reward, const Observation& next, bool terminated, bool truncated) {
   const int next_state = encoder_.encode(next);
   int next_action = -1;
   double target = reward;

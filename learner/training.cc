@@ -21,9 +21,8 @@ RunResult trainLearner(const std::string& algorithm, const Scenario& scenario, G
       action = learner->observe(step.reward, step.observation, step.terminated, step.truncated);
     }
     const EpisodeStats& stats = world.stats();
-    result.curve.push_back({episode, stats.episode_return, stats.steps,
-                            stats.coverageReliability(), learner->epsilon(),
-                            stats.reached_goal});
+    result.curve.push_back({episode, stats.episode_return, stats.steps, stats.coverageReliability(),
+                            learner->epsilon(), stats.reached_goal});
     if (episodes_done) episodes_done->fetch_add(1, std::memory_order_relaxed);
   }
 

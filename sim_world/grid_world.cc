@@ -35,7 +35,7 @@ GridWorld::GridWorld(const Scenario& scenario, const RadioMap& radio)
       t.reliable_length_m =
           lengthInsideDiscs(grid_.center(from), grid_.center(to), radio.reliable_zone);
       t.reaches_goal = t.next == goal_;
-      t.reward = t.reaches_goal              ? r.goal
+      t.reward = t.reaches_goal             ? r.goal
                  : radio.isReliable(t.next) ? r.reliable_move * move.length_cells
                                             : r.move * move.length_cells;
     }

@@ -28,9 +28,9 @@
 namespace skyroute {
 
 struct Observation {
-  int cell = 0;        // grid index of the UAV's cell
-  Cell position;       // the same as column and row
-  int heading = -1;    // the last move that changed the cell (kMoves index), -1 before any
+  int cell = 0;            // grid index of the UAV's cell
+  Cell position;           // the same as column and row
+  int heading = -1;        // the last move that changed the cell (kMoves index), -1 before any
   double speed_mps = 0.0;  // flight speed after a move, 0 while it has not moved
   bool reliable = false;   // the cell's centre is in the reliable zone
   int serving_site = -1;
@@ -40,7 +40,7 @@ struct Observation {
 
 // What one (cell, action) does, precomputed.
 struct Transition {
-  int next = 0;                    // next cell (the same cell for an invalid move)
+  int next = 0;  // next cell (the same cell for an invalid move)
   double reward = 0.0;
   double length_m = 0.0;           // distance flown
   double reliable_length_m = 0.0;  // of which inside the reliable zone (eq. 4)

@@ -25,7 +25,8 @@ Outcome run(const std::string& arguments) {
   Outcome outcome;
   FILE* pipe = popen(command.c_str(), "r");
   char buffer[4096];
-  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) outcome.output.append(buffer, n);
+  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;)
+    outcome.output.append(buffer, n);
   const int status = pclose(pipe);
   outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return outcome;
@@ -71,7 +72,9 @@ TEST_F(TrainCommand, HelpExitsZero) {
 
 TEST_F(TrainCommand, WritesTheTableAndTheThreeFiles) {
   const fs::path out = dir_ / "out";
-  const Outcome o = run("train " + scenario_ + " --algo qlearning,sarsa,optimal --seeds 1-3 --inproc --out " + out.string());
+  const Outcome o =
+      run("train " + scenario_ + " --algo qlearning,sarsa,optimal --seeds 1-3 --inproc --out " +
+          out.string());
   ASSERT_EQ(o.status, 0) << o.output;
   EXPECT_THAT(o.output, HasSubstr("Table II"));
   EXPECT_THAT(o.output, HasSubstr("qlearning"));
@@ -82,7 +85,8 @@ TEST_F(TrainCommand, WritesTheTableAndTheThreeFiles) {
     const auto& a = summary["algorithms"][algorithm];
     ASSERT_TRUE(a.is_object()) << algorithm;
     EXPECT_EQ(a["per_seed"].size(), 3u);
-    for (const char* key : {"steps", "length_km", "coverage_reliability", "return", "optimal_return"})
+    for (const char* key :
+         {"steps", "length_km", "coverage_reliability", "return", "optimal_return"})
       EXPECT_TRUE(a[key].is_number()) << algorithm << " " << key;
   }
   // The optimum on tiny: 5 moves from (0,0) to (3,2). The 500 m zone around (125,125)
@@ -103,8 +107,10 @@ TEST_F(TrainCommand, WritesTheTableAndTheThreeFiles) {
 }
 
 TEST_F(TrainCommand, SameSeedsGiveIdenticalFilesWhateverTheThreadCount) {
-  const Outcome a = run("train " + scenario_ + " --seeds 1-4 --jobs 1 --out " + (dir_ / "a").string());
-  const Outcome b = run("train " + scenario_ + " --seeds 1-4 --jobs 3 --out " + (dir_ / "b").string());
+  const Outcome a =
+      run("train " + scenario_ + " --seeds 1-4 --jobs 1 --out " + (dir_ / "a").string());
+  const Outcome b =
+      run("train " + scenario_ + " --seeds 1-4 --jobs 3 --out " + (dir_ / "b").string());
   ASSERT_EQ(a.status, 0) << a.output;
   ASSERT_EQ(b.status, 0) << b.output;
   for (const char* file : {"curves.csv", "paths.csv", "summary.json"}) {

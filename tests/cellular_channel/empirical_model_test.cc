@@ -104,8 +104,9 @@ TEST(ChannelFactory, UnknownModelIsLocated) {
     makeChannelModel(s.channel);
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(),
-                 "tiny.yaml:11:10: channel.model: unknown channel model 'magic' (known: empirical)");
+    EXPECT_STREQ(
+        e.what(),
+        "tiny.yaml:11:10: channel.model: unknown channel model 'magic' (known: empirical)");
   }
 }
 
@@ -129,7 +130,8 @@ TEST(RadioMap, ServingSiteIsTheStrongestAndNeighboursTheNearest) {
   EXPECT_EQ(map.serving_site[static_cast<std::size_t>(cell)], 1);
   EXPECT_EQ(map.linksOf(cell)[0].site, 0);
   EXPECT_EQ(map.linksOf(cell)[1].site, 1);
-  EXPECT_NEAR(map.linksOf(cell)[0].rsrp_dbm, -49.6 - 10.55 * std::log10(std::sqrt(125000.0)) - 1.008, 1e-9);
+  EXPECT_NEAR(map.linksOf(cell)[0].rsrp_dbm,
+              -49.6 - 10.55 * std::log10(std::sqrt(125000.0)) - 1.008, 1e-9);
   // Reliable: centres within 500 m of a site. (1, 1) is 353.6 m from A.
   EXPECT_TRUE(map.isReliable(cell));
   ASSERT_EQ(map.reliable_zone.size(), 2u);

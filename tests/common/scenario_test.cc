@@ -22,7 +22,9 @@ std::string errorOf(const std::string& yaml) {
   return "no error";
 }
 
-std::string tinyWith(const std::string& extra) { return std::string(testing::kTinyYaml) + extra; }
+std::string tinyWith(const std::string& extra) {
+  return std::string(testing::kTinyYaml) + extra;
+}
 
 TEST(Scenario, TinyScenarioGetsThePapersDefaults) {
   const Scenario s = testing::tinyScenario();

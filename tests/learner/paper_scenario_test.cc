@@ -12,7 +12,8 @@ namespace skyroute {
 namespace {
 
 TEST(PaperScenario, QLearningIsWithinOnePercentOfTheOptimumAndAheadOfSarsa) {
-  const Scenario scenario = loadScenario(std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/paper.yaml");
+  const Scenario scenario =
+      loadScenario(std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/paper.yaml");
   const RadioMap radio = buildRadioMap(scenario, *makeChannelModel(scenario.channel));
   const GridWorld world(scenario, radio);
   const double optimal = planOptimal(scenario, world, 0).greedy.stats.episode_return;

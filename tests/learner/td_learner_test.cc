@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "learner/training.h"
-#include "tests/test_world.h"
 #include "tests/test_scenarios.h"
+#include "tests/test_world.h"
 
 namespace skyroute {
 namespace {
@@ -30,7 +30,9 @@ learning:
   epsilon: {start: 1.0, end: 0.01, schedule: exponential, decay_episodes: 300}
 )";
 
-std::vector<Cell> straightPath() { return {{0, 1}, {1, 1}, {2, 1}, {3, 1}, {4, 1}}; }
+std::vector<Cell> straightPath() {
+  return {{0, 1}, {1, 1}, {2, 1}, {3, 1}, {4, 1}};
+}
 
 TEST(TdLearner, QLearningFindsTheKnownOptimalPath) {
   testing::TestWorld s(kCorridor);
@@ -85,9 +87,8 @@ learning:
 )";
 
 int cellsOnTheCliffEdge(const std::vector<Cell>& path) {
-  return static_cast<int>(std::count_if(path.begin(), path.end(), [](Cell c) {
-    return c.y == 1 && c.x >= 1 && c.x <= 10;
-  }));
+  return static_cast<int>(std::count_if(path.begin(), path.end(),
+                                        [](Cell c) { return c.y == 1 && c.x >= 1 && c.x <= 10; }));
 }
 
 TEST(TdLearner, CliffWalkingQLearningHugsTheEdgeSarsaKeepsAMargin) {

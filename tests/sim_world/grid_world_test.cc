@@ -107,8 +107,8 @@ TEST(GridWorld, DiagonalMovesAreSqrt2Long) {
 TEST(GridWorld, DiagonalIntoTheReliableZoneCostsSqrt2TimesTheReliableRate) {
   HandWorld h("actions: kings\n");
   h.world.reset(1);
-  h.world.step(kE);                                 // (1, 0), reliable: -0.3
-  const StepResult r = h.world.step(5);             // NW to (0, 1), reliable
+  h.world.step(kE);                      // (1, 0), reliable: -0.3
+  const StepResult r = h.world.step(5);  // NW to (0, 1), reliable
   EXPECT_EQ(r.observation.position, (Cell{0, 1}));
   EXPECT_DOUBLE_EQ(r.reward, -0.3 * std::sqrt(2.0));
   // (150,50)-(50,150): both ends 100 m from A, the middle 70.7 m: wholly inside.
