@@ -17,6 +17,15 @@ struct LinkMeasurement {
   double distance_m = 0.0;  // horizontal distance to the site
 };
 
+// What the channel says about one cell: from the radio map in one process, or from a
+// link report when the channel is another process.
+struct CellLink {
+  int serving_site = -1;
+  bool reliable = false;
+  const LinkMeasurement* links = nullptr;  // nearest sites first
+  int link_count = 0;
+};
+
 struct RadioMap {
   Grid grid;
   int neighbours = 0;                  // links per cell, nearest site first
@@ -31,6 +40,10 @@ struct RadioMap {
     return links.data() + static_cast<std::size_t>(cell) * static_cast<std::size_t>(neighbours);
   }
   bool isReliable(int cell) const { return reliable[static_cast<std::size_t>(cell)] != 0; }
+  CellLink cellLink(int cell) const {
+    return {serving_site[static_cast<std::size_t>(cell)], isReliable(cell), linksOf(cell),
+            neighbours};
+  }
 };
 
 }  // namespace skyroute

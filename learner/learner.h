@@ -20,17 +20,23 @@ class Learner {
 
   virtual std::string name() const = 0;
 
-  // Starts 0-based episode `episode` at `first`; returns the first action.
-  virtual int beginEpisode(int episode, const Observation& first) = 0;
+  // A learner may drive several environments at once (`parallel_envs`), all sharing
+  // its table; `env` (0-based, below envs()) says which one a call is about.
+  virtual int envs() const = 0;
 
-  // Learns from the outcome of the last action; returns the next action, or -1 when
-  // the episode is over (terminated or truncated).
-  virtual int observe(double reward, const Observation& next, bool terminated, bool truncated) = 0;
+  // Starts 0-based episode `episode` of environment `env` at `first`; returns the first
+  // action.
+  virtual int beginEpisode(int env, int episode, const Observation& first) = 0;
+
+  // Learns from the outcome of env's last action; returns its next action, or -1 when
+  // its episode is over (terminated or truncated).
+  virtual int observe(int env, double reward, const Observation& next, bool terminated,
+                      bool truncated) = 0;
 
   // The action of the learned greedy policy (no exploration, no learning).
   virtual int greedyAction(const Observation& observation) const = 0;
 
-  virtual double epsilon() const = 0;
+  virtual double epsilon(int env) const = 0;
   virtual const QTable& qTable() const = 0;
 };
 
@@ -59,6 +65,6 @@ std::vector<std::string> learnerNames();
 
 // Throws UsageError for an unknown name.
 std::unique_ptr<Learner> makeLearner(const std::string& name, const LearningSpec& spec,
-                                     const GridWorld& world, std::uint64_t seed);
+                                     const GridWorld& world, std::uint64_t seed, int envs = 1);
 
 }  // namespace skyroute

@@ -9,7 +9,7 @@ std::vector<std::string> learnerNames() {
 }
 
 std::unique_ptr<Learner> makeLearner(const std::string& name, const LearningSpec& spec,
-                                     const GridWorld& world, std::uint64_t seed) {
+                                     const GridWorld& world, std::uint64_t seed, int envs) {
   const StateEncoder encoder(spec.state, world.cellCount(), world.actionCount());
   TdTarget target;
   if (name == "qlearning") {
@@ -21,7 +21,7 @@ std::unique_ptr<Learner> makeLearner(const std::string& name, const LearningSpec
   } else {
     throw UsageError("unknown learner '" + name + "'");
   }
-  return std::make_unique<TdLearner>(target, spec, encoder, world.actionCount(), seed);
+  return std::make_unique<TdLearner>(target, spec, encoder, world.actionCount(), seed, envs);
 }
 
 }  // namespace skyroute

@@ -3,13 +3,14 @@
 namespace skyroute {
 
 TdLearner::TdLearner(TdTarget target, const LearningSpec& spec, StateEncoder encoder, int actions,
-                     std::uint64_t seed)
+                     std::uint64_t seed, int envs)
     : target_(target),
       spec_(spec),
       encoder_(encoder),
       actions_(actions),
       q_(encoder.stateCount(), actions, spec.q_init),
-      policy_(seed, "learner.exploration") {}
+      policy_(seed, "learner.exploration"),
+      context_(static_cast<std::size_t>(envs)) {}
 
 std::string TdLearner::name() const {
   switch (target_) {
@@ -23,14 +24,19 @@ std::string TdLearner::name() const {
   return "?";
 }
 
-int TdLearner::beginEpisode(int episode, const Observation& first) {
-  policy_.setEpsilon(epsilonAt(spec_.epsilon, episode));
-  state_ = encoder_.encode(first);
-  action_ = policy_.choose(q_.row(state_), actions_);
-  return action_;
+int TdLearner::beginEpisode(int env, int episode, const Observation& first) {
+  EnvContext& c = context_[static_cast<std::size_t>(env)];
+  c.epsilon = epsilonAt(spec_.epsilon, episode);
+  c.state = encoder_.encode(first);
+  policy_.setEpsilon(c.epsilon);
+  c.action = policy_.choose(q_.row(c.state), actions_);
+  return c.action;
 }
 
-int TdLearner::observe(double reward, const Observation& next, bool terminated, bool truncated) {
+int TdLearner::observe(int env, double reward, const Observation& next, bool terminated,
+                       bool truncated) {
+  EnvContext& c = context_[static_cast<std::size_t>(env)];
+  policy_.setEpsilon(c.epsilon);
   const int next_state = encoder_.encode(next);
   int next_action = -1;
   double target = reward;
@@ -54,14 +60,14 @@ int TdLearner::observe(double reward, const Observation& next, bool terminated, 
       }
     }
   }
-  double& q = q_.at(state_, action_);
+  double& q = q_.at(c.state, c.action);
   q += spec_.alpha * (target - q);
 
   if (terminated || truncated) return -1;
   // Q-learning and Expected SARSA choose after the update, from the updated table.
   if (next_action < 0) next_action = policy_.choose(q_.row(next_state), actions_);
-  state_ = next_state;
-  action_ = next_action;
+  c.state = next_state;
+  c.action = next_action;
   return next_action;
 }
 

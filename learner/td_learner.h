@@ -18,15 +18,17 @@ enum class TdTarget { kQLearning, kSarsa, kExpectedSarsa };
 class TdLearner final : public Learner {
  public:
   TdLearner(TdTarget target, const LearningSpec& spec, StateEncoder encoder, int actions,
-            std::uint64_t seed);
+            std::uint64_t seed, int envs = 1);
 
   std::string name() const override;
-  int beginEpisode(int episode, const Observation& first) override;
-  int observe(double reward, const Observation& next, bool terminated, bool truncated) override;
+  int envs() const override { return static_cast<int>(context_.size()); }
+  int beginEpisode(int env, int episode, const Observation& first) override;
+  int observe(int env, double reward, const Observation& next, bool terminated,
+              bool truncated) override;
   int greedyAction(const Observation& observation) const override {
     return q_.greedyAction(encoder_.encode(observation));
   }
-  double epsilon() const override { return policy_.epsilon(); }
+  double epsilon(int env) const override { return context_[static_cast<std::size_t>(env)].epsilon; }
   const QTable& qTable() const override { return q_; }
 
  private:
@@ -35,9 +37,15 @@ class TdLearner final : public Learner {
   StateEncoder encoder_;
   int actions_;
   QTable q_;
+  // One exploration stream for the learner: with several environments their draws
+  // interleave in the fixed order the environments are stepped.
   EpsilonGreedy policy_;
-  int state_ = 0;
-  int action_ = 0;
+  struct EnvContext {
+    int state = 0;
+    int action = 0;
+    double epsilon = 0.0;
+  };
+  std::vector<EnvContext> context_;
 };
 
 }  // namespace skyroute

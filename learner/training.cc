@@ -15,14 +15,14 @@ RunResult trainLearner(const std::string& algorithm, const Scenario& scenario, G
 
   for (int episode = 0; episode < scenario.learning.episodes; ++episode) {
     Observation obs = world.reset(seed);
-    int action = learner->beginEpisode(episode, obs);
+    int action = learner->beginEpisode(0, episode, obs);
     while (action >= 0) {
       const StepResult step = world.step(action);
-      action = learner->observe(step.reward, step.observation, step.terminated, step.truncated);
+      action = learner->observe(0, step.reward, step.observation, step.terminated, step.truncated);
     }
     const EpisodeStats& stats = world.stats();
     result.curve.push_back({episode, stats.episode_return, stats.steps, stats.coverageReliability(),
-                            learner->epsilon(), stats.reached_goal});
+                            learner->epsilon(0), stats.reached_goal});
     if (episodes_done) episodes_done->fetch_add(1, std::memory_order_relaxed);
   }
 

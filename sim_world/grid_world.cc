@@ -12,13 +12,13 @@ GridWorld::GridWorld(const Scenario& scenario, const RadioMap& radio)
       goal_(scenario.grid.index(scenario.goal)),
       max_steps_(scenario.max_steps),
       speed_mps_(scenario.speed_mps),
+      rewards_(scenario.rewards),
       no_fly_(static_cast<std::size_t>(scenario.grid.cellCount()), 0) {
   if (radio.grid.cellCount() != grid_.cellCount()) {
     throw std::invalid_argument("GridWorld: the radio map is for another grid");
   }
   for (Cell c : scenario.no_fly) no_fly_[static_cast<std::size_t>(grid_.index(c))] = 1;
 
-  const RewardTable& r = scenario.rewards;
   table_.resize(static_cast<std::size_t>(grid_.cellCount() * action_count_));
   for (int cell = 0; cell < grid_.cellCount(); ++cell) {
     const Cell from = grid_.cellAt(cell);
@@ -27,60 +27,77 @@ GridWorld::GridWorld(const Scenario& scenario, const RadioMap& radio)
       const Cell to{from.x + move.dx, from.y + move.dy};
       Transition& t = table_[static_cast<std::size_t>(cell * action_count_ + a)];
       if (!grid_.contains(to) || isNoFly(grid_.index(to))) {
-        t = {cell, r.invalid, 0.0, 0.0, false, true};
+        t = {cell, 0.0, 0.0, 0.0, 0.0, false, true};
+        t.reward = reward(t, false);
         continue;
       }
       t.next = grid_.index(to);
+      t.length_cells = move.length_cells;
       t.length_m = move.length_cells * grid_.cellSize();
       t.reliable_length_m =
           lengthInsideDiscs(grid_.center(from), grid_.center(to), radio.reliable_zone);
       t.reaches_goal = t.next == goal_;
-      t.reward = t.reaches_goal             ? r.goal
-                 : radio.isReliable(t.next) ? r.reliable_move * move.length_cells
-                                            : r.move * move.length_cells;
+      t.reward = reward(t, radio.isReliable(t.next));
     }
   }
 }
 
-Observation GridWorld::observe(int cell, int heading, double speed_mps) const {
+Observation GridWorld::observe(int cell, int heading, double speed_mps,
+                               const CellLink& link) const {
   Observation o;
   o.cell = cell;
   o.position = grid_.cellAt(cell);
   o.heading = heading;
   o.speed_mps = speed_mps;
-  o.reliable = radio_.isReliable(cell);
-  o.serving_site = radio_.serving_site[static_cast<std::size_t>(cell)];
-  o.links = radio_.linksOf(cell);
-  o.link_count = radio_.neighbours;
+  o.reliable = link.reliable;
+  o.serving_site = link.serving_site;
+  o.links = link.links;
+  o.link_count = link.link_count;
   return o;
 }
 
-Observation GridWorld::reset(std::uint64_t /*seed: the paper's world is deterministic*/) {
-  cell_ = start_;
-  heading_ = -1;
-  done_ = false;
-  stats_ = EpisodeStats{};
-  return observe(cell_, heading_, 0.0);
+Observation GridWorld::reset(std::uint64_t seed) {
+  return observeReset(radio_.cellLink(beginReset(seed)));
 }
 
-StepResult GridWorld::step(int action) {
+int GridWorld::beginReset(std::uint64_t /*seed: the paper's world is deterministic*/) {
+  cell_ = start_;
+  heading_ = -1;
+  pending_ = nullptr;
+  done_ = false;
+  stats_ = EpisodeStats{};
+  return cell_;
+}
+
+Observation GridWorld::observeReset(const CellLink& link) {
+  return observe(cell_, heading_, 0.0, link);
+}
+
+int GridWorld::propose(int action) {
   if (done_) throw std::logic_error("GridWorld::step after the episode ended; call reset");
   if (action < 0 || action >= action_count_) {
     throw std::out_of_range("GridWorld::step: action " + std::to_string(action) +
                             " is outside the action set");
   }
-  const Transition& t = transition(cell_, action);
-  cell_ = t.next;
-  if (!t.invalid) heading_ = action;
+  pending_ = &transition(cell_, action);
+  cell_ = pending_->next;
+  if (!pending_->invalid) heading_ = action;
+  return cell_;
+}
+
+StepResult GridWorld::complete(const CellLink& link) {
+  if (!pending_) throw std::logic_error("GridWorld::complete without a proposed move");
+  const Transition& t = *pending_;
+  pending_ = nullptr;
+  StepResult result;
+  result.reward = reward(t, link.reliable);
   ++stats_.steps;
-  stats_.episode_return += t.reward;
+  stats_.episode_return += result.reward;
   stats_.length_m += t.length_m;
   stats_.reliable_length_m += t.reliable_length_m;
   stats_.reached_goal = t.reaches_goal;
 
-  StepResult result;
-  result.observation = observe(cell_, heading_, t.invalid ? 0.0 : speed_mps_);
-  result.reward = t.reward;
+  result.observation = observe(cell_, heading_, t.invalid ? 0.0 : speed_mps_, link);
   result.terminated = t.reaches_goal;
   result.truncated = !t.reaches_goal && stats_.steps >= max_steps_;
   result.invalid = t.invalid;

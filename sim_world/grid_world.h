@@ -41,7 +41,8 @@ struct Observation {
 // What one (cell, action) does, precomputed.
 struct Transition {
   int next = 0;  // next cell (the same cell for an invalid move)
-  double reward = 0.0;
+  double reward = 0.0;             // with the radio map's reliable flag of `next`
+  double length_cells = 0.0;       // 1 or sqrt(2); 0 for an invalid move
   double length_m = 0.0;           // distance flown
   double reliable_length_m = 0.0;  // of which inside the reliable zone (eq. 4)
   bool reaches_goal = false;
@@ -72,7 +73,23 @@ class GridWorld {
   GridWorld(const Scenario& scenario, const RadioMap& radio);
 
   Observation reset(std::uint64_t seed);
-  StepResult step(int action);
+  StepResult step(int action) { return complete(radio_.cellLink(propose(action))); }
+
+  // The two halves of a step, for when the channel is another process: propose()
+  // checks and applies the move and returns the cell the channel must report on;
+  // complete() takes that report, pays the reward and observes. step() is both, with
+  // the report read from the radio map. reset() is beginReset() + observeReset().
+  int propose(int action);
+  StepResult complete(const CellLink& link);
+  int beginReset(std::uint64_t seed);
+  Observation observeReset(const CellLink& link);
+
+  // The reward of transition t when the channel says the next cell is (not) reliable.
+  double reward(const Transition& t, bool next_reliable) const {
+    if (t.invalid) return rewards_.invalid;
+    if (t.reaches_goal) return rewards_.goal;
+    return (next_reliable ? rewards_.reliable_move : rewards_.move) * t.length_cells;
+  }
 
   const EpisodeStats& stats() const { return stats_; }
   bool done() const { return done_; }
@@ -87,7 +104,7 @@ class GridWorld {
   const Transition& transition(int cell, int action) const {
     return table_[static_cast<std::size_t>(cell * action_count_ + action)];
   }
-  Observation observe(int cell, int heading, double speed_mps) const;
+  Observation observe(int cell, int heading, double speed_mps, const CellLink& link) const;
 
  private:
   const RadioMap& radio_;
@@ -97,11 +114,13 @@ class GridWorld {
   int goal_;
   int max_steps_;
   double speed_mps_;
+  RewardTable rewards_;
   std::vector<char> no_fly_;
   std::vector<Transition> table_;
 
   int cell_ = 0;
   int heading_ = -1;
+  const Transition* pending_ = nullptr;  // proposed, not yet completed
   bool done_ = true;
   EpisodeStats stats_;
 };
