@@ -2,6 +2,7 @@
 # and a thin main.
 add_library(skyroute_app
   experiment.cc
+  lockstep_runner.cc
   report.cc
   train_command.cc
 )

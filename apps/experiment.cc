@@ -11,6 +11,7 @@
 #include <ostream>
 #include <thread>
 
+#include "apps/lockstep_runner.h"
 #include "common/error.h"
 #include "learner/learner.h"
 
@@ -130,7 +131,11 @@ Experiment runExperiment(const Scenario& scenario, const RadioMap& radio,
           experiment.runs[i].seed = job.seed;
         } else {
           experiment.runs[i] =
-              trainLearner(job.algorithm, scenario, world, job.seed, &episodes_done);
+              scenario.parallel_envs == 1
+                  ? trainLearner(job.algorithm, scenario, world, job.seed, &episodes_done)
+                  : runLockstepInProcess(scenario, radio, {{job.algorithm, job.seed}},
+                                         scenario.parallel_envs, &episodes_done)
+                        .front();
         }
       } catch (...) {
         std::lock_guard<std::mutex> lock(failure_mutex);

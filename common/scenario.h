@@ -94,6 +94,9 @@ struct Scenario {
   ChannelSpec channel;
   LearningSpec learning;
   std::vector<std::uint64_t> seeds = {1};
+  // Episodes of one learner run side by side in lockstep, sharing its Q-table; 1 is the
+  // paper's single UAV.
+  int parallel_envs = 1;
 };
 
 // Reads and validates a scenario. Throws ConfigError naming file, line, column and key.

@@ -240,7 +240,8 @@ bool goalReachable(const Scenario& s) {
 Scenario parseScenario(const std::string& yaml_text, const std::string& source_name) {
   const ConfigNode root = ConfigNode::parse(yaml_text, source_name);
   root.allowOnlyKeys({"name", "description", "seeds", "area", "flight", "sites", "start", "goal",
-                      "no_fly", "actions", "rewards", "episode", "channel", "learning"});
+                      "no_fly", "actions", "rewards", "episode", "channel", "learning",
+                      "parallel_envs"});
   Scenario s;
   s.source_file = source_name;
   s.name = root.string("name", "scenario");
@@ -268,6 +269,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
   s.channel = readChannel(root);
   s.learning = readLearning(root);
   s.seeds = readSeeds(root);
+  s.parallel_envs = static_cast<int>(root.integer("parallel_envs", 1, 1, 4096));
 
   const ConfigNode start = root.child("start");
   const ConfigNode goal = root.child("goal");

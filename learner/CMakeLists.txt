@@ -1,5 +1,6 @@
 add_library(skyroute_learner
   exploration.cc
+  learner_batch.cc
   learner_factory.cc
   optimal_planner.cc
   rollout.cc

@@ -1,4 +1,5 @@
 add_library(skyroute_world
   grid_world.cc
+  world_batch.cc
 )
 target_link_libraries(skyroute_world PUBLIC skyroute_common)

@@ -88,6 +88,7 @@ int GridWorld::propose(int action) {
 StepResult GridWorld::complete(const CellLink& link) {
   if (!pending_) throw std::logic_error("GridWorld::complete without a proposed move");
   const Transition& t = *pending_;
+  last_ = pending_;
   pending_ = nullptr;
   StepResult result;
   result.reward = reward(t, link.reliable);

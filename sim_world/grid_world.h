@@ -40,7 +40,7 @@ struct Observation {
 
 // What one (cell, action) does, precomputed.
 struct Transition {
-  int next = 0;  // next cell (the same cell for an invalid move)
+  int next = 0;                    // next cell (the same cell for an invalid move)
   double reward = 0.0;             // with the radio map's reliable flag of `next`
   double length_cells = 0.0;       // 1 or sqrt(2); 0 for an invalid move
   double length_m = 0.0;           // distance flown
@@ -92,6 +92,8 @@ class GridWorld {
   }
 
   const EpisodeStats& stats() const { return stats_; }
+  // The transition of the last completed step.
+  const Transition& lastTransition() const { return *last_; }
   bool done() const { return done_; }
 
   int cellCount() const { return grid_.cellCount(); }
@@ -121,6 +123,7 @@ class GridWorld {
   int cell_ = 0;
   int heading_ = -1;
   const Transition* pending_ = nullptr;  // proposed, not yet completed
+  const Transition* last_ = nullptr;
   bool done_ = true;
   EpisodeStats stats_;
 };

@@ -32,6 +32,6 @@ skyroute_test(learner_test
   LIBS skyroute_learner skyroute_channel)
 
 skyroute_test(apps_test
-  SOURCES apps/train_command_test.cc
+  SOURCES apps/train_command_test.cc apps/lockstep_runner_test.cc
   LIBS skyroute_app nlohmann_json::nlohmann_json)
 add_dependencies(apps_test skyroute)

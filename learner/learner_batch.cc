@@ -1,0 +1,134 @@
+#include "learner/learner_batch.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace skyroute {
+
+LearnerBatch::LearnerBatch(const Scenario& scenario, const GridWorld& world_model,
+                           std::vector<LearnerSlot> learners, int parallel_envs)
+    : scenario_(scenario), grid_(world_model.grid()), envs_(parallel_envs) {
+  if (envs_ < 1) throw std::invalid_argument("parallel_envs must be at least 1");
+  for (LearnerSlot& spec : learners) {
+    Run run;
+    run.learner = makeLearner(spec.algorithm, scenario.learning, world_model, spec.seed, envs_);
+    run.spec = std::move(spec);
+    run.curve.reserve(static_cast<std::size_t>(scenario.learning.episodes));
+    runs_.push_back(std::move(run));
+  }
+  slot_state_.resize(runs_.size() * static_cast<std::size_t>(envs_));
+}
+
+std::vector<std::uint64_t> LearnerBatch::slotSeeds() const {
+  std::vector<std::uint64_t> seeds;
+  for (std::size_t slot = 0; slot < slots(); ++slot)
+    seeds.push_back(runs_[slot / static_cast<std::size_t>(envs_)].spec.seed);
+  return seeds;
+}
+
+std::int32_t LearnerBatch::nextEpisodeOrIdle(std::size_t slot) {
+  Run& run = runs_[slot / static_cast<std::size_t>(envs_)];
+  SlotState& state = slot_state_[slot];
+  if (run.next_episode < scenario_.learning.episodes) {
+    state.episode = run.next_episode++;
+    state.awaiting_reset = true;
+    return kActionReset;
+  }
+  state.episode = -1;
+  return kActionIdle;
+}
+
+ActionBatch LearnerBatch::start() {
+  ActionBatch batch;
+  batch.tick = tick_ = 0;
+  batch.actions.resize(slots());
+  active_ = 0;
+  for (std::size_t slot = 0; slot < slots(); ++slot) {
+    batch.actions[slot] = nextEpisodeOrIdle(slot);
+    if (batch.actions[slot] != kActionIdle) ++active_;
+  }
+  return batch;
+}
+
+Observation LearnerBatch::observationOf(const ObservationBatch& batch, std::size_t slot) const {
+  Observation o;
+  o.cell = batch.cell[slot];
+  o.position = grid_.cellAt(o.cell);
+  o.heading = batch.heading[slot];
+  o.speed_mps = batch.speed_mps[slot];
+  o.reliable = (batch.flags[slot] & kReliable) != 0;
+  o.serving_site = batch.serving_site[slot];
+  o.links = batch.links.data() + slot * static_cast<std::size_t>(batch.neighbours);
+  o.link_count = batch.neighbours;
+  return o;
+}
+
+ActionBatch LearnerBatch::step(const ObservationBatch& batch) {
+  if (batch.tick != tick_ || batch.size() != slots()) {
+    throw std::invalid_argument("observation batch for tick " + std::to_string(batch.tick) +
+                                " with " + std::to_string(batch.size()) + " slots, expected tick " +
+                                std::to_string(tick_) + " with " + std::to_string(slots()));
+  }
+  ActionBatch next;
+  next.tick = ++tick_;
+  next.actions.resize(slots());
+  for (std::size_t slot = 0; slot < slots(); ++slot) {
+    SlotState& state = slot_state_[slot];
+    if (state.episode < 0) {
+      next.actions[slot] = kActionIdle;
+      continue;
+    }
+    const Observation o = observationOf(batch, slot);
+    const int env = static_cast<int>(slot % static_cast<std::size_t>(envs_));
+    Run& run = runs_[slot / static_cast<std::size_t>(envs_)];
+    const std::uint8_t flags = batch.flags[slot];
+    if (state.awaiting_reset) {
+      if (!(flags & kAfterReset)) throw std::invalid_argument("expected a reset observation");
+      state.awaiting_reset = false;
+      state.stats = EpisodeStats{};
+      next.actions[slot] = run.learner->beginEpisode(env, state.episode, o);
+      continue;
+    }
+    const bool terminated = (flags & kTerminated) != 0;
+    const bool truncated = (flags & kTruncated) != 0;
+    // The same sums in the same order as GridWorld's own statistics.
+    ++state.stats.steps;
+    state.stats.episode_return += batch.reward[slot];
+    state.stats.length_m += batch.length_m[slot];
+    state.stats.reliable_length_m += batch.reliable_length_m[slot];
+    state.stats.reached_goal = terminated;
+    const int action = run.learner->observe(env, batch.reward[slot], o, terminated, truncated);
+    if (action >= 0) {
+      next.actions[slot] = action;
+      continue;
+    }
+    run.curve.push_back({state.episode, state.stats.episode_return, state.stats.steps,
+                         state.stats.coverageReliability(), run.learner->epsilon(env),
+                         state.stats.reached_goal});
+    ++episodes_done_;
+    next.actions[slot] = nextEpisodeOrIdle(slot);
+    if (next.actions[slot] == kActionIdle) --active_;
+  }
+  return next;
+}
+
+std::vector<RunResult> LearnerBatch::results(GridWorld world) const {
+  std::vector<RunResult> results;
+  for (const Run& run : runs_) {
+    RunResult result;
+    result.algorithm = run.spec.algorithm;
+    result.seed = run.spec.seed;
+    result.curve = run.curve;
+    std::sort(result.curve.begin(), result.curve.end(),
+              [](const EpisodeRecord& a, const EpisodeRecord& b) { return a.episode < b.episode; });
+    const Learner& learner = *run.learner;
+    result.greedy = rollout(
+        world, [&](const Observation& o) { return learner.greedyAction(o); }, run.spec.seed);
+    result.q_table = learner.qTable();
+    results.push_back(std::move(result));
+  }
+  return results;
+}
+
+}  // namespace skyroute

@@ -1,0 +1,66 @@
+// The learner side of the lockstep protocol: every learner of a run (algorithm x seed)
+// with its parallel environments as slots of one batch. Slot = learner * envs + env.
+// From each batch of observations it learns and gives the next batch of actions, and
+// it keeps each learner's learning curve.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/lockstep.h"
+#include "learner/learner.h"
+#include "learner/training.h"
+
+namespace skyroute {
+
+struct LearnerSlot {
+  std::string algorithm;
+  std::uint64_t seed = 0;
+};
+
+class LearnerBatch {
+ public:
+  LearnerBatch(const Scenario& scenario, const GridWorld& world_model,
+               std::vector<LearnerSlot> learners, int parallel_envs);
+
+  std::size_t slots() const { return slot_state_.size(); }
+  int parallelEnvs() const { return envs_; }
+  // The seed each slot's world resets with.
+  std::vector<std::uint64_t> slotSeeds() const;
+
+  ActionBatch start();
+  ActionBatch step(const ObservationBatch& observations);
+  bool finished() const { return active_ == 0; }
+  long long episodesDone() const { return episodes_done_; }
+
+  // Curves (in episode order) and Q-tables; the greedy path is flown in `world`.
+  std::vector<RunResult> results(GridWorld world) const;
+
+ private:
+  struct Run {
+    LearnerSlot spec;
+    std::unique_ptr<Learner> learner;
+    int next_episode = 0;
+    std::vector<EpisodeRecord> curve;
+  };
+  struct SlotState {
+    int episode = -1;  // the episode in progress, -1 idle
+    bool awaiting_reset = false;
+    EpisodeStats stats;
+  };
+  std::int32_t nextEpisodeOrIdle(std::size_t slot);
+  Observation observationOf(const ObservationBatch& batch, std::size_t slot) const;
+
+  const Scenario& scenario_;
+  Grid grid_;
+  int envs_;
+  std::vector<Run> runs_;
+  std::vector<SlotState> slot_state_;
+  std::uint32_t tick_ = 0;
+  std::size_t active_ = 0;
+  long long episodes_done_ = 0;
+};
+
+}  // namespace skyroute

@@ -1,0 +1,33 @@
+// The world side of the lockstep protocol: one GridWorld per slot. begin() applies a
+// batch of actions and says which cells the channel must report on; finish() takes the
+// channel's report and gives the batch of observations.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "common/lockstep.h"
+#include "sim_world/grid_world.h"
+
+namespace skyroute {
+
+class WorldBatch {
+ public:
+  // `seeds[i]` is the seed slot i resets with.
+  WorldBatch(const GridWorld& prototype, std::vector<std::uint64_t> seeds);
+
+  std::size_t slots() const { return worlds_.size(); }
+
+  // Throws std::invalid_argument for a batch of the wrong size or an action outside
+  // the action set (the process counts and drops such messages before this).
+  LinkQuery begin(const ActionBatch& actions);
+  ObservationBatch finish(const LinkReport& report);
+
+ private:
+  std::vector<GridWorld> worlds_;
+  std::vector<std::uint64_t> seeds_;
+  std::vector<std::int32_t> pending_;  // the actions of the tick in progress
+  std::uint32_t tick_ = 0;
+};
+
+}  // namespace skyroute
