@@ -12,3 +12,11 @@ target_link_libraries(skyroute_app
 
 add_executable(skyroute main.cc)
 target_link_libraries(skyroute PRIVATE skyroute_app CLI11::CLI11)
+
+# The distributed processes: thin mains over the component node libraries.
+add_executable(skyroute-world world_main.cc)
+target_link_libraries(skyroute-world PRIVATE skyroute_world_node CLI11::CLI11)
+add_executable(skyroute-channel channel_main.cc)
+target_link_libraries(skyroute-channel PRIVATE skyroute_channel_node CLI11::CLI11)
+add_executable(skyroute-learner learner_main.cc)
+target_link_libraries(skyroute-learner PRIVATE skyroute_learner_node CLI11::CLI11)

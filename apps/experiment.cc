@@ -12,74 +12,11 @@
 #include <thread>
 
 #include "apps/lockstep_runner.h"
+#include "apps/progress_line.h"
 #include "common/error.h"
 #include "learner/learner.h"
 
 namespace skyroute {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-std::string formatDuration(double seconds) {
-  char text[32];
-  if (seconds < 60) {
-    std::snprintf(text, sizeof text, "%.1fs", seconds);
-  } else {
-    std::snprintf(text, sizeof text, "%dm%02ds", static_cast<int>(seconds) / 60,
-                  static_cast<int>(seconds) % 60);
-  }
-  return text;
-}
-
-// Redraws one progress line on the terminal a few times a second until stopped.
-class ProgressLine {
- public:
-  ProgressLine(std::ostream& out, long long total, const std::atomic<long long>& done)
-      : out_(out), total_(total), done_(done), started_(Clock::now()) {
-    thread_ = std::thread([this] { loop(); });
-  }
-  ~ProgressLine() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      stop_ = true;
-    }
-    wake_.notify_all();
-    thread_.join();
-    draw();
-    out_ << "\n";
-  }
-
- private:
-  void loop() {
-    std::unique_lock<std::mutex> lock(mutex_);
-    while (!wake_.wait_for(lock, std::chrono::milliseconds(250), [this] { return stop_; })) draw();
-  }
-  void draw() {
-    const long long done = done_.load(std::memory_order_relaxed);
-    const double elapsed = std::chrono::duration<double>(Clock::now() - started_).count();
-    const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
-    const double left = rate > 0 ? static_cast<double>(total_ - done) / rate : 0.0;
-    char line[160];
-    std::snprintf(line, sizeof line,
-                  "\rtraining: %lld/%lld episodes (%3.0f%%)  %.0f episodes/s  "
-                  "elapsed %s  left %s   ",
-                  done, total_,
-                  total_ ? 100.0 * static_cast<double>(done) / static_cast<double>(total_) : 100.0,
-                  rate, formatDuration(elapsed).c_str(), formatDuration(left).c_str());
-    out_ << line << std::flush;
-  }
-
-  std::ostream& out_;
-  long long total_;
-  const std::atomic<long long>& done_;
-  Clock::time_point started_;
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  bool stop_ = false;
-  std::thread thread_;
-};
-
-}  // namespace
 
 std::vector<std::string> algorithmNames() {
   std::vector<std::string> names = learnerNames();
@@ -146,7 +83,7 @@ Experiment runExperiment(const Scenario& scenario, const RadioMap& radio,
   {
     std::optional<ProgressLine> progress;
     if (options.progress && total_episodes > 0)
-      progress.emplace(progress_out, total_episodes, episodes_done);
+      progress.emplace(progress_out, "training", total_episodes, episodes_done);
     const int threads = std::max(1, std::min<int>(options.jobs, static_cast<int>(jobs.size())));
     std::vector<std::thread> workers;
     for (int t = 1; t < threads; ++t) workers.emplace_back(work);

@@ -18,6 +18,7 @@ std::vector<RunResult> runLockstepInProcess(const Scenario& scenario, const Radi
     const LinkQuery query = world_batch.begin(actions);
     const LinkReport report = answerLinkQuery(query, radio);
     actions = learner_batch.step(world_batch.finish(report));
+    learner_batch.takeFinished();  // the in-process run keeps curves, not a feed
     if (episodes_done && learner_batch.episodesDone() != reported) {
       episodes_done->fetch_add(learner_batch.episodesDone() - reported, std::memory_order_relaxed);
       reported = learner_batch.episodesDone();

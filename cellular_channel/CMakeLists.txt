@@ -5,3 +5,8 @@ add_library(skyroute_channel
   radio_map_builder.cc
 )
 target_link_libraries(skyroute_channel PUBLIC skyroute_common)
+
+# The channel process around the model: DDS on top, kept apart so the in-process path
+# never links DDS.
+add_library(skyroute_channel_node channel_node.cc)
+target_link_libraries(skyroute_channel_node PUBLIC skyroute_channel skyroute_transport)

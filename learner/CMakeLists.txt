@@ -8,3 +8,8 @@ add_library(skyroute_learner
   training.cc
 )
 target_link_libraries(skyroute_learner PUBLIC skyroute_world skyroute_common)
+
+# The learner process around the learners: DDS on top, kept apart so the in-process
+# path never links DDS.
+add_library(skyroute_learner_node learner_node.cc)
+target_link_libraries(skyroute_learner_node PUBLIC skyroute_learner skyroute_transport)

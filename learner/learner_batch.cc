@@ -21,10 +21,9 @@ LearnerBatch::LearnerBatch(const Scenario& scenario, const GridWorld& world_mode
 }
 
 std::vector<std::uint64_t> LearnerBatch::slotSeeds() const {
-  std::vector<std::uint64_t> seeds;
-  for (std::size_t slot = 0; slot < slots(); ++slot)
-    seeds.push_back(runs_[slot / static_cast<std::size_t>(envs_)].spec.seed);
-  return seeds;
+  std::vector<LearnerSlot> specs;
+  for (const Run& run : runs_) specs.push_back(run.spec);
+  return skyroute::slotSeeds(specs, envs_);
 }
 
 std::int32_t LearnerBatch::nextEpisodeOrIdle(std::size_t slot) {
@@ -106,11 +105,18 @@ ActionBatch LearnerBatch::step(const ObservationBatch& batch) {
     run.curve.push_back({state.episode, state.stats.episode_return, state.stats.steps,
                          state.stats.coverageReliability(), run.learner->epsilon(env),
                          state.stats.reached_goal});
+    finished_.push_back({run.spec, run.curve.back()});
     ++episodes_done_;
     next.actions[slot] = nextEpisodeOrIdle(slot);
     if (next.actions[slot] == kActionIdle) --active_;
   }
   return next;
+}
+
+std::vector<FinishedEpisode> LearnerBatch::takeFinished() {
+  std::vector<FinishedEpisode> out;
+  out.swap(finished_);
+  return out;
 }
 
 std::vector<RunResult> LearnerBatch::results(GridWorld world) const {
@@ -129,6 +135,27 @@ std::vector<RunResult> LearnerBatch::results(GridWorld world) const {
     results.push_back(std::move(result));
   }
   return results;
+}
+
+}  // namespace skyroute
+
+namespace skyroute {
+
+std::vector<LearnerSlot> learnerSlots(const std::vector<std::string>& algorithms,
+                                      const std::vector<std::uint64_t>& seeds) {
+  std::vector<LearnerSlot> slots;
+  for (const auto& algorithm : algorithms) {
+    if (algorithm == kOptimalName) continue;
+    for (std::uint64_t seed : seeds) slots.push_back({algorithm, seed});
+  }
+  return slots;
+}
+
+std::vector<std::uint64_t> slotSeeds(const std::vector<LearnerSlot>& learners, int parallel_envs) {
+  std::vector<std::uint64_t> seeds;
+  for (const LearnerSlot& l : learners)
+    for (int e = 0; e < parallel_envs; ++e) seeds.push_back(l.seed);
+  return seeds;
 }
 
 }  // namespace skyroute

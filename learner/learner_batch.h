@@ -20,6 +20,11 @@ struct LearnerSlot {
   std::uint64_t seed = 0;
 };
 
+struct FinishedEpisode {
+  LearnerSlot learner;
+  EpisodeRecord record;
+};
+
 class LearnerBatch {
  public:
   LearnerBatch(const Scenario& scenario, const GridWorld& world_model,
@@ -34,6 +39,8 @@ class LearnerBatch {
   ActionBatch step(const ObservationBatch& observations);
   bool finished() const { return active_ == 0; }
   long long episodesDone() const { return episodes_done_; }
+  // The episodes that ended since the last call (for the episode_stats topic).
+  std::vector<FinishedEpisode> takeFinished();
 
   // Curves (in episode order) and Q-tables; the greedy path is flown in `world`.
   std::vector<RunResult> results(GridWorld world) const;
@@ -61,6 +68,19 @@ class LearnerBatch {
   std::uint32_t tick_ = 0;
   std::size_t active_ = 0;
   long long episodes_done_ = 0;
+  std::vector<FinishedEpisode> finished_;
 };
+
+}  // namespace skyroute
+
+namespace skyroute {
+
+// The learners of a run in batch order: algorithm-major, seeds in the order given. The
+// exact planner ("optimal") is not a learner and is left out.
+std::vector<LearnerSlot> learnerSlots(const std::vector<std::string>& algorithms,
+                                      const std::vector<std::uint64_t>& seeds);
+
+// The seed of every slot of such a batch with `parallel_envs` environments each.
+std::vector<std::uint64_t> slotSeeds(const std::vector<LearnerSlot>& learners, int parallel_envs);
 
 }  // namespace skyroute

@@ -3,3 +3,8 @@ add_library(skyroute_world
   world_batch.cc
 )
 target_link_libraries(skyroute_world PUBLIC skyroute_common)
+
+# The world process around the MDP: DDS on top, kept apart so the in-process path never
+# links DDS.
+add_library(skyroute_world_node world_node.cc)
+target_link_libraries(skyroute_world_node PUBLIC skyroute_world skyroute_learner skyroute_transport)

@@ -1,0 +1,15 @@
+# DDS plumbing shared by every process: participants and endpoints from the QoS
+# profile, conversions between the plain lockstep batches and the IDL types, and the
+# count-and-drop handling of bad messages.
+add_library(skyroute_transport
+  control.cc
+  dds_node.cc
+  messages.cc
+  process_options.cc
+  process_support.cc
+)
+target_link_libraries(skyroute_transport PUBLIC skyroute_idl skyroute_learner skyroute_common PRIVATE CLI11::CLI11)
+target_compile_definitions(skyroute_transport PRIVATE
+  SKYROUTE_QOS_INSTALLED="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/skyroute_qos.xml")
+# The profile file travels with the binaries.
+configure_file(skyroute_qos.xml ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/skyroute_qos.xml COPYONLY)

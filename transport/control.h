@@ -1,0 +1,21 @@
+// The control topic: processes say they are ready, the learner says the run is over,
+// anyone says it failed.
+#pragma once
+
+#include <string>
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+
+namespace skyroute {
+
+namespace command {
+inline constexpr const char* kReady = "ready";
+inline constexpr const char* kShutdown = "shutdown";
+inline constexpr const char* kAbort = "abort";
+}  // namespace command
+
+void sendControl(eprosima::fastdds::dds::DataWriter* writer, const std::string& run_id,
+                 const std::string& sender, const std::string& command,
+                 const std::string& reason = "");
+
+}  // namespace skyroute

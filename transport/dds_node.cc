@@ -1,0 +1,143 @@
+#include "transport/dds_node.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <thread>
+
+#include <fastdds/dds/core/condition/StatusCondition.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+namespace skyroute {
+
+namespace dds = eprosima::fastdds::dds;
+using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+
+std::string qosFilePath(const std::string& override_path) {
+  if (!override_path.empty()) return override_path;
+  if (const char* env = std::getenv("SKYROUTE_QOS"); env && *env) return env;
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto beside = exe.parent_path() / "skyroute_qos.xml";
+    if (std::filesystem::exists(beside)) return beside.string();
+  }
+  return SKYROUTE_QOS_INSTALLED;
+}
+
+DdsNode::DdsNode(const std::string& participant_name, int domain, const std::string& qos_file) {
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  if (factory->load_XML_profiles_file(qos_file) != ReturnCode::RETCODE_OK) {
+    throw DdsError("cannot load the QoS profiles from " + qos_file);
+  }
+  dds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile("skyroute_participant", qos) !=
+      ReturnCode::RETCODE_OK) {
+    throw DdsError("no participant profile 'skyroute_participant' in " + qos_file);
+  }
+  qos.name(participant_name);
+  participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain), qos);
+  if (!participant_) throw DdsError("cannot create a DDS participant on domain " + std::to_string(domain));
+  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) {
+    participant_->delete_contained_entities();
+    factory->delete_participant(participant_);
+    throw DdsError("cannot create a publisher or subscriber");
+  }
+}
+
+DdsNode::~DdsNode() {
+  if (!participant_) return;
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+dds::Topic* DdsNode::topicFor(const std::string& name, dds::TypeSupport type) {
+  if (auto it = topics_.find(name); it != topics_.end()) return it->second;
+  type.register_type(participant_);
+  dds::Topic* topic = participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+  if (!topic) throw DdsError("cannot create topic " + name);
+  topics_[name] = topic;
+  return topic;
+}
+
+void DataWaiter::attach(dds::DataReader* reader) {
+  dds::StatusCondition& condition = reader->get_statuscondition();
+  condition.set_enabled_statuses(dds::StatusMask::data_available());
+  waitset_.attach_condition(condition);
+  readers_.push_back(reader);
+}
+
+DataWaiter::~DataWaiter() {
+  for (auto* reader : readers_) waitset_.detach_condition(reader->get_statuscondition());
+}
+
+bool DataWaiter::wait(std::chrono::milliseconds timeout, const std::atomic<bool>& stop) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!stop.load()) {
+    // Data may already be waiting (taken only in part last time).
+    for (auto* reader : readers_) {
+      if (reader->get_unread_count() > 0) return true;
+    }
+    const auto left = deadline - std::chrono::steady_clock::now();
+    if (left <= std::chrono::steady_clock::duration::zero()) return false;
+    const auto slice = std::min<std::chrono::steady_clock::duration>(left, std::chrono::milliseconds(100));
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(slice).count();
+    dds::ConditionSeq active;
+    const ReturnCode rc = waitset_.wait(
+        active, eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1000000000),
+                                               static_cast<std::uint32_t>(ns % 1000000000)));
+    if (rc == ReturnCode::RETCODE_OK && !active.empty()) return true;
+  }
+  return false;
+}
+
+namespace {
+
+template <class CountFn>
+bool waitUntil(CountFn count, int wanted, std::chrono::milliseconds timeout,
+               const std::atomic<bool>& stop) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!stop.load()) {
+    if (count() >= wanted) return true;
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+}  // namespace
+
+bool waitForReaders(dds::DataWriter* writer, int count, std::chrono::milliseconds timeout,
+                    const std::atomic<bool>& stop) {
+  return waitUntil(
+      [writer] {
+        dds::PublicationMatchedStatus status;
+        writer->get_publication_matched_status(status);
+        return status.current_count;
+      },
+      count, timeout, stop);
+}
+
+bool waitForWriters(dds::DataReader* reader, int count, std::chrono::milliseconds timeout,
+                    const std::atomic<bool>& stop) {
+  return waitUntil(
+      [reader] {
+        dds::SubscriptionMatchedStatus status;
+        reader->get_subscription_matched_status(status);
+        return status.current_count;
+      },
+      count, timeout, stop);
+}
+
+std::string guidText(const dds::SampleInfo& info) {
+  std::ostringstream out;
+  out << eprosima::fastrtps::rtps::iHandle2GUID(info.publication_handle);
+  return out.str();
+}
+
+}  // namespace skyroute

@@ -1,0 +1,130 @@
+// A process's DDS participant and the endpoints it creates, all from the named profiles
+// of skyroute_qos.xml (QoS lives in that file, not in code), plus small helpers to wait
+// for peers and for data. Follows the Fast DDS examples' skeleton: the constructor
+// creates the entities and throws on failure, the destructor deletes them.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fastdds/dds/core/condition/WaitSet.hpp>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+namespace skyroute {
+
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Topic names: the contract between processes (docs/architecture.md).
+namespace topic {
+inline constexpr const char* kScenario = "skyroute_scenario";
+inline constexpr const char* kRadioMap = "skyroute_radio_map";
+inline constexpr const char* kAction = "skyroute_action";
+inline constexpr const char* kLinkQuery = "skyroute_link_query";
+inline constexpr const char* kLinkReport = "skyroute_link_report";
+inline constexpr const char* kObservation = "skyroute_observation";
+inline constexpr const char* kEpisodeStats = "skyroute_episode_stats";
+inline constexpr const char* kPolicy = "skyroute_policy";
+inline constexpr const char* kControl = "skyroute_control";
+}  // namespace topic
+
+// QoS profile names in skyroute_qos.xml.
+namespace profile {
+inline constexpr const char* kLockstep = "lockstep";
+inline constexpr const char* kLatched = "latched";
+inline constexpr const char* kRecords = "records";
+}  // namespace profile
+
+// The profile file: `override` if given, else $SKYROUTE_QOS, else the copy next to the
+// executable, else the one of the build tree.
+std::string qosFilePath(const std::string& override_path = "");
+
+class DdsNode {
+ public:
+  DdsNode(const std::string& participant_name, int domain, const std::string& qos_file);
+  ~DdsNode();
+  DdsNode(const DdsNode&) = delete;
+  DdsNode& operator=(const DdsNode&) = delete;
+
+  template <class PubSubType>
+  eprosima::fastdds::dds::DataWriter* makeWriter(const std::string& topic_name,
+                                                 const char* profile_name) {
+    auto* topic = topicFor(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
+    auto* writer = publisher_->create_datawriter_with_profile(topic, profile_name);
+    if (!writer) throw DdsError("cannot create a writer for " + topic_name);
+    return writer;
+  }
+
+  template <class PubSubType>
+  eprosima::fastdds::dds::DataReader* makeReader(const std::string& topic_name,
+                                                 const char* profile_name) {
+    auto* topic = topicFor(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
+    auto* reader = subscriber_->create_datareader_with_profile(topic, profile_name);
+    if (!reader) throw DdsError("cannot create a reader for " + topic_name);
+    return reader;
+  }
+
+  eprosima::fastdds::dds::DomainParticipant* participant() { return participant_; }
+
+ private:
+  eprosima::fastdds::dds::Topic* topicFor(const std::string& name,
+                                          eprosima::fastdds::dds::TypeSupport type);
+
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+// Blocks until data arrives on any attached reader, `timeout` passes or `stop` is set
+// (checked every 100 ms, so a signal ends the wait promptly).
+class DataWaiter {
+ public:
+  void attach(eprosima::fastdds::dds::DataReader* reader);
+  ~DataWaiter();
+  // True when some reader may have data.
+  bool wait(std::chrono::milliseconds timeout, const std::atomic<bool>& stop);
+
+ private:
+  eprosima::fastdds::dds::WaitSet waitset_;
+  std::vector<eprosima::fastdds::dds::DataReader*> readers_;
+};
+
+// Waits until the writer (reader) has matched at least `count` peers. False on timeout
+// or stop.
+bool waitForReaders(eprosima::fastdds::dds::DataWriter* writer, int count,
+                    std::chrono::milliseconds timeout, const std::atomic<bool>& stop);
+bool waitForWriters(eprosima::fastdds::dds::DataReader* reader, int count,
+                    std::chrono::milliseconds timeout, const std::atomic<bool>& stop);
+
+// The writer's GUID as text, to say where a bad message came from.
+std::string guidText(const eprosima::fastdds::dds::SampleInfo& info);
+
+}  // namespace skyroute
+
+namespace skyroute {
+
+// Takes every waiting valid sample of `reader` and hands it to fn(sample, info).
+template <class Message, class Fn>
+void takeAll(eprosima::fastdds::dds::DataReader* reader, Fn&& fn) {
+  Message sample;
+  eprosima::fastdds::dds::SampleInfo info;
+  while (reader->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    if (info.valid_data) fn(sample, info);
+  }
+}
+
+}  // namespace skyroute

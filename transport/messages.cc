@@ -1,0 +1,256 @@
+#include "transport/messages.h"
+
+#include <cmath>
+
+namespace skyroute {
+namespace {
+
+void requireSize(std::size_t actual, std::size_t expected, const char* field) {
+  if (actual != expected) {
+    throw BadMessage(std::string(field) + " has " + std::to_string(actual) + " entries, expected " +
+                     std::to_string(expected));
+  }
+}
+
+void requireFinite(const std::vector<double>& values, const char* field) {
+  for (double v : values) {
+    if (!std::isfinite(v)) throw BadMessage(std::string(field) + " holds a non-finite number");
+  }
+}
+
+template <class M>
+void packLinks(const std::vector<LinkMeasurement>& links, M& m) {
+  m.link_site().resize(links.size());
+  m.link_rsrp_dbm().resize(links.size());
+  m.link_rsrq_db().resize(links.size());
+  m.link_distance_m().resize(links.size());
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    m.link_site()[i] = links[i].site;
+    m.link_rsrp_dbm()[i] = links[i].rsrp_dbm;
+    m.link_rsrq_db()[i] = links[i].rsrq_db;
+    m.link_distance_m()[i] = links[i].distance_m;
+  }
+}
+
+template <class M>
+std::vector<LinkMeasurement> unpackLinks(const M& m, std::size_t expected) {
+  requireSize(m.link_site().size(), expected, "link_site");
+  requireSize(m.link_rsrp_dbm().size(), expected, "link_rsrp_dbm");
+  requireSize(m.link_rsrq_db().size(), expected, "link_rsrq_db");
+  requireSize(m.link_distance_m().size(), expected, "link_distance_m");
+  requireFinite(m.link_rsrp_dbm(), "link_rsrp_dbm");
+  requireFinite(m.link_rsrq_db(), "link_rsrq_db");
+  requireFinite(m.link_distance_m(), "link_distance_m");
+  std::vector<LinkMeasurement> links(expected);
+  for (std::size_t i = 0; i < expected; ++i) {
+    links[i] = {m.link_site()[i], m.link_rsrp_dbm()[i], m.link_rsrq_db()[i], m.link_distance_m()[i]};
+  }
+  return links;
+}
+
+std::size_t neighboursOf(std::int32_t neighbours) {
+  if (neighbours < 0 || neighbours > 64) throw BadMessage("neighbours out of range");
+  return static_cast<std::size_t>(neighbours);
+}
+
+}  // namespace
+
+msg::ActionBatch toMsg(const std::string& run_id, const ActionBatch& batch) {
+  msg::ActionBatch m;
+  m.run_id(run_id);
+  m.tick(batch.tick);
+  m.actions(batch.actions);
+  return m;
+}
+
+ActionBatch fromMsg(const msg::ActionBatch& m) { return {m.tick(), m.actions()}; }
+
+msg::LinkQuery toMsg(const std::string& run_id, const LinkQuery& query) {
+  msg::LinkQuery m;
+  m.run_id(run_id);
+  m.tick(query.tick);
+  m.cells(query.cells);
+  return m;
+}
+
+LinkQuery fromMsg(const msg::LinkQuery& m) { return {m.tick(), m.cells()}; }
+
+msg::LinkReport toMsg(const std::string& run_id, const LinkReport& report) {
+  msg::LinkReport m;
+  m.run_id(run_id);
+  m.tick(report.tick);
+  m.neighbours(report.neighbours);
+  m.serving_site(report.serving_site);
+  m.reliable(report.reliable);
+  packLinks(report.links, m);
+  return m;
+}
+
+LinkReport fromMsg(const msg::LinkReport& m) {
+  LinkReport report;
+  report.tick = m.tick();
+  report.neighbours = m.neighbours();
+  const std::size_t slots = m.serving_site().size();
+  requireSize(m.reliable().size(), slots, "reliable");
+  report.serving_site = m.serving_site();
+  report.reliable = m.reliable();
+  report.links = unpackLinks(m, slots * neighboursOf(m.neighbours()));
+  return report;
+}
+
+msg::ObservationBatch toMsg(const std::string& run_id, const ObservationBatch& b) {
+  msg::ObservationBatch m;
+  m.run_id(run_id);
+  m.tick(b.tick);
+  m.neighbours(b.neighbours);
+  m.cell(b.cell);
+  m.heading(b.heading);
+  m.speed_mps(b.speed_mps);
+  m.reward(b.reward);
+  m.length_m(b.length_m);
+  m.reliable_length_m(b.reliable_length_m);
+  m.flags(b.flags);
+  m.serving_site(b.serving_site);
+  packLinks(b.links, m);
+  return m;
+}
+
+ObservationBatch fromMsg(const msg::ObservationBatch& m) {
+  const std::size_t slots = m.cell().size();
+  requireSize(m.heading().size(), slots, "heading");
+  requireSize(m.speed_mps().size(), slots, "speed_mps");
+  requireSize(m.reward().size(), slots, "reward");
+  requireSize(m.length_m().size(), slots, "length_m");
+  requireSize(m.reliable_length_m().size(), slots, "reliable_length_m");
+  requireSize(m.flags().size(), slots, "flags");
+  requireSize(m.serving_site().size(), slots, "serving_site");
+  requireFinite(m.speed_mps(), "speed_mps");
+  requireFinite(m.reward(), "reward");
+  requireFinite(m.length_m(), "length_m");
+  requireFinite(m.reliable_length_m(), "reliable_length_m");
+  ObservationBatch b;
+  b.tick = m.tick();
+  b.neighbours = m.neighbours();
+  b.cell = m.cell();
+  b.heading = m.heading();
+  b.speed_mps = m.speed_mps();
+  b.reward = m.reward();
+  b.length_m = m.length_m();
+  b.reliable_length_m = m.reliable_length_m();
+  b.flags = m.flags();
+  b.serving_site = m.serving_site();
+  b.links = unpackLinks(m, slots * neighboursOf(m.neighbours()));
+  return b;
+}
+
+msg::RadioMap toMsg(const std::string& run_id, const std::string& model, const RadioMap& radio) {
+  msg::RadioMap m;
+  m.run_id(run_id);
+  m.model(model);
+  m.cols(radio.grid.cols());
+  m.rows(radio.grid.rows());
+  m.cell_size_m(radio.grid.cellSize());
+  m.neighbours(radio.neighbours);
+  for (const Disc& d : radio.reliable_zone) {
+    m.zone_x().push_back(d.center.x);
+    m.zone_y().push_back(d.center.y);
+    m.zone_radius().push_back(d.radius_m);
+  }
+  m.serving_site(radio.serving_site);
+  m.reliable(std::vector<std::uint8_t>(radio.reliable.begin(), radio.reliable.end()));
+  packLinks(radio.links, m);
+  return m;
+}
+
+RadioMap fromMsg(const msg::RadioMap& m, const Grid& grid) {
+  if (m.cols() != grid.cols() || m.rows() != grid.rows() || m.cell_size_m() != grid.cellSize()) {
+    throw BadMessage("radio map for a " + std::to_string(m.cols()) + "x" + std::to_string(m.rows()) +
+                     " grid, expected " + std::to_string(grid.cols()) + "x" +
+                     std::to_string(grid.rows()));
+  }
+  const auto cells = static_cast<std::size_t>(grid.cellCount());
+  requireSize(m.serving_site().size(), cells, "serving_site");
+  requireSize(m.reliable().size(), cells, "reliable");
+  requireSize(m.zone_y().size(), m.zone_x().size(), "zone_y");
+  requireSize(m.zone_radius().size(), m.zone_x().size(), "zone_radius");
+  requireFinite(m.zone_x(), "zone_x");
+  requireFinite(m.zone_y(), "zone_y");
+  requireFinite(m.zone_radius(), "zone_radius");
+  RadioMap radio;
+  radio.grid = grid;
+  radio.neighbours = m.neighbours();
+  radio.links = unpackLinks(m, cells * neighboursOf(m.neighbours()));
+  radio.serving_site = m.serving_site();
+  radio.reliable.assign(m.reliable().begin(), m.reliable().end());
+  for (std::size_t i = 0; i < m.zone_x().size(); ++i) {
+    radio.reliable_zone.push_back({{m.zone_x()[i], m.zone_y()[i]}, m.zone_radius()[i]});
+  }
+  return radio;
+}
+
+msg::Policy toPolicyMsg(const std::string& run_id, const RunResult& run, const Grid& /*grid*/) {
+  msg::Policy m;
+  m.run_id(run_id);
+  m.algorithm(run.algorithm);
+  m.seed(run.seed);
+  if (run.q_table) {
+    m.states(run.q_table->states());
+    m.actions(run.q_table->actions());
+    m.q_values(run.q_table->values());
+  }
+  for (const EpisodeRecord& e : run.curve) {
+    m.curve_episode().push_back(e.episode);
+    m.curve_return().push_back(e.episode_return);
+    m.curve_steps().push_back(e.steps);
+    m.curve_coverage().push_back(e.coverage_reliability);
+    m.curve_epsilon().push_back(e.epsilon);
+    m.curve_reached().push_back(e.reached_goal ? 1 : 0);
+  }
+  for (Cell c : run.greedy.path) {
+    m.path_x().push_back(c.x);
+    m.path_y().push_back(c.y);
+  }
+  const EpisodeStats& s = run.greedy.stats;
+  m.path_steps(s.steps);
+  m.path_return(s.episode_return);
+  m.path_length_m(s.length_m);
+  m.path_reliable_length_m(s.reliable_length_m);
+  m.path_reached_goal(s.reached_goal);
+  return m;
+}
+
+RunResult fromPolicyMsg(const msg::Policy& m) {
+  const std::size_t episodes = m.curve_episode().size();
+  requireSize(m.curve_return().size(), episodes, "curve_return");
+  requireSize(m.curve_steps().size(), episodes, "curve_steps");
+  requireSize(m.curve_coverage().size(), episodes, "curve_coverage");
+  requireSize(m.curve_epsilon().size(), episodes, "curve_epsilon");
+  requireSize(m.curve_reached().size(), episodes, "curve_reached");
+  requireSize(m.path_y().size(), m.path_x().size(), "path_y");
+  RunResult run;
+  run.algorithm = m.algorithm();
+  run.seed = m.seed();
+  if (m.states() > 0 && m.actions() > 0) {
+    requireSize(m.q_values().size(),
+                static_cast<std::size_t>(m.states()) * static_cast<std::size_t>(m.actions()),
+                "q_values");
+    QTable table(m.states(), m.actions(), 0.0);
+    for (int s = 0; s < m.states(); ++s)
+      for (int a = 0; a < m.actions(); ++a)
+        table.at(s, a) = m.q_values()[static_cast<std::size_t>(s * m.actions() + a)];
+    run.q_table = std::move(table);
+  }
+  for (std::size_t e = 0; e < episodes; ++e) {
+    run.curve.push_back({m.curve_episode()[e], m.curve_return()[e], m.curve_steps()[e],
+                         m.curve_coverage()[e], m.curve_epsilon()[e], m.curve_reached()[e] != 0});
+  }
+  for (std::size_t i = 0; i < m.path_x().size(); ++i) run.greedy.path.push_back({m.path_x()[i], m.path_y()[i]});
+  run.greedy.stats.steps = m.path_steps();
+  run.greedy.stats.episode_return = m.path_return();
+  run.greedy.stats.length_m = m.path_length_m();
+  run.greedy.stats.reliable_length_m = m.path_reliable_length_m();
+  run.greedy.stats.reached_goal = m.path_reached_goal();
+  return run;
+}
+
+}  // namespace skyroute

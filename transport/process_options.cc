@@ -1,0 +1,68 @@
+#include "transport/process_options.h"
+
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "common/error.h"
+#include "common/seeds.h"
+#include "transport/dds_node.h"
+#include "transport/process_support.h"
+
+namespace skyroute {
+
+void addProcessOptions(CLI::App& app, ProcessOptions& options, bool with_learners) {
+  app.add_option("scenario", options.scenario_file, "Scenario YAML file")->required();
+  app.add_option("--run-id", options.run_id, "Id of the run; messages of other runs are dropped")
+      ->capture_default_str();
+  app.add_option("--domain", options.domain, "DDS domain of the run")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+  app.add_option("--qos", options.qos_file, "Fast DDS XML profile file (default: skyroute_qos.xml)");
+  app.add_option("--timeout", options.timeout_s, "Seconds to wait for a peer before giving up")
+      ->check(CLI::Range(0.1, 86400.0))
+      ->capture_default_str();
+  if (with_learners) {
+    app.add_option("--algo", options.algorithms, "Comma-separated algorithms")->capture_default_str();
+    app.add_option("--seeds", options.seeds, "Seeds, e.g. 1-30 (default: the scenario's)");
+  }
+}
+
+RunSpec resolveRun(const ProcessOptions& options) {
+  RunSpec spec;
+  spec.scenario = loadScenario(options.scenario_file);
+  std::stringstream in(options.algorithms);
+  for (std::string item; std::getline(in, item, ',');) {
+    if (item.empty()) throw UsageError("empty name in --algo '" + options.algorithms + "'");
+    spec.algorithms.push_back(item);
+  }
+  if (spec.algorithms.empty()) throw UsageError("no algorithm given");
+  spec.seeds = options.seeds.empty() ? spec.scenario.seeds : parseSeedList(options.seeds);
+  return spec;
+}
+
+int runProcessMain(const std::string& process, int argc, char** argv, CLI::App& app,
+                   int (*body)(const ProcessOptions&), ProcessOptions& options) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int status = app.exit(e);
+    return status == 0 ? 0 : kExitBadInput;
+  }
+  installStopSignals();
+  dieWithParent();
+  try {
+    return body(options);
+  } catch (const ConfigError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const UsageError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    logLine(process, std::string("fatal: ") + e.what());
+    return 1;
+  }
+}
+
+}  // namespace skyroute
