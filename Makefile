@@ -4,6 +4,9 @@ JOBS ?= $(shell nproc)
 SCENARIO ?= scenarios/paper.yaml
 DEMO_OUT ?= out/demo
 DEMO_SEEDS ?= 1-30
+# Sixteen UAVs per learner fly side by side (one Q-table each), so the 60 learners of the
+# demo need 16 times fewer lockstep ticks; the single-UAV run is --parallel-envs 1.
+DEMO_PARALLEL_ENVS ?= 16
 
 .PHONY: all deps configure build test demo bench clean format
 
@@ -24,7 +27,8 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 demo: build
-	$(BUILD)/bin/skyroute train $(SCENARIO) --algo qlearning,sarsa,optimal --seeds $(DEMO_SEEDS) --inproc --out $(DEMO_OUT)
+	$(BUILD)/bin/skyroute launch $(SCENARIO) --algo qlearning,sarsa,optimal --seeds $(DEMO_SEEDS) \
+	  --parallel-envs $(DEMO_PARALLEL_ENVS) --out $(DEMO_OUT)
 
 bench: build
 	$(BUILD)/bin/bench_training --benchmark_repetitions=5 --benchmark_report_aggregates_only=true

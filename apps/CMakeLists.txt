@@ -2,12 +2,14 @@
 # and a thin main.
 add_library(skyroute_app
   experiment.cc
+  launch_command.cc
   lockstep_runner.cc
   report.cc
+  supervisor.cc
   train_command.cc
 )
 target_link_libraries(skyroute_app
-  PUBLIC skyroute_learner skyroute_channel skyroute_world skyroute_common
+  PUBLIC skyroute_learner skyroute_channel skyroute_world skyroute_transport skyroute_common
   PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
 
 add_executable(skyroute main.cc)
@@ -20,3 +22,5 @@ add_executable(skyroute-channel channel_main.cc)
 target_link_libraries(skyroute-channel PRIVATE skyroute_channel_node CLI11::CLI11)
 add_executable(skyroute-learner learner_main.cc)
 target_link_libraries(skyroute-learner PRIVATE skyroute_learner_node CLI11::CLI11)
+# `skyroute launch` starts these, so building skyroute builds them.
+add_dependencies(skyroute skyroute-world skyroute-channel skyroute-learner)

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   skyroute::TrainOptions train_options;
   CLI::App* train = skyroute::addTrainCommand(app, train_options);
+  skyroute::TrainOptions launch_options;
+  CLI::App* launch = skyroute::addLaunchCommand(app, launch_options);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -21,5 +23,6 @@ int main(int argc, char** argv) {
     return status == 0 ? 0 : skyroute::kExitBadInput;
   }
   if (train->parsed()) return skyroute::runTrain(train_options, std::cout, std::cerr);
+  if (launch->parsed()) return skyroute::runLaunch(launch_options, std::cout, std::cerr);
   return skyroute::kExitBadInput;
 }

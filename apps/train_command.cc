@@ -17,15 +17,25 @@
 namespace skyroute {
 namespace {
 
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    if (item.empty()) throw UsageError("empty name in list '" + text + "'");
-    items.push_back(item);
-  }
-  if (items.empty()) throw UsageError("no algorithm given");
-  return items;
+void addDistributedOptions(CLI::App& command, TrainOptions& options) {
+  command.add_flag("--quiet", options.quiet, "No progress line");
+  command
+      .add_option("--parallel-envs", options.parallel_envs,
+                  "Environments per learner (default: the scenario's parallel_envs)")
+      ->check(CLI::Range(1, 4096));
+  command
+      .add_option("--domain", options.domain,
+                  "DDS domain of a distributed run (default: one per run)")
+      ->check(CLI::Range(0, 232));
+  command.add_option("--run-id", options.run_id,
+                     "Run id of a distributed run (default: generated)");
+  command
+      .add_option("--timeout", options.timeout_s, "Seconds a distributed process waits for a peer")
+      ->check(CLI::Range(0.1, 86400.0))
+      ->capture_default_str();
+  command.add_option("--channel-exe", options.channel_exe,
+                     "Channel process to run instead of skyroute-channel (any program that "
+                     "speaks the topics)");
 }
 
 }  // namespace
@@ -43,19 +53,41 @@ CLI::App* addTrainCommand(CLI::App& app, TrainOptions& options) {
   train->add_option("--out", options.out,
                     "Directory for summary.json, curves.csv, paths.csv (created)");
   train->add_flag("--inproc", options.inproc,
-                  "Run every component in this process (currently the only mode)");
-  train->add_option("--jobs", options.jobs, "Worker threads (default: one per core)")
+                  "Run every component in this process instead of as DDS processes");
+  train
+      ->add_option("--jobs", options.jobs,
+                   "Worker threads of an in-process run (default: one per core)")
       ->check(CLI::Range(0, 1024));
-  train->add_flag("--quiet", options.quiet, "No progress line");
+  addDistributedOptions(*train, options);
   return train;
 }
 
+CLI::App* addLaunchCommand(CLI::App& app, TrainOptions& options) {
+  CLI::App* launch = app.add_subcommand(
+      "launch",
+      "Run the experiment as separate DDS processes (world, channel, learner) and "
+      "supervise them");
+  launch->add_option("scenario", options.scenario, "Scenario YAML file")->required();
+  launch
+      ->add_option("--algo", options.algorithms,
+                   "Comma-separated algorithms: qlearning, sarsa, expected_sarsa, optimal")
+      ->capture_default_str();
+  launch->add_option("--seeds", options.seeds,
+                     "Seeds, e.g. 1-30 or 1,2,5 (default: the scenario's `seeds`)");
+  launch->add_option("--out", options.out,
+                     "Directory for summary.json, curves.csv, paths.csv and logs/ (created)");
+  addDistributedOptions(*launch, options);
+  return launch;
+}
+
 int runTrain(const TrainOptions& options, std::ostream& out, std::ostream& err) {
+  if (!options.inproc) return runLaunch(options, out, err);
   try {
-    const Scenario scenario = loadScenario(options.scenario);
+    Scenario scenario = loadScenario(options.scenario);
+    if (options.parallel_envs > 0) scenario.parallel_envs = options.parallel_envs;
     const auto model = makeChannelModel(scenario.channel);
     ExperimentOptions experiment_options;
-    experiment_options.algorithms = splitList(options.algorithms);
+    experiment_options.algorithms = parseNameList(options.algorithms);
     experiment_options.seeds =
         options.seeds.empty() ? scenario.seeds : parseSeedList(options.seeds);
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());

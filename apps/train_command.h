@@ -16,15 +16,24 @@ struct TrainOptions {
   std::string algorithms = "qlearning,sarsa,optimal";
   std::string seeds;    // empty: the scenario's `seeds`
   std::string out;      // empty: print only
-  bool inproc = false;  // one process (the only mode until DDS)
-  int jobs = 0;         // 0: one per core
+  bool inproc = false;  // everything in this process instead of the DDS processes
+  int jobs = 0;         // 0: one per core (in-process runs)
   bool quiet = false;   // no progress line
+  // Distributed runs (launch, or train without --inproc):
+  int parallel_envs = 0;    // 0: the scenario's
+  int domain = -1;          // -1: chosen per run from the launcher's pid
+  std::string run_id;       // empty: chosen per run
+  double timeout_s = 30.0;  // longest wait for a peer
+  std::string channel_exe;  // empty: skyroute-channel beside this binary
 };
 
-// Registers the subcommand and its options on `app`.
+// Registers the subcommands and their options on `app`.
 CLI::App* addTrainCommand(CLI::App& app, TrainOptions& options);
+CLI::App* addLaunchCommand(CLI::App& app, TrainOptions& options);
 
-// Returns the process exit status: 0, 2 for bad input (nothing written), 1 otherwise.
+// Return the process exit status: 0, 2 for bad input (nothing written), 1 otherwise
+// (130 when interrupted).
 int runTrain(const TrainOptions& options, std::ostream& out, std::ostream& err);
+int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace skyroute

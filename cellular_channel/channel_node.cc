@@ -21,21 +21,27 @@ int runChannelNode(const ProcessOptions& options) {
   const RadioMap radio = buildRadioMap(scenario, *model);
 
   DdsNode node(kName, options.domain, qosFilePath(options.qos_file));
-  auto* radio_writer = node.makeWriter<msg::RadioMapPubSubType>(topic::kRadioMap, profile::kLatched);
-  auto* query_reader = node.makeReader<msg::LinkQueryPubSubType>(topic::kLinkQuery, profile::kLockstep);
-  auto* report_writer = node.makeWriter<msg::LinkReportPubSubType>(topic::kLinkReport, profile::kLockstep);
-  auto* control_reader = node.makeReader<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
-  auto* control_writer = node.makeWriter<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
+  auto* radio_writer =
+      node.makeWriter<msg::RadioMapPubSubType>(topic::kRadioMap, profile::kLatched);
+  auto* query_reader =
+      node.makeReader<msg::LinkQueryPubSubType>(topic::kLinkQuery, profile::kLockstep);
+  auto* report_writer =
+      node.makeWriter<msg::LinkReportPubSubType>(topic::kLinkReport, profile::kLockstep);
+  auto* control_reader =
+      node.makeReader<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
+  auto* control_writer =
+      node.makeWriter<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
 
   msg::RadioMap radio_message = toMsg(options.run_id, model->name(), radio);
   radio_writer->write(&radio_message);
-  logLine(kName, "model " + model->name() + ", radio map of " + std::to_string(radio.grid.cellCount()) +
-                     " cells published on domain " + std::to_string(options.domain));
+  logLine(kName, "model " + model->name() + ", radio map of " +
+                     std::to_string(radio.grid.cellCount()) + " cells published on domain " +
+                     std::to_string(options.domain));
 
   const auto& stop = stopRequested();
   if (!waitForReaders(report_writer, 1, options.timeout(), stop)) {
     logLine(kName, "no world subscribed to link reports within the timeout");
-    return stop ? 0 : 3;
+    return stop ? kExitInterrupted : 3;
   }
   sendControl(control_writer, options.run_id, kName, command::kReady);
 
@@ -54,7 +60,8 @@ int runChannelNode(const ProcessOptions& options) {
       break;
     }
     takeAll<msg::LinkQuery>(query_reader, [&](const msg::LinkQuery& m, const auto& info) {
-      if (m.run_id() != options.run_id) return bad.record(topic::kLinkQuery, "unknown run id", guidText(info));
+      if (m.run_id() != options.run_id)
+        return bad.record(topic::kLinkQuery, "unknown run id", guidText(info));
       try {
         msg::LinkReport reply = toMsg(options.run_id, answerLinkQuery(fromMsg(m), radio));
         report_writer->write(&reply);
@@ -70,7 +77,7 @@ int runChannelNode(const ProcessOptions& options) {
     });
   }
   logLine(kName, std::to_string(answered) + " link queries answered; " + bad.summary());
-  return status < 0 ? 0 : status;
+  return status < 0 ? kExitInterrupted : status;
 }
 
 }  // namespace skyroute

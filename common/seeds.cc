@@ -54,4 +54,17 @@ std::vector<std::uint64_t> parseSeedList(const std::string& text) {
   return seeds;
 }
 
+std::vector<std::string> parseNameList(const std::string& text) {
+  std::vector<std::string> names;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', begin), text.size());
+    const std::string item = text.substr(begin, comma - begin);
+    if (item.empty()) throw UsageError("empty name in list '" + text + "'");
+    names.push_back(item);
+    begin = comma + 1;
+  }
+  return names;
+}
+
 }  // namespace skyroute

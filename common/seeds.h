@@ -1,4 +1,4 @@
-// Seed lists as users type them: "7", "1-30", "1,2,5-8".
+// Lists as users type them: seeds ("7", "1-30", "1,2,5-8") and names ("qlearning,sarsa").
 #pragma once
 
 #include <cstdint>
@@ -12,5 +12,8 @@ namespace skyroute {
 std::vector<std::uint64_t> parseSeedList(const std::string& text);
 
 inline constexpr std::size_t kMaxSeeds = 100000;
+
+// Comma-separated names ("qlearning,sarsa"); throws UsageError on an empty item.
+std::vector<std::string> parseNameList(const std::string& text);
 
 }  // namespace skyroute

@@ -54,15 +54,21 @@ int runLearnerNode(const ProcessOptions& options) {
   const auto learners = learnerSlots(run.algorithms, run.seeds);
 
   DdsNode node(kName, options.domain, qosFilePath(options.qos_file));
-  auto* scenario_writer = node.makeWriter<msg::ScenarioTextPubSubType>(topic::kScenario, profile::kLatched);
-  auto* radio_reader = node.makeReader<msg::RadioMapPubSubType>(topic::kRadioMap, profile::kLatched);
-  auto* action_writer = node.makeWriter<msg::ActionBatchPubSubType>(topic::kAction, profile::kLockstep);
+  auto* scenario_writer =
+      node.makeWriter<msg::ScenarioTextPubSubType>(topic::kScenario, profile::kLatched);
+  auto* radio_reader =
+      node.makeReader<msg::RadioMapPubSubType>(topic::kRadioMap, profile::kLatched);
+  auto* action_writer =
+      node.makeWriter<msg::ActionBatchPubSubType>(topic::kAction, profile::kLockstep);
   auto* observation_reader =
       node.makeReader<msg::ObservationBatchPubSubType>(topic::kObservation, profile::kLockstep);
-  auto* stats_writer = node.makeWriter<msg::EpisodeStatsPubSubType>(topic::kEpisodeStats, profile::kRecords);
+  auto* stats_writer =
+      node.makeWriter<msg::EpisodeStatsPubSubType>(topic::kEpisodeStats, profile::kRecords);
   auto* policy_writer = node.makeWriter<msg::PolicyPubSubType>(topic::kPolicy, profile::kRecords);
-  auto* control_reader = node.makeReader<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
-  auto* control_writer = node.makeWriter<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
+  auto* control_reader =
+      node.makeReader<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
+  auto* control_writer =
+      node.makeWriter<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
 
   msg::ScenarioText scenario_message;
   scenario_message.run_id(options.run_id);
@@ -90,7 +96,8 @@ int runLearnerNode(const ProcessOptions& options) {
     waiter.attach(control_reader);
     while ((!radio || ready.size() < 2) && waiter.wait(options.timeout(), stop)) {
       takeAll<msg::RadioMap>(radio_reader, [&](const msg::RadioMap& m, const auto& info) {
-        if (m.run_id() != options.run_id) return bad.record(topic::kRadioMap, "unknown run id", guidText(info));
+        if (m.run_id() != options.run_id)
+          return bad.record(topic::kRadioMap, "unknown run id", guidText(info));
         try {
           radio = fromMsg(m, run.scenario.grid);
         } catch (const BadMessage& e) {
@@ -98,16 +105,19 @@ int runLearnerNode(const ProcessOptions& options) {
         }
       });
       takeAll<msg::Control>(control_reader, [&](const msg::Control& m, const auto&) {
-        if (m.run_id() == options.run_id && m.command() == command::kReady) ready.insert(m.sender());
+        if (m.run_id() == options.run_id && m.command() == command::kReady)
+          ready.insert(m.sender());
       });
     }
   }
-  if (stop) return 0;
+  if (stop) return kExitInterrupted;
   if (!radio) return fail("lost peer skyroute-channel: no radio map within the timeout");
-  if (!ready.count("skyroute-world")) return fail("lost peer skyroute-world: not ready within the timeout");
+  if (!ready.count("skyroute-world"))
+    return fail("lost peer skyroute-world: not ready within the timeout");
   if (!waitForReaders(action_writer, 1, options.timeout(), stop) ||
       !waitForWriters(observation_reader, 1, options.timeout(), stop)) {
-    return stop ? 0 : fail("lost peer skyroute-world: not matched within the timeout");
+    return stop ? kExitInterrupted
+                : fail("lost peer skyroute-world: not matched within the timeout");
   }
 
   const GridWorld world_model(run.scenario, *radio);
@@ -124,31 +134,34 @@ int runLearnerNode(const ProcessOptions& options) {
   auto last_stats = std::chrono::steady_clock::now();
   while (!batch.finished()) {
     if (!waiter.wait(options.timeout(), stop)) {
-      if (stop) return 0;
-      return fail("lost peer skyroute-world: no observation for " + std::to_string(options.timeout_s) + " s");
+      if (stop) return kExitInterrupted;
+      return fail("lost peer skyroute-world: no observation for " +
+                  std::to_string(options.timeout_s) + " s");
     }
     bool aborted = false;
     takeAll<msg::Control>(control_reader, [&](const msg::Control& m, const auto&) {
       if (m.run_id() == options.run_id && m.command() == command::kAbort) aborted = true;
     });
     if (aborted) return 1;
-    takeAll<msg::ObservationBatch>(observation_reader, [&](const msg::ObservationBatch& m, const auto& info) {
-      if (m.run_id() != options.run_id) return bad.record(topic::kObservation, "unknown run id", guidText(info));
-      if (m.tick() != actions.tick || batch.finished()) {
-        return bad.record(topic::kObservation, "step number out of order", guidText(info));
-      }
-      try {
-        const ObservationBatch observations = fromMsg(m);
-        if (observations.size() != batch.slots()) throw BadMessage("wrong batch size");
-        actions = batch.step(observations);
-      } catch (const std::exception& e) {
-        return bad.record(topic::kObservation, e.what(), guidText(info));
-      }
-      if (!batch.finished()) {
-        action_message = toMsg(options.run_id, actions);
-        action_writer->write(&action_message);
-      }
-    });
+    takeAll<msg::ObservationBatch>(
+        observation_reader, [&](const msg::ObservationBatch& m, const auto& info) {
+          if (m.run_id() != options.run_id)
+            return bad.record(topic::kObservation, "unknown run id", guidText(info));
+          if (m.tick() != actions.tick || batch.finished()) {
+            return bad.record(topic::kObservation, "step number out of order", guidText(info));
+          }
+          try {
+            const ObservationBatch observations = fromMsg(m);
+            if (observations.size() != batch.slots()) throw BadMessage("wrong batch size");
+            actions = batch.step(observations);
+          } catch (const std::exception& e) {
+            return bad.record(topic::kObservation, e.what(), guidText(info));
+          }
+          if (!batch.finished()) {
+            action_message = toMsg(options.run_id, actions);
+            action_writer->write(&action_message);
+          }
+        });
     const auto now = std::chrono::steady_clock::now();
     if (now - last_stats > std::chrono::milliseconds(200) || batch.finished()) {
       publishEpisodeStats(stats_writer, options.run_id, actions.tick, batch.takeFinished());
@@ -161,15 +174,16 @@ int runLearnerNode(const ProcessOptions& options) {
     msg::Policy m = toPolicyMsg(options.run_id, result, run.scenario.grid);
     policy_writer->write(&m);
   }
-  msg::Policy optimum = toPolicyMsg(options.run_id, planOptimal(run.scenario, world_model, 0), run.scenario.grid);
+  msg::Policy optimum =
+      toPolicyMsg(options.run_id, planOptimal(run.scenario, world_model, 0), run.scenario.grid);
   policy_writer->write(&optimum);
   const eprosima::fastrtps::Duration_t ack_timeout(static_cast<std::int32_t>(options.timeout_s), 0);
   stats_writer->wait_for_acknowledgments(ack_timeout);
   policy_writer->wait_for_acknowledgments(ack_timeout);
   sendControl(control_writer, options.run_id, kName, command::kShutdown);
   control_writer->wait_for_acknowledgments(ack_timeout);
-  logLine(kName, std::to_string(batch.episodesDone()) + " episodes in " + std::to_string(actions.tick) +
-                     " ticks; " + bad.summary());
+  logLine(kName, std::to_string(batch.episodesDone()) + " episodes in " +
+                     std::to_string(actions.tick) + " ticks; " + bad.summary());
   return 0;
 }
 

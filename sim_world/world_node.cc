@@ -19,17 +19,24 @@ constexpr const char* kName = "skyroute-world";
 
 int runWorldNode(const ProcessOptions& options) {
   const RunSpec run = resolveRun(options);
-  const auto slot_seeds = slotSeeds(learnerSlots(run.algorithms, run.seeds), run.scenario.parallel_envs);
+  const auto slot_seeds =
+      slotSeeds(learnerSlots(run.algorithms, run.seeds), run.scenario.parallel_envs);
 
   DdsNode node(kName, options.domain, qosFilePath(options.qos_file));
-  auto* radio_reader = node.makeReader<msg::RadioMapPubSubType>(topic::kRadioMap, profile::kLatched);
-  auto* action_reader = node.makeReader<msg::ActionBatchPubSubType>(topic::kAction, profile::kLockstep);
-  auto* query_writer = node.makeWriter<msg::LinkQueryPubSubType>(topic::kLinkQuery, profile::kLockstep);
-  auto* report_reader = node.makeReader<msg::LinkReportPubSubType>(topic::kLinkReport, profile::kLockstep);
+  auto* radio_reader =
+      node.makeReader<msg::RadioMapPubSubType>(topic::kRadioMap, profile::kLatched);
+  auto* action_reader =
+      node.makeReader<msg::ActionBatchPubSubType>(topic::kAction, profile::kLockstep);
+  auto* query_writer =
+      node.makeWriter<msg::LinkQueryPubSubType>(topic::kLinkQuery, profile::kLockstep);
+  auto* report_reader =
+      node.makeReader<msg::LinkReportPubSubType>(topic::kLinkReport, profile::kLockstep);
   auto* observation_writer =
       node.makeWriter<msg::ObservationBatchPubSubType>(topic::kObservation, profile::kLockstep);
-  auto* control_reader = node.makeReader<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
-  auto* control_writer = node.makeWriter<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
+  auto* control_reader =
+      node.makeReader<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
+  auto* control_writer =
+      node.makeWriter<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
 
   const auto& stop = stopRequested();
   BadMessages bad(kName);
@@ -39,7 +46,8 @@ int runWorldNode(const ProcessOptions& options) {
     waiter.attach(radio_reader);
     while (!radio && waiter.wait(options.timeout(), stop)) {
       takeAll<msg::RadioMap>(radio_reader, [&](const msg::RadioMap& m, const auto& info) {
-        if (m.run_id() != options.run_id) return bad.record(topic::kRadioMap, "unknown run id", guidText(info));
+        if (m.run_id() != options.run_id)
+          return bad.record(topic::kRadioMap, "unknown run id", guidText(info));
         try {
           radio = fromMsg(m, run.scenario.grid);
           logLine(kName, "radio map from channel model " + m.model());
@@ -50,8 +58,9 @@ int runWorldNode(const ProcessOptions& options) {
     }
   }
   if (!radio) {
-    if (stop) return 0;
-    logLine(kName, "lost peer skyroute-channel: no radio map within " + std::to_string(options.timeout_s) + " s");
+    if (stop) return kExitInterrupted;
+    logLine(kName, "lost peer skyroute-channel: no radio map within " +
+                       std::to_string(options.timeout_s) + " s");
     return 3;
   }
   const GridWorld prototype(run.scenario, *radio);
@@ -59,7 +68,7 @@ int runWorldNode(const ProcessOptions& options) {
 
   if (!waitForReaders(query_writer, 1, options.timeout(), stop) ||
       !waitForReaders(observation_writer, 1, options.timeout(), stop)) {
-    if (stop) return 0;
+    if (stop) return kExitInterrupted;
     logLine(kName, "lost peer: the channel or the learner did not subscribe within the timeout");
     return 3;
   }
@@ -79,13 +88,15 @@ int runWorldNode(const ProcessOptions& options) {
     if (!waiter.wait(options.timeout(), stop)) {
       if (stop) break;
       logLine(kName, std::string("lost peer ") +
-                         (query_pending ? "skyroute-channel: no link report" : "skyroute-learner: no action") +
+                         (query_pending ? "skyroute-channel: no link report"
+                                        : "skyroute-learner: no action") +
                          " for " + std::to_string(options.timeout_s) + " s");
       status = 3;
       break;
     }
     takeAll<msg::ActionBatch>(action_reader, [&](const msg::ActionBatch& m, const auto& info) {
-      if (m.run_id() != options.run_id) return bad.record(topic::kAction, "unknown run id", guidText(info));
+      if (m.run_id() != options.run_id)
+        return bad.record(topic::kAction, "unknown run id", guidText(info));
       if (query_pending || m.tick() != next_action_tick) {
         return bad.record(topic::kAction, "step number out of order", guidText(info));
       }
@@ -99,7 +110,8 @@ int runWorldNode(const ProcessOptions& options) {
       }
     });
     takeAll<msg::LinkReport>(report_reader, [&](const msg::LinkReport& m, const auto& info) {
-      if (m.run_id() != options.run_id) return bad.record(topic::kLinkReport, "unknown run id", guidText(info));
+      if (m.run_id() != options.run_id)
+        return bad.record(topic::kLinkReport, "unknown run id", guidText(info));
       if (!query_pending || m.tick() != pending_tick) {
         return bad.record(topic::kLinkReport, "step number out of order", guidText(info));
       }
@@ -123,7 +135,7 @@ int runWorldNode(const ProcessOptions& options) {
   }
   logLine(kName, std::to_string(next_action_tick) + " ticks, " + std::to_string(steps) +
                      " slot steps; " + bad.summary());
-  return status < 0 ? 0 : status;
+  return status < 0 ? kExitInterrupted : status;
 }
 
 }  // namespace skyroute

@@ -18,26 +18,27 @@ void addProcessOptions(CLI::App& app, ProcessOptions& options, bool with_learner
   app.add_option("--domain", options.domain, "DDS domain of the run")
       ->check(CLI::Range(0, 232))
       ->capture_default_str();
-  app.add_option("--qos", options.qos_file, "Fast DDS XML profile file (default: skyroute_qos.xml)");
+  app.add_option("--qos", options.qos_file,
+                 "Fast DDS XML profile file (default: skyroute_qos.xml)");
   app.add_option("--timeout", options.timeout_s, "Seconds to wait for a peer before giving up")
       ->check(CLI::Range(0.1, 86400.0))
       ->capture_default_str();
   if (with_learners) {
-    app.add_option("--algo", options.algorithms, "Comma-separated algorithms")->capture_default_str();
+    app.add_option("--algo", options.algorithms, "Comma-separated algorithms")
+        ->capture_default_str();
     app.add_option("--seeds", options.seeds, "Seeds, e.g. 1-30 (default: the scenario's)");
+    app.add_option("--parallel-envs", options.parallel_envs,
+                   "Environments per learner (default: the scenario's parallel_envs)")
+        ->check(CLI::Range(1, 4096));
   }
 }
 
 RunSpec resolveRun(const ProcessOptions& options) {
   RunSpec spec;
   spec.scenario = loadScenario(options.scenario_file);
-  std::stringstream in(options.algorithms);
-  for (std::string item; std::getline(in, item, ',');) {
-    if (item.empty()) throw UsageError("empty name in --algo '" + options.algorithms + "'");
-    spec.algorithms.push_back(item);
-  }
-  if (spec.algorithms.empty()) throw UsageError("no algorithm given");
+  spec.algorithms = parseNameList(options.algorithms);
   spec.seeds = options.seeds.empty() ? spec.scenario.seeds : parseSeedList(options.seeds);
+  if (options.parallel_envs > 0) spec.scenario.parallel_envs = options.parallel_envs;
   return spec;
 }
 

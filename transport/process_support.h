@@ -10,6 +10,11 @@
 
 namespace skyroute {
 
+// Exit status of a process stopped by SIGINT / SIGTERM before its run ended (after
+// cleaning up), and of one that lost a peer.
+inline constexpr int kExitInterrupted = 130;
+inline constexpr int kExitLostPeer = 3;
+
 // Set by SIGINT or SIGTERM once installStopSignals() ran.
 std::atomic<bool>& stopRequested();
 void installStopSignals();

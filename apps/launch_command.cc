@@ -1,0 +1,249 @@
+// `skyroute launch` (and `skyroute train` without --inproc): starts skyroute-channel,
+// skyroute-world and skyroute-learner for one run on a DDS domain of its own, supervises
+// them, collects the learners' policies from the policy topic and writes the same
+// results as an in-process run.
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "apps/experiment.h"
+#include "apps/progress_line.h"
+#include "apps/report.h"
+#include "apps/supervisor.h"
+#include "apps/train_command.h"
+#include "cellular_channel/channel_model.h"
+#include "common/error.h"
+#include "common/seeds.h"
+#include "idl/skyroute_runPubSubTypes.h"
+#include "idl/skyroute_stepPubSubTypes.h"
+#include "learner/learner_batch.h"
+#include "transport/control.h"
+#include "transport/dds_node.h"
+#include "transport/messages.h"
+#include "transport/process_support.h"
+
+namespace skyroute {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr auto kPoll = std::chrono::milliseconds(20);
+constexpr auto kStopGrace = std::chrono::milliseconds(2000);
+
+struct Launch {
+  Scenario scenario;
+  std::vector<std::string> algorithms;
+  std::vector<std::uint64_t> seeds;
+  std::string run_id;
+  int domain = 0;
+  fs::path log_dir;
+};
+
+// Everything is checked before any process starts, so bad input exits 2 cleanly.
+Launch prepare(const TrainOptions& options) {
+  Launch launch;
+  launch.scenario = loadScenario(options.scenario);
+  makeChannelModel(launch.scenario.channel);  // checks the model's parameters
+  if (options.parallel_envs > 0) launch.scenario.parallel_envs = options.parallel_envs;
+  launch.algorithms = parseNameList(options.algorithms);
+  const auto known = algorithmNames();
+  for (const auto& name : launch.algorithms) {
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      throw UsageError("unknown algorithm '" + name + "'");
+    }
+  }
+  launch.seeds = options.seeds.empty() ? launch.scenario.seeds : parseSeedList(options.seeds);
+  const long pid = static_cast<long>(getpid());
+  launch.run_id = options.run_id.empty()
+                      ? "run-" + std::to_string(pid) + "-" + std::to_string(std::time(nullptr))
+                      : options.run_id;
+  // A domain per run keeps concurrent runs apart; the run id filters any collision.
+  launch.domain = options.domain >= 0 ? options.domain : 10 + static_cast<int>(pid % 200);
+  launch.log_dir = options.out.empty() ? fs::temp_directory_path() / ("skyroute-" + launch.run_id)
+                                       : fs::path(options.out) / "logs";
+  return launch;
+}
+
+std::vector<std::string> processArguments(const std::string& exe, const TrainOptions& options,
+                                          const Launch& launch, bool with_learners) {
+  std::vector<std::string> args = {exe,         options.scenario,
+                                   "--run-id",  launch.run_id,
+                                   "--domain",  std::to_string(launch.domain),
+                                   "--timeout", std::to_string(options.timeout_s)};
+  if (with_learners) {
+    std::string seeds;
+    for (std::uint64_t s : launch.seeds) seeds += (seeds.empty() ? "" : ",") + std::to_string(s);
+    args.insert(args.end(), {"--algo", options.algorithms, "--seeds", seeds, "--parallel-envs",
+                             std::to_string(launch.scenario.parallel_envs)});
+  }
+  return args;
+}
+
+class RunFailed : public std::runtime_error {
+ public:
+  RunFailed(const std::string& what, int status) : std::runtime_error(what), status_(status) {}
+  int status() const { return status_; }
+
+ private:
+  int status_;
+};
+
+}  // namespace
+
+int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err) {
+  Launch launch;
+  try {
+    launch = prepare(options);
+  } catch (const ConfigError& e) {
+    err << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const UsageError& e) {
+    err << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  installStopSignals();
+  std::vector<std::unique_ptr<ChildProcess>> children;
+  const auto stopAll = [&] {
+    for (auto& child : children) child->stop(kStopGrace);
+  };
+  try {
+    fs::create_directories(launch.log_dir);
+    const auto started = Clock::now();
+    DdsNode node("skyroute-launch", launch.domain, qosFilePath());
+    auto* policy_reader = node.makeReader<msg::PolicyPubSubType>(topic::kPolicy, profile::kRecords);
+    auto* stats_reader =
+        node.makeReader<msg::EpisodeStatsPubSubType>(topic::kEpisodeStats, profile::kRecords);
+    auto* control_reader =
+        node.makeReader<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
+    auto* radio_reader =
+        node.makeReader<msg::RadioMapPubSubType>(topic::kRadioMap, profile::kLatched);
+
+    const std::string bin = executableDirectory();
+    const std::string channel_exe =
+        options.channel_exe.empty() ? bin + "/skyroute-channel" : options.channel_exe;
+    const auto start = [&](const std::string& name, const std::string& exe, bool learners) {
+      children.push_back(
+          std::make_unique<ChildProcess>(name, processArguments(exe, options, launch, learners),
+                                         (launch.log_dir / (name + ".log")).string()));
+    };
+    start("skyroute-channel", channel_exe, false);
+    start("skyroute-world", bin + "/skyroute-world", true);
+    start("skyroute-learner", bin + "/skyroute-learner", true);
+
+    const auto learners = learnerSlots(launch.algorithms, launch.seeds);
+    const long long total_episodes =
+        static_cast<long long>(learners.size()) * launch.scenario.learning.episodes;
+    std::atomic<long long> episodes_done{0};
+    std::optional<ProgressLine> progress;
+    if (!options.quiet && isatty(STDERR_FILENO) && total_episodes > 0) {
+      progress.emplace(err, "distributed training", total_episodes, episodes_done);
+    }
+
+    std::map<std::pair<std::string, std::uint64_t>, RunResult> policies;
+    std::optional<RunResult> optimum;
+    std::string channel_model = "?";
+    bool shutdown_seen = false;
+    const auto complete = [&] { return optimum && policies.size() == learners.size(); };
+    while (true) {
+      if (stopRequested()) throw RunFailed("interrupted; stopped every process", kExitInterrupted);
+      takeAll<msg::Policy>(policy_reader, [&](const msg::Policy& m, const auto&) {
+        if (m.run_id() != launch.run_id) return;
+        RunResult run = fromPolicyMsg(m);
+        if (run.algorithm == kOptimalName) {
+          optimum = std::move(run);
+        } else {
+          policies[{run.algorithm, run.seed}] = std::move(run);
+        }
+      });
+      takeAll<msg::EpisodeStats>(stats_reader, [&](const msg::EpisodeStats& m, const auto&) {
+        if (m.run_id() == launch.run_id)
+          episodes_done += static_cast<long long>(m.episode().size());
+      });
+      takeAll<msg::RadioMap>(radio_reader, [&](const msg::RadioMap& m, const auto&) {
+        if (m.run_id() == launch.run_id) channel_model = m.model();
+      });
+      takeAll<msg::Control>(control_reader, [&](const msg::Control& m, const auto&) {
+        if (m.run_id() == launch.run_id && m.command() == command::kShutdown) shutdown_seen = true;
+      });
+      bool all_done = true;
+      for (auto& child : children) {
+        const auto status = child->poll();
+        if (!status) {
+          all_done = false;
+          continue;
+        }
+        if (!exitedCleanly(*status)) {
+          throw RunFailed(child->name() + " " + describeWaitStatus(*status) +
+                              "; stopped the other processes. Last lines of " + child->logPath() +
+                              ":\n" + tailOfFile(child->logPath(), 12),
+                          1);
+        }
+      }
+      if (all_done) {
+        if (!shutdown_seen || !complete()) {
+          // The records may still be in flight: give them a moment, then give up.
+          const auto deadline = Clock::now() + std::chrono::seconds(5);
+          while (!complete() && Clock::now() < deadline) {
+            std::this_thread::sleep_for(kPoll);
+            takeAll<msg::Policy>(policy_reader, [&](const msg::Policy& m, const auto&) {
+              if (m.run_id() != launch.run_id) return;
+              RunResult run = fromPolicyMsg(m);
+              if (run.algorithm == kOptimalName)
+                optimum = std::move(run);
+              else
+                policies[{run.algorithm, run.seed}] = std::move(run);
+            });
+          }
+          if (!complete()) throw RunFailed("the processes ended without every policy arriving", 1);
+        }
+        break;
+      }
+      std::this_thread::sleep_for(kPoll);
+    }
+    progress.reset();
+
+    Experiment experiment;
+    experiment.channel_model = channel_model;
+    experiment.optimum = *optimum;
+    for (const auto& algorithm : launch.algorithms) {
+      for (std::uint64_t seed : launch.seeds) {
+        if (algorithm == kOptimalName) {
+          experiment.runs.push_back(*optimum);
+          experiment.runs.back().seed = seed;
+        } else {
+          experiment.runs.push_back(policies.at({algorithm, seed}));
+        }
+      }
+    }
+    for (const RunResult& run : experiment.runs)
+      for (const EpisodeRecord& e : run.curve) experiment.learner_steps += e.steps;
+    experiment.episodes = total_episodes;
+    experiment.seconds = std::chrono::duration<double>(Clock::now() - started).count();
+    const auto rows = summarise(experiment, launch.algorithms);
+    printTable(out, launch.scenario, experiment, rows);
+    out << "distributed run " << launch.run_id << " on DDS domain " << launch.domain
+        << "; process logs in " << launch.log_dir.string() << "\n";
+    if (!options.out.empty()) {
+      writeOutputs(options.out, launch.scenario, experiment, rows);
+      out << "wrote " << options.out << "/summary.json, curves.csv, paths.csv\n";
+    }
+    return 0;
+  } catch (const RunFailed& e) {
+    stopAll();
+    err << "\nerror: " << e.what() << "\n";
+    return e.status();
+  } catch (const std::exception& e) {
+    stopAll();
+    err << "\nerror: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace skyroute
