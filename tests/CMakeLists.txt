@@ -35,3 +35,10 @@ skyroute_test(apps_test
   SOURCES apps/train_command_test.cc apps/lockstep_runner_test.cc
   LIBS skyroute_app nlohmann_json::nlohmann_json)
 add_dependencies(apps_test skyroute)
+
+skyroute_test(launch_test
+  SOURCES apps/launch_test.cc
+  LIBS Threads::Threads)
+add_dependencies(launch_test skyroute)
+# Real processes and real DDS traffic: run these one at a time.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "")

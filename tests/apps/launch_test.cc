@@ -1,0 +1,190 @@
+// The distributed run as users start it: `skyroute launch` with real processes. Same
+// bits as the in-process run, a killed process named within 5 s with nothing left
+// behind, two runs at once apart, bad input refused before anything starts.
+#include <signal.h>
+
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <thread>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "tests/apps/process_test_util.h"
+
+namespace skyroute {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing::readFile;
+using testing::runCommand;
+using testing::skyroute;
+
+const std::string kSmall = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml";
+
+// A pkill / pgrep pattern that does not match the shell running it: "[k]illtest".
+std::string pattern(const std::string& text) {
+  return "[" + text.substr(0, 1) + "]" + text.substr(1);
+}
+
+class Launch : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("skyroute_launch_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // The small test map with `episodes` episodes per learner.
+  std::string small(int episodes) {
+    const std::string path = (dir_ / "small.yaml").string();
+    std::string text = readFile(kSmall);
+    text.replace(text.find("episodes: 200"), 13, "episodes: " + std::to_string(episodes));
+    std::ofstream(path) << text;
+    return path;
+  }
+
+  void expectSameFiles(const fs::path& a, const fs::path& b) {
+    for (const char* file : {"curves.csv", "paths.csv", "summary.json"}) {
+      const std::string left = readFile(a / file);
+      EXPECT_FALSE(left.empty()) << file;
+      EXPECT_TRUE(left == readFile(b / file)) << file << " differs between " << a << " and " << b;
+    }
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Launch, DistributedRunGivesTheSameBitsAsTheInProcessRun) {
+  const std::string scenario = small(200);
+  for (const char* envs : {"1", "4"}) {
+    const fs::path dist = dir_ / (std::string("dist") + envs);
+    const fs::path inproc = dir_ / (std::string("inproc") + envs);
+    const std::string common =
+        scenario + " --algo qlearning,sarsa,optimal --seeds 1-3 --parallel-envs " + envs;
+    const auto d = runCommand(skyroute("launch " + common + " --out " + dist.string()));
+    ASSERT_EQ(d.status, 0) << d.output;
+    EXPECT_THAT(d.output, HasSubstr("distributed run"));
+    const auto i = runCommand(skyroute("train " + common + " --inproc --out " + inproc.string()));
+    ASSERT_EQ(i.status, 0) << i.output;
+    expectSameFiles(dist, inproc);
+    EXPECT_TRUE(fs::exists(dist / "logs" / "skyroute-world.log"));
+  }
+}
+
+TEST_F(Launch, TrainWithoutInprocIsTheDistributedRun) {
+  const std::string scenario = small(50);
+  const auto o = runCommand(
+      skyroute("train " + scenario + " --algo qlearning --seeds 1 --out " + (dir_ / "o").string()));
+  ASSERT_EQ(o.status, 0) << o.output;
+  EXPECT_THAT(o.output, HasSubstr("distributed run"));
+}
+
+TEST_F(Launch, KillingTheChannelStopsTheRunWithin5sNamingIt) {
+  const std::string scenario = small(20000);  // long enough to be killed mid-run
+  const std::string run_id = "killtest" + std::to_string(::getpid());
+  auto launched = std::async(std::launch::async, [&] {
+    return runCommand(skyroute("launch " + scenario + " --algo qlearning --seeds 1-4 --run-id " +
+                               run_id + " --out " + (dir_ / "o").string()));
+  });
+  // Wait until the world is stepping, then kill the channel.
+  const fs::path world_log = dir_ / "o" / "logs" / "skyroute-world.log";
+  for (int i = 0; i < 300 && readFile(world_log).find("environments ready") == std::string::npos;
+       ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_THAT(readFile(world_log), HasSubstr("environments ready"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto killed_at = std::chrono::steady_clock::now();
+  ASSERT_EQ(
+      runCommand("pkill -KILL -f -- '" + pattern("skyroute-channel .*" + run_id) + "'").status, 0);
+  const auto result = launched.get();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
+  EXPECT_NE(result.status, 0);
+  EXPECT_LT(seconds, 5.0);
+  EXPECT_THAT(result.output, HasSubstr("skyroute-channel was killed by signal 9"));
+  EXPECT_THAT(result.output, HasSubstr("Last lines of"));
+  EXPECT_EQ(testing::processesMentioning(run_id), 0) << "processes left behind";
+}
+
+TEST_F(Launch, KillingTheLauncherLeavesNoOrphans) {
+  const std::string scenario = small(20000);
+  const std::string run_id = "orphantest" + std::to_string(::getpid());
+  auto launched = std::async(std::launch::async, [&] {
+    return runCommand("exec " +
+                      skyroute("launch " + scenario + " --algo qlearning --seeds 1-4 --run-id " +
+                               run_id + " --out " + (dir_ / "o").string()));
+  });
+  const fs::path world_log = dir_ / "o" / "logs" / "skyroute-world.log";
+  for (int i = 0; i < 300 && readFile(world_log).find("environments ready") == std::string::npos;
+       ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_EQ(runCommand("pkill -KILL -f -- '" + pattern("skyroute launch .*" + run_id) + "'").status,
+            0);
+  launched.get();
+  int left = -1;
+  for (int i = 0; i < 50 && left != 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    left = testing::processesMentioning(run_id);
+  }
+  EXPECT_EQ(left, 0) << "processes left behind after the launcher was killed";
+}
+
+TEST_F(Launch, TwoConcurrentRunsDoNotInterfere) {
+  const std::string scenario = small(200);
+  auto first = std::async(std::launch::async, [&] {
+    return runCommand(skyroute("launch " + scenario + " --algo qlearning --seeds 1-2 --out " +
+                               (dir_ / "a").string()));
+  });
+  auto second = std::async(std::launch::async, [&] {
+    return runCommand(skyroute("launch " + scenario + " --algo sarsa --seeds 3-4 --out " +
+                               (dir_ / "b").string()));
+  });
+  const auto a = first.get();
+  const auto b = second.get();
+  ASSERT_EQ(a.status, 0) << a.output;
+  ASSERT_EQ(b.status, 0) << b.output;
+  ASSERT_EQ(
+      runCommand(skyroute("train " + scenario + " --algo qlearning --seeds 1-2 --inproc --out " +
+                          (dir_ / "ia").string()))
+          .status,
+      0);
+  ASSERT_EQ(runCommand(skyroute("train " + scenario + " --algo sarsa --seeds 3-4 --inproc --out " +
+                                (dir_ / "ib").string()))
+                .status,
+            0);
+  expectSameFiles(dir_ / "a", dir_ / "ia");
+  expectSameFiles(dir_ / "b", dir_ / "ib");
+}
+
+TEST_F(Launch, BadScenarioExitsTwoBeforeStartingAnything) {
+  const std::string bad = (dir_ / "bad.yaml").string();
+  std::ofstream(bad) << readFile(kSmall) << "unexpected: 1\n";
+  const auto o = runCommand(skyroute("launch " + bad + " --out " + (dir_ / "o").string()));
+  EXPECT_EQ(o.status, 2);
+  EXPECT_THAT(o.output, HasSubstr("unexpected: unknown key"));
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
+}
+
+TEST_F(Launch, EveryProcessHasHelpAndRefusesABadScenario) {
+  const std::string bad = (dir_ / "bad.yaml").string();
+  std::ofstream(bad) << "name: x\n";
+  for (const char* process : {"skyroute-world", "skyroute-channel", "skyroute-learner"}) {
+    const std::string exe = std::string(SKYROUTE_BIN_DIR) + "/" + process;
+    EXPECT_EQ(runCommand(exe + " --help").status, 0) << process;
+    const auto o = runCommand(exe + " " + bad + " --timeout 1");
+    EXPECT_EQ(o.status, 2) << process << ": " << o.output;
+    EXPECT_THAT(o.output, HasSubstr("bad.yaml:1:1: area: missing required key")) << process;
+    EXPECT_EQ(runCommand(exe + " /nonexistent.yaml").status, 2) << process;
+  }
+}
+
+}  // namespace
+}  // namespace skyroute

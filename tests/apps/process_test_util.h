@@ -1,0 +1,56 @@
+// Running the real binaries from a test: exit status, output, timing, and checking
+// that no process of a run is left behind.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace skyroute::testing {
+
+struct Outcome {
+  int status = -1;     // exit status, -1 when killed by a signal
+  std::string output;  // stdout and stderr
+  double seconds = 0.0;
+};
+
+inline Outcome runCommand(const std::string& command) {
+  const auto started = std::chrono::steady_clock::now();
+  Outcome outcome;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  char buffer[4096];
+  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;)
+    outcome.output.append(buffer, n);
+  const int status = pclose(pipe);
+  outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  outcome.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return outcome;
+}
+
+inline std::string skyroute(const std::string& arguments) {
+  return std::string(SKYROUTE_BIN_DIR) + "/skyroute " + arguments;
+}
+
+inline std::string readFile(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Processes whose command line mentions `marker` (a run id), other than this test.
+inline int processesMentioning(const std::string& marker) {
+  // "[m]arker" matches the marker but not this pgrep's own shell.
+  const std::string pattern = "[" + marker.substr(0, 1) + "]" + marker.substr(1);
+  const Outcome o = runCommand("pgrep -f -- '" + pattern + "' | wc -l");
+  return std::stoi(o.output);
+}
+
+}  // namespace skyroute::testing
