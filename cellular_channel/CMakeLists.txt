@@ -1,6 +1,7 @@
 add_library(skyroute_channel
   channel_factory.cc
   empirical_model.cc
+  ideal_disc_model.cc
   link_responder.cc
   radio_map_builder.cc
 )

@@ -4,6 +4,7 @@
 
 #include "cellular_channel/channel_model.h"
 #include "cellular_channel/empirical_model.h"
+#include "cellular_channel/ideal_disc_model.h"
 #include "common/yaml_node.h"
 
 namespace skyroute {
@@ -16,6 +17,10 @@ const std::map<std::string, Maker>& registry() {
       {"empirical",
        [](const ChannelSpec& spec) {
          return std::make_unique<EmpiricalModel>(EmpiricalModel::readParameters(spec));
+       }},
+      {"ideal_disc",
+       [](const ChannelSpec& spec) {
+         return std::make_unique<IdealDiscModel>(IdealDiscModel::readParameters(spec));
        }},
   };
   return makers;

@@ -164,6 +164,32 @@ TEST_F(Launch, TwoConcurrentRunsDoNotInterfere) {
   expectSameFiles(dir_ / "b", dir_ / "ib");
 }
 
+// Above 85 m the empirical model has no reliable zone at all, so every path has coverage 0
+// and the optimum is a shortest route (14 moves, around the no-fly column: 13 at -1,
+// then +10 = -3). The
+// idealised disc model covers 500 m around each site at any height, so the same run
+// against it finds covered routes with a higher return.
+TEST_F(Launch, SwappingTheChannelModelChangesTheResultsAccordingly) {
+  std::string text = readFile(small(200));
+  text.replace(text.find("altitude_m: 80"), 14, "altitude_m: 100");
+  const std::string empirical = (dir_ / "empirical.yaml").string();
+  const std::string disc = (dir_ / "disc.yaml").string();
+  std::ofstream(empirical) << text;
+  std::ofstream(disc) << text << "channel: {model: ideal_disc, parameters: {radius_m: 500}}\n";
+  const auto e = runCommand(skyroute("launch " + empirical + " --algo qlearning,optimal --seeds 1-2 --out " + (dir_ / "e").string()));
+  const auto d = runCommand(skyroute("launch " + disc + " --algo qlearning,optimal --seeds 1-2 --out " + (dir_ / "d").string()));
+  ASSERT_EQ(e.status, 0) << e.output;
+  ASSERT_EQ(d.status, 0) << d.output;
+  EXPECT_THAT(e.output, HasSubstr("channel empirical"));
+  EXPECT_THAT(d.output, HasSubstr("channel ideal_disc"));
+  const std::string e_summary = readFile(dir_ / "e" / "summary.json");
+  const std::string d_summary = readFile(dir_ / "d" / "summary.json");
+  EXPECT_THAT(e_summary, HasSubstr("\"optimal_return\": -3.0"));
+  EXPECT_THAT(e_summary, HasSubstr("\"coverage_reliability\": 0.0,"));
+  EXPECT_THAT(d_summary, ::testing::Not(HasSubstr("\"optimal_return\": -3.0")));
+  EXPECT_THAT(d_summary, ::testing::Not(HasSubstr("\"coverage_reliability\": 0.0,")));
+}
+
 TEST_F(Launch, BadScenarioExitsTwoBeforeStartingAnything) {
   const std::string bad = (dir_ / "bad.yaml").string();
   std::ofstream(bad) << readFile(kSmall) << "unexpected: 1\n";

@@ -106,7 +106,7 @@ TEST(ChannelFactory, UnknownModelIsLocated) {
   } catch (const ConfigError& e) {
     EXPECT_STREQ(
         e.what(),
-        "tiny.yaml:11:10: channel.model: unknown channel model 'magic' (known: empirical)");
+        "tiny.yaml:11:10: channel.model: unknown channel model 'magic' (known: empirical, ideal_disc)");
   }
 }
 

@@ -1,0 +1,44 @@
+#include "cellular_channel/ideal_disc_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/yaml_node.h"
+
+namespace skyroute {
+
+IdealDiscParameters IdealDiscModel::readParameters(const ChannelSpec& spec) {
+  IdealDiscParameters p;
+  if (!spec.parameters) return p;
+  const ConfigNode& node = *spec.parameters;
+  node.allowOnlyKeys({"radius_m", "subcarriers", "rsrq_db"});
+  p.radius_m = node.number("radius_m", p.radius_m, 0.0, 1e6);
+  p.subcarriers = node.number("subcarriers", p.subcarriers, 1.0, 1e5);
+  p.rsrq_db = node.number("rsrq_db", p.rsrq_db, -40.0, 0.0);
+  return p;
+}
+
+LinkMeasurement IdealDiscModel::link(const std::vector<Site>& sites, int site, Point uav,
+                                     double altitude_m) const {
+  const Site& s = sites[static_cast<std::size_t>(site)];
+  const double d2 = distance(uav, s.position);
+  const double dz = altitude_m - s.antenna_height_m;
+  const double d3 = std::max(1.0, std::hypot(d2, dz));
+  const double fspl = 20.0 * std::log10(d3) + 20.0 * std::log10(s.frequency_mhz) - 27.55;
+  LinkMeasurement m;
+  m.site = site;
+  m.distance_m = d2;
+  m.rsrp_dbm = s.tx_power_dbm - 10.0 * std::log10(p_.subcarriers) - fspl;
+  m.rsrq_db = p_.rsrq_db;
+  return m;
+}
+
+std::vector<Disc> IdealDiscModel::reliableZone(const std::vector<Site>& sites, double,
+                                               const ReliableZoneSpec&) const {
+  std::vector<Disc> zone;
+  if (p_.radius_m <= 0.0) return zone;
+  for (const Site& site : sites) zone.push_back({site.position, p_.radius_m});
+  return zone;
+}
+
+}  // namespace skyroute
