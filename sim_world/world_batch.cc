@@ -18,10 +18,11 @@ LinkQuery WorldBatch::begin(const ActionBatch& batch) {
     const std::int32_t a = batch.actions[i];
     const GridWorld& w = worlds_[i];
     if (a == kActionIdle || a == kActionReset) continue;
-    if (a < 0 || a >= w.actionCount() || w.done()) {
+    const bool outside = a < 0 || a >= w.actionCount();
+    if (outside || w.done()) {
       throw std::invalid_argument(
           "slot " + std::to_string(i) + ": action " + std::to_string(a) +
-          (w.done() ? " after the episode ended" : " is outside the action set"));
+          (outside ? " is outside the action set" : " before a reset (the episode is over)"));
     }
   }
   LinkQuery query;

@@ -40,5 +40,8 @@ skyroute_test(launch_test
   SOURCES apps/launch_test.cc
   LIBS Threads::Threads)
 add_dependencies(launch_test skyroute)
-# Real processes and real DDS traffic: run these one at a time.
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "")
+
+skyroute_test(bad_messages_test
+  SOURCES apps/bad_messages_test.cc
+  LIBS skyroute_app skyroute_transport)
+add_dependencies(bad_messages_test skyroute-world skyroute-channel)
