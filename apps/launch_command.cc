@@ -5,12 +5,14 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <thread>
 
 #include "apps/experiment.h"
@@ -44,6 +46,7 @@ struct Launch {
   std::string run_id;
   int domain = 0;
   fs::path log_dir;
+  std::map<std::string, std::vector<std::string>> via;  // process -> command prefix
 };
 
 // Everything is checked before any process starts, so bad input exits 2 cleanly.
@@ -66,6 +69,18 @@ Launch prepare(const TrainOptions& options) {
                       : options.run_id;
   // A domain per run keeps concurrent runs apart; the run id filters any collision.
   launch.domain = options.domain >= 0 ? options.domain : 10 + static_cast<int>(pid % 200);
+  for (const std::string& item : options.via) {
+    const auto eq = item.find('=');
+    const std::string process = item.substr(0, eq);
+    if (eq == std::string::npos ||
+        (process != "world" && process != "channel" && process != "learner")) {
+      throw UsageError("--via '" + item +
+                       "': expected world=COMMAND, channel=COMMAND or learner=COMMAND");
+    }
+    std::istringstream words(item.substr(eq + 1));
+    for (std::string word; words >> word;) launch.via[process].push_back(word);
+    if (launch.via[process].empty()) throw UsageError("--via '" + item + "': no command");
+  }
   launch.log_dir = options.out.empty() ? fs::temp_directory_path() / ("skyroute-" + launch.run_id)
                                        : fs::path(options.out) / "logs";
   return launch;
@@ -84,6 +99,18 @@ std::vector<std::string> processArguments(const std::string& exe, const TrainOpt
                              std::to_string(launch.scenario.parallel_envs)});
   }
   return args;
+}
+
+// The full path of `program` as the shell would find it on $PATH.
+std::string findProgram(const std::string& program) {
+  if (program.find('/') != std::string::npos) return program;
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path ? path : "/usr/bin:/bin");
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    const fs::path candidate = fs::path(dir) / program;
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate.string();
+  }
+  throw UsageError("--via: cannot find '" + program + "' on PATH");
 }
 
 class RunFailed : public std::runtime_error {
@@ -128,14 +155,19 @@ int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err)
     const std::string bin = executableDirectory();
     const std::string channel_exe =
         options.channel_exe.empty() ? bin + "/skyroute-channel" : options.channel_exe;
-    const auto start = [&](const std::string& name, const std::string& exe, bool learners) {
+    const auto start = [&](const std::string& role, const std::string& exe, bool learners) {
+      std::vector<std::string> argv = processArguments(exe, options, launch, learners);
+      if (const auto it = launch.via.find(role); it != launch.via.end()) {
+        argv.insert(argv.begin(), it->second.begin(), it->second.end());
+        argv[0] = findProgram(argv[0]);
+      }
+      const std::string name = "skyroute-" + role;
       children.push_back(
-          std::make_unique<ChildProcess>(name, processArguments(exe, options, launch, learners),
-                                         (launch.log_dir / (name + ".log")).string()));
+          std::make_unique<ChildProcess>(name, argv, (launch.log_dir / (name + ".log")).string()));
     };
-    start("skyroute-channel", channel_exe, false);
-    start("skyroute-world", bin + "/skyroute-world", true);
-    start("skyroute-learner", bin + "/skyroute-learner", true);
+    start("channel", channel_exe, false);
+    start("world", bin + "/skyroute-world", true);
+    start("learner", bin + "/skyroute-learner", true);
 
     const auto learners = learnerSlots(launch.algorithms, launch.seeds);
     const long long total_episodes =

@@ -4,6 +4,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -25,6 +26,9 @@ struct TrainOptions {
   std::string run_id;       // empty: chosen per run
   double timeout_s = 30.0;  // longest wait for a peer
   std::string channel_exe;  // empty: skyroute-channel beside this binary
+  // "world=ssh host2" / "channel=ip netns exec ns1": run that process through the
+  // command (on another host, in another namespace); the binary path stays the same.
+  std::vector<std::string> via;
 };
 
 // Registers the subcommands and their options on `app`.

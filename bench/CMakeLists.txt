@@ -1,3 +1,8 @@
 add_executable(bench_training bench_training.cc)
 target_link_libraries(bench_training PRIVATE skyroute_learner skyroute_channel benchmark::benchmark)
 target_compile_definitions(bench_training PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_lockstep bench_lockstep.cc)
+target_link_libraries(bench_lockstep PRIVATE skyroute_app skyroute_transport)
+target_compile_definitions(bench_lockstep PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(bench_lockstep skyroute-world skyroute-channel)

@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(
   # toolchain
   g++ cmake ninja-build make pkg-config git
+  # network namespaces for the multi-host test, pgrep/pkill for the process tests
+  iproute2 procps
   # DDS runtime and code generator (issue 3 onwards)
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   # maths, images, config, storage, JSON

@@ -45,3 +45,8 @@ skyroute_test(bad_messages_test
   SOURCES apps/bad_messages_test.cc
   LIBS skyroute_app skyroute_transport)
 add_dependencies(bad_messages_test skyroute-world skyroute-channel)
+
+# Multi-host over the Discovery Server, with network namespaces (skips without root).
+add_test(NAME netns.ThreeHostsOverTheDiscoveryServerEqualOneHost
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns/netns_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
+set_tests_properties(netns.ThreeHostsOverTheDiscoveryServerEqualOneHost PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -1,0 +1,199 @@
+// Whole-process benchmark of the distributed runtime, all figures from one run:
+//   1. the raw Fast DDS round trip of a small message between two processes (an echo
+//      child), with the same QoS profile and waiting as the skyroute processes;
+//   2. the lockstep step (action -> world -> link_query -> channel -> link_report ->
+//      world -> observation) with real skyroute-world and skyroute-channel processes,
+//      at batch 1, 64 and 1024: time per step (median, p99) and environment steps/s.
+// This program plays the learner (uniformly random moves) so that only transport and
+// the world/channel work are measured. Usage: bench_lockstep [--steps N]
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "apps/supervisor.h"
+#include "common/lockstep.h"
+#include "common/rng.h"
+#include "idl/skyroute_runPubSubTypes.h"
+#include "idl/skyroute_stepPubSubTypes.h"
+#include "transport/control.h"
+#include "transport/dds_node.h"
+#include "transport/process_support.h"
+
+namespace skyroute {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+const std::atomic<bool> kNever{false};
+
+struct Percentiles {
+  double median_us;
+  double p99_us;
+};
+
+Percentiles percentiles(std::vector<double> us) {
+  std::sort(us.begin(), us.end());
+  return {us[us.size() / 2], us[std::min(us.size() - 1, us.size() * 99 / 100)]};
+}
+
+// The echo child: sends every ping straight back.
+int echo(int domain) {
+  DdsNode node("bench-echo", domain, qosFilePath());
+  auto* reader = node.makeReader<msg::ActionBatchPubSubType>("bench_ping", profile::kLockstep);
+  auto* writer = node.makeWriter<msg::ActionBatchPubSubType>("bench_pong", profile::kLockstep);
+  DataWaiter waiter;
+  waiter.attach(reader);
+  installStopSignals();
+  while (!stopRequested()) {
+    if (!waiter.wait(std::chrono::seconds(30), stopRequested())) break;
+    takeAll<msg::ActionBatch>(reader, [&](msg::ActionBatch& m, const auto&) { writer->write(&m); });
+  }
+  return 0;
+}
+
+Percentiles rawRoundTrip(int domain, int samples) {
+  ChildProcess child("bench-echo", {"/proc/self/exe", "--echo", std::to_string(domain)},
+                     "/dev/null");
+  DdsNode node("bench-ping", domain, qosFilePath());
+  auto* writer = node.makeWriter<msg::ActionBatchPubSubType>("bench_ping", profile::kLockstep);
+  auto* reader = node.makeReader<msg::ActionBatchPubSubType>("bench_pong", profile::kLockstep);
+  waitForReaders(writer, 1, std::chrono::seconds(20), kNever);
+  waitForWriters(reader, 1, std::chrono::seconds(20), kNever);
+  DataWaiter waiter;
+  waiter.attach(reader);
+  msg::ActionBatch ping;
+  ping.run_id("bench");
+  ping.actions({0});
+  std::vector<double> us;
+  for (int i = 0; i < samples + 200; ++i) {
+    ping.tick(static_cast<std::uint32_t>(i));
+    const auto t0 = Clock::now();
+    writer->write(&ping);
+    bool got = false;
+    while (!got && waiter.wait(std::chrono::seconds(5), kNever)) {
+      takeAll<msg::ActionBatch>(reader, [&](const msg::ActionBatch& m, const auto&) {
+        got = got || m.tick() == static_cast<std::uint32_t>(i);
+      });
+    }
+    if (i >= 200)
+      us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+  }
+  return percentiles(us);
+}
+
+struct StepFigures {
+  Percentiles step;
+  double env_steps_per_s;
+};
+
+StepFigures lockstep(int domain, int batch, int steps, const std::string& scenario) {
+  const std::string bin = executableDirectory();
+  const std::string run_id = "bench" + std::to_string(batch);
+  const std::vector<std::string> common = {scenario, "--run-id", run_id, "--domain",
+                                           std::to_string(domain)};
+  std::vector<std::string> channel_args = {bin + "/skyroute-channel"};
+  channel_args.insert(channel_args.end(), common.begin(), common.end());
+  std::vector<std::string> world_args = {bin + "/skyroute-world"};
+  world_args.insert(world_args.end(), common.begin(), common.end());
+  world_args.insert(world_args.end(), {"--algo", "qlearning", "--seeds", "1", "--parallel-envs",
+                                       std::to_string(batch)});
+
+  DdsNode node("bench-learner", domain, qosFilePath());
+  auto* action_writer =
+      node.makeWriter<msg::ActionBatchPubSubType>(topic::kAction, profile::kLockstep);
+  auto* observation_reader =
+      node.makeReader<msg::ObservationBatchPubSubType>(topic::kObservation, profile::kLockstep);
+  auto* control_writer =
+      node.makeWriter<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
+  auto* control_reader =
+      node.makeReader<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
+  ChildProcess channel("skyroute-channel", channel_args, "/tmp/bench_channel.log");
+  ChildProcess world("skyroute-world", world_args, "/tmp/bench_world.log");
+  waitForReaders(action_writer, 1, std::chrono::seconds(20), kNever);
+  waitForWriters(observation_reader, 1, std::chrono::seconds(20), kNever);
+  {
+    DataWaiter ready;
+    ready.attach(control_reader);
+    bool world_ready = false;
+    while (!world_ready && ready.wait(std::chrono::seconds(20), kNever)) {
+      takeAll<msg::Control>(control_reader, [&](const msg::Control& m, const auto&) {
+        world_ready =
+            world_ready || (m.sender() == "skyroute-world" && m.command() == command::kReady);
+      });
+    }
+  }
+  DataWaiter waiter;
+  waiter.attach(observation_reader);
+  Rng rng(1, "bench.actions");
+  msg::ActionBatch actions;
+  actions.run_id(run_id);
+  actions.actions(std::vector<std::int32_t>(static_cast<std::size_t>(batch), kActionReset));
+  std::vector<double> us;
+  long long env_steps = 0;
+  const auto started = Clock::now();
+  for (int tick = 0; tick < steps; ++tick) {
+    actions.tick(static_cast<std::uint32_t>(tick));
+    const auto t0 = Clock::now();
+    action_writer->write(&actions);
+    std::optional<msg::ObservationBatch> obs;
+    while (!obs && waiter.wait(std::chrono::seconds(10), kNever)) {
+      takeAll<msg::ObservationBatch>(observation_reader,
+                                     [&](const msg::ObservationBatch& m, const auto&) {
+                                       if (m.tick() == static_cast<std::uint32_t>(tick)) obs = m;
+                                     });
+    }
+    if (!obs) {
+      std::fprintf(stderr, "no observation at tick %d\n", tick);
+      break;
+    }
+    us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    for (int s = 0; s < batch; ++s) {
+      const auto slot = static_cast<std::size_t>(s);
+      const bool over = (obs->flags()[slot] & (kTerminated | kTruncated)) != 0;
+      if (actions.actions()[slot] != kActionReset) ++env_steps;
+      actions.actions()[slot] = over ? kActionReset : static_cast<std::int32_t>(rng.below(4));
+    }
+  }
+  const double seconds = std::chrono::duration<double>(Clock::now() - started).count();
+  sendControl(control_writer, run_id, "bench", command::kShutdown);
+  control_writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+  for (int i = 0; i < 100 && (world.running() || channel.running()); ++i) {
+    world.poll();
+    channel.poll();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return {percentiles(us), static_cast<double>(env_steps) / seconds};
+}
+
+}  // namespace
+}  // namespace skyroute
+
+int main(int argc, char** argv) {
+  if (argc == 3 && std::strcmp(argv[1], "--echo") == 0) return skyroute::echo(std::atoi(argv[2]));
+  if (argc >= 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
+    std::printf(
+        "bench_lockstep [--steps N]: DDS round trip and lockstep step figures of this machine\n");
+    return 0;
+  }
+  int steps = 3000;
+  if (argc == 3 && std::strcmp(argv[1], "--steps") == 0) steps = std::atoi(argv[2]);
+  const std::string scenario = std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/paper.yaml";
+  const int domain = 150 + static_cast<int>(getpid() % 50);
+  const auto raw = skyroute::rawRoundTrip(domain, steps);
+  std::printf("raw DDS round trip (2 processes, small message): median %.1f us, p99 %.1f us\n",
+              raw.median_us, raw.p99_us);
+  for (int batch : {1, 64, 1024}) {
+    const auto f = skyroute::lockstep(domain, batch, batch == 1 ? steps : steps / 3, scenario);
+    std::printf("lockstep step, batch %4d: median %.1f us, p99 %.1f us, %.3g environment steps/s",
+                batch, f.step.median_us, f.step.p99_us, f.env_steps_per_s);
+    if (batch == 1) std::printf("  (%.2f x the raw round trip)", f.step.median_us / raw.median_us);
+    std::printf("\n");
+  }
+  return 0;
+}
