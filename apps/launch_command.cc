@@ -11,10 +11,13 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <thread>
+#include <utility>
 
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include "apps/experiment.h"
 #include "apps/progress_line.h"
 #include "apps/report.h"
@@ -23,6 +26,7 @@
 #include "cellular_channel/channel_model.h"
 #include "common/error.h"
 #include "common/seeds.h"
+
 #include "idl/skyroute_runPubSubTypes.h"
 #include "idl/skyroute_stepPubSubTypes.h"
 #include "learner/learner_batch.h"
@@ -113,6 +117,28 @@ std::string findProgram(const std::string& program) {
   throw UsageError("--via: cannot find '" + program + "' on PATH");
 }
 
+// Names the participants whose discovery lease expired: a process that stopped
+// answering (hung, stopped, cut off) without exiting. Called on a DDS thread.
+class PeerWatch : public eprosima::fastdds::dds::DomainParticipantListener {
+ public:
+  void on_participant_discovery(
+      eprosima::fastdds::dds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    if (info.status != eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT)
+      return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    dropped_.push_back(info.info.m_participantName.to_string());
+  }
+  std::vector<std::string> takeDropped() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return std::exchange(dropped_, {});
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::string> dropped_;
+};
+
 class RunFailed : public std::runtime_error {
  public:
   RunFailed(const std::string& what, int status) : std::runtime_error(what), status_(status) {}
@@ -144,6 +170,8 @@ int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err)
     fs::create_directories(launch.log_dir);
     const auto started = Clock::now();
     DdsNode node("skyroute-launch", launch.domain, qosFilePath());
+    PeerWatch peers;
+    node.participant()->set_listener(&peers);
     auto* policy_reader = node.makeReader<msg::PolicyPubSubType>(topic::kPolicy, profile::kRecords);
     auto* stats_reader =
         node.makeReader<msg::EpisodeStatsPubSubType>(topic::kEpisodeStats, profile::kRecords);
@@ -204,6 +232,16 @@ int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err)
       takeAll<msg::Control>(control_reader, [&](const msg::Control& m, const auto&) {
         if (m.run_id() == launch.run_id && m.command() == command::kShutdown) shutdown_seen = true;
       });
+      for (const std::string& name : peers.takeDropped()) {
+        for (auto& child : children) {
+          if (child->name() != name || child->poll()) continue;
+          throw RunFailed(name +
+                              " stopped answering (its DDS participant lease of 3 s "
+                              "expired); stopped every process. Last lines of " +
+                              child->logPath() + ":\n" + tailOfFile(child->logPath(), 12),
+                          1);
+        }
+      }
       bool all_done = true;
       for (auto& child : children) {
         const auto status = child->poll();

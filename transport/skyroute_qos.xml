@@ -3,9 +3,17 @@
      from one of these profiles by name (transport/dds_node.h). -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
+    <!-- A participant silent for 3 s is dropped by its peers, so the launcher can name a
+         hung, stopped or cut-off process quickly (Fast DDS's default is 20 s). -->
     <participant profile_name="skyroute_participant" is_default_profile="true">
       <rtps>
         <name>skyroute</name>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
       </rtps>
     </participant>
 

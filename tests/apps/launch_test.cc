@@ -113,6 +113,32 @@ TEST_F(Launch, KillingTheChannelStopsTheRunWithin5sNamingIt) {
   EXPECT_EQ(testing::processesMentioning(run_id), 0) << "processes left behind";
 }
 
+TEST_F(Launch, AHungProcessIsNamedWithin5s) {
+  const std::string scenario = small(20000);
+  const std::string run_id = "hangtest" + std::to_string(::getpid());
+  auto launched = std::async(std::launch::async, [&] {
+    return runCommand(skyroute("launch " + scenario + " --algo qlearning --seeds 1-4 --run-id " +
+                               run_id + " --out " + (dir_ / "o").string()));
+  });
+  const fs::path world_log = dir_ / "o" / "logs" / "skyroute-world.log";
+  for (int i = 0; i < 300 && readFile(world_log).find("environments ready") == std::string::npos;
+       ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto stopped_at = std::chrono::steady_clock::now();
+  ASSERT_EQ(runCommand("pkill -STOP -f -- '" + pattern("skyroute-world .*" + run_id) + "'").status,
+            0);
+  const auto result = launched.get();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - stopped_at).count();
+  EXPECT_NE(result.status, 0);
+  // Named within 5 s; stopping a frozen process then takes up to 2 s more (SIGKILL).
+  EXPECT_LT(seconds, 7.0);
+  EXPECT_THAT(result.output, HasSubstr("skyroute-world stopped answering"));
+  EXPECT_EQ(testing::processesMentioning(run_id), 0) << "processes left behind";
+}
+
 TEST_F(Launch, KillingTheLauncherLeavesNoOrphans) {
   const std::string scenario = small(20000);
   const std::string run_id = "orphantest" + std::to_string(::getpid());
@@ -176,8 +202,11 @@ TEST_F(Launch, SwappingTheChannelModelChangesTheResultsAccordingly) {
   const std::string disc = (dir_ / "disc.yaml").string();
   std::ofstream(empirical) << text;
   std::ofstream(disc) << text << "channel: {model: ideal_disc, parameters: {radius_m: 500}}\n";
-  const auto e = runCommand(skyroute("launch " + empirical + " --algo qlearning,optimal --seeds 1-2 --out " + (dir_ / "e").string()));
-  const auto d = runCommand(skyroute("launch " + disc + " --algo qlearning,optimal --seeds 1-2 --out " + (dir_ / "d").string()));
+  const auto e =
+      runCommand(skyroute("launch " + empirical + " --algo qlearning,optimal --seeds 1-2 --out " +
+                          (dir_ / "e").string()));
+  const auto d = runCommand(skyroute(
+      "launch " + disc + " --algo qlearning,optimal --seeds 1-2 --out " + (dir_ / "d").string()));
   ASSERT_EQ(e.status, 0) << e.output;
   ASSERT_EQ(d.status, 0) << d.output;
   EXPECT_THAT(e.output, HasSubstr("channel empirical"));
