@@ -139,6 +139,26 @@ TEST_F(Launch, AHungProcessIsNamedWithin5s) {
   EXPECT_EQ(testing::processesMentioning(run_id), 0) << "processes left behind";
 }
 
+TEST_F(Launch, CtrlCStopsEverythingCleanly) {
+  const std::string scenario = small(20000);
+  const std::string run_id = "sigint" + std::to_string(::getpid());
+  auto launched = std::async(std::launch::async, [&] {
+    return runCommand("exec " + skyroute("launch " + scenario + " --algo qlearning --seeds 1-4 --run-id " +
+                                         run_id + " --out " + (dir_ / "o").string()));
+  });
+  const fs::path world_log = dir_ / "o" / "logs" / "skyroute-world.log";
+  for (int i = 0; i < 300 && readFile(world_log).find("environments ready") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_EQ(runCommand("pkill -INT -f -- '" + pattern("skyroute launch .*" + run_id) + "'").status, 0);
+  const auto result = launched.get();
+  EXPECT_EQ(result.status, 130);
+  EXPECT_THAT(result.output, HasSubstr("interrupted"));
+  EXPECT_EQ(testing::processesMentioning(run_id), 0) << "processes left behind";
+  // The processes were stopped with SIGTERM and cleaned up: they say so and exit 130.
+  EXPECT_THAT(readFile(world_log), HasSubstr("slot steps;"));
+}
+
 TEST_F(Launch, KillingTheLauncherLeavesNoOrphans) {
   const std::string scenario = small(20000);
   const std::string run_id = "orphantest" + std::to_string(::getpid());
