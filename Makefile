@@ -32,6 +32,7 @@ demo: build
 
 bench: build
 	$(BUILD)/bin/bench_training --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+	$(BUILD)/bin/bench_codec
 	$(BUILD)/bin/bench_lockstep --steps 5000
 
 clean:

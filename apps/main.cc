@@ -4,9 +4,11 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/train_command.h"
+#include "common/allocator.h"
 #include "common/error.h"
 
 int main(int argc, char** argv) {
+  skyroute::keepFreedMemoryForReuse();
   CLI::App app{
       "skyroute: connectivity-aware path planning for cellular-connected drones (BVLoS).\n"
       "Learns routes that are short and stay in reliable LTE/5G coverage, and compares them\n"

@@ -6,3 +6,7 @@ add_executable(bench_lockstep bench_lockstep.cc)
 target_link_libraries(bench_lockstep PRIVATE skyroute_app skyroute_transport)
 target_compile_definitions(bench_lockstep PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(bench_lockstep skyroute-world skyroute-channel)
+
+add_executable(bench_codec bench_codec.cc)
+target_link_libraries(bench_codec PRIVATE skyroute_transport skyroute_channel skyroute_world benchmark::benchmark)
+target_compile_definitions(bench_codec PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

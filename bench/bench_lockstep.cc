@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "apps/supervisor.h"
+#include "common/allocator.h"
 #include "common/lockstep.h"
 #include "common/rng.h"
 #include "idl/skyroute_runPubSubTypes.h"
@@ -175,6 +176,7 @@ StepFigures lockstep(int domain, int batch, int steps, const std::string& scenar
 }  // namespace skyroute
 
 int main(int argc, char** argv) {
+  skyroute::keepFreedMemoryForReuse();
   if (argc == 3 && std::strcmp(argv[1], "--echo") == 0) return skyroute::echo(std::atoi(argv[2]));
   if (argc >= 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
     std::printf(

@@ -1,4 +1,5 @@
 add_library(skyroute_common
+  allocator.cc
   error.cc
   geometry.cc
   rng.cc

@@ -13,20 +13,23 @@ GridWorld::GridWorld(const Scenario& scenario, const RadioMap& radio)
       max_steps_(scenario.max_steps),
       speed_mps_(scenario.speed_mps),
       rewards_(scenario.rewards),
-      no_fly_(static_cast<std::size_t>(scenario.grid.cellCount()), 0) {
+      model_(nullptr) {
   if (radio.grid.cellCount() != grid_.cellCount()) {
     throw std::invalid_argument("GridWorld: the radio map is for another grid");
   }
-  for (Cell c : scenario.no_fly) no_fly_[static_cast<std::size_t>(grid_.index(c))] = 1;
+  auto model = std::make_shared<Model>();
+  model->no_fly.assign(static_cast<std::size_t>(grid_.cellCount()), 0);
+  for (Cell c : scenario.no_fly) model->no_fly[static_cast<std::size_t>(grid_.index(c))] = 1;
+  const auto blocked = [&](int cell) { return model->no_fly[static_cast<std::size_t>(cell)] != 0; };
 
-  table_.resize(static_cast<std::size_t>(grid_.cellCount() * action_count_));
+  model->table.resize(static_cast<std::size_t>(grid_.cellCount() * action_count_));
   for (int cell = 0; cell < grid_.cellCount(); ++cell) {
     const Cell from = grid_.cellAt(cell);
     for (int a = 0; a < action_count_; ++a) {
       const Move& move = kMoves[static_cast<std::size_t>(a)];
       const Cell to{from.x + move.dx, from.y + move.dy};
-      Transition& t = table_[static_cast<std::size_t>(cell * action_count_ + a)];
-      if (!grid_.contains(to) || isNoFly(grid_.index(to))) {
+      Transition& t = model->table[static_cast<std::size_t>(cell * action_count_ + a)];
+      if (!grid_.contains(to) || blocked(grid_.index(to))) {
         t = {cell, 0.0, 0.0, 0.0, 0.0, false, true};
         t.reward = reward(t, false);
         continue;
@@ -40,6 +43,7 @@ GridWorld::GridWorld(const Scenario& scenario, const RadioMap& radio)
       t.reward = reward(t, radio.isReliable(t.next));
     }
   }
+  model_ = std::move(model);
 }
 
 Observation GridWorld::observe(int cell, int heading, double speed_mps,

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -102,9 +103,9 @@ class GridWorld {
   int goalCell() const { return goal_; }
   int maxSteps() const { return max_steps_; }
   const Grid& grid() const { return grid_; }
-  bool isNoFly(int cell) const { return no_fly_[static_cast<std::size_t>(cell)] != 0; }
+  bool isNoFly(int cell) const { return model_->no_fly[static_cast<std::size_t>(cell)] != 0; }
   const Transition& transition(int cell, int action) const {
-    return table_[static_cast<std::size_t>(cell * action_count_ + action)];
+    return model_->table[static_cast<std::size_t>(cell * action_count_ + action)];
   }
   Observation observe(int cell, int heading, double speed_mps, const CellLink& link) const;
 
@@ -117,8 +118,13 @@ class GridWorld {
   int max_steps_;
   double speed_mps_;
   RewardTable rewards_;
-  std::vector<char> no_fly_;
-  std::vector<Transition> table_;
+  // The immutable part, shared by copies: a batch of 1024 worlds must not hold 1024
+  // transition tables (that thrashed the caches and made a tick 80x slower).
+  struct Model {
+    std::vector<char> no_fly;
+    std::vector<Transition> table;
+  };
+  std::shared_ptr<const Model> model_;
 
   int cell_ = 0;
   int heading_ = -1;

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/allocator.h"
 #include "common/error.h"
 #include "common/seeds.h"
 #include "transport/dds_node.h"
@@ -52,6 +53,7 @@ int runProcessMain(const std::string& process, int argc, char** argv, CLI::App& 
   }
   installStopSignals();
   dieWithParent();
+  keepFreedMemoryForReuse();
   try {
     return body(options);
   } catch (const ConfigError& e) {
