@@ -24,17 +24,20 @@ std::vector<std::string> algorithmNames() {
   return names;
 }
 
+void checkAlgorithmNames(const std::vector<std::string>& names) {
+  const auto known = algorithmNames();
+  for (const auto& name : names) {
+    if (std::find(known.begin(), known.end(), name) != known.end()) continue;
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    throw UsageError("unknown algorithm '" + name + "' (known: " + list + ")");
+  }
+}
+
 Experiment runExperiment(const Scenario& scenario, const RadioMap& radio,
                          const std::string& channel_model, const ExperimentOptions& options,
                          std::ostream& progress_out) {
-  const auto known = algorithmNames();
-  for (const auto& name : options.algorithms) {
-    if (std::find(known.begin(), known.end(), name) == known.end()) {
-      std::string list;
-      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw UsageError("unknown algorithm '" + name + "' (known: " + list + ")");
-    }
-  }
+  checkAlgorithmNames(options.algorithms);
   const auto started = Clock::now();
   const GridWorld world(scenario, radio);
 

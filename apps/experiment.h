@@ -36,5 +36,7 @@ Experiment runExperiment(const Scenario& scenario, const RadioMap& radio,
 
 // The --algo names accepted.
 std::vector<std::string> algorithmNames();
+// Throws UsageError naming the first unknown one and listing the known.
+void checkAlgorithmNames(const std::vector<std::string>& names);
 
 }  // namespace skyroute

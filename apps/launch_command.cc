@@ -60,12 +60,7 @@ Launch prepare(const TrainOptions& options) {
   makeChannelModel(launch.scenario.channel);  // checks the model's parameters
   if (options.parallel_envs > 0) launch.scenario.parallel_envs = options.parallel_envs;
   launch.algorithms = parseNameList(options.algorithms);
-  const auto known = algorithmNames();
-  for (const auto& name : launch.algorithms) {
-    if (std::find(known.begin(), known.end(), name) == known.end()) {
-      throw UsageError("unknown algorithm '" + name + "'");
-    }
-  }
+  checkAlgorithmNames(launch.algorithms);
   launch.seeds = options.seeds.empty() ? launch.scenario.seeds : parseSeedList(options.seeds);
   const long pid = static_cast<long>(getpid());
   launch.run_id = options.run_id.empty()
@@ -211,8 +206,7 @@ int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err)
     std::string channel_model = "?";
     bool shutdown_seen = false;
     const auto complete = [&] { return optimum && policies.size() == learners.size(); };
-    while (true) {
-      if (stopRequested()) throw RunFailed("interrupted; stopped every process", kExitInterrupted);
+    const auto takePolicies = [&] {
       takeAll<msg::Policy>(policy_reader, [&](const msg::Policy& m, const auto&) {
         if (m.run_id() != launch.run_id) return;
         RunResult run = fromPolicyMsg(m);
@@ -222,6 +216,10 @@ int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err)
           policies[{run.algorithm, run.seed}] = std::move(run);
         }
       });
+    };
+    while (true) {
+      if (stopRequested()) throw RunFailed("interrupted; stopped every process", kExitInterrupted);
+      takePolicies();
       takeAll<msg::EpisodeStats>(stats_reader, [&](const msg::EpisodeStats& m, const auto&) {
         if (m.run_id() == launch.run_id)
           episodes_done += static_cast<long long>(m.episode().size());
@@ -262,14 +260,7 @@ int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err)
           const auto deadline = Clock::now() + std::chrono::seconds(5);
           while (!complete() && Clock::now() < deadline) {
             std::this_thread::sleep_for(kPoll);
-            takeAll<msg::Policy>(policy_reader, [&](const msg::Policy& m, const auto&) {
-              if (m.run_id() != launch.run_id) return;
-              RunResult run = fromPolicyMsg(m);
-              if (run.algorithm == kOptimalName)
-                optimum = std::move(run);
-              else
-                policies[{run.algorithm, run.seed}] = std::move(run);
-            });
+            takePolicies();
           }
           if (!complete()) throw RunFailed("the processes ended without every policy arriving", 1);
         }

@@ -70,11 +70,7 @@ int runChannelNode(const ProcessOptions& options) {
         bad.record(topic::kLinkQuery, e.what(), guidText(info));
       }
     });
-    takeAll<msg::Control>(control_reader, [&](const msg::Control& m, const auto&) {
-      if (m.run_id() != options.run_id) return;
-      if (m.command() == command::kShutdown) status = 0;
-      if (m.command() == command::kAbort) status = 1;
-    });
+    if (const int end = takeEndOfRun(control_reader, options.run_id); end >= 0) status = end;
   }
   logLine(kName, std::to_string(answered) + " link queries answered; " + bad.summary());
   return status < 0 ? kExitInterrupted : status;

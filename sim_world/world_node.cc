@@ -127,11 +127,7 @@ int runWorldNode(const ProcessOptions& options) {
         bad.record(topic::kLinkReport, e.what(), guidText(info));
       }
     });
-    takeAll<msg::Control>(control_reader, [&](const msg::Control& m, const auto&) {
-      if (m.run_id() != options.run_id) return;
-      if (m.command() == command::kShutdown) status = 0;
-      if (m.command() == command::kAbort) status = 1;
-    });
+    if (const int end = takeEndOfRun(control_reader, options.run_id); end >= 0) status = end;
   }
   logLine(kName, std::to_string(next_action_tick) + " ticks, " + std::to_string(steps) +
                      " slot steps; " + bad.summary());

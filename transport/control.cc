@@ -1,6 +1,7 @@
 #include "transport/control.h"
 
 #include "idl/skyroute_run.h"
+#include "transport/dds_node.h"
 
 namespace skyroute {
 
@@ -12,6 +13,16 @@ void sendControl(eprosima::fastdds::dds::DataWriter* writer, const std::string& 
   message.command(command);
   message.reason(reason);
   writer->write(&message);
+}
+
+int takeEndOfRun(eprosima::fastdds::dds::DataReader* reader, const std::string& run_id) {
+  int status = -1;
+  takeAll<msg::Control>(reader, [&](const msg::Control& m, const auto&) {
+    if (m.run_id() != run_id) return;
+    if (m.command() == command::kShutdown) status = 0;
+    if (m.command() == command::kAbort) status = 1;
+  });
+  return status;
 }
 
 }  // namespace skyroute

@@ -5,6 +5,7 @@
 #include <string>
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
 
 namespace skyroute {
 
@@ -13,6 +14,10 @@ inline constexpr const char* kReady = "ready";
 inline constexpr const char* kShutdown = "shutdown";
 inline constexpr const char* kAbort = "abort";
 }  // namespace command
+
+// Takes the waiting control messages of `run_id` and returns the exit status they ask
+// for: 0 on shutdown, 1 on abort, -1 when neither came.
+int takeEndOfRun(eprosima::fastdds::dds::DataReader* reader, const std::string& run_id);
 
 void sendControl(eprosima::fastdds::dds::DataWriter* writer, const std::string& run_id,
                  const std::string& sender, const std::string& command,

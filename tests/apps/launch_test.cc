@@ -57,6 +57,16 @@ class Launch : public ::testing::Test {
     }
   }
 
+  // Waits until the run's world process is stepping.
+  void waitForWorld() {
+    const fs::path world_log = dir_ / "o" / "logs" / "skyroute-world.log";
+    for (int i = 0; i < 300 && readFile(world_log).find("environments ready") == std::string::npos;
+         ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    ASSERT_THAT(readFile(world_log), HasSubstr("environments ready"));
+  }
+
   fs::path dir_;
 };
 
@@ -92,13 +102,7 @@ TEST_F(Launch, KillingTheChannelStopsTheRunWithin5sNamingIt) {
     return runCommand(skyroute("launch " + scenario + " --algo qlearning --seeds 1-4 --run-id " +
                                run_id + " --out " + (dir_ / "o").string()));
   });
-  // Wait until the world is stepping, then kill the channel.
-  const fs::path world_log = dir_ / "o" / "logs" / "skyroute-world.log";
-  for (int i = 0; i < 300 && readFile(world_log).find("environments ready") == std::string::npos;
-       ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  ASSERT_THAT(readFile(world_log), HasSubstr("environments ready"));
+  waitForWorld();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const auto killed_at = std::chrono::steady_clock::now();
   ASSERT_EQ(
@@ -120,11 +124,7 @@ TEST_F(Launch, AHungProcessIsNamedWithin5s) {
     return runCommand(skyroute("launch " + scenario + " --algo qlearning --seeds 1-4 --run-id " +
                                run_id + " --out " + (dir_ / "o").string()));
   });
-  const fs::path world_log = dir_ / "o" / "logs" / "skyroute-world.log";
-  for (int i = 0; i < 300 && readFile(world_log).find("environments ready") == std::string::npos;
-       ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
+  waitForWorld();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const auto stopped_at = std::chrono::steady_clock::now();
   ASSERT_EQ(runCommand("pkill -STOP -f -- '" + pattern("skyroute-world .*" + run_id) + "'").status,
@@ -143,20 +143,19 @@ TEST_F(Launch, CtrlCStopsEverythingCleanly) {
   const std::string scenario = small(20000);
   const std::string run_id = "sigint" + std::to_string(::getpid());
   auto launched = std::async(std::launch::async, [&] {
-    return runCommand("exec " + skyroute("launch " + scenario + " --algo qlearning --seeds 1-4 --run-id " +
-                                         run_id + " --out " + (dir_ / "o").string()));
+    return runCommand("exec " +
+                      skyroute("launch " + scenario + " --algo qlearning --seeds 1-4 --run-id " +
+                               run_id + " --out " + (dir_ / "o").string()));
   });
-  const fs::path world_log = dir_ / "o" / "logs" / "skyroute-world.log";
-  for (int i = 0; i < 300 && readFile(world_log).find("environments ready") == std::string::npos; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  ASSERT_EQ(runCommand("pkill -INT -f -- '" + pattern("skyroute launch .*" + run_id) + "'").status, 0);
+  waitForWorld();
+  ASSERT_EQ(runCommand("pkill -INT -f -- '" + pattern("skyroute launch .*" + run_id) + "'").status,
+            0);
   const auto result = launched.get();
   EXPECT_EQ(result.status, 130);
   EXPECT_THAT(result.output, HasSubstr("interrupted"));
   EXPECT_EQ(testing::processesMentioning(run_id), 0) << "processes left behind";
   // The processes were stopped with SIGTERM and cleaned up: they say so and exit 130.
-  EXPECT_THAT(readFile(world_log), HasSubstr("slot steps;"));
+  EXPECT_THAT(readFile(dir_ / "o" / "logs" / "skyroute-world.log"), HasSubstr("slot steps;"));
 }
 
 TEST_F(Launch, KillingTheLauncherLeavesNoOrphans) {
@@ -167,11 +166,7 @@ TEST_F(Launch, KillingTheLauncherLeavesNoOrphans) {
                       skyroute("launch " + scenario + " --algo qlearning --seeds 1-4 --run-id " +
                                run_id + " --out " + (dir_ / "o").string()));
   });
-  const fs::path world_log = dir_ / "o" / "logs" / "skyroute-world.log";
-  for (int i = 0; i < 300 && readFile(world_log).find("environments ready") == std::string::npos;
-       ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
+  waitForWorld();
   ASSERT_EQ(runCommand("pkill -KILL -f -- '" + pattern("skyroute launch .*" + run_id) + "'").status,
             0);
   launched.get();
