@@ -32,6 +32,7 @@ add_subdirectory(cellular_channel)
 add_subdirectory(sim_world)
 add_subdirectory(learner)
 add_subdirectory(transport)
+add_subdirectory(recorder)
 add_subdirectory(apps)
 add_subdirectory(bench)
 

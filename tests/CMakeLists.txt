@@ -50,3 +50,8 @@ add_dependencies(bad_messages_test skyroute-world skyroute-channel)
 add_test(NAME netns.ThreeHostsOverTheDiscoveryServerEqualOneHost
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns/netns_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
 set_tests_properties(netns.ThreeHostsOverTheDiscoveryServerEqualOneHost PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+find_package(SQLite3 REQUIRED)
+skyroute_test(recorder_test
+  SOURCES recorder/sqlite_run_storage_test.cc
+  LIBS skyroute_run_storage SQLite::SQLite3)

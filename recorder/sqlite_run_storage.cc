@@ -1,0 +1,254 @@
+#include "recorder/sqlite_run_storage.h"
+
+#include <sqlite3.h>
+
+#include <filesystem>
+
+namespace skyroute {
+namespace {
+
+const char* const kSchema = R"(
+CREATE TABLE run (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE topics (id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE, type TEXT NOT NULL,
+                     count INTEGER);
+CREATE TABLE samples (id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL REFERENCES topics(id),
+                      writer_guid TEXT NOT NULL, sequence INTEGER NOT NULL,
+                      source_ns INTEGER NOT NULL, receive_ns INTEGER NOT NULL,
+                      payload BLOB NOT NULL);
+CREATE INDEX samples_by_time ON samples(receive_ns);
+)";
+
+[[noreturn]] void fail(sqlite3* db, const std::string& path, const std::string& what) {
+  throw RunStorageError(path + ": " + what + ": " + (db ? sqlite3_errmsg(db) : "out of memory"));
+}
+
+sqlite3_stmt* prepare(sqlite3* db, const std::string& path, const char* sql) {
+  sqlite3_stmt* statement = nullptr;
+  if (sqlite3_prepare_v2(db, sql, -1, &statement, nullptr) != SQLITE_OK)
+    fail(db, path, "cannot prepare");
+  return statement;
+}
+
+}  // namespace
+
+SqliteRunWriter::SqliteRunWriter(const std::string& path, int batch_samples,
+                                 std::chrono::milliseconds batch_interval)
+    : path_(path), batch_samples_(batch_samples), batch_interval_(batch_interval) {
+  if (std::filesystem::exists(path))
+    throw RunStorageError(path + ": already exists; not overwritten");
+  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
+      SQLITE_OK) {
+    const std::string message = path + ": cannot create the run file: " + sqlite3_errmsg(db_);
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw RunStorageError(message);
+  }
+  try {
+    exec("PRAGMA journal_mode=WAL");
+    // A committed batch survives the recorder being killed (not a power cut); a killed
+    // recorder loses at most the batch still open.
+    exec("PRAGMA synchronous=NORMAL");
+    exec(("PRAGMA application_id=" + std::to_string(kRunFileApplicationId)).c_str());
+    exec(("PRAGMA user_version=" + std::to_string(kRunFileSchemaVersion)).c_str());
+    exec(kSchema);
+    insert_sample_ = prepare(db_, path_,
+                             "INSERT INTO samples(topic_id, writer_guid, sequence, source_ns, "
+                             "receive_ns, payload) VALUES (?, ?, ?, ?, ?, ?)");
+    insert_topic_ = prepare(db_, path_, "INSERT INTO topics(name, type) VALUES (?, ?)");
+    set_metadata_ = prepare(db_, path_, "INSERT OR REPLACE INTO run(key, value) VALUES (?, ?)");
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+  last_commit_ = std::chrono::steady_clock::now();
+}
+
+SqliteRunWriter::~SqliteRunWriter() {
+  if (in_transaction_) sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr);
+  sqlite3_finalize(insert_sample_);
+  sqlite3_finalize(insert_topic_);
+  sqlite3_finalize(set_metadata_);
+  sqlite3_close(db_);
+}
+
+void SqliteRunWriter::exec(const char* sql) {
+  char* error = nullptr;
+  if (sqlite3_exec(db_, sql, nullptr, nullptr, &error) != SQLITE_OK) {
+    const std::string message = error ? error : "unknown error";
+    sqlite3_free(error);
+    throw RunStorageError(path_ + ": " + message);
+  }
+}
+
+void SqliteRunWriter::begin() {
+  if (in_transaction_) return;
+  exec("BEGIN");
+  in_transaction_ = true;
+}
+
+void SqliteRunWriter::commit() {
+  if (in_transaction_) exec("COMMIT");
+  in_transaction_ = false;
+  pending_ = 0;
+  last_commit_ = std::chrono::steady_clock::now();
+}
+
+void SqliteRunWriter::setMetadata(const std::string& key, const std::string& value) {
+  begin();
+  sqlite3_bind_text(set_metadata_, 1, key.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(set_metadata_, 2, value.c_str(), -1, SQLITE_TRANSIENT);
+  if (sqlite3_step(set_metadata_) != SQLITE_DONE) fail(db_, path_, "cannot store " + key);
+  sqlite3_reset(set_metadata_);
+  commit();
+}
+
+std::int64_t SqliteRunWriter::topicId(const std::string& name, const std::string& type) {
+  if (auto it = topic_ids_.find(name); it != topic_ids_.end()) return it->second;
+  sqlite3_bind_text(insert_topic_, 1, name.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(insert_topic_, 2, type.c_str(), -1, SQLITE_TRANSIENT);
+  if (sqlite3_step(insert_topic_) != SQLITE_DONE) fail(db_, path_, "cannot store topic " + name);
+  sqlite3_reset(insert_topic_);
+  const std::int64_t id = sqlite3_last_insert_rowid(db_);
+  topic_ids_[name] = id;
+  return id;
+}
+
+void SqliteRunWriter::write(const StoredSample& sample) {
+  begin();
+  sqlite3_bind_int64(insert_sample_, 1, topicId(sample.topic, sample.type));
+  sqlite3_bind_text(insert_sample_, 2, sample.writer_guid.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_int64(insert_sample_, 3, sample.sequence);
+  sqlite3_bind_int64(insert_sample_, 4, sample.source_time_ns);
+  sqlite3_bind_int64(insert_sample_, 5, sample.receive_time_ns);
+  sqlite3_bind_blob(insert_sample_, 6, sample.payload.data(),
+                    static_cast<int>(sample.payload.size()), SQLITE_STATIC);
+  const int rc = sqlite3_step(insert_sample_);
+  sqlite3_reset(insert_sample_);
+  if (rc != SQLITE_DONE) fail(db_, path_, "cannot store a sample of " + sample.topic);
+  if (++pending_ >= batch_samples_ ||
+      std::chrono::steady_clock::now() - last_commit_ >= batch_interval_) {
+    commit();
+  }
+}
+
+void SqliteRunWriter::finish() {
+  begin();
+  exec("UPDATE topics SET count = (SELECT COUNT(*) FROM samples WHERE topic_id = topics.id)");
+  sqlite3_bind_text(set_metadata_, 1, "complete", -1, SQLITE_STATIC);
+  sqlite3_bind_text(set_metadata_, 2, "1", -1, SQLITE_STATIC);
+  if (sqlite3_step(set_metadata_) != SQLITE_DONE) fail(db_, path_, "cannot mark the run complete");
+  sqlite3_reset(set_metadata_);
+  commit();
+  exec("PRAGMA wal_checkpoint(TRUNCATE)");
+}
+
+SqliteRunReader::SqliteRunReader(const std::string& path) : path_(path) {
+  if (!std::filesystem::is_regular_file(path)) throw RunStorageError(path + ": no such run file");
+  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    const std::string message = path + ": cannot open: " + sqlite3_errmsg(db_);
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw RunStorageError(message);
+  }
+  const auto pragma = [&](const char* sql) -> std::int64_t {
+    sqlite3_stmt* statement = nullptr;
+    if (sqlite3_prepare_v2(db_, sql, -1, &statement, nullptr) != SQLITE_OK) {
+      const std::string message = path_ + ": not a skyroute run file (" + sqlite3_errmsg(db_) + ")";
+      sqlite3_finalize(statement);
+      throw RunStorageError(message);
+    }
+    std::int64_t value = -1;
+    if (sqlite3_step(statement) == SQLITE_ROW) value = sqlite3_column_int64(statement, 0);
+    sqlite3_finalize(statement);
+    return value;
+  };
+  try {
+    if (pragma("PRAGMA application_id") != kRunFileApplicationId) {
+      throw RunStorageError(path + ": not a skyroute run file");
+    }
+    const std::int64_t version = pragma("PRAGMA user_version");
+    if (version != kRunFileSchemaVersion) {
+      throw RunStorageError(path + ": run file schema version " + std::to_string(version) +
+                            ", this build reads version " + std::to_string(kRunFileSchemaVersion));
+    }
+    pragma("SELECT COUNT(*) FROM topics");  // a truncated file fails here
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+SqliteRunReader::~SqliteRunReader() {
+  sqlite3_close(db_);
+}
+
+RunMetadata SqliteRunReader::metadata() const {
+  RunMetadata m;
+  sqlite3_stmt* statement = prepare(db_, path_, "SELECT key, value FROM run");
+  while (sqlite3_step(statement) == SQLITE_ROW) {
+    m.values[reinterpret_cast<const char*>(sqlite3_column_text(statement, 0))] =
+        reinterpret_cast<const char*>(sqlite3_column_text(statement, 1));
+  }
+  sqlite3_finalize(statement);
+  m.complete = m.values.count("complete") && m.values["complete"] == "1";
+  return m;
+}
+
+std::vector<TopicSummary> SqliteRunReader::topics() const {
+  std::vector<TopicSummary> result;
+  sqlite3_stmt* statement = prepare(
+      db_, path_,
+      "SELECT t.name, t.type, COUNT(s.id), COALESCE(MIN(s.receive_ns), 0), "
+      "COALESCE(MAX(s.receive_ns), 0) FROM topics t LEFT JOIN samples s ON s.topic_id = t.id "
+      "GROUP BY t.id ORDER BY t.name");
+  while (sqlite3_step(statement) == SQLITE_ROW) {
+    TopicSummary t;
+    t.name = reinterpret_cast<const char*>(sqlite3_column_text(statement, 0));
+    t.type = reinterpret_cast<const char*>(sqlite3_column_text(statement, 1));
+    t.count = sqlite3_column_int64(statement, 2);
+    t.first_receive_ns = sqlite3_column_int64(statement, 3);
+    t.last_receive_ns = sqlite3_column_int64(statement, 4);
+    result.push_back(t);
+  }
+  sqlite3_finalize(statement);
+  return result;
+}
+
+void SqliteRunReader::forEach(const std::vector<std::string>& topics, std::int64_t from_ns,
+                              std::int64_t to_ns,
+                              const std::function<bool(const StoredSample&)>& visit) const {
+  std::string sql =
+      "SELECT t.name, t.type, s.writer_guid, s.sequence, s.source_ns, s.receive_ns, s.payload "
+      "FROM samples s JOIN topics t ON t.id = s.topic_id WHERE s.receive_ns BETWEEN ? AND ?";
+  if (!topics.empty()) {
+    sql += " AND t.name IN (";
+    for (std::size_t i = 0; i < topics.size(); ++i) sql += i ? ",?" : "?";
+    sql += ")";
+  }
+  sql += " ORDER BY s.id";
+  sqlite3_stmt* statement = prepare(db_, path_, sql.c_str());
+  sqlite3_bind_int64(statement, 1, from_ns);
+  sqlite3_bind_int64(statement, 2, to_ns);
+  for (std::size_t i = 0; i < topics.size(); ++i) {
+    sqlite3_bind_text(statement, static_cast<int>(i + 3), topics[i].c_str(), -1, SQLITE_TRANSIENT);
+  }
+  StoredSample sample;
+  int rc;
+  while ((rc = sqlite3_step(statement)) == SQLITE_ROW) {
+    sample.topic = reinterpret_cast<const char*>(sqlite3_column_text(statement, 0));
+    sample.type = reinterpret_cast<const char*>(sqlite3_column_text(statement, 1));
+    sample.writer_guid = reinterpret_cast<const char*>(sqlite3_column_text(statement, 2));
+    sample.sequence = sqlite3_column_int64(statement, 3);
+    sample.source_time_ns = sqlite3_column_int64(statement, 4);
+    sample.receive_time_ns = sqlite3_column_int64(statement, 5);
+    const auto* bytes = static_cast<const std::uint8_t*>(sqlite3_column_blob(statement, 6));
+    sample.payload.assign(bytes, bytes + sqlite3_column_bytes(statement, 6));
+    if (!visit(sample)) break;
+  }
+  sqlite3_finalize(statement);
+  if (rc != SQLITE_ROW && rc != SQLITE_DONE) fail(db_, path_, "cannot read the samples");
+}
+
+}  // namespace skyroute

@@ -1,0 +1,157 @@
+// Run files: what goes in comes out, a writer killed mid-run leaves a sound file with
+// every committed batch, and anything that is not a current run file is refused clearly.
+#include "recorder/sqlite_run_storage.h"
+
+#include <sqlite3.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace skyroute {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+class RunStorage : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("skyroute_storage_" + std::to_string(getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    path_ = (dir_ / "run.db").string();
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static StoredSample sample(const std::string& topic, std::int64_t i) {
+    StoredSample s;
+    s.topic = topic;
+    s.type = "skyroute::msg::" + topic;
+    s.payload = {0, 1, static_cast<std::uint8_t>(i & 0xff), static_cast<std::uint8_t>(i >> 8)};
+    s.writer_guid = "01.0f.aa";
+    s.sequence = i + 1;
+    s.source_time_ns = 1000 + i;
+    s.receive_time_ns = 2000 + i;
+    return s;
+  }
+
+  std::string errorOpening(const std::string& path) {
+    try {
+      SqliteRunReader reader(path);
+    } catch (const RunStorageError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+
+  fs::path dir_;
+  std::string path_;
+};
+
+TEST_F(RunStorage, WhatIsWrittenIsReadBackInOrder) {
+  {
+    SqliteRunWriter writer(path_, 3);
+    writer.setMetadata("run_id", "r1");
+    for (int i = 0; i < 10; ++i) writer.write(sample(i % 2 ? "action" : "observation", i));
+    writer.finish();
+  }
+  SqliteRunReader reader(path_);
+  const RunMetadata m = reader.metadata();
+  EXPECT_TRUE(m.complete);
+  EXPECT_EQ(m.values.at("run_id"), "r1");
+  const auto topics = reader.topics();
+  ASSERT_EQ(topics.size(), 2u);
+  EXPECT_EQ(topics[0].name, "action");
+  EXPECT_EQ(topics[0].count, 5);
+  EXPECT_EQ(topics[0].first_receive_ns, 2001);
+  EXPECT_EQ(topics[0].last_receive_ns, 2009);
+  std::vector<std::int64_t> sequences;
+  reader.forEach({}, 0, INT64_MAX, [&](const StoredSample& s) {
+    EXPECT_EQ(s.payload, sample(s.topic, s.sequence - 1).payload);
+    sequences.push_back(s.sequence);
+    return true;
+  });
+  EXPECT_EQ(sequences, (std::vector<std::int64_t>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10}));
+  int actions = 0;
+  reader.forEach({"action"}, 2003, 2007, [&](const StoredSample&) { return ++actions, true; });
+  EXPECT_EQ(actions, 3);  // actions are the odd i: received at 2003, 2005 and 2007
+}
+
+TEST_F(RunStorage, AKilledWriterLeavesASoundFileWithEveryCommittedBatch) {
+  const pid_t child = fork();
+  if (child == 0) {
+    SqliteRunWriter writer(path_, 100, std::chrono::hours(1));
+    writer.setMetadata("run_id", "killed");
+    for (int i = 0; i < 250; ++i) writer.write(sample("action", i));  // 2 batches committed
+    _exit(0);  // as abrupt as SIGKILL for the file: no finish, no destructor
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  SqliteRunReader reader(path_);
+  EXPECT_FALSE(reader.metadata().complete);
+  EXPECT_EQ(reader.topics().at(0).count, 200);
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path_.c_str(), &db), SQLITE_OK);
+  sqlite3_stmt* check = nullptr;
+  sqlite3_prepare_v2(db, "PRAGMA integrity_check", -1, &check, nullptr);
+  ASSERT_EQ(sqlite3_step(check), SQLITE_ROW);
+  EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(check, 0)), "ok");
+  sqlite3_finalize(check);
+  sqlite3_close(db);
+}
+
+TEST_F(RunStorage, RefusesToOverwriteAndToWriteWhereItCannot) {
+  { std::ofstream(path_) << "x"; }
+  EXPECT_THROW(SqliteRunWriter w(path_), RunStorageError);
+  try {
+    SqliteRunWriter w("/nonexistent-dir/run.db");
+    FAIL();
+  } catch (const RunStorageError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/nonexistent-dir/run.db: cannot create the run file"));
+  }
+}
+
+TEST_F(RunStorage, RefusesWhatIsNotACurrentRunFile) {
+  EXPECT_EQ(errorOpening((dir_ / "missing.db").string()),
+            (dir_ / "missing.db").string() + ": no such run file");
+  const std::string text = (dir_ / "text.db").string();
+  std::ofstream(text) << "this is not a database at all, just some text\n";
+  EXPECT_THAT(errorOpening(text), HasSubstr("not a skyroute run file"));
+
+  const std::string other = (dir_ / "other.db").string();
+  sqlite3* db = nullptr;
+  sqlite3_open(other.c_str(), &db);
+  sqlite3_exec(db, "CREATE TABLE t(x)", nullptr, nullptr, nullptr);
+  sqlite3_close(db);
+  EXPECT_EQ(errorOpening(other), other + ": not a skyroute run file");
+
+  {
+    SqliteRunWriter writer(path_);
+    writer.finish();
+  }
+  sqlite3_open(path_.c_str(), &db);
+  sqlite3_exec(db, "PRAGMA user_version=0", nullptr, nullptr, nullptr);
+  sqlite3_close(db);
+  EXPECT_EQ(errorOpening(path_), path_ + ": run file schema version 0, this build reads version 1");
+
+  const std::string truncated = (dir_ / "truncated.db").string();
+  {
+    SqliteRunWriter writer(truncated);
+    for (int i = 0; i < 2000; ++i) writer.write(sample("action", i));
+    writer.finish();
+  }
+  fs::resize_file(truncated, fs::file_size(truncated) / 3);
+  const std::string error = errorOpening(truncated);
+  EXPECT_THAT(error, HasSubstr(truncated));
+  EXPECT_NE(error, "no error");
+}
+
+}  // namespace
+}  // namespace skyroute
