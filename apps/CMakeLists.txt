@@ -2,6 +2,8 @@
 # and a thin main.
 add_library(skyroute_app
   experiment.cc
+  info_command.cc
+  run_file.cc
   launch_command.cc
   lockstep_runner.cc
   report.cc
@@ -9,8 +11,10 @@ add_library(skyroute_app
   train_command.cc
 )
 target_link_libraries(skyroute_app
-  PUBLIC skyroute_learner skyroute_channel skyroute_world skyroute_transport skyroute_common
-  PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+  PUBLIC skyroute_learner skyroute_channel skyroute_world skyroute_transport skyroute_run_storage
+         skyroute_common
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE CLI11::CLI11 Threads::Threads)
 
 add_executable(skyroute main.cc)
 target_link_libraries(skyroute PRIVATE skyroute_app CLI11::CLI11)
@@ -24,3 +28,6 @@ add_executable(skyroute-learner learner_main.cc)
 target_link_libraries(skyroute-learner PRIVATE skyroute_learner_node CLI11::CLI11)
 # `skyroute launch` starts these, so building skyroute builds them.
 add_dependencies(skyroute skyroute-world skyroute-channel skyroute-learner)
+add_executable(skyroute-recorder recorder_main.cc)
+target_link_libraries(skyroute-recorder PRIVATE skyroute_recorder_node CLI11::CLI11)
+add_dependencies(skyroute skyroute-recorder)

@@ -24,6 +24,29 @@ std::vector<std::string> algorithmNames() {
   return names;
 }
 
+Experiment experimentFromPolicies(const std::vector<std::string>& algorithms,
+                                  const std::vector<std::uint64_t>& seeds,
+                                  const PolicyMap& policies, const RunResult& optimum,
+                                  const std::string& channel_model) {
+  Experiment experiment;
+  experiment.channel_model = channel_model;
+  experiment.optimum = optimum;
+  for (const auto& algorithm : algorithms) {
+    for (std::uint64_t seed : seeds) {
+      if (algorithm == kOptimalName) {
+        experiment.runs.push_back(optimum);
+        experiment.runs.back().seed = seed;
+      } else {
+        experiment.runs.push_back(policies.at({algorithm, seed}));
+        experiment.episodes += static_cast<long long>(experiment.runs.back().curve.size());
+      }
+    }
+  }
+  for (const RunResult& run : experiment.runs)
+    for (const EpisodeRecord& e : run.curve) experiment.learner_steps += e.steps;
+  return experiment;
+}
+
 void checkAlgorithmNames(const std::vector<std::string>& names) {
   const auto known = algorithmNames();
   for (const auto& name : names) {

@@ -4,7 +4,9 @@
 #pragma once
 
 #include <iosfwd>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/radio_map.h"
@@ -33,6 +35,17 @@ struct Experiment {
 Experiment runExperiment(const Scenario& scenario, const RadioMap& radio,
                          const std::string& channel_model, const ExperimentOptions& options,
                          std::ostream& progress_out);
+
+// The learners' runs, keyed by (algorithm, seed), and the optimum of a distributed run.
+using PolicyMap = std::map<std::pair<std::string, std::uint64_t>, RunResult>;
+
+// An experiment from the policies a distributed run published: runs in the order of
+// `algorithms` and `seeds`, the optimum repeated for every seed where asked for.
+// Throws std::out_of_range if a learner's policy is missing.
+Experiment experimentFromPolicies(const std::vector<std::string>& algorithms,
+                                  const std::vector<std::uint64_t>& seeds,
+                                  const PolicyMap& policies, const RunResult& optimum,
+                                  const std::string& channel_model);
 
 // The --algo names accepted.
 std::vector<std::string> algorithmNames();

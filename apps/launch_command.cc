@@ -80,6 +80,16 @@ Launch prepare(const TrainOptions& options) {
     for (std::string word; words >> word;) launch.via[process].push_back(word);
     if (launch.via[process].empty()) throw UsageError("--via '" + item + "': no command");
   }
+  if (!options.record.empty()) {
+    const fs::path record(options.record);
+    if (fs::exists(record))
+      throw UsageError("--record " + options.record + ": already exists; not overwritten");
+    const fs::path parent = record.has_parent_path() ? record.parent_path() : fs::path(".");
+    if (!fs::is_directory(parent))
+      throw UsageError("--record " + options.record + ": no directory " + parent.string());
+    if (::access(parent.c_str(), W_OK) != 0)
+      throw UsageError("--record " + options.record + ": cannot write in " + parent.string());
+  }
   launch.log_dir = options.out.empty() ? fs::temp_directory_path() / ("skyroute-" + launch.run_id)
                                        : fs::path(options.out) / "logs";
   return launch;
@@ -91,6 +101,7 @@ std::vector<std::string> processArguments(const std::string& exe, const TrainOpt
                                    "--run-id",  launch.run_id,
                                    "--domain",  std::to_string(launch.domain),
                                    "--timeout", std::to_string(options.timeout_s)};
+  if (!options.record.empty()) args.push_back("--expect-recorder");
   if (with_learners) {
     std::string seeds;
     for (std::uint64_t s : launch.seeds) seeds += (seeds.empty() ? "" : ",") + std::to_string(s);
@@ -188,6 +199,15 @@ int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err)
       children.push_back(
           std::make_unique<ChildProcess>(name, argv, (launch.log_dir / (name + ".log")).string()));
     };
+    if (!options.record.empty()) {
+      children.push_back(std::make_unique<ChildProcess>(
+          "skyroute-recorder",
+          std::vector<std::string>{bin + "/skyroute-recorder", "--out", options.record, "--run-id",
+                                   launch.run_id, "--domain", std::to_string(launch.domain),
+                                   "--scenario", options.scenario, "--timeout",
+                                   std::to_string(options.timeout_s)},
+          (launch.log_dir / "skyroute-recorder.log").string()));
+    }
     start("channel", channel_exe, false);
     start("world", bin + "/skyroute-world", true);
     start("learner", bin + "/skyroute-learner", true);
@@ -201,7 +221,7 @@ int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err)
       progress.emplace(err, "distributed training", total_episodes, episodes_done);
     }
 
-    std::map<std::pair<std::string, std::uint64_t>, RunResult> policies;
+    PolicyMap policies;
     std::optional<RunResult> optimum;
     std::string channel_model = "?";
     bool shutdown_seen = false;
@@ -270,22 +290,8 @@ int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err)
     }
     progress.reset();
 
-    Experiment experiment;
-    experiment.channel_model = channel_model;
-    experiment.optimum = *optimum;
-    for (const auto& algorithm : launch.algorithms) {
-      for (std::uint64_t seed : launch.seeds) {
-        if (algorithm == kOptimalName) {
-          experiment.runs.push_back(*optimum);
-          experiment.runs.back().seed = seed;
-        } else {
-          experiment.runs.push_back(policies.at({algorithm, seed}));
-        }
-      }
-    }
-    for (const RunResult& run : experiment.runs)
-      for (const EpisodeRecord& e : run.curve) experiment.learner_steps += e.steps;
-    experiment.episodes = total_episodes;
+    Experiment experiment =
+        experimentFromPolicies(launch.algorithms, launch.seeds, policies, *optimum, channel_model);
     experiment.seconds = std::chrono::duration<double>(Clock::now() - started).count();
     const auto rows = summarise(experiment, launch.algorithms);
     printTable(out, launch.scenario, experiment, rows);
@@ -295,6 +301,7 @@ int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err)
       writeOutputs(options.out, launch.scenario, experiment, rows);
       out << "wrote " << options.out << "/summary.json, curves.csv, paths.csv\n";
     }
+    if (!options.record.empty()) out << "recorded the run in " << options.record << "\n";
     return 0;
   } catch (const RunFailed& e) {
     stopAll();

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/info_command.h"
 #include "apps/train_command.h"
 #include "common/allocator.h"
 #include "common/error.h"
@@ -18,6 +19,8 @@ int main(int argc, char** argv) {
   CLI::App* train = skyroute::addTrainCommand(app, train_options);
   skyroute::TrainOptions launch_options;
   CLI::App* launch = skyroute::addLaunchCommand(app, launch_options);
+  skyroute::InfoOptions info_options;
+  CLI::App* info = skyroute::addInfoCommand(app, info_options);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -26,5 +29,6 @@ int main(int argc, char** argv) {
   }
   if (train->parsed()) return skyroute::runTrain(train_options, std::cout, std::cerr);
   if (launch->parsed()) return skyroute::runLaunch(launch_options, std::cout, std::cerr);
+  if (info->parsed()) return skyroute::runInfo(info_options, std::cout, std::cerr);
   return skyroute::kExitBadInput;
 }

@@ -127,11 +127,8 @@ void printTable(std::ostream& out, const Scenario& scenario, const Experiment& e
   out << line;
 }
 
-void writeOutputs(const std::string& directory, const Scenario& scenario,
-                  const Experiment& experiment, const std::vector<AlgorithmSummary>& rows) {
-  const fs::path dir(directory);
-  fs::create_directories(dir);
-
+nlohmann::json summaryJson(const Scenario& scenario, const Experiment& experiment,
+                           const std::vector<AlgorithmSummary>& rows) {
   nlohmann::json summary;
   summary["scenario"] = {
       {"name", scenario.name},
@@ -180,6 +177,15 @@ void writeOutputs(const std::string& directory, const Scenario& scenario,
         {"per_seed", per_seed},
     };
   }
+  return summary;
+}
+
+void writeOutputs(const std::string& directory, const Scenario& scenario,
+                  const Experiment& experiment, const std::vector<AlgorithmSummary>& rows) {
+  const fs::path dir(directory);
+  fs::create_directories(dir);
+
+  const nlohmann::json summary = summaryJson(scenario, experiment, rows);
   writeFileAtomically(dir / "summary.json", summary.dump(2) + "\n");
 
   std::string curves = "algorithm,seed,episode,return,steps,coverage_reliability,epsilon\n";

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "apps/experiment.h"
 #include "common/stats.h"
 
@@ -29,6 +31,10 @@ std::vector<AlgorithmSummary> summarise(const Experiment& experiment,
 
 void printTable(std::ostream& out, const Scenario& scenario, const Experiment& experiment,
                 const std::vector<AlgorithmSummary>& rows);
+
+// The content of summary.json.
+nlohmann::json summaryJson(const Scenario& scenario, const Experiment& experiment,
+                           const std::vector<AlgorithmSummary>& rows);
 
 // Writes summary.json, curves.csv and paths.csv into `directory` (created if needed).
 // Each file is written to a temporary name and renamed, so a reader never sees half.

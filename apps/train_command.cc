@@ -33,6 +33,8 @@ void addDistributedOptions(CLI::App& command, TrainOptions& options) {
       .add_option("--timeout", options.timeout_s, "Seconds a distributed process waits for a peer")
       ->check(CLI::Range(0.1, 86400.0))
       ->capture_default_str();
+  command.add_option("--record", options.record,
+                     "Record every topic of the distributed run into this SQLite run file");
   command.add_option("--via", options.via,
                      "PROCESS=COMMAND: start world, channel or learner through COMMAND, e.g. "
                      "'world=ssh host2' or 'channel=ip netns exec ns1' (repeatable)");

@@ -29,6 +29,7 @@ struct TrainOptions {
   // "world=ssh host2" / "channel=ip netns exec ns1": run that process through the
   // command (on another host, in another namespace); the binary path stays the same.
   std::vector<std::string> via;
+  std::string record;  // run file to record every topic into (empty: no recording)
 };
 
 // Registers the subcommands and their options on `app`.

@@ -39,7 +39,7 @@ int runChannelNode(const ProcessOptions& options) {
                      std::to_string(options.domain));
 
   const auto& stop = stopRequested();
-  if (!waitForReaders(report_writer, 1, options.timeout(), stop)) {
+  if (!waitForReaders(report_writer, options.lockstepReaders(), options.timeout(), stop)) {
     logLine(kName, "no world subscribed to link reports within the timeout");
     return stop ? kExitInterrupted : 3;
   }

@@ -28,9 +28,10 @@ std::string readText(const std::string& path) {
   return text.str();
 }
 
-void publishEpisodeStats(eprosima::fastdds::dds::DataWriter* writer, const std::string& run_id,
-                         std::uint32_t tick, const std::vector<FinishedEpisode>& finished) {
-  if (finished.empty()) return;
+// Returns the number of samples written (0 or 1).
+int publishEpisodeStats(eprosima::fastdds::dds::DataWriter* writer, const std::string& run_id,
+                        std::uint32_t tick, const std::vector<FinishedEpisode>& finished) {
+  if (finished.empty()) return 0;
   msg::EpisodeStats m;
   m.run_id(run_id);
   m.tick(tick);
@@ -45,6 +46,7 @@ void publishEpisodeStats(eprosima::fastdds::dds::DataWriter* writer, const std::
     m.reached_goal().push_back(f.record.reached_goal ? 1 : 0);
   }
   writer->write(&m);
+  return 1;
 }
 
 }  // namespace
@@ -76,6 +78,7 @@ int runLearnerNode(const ProcessOptions& options) {
   scenario_message.yaml(readText(options.scenario_file));
   scenario_message.algorithms(options.algorithms);
   scenario_message.seeds(run.seeds);
+  scenario_message.parallel_envs(run.scenario.parallel_envs);
   scenario_writer->write(&scenario_message);
 
   const auto& stop = stopRequested();
@@ -114,7 +117,7 @@ int runLearnerNode(const ProcessOptions& options) {
   if (!radio) return fail("lost peer skyroute-channel: no radio map within the timeout");
   if (!ready.count("skyroute-world"))
     return fail("lost peer skyroute-world: not ready within the timeout");
-  if (!waitForReaders(action_writer, 1, options.timeout(), stop) ||
+  if (!waitForReaders(action_writer, options.lockstepReaders(), options.timeout(), stop) ||
       !waitForWriters(observation_reader, 1, options.timeout(), stop)) {
     return stop ? kExitInterrupted
                 : fail("lost peer skyroute-world: not matched within the timeout");
@@ -131,6 +134,7 @@ int runLearnerNode(const ProcessOptions& options) {
   ActionBatch actions = batch.start();
   msg::ActionBatch action_message = toMsg(options.run_id, actions);
   action_writer->write(&action_message);
+  long long actions_sent = 1, stats_sent = 0, policies_sent = 0;
   auto last_stats = std::chrono::steady_clock::now();
   while (!batch.finished()) {
     if (!waiter.wait(options.timeout(), stop)) {
@@ -160,11 +164,13 @@ int runLearnerNode(const ProcessOptions& options) {
           if (!batch.finished()) {
             action_message = toMsg(options.run_id, actions);
             action_writer->write(&action_message);
+            ++actions_sent;
           }
         });
     const auto now = std::chrono::steady_clock::now();
     if (now - last_stats > std::chrono::milliseconds(200) || batch.finished()) {
-      publishEpisodeStats(stats_writer, options.run_id, actions.tick, batch.takeFinished());
+      stats_sent +=
+          publishEpisodeStats(stats_writer, options.run_id, actions.tick, batch.takeFinished());
       last_stats = now;
     }
   }
@@ -173,10 +179,12 @@ int runLearnerNode(const ProcessOptions& options) {
   for (const RunResult& result : batch.results(world_model)) {
     msg::Policy m = toPolicyMsg(options.run_id, result, run.scenario.grid);
     policy_writer->write(&m);
+    ++policies_sent;
   }
   msg::Policy optimum =
       toPolicyMsg(options.run_id, planOptimal(run.scenario, world_model, 0), run.scenario.grid);
   policy_writer->write(&optimum);
+  ++policies_sent;
   const eprosima::fastrtps::Duration_t ack_timeout(static_cast<std::int32_t>(options.timeout_s), 0);
   stats_writer->wait_for_acknowledgments(ack_timeout);
   policy_writer->wait_for_acknowledgments(ack_timeout);
@@ -184,6 +192,10 @@ int runLearnerNode(const ProcessOptions& options) {
   control_writer->wait_for_acknowledgments(ack_timeout);
   logLine(kName, std::to_string(batch.episodesDone()) + " episodes in " +
                      std::to_string(actions.tick) + " ticks; " + bad.summary());
+  // What was written, so a recording can be checked against it.
+  logLine(kName, "sent: " + std::string(topic::kAction) + "=" + std::to_string(actions_sent) + " " +
+                     topic::kEpisodeStats + "=" + std::to_string(stats_sent) + " " +
+                     topic::kPolicy + "=" + std::to_string(policies_sent));
   return 0;
 }
 

@@ -66,8 +66,8 @@ int runWorldNode(const ProcessOptions& options) {
   const GridWorld prototype(run.scenario, *radio);
   WorldBatch worlds(prototype, slot_seeds);
 
-  if (!waitForReaders(query_writer, 1, options.timeout(), stop) ||
-      !waitForReaders(observation_writer, 1, options.timeout(), stop)) {
+  if (!waitForReaders(query_writer, options.lockstepReaders(), options.timeout(), stop) ||
+      !waitForReaders(observation_writer, options.lockstepReaders(), options.timeout(), stop)) {
     if (stop) return kExitInterrupted;
     logLine(kName, "lost peer: the channel or the learner did not subscribe within the timeout");
     return 3;

@@ -55,3 +55,7 @@ find_package(SQLite3 REQUIRED)
 skyroute_test(recorder_test
   SOURCES recorder/sqlite_run_storage_test.cc
   LIBS skyroute_run_storage SQLite::SQLite3)
+skyroute_test(recording_test
+  SOURCES recorder/recorder_test.cc
+  LIBS nlohmann_json::nlohmann_json Threads::Threads)
+add_dependencies(recording_test skyroute)

@@ -40,7 +40,8 @@ DdsNode::DdsNode(const std::string& participant_name, int domain, const std::str
   }
   qos.name(participant_name);
   participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain), qos);
-  if (!participant_) throw DdsError("cannot create a DDS participant on domain " + std::to_string(domain));
+  if (!participant_)
+    throw DdsError("cannot create a DDS participant on domain " + std::to_string(domain));
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) {
@@ -59,10 +60,27 @@ DdsNode::~DdsNode() {
 dds::Topic* DdsNode::topicFor(const std::string& name, dds::TypeSupport type) {
   if (auto it = topics_.find(name); it != topics_.end()) return it->second;
   type.register_type(participant_);
-  dds::Topic* topic = participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+  dds::Topic* topic =
+      participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
   if (!topic) throw DdsError("cannot create topic " + name);
   topics_[name] = topic;
   return topic;
+}
+
+dds::DataWriter* DdsNode::makeWriter(const std::string& topic_name, dds::TypeSupport type,
+                                     const char* profile_name) {
+  auto* writer =
+      publisher_->create_datawriter_with_profile(topicFor(topic_name, type), profile_name);
+  if (!writer) throw DdsError("cannot create a writer for " + topic_name);
+  return writer;
+}
+
+dds::DataReader* DdsNode::makeReader(const std::string& topic_name, dds::TypeSupport type,
+                                     const char* profile_name) {
+  auto* reader =
+      subscriber_->create_datareader_with_profile(topicFor(topic_name, type), profile_name);
+  if (!reader) throw DdsError("cannot create a reader for " + topic_name);
+  return reader;
 }
 
 void DataWaiter::attach(dds::DataReader* reader) {
@@ -85,7 +103,8 @@ bool DataWaiter::wait(std::chrono::milliseconds timeout, const std::atomic<bool>
     }
     const auto left = deadline - std::chrono::steady_clock::now();
     if (left <= std::chrono::steady_clock::duration::zero()) return false;
-    const auto slice = std::min<std::chrono::steady_clock::duration>(left, std::chrono::milliseconds(100));
+    const auto slice =
+        std::min<std::chrono::steady_clock::duration>(left, std::chrono::milliseconds(100));
     const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(slice).count();
     dds::ConditionSeq active;
     const ReturnCode rc = waitset_.wait(

@@ -77,6 +77,14 @@ class DdsNode {
     return reader;
   }
 
+  // Endpoints of a type known only at run time (RawType).
+  eprosima::fastdds::dds::DataWriter* makeWriter(const std::string& topic_name,
+                                                 eprosima::fastdds::dds::TypeSupport type,
+                                                 const char* profile_name);
+  eprosima::fastdds::dds::DataReader* makeReader(const std::string& topic_name,
+                                                 eprosima::fastdds::dds::TypeSupport type,
+                                                 const char* profile_name);
+
   eprosima::fastdds::dds::DomainParticipant* participant() { return participant_; }
 
  private:
@@ -122,7 +130,8 @@ template <class Message, class Fn>
 void takeAll(eprosima::fastdds::dds::DataReader* reader, Fn&& fn) {
   Message sample;
   eprosima::fastdds::dds::SampleInfo info;
-  while (reader->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+  while (reader->take_next_sample(&sample, &info) ==
+         eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
     if (info.valid_data) fn(sample, info);
   }
 }

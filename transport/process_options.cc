@@ -24,6 +24,8 @@ void addProcessOptions(CLI::App& app, ProcessOptions& options, bool with_learner
   app.add_option("--timeout", options.timeout_s, "Seconds to wait for a peer before giving up")
       ->check(CLI::Range(0.1, 86400.0))
       ->capture_default_str();
+  app.add_flag("--expect-recorder", options.expect_recorder,
+               "Start stepping only once skyroute-recorder also reads the lockstep topics");
   if (with_learners) {
     app.add_option("--algo", options.algorithms, "Comma-separated algorithms")
         ->capture_default_str();

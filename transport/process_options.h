@@ -21,9 +21,12 @@ struct ProcessOptions {
   int domain = 0;
   std::string qos_file;  // empty: qosFilePath()
   std::string algorithms = "qlearning,sarsa,optimal";
-  std::string seeds;        // empty: the scenario's
-  double timeout_s = 30.0;  // longest wait for a peer before giving up
-  int parallel_envs = 0;    // 0: the scenario's
+  std::string seeds;             // empty: the scenario's
+  double timeout_s = 30.0;       // longest wait for a peer before giving up
+  int parallel_envs = 0;         // 0: the scenario's
+  bool expect_recorder = false;  // lockstep writers wait for the recorder's readers too
+
+  int lockstepReaders() const { return expect_recorder ? 2 : 1; }
 
   std::chrono::milliseconds timeout() const {
     return std::chrono::milliseconds(static_cast<long long>(timeout_s * 1000.0));

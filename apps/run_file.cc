@@ -1,0 +1,81 @@
+#include "apps/run_file.h"
+
+#include <algorithm>
+
+#include "common/seeds.h"
+#include "idl/skyroute_runPubSubTypes.h"
+#include "idl/skyroute_stepPubSubTypes.h"
+#include "learner/learner_batch.h"
+#include "recorder/sqlite_run_storage.h"
+#include "transport/dds_node.h"
+#include "transport/messages.h"
+#include "transport/payload_codec.h"
+
+namespace skyroute {
+
+double RunFileContents::durationSeconds() const {
+  std::int64_t first = INT64_MAX, last = 0;
+  for (const TopicSummary& t : topics) {
+    if (t.count == 0) continue;
+    first = std::min(first, t.first_receive_ns);
+    last = std::max(last, t.last_receive_ns);
+  }
+  return last > first ? static_cast<double>(last - first) * 1e-9 : 0.0;
+}
+
+std::optional<Experiment> RunFileContents::experiment() const {
+  if (!optimum || algorithms.empty()) return std::nullopt;
+  try {
+    return experimentFromPolicies(algorithms, seeds, policies, *optimum, channel_model);
+  } catch (const std::out_of_range&) {
+    return std::nullopt;  // a learner's policy is missing
+  }
+}
+
+RunFileContents readRunFile(const std::string& path) {
+  const SqliteRunReader reader(path);
+  RunFileContents run;
+  run.path = path;
+  run.metadata = reader.metadata();
+  run.topics = reader.topics();
+  const auto& values = run.metadata.values;
+  if (const auto yaml = values.find("scenario_yaml"); yaml != values.end()) {
+    const auto file = values.find("scenario_file");
+    try {
+      run.scenario = parseScenario(yaml->second, file != values.end() ? file->second : path);
+    } catch (const ConfigError&) {
+      run.scenario.reset();  // stored as run; the tools say it is missing
+    }
+  }
+  reader.forEach({topic::kScenario, topic::kRadioMap, topic::kPolicy}, 0, INT64_MAX,
+                 [&](const StoredSample& s) {
+                   if (s.topic == topic::kScenario) {
+                     msg::ScenarioText m;
+                     if (!decodePayload<msg::ScenarioTextPubSubType>(s.payload, m))
+                       return ++run.undecodable, true;
+                     run.algorithms = parseNameList(m.algorithms());
+                     run.seeds = m.seeds();
+                     run.parallel_envs = m.parallel_envs();
+                   } else if (s.topic == topic::kRadioMap) {
+                     msg::RadioMap m;
+                     if (!decodePayload<msg::RadioMapPubSubType>(s.payload, m))
+                       return ++run.undecodable, true;
+                     run.channel_model = m.model();
+                   } else {
+                     msg::Policy m;
+                     if (!decodePayload<msg::PolicyPubSubType>(s.payload, m))
+                       return ++run.undecodable, true;
+                     RunResult result = fromPolicyMsg(m);
+                     if (result.algorithm == kOptimalName) {
+                       run.optimum = std::move(result);
+                     } else {
+                       run.policies[{result.algorithm, result.seed}] = std::move(result);
+                     }
+                   }
+                   return true;
+                 });
+  if (run.scenario && run.parallel_envs > 0) run.scenario->parallel_envs = run.parallel_envs;
+  return run;
+}
+
+}  // namespace skyroute

@@ -1,0 +1,143 @@
+// Recording a distributed run as users do it (`skyroute launch --record`), and reading it
+// back with `skyroute info`: nothing lost at batch 1 or 1024, a killed recorder leaves a
+// sound file marked incomplete, bad paths and bad files are refused clearly.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <regex>
+#include <thread>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/apps/process_test_util.h"
+
+namespace skyroute {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing::readFile;
+using testing::runCommand;
+using testing::skyroute;
+
+const std::string kSmall = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml";
+
+class Recording : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("skyroute_recording_" + std::to_string(getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  long long sentBy(const std::string& learner_log, const std::string& topic) {
+    std::smatch match;
+    const std::regex pattern(topic + "=([0-9]+)");
+    if (!std::regex_search(learner_log, match, pattern)) return -1;
+    return std::stoll(match[1]);
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Recording, NothingIsLostAtBatch1AndBatch1024) {
+  // 4 learners x 1 env, then 4 learners x 256 envs = 1024 slots per message.
+  for (const char* envs : {"1", "256"}) {
+    const fs::path out = dir_ / (std::string("out") + envs);
+    const std::string db = (dir_ / (std::string("run") + envs + ".db")).string();
+    const auto o = runCommand(skyroute("launch " + kSmall +
+                                       " --algo qlearning,sarsa --seeds 1-2 --parallel-envs " +
+                                       envs + " --record " + db + " --out " + out.string()));
+    ASSERT_EQ(o.status, 0) << o.output;
+    const std::string learner_log = readFile(out / "logs" / "skyroute-learner.log");
+    const long long actions = sentBy(learner_log, "skyroute_action");
+    ASSERT_GT(actions, 0) << learner_log;
+
+    const auto info = runCommand(skyroute("info --json " + db));
+    ASSERT_EQ(info.status, 0) << info.output;
+    const auto j = nlohmann::json::parse(info.output);
+    EXPECT_TRUE(j["complete"].get<bool>());
+    std::map<std::string, long long> recorded;
+    for (const auto& t : j["topics"]) recorded[t["name"]] = t["count"];
+    // Every action gets exactly one query, one report and one observation.
+    EXPECT_EQ(recorded["skyroute_action"], actions) << envs;
+    EXPECT_EQ(recorded["skyroute_link_query"], actions) << envs;
+    EXPECT_EQ(recorded["skyroute_link_report"], actions) << envs;
+    EXPECT_EQ(recorded["skyroute_observation"], actions) << envs;
+    EXPECT_EQ(recorded["skyroute_episode_stats"], sentBy(learner_log, "skyroute_episode_stats"))
+        << envs;
+    EXPECT_EQ(recorded["skyroute_policy"], 5) << envs;  // 4 learners and the optimum
+    EXPECT_EQ(recorded["skyroute_radio_map"], 1);
+    EXPECT_EQ(recorded["skyroute_scenario"], 1);
+    EXPECT_EQ(recorded["skyroute_control"], 3);  // world ready, channel ready, shutdown
+    // The results in the file are the results of the run.
+    const auto summary = nlohmann::json::parse(readFile(out / "summary.json"));
+    EXPECT_EQ(j["algorithms"], summary["algorithms"]);
+  }
+}
+
+TEST_F(Recording, AKilledRecorderLeavesASoundFileMarkedIncomplete) {
+  std::string text = readFile(kSmall);
+  text.replace(text.find("episodes: 200"), 13, "episodes: 20000");
+  const std::string scenario = (dir_ / "long.yaml").string();
+  std::ofstream(scenario) << text;
+  const std::string db = (dir_ / "run.db").string();
+  const std::string run_id = "reckill" + std::to_string(getpid());
+  auto launched = std::async(std::launch::async, [&] {
+    return runCommand(skyroute("launch " + scenario + " --algo qlearning --seeds 1-2 --run-id " +
+                               run_id + " --record " + db + " --out " + (dir_ / "o").string()));
+  });
+  const fs::path world_log = dir_ / "o" / "logs" / "skyroute-world.log";
+  for (int i = 0; i < 300 && readFile(world_log).find("environments ready") == std::string::npos;
+       ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ASSERT_EQ(runCommand("pkill -KILL -f -- '[s]kyroute-recorder .*" + run_id + "'").status, 0);
+  const auto result = launched.get();
+  EXPECT_NE(result.status, 0);
+  EXPECT_THAT(result.output, HasSubstr("skyroute-recorder was killed by signal 9"));
+  EXPECT_EQ(testing::processesMentioning(run_id), 0);
+
+  EXPECT_EQ(runCommand("sqlite3 " + db + " 'PRAGMA integrity_check'").output, "ok\n");
+  const auto info = runCommand(skyroute("info " + db));
+  EXPECT_EQ(info.status, 0) << info.output;
+  EXPECT_THAT(info.output, HasSubstr("INCOMPLETE"));
+  const auto j = nlohmann::json::parse(runCommand(skyroute("info --json " + db)).output);
+  EXPECT_FALSE(j["complete"].get<bool>());
+  long long actions = 0;
+  for (const auto& t : j["topics"])
+    if (t["name"] == "skyroute_action") actions = t["count"];
+  EXPECT_GT(actions, 100);  // 1.5 s of stepping were committed before the kill
+}
+
+TEST_F(Recording, AnUnwritableRecordPathIsRefusedBeforeAnythingStarts) {
+  const auto o = runCommand(skyroute(
+      "launch " + kSmall + " --record /nonexistent-dir/run.db --out " + (dir_ / "o").string()));
+  EXPECT_EQ(o.status, 2);
+  EXPECT_THAT(o.output,
+              HasSubstr("--record /nonexistent-dir/run.db: no directory /nonexistent-dir"));
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
+  const std::string existing = (dir_ / "exists.db").string();
+  std::ofstream(existing) << "x";
+  EXPECT_EQ(runCommand(skyroute("launch " + kSmall + " --record " + existing)).status, 2);
+}
+
+TEST_F(Recording, InfoRefusesWhatIsNotARunFile) {
+  const std::string text = (dir_ / "notes.txt").string();
+  std::ofstream(text) << "not a run\n";
+  const auto o = runCommand(skyroute("info " + text));
+  EXPECT_EQ(o.status, 2);
+  EXPECT_THAT(o.output, HasSubstr(text + ": not a skyroute run file"));
+  EXPECT_EQ(runCommand(skyroute("info " + (dir_ / "missing.db").string())).status, 2);
+}
+
+}  // namespace
+}  // namespace skyroute

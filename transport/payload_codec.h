@@ -1,0 +1,35 @@
+// Typed views of recorded payloads: decodes the CDR bytes of a sample (as stored by the
+// recorder) with the generated type, for the tools that understand the topics.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include <fastdds/rtps/common/SerializedPayload.h>
+
+namespace skyroute {
+
+template <class PubSubType, class Message>
+bool decodePayload(const std::vector<std::uint8_t>& bytes, Message& message) {
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
+  std::memcpy(payload.data, bytes.data(), bytes.size());
+  payload.length = static_cast<std::uint32_t>(bytes.size());
+  PubSubType type;
+  try {
+    return type.deserialize(&payload, &message);
+  } catch (...) {
+    return false;  // a malformed payload (fastcdr throws on a short buffer)
+  }
+}
+
+template <class PubSubType, class Message>
+std::vector<std::uint8_t> encodePayload(const Message& message) {
+  PubSubType type;
+  auto* data = const_cast<Message*>(&message);
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(data)());
+  type.serialize(data, &payload);
+  return std::vector<std::uint8_t>(payload.data, payload.data + payload.length);
+}
+
+}  // namespace skyroute
