@@ -10,3 +10,6 @@ add_dependencies(bench_lockstep skyroute-world skyroute-channel)
 add_executable(bench_codec bench_codec.cc)
 target_link_libraries(bench_codec PRIVATE skyroute_transport skyroute_channel skyroute_world benchmark::benchmark)
 target_compile_definitions(bench_codec PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_storage bench_storage.cc)
+target_link_libraries(bench_storage PRIVATE skyroute_run_storage benchmark::benchmark)
