@@ -6,6 +6,7 @@ add_library(skyroute_app
   run_file.cc
   launch_command.cc
   lockstep_runner.cc
+  replay_command.cc
   report.cc
   supervisor.cc
   train_command.cc

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/info_command.h"
+#include "apps/replay_command.h"
 #include "apps/train_command.h"
 #include "common/allocator.h"
 #include "common/error.h"
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
   CLI::App* launch = skyroute::addLaunchCommand(app, launch_options);
   skyroute::InfoOptions info_options;
   CLI::App* info = skyroute::addInfoCommand(app, info_options);
+  skyroute::ReplayOptions replay_options;
+  CLI::App* replay = skyroute::addReplayCommand(app, replay_options);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -30,5 +33,6 @@ int main(int argc, char** argv) {
   if (train->parsed()) return skyroute::runTrain(train_options, std::cout, std::cerr);
   if (launch->parsed()) return skyroute::runLaunch(launch_options, std::cout, std::cerr);
   if (info->parsed()) return skyroute::runInfo(info_options, std::cout, std::cerr);
+  if (replay->parsed()) return skyroute::runReplay(replay_options, std::cout, std::cerr);
   return skyroute::kExitBadInput;
 }

@@ -59,3 +59,7 @@ skyroute_test(recording_test
   SOURCES recorder/recorder_test.cc
   LIBS nlohmann_json::nlohmann_json Threads::Threads)
 add_dependencies(recording_test skyroute)
+skyroute_test(replay_test
+  SOURCES recorder/replay_test.cc
+  LIBS skyroute_transport Threads::Threads)
+add_dependencies(replay_test skyroute)
