@@ -225,6 +225,7 @@ int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err)
     std::optional<RunResult> optimum;
     std::string channel_model = "?";
     bool shutdown_seen = false;
+    std::optional<std::string> abort_reason;  // the first process to give up, and why
     const auto complete = [&] { return optimum && policies.size() == learners.size(); };
     const auto takePolicies = [&] {
       takeAll<msg::Policy>(policy_reader, [&](const msg::Policy& m, const auto&) {
@@ -248,7 +249,11 @@ int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err)
         if (m.run_id() == launch.run_id) channel_model = m.model();
       });
       takeAll<msg::Control>(control_reader, [&](const msg::Control& m, const auto&) {
-        if (m.run_id() == launch.run_id && m.command() == command::kShutdown) shutdown_seen = true;
+        if (m.run_id() != launch.run_id) return;
+        if (m.command() == command::kShutdown) shutdown_seen = true;
+        if (m.command() == command::kAbort && !abort_reason) {
+          abort_reason = m.sender() + " aborted the run: " + m.reason();
+        }
       });
       for (const std::string& name : peers.takeDropped()) {
         for (auto& child : children) {
@@ -260,6 +265,7 @@ int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err)
                           1);
         }
       }
+      if (abort_reason) throw RunFailed(*abort_reason + "; stopped every process", 1);
       bool all_done = true;
       for (auto& child : children) {
         const auto status = child->poll();

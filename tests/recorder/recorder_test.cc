@@ -130,6 +130,21 @@ TEST_F(Recording, AnUnwritableRecordPathIsRefusedBeforeAnythingStarts) {
   EXPECT_EQ(runCommand(skyroute("launch " + kSmall + " --record " + existing)).status, 2);
 }
 
+TEST_F(Recording, AFullDiskStopsTheRunNamingTheRecorderAndTheCause) {
+  const fs::path tiny = dir_ / "tiny";
+  fs::create_directories(tiny);
+  if (runCommand("mount -t tmpfs -o size=300k tmpfs " + tiny.string()).status != 0) {
+    GTEST_SKIP() << "cannot mount a small tmpfs here (needs root)";
+  }
+  const auto o =
+      runCommand(skyroute("launch " + kSmall + " --algo qlearning --seeds 1-2 --record " +
+                          (tiny / "run.db").string() + " --out " + (dir_ / "o").string()));
+  runCommand("umount " + tiny.string());
+  EXPECT_NE(o.status, 0);
+  EXPECT_THAT(o.output, HasSubstr("skyroute-recorder aborted the run: "));
+  EXPECT_THAT(o.output, HasSubstr("database or disk is full"));
+}
+
 TEST_F(Recording, InfoRefusesWhatIsNotARunFile) {
   const std::string text = (dir_ / "notes.txt").string();
   std::ofstream(text) << "not a run\n";
