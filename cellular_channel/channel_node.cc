@@ -72,6 +72,12 @@ int runChannelNode(const ProcessOptions& options) {
     });
     if (const int end = takeEndOfRun(control_reader, options.run_id); end >= 0) status = end;
   }
+  // After a normal end, every reader (the recorder too) must have what was sent before
+  // the writer goes.
+  if (status == 0) {
+    report_writer->wait_for_acknowledgments(
+        eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(options.timeout_s), 0));
+  }
   logLine(kName, std::to_string(answered) + " link queries answered; " + bad.summary());
   return status < 0 ? kExitInterrupted : status;
 }

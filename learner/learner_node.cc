@@ -188,6 +188,7 @@ int runLearnerNode(const ProcessOptions& options) {
   const eprosima::fastrtps::Duration_t ack_timeout(static_cast<std::int32_t>(options.timeout_s), 0);
   stats_writer->wait_for_acknowledgments(ack_timeout);
   policy_writer->wait_for_acknowledgments(ack_timeout);
+  action_writer->wait_for_acknowledgments(ack_timeout);
   sendControl(control_writer, options.run_id, kName, command::kShutdown);
   control_writer->wait_for_acknowledgments(ack_timeout);
   logLine(kName, std::to_string(batch.episodesDone()) + " episodes in " +

@@ -108,6 +108,17 @@ int runRecorderNode(const RecorderOptions& options) {
   auto shutdown_at = std::chrono::steady_clock::time_point::max();
   auto last_sample = std::chrono::steady_clock::now();
   int status = -1;
+  // True when none of the run's writers is matched any more (our own control writer,
+  // on the second participant, does not count).
+  const auto runWritersGone = [&] {
+    for (const Subscription& s : subscriptions) {
+      dds::SubscriptionMatchedStatus matched;
+      s.reader->get_subscription_matched_status(matched);
+      const int own = s.topic == topic::kControl ? 1 : 0;
+      if (matched.current_count > own) return false;
+    }
+    return true;
+  };
   RawSample raw;
   dds::SampleInfo info;
   try {
@@ -145,14 +156,19 @@ int runRecorderNode(const RecorderOptions& options) {
                 control.run_id() == options.run_id &&
                 (control.command() == command::kShutdown || control.command() == command::kAbort)) {
               shutdown_seen = true;
-              // Stragglers of other topics may still be on their way.
-              shutdown_at = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+              // The processes wait for our acknowledgements before they exit; give up
+              // waiting for them only after the timeout.
+              shutdown_at =
+                  std::chrono::steady_clock::now() +
+                  std::chrono::milliseconds(static_cast<long long>(options.timeout_s * 1000));
             }
           }
         }
       }
       const auto now = std::chrono::steady_clock::now();
-      if (shutdown_seen && now >= shutdown_at) status = 0;
+      // After the shutdown, the run's processes leave once their last samples are
+      // acknowledged by us; when no writer of theirs is left, everything is here.
+      if (shutdown_seen && (runWritersGone() || now >= shutdown_at)) status = 0;
       if (!shutdown_seen && now - last_sample > std::chrono::milliseconds(static_cast<long long>(
                                                     options.timeout_s * 1000))) {
         logLine(kName,

@@ -129,6 +129,13 @@ int runWorldNode(const ProcessOptions& options) {
     });
     if (const int end = takeEndOfRun(control_reader, options.run_id); end >= 0) status = end;
   }
+  // After a normal end, every reader (the recorder too) must have what was sent before
+  // the writers go.
+  const eprosima::fastrtps::Duration_t ack_timeout(static_cast<std::int32_t>(options.timeout_s), 0);
+  if (status == 0) {
+    query_writer->wait_for_acknowledgments(ack_timeout);
+    observation_writer->wait_for_acknowledgments(ack_timeout);
+  }
   logLine(kName, std::to_string(next_action_tick) + " ticks, " + std::to_string(steps) +
                      " slot steps; " + bad.summary());
   return status < 0 ? kExitInterrupted : status;

@@ -17,11 +17,13 @@
       </rtps>
     </participant>
 
-    <!-- The lockstep cycle (action, link_query, link_report, observation): one message
-         in flight per topic, delivered reliably, nothing kept for late joiners. -->
+    <!-- The lockstep cycle (action, link_query, link_report, observation): delivered
+         reliably, nothing kept for late joiners. -->
     <data_writer profile_name="lockstep">
+      <!-- Keep-all: a sample leaves the writer's history only once every reader has
+           acknowledged it, so a recorder lagging many ticks behind still gets all. -->
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
