@@ -4,8 +4,9 @@
 #include "cellular_channel/channel_node.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"skyroute-channel: publishes the scenario's radio map and answers the link "
-               "queries of a distributed run until it is shut down"};
+  CLI::App app{
+      "skyroute-channel: publishes the scenario's radio map and answers the link "
+      "queries of a distributed run until it is shut down"};
   skyroute::ProcessOptions options;
   skyroute::addProcessOptions(app, options, false);
   return skyroute::runProcessMain("skyroute-channel", argc, argv, app, skyroute::runChannelNode,

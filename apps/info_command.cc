@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "apps/bad_input.h"
 #include "apps/report.h"
 #include "apps/run_file.h"
 #include "common/error.h"
@@ -22,11 +23,9 @@ CLI::App* addInfoCommand(CLI::App& app, InfoOptions& options) {
 
 int runInfo(const InfoOptions& options, std::ostream& out, std::ostream& err) {
   RunFileContents run;
-  try {
-    run = readRunFile(options.run_file);
-  } catch (const RunStorageError& e) {
-    err << "error: " << e.what() << "\n";
-    return kExitBadInput;
+  if (const int status =
+          reportingBadInput(err, [&] { return run = readRunFile(options.run_file), 0; })) {
+    return status;
   }
   const auto& values = run.metadata.values;
   const auto value = [&](const char* key) {

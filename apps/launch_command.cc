@@ -18,6 +18,7 @@
 #include <utility>
 
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include "apps/bad_input.h"
 #include "apps/experiment.h"
 #include "apps/progress_line.h"
 #include "apps/report.h"
@@ -158,14 +159,8 @@ class RunFailed : public std::runtime_error {
 
 int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err) {
   Launch launch;
-  try {
-    launch = prepare(options);
-  } catch (const ConfigError& e) {
-    err << "error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const UsageError& e) {
-    err << "error: " << e.what() << "\n";
-    return kExitBadInput;
+  if (const int status = reportingBadInput(err, [&] { return launch = prepare(options), 0; })) {
+    return status;
   }
   installStopSignals();
   std::vector<std::unique_ptr<ChildProcess>> children;

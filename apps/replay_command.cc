@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/bad_input.h"
 #include "apps/run_file.h"
 #include "cellular_channel/channel_model.h"
 #include "cellular_channel/link_responder.h"
@@ -219,21 +220,12 @@ CLI::App* addReplayCommand(CLI::App& app, ReplayOptions& options) {
 }
 
 int runReplay(const ReplayOptions& options, std::ostream& out, std::ostream& err) {
-  try {
+  return reportingBadInput(err, [&] {
     const SqliteRunReader reader(options.run_file);
     const RunFileContents run = readRunFile(options.run_file);
     return options.resimulate ? resimulate(run, reader, out, err)
                               : republish(options, run, reader, out);
-  } catch (const RunStorageError& e) {
-    err << "error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const ConfigError& e) {
-    err << "error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const UsageError& e) {
-    err << "error: " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  });
 }
 
 }  // namespace skyroute

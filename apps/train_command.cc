@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/bad_input.h"
 #include "apps/experiment.h"
 #include "apps/report.h"
 #include "cellular_channel/channel_model.h"
@@ -88,32 +89,28 @@ CLI::App* addLaunchCommand(CLI::App& app, TrainOptions& options) {
 int runTrain(const TrainOptions& options, std::ostream& out, std::ostream& err) {
   if (!options.inproc) return runLaunch(options, out, err);
   try {
-    Scenario scenario = loadScenario(options.scenario);
-    if (options.parallel_envs > 0) scenario.parallel_envs = options.parallel_envs;
-    const auto model = makeChannelModel(scenario.channel);
-    ExperimentOptions experiment_options;
-    experiment_options.algorithms = parseNameList(options.algorithms);
-    experiment_options.seeds =
-        options.seeds.empty() ? scenario.seeds : parseSeedList(options.seeds);
-    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    experiment_options.jobs = options.jobs > 0 ? options.jobs : static_cast<int>(cores);
-    experiment_options.progress = !options.quiet && isatty(STDERR_FILENO);
-    const RadioMap radio = buildRadioMap(scenario, *model);
-    const Experiment experiment =
-        runExperiment(scenario, radio, model->name(), experiment_options, err);
-    const auto rows = summarise(experiment, experiment_options.algorithms);
-    printTable(out, scenario, experiment, rows);
-    if (!options.out.empty()) {
-      writeOutputs(options.out, scenario, experiment, rows);
-      out << "wrote " << options.out << "/summary.json, curves.csv, paths.csv\n";
-    }
-    return 0;
-  } catch (const ConfigError& e) {
-    err << "error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const UsageError& e) {
-    err << "error: " << e.what() << "\n";
-    return kExitBadInput;
+    return reportingBadInput(err, [&] {
+      Scenario scenario = loadScenario(options.scenario);
+      if (options.parallel_envs > 0) scenario.parallel_envs = options.parallel_envs;
+      const auto model = makeChannelModel(scenario.channel);
+      ExperimentOptions experiment_options;
+      experiment_options.algorithms = parseNameList(options.algorithms);
+      experiment_options.seeds =
+          options.seeds.empty() ? scenario.seeds : parseSeedList(options.seeds);
+      const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+      experiment_options.jobs = options.jobs > 0 ? options.jobs : static_cast<int>(cores);
+      experiment_options.progress = !options.quiet && isatty(STDERR_FILENO);
+      const RadioMap radio = buildRadioMap(scenario, *model);
+      const Experiment experiment =
+          runExperiment(scenario, radio, model->name(), experiment_options, err);
+      const auto rows = summarise(experiment, experiment_options.algorithms);
+      printTable(out, scenario, experiment, rows);
+      if (!options.out.empty()) {
+        writeOutputs(options.out, scenario, experiment, rows);
+        out << "wrote " << options.out << "/summary.json, curves.csv, paths.csv\n";
+      }
+      return 0;
+    });
   } catch (const std::exception& e) {
     err << "error: " << e.what() << "\n";
     return 1;

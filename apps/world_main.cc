@@ -4,8 +4,9 @@
 #include "sim_world/world_node.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"skyroute-world: steps the environments of a distributed run in lockstep, "
-               "asking the channel process about every cell, until it is shut down"};
+  CLI::App app{
+      "skyroute-world: steps the environments of a distributed run in lockstep, "
+      "asking the channel process about every cell, until it is shut down"};
   skyroute::ProcessOptions options;
   skyroute::addProcessOptions(app, options, true);
   return skyroute::runProcessMain("skyroute-world", argc, argv, app, skyroute::runWorldNode,

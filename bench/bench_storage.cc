@@ -35,12 +35,20 @@ void BM_StorageWrite(benchmark::State& state) {
     written += 100000;
   }
   std::filesystem::remove(path);
-  state.counters["samples_per_s"] = benchmark::Counter(static_cast<double>(written), benchmark::Counter::kIsRate);
-  state.counters["MB_per_s"] = benchmark::Counter(static_cast<double>(written * static_cast<long long>(payload_bytes)) / 1e6,
-                                                  benchmark::Counter::kIsRate);
+  state.counters["samples_per_s"] =
+      benchmark::Counter(static_cast<double>(written), benchmark::Counter::kIsRate);
+  state.counters["MB_per_s"] =
+      benchmark::Counter(static_cast<double>(written * static_cast<long long>(payload_bytes)) / 1e6,
+                         benchmark::Counter::kIsRate);
 }
 
-BENCHMARK(BM_StorageWrite)->Arg(56)->Arg(1024)->Arg(4096)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_StorageWrite)
+    ->Arg(56)
+    ->Arg(1024)
+    ->Arg(4096)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace skyroute

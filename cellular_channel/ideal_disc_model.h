@@ -3,8 +3,8 @@
 // itself names as the limit of its assumption, and a second model to swap in: the
 // empirical model has no reliable zone above 85 m, this one has.
 //
-//   RSRP = P_tx - 10 log10(n_sc) - FSPL(d3D, f),  FSPL = 20 log10(d3D / m) + 20 log10(f / MHz) - 27.55
-//   RSRQ = rsrq_db (no interference or load in this model)
+//   RSRP = P_tx - 10 log10(n_sc) - FSPL(d3D, f),  FSPL = 20 log10(d3D / m) + 20 log10(f / MHz)
+//   - 27.55 RSRQ = rsrq_db (no interference or load in this model)
 //
 // d3D from the antenna (site height) to the UAV; n_sc subcarriers share the power.
 //

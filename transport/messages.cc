@@ -43,7 +43,8 @@ std::vector<LinkMeasurement> unpackLinks(const M& m, std::size_t expected) {
   requireFinite(m.link_distance_m(), "link_distance_m");
   std::vector<LinkMeasurement> links(expected);
   for (std::size_t i = 0; i < expected; ++i) {
-    links[i] = {m.link_site()[i], m.link_rsrp_dbm()[i], m.link_rsrq_db()[i], m.link_distance_m()[i]};
+    links[i] = {m.link_site()[i], m.link_rsrp_dbm()[i], m.link_rsrq_db()[i],
+                m.link_distance_m()[i]};
   }
   return links;
 }
@@ -63,7 +64,9 @@ msg::ActionBatch toMsg(const std::string& run_id, const ActionBatch& batch) {
   return m;
 }
 
-ActionBatch fromMsg(const msg::ActionBatch& m) { return {m.tick(), m.actions()}; }
+ActionBatch fromMsg(const msg::ActionBatch& m) {
+  return {m.tick(), m.actions()};
+}
 
 msg::LinkQuery toMsg(const std::string& run_id, const LinkQuery& query) {
   msg::LinkQuery m;
@@ -73,7 +76,9 @@ msg::LinkQuery toMsg(const std::string& run_id, const LinkQuery& query) {
   return m;
 }
 
-LinkQuery fromMsg(const msg::LinkQuery& m) { return {m.tick(), m.cells()}; }
+LinkQuery fromMsg(const msg::LinkQuery& m) {
+  return {m.tick(), m.cells()};
+}
 
 msg::LinkReport toMsg(const std::string& run_id, const LinkReport& report) {
   msg::LinkReport m;
@@ -164,9 +169,9 @@ msg::RadioMap toMsg(const std::string& run_id, const std::string& model, const R
 
 RadioMap fromMsg(const msg::RadioMap& m, const Grid& grid) {
   if (m.cols() != grid.cols() || m.rows() != grid.rows() || m.cell_size_m() != grid.cellSize()) {
-    throw BadMessage("radio map for a " + std::to_string(m.cols()) + "x" + std::to_string(m.rows()) +
-                     " grid, expected " + std::to_string(grid.cols()) + "x" +
-                     std::to_string(grid.rows()));
+    throw BadMessage("radio map for a " + std::to_string(m.cols()) + "x" +
+                     std::to_string(m.rows()) + " grid, expected " + std::to_string(grid.cols()) +
+                     "x" + std::to_string(grid.rows()));
   }
   const auto cells = static_cast<std::size_t>(grid.cellCount());
   requireSize(m.serving_site().size(), cells, "serving_site");
@@ -244,7 +249,8 @@ RunResult fromPolicyMsg(const msg::Policy& m) {
     run.curve.push_back({m.curve_episode()[e], m.curve_return()[e], m.curve_steps()[e],
                          m.curve_coverage()[e], m.curve_epsilon()[e], m.curve_reached()[e] != 0});
   }
-  for (std::size_t i = 0; i < m.path_x().size(); ++i) run.greedy.path.push_back({m.path_x()[i], m.path_y()[i]});
+  for (std::size_t i = 0; i < m.path_x().size(); ++i)
+    run.greedy.path.push_back({m.path_x()[i], m.path_y()[i]});
   run.greedy.stats.steps = m.path_steps();
   run.greedy.stats.episode_return = m.path_return();
   run.greedy.stats.length_m = m.path_length_m();

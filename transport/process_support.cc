@@ -17,7 +17,9 @@ std::atomic<bool>& stopRequested() {
 }
 
 namespace {
-void onStopSignal(int) { stopRequested().store(true); }
+void onStopSignal(int) {
+  stopRequested().store(true);
+}
 }  // namespace
 
 void installStopSignals() {

@@ -27,7 +27,8 @@ using ::testing::HasSubstr;
 
 const std::string kSmall = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml";
 
-msg::ActionBatch actions(const std::string& run_id, std::uint32_t tick, std::vector<std::int32_t> a) {
+msg::ActionBatch actions(const std::string& run_id, std::uint32_t tick,
+                         std::vector<std::int32_t> a) {
   msg::ActionBatch m;
   m.run_id(run_id);
   m.tick(tick);
@@ -41,8 +42,8 @@ TEST(BadMessages, AreCountedAndDroppedWithoutDesynchronisingTheLockstep) {
   const fs::path dir = fs::temp_directory_path() / run_id;
   fs::create_directories(dir);
   const std::string bin = SKYROUTE_BIN_DIR;
-  const std::vector<std::string> common = {kSmall, "--run-id", run_id, "--domain", std::to_string(domain),
-                                           "--timeout", "20"};
+  const std::vector<std::string> common = {
+      kSmall, "--run-id", run_id, "--domain", std::to_string(domain), "--timeout", "20"};
   std::vector<std::string> channel_args = {bin + "/skyroute-channel"};
   channel_args.insert(channel_args.end(), common.begin(), common.end());
   std::vector<std::string> world_args = {bin + "/skyroute-world"};
@@ -51,17 +52,21 @@ TEST(BadMessages, AreCountedAndDroppedWithoutDesynchronisingTheLockstep) {
 
   std::atomic<bool> stop{false};
   DdsNode node("test-learner", domain, qosFilePath());
-  auto* action_writer = node.makeWriter<msg::ActionBatchPubSubType>(topic::kAction, profile::kLockstep);
-  auto* fake_report_writer = node.makeWriter<msg::LinkReportPubSubType>(topic::kLinkReport, profile::kLockstep);
+  auto* action_writer =
+      node.makeWriter<msg::ActionBatchPubSubType>(topic::kAction, profile::kLockstep);
+  auto* fake_report_writer =
+      node.makeWriter<msg::LinkReportPubSubType>(topic::kLinkReport, profile::kLockstep);
   auto* observation_reader =
       node.makeReader<msg::ObservationBatchPubSubType>(topic::kObservation, profile::kLockstep);
-  auto* control_writer = node.makeWriter<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
+  auto* control_writer =
+      node.makeWriter<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
 
   ChildProcess channel("skyroute-channel", channel_args, (dir / "channel.log").string());
   ChildProcess world("skyroute-world", world_args, (dir / "world.log").string());
   ASSERT_TRUE(waitForReaders(action_writer, 1, std::chrono::seconds(20), stop));
   ASSERT_TRUE(waitForWriters(observation_reader, 1, std::chrono::seconds(20), stop));
-  for (int i = 0; i < 200 && testing::readFile(dir / "world.log").find("ready") == std::string::npos; ++i) {
+  for (int i = 0;
+       i < 200 && testing::readFile(dir / "world.log").find("ready") == std::string::npos; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
 
@@ -70,10 +75,11 @@ TEST(BadMessages, AreCountedAndDroppedWithoutDesynchronisingTheLockstep) {
   const auto nextObservation = [&](std::uint32_t tick) {
     std::optional<msg::ObservationBatch> got;
     while (!got && waiter.wait(std::chrono::seconds(10), stop)) {
-      takeAll<msg::ObservationBatch>(observation_reader, [&](const msg::ObservationBatch& m, const auto&) {
-        EXPECT_EQ(m.tick(), tick);
-        got = m;
-      });
+      takeAll<msg::ObservationBatch>(observation_reader,
+                                     [&](const msg::ObservationBatch& m, const auto&) {
+                                       EXPECT_EQ(m.tick(), tick);
+                                       got = m;
+                                     });
     }
     return got;
   };

@@ -104,9 +104,9 @@ TEST(ChannelFactory, UnknownModelIsLocated) {
     makeChannelModel(s.channel);
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(
-        e.what(),
-        "tiny.yaml:11:10: channel.model: unknown channel model 'magic' (known: empirical, ideal_disc)");
+    EXPECT_STREQ(e.what(),
+                 "tiny.yaml:11:10: channel.model: unknown channel model 'magic' (known: empirical, "
+                 "ideal_disc)");
   }
 }
 
