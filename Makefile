@@ -7,6 +7,8 @@ DEMO_SEEDS ?= 1-30
 # Sixteen UAVs per learner fly side by side (one Q-table each), so the 60 learners of the
 # demo need 16 times fewer lockstep ticks; the single-UAV run is --parallel-envs 1.
 DEMO_PARALLEL_ENVS ?= 16
+# The demo records every topic into this run file (about 1.3 GB); RECORD= skips it.
+RECORD ?= $(DEMO_OUT)/run.db
 
 .PHONY: all deps configure build test demo bench clean format
 
@@ -27,8 +29,10 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 demo: build
+	rm -rf $(DEMO_OUT)
 	$(BUILD)/bin/skyroute launch $(SCENARIO) --algo qlearning,sarsa,optimal --seeds $(DEMO_SEEDS) \
-	  --parallel-envs $(DEMO_PARALLEL_ENVS) --out $(DEMO_OUT)
+	  --parallel-envs $(DEMO_PARALLEL_ENVS) --out $(DEMO_OUT) $(if $(RECORD),--record $(RECORD))
+	$(if $(RECORD),$(BUILD)/bin/skyroute info $(RECORD))
 
 bench: build
 	$(BUILD)/bin/bench_training --benchmark_repetitions=5 --benchmark_report_aggregates_only=true

@@ -1,8 +1,9 @@
 # Storage of run files (SQLite, no DDS) and the recorder process around it (DDS, no SQL).
 find_package(SQLite3 REQUIRED)
+find_package(ZLIB REQUIRED)
 add_library(skyroute_run_storage sqlite_run_storage.cc)
 target_include_directories(skyroute_run_storage PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(skyroute_run_storage PRIVATE SQLite::SQLite3)
+target_link_libraries(skyroute_run_storage PRIVATE SQLite::SQLite3 ZLIB::ZLIB)
 
 # The version of the binaries, stored in every run file.
 execute_process(COMMAND git describe --always --dirty --tags

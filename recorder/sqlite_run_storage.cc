@@ -1,11 +1,18 @@
 #include "recorder/sqlite_run_storage.h"
 
 #include <sqlite3.h>
+#include <zlib.h>
 
 #include <filesystem>
 
 namespace skyroute {
 namespace {
+
+// samples.encoding: the payload as received, or deflated (zlib) from it.
+constexpr const char* kEncodingCdr = "cdr";
+constexpr const char* kEncodingCdrZlib = "cdr+zlib";
+// Smaller payloads (most actions and control messages) do not gain from deflating.
+constexpr std::size_t kCompressFrom = 512;
 
 const char* const kSchema = R"(
 CREATE TABLE run (key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -14,7 +21,7 @@ CREATE TABLE topics (id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE, type TEX
 CREATE TABLE samples (id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL REFERENCES topics(id),
                       writer_guid TEXT NOT NULL, sequence INTEGER NOT NULL,
                       source_ns INTEGER NOT NULL, receive_ns INTEGER NOT NULL,
-                      payload BLOB NOT NULL);
+                      encoding TEXT NOT NULL, size INTEGER NOT NULL, payload BLOB NOT NULL);
 CREATE INDEX samples_by_time ON samples(receive_ns);
 )";
 
@@ -51,9 +58,10 @@ SqliteRunWriter::SqliteRunWriter(const std::string& path, int batch_samples,
     exec(("PRAGMA application_id=" + std::to_string(kRunFileApplicationId)).c_str());
     exec(("PRAGMA user_version=" + std::to_string(kRunFileSchemaVersion)).c_str());
     exec(kSchema);
-    insert_sample_ = prepare(db_, path_,
-                             "INSERT INTO samples(topic_id, writer_guid, sequence, source_ns, "
-                             "receive_ns, payload) VALUES (?, ?, ?, ?, ?, ?)");
+    insert_sample_ =
+        prepare(db_, path_,
+                "INSERT INTO samples(topic_id, writer_guid, sequence, source_ns, "
+                "receive_ns, encoding, size, payload) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
     insert_topic_ = prepare(db_, path_, "INSERT INTO topics(name, type) VALUES (?, ?)");
     set_metadata_ = prepare(db_, path_, "INSERT OR REPLACE INTO run(key, value) VALUES (?, ?)");
   } catch (...) {
@@ -121,8 +129,25 @@ void SqliteRunWriter::write(const StoredSample& sample) {
   sqlite3_bind_int64(insert_sample_, 3, sample.sequence);
   sqlite3_bind_int64(insert_sample_, 4, sample.source_time_ns);
   sqlite3_bind_int64(insert_sample_, 5, sample.receive_time_ns);
-  sqlite3_bind_blob(insert_sample_, 6, sample.payload.data(),
-                    static_cast<int>(sample.payload.size()), SQLITE_STATIC);
+  // Batches compress about 5 to 20 times (cells and links repeat), so large payloads are
+  // stored deflated; small ones as they are.
+  const std::vector<std::uint8_t>* stored = &sample.payload;
+  const char* encoding = kEncodingCdr;
+  if (sample.payload.size() >= kCompressFrom) {
+    uLongf size = compressBound(static_cast<uLong>(sample.payload.size()));
+    compressed_.resize(size);
+    if (compress2(compressed_.data(), &size, sample.payload.data(),
+                  static_cast<uLong>(sample.payload.size()), 1) == Z_OK &&
+        size < sample.payload.size()) {
+      compressed_.resize(size);
+      stored = &compressed_;
+      encoding = kEncodingCdrZlib;
+    }
+  }
+  sqlite3_bind_text(insert_sample_, 6, encoding, -1, SQLITE_STATIC);
+  sqlite3_bind_int64(insert_sample_, 7, static_cast<std::int64_t>(sample.payload.size()));
+  sqlite3_bind_blob(insert_sample_, 8, stored->data(), static_cast<int>(stored->size()),
+                    SQLITE_STATIC);
   const int rc = sqlite3_step(insert_sample_);
   sqlite3_reset(insert_sample_);
   if (rc != SQLITE_DONE) fail(db_, path_, "cannot store a sample of " + sample.topic);
@@ -220,7 +245,8 @@ void SqliteRunReader::forEach(const std::vector<std::string>& topics, std::int64
                               std::int64_t to_ns,
                               const std::function<bool(const StoredSample&)>& visit) const {
   std::string sql =
-      "SELECT t.name, t.type, s.writer_guid, s.sequence, s.source_ns, s.receive_ns, s.payload "
+      "SELECT t.name, t.type, s.writer_guid, s.sequence, s.source_ns, s.receive_ns, s.payload, "
+      "s.encoding, s.size "
       "FROM samples s JOIN topics t ON t.id = s.topic_id WHERE s.receive_ns BETWEEN ? AND ?";
   if (!topics.empty()) {
     sql += " AND t.name IN (";
@@ -244,7 +270,22 @@ void SqliteRunReader::forEach(const std::vector<std::string>& topics, std::int64
     sample.source_time_ns = sqlite3_column_int64(statement, 4);
     sample.receive_time_ns = sqlite3_column_int64(statement, 5);
     const auto* bytes = static_cast<const std::uint8_t*>(sqlite3_column_blob(statement, 6));
-    sample.payload.assign(bytes, bytes + sqlite3_column_bytes(statement, 6));
+    const auto stored = static_cast<std::size_t>(sqlite3_column_bytes(statement, 6));
+    const std::string encoding = reinterpret_cast<const char*>(sqlite3_column_text(statement, 7));
+    if (encoding == kEncodingCdr) {
+      sample.payload.assign(bytes, bytes + stored);
+    } else if (encoding == kEncodingCdrZlib) {
+      uLongf size = static_cast<uLongf>(sqlite3_column_int64(statement, 8));
+      sample.payload.resize(size);
+      if (uncompress(sample.payload.data(), &size, bytes, static_cast<uLong>(stored)) != Z_OK ||
+          size != sample.payload.size()) {
+        sqlite3_finalize(statement);
+        throw RunStorageError(path_ + ": a stored payload is damaged (it does not inflate)");
+      }
+    } else {
+      sqlite3_finalize(statement);
+      throw RunStorageError(path_ + ": unknown payload encoding '" + encoding + "'");
+    }
     if (!visit(sample)) break;
   }
   sqlite3_finalize(statement);

@@ -43,6 +43,7 @@ class SqliteRunWriter final : public RunWriter {
   sqlite3_stmt* insert_topic_ = nullptr;
   sqlite3_stmt* set_metadata_ = nullptr;
   std::map<std::string, std::int64_t> topic_ids_;
+  std::vector<std::uint8_t> compressed_;  // reused buffer
   int batch_samples_;
   std::chrono::milliseconds batch_interval_;
   int pending_ = 0;

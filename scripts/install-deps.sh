@@ -13,7 +13,7 @@ packages=(
   # maths, images, config, storage, JSON
   libeigen3-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
-  libyaml-cpp-dev libsqlite3-dev sqlite3 nlohmann-json3-dev
+  libyaml-cpp-dev libsqlite3-dev sqlite3 zlib1g-dev nlohmann-json3-dev
   # command line, tests, benchmarks
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -59,7 +59,8 @@ skyroute_test(recording_test
   SOURCES recorder/recorder_test.cc
   LIBS nlohmann_json::nlohmann_json Threads::Threads)
 add_dependencies(recording_test skyroute)
+find_package(ZLIB REQUIRED)
 skyroute_test(replay_test
   SOURCES recorder/replay_test.cc
-  LIBS skyroute_transport Threads::Threads)
+  LIBS skyroute_transport SQLite::SQLite3 ZLIB::ZLIB Threads::Threads)
 add_dependencies(replay_test skyroute)

@@ -3,6 +3,9 @@
 // any DDS subscriber like a live run.
 #include <unistd.h>
 
+#include <sqlite3.h>
+#include <zlib.h>
+
 #include <filesystem>
 #include <future>
 #include <thread>
@@ -53,13 +56,37 @@ TEST_F(Replay, ResimulatingTheRecordedActionsGivesTheRecordedObservations) {
 TEST_F(Replay, ResimulatingATamperedRecordingNamesTheFirstDifference) {
   const std::string copy = (dir_ / "tampered.db").string();
   fs::copy_file(db_, copy, fs::copy_options::overwrite_existing);
-  // The last byte of an observation is the top byte of its last link distance.
-  const auto t =
-      runCommand("sqlite3 " + copy +
-                 " \"UPDATE samples SET payload = substr(payload, 1, length(payload) - 1) || X'7F' "
-                 "WHERE id = (SELECT s.id FROM samples s JOIN topics t ON t.id = s.topic_id "
-                 "WHERE t.name = 'skyroute_observation' ORDER BY s.id LIMIT 1 OFFSET 10)\"");
-  ASSERT_EQ(t.status, 0) << t.output;
+  // The last byte of an observation is the top byte of its last link distance. The
+  // stored payload is deflated: inflate, change that byte, deflate again.
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(copy.c_str(), &db), SQLITE_OK);
+  sqlite3_stmt* q = nullptr;
+  sqlite3_prepare_v2(
+      db,
+      "SELECT s.id, s.payload, s.size, s.encoding FROM samples s JOIN topics t ON "
+      "t.id = s.topic_id WHERE t.name = 'skyroute_observation' ORDER BY s.id LIMIT 1 OFFSET 10",
+      -1, &q, nullptr);
+  ASSERT_EQ(sqlite3_step(q), SQLITE_ROW);
+  const std::int64_t id = sqlite3_column_int64(q, 0);
+  const auto* blob = static_cast<const Bytef*>(sqlite3_column_blob(q, 1));
+  std::vector<std::uint8_t> payload(static_cast<std::size_t>(sqlite3_column_int64(q, 2)));
+  ASSERT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(q, 3)), "cdr+zlib");
+  uLongf size = payload.size();
+  ASSERT_EQ(uncompress(payload.data(), &size, blob, static_cast<uLong>(sqlite3_column_bytes(q, 1))),
+            Z_OK);
+  sqlite3_finalize(q);
+  payload.back() ^= 0x01;
+  std::vector<std::uint8_t> deflated(compressBound(static_cast<uLong>(payload.size())));
+  uLongf deflated_size = deflated.size();
+  ASSERT_EQ(
+      compress(deflated.data(), &deflated_size, payload.data(), static_cast<uLong>(payload.size())),
+      Z_OK);
+  sqlite3_prepare_v2(db, "UPDATE samples SET payload = ? WHERE id = ?", -1, &q, nullptr);
+  sqlite3_bind_blob(q, 1, deflated.data(), static_cast<int>(deflated_size), SQLITE_STATIC);
+  sqlite3_bind_int64(q, 2, id);
+  ASSERT_EQ(sqlite3_step(q), SQLITE_DONE);
+  sqlite3_finalize(q);
+  sqlite3_close(db);
   const auto o = runCommand(skyroute("replay --resimulate " + copy));
   EXPECT_EQ(o.status, 1) << o.output;
   EXPECT_THAT(o.output, HasSubstr("MISMATCH at tick 10 after 10 matching ticks: link_distance_m["));
@@ -88,6 +115,21 @@ TEST_F(Replay, ReplayReachesAnySubscriberLikeALiveRun) {
   EXPECT_THAT(result.output, HasSubstr("replayed 6 samples of 2 topics"));
   EXPECT_EQ(received, (std::vector<std::string>{"qlearning/1", "qlearning/2", "sarsa/1", "sarsa/2",
                                                 "optimal/0"}));
+}
+
+TEST_F(Replay, StartAndEndSelectAWindowOfTheRecording) {
+  const int domain = 180 + static_cast<int>((getpid() + 7) % 40);
+  // Policies are published at the end of the run: a window that stops before the end
+  // holds none of them, one that starts at 0 and runs to the end holds all five.
+  const auto early =
+      runCommand(skyroute("replay --fast --topics skyroute_policy --end 0.001 --domain " +
+                          std::to_string(domain) + " " + db_));
+  EXPECT_EQ(early.status, 0) << early.output;
+  EXPECT_THAT(early.output, HasSubstr("replayed 0 samples of 1 topics"));
+  const auto all =
+      runCommand(skyroute("replay --fast --topics skyroute_policy --start 0 --domain " +
+                          std::to_string(domain) + " " + db_));
+  EXPECT_THAT(all.output, HasSubstr("replayed 5 samples of 1 topics"));
 }
 
 TEST_F(Replay, RefusesWhatIsNotARunFile) {

@@ -84,6 +84,49 @@ TEST_F(RunStorage, WhatIsWrittenIsReadBackInOrder) {
   EXPECT_EQ(actions, 3);  // actions are the odd i: received at 2003, 2005 and 2007
 }
 
+TEST_F(RunStorage, LargePayloadsAreDeflatedAndComeBackExactly) {
+  StoredSample big = sample("observation", 0);
+  big.payload.resize(100000);
+  for (std::size_t i = 0; i < big.payload.size(); ++i)
+    big.payload[i] = static_cast<std::uint8_t>((i * i) % 7);
+  StoredSample noise = sample("observation", 1);
+  noise.payload.resize(4096);
+  std::uint64_t x = 88172645463325252ULL;
+  for (auto& b : noise.payload)
+    b = static_cast<std::uint8_t>((x ^= x << 13, x ^= x >> 7, x ^= x << 17));
+  {
+    SqliteRunWriter writer(path_);
+    writer.write(big);
+    writer.write(noise);  // incompressible: stored as it is
+    writer.finish();
+  }
+  EXPECT_LT(fs::file_size(path_), 60000u);
+  SqliteRunReader reader(path_);
+  std::vector<std::vector<std::uint8_t>> back;
+  reader.forEach({}, 0, INT64_MAX,
+                 [&](const StoredSample& s) { return back.push_back(s.payload), true; });
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_TRUE(back[0] == big.payload);
+  EXPECT_TRUE(back[1] == noise.payload);
+  sqlite3* db = nullptr;
+  sqlite3_open(path_.c_str(), &db);
+  sqlite3_stmt* q = nullptr;
+  sqlite3_prepare_v2(db, "SELECT encoding, size FROM samples ORDER BY id", -1, &q, nullptr);
+  ASSERT_EQ(sqlite3_step(q), SQLITE_ROW);
+  EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(q, 0)), "cdr+zlib");
+  EXPECT_EQ(sqlite3_column_int64(q, 1), 100000);
+  ASSERT_EQ(sqlite3_step(q), SQLITE_ROW);
+  EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(q, 0)), "cdr");
+  sqlite3_finalize(q);
+  // A damaged deflated payload is reported, not returned.
+  sqlite3_exec(db, "UPDATE samples SET payload = substr(payload, 1, 10) WHERE id = 1", nullptr,
+               nullptr, nullptr);
+  sqlite3_close(db);
+  SqliteRunReader damaged(path_);
+  EXPECT_THROW(damaged.forEach({}, 0, INT64_MAX, [](const StoredSample&) { return true; }),
+               RunStorageError);
+}
+
 TEST_F(RunStorage, AKilledWriterLeavesASoundFileWithEveryCommittedBatch) {
   const pid_t child = fork();
   if (child == 0) {
