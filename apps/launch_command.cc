@@ -51,6 +51,7 @@ struct Launch {
   std::string run_id;
   int domain = 0;
   fs::path log_dir;
+  fs::path record_dir;  // where the run file goes (created when inside --out)
   std::map<std::string, std::vector<std::string>> via;  // process -> command prefix
 };
 
@@ -86,10 +87,19 @@ Launch prepare(const TrainOptions& options) {
     if (fs::exists(record))
       throw UsageError("--record " + options.record + ": already exists; not overwritten");
     const fs::path parent = record.has_parent_path() ? record.parent_path() : fs::path(".");
-    if (!fs::is_directory(parent))
-      throw UsageError("--record " + options.record + ": no directory " + parent.string());
-    if (::access(parent.c_str(), W_OK) != 0)
-      throw UsageError("--record " + options.record + ": cannot write in " + parent.string());
+    // Inside --out the directory is created with the results; elsewhere it must exist.
+    const auto relative =
+        options.out.empty()
+            ? fs::path("..")
+            : fs::weakly_canonical(parent).lexically_relative(fs::weakly_canonical(options.out));
+    const bool inside_out = !relative.empty() && *relative.begin() != "..";
+    if (!inside_out) {
+      if (!fs::is_directory(parent))
+        throw UsageError("--record " + options.record + ": no directory " + parent.string());
+      if (::access(parent.c_str(), W_OK) != 0)
+        throw UsageError("--record " + options.record + ": cannot write in " + parent.string());
+    }
+    launch.record_dir = parent;
   }
   launch.log_dir = options.out.empty() ? fs::temp_directory_path() / ("skyroute-" + launch.run_id)
                                        : fs::path(options.out) / "logs";
@@ -169,6 +179,7 @@ int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err)
   };
   try {
     fs::create_directories(launch.log_dir);
+    if (!launch.record_dir.empty()) fs::create_directories(launch.record_dir);
     const auto started = Clock::now();
     DdsNode node("skyroute-launch", launch.domain, qosFilePath());
     PeerWatch peers;

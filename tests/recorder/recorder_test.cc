@@ -125,6 +125,12 @@ TEST_F(Recording, AnUnwritableRecordPathIsRefusedBeforeAnythingStarts) {
   EXPECT_THAT(o.output,
               HasSubstr("--record /nonexistent-dir/run.db: no directory /nonexistent-dir"));
   EXPECT_FALSE(fs::exists(dir_ / "o"));
+  // Inside --out the directory is made with the results, as make demo does it.
+  const auto inside = runCommand(
+      skyroute("launch " + kSmall + " --algo qlearning --seeds 1 --out " + (dir_ / "new").string() +
+               " --record " + (dir_ / "new" / "run.db").string()));
+  EXPECT_EQ(inside.status, 0) << inside.output;
+  EXPECT_TRUE(fs::exists(dir_ / "new" / "run.db"));
   const std::string existing = (dir_ / "exists.db").string();
   std::ofstream(existing) << "x";
   EXPECT_EQ(runCommand(skyroute("launch " + kSmall + " --record " + existing)).status, 2);
