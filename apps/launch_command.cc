@@ -2,6 +2,8 @@
 // skyroute-world and skyroute-learner for one run on a DDS domain of its own, supervises
 // them, collects the learners' policies from the policy topic and writes the same
 // results as an in-process run.
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -68,8 +70,9 @@ Launch prepare(const TrainOptions& options) {
   launch.run_id = options.run_id.empty()
                       ? "run-" + std::to_string(pid) + "-" + std::to_string(std::time(nullptr))
                       : options.run_id;
-  // A domain per run keeps concurrent runs apart; the run id filters any collision.
-  launch.domain = options.domain >= 0 ? options.domain : 10 + static_cast<int>(pid % 200);
+  // A domain per run keeps concurrent runs apart (reserved in runLaunch); the run id
+  // filters anything that still crosses.
+  launch.domain = options.domain;
   for (const std::string& item : options.via) {
     const auto eq = item.find('=');
     const std::string process = item.substr(0, eq);
@@ -120,6 +123,28 @@ std::vector<std::string> processArguments(const std::string& exe, const TrainOpt
                              std::to_string(launch.scenario.parallel_envs)});
   }
   return args;
+}
+
+// Reserves a DDS domain for this run on this machine: the first of 10..159, starting at
+// one chosen by the pid, whose lock file this process can hold. The lock goes with the
+// process, so a killed launcher frees its domain.
+int reserveDomain(int& lock_fd) {
+  constexpr int kFirst = 10, kCount = 150;
+  const int start = static_cast<int>(getpid() % kCount);
+  for (int k = 0; k < kCount; ++k) {
+    const int domain = kFirst + (start + k) % kCount;
+    const std::string path =
+        (fs::temp_directory_path() / ("skyroute-domain-" + std::to_string(domain) + ".lock"))
+            .string();
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd < 0) continue;
+    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
+      lock_fd = fd;
+      return domain;
+    }
+    ::close(fd);
+  }
+  throw std::runtime_error("no free DDS domain among 10..159 on this machine");
 }
 
 // The full path of `program` as the shell would find it on $PATH.
@@ -173,6 +198,8 @@ int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err)
     return status;
   }
   installStopSignals();
+  int domain_lock = -1;
+  if (launch.domain < 0) launch.domain = reserveDomain(domain_lock);
   std::vector<std::unique_ptr<ChildProcess>> children;
   const auto stopAll = [&] {
     for (auto& child : children) child->stop(kStopGrace);

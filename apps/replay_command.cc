@@ -89,7 +89,8 @@ int resimulate(const RunFileContents& run, const SqliteRunReader& reader, std::o
   std::map<std::uint32_t, std::uint64_t> recorded;  // tick -> canonical hash
   reader.forEach({topic::kObservation}, 0, INT64_MAX, [&](const StoredSample& s) {
     msg::ObservationBatch m;
-    if (decodePayload<msg::ObservationBatchPubSubType>(s.payload, m))
+    // Only this run's lockstep (another run on the same domain would be recorded too).
+    if (decodePayload<msg::ObservationBatchPubSubType>(s.payload, m) && m.run_id() == run_id)
       recorded[m.tick()] = canonicalHash(m);
     return true;
   });
@@ -103,6 +104,7 @@ int resimulate(const RunFileContents& run, const SqliteRunReader& reader, std::o
       problem = "an action sample does not decode";
       return false;
     }
+    if (m.run_id() != run_id) return true;
     try {
       const LinkQuery query = worlds.begin(fromMsg(m));
       msg::ObservationBatch replayed = toMsg(run_id, worlds.finish(answerLinkQuery(query, radio)));
@@ -127,7 +129,8 @@ int resimulate(const RunFileContents& run, const SqliteRunReader& reader, std::o
     std::string detail = "the encodings differ";
     reader.forEach({topic::kObservation}, 0, INT64_MAX, [&](const StoredSample& s) {
       msg::ObservationBatch m;
-      if (!decodePayload<msg::ObservationBatchPubSubType>(s.payload, m) || m.tick() != *mismatch)
+      if (!decodePayload<msg::ObservationBatchPubSubType>(s.payload, m) || m.run_id() != run_id ||
+          m.tick() != *mismatch)
         return true;
       detail = describeMismatch(m, *mismatched);
       return false;

@@ -47,12 +47,18 @@ RunFileContents readRunFile(const std::string& path) {
       run.scenario.reset();  // stored as run; the tools say it is missing
     }
   }
+  const auto run_id = values.find("run_id");
+  // Only this run's messages count (another run on the same domain would be recorded too).
+  const auto ours = [&](const std::string& id) {
+    return run_id == values.end() || id == run_id->second;
+  };
   reader.forEach({topic::kScenario, topic::kRadioMap, topic::kPolicy}, 0, INT64_MAX,
                  [&](const StoredSample& s) {
                    if (s.topic == topic::kScenario) {
                      msg::ScenarioText m;
                      if (!decodePayload<msg::ScenarioTextPubSubType>(s.payload, m))
                        return ++run.undecodable, true;
+                     if (!ours(m.run_id())) return true;
                      run.algorithms = parseNameList(m.algorithms());
                      run.seeds = m.seeds();
                      run.parallel_envs = m.parallel_envs();
@@ -60,11 +66,13 @@ RunFileContents readRunFile(const std::string& path) {
                      msg::RadioMap m;
                      if (!decodePayload<msg::RadioMapPubSubType>(s.payload, m))
                        return ++run.undecodable, true;
+                     if (!ours(m.run_id())) return true;
                      run.channel_model = m.model();
                    } else {
                      msg::Policy m;
                      if (!decodePayload<msg::PolicyPubSubType>(s.payload, m))
                        return ++run.undecodable, true;
+                     if (!ours(m.run_id())) return true;
                      RunResult result = fromPolicyMsg(m);
                      if (result.algorithm == kOptimalName) {
                        run.optimum = std::move(result);

@@ -165,7 +165,8 @@ void SqliteRunWriter::finish() {
   if (sqlite3_step(set_metadata_) != SQLITE_DONE) fail(db_, path_, "cannot mark the run complete");
   sqlite3_reset(set_metadata_);
   commit();
-  exec("PRAGMA wal_checkpoint(TRUNCATE)");
+  // A finished run file is one self-contained file: no -wal or -shm beside it.
+  exec("PRAGMA journal_mode=DELETE");
 }
 
 SqliteRunReader::SqliteRunReader(const std::string& path) : path_(path) {
