@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <filesystem>
 
 #include "recorder/sqlite_run_storage.h"
@@ -16,7 +17,11 @@ void BM_StorageWrite(benchmark::State& state) {
   StoredSample sample;
   sample.topic = "skyroute_action";
   sample.type = "skyroute::msg::ActionBatch";
-  sample.payload.assign(payload_bytes, 0x5a);
+  // Pseudo-random bytes: they do not deflate, so large payloads measure the worst case.
+  sample.payload.resize(payload_bytes);
+  std::uint64_t x = 88172645463325252ULL;
+  for (auto& b : sample.payload)
+    b = static_cast<std::uint8_t>((x ^= x << 13, x ^= x >> 7, x ^= x << 17));
   sample.writer_guid = "01.0f.aa.bb.cc.dd.ee.ff.00.11.22.33|0.0.1.3";
   long long written = 0;
   for (auto _ : state) {

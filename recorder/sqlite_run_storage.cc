@@ -73,6 +73,7 @@ SqliteRunWriter::SqliteRunWriter(const std::string& path, int batch_samples,
 }
 
 SqliteRunWriter::~SqliteRunWriter() {
+  if (deflater_) deflateEnd(deflater_.get());
   if (in_transaction_) sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr);
   sqlite3_finalize(insert_sample_);
   sqlite3_finalize(insert_topic_);
@@ -133,16 +134,9 @@ void SqliteRunWriter::write(const StoredSample& sample) {
   // stored deflated; small ones as they are.
   const std::vector<std::uint8_t>* stored = &sample.payload;
   const char* encoding = kEncodingCdr;
-  if (sample.payload.size() >= kCompressFrom) {
-    uLongf size = compressBound(static_cast<uLong>(sample.payload.size()));
-    compressed_.resize(size);
-    if (compress2(compressed_.data(), &size, sample.payload.data(),
-                  static_cast<uLong>(sample.payload.size()), 1) == Z_OK &&
-        size < sample.payload.size()) {
-      compressed_.resize(size);
-      stored = &compressed_;
-      encoding = kEncodingCdrZlib;
-    }
+  if (sample.payload.size() >= kCompressFrom && deflate(sample.payload)) {
+    stored = &compressed_;
+    encoding = kEncodingCdrZlib;
   }
   sqlite3_bind_text(insert_sample_, 6, encoding, -1, SQLITE_STATIC);
   sqlite3_bind_int64(insert_sample_, 7, static_cast<std::int64_t>(sample.payload.size()));
@@ -155,6 +149,24 @@ void SqliteRunWriter::write(const StoredSample& sample) {
       std::chrono::steady_clock::now() - last_commit_ >= batch_interval_) {
     commit();
   }
+}
+
+bool SqliteRunWriter::deflate(const std::vector<std::uint8_t>& payload) {
+  if (!deflater_) {
+    deflater_ = std::make_unique<z_stream>();
+    if (deflateInit(deflater_.get(), 1) != Z_OK)
+      throw RunStorageError(path_ + ": cannot set up zlib");
+  } else {
+    deflateReset(deflater_.get());
+  }
+  compressed_.resize(deflateBound(deflater_.get(), static_cast<uLong>(payload.size())));
+  deflater_->next_in = const_cast<Bytef*>(payload.data());
+  deflater_->avail_in = static_cast<uInt>(payload.size());
+  deflater_->next_out = compressed_.data();
+  deflater_->avail_out = static_cast<uInt>(compressed_.size());
+  if (::deflate(deflater_.get(), Z_FINISH) != Z_STREAM_END) return false;
+  compressed_.resize(deflater_->total_out);
+  return compressed_.size() < payload.size();
 }
 
 void SqliteRunWriter::finish() {

@@ -11,6 +11,7 @@
 
 struct sqlite3;
 struct sqlite3_stmt;
+struct z_stream_s;
 
 namespace skyroute {
 
@@ -44,6 +45,10 @@ class SqliteRunWriter final : public RunWriter {
   sqlite3_stmt* set_metadata_ = nullptr;
   std::map<std::string, std::int64_t> topic_ids_;
   std::vector<std::uint8_t> compressed_;  // reused buffer
+  // One deflate state for the whole file: setting one up per sample (what compress2()
+  // does) costs more than deflating a small payload.
+  std::unique_ptr<z_stream_s> deflater_;
+  bool deflate(const std::vector<std::uint8_t>& payload);
   int batch_samples_;
   std::chrono::milliseconds batch_interval_;
   int pending_ = 0;
