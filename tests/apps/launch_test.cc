@@ -29,17 +29,8 @@ std::string pattern(const std::string& text) {
   return "[" + text.substr(0, 1) + "]" + text.substr(1);
 }
 
-class Launch : public ::testing::Test {
+class Launch : public testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("skyroute_launch_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // The small test map with `episodes` episodes per learner.
   std::string small(int episodes) {
     const std::string path = (dir_ / "small.yaml").string();
@@ -66,8 +57,6 @@ class Launch : public ::testing::Test {
     }
     ASSERT_THAT(readFile(world_log), HasSubstr("environments ready"));
   }
-
-  fs::path dir_;
 };
 
 TEST_F(Launch, DistributedRunGivesTheSameBitsAsTheInProcessRun) {

@@ -12,7 +12,24 @@
 #include <sstream>
 #include <string>
 
+#include <gtest/gtest.h>
+
 namespace skyroute::testing {
+
+// A fresh directory per test (named by suite, test and pid), removed afterwards.
+class TempDirTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = std::filesystem::temp_directory_path() /
+           ("skyroute_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
+            std::to_string(::getpid()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+};
 
 struct Outcome {
   int status = -1;     // exit status, -1 when killed by a signal

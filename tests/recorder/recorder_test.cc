@@ -26,25 +26,14 @@ using testing::skyroute;
 
 const std::string kSmall = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml";
 
-class Recording : public ::testing::Test {
+class Recording : public testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("skyroute_recording_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   long long sentBy(const std::string& learner_log, const std::string& topic) {
     std::smatch match;
     const std::regex pattern(topic + "=([0-9]+)");
     if (!std::regex_search(learner_log, match, pattern)) return -1;
     return std::stoll(match[1]);
   }
-
-  fs::path dir_;
 };
 
 TEST_F(Recording, NothingIsLostAtBatch1AndBatch1024) {
