@@ -33,6 +33,7 @@ add_subdirectory(sim_world)
 add_subdirectory(learner)
 add_subdirectory(transport)
 add_subdirectory(recorder)
+add_subdirectory(viz_render)
 add_subdirectory(apps)
 add_subdirectory(bench)
 

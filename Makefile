@@ -33,11 +33,13 @@ demo: build
 	$(BUILD)/bin/skyroute launch $(SCENARIO) --algo qlearning,sarsa,optimal --seeds $(DEMO_SEEDS) \
 	  --parallel-envs $(DEMO_PARALLEL_ENVS) --out $(DEMO_OUT) $(if $(RECORD),--record $(RECORD))
 	$(if $(RECORD),$(BUILD)/bin/skyroute info $(RECORD))
+	$(if $(RECORD),$(BUILD)/bin/skyroute render $(RECORD) --out $(DEMO_OUT)/figures)
 
 bench: build
 	$(BUILD)/bin/bench_training --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 	$(BUILD)/bin/bench_codec
 	$(BUILD)/bin/bench_lockstep --steps 5000
+	$(BUILD)/bin/bench_render --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
 clean:
 	rm -rf $(BUILD)

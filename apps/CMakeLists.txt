@@ -5,14 +5,16 @@ add_library(skyroute_app
   info_command.cc
   run_file.cc
   launch_command.cc
+  live_run.cc
   lockstep_runner.cc
+  render_command.cc
   replay_command.cc
   report.cc
   supervisor.cc
   train_command.cc
 )
 target_link_libraries(skyroute_app
-  PUBLIC skyroute_learner skyroute_channel skyroute_world skyroute_transport skyroute_run_storage
+  PUBLIC skyroute_learner skyroute_channel skyroute_render skyroute_world skyroute_transport skyroute_run_storage
          skyroute_common
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE CLI11::CLI11 Threads::Threads)
@@ -32,3 +34,6 @@ add_dependencies(skyroute skyroute-world skyroute-channel skyroute-learner)
 add_executable(skyroute-recorder recorder_main.cc)
 target_link_libraries(skyroute-recorder PRIVATE skyroute_recorder_node CLI11::CLI11)
 add_dependencies(skyroute skyroute-recorder)
+add_executable(skyroute-render render_main.cc)
+target_link_libraries(skyroute-render PRIVATE skyroute_app CLI11::CLI11)
+add_dependencies(skyroute skyroute-render)

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/info_command.h"
+#include "apps/render_command.h"
 #include "apps/replay_command.h"
 #include "apps/train_command.h"
 #include "common/allocator.h"
@@ -24,6 +25,8 @@ int main(int argc, char** argv) {
   CLI::App* info = skyroute::addInfoCommand(app, info_options);
   skyroute::ReplayOptions replay_options;
   CLI::App* replay = skyroute::addReplayCommand(app, replay_options);
+  skyroute::RenderCommandOptions render_options;
+  CLI::App* render = skyroute::addRenderCommand(app, render_options);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -34,5 +37,6 @@ int main(int argc, char** argv) {
   if (launch->parsed()) return skyroute::runLaunch(launch_options, std::cout, std::cerr);
   if (info->parsed()) return skyroute::runInfo(info_options, std::cout, std::cerr);
   if (replay->parsed()) return skyroute::runReplay(replay_options, std::cout, std::cerr);
+  if (render->parsed()) return skyroute::runRender(render_options, std::cout, std::cerr);
   return skyroute::kExitBadInput;
 }

@@ -55,6 +55,10 @@ nlohmann::json interval(const MeanInterval& m) {
   return {{"mean", m.mean}, {"ci95_half_width", m.half_width}, {"n", m.count}};
 }
 
+double gapPercent(const AlgorithmSummary& row) {
+  return row.optimal_return != 0.0 ? 100.0 * row.gap.mean / std::fabs(row.optimal_return) : 0.0;
+}
+
 }  // namespace
 
 std::string exactNumber(double value) {
@@ -107,8 +111,7 @@ void printTable(std::ostream& out, const Scenario& scenario, const Experiment& e
   out << pad("algorithm", 16) << pad("steps", 17) << pad("length km", 19) << pad("coverage %", 17)
       << pad("return", 19) << pad("gap to optimum", 25) << "reached\n";
   for (const AlgorithmSummary& row : rows) {
-    const double percent =
-        row.optimal_return != 0.0 ? 100.0 * row.gap.mean / std::fabs(row.optimal_return) : 0.0;
+    const double percent = gapPercent(row);
     char gap[64];
     std::snprintf(gap, sizeof gap, "%s (%+.1f%%)", cell("%.2f", row.gap).c_str(), percent);
     std::snprintf(line, sizeof line, "%3.0f%%\n", 100.0 * row.reached_goal_fraction);
@@ -178,6 +181,59 @@ nlohmann::json summaryJson(const Scenario& scenario, const Experiment& experimen
     };
   }
   return summary;
+}
+
+std::string tableMarkdown(const Scenario& scenario, const Experiment& experiment,
+                          const std::vector<AlgorithmSummary>& rows) {
+  const int seeds = rows.empty() ? 0 : static_cast<int>(rows.front().runs.size());
+  std::string md = "**Table II.** " + scenario.name + ", channel model `" +
+                   experiment.channel_model + "`, " + std::to_string(seeds) +
+                   (seeds == 1 ? " seed" : " seeds") + ", " +
+                   std::to_string(scenario.learning.episodes) +
+                   " episodes; the greedy path after training, mean ± 95% confidence interval "
+                   "across seeds.\n\n";
+  md +=
+      "| algorithm | steps | length (km) | coverage reliability (%) | return | "
+      "gap to optimum | gap (%) | reached destination |\n";
+  md += "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  char line[512];
+  for (const AlgorithmSummary& row : rows) {
+    std::snprintf(line, sizeof line, "| %s | %s | %s | %s | %s | %s | %+.1f | %.0f%% |\n",
+                  row.algorithm.c_str(), cell("%.1f", row.steps).c_str(),
+                  cell("%.2f", row.length_km).c_str(),
+                  cell("%.1f", row.coverage_reliability, 100.0).c_str(),
+                  cell("%.2f", row.episode_return).c_str(), cell("%.2f", row.gap).c_str(),
+                  gapPercent(row), 100.0 * row.reached_goal_fraction);
+    md += line;
+  }
+  return md;
+}
+
+std::string tableCsv(const std::vector<AlgorithmSummary>& rows) {
+  std::string csv =
+      "algorithm,seeds,steps_mean,steps_ci95,length_km_mean,length_km_ci95,"
+      "coverage_reliability_mean,coverage_reliability_ci95,return_mean,return_ci95,gap_mean,"
+      "gap_ci95,gap_percent,reached_goal_fraction,optimal_return\n";
+  for (const AlgorithmSummary& row : rows) {
+    csv += row.algorithm + "," + std::to_string(row.runs.size());
+    for (const MeanInterval* m :
+         {&row.steps, &row.length_km, &row.coverage_reliability, &row.episode_return, &row.gap}) {
+      csv += "," + exactNumber(m->mean) + "," + exactNumber(m->half_width);
+    }
+    csv += "," + exactNumber(gapPercent(row)) + "," + exactNumber(row.reached_goal_fraction) + "," +
+           exactNumber(row.optimal_return) + "\n";
+  }
+  return csv;
+}
+
+std::vector<std::string> writeTables(const std::string& directory, const Scenario& scenario,
+                                     const Experiment& experiment,
+                                     const std::vector<AlgorithmSummary>& rows) {
+  const fs::path dir(directory);
+  fs::create_directories(dir);
+  writeFileAtomically(dir / "table.md", tableMarkdown(scenario, experiment, rows));
+  writeFileAtomically(dir / "table.csv", tableCsv(rows));
+  return {(dir / "table.md").string(), (dir / "table.csv").string()};
 }
 
 void writeOutputs(const std::string& directory, const Scenario& scenario,

@@ -41,6 +41,16 @@ nlohmann::json summaryJson(const Scenario& scenario, const Experiment& experimen
 void writeOutputs(const std::string& directory, const Scenario& scenario,
                   const Experiment& experiment, const std::vector<AlgorithmSummary>& rows);
 
+// Table II as Markdown (values mean ± 95% half-width) and as CSV (one column per mean
+// and half-width, exact numbers), for papers and scripts.
+std::string tableMarkdown(const Scenario& scenario, const Experiment& experiment,
+                          const std::vector<AlgorithmSummary>& rows);
+std::string tableCsv(const std::vector<AlgorithmSummary>& rows);
+// Writes table.md and table.csv into `directory`; returns their paths.
+std::vector<std::string> writeTables(const std::string& directory, const Scenario& scenario,
+                                     const Experiment& experiment,
+                                     const std::vector<AlgorithmSummary>& rows);
+
 // Shortest decimal text that reads back as the same double.
 std::string exactNumber(double value);
 

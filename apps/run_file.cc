@@ -32,12 +32,12 @@ std::optional<Experiment> RunFileContents::experiment() const {
   }
 }
 
-RunFileContents readRunFile(const std::string& path) {
+RunFileContents readRunFile(const std::string& path, bool with_topic_summaries) {
   const SqliteRunReader reader(path);
   RunFileContents run;
   run.path = path;
   run.metadata = reader.metadata();
-  run.topics = reader.topics();
+  if (with_topic_summaries) run.topics = reader.topics();
   const auto& values = run.metadata.values;
   if (const auto yaml = values.find("scenario_yaml"); yaml != values.end()) {
     const auto file = values.find("scenario_file");

@@ -31,7 +31,9 @@ struct RunFileContents {
   std::optional<Experiment> experiment() const;
 };
 
-// Throws RunStorageError for a file that is not a readable run file.
-RunFileContents readRunFile(const std::string& path);
+// Throws RunStorageError for a file that is not a readable run file. The per-topic
+// counts and times take a pass over every sample; `with_topic_summaries = false` skips
+// them (and leaves `topics` empty) for readers that need only the run's results.
+RunFileContents readRunFile(const std::string& path, bool with_topic_summaries = true);
 
 }  // namespace skyroute

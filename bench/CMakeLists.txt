@@ -13,3 +13,7 @@ target_compile_definitions(bench_codec PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SO
 
 add_executable(bench_storage bench_storage.cc)
 target_link_libraries(bench_storage PRIVATE skyroute_run_storage benchmark::benchmark)
+
+add_executable(bench_render bench_render.cc)
+target_link_libraries(bench_render PRIVATE skyroute_render skyroute_learner skyroute_channel benchmark::benchmark)
+target_compile_definitions(bench_render PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

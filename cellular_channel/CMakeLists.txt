@@ -1,5 +1,6 @@
 add_library(skyroute_channel
   channel_factory.cc
+  coverage_sampler.cc
   empirical_model.cc
   ideal_disc_model.cc
   link_responder.cc

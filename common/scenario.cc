@@ -1,5 +1,6 @@
 #include "common/scenario.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -12,6 +13,10 @@ Scenario loadScenario(const std::string& path) {
   text << in.rdbuf();
   if (in.bad()) throw ConfigError({path, 0, 0}, "", "cannot read the scenario file");
   return parseScenario(text.str(), path);
+}
+
+double InterferenceSpec::noisePerResourceElementDbm() const {
+  return -174.0 + 10.0 * std::log10(subcarrier_khz * 1e3) + noise_figure_db;
 }
 
 const char* epsilonScheduleName(EpsilonSchedule schedule) {

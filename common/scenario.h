@@ -44,11 +44,25 @@ struct ReliableZoneSpec {
   std::optional<double> min_rsrq_db;
 };
 
+// How SINR is formed from the links of all sites: every other site interferes with
+// `load` times its received reference-signal power (the fraction of its resource
+// elements in use), over thermal noise in one resource element of `subcarrier_khz`
+// with the UAV receiver's `noise_figure_db`.
+struct InterferenceSpec {
+  double load = 0.5;             // 0..1
+  double noise_figure_db = 9.0;  // UE receiver
+  double subcarrier_khz = 15.0;  // LTE numerology
+
+  // Thermal noise power in one resource element: -174 dBm/Hz + 10 log10(B) + NF.
+  double noisePerResourceElementDbm() const;
+};
+
 struct ChannelSpec {
   std::string model = "empirical";
   SourceLocation model_location;  // where `channel.model` was given, for messages
   int neighbours = 3;             // nearest sites reported in an observation
   ReliableZoneSpec reliable_zone;
+  InterferenceSpec interference;
   // The model's own parameters (`channel.parameters`), read by the model's factory so
   // that errors still name file, line and key. Null when absent.
   std::shared_ptr<const ConfigNode> parameters;

@@ -123,7 +123,7 @@ ChannelSpec readChannel(const ConfigNode& root) {
   spec.model_location = root.location();
   const auto node = root.optionalChild("channel");
   if (!node) return spec;
-  node->allowOnlyKeys({"model", "neighbours", "reliable_zone", "parameters"});
+  node->allowOnlyKeys({"model", "neighbours", "reliable_zone", "interference", "parameters"});
   spec.model = node->string("model", spec.model);
   spec.model_location = node->has("model") ? node->child("model").location() : node->location();
   spec.neighbours = static_cast<int>(node->integer("neighbours", spec.neighbours, 1, 64));
@@ -134,6 +134,14 @@ ChannelSpec readChannel(const ConfigNode& root) {
     z.max_altitude_m = zone->number("max_altitude_m", z.max_altitude_m, 0.0, 1e5);
     if (zone->has("min_rsrp_dbm")) z.min_rsrp_dbm = zone->number("min_rsrp_dbm", 0, -200, 0);
     if (zone->has("min_rsrq_db")) z.min_rsrq_db = zone->number("min_rsrq_db", 0, -60, 0);
+  }
+  if (const auto interference = node->optionalChild("interference")) {
+    interference->allowOnlyKeys({"load", "noise_figure_db", "subcarrier_khz"});
+    auto& i = spec.interference;
+    i.load = interference->number("load", i.load, 0.0, 1.0);
+    i.noise_figure_db = interference->number("noise_figure_db", i.noise_figure_db, 0.0, 30.0);
+    i.subcarrier_khz =
+        interference->number("subcarrier_khz", i.subcarrier_khz, 0.0, 1e4, /*min_open=*/true);
   }
   if (const auto parameters = node->optionalChild("parameters")) {
     parameters->requireMap();

@@ -23,6 +23,8 @@ CREATE TABLE samples (id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL REFERENC
                       source_ns INTEGER NOT NULL, receive_ns INTEGER NOT NULL,
                       encoding TEXT NOT NULL, size INTEGER NOT NULL, payload BLOB NOT NULL);
 CREATE INDEX samples_by_time ON samples(receive_ns);
+-- Reading one topic (the policies of a 1 GB run) then touches only its own rows.
+CREATE INDEX samples_by_topic ON samples(topic_id, id);
 )";
 
 [[noreturn]] void fail(sqlite3* db, const std::string& path, const std::string& what) {

@@ -64,3 +64,12 @@ skyroute_test(replay_test
   SOURCES recorder/replay_test.cc
   LIBS skyroute_transport SQLite::SQLite3 ZLIB::ZLIB Threads::Threads)
 add_dependencies(replay_test skyroute)
+
+skyroute_test(viz_render_test
+  SOURCES viz_render/render_test.cc
+  LIBS skyroute_render skyroute_channel)
+
+skyroute_test(render_command_test
+  SOURCES apps/render_command_test.cc
+  LIBS skyroute_render)
+add_dependencies(render_command_test skyroute)

@@ -1,0 +1,224 @@
+// The figures: pixels at known places (a site's marker, a path's colour along its cells,
+// the colour bar's ends against the data range, the legend), image sizes, the curve
+// statistics by hand, and a tiny scenario against committed golden PNGs.
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "cellular_channel/channel_model.h"
+#include "cellular_channel/coverage_sampler.h"
+#include "common/stats.h"
+#include "viz_render/canvas.h"
+#include "viz_render/curve_figure.h"
+#include "viz_render/map_figure.h"
+#include "viz_render/render.h"
+
+namespace skyroute {
+namespace {
+
+const std::string kSmall = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml";
+const std::string kGolden = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/golden/";
+
+cv::Vec3b bgr(const cv::Scalar& s) {
+  return {static_cast<unsigned char>(s[0]), static_cast<unsigned char>(s[1]),
+          static_cast<unsigned char>(s[2])};
+}
+
+bool near(const cv::Vec3b& a, const cv::Vec3b& b, int tolerance) {
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(int(a[k]) - int(b[k])) > tolerance) return false;
+  return true;
+}
+
+// A path of the small map that stays away from its sites' markers and labels.
+const std::vector<Cell> kKnownPath = {{0, 1}, {1, 1}, {2, 1}, {3, 1}, {4, 2},  {5, 3}, {5, 4},
+                                      {6, 4}, {7, 4}, {8, 4}, {9, 4}, {10, 4}, {11, 4}};
+
+RenderInput smallInput() {
+  RenderInput input;
+  input.scenario = loadScenario(kSmall);
+  const auto model = makeChannelModel(input.scenario.channel);
+  input.channel_model = model->name();
+  input.coverage = sampleCoverage(input.scenario, *model, 25.0);
+  PathToDraw path;
+  path.label = "Q-learning";
+  path.cells = kKnownPath;
+  path.length_km = 3.1;
+  path.coverage_reliability = 0.5;
+  path.reached_goal = true;
+  input.paths.push_back(path);
+  CurvesToDraw curves;
+  curves.label = "Q-learning";
+  for (int seed = 0; seed < 3; ++seed) {
+    std::vector<double> returns;
+    for (int e = 0; e < 200; ++e) returns.push_back(-400.0 * std::exp(-e / 30.0) + 4.0 - seed);
+    curves.returns_by_seed.push_back(returns);
+  }
+  input.curves.push_back(curves);
+  input.optimal_return = 4.8;
+  return input;
+}
+
+TEST(CurveStatistics, MovingAverageIsTrailingAndShortAtTheStart) {
+  EXPECT_EQ(movingAverage({1, 2, 3, 4}, 2), (std::vector<double>{1, 1.5, 2.5, 3.5}));
+  EXPECT_EQ(movingAverage({4, 8}, 5), (std::vector<double>{4, 6}));
+  EXPECT_EQ(smoothingWindow(3000), 60);
+  EXPECT_EQ(smoothingWindow(20), 1);
+}
+
+TEST(CurveStatistics, BandIsTheStudentIntervalAcrossSeeds) {
+  CurvesToDraw curves{"a", 0, {{0.0, 2.0}, {2.0, 4.0}}};
+  const CurveSummary s = summariseCurves(curves, 1);
+  EXPECT_EQ(s.raw_mean, (std::vector<double>{1.0, 3.0}));
+  EXPECT_EQ(s.smooth_mean, (std::vector<double>{1.0, 3.0}));
+  // Two seeds: sd = sqrt(2), half-width = t(0.975, 1) * sqrt(2) / sqrt(2) = 12.706.
+  EXPECT_NEAR(s.band_high[0] - s.smooth_mean[0], studentT975(1), 1e-12);
+  EXPECT_NEAR(studentT975(1), 12.706, 1e-3);
+  EXPECT_NEAR(s.band_low[1], 3.0 - studentT975(1), 1e-12);
+}
+
+TEST(Interference, SinrIsServingPowerOverLoadedInterferencePlusNoise) {
+  InterferenceSpec spec;  // load 0.5, NF 9 dB, 15 kHz
+  EXPECT_NEAR(spec.noisePerResourceElementDbm(), -123.23908740944319, 1e-9);
+  // -70 dBm against 0.5 x -80 dBm plus noise, by hand: 13.0099 dB.
+  EXPECT_NEAR(sinrDb({-70.0, -80.0}, 0, spec), 13.009887968260415, 1e-9);
+  spec.load = 0.0;  // noise only
+  EXPECT_NEAR(sinrDb({-70.0, -80.0}, 0, spec), -70.0 + 123.23908740944319, 1e-9);
+}
+
+TEST(Ticks, AreOneTwoOrFiveTimesAPowerOfTen) {
+  EXPECT_EQ(niceTicks(0.0, 3.0, 10), (std::vector<double>{0, 0.5, 1, 1.5, 2, 2.5, 3}));
+  EXPECT_EQ(niceTicks(-83.0, -62.0, 6), (std::vector<double>{-80, -75, -70, -65}));
+  EXPECT_EQ(tickLabel(0.5, 0.5), "0.5");
+  EXPECT_EQ(tickLabel(-75.0, 5.0), "-75");
+}
+
+TEST(CoverageMap, SiteMarkersSitOnTheSitesAndTheColourBarSpansTheData) {
+  const RenderInput input = smallInput();
+  MapGeometry g;
+  const RenderOptions options{1600, 1.0};
+  const cv::Mat image = drawCoverageMap(input, {"RSRP", "dBm", &input.coverage.rsrp}, options, &g);
+  EXPECT_EQ(image.cols, 1600);
+  EXPECT_EQ(image.rows, g.plot.br().y + 93);  // the bottom margin: 58 units of 1.6 px
+  // 3 km of map across the plot.
+  EXPECT_NEAR(g.px_per_m * 3000.0, g.plot.width, 1e-9);
+  for (const Site& site : input.scenario.sites) {
+    const cv::Point p = g.toPixel(site.position);
+    EXPECT_EQ(image.at<cv::Vec3b>(p), bgr(colour::kWhite)) << site.name;
+  }
+  const cv::Point start = g.toPixel(input.scenario.grid.center(input.scenario.start));
+  const cv::Point goal = g.toPixel(input.scenario.grid.center(input.scenario.goal));
+  EXPECT_EQ(image.at<cv::Vec3b>(start), bgr(colour::kBluishGreen));
+  EXPECT_EQ(image.at<cv::Vec3b>(goal), bgr(colour::kVermillion));
+
+  const auto [lo, hi] = std::minmax_element(input.coverage.rsrp.begin(), input.coverage.rsrp.end());
+  EXPECT_DOUBLE_EQ(g.field_min, *lo);
+  EXPECT_DOUBLE_EQ(g.field_max, *hi);
+  const int x = g.colour_bar.x + g.colour_bar.width / 2;
+  EXPECT_TRUE(near(image.at<cv::Vec3b>(g.colour_bar.y + 3, x), viridis(*hi, *lo, *hi), 6));
+  EXPECT_TRUE(near(image.at<cv::Vec3b>(g.colour_bar.br().y - 4, x), viridis(*lo, *lo, *hi), 6));
+  // Away from every marker the map shows the field's colour at that place.
+  const Point far_corner{2987.5, 12.5};  // the south-east sample
+  const double value = input.coverage.rsrp[input.coverage.index(input.coverage.cols - 1, 0)];
+  EXPECT_EQ(far_corner.x, input.coverage.at(input.coverage.cols - 1, 0).x);
+  EXPECT_TRUE(near(image.at<cv::Vec3b>(g.toPixel(far_corner) + cv::Point(-3, -3)),
+                   viridis(value, *lo, *hi), 12));
+}
+
+TEST(PathsMap, APathIsDrawnInItsColourAlongItsCellsWithALegend) {
+  const RenderInput input = smallInput();
+  MapGeometry g;
+  const cv::Mat image = drawPathsMap(input, {1600, 1.0}, &g);
+  const Grid& grid = input.scenario.grid;
+  const cv::Vec3b orange = bgr(colour::kOrange);
+  for (std::size_t i = 1; i + 1 < kKnownPath.size(); ++i) {
+    const Point a = grid.center(kKnownPath[i]), b = grid.center(kKnownPath[i + 1]);
+    const cv::Point mid = g.toPixel({(a.x + b.x) / 2, (a.y + b.y) / 2});
+    EXPECT_EQ(image.at<cv::Vec3b>(mid), orange) << "between cells " << i << " and " << i + 1;
+  }
+  // A cell the path does not visit shows no path colour.
+  EXPECT_NE(image.at<cv::Vec3b>(g.toPixel(grid.center({2, 4}))), orange);
+  // The legend below the map: the path's swatch, then its text.
+  ASSERT_GT(g.legend.height, 0);
+  EXPECT_EQ(image.at<cv::Vec3b>(g.legend.y + static_cast<int>(8 * 1.6),
+                                g.legend.x + static_cast<int>(20 * 1.6)),
+            orange);
+  const cv::Mat text = image(cv::Rect(g.legend.x + 90, g.legend.y, 400, g.legend.height));
+  EXPECT_GT(cv::countNonZero(text.reshape(1) < 100), 200);  // dark text pixels
+}
+
+TEST(LearningCurves, TheMovingAverageAndTheOptimumAreWhereTheyBelong) {
+  const RenderInput input = smallInput();
+  CurveFigureGeometry g;
+  const cv::Mat image = drawLearningCurves(input, {1200, 1.0}, &g);
+  EXPECT_EQ(image.cols, 1200);
+  EXPECT_EQ(image.rows, 1080);
+  EXPECT_EQ(g.full.x_max, 200.0);
+  EXPECT_EQ(g.zoom.x_min, 100.0);
+  const CurveSummary s = summariseCurves(input.curves[0], smoothingWindow(200));
+  // Early in the full panel (clear of the legend), the strong line is the series colour.
+  for (const int e : {10, 20, 30}) {
+    EXPECT_EQ(image.at<cv::Vec3b>(g.full.toPixel(e + 1, s.smooth_mean[e])), bgr(colour::kOrange))
+        << "episode " << e;
+  }
+  // The zoomed panel holds the optimum and the late curve, not the early returns.
+  EXPECT_LT(g.zoom.y_min, s.band_low[100]);
+  EXPECT_GT(g.zoom.y_max, 4.8);
+  EXPECT_GT(g.zoom.y_min, -20.0);
+  int black = 0;
+  for (int x = g.zoom.plot.x + 5; x < g.zoom.plot.x + 200; ++x) {
+    black += image.at<cv::Vec3b>(g.zoom.toPixel(0, 4.8).y, x) == bgr(colour::kBlack);
+  }
+  EXPECT_GT(black, 40);   // dashes
+  EXPECT_LT(black, 190);  // and gaps
+}
+
+// Compares with a committed golden image; SKYROUTE_UPDATE_GOLDEN=1 rewrites it.
+void expectMatchesGolden(const cv::Mat& image, const std::string& name) {
+  const std::string path = kGolden + name;
+  if (std::getenv("SKYROUTE_UPDATE_GOLDEN")) writePng(image, path);
+  const cv::Mat golden = cv::imread(path, cv::IMREAD_COLOR);
+  ASSERT_FALSE(golden.empty()) << path;
+  ASSERT_EQ(golden.size(), image.size()) << name;
+  cv::Mat diff;
+  cv::absdiff(golden, image, diff);
+  const double mean = cv::mean(diff.reshape(1))[0];
+  const int far = cv::countNonZero(diff.reshape(1) > 48);
+  EXPECT_LT(mean, 1.0) << name;
+  EXPECT_LT(far, static_cast<int>(diff.total() / 200)) << name;
+}
+
+TEST(Golden, SmallScenarioFiguresMatchTheCommittedImages) {
+  const RenderInput input = smallInput();
+  const RenderOptions options{600, 1.0};
+  expectMatchesGolden(drawPathsMap(input, options), "small_paths.png");
+  expectMatchesGolden(drawCoverageMap(input, {"SINR", "dB", &input.coverage.sinr}, options),
+                      "small_coverage_sinr.png");
+  expectMatchesGolden(drawLearningCurves(input, options), "small_learning_curves.png");
+}
+
+TEST(RenderFigures, WritesEveryImageAndSaysWhatIsMissing) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("skyroute_render_" + std::to_string(::getpid()));
+  RenderInput input = smallInput();
+  RenderReport report = renderFigures(input, {640, 1.0}, dir.string());
+  EXPECT_EQ(report.written.size(), 5u);
+  EXPECT_TRUE(report.missing.empty());
+  const cv::Mat paths = cv::imread((dir / "paths.png").string());
+  EXPECT_EQ(paths.cols, 640);
+  input.paths.clear();
+  input.curves.clear();
+  std::filesystem::remove_all(dir);
+  report = renderFigures(input, {640, 1.0}, dir.string());
+  EXPECT_EQ(report.written.size(), 3u);
+  ASSERT_EQ(report.missing.size(), 2u);
+  EXPECT_EQ(report.missing[0], "paths.png: the run has no greedy paths yet");
+  EXPECT_FALSE(std::filesystem::exists(dir / "paths.png"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace skyroute
