@@ -67,6 +67,12 @@ std::string tickLabel(double value, double step) {
   return text;
 }
 
+std::string formatted(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
 Canvas::Canvas(int width_px, int height_px, double unit_px)
     : image_(height_px, width_px, CV_8UC3, colour::kWhite), unit_px_(unit_px) {}
 

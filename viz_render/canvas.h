@@ -37,6 +37,9 @@ std::vector<double> niceTicks(double lo, double hi, int target);
 // A tick's label with as many decimals as the step needs.
 std::string tickLabel(double value, double step);
 
+// printf-style text of one number ("%.2f km").
+std::string formatted(const char* format, double value);
+
 enum class Anchor { kLeft, kCentre, kRight };
 
 class Canvas {

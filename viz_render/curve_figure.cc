@@ -17,12 +17,6 @@ constexpr double kAspect = 0.9;
 constexpr double kLeft = 78, kRight = 24, kTop = 52, kBottom = 58, kBetween = 70;
 constexpr double kTextSize = 11, kTitleSize = 14;
 
-std::string formatted(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
-
 }  // namespace
 
 std::vector<double> movingAverage(const std::vector<double>& values, int window) {

@@ -18,12 +18,6 @@ constexpr double kLeft = 62, kRight = 118, kTop = 52, kBottom = 58;
 constexpr double kLegendRow = 24;
 constexpr double kTextSize = 11, kTitleSize = 14;
 
-std::string formatted(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
-
 struct MapFigure {
   Canvas canvas;
   MapGeometry geometry;
