@@ -1,6 +1,7 @@
 # The command-line front end: a library with the commands (so tests can drive them)
 # and a thin main.
 add_library(skyroute_app
+  channel_command.cc
   experiment.cc
   info_command.cc
   run_file.cc

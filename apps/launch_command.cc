@@ -61,7 +61,7 @@ struct Launch {
 Launch prepare(const TrainOptions& options) {
   Launch launch;
   launch.scenario = loadScenario(options.scenario);
-  makeChannelModel(launch.scenario.channel);  // checks the model's parameters
+  makeChannelModel(launch.scenario);  // checks the model's parameters
   if (options.parallel_envs > 0) launch.scenario.parallel_envs = options.parallel_envs;
   launch.algorithms = parseNameList(options.algorithms);
   checkAlgorithmNames(launch.algorithms);

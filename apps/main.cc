@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/channel_command.h"
 #include "apps/info_command.h"
 #include "apps/render_command.h"
 #include "apps/replay_command.h"
@@ -25,6 +26,8 @@ int main(int argc, char** argv) {
   CLI::App* info = skyroute::addInfoCommand(app, info_options);
   skyroute::ReplayOptions replay_options;
   CLI::App* replay = skyroute::addReplayCommand(app, replay_options);
+  skyroute::ChannelCommandOptions channel_options;
+  const skyroute::ChannelCommands channel = skyroute::addChannelCommand(app, channel_options);
   skyroute::RenderCommandOptions render_options;
   CLI::App* render = skyroute::addRenderCommand(app, render_options);
   try {
@@ -37,6 +40,10 @@ int main(int argc, char** argv) {
   if (launch->parsed()) return skyroute::runLaunch(launch_options, std::cout, std::cerr);
   if (info->parsed()) return skyroute::runInfo(info_options, std::cout, std::cerr);
   if (replay->parsed()) return skyroute::runReplay(replay_options, std::cout, std::cerr);
+  if (channel.fit->parsed()) return skyroute::runChannelFit(channel_options, std::cout, std::cerr);
+  if (channel.probe->parsed()) {
+    return skyroute::runChannelProbe(channel_options, std::cout, std::cerr);
+  }
   if (render->parsed()) return skyroute::runRender(render_options, std::cout, std::cerr);
   return skyroute::kExitBadInput;
 }

@@ -86,7 +86,7 @@ RenderInput renderInputFor(const RunFileContents& run, double sample_m,
   }
   RenderInput input;
   input.scenario = *run.scenario;
-  const auto model = makeChannelModel(input.scenario.channel);
+  const auto model = makeChannelModel(input.scenario);
   input.channel_model = run.channel_model.empty() ? model->name() : run.channel_model;
   input.coverage =
       sampleCoverage(input.scenario, *model, coverageSpacing(input.scenario, sample_m));

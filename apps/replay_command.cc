@@ -78,7 +78,7 @@ int resimulate(const RunFileContents& run, const SqliteRunReader& reader, std::o
     return kExitBadInput;
   }
   const Scenario& scenario = *run.scenario;
-  const auto model = makeChannelModel(scenario.channel);
+  const auto model = makeChannelModel(scenario);
   const RadioMap radio = buildRadioMap(scenario, *model);
   const GridWorld world(scenario, radio);
   WorldBatch worlds(world,

@@ -92,7 +92,7 @@ int runTrain(const TrainOptions& options, std::ostream& out, std::ostream& err) 
     return reportingBadInput(err, [&] {
       Scenario scenario = loadScenario(options.scenario);
       if (options.parallel_envs > 0) scenario.parallel_envs = options.parallel_envs;
-      const auto model = makeChannelModel(scenario.channel);
+      const auto model = makeChannelModel(scenario);
       ExperimentOptions experiment_options;
       experiment_options.algorithms = parseNameList(options.algorithms);
       experiment_options.seeds =

@@ -31,7 +31,7 @@ Message roundTrip(const Message& message) {
 void BM_TickWithoutTransport(benchmark::State& state) {
   const Scenario scenario =
       loadScenario(std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/paper.yaml");
-  const RadioMap radio = buildRadioMap(scenario, *makeChannelModel(scenario.channel));
+  const RadioMap radio = buildRadioMap(scenario, *makeChannelModel(scenario));
   const GridWorld world(scenario, radio);
   const auto slots = static_cast<std::size_t>(state.range(0));
   WorldBatch worlds(world, std::vector<std::uint64_t>(slots, 1));

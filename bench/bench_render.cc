@@ -21,7 +21,7 @@ const RenderInput& paperInput() {
   static const RenderInput input = [] {
     RenderInput in;
     in.scenario = loadScenario(std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/paper.yaml");
-    const auto model = makeChannelModel(in.scenario.channel);
+    const auto model = makeChannelModel(in.scenario);
     in.channel_model = model->name();
     in.coverage = sampleCoverage(in.scenario, *model, 25.0);
     const RadioMap radio = buildRadioMap(in.scenario, *model);
@@ -54,7 +54,7 @@ const RenderInput& paperInput() {
 
 void BM_SampleCoverage(benchmark::State& state) {
   const RenderInput& in = paperInput();
-  const auto model = makeChannelModel(in.scenario.channel);
+  const auto model = makeChannelModel(in.scenario);
   for (auto _ : state) benchmark::DoNotOptimize(sampleCoverage(in.scenario, *model, 25.0));
 }
 
@@ -77,7 +77,7 @@ void BM_DrawLearningCurves(benchmark::State& state) {
 // The five PNGs of `skyroute render`, including the coverage sampling and PNG encoding.
 void BM_RenderAllFigures(benchmark::State& state) {
   const RenderInput& base = paperInput();
-  const auto model = makeChannelModel(base.scenario.channel);
+  const auto model = makeChannelModel(base.scenario);
   const std::string dir =
       (std::filesystem::temp_directory_path() / "skyroute_bench_render").string();
   for (auto _ : state) {

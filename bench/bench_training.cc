@@ -16,7 +16,7 @@ namespace {
 struct Paper {
   Paper()
       : scenario(loadScenario(std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/paper.yaml")),
-        radio(buildRadioMap(scenario, *makeChannelModel(scenario.channel))),
+        radio(buildRadioMap(scenario, *makeChannelModel(scenario))),
         world(scenario, radio) {}
   Scenario scenario;
   RadioMap radio;

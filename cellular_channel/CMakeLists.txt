@@ -1,12 +1,19 @@
 add_library(skyroute_channel
   channel_factory.cc
+  channel_fit.cc
   coverage_sampler.cc
+  interference.cc
+  empirical_disc_model.cc
+  empirical_fit_model.cc
   empirical_model.cc
   ideal_disc_model.cc
   link_responder.cc
   radio_map_builder.cc
+  shadowing.cc
+  tr36777_model.cc
 )
-target_link_libraries(skyroute_channel PUBLIC skyroute_common)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(skyroute_channel PUBLIC skyroute_common PRIVATE Eigen3::Eigen)
 
 # The channel process around the model: DDS on top, kept apart so the in-process path
 # never links DDS.

@@ -3,6 +3,7 @@
 // Models are chosen by name from the scenario (`channel.model`) via makeChannelModel.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,11 +28,30 @@ class ChannelModel {
   // The reliable zone at `altitude_m` as a union of discs (empty: no reliable coverage).
   virtual std::vector<Disc> reliableZone(const std::vector<Site>& sites, double altitude_m,
                                          const ReliableZoneSpec& spec) const = 0;
+
+  // True when the RSRQ of link() is that of the site alone and the radio map must form
+  // it from every site's power (interference.h); false when the model's RSRQ already
+  // describes a loaded network (a fit to measurements).
+  virtual bool rsrqFromInterference() const { return false; }
+
+  // The parts of a link's budget, for `skyroute channel probe`; NaN where the model has
+  // no such notion.
+  struct Budget {
+    double path_loss_db = std::numeric_limits<double>::quiet_NaN();
+    double los_probability = std::numeric_limits<double>::quiet_NaN();
+    double shadowing_sigma_db = std::numeric_limits<double>::quiet_NaN();
+  };
+  virtual Budget budget(const Site& site, double distance_2d_m, double altitude_m) const {
+    (void)site, (void)distance_2d_m, (void)altitude_m;
+    return {};
+  }
 };
 
-// Builds the model named in `spec.model` with its `spec.parameters`. Throws ConfigError
-// for an unknown name or a bad parameter.
-std::unique_ptr<ChannelModel> makeChannelModel(const ChannelSpec& spec);
+// Builds the model named in the scenario's `channel.model` with its
+// `channel.parameters` (a model may need the sites, for their shadowing streams, or the
+// scenario file's folder, for a fit file). Throws ConfigError for an unknown name or a
+// bad parameter.
+std::unique_ptr<ChannelModel> makeChannelModel(const Scenario& scenario);
 
 std::vector<std::string> channelModelNames();
 

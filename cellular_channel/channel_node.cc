@@ -17,7 +17,7 @@ constexpr const char* kName = "skyroute-channel";
 
 int runChannelNode(const ProcessOptions& options) {
   const Scenario scenario = loadScenario(options.scenario_file);
-  const auto model = makeChannelModel(scenario.channel);
+  const auto model = makeChannelModel(scenario);
   const RadioMap radio = buildRadioMap(scenario, *model);
 
   DdsNode node(kName, options.domain, qosFilePath(options.qos_file));

@@ -5,20 +5,6 @@
 
 namespace skyroute {
 
-namespace {
-double milliwatts(double dbm) {
-  return std::pow(10.0, dbm / 10.0);
-}
-}  // namespace
-
-double sinrDb(const std::vector<double>& rsrp_dbm, int serving, const InterferenceSpec& spec) {
-  double interference_mw = milliwatts(spec.noisePerResourceElementDbm());
-  for (std::size_t s = 0; s < rsrp_dbm.size(); ++s) {
-    if (static_cast<int>(s) != serving) interference_mw += spec.load * milliwatts(rsrp_dbm[s]);
-  }
-  return rsrp_dbm[static_cast<std::size_t>(serving)] - 10.0 * std::log10(interference_mw);
-}
-
 CoverageField sampleCoverage(const Scenario& scenario, const ChannelModel& model, double sample_m) {
   if (!(sample_m > 0.0)) throw std::invalid_argument("coverage sample spacing must be positive");
   CoverageField field;
@@ -40,17 +26,17 @@ CoverageField sampleCoverage(const Scenario& scenario, const ChannelModel& model
   for (int row = 0; row < field.rows; ++row) {
     for (int col = 0; col < field.cols; ++col) {
       const Point p = field.at(col, row);
-      int serving = 0;
       for (int s = 0; s < site_count; ++s) {
         const LinkMeasurement link = model.link(scenario.sites, s, p, scenario.altitude_m);
         rsrp[static_cast<std::size_t>(s)] = link.rsrp_dbm;
         rsrq[static_cast<std::size_t>(s)] = link.rsrq_db;
-        // Strongest RSRP serves; the lower index wins a tie (as in the radio map).
-        if (link.rsrp_dbm > rsrp[static_cast<std::size_t>(serving)]) serving = s;
       }
+      const int serving = strongestSite(rsrp);  // as in the radio map
       const std::size_t i = field.index(col, row);
       field.rsrp[i] = static_cast<float>(rsrp[static_cast<std::size_t>(serving)]);
-      field.rsrq[i] = static_cast<float>(rsrq[static_cast<std::size_t>(serving)]);
+      field.rsrq[i] = static_cast<float>(model.rsrqFromInterference()
+                                             ? rsrqDb(rsrp, serving, scenario.channel.interference)
+                                             : rsrq[static_cast<std::size_t>(serving)]);
       field.sinr[i] = static_cast<float>(sinrDb(rsrp, serving, scenario.channel.interference));
     }
   }

@@ -6,9 +6,8 @@
 #include "common/yaml_node.h"
 
 namespace skyroute {
-namespace {
-
-LogDistanceFit readFit(const ConfigNode& parameters, const char* key, LogDistanceFit fit) {
+LogDistanceFit readLogDistanceFit(const ConfigNode& parameters, const char* key,
+                                  LogDistanceFit fit) {
   const auto node = parameters.optionalChild(key);
   if (!node) return fit;
   node->allowOnlyKeys({"intercept_db", "log_distance_db", "height_db_per_m"});
@@ -18,8 +17,6 @@ LogDistanceFit readFit(const ConfigNode& parameters, const char* key, LogDistanc
   fit.height_db_per_m = node->number("height_db_per_m", fit.height_db_per_m, -10.0, 10.0);
   return fit;
 }
-
-}  // namespace
 
 double LogDistanceFit::at(double distance_m, double height_m) const {
   return intercept_db + log_distance_db * std::log10(distance_m) + height_db_per_m * height_m;
@@ -35,8 +32,8 @@ EmpiricalParameters EmpiricalModel::readParameters(const ChannelSpec& spec) {
   const ConfigNode& node = *spec.parameters;
   node.allowOnlyKeys(
       {"rsrp", "rsrq", "reference_tx_power_dbm", "reference_frequency_mhz", "min_distance_m"});
-  p.rsrp = readFit(node, "rsrp", p.rsrp);
-  p.rsrq = readFit(node, "rsrq", p.rsrq);
+  p.rsrp = readLogDistanceFit(node, "rsrp", p.rsrp);
+  p.rsrq = readLogDistanceFit(node, "rsrq", p.rsrq);
   p.reference_tx_power_dbm =
       node.number("reference_tx_power_dbm", p.reference_tx_power_dbm, -30.0, 80.0);
   p.reference_frequency_mhz =

@@ -39,6 +39,12 @@ struct LogDistanceFit {
   double distanceAtLevel(double level_db, double height_m) const;
 };
 
+class ConfigNode;
+// Reads the coefficients of one fit (`rsrp:` / `rsrq:` under `parameters`), keeping
+// `fit`'s values for keys not given.
+LogDistanceFit readLogDistanceFit(const ConfigNode& parameters, const char* key,
+                                  LogDistanceFit fit);
+
 struct EmpiricalParameters {
   LogDistanceFit rsrp{-49.6, -10.55, -0.0126};
   LogDistanceFit rsrq{-1.67, -3.72, -0.0151};
@@ -49,11 +55,12 @@ struct EmpiricalParameters {
 
 class EmpiricalModel final : public ChannelModel {
  public:
-  explicit EmpiricalModel(EmpiricalParameters parameters = {}) : p_(parameters) {}
+  explicit EmpiricalModel(EmpiricalParameters parameters = {}, std::string name = "empirical")
+      : p_(parameters), name_(std::move(name)) {}
 
   static EmpiricalParameters readParameters(const ChannelSpec& spec);
 
-  std::string name() const override { return "empirical"; }
+  std::string name() const override { return name_; }
   LinkMeasurement link(const std::vector<Site>& sites, int site, Point uav,
                        double altitude_m) const override;
   std::vector<Disc> reliableZone(const std::vector<Site>& sites, double altitude_m,
@@ -66,6 +73,7 @@ class EmpiricalModel final : public ChannelModel {
   double rsrpOffset(const Site& site) const;
 
   EmpiricalParameters p_;
+  std::string name_;
 };
 
 }  // namespace skyroute

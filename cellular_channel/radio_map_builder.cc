@@ -2,6 +2,7 @@
 #include <numeric>
 
 #include "cellular_channel/channel_model.h"
+#include "cellular_channel/interference.h"
 
 namespace skyroute {
 
@@ -19,19 +20,22 @@ RadioMap buildRadioMap(const Scenario& scenario, const ChannelModel& model) {
 
   std::vector<LinkMeasurement> all(static_cast<std::size_t>(site_count));
   std::vector<int> order(static_cast<std::size_t>(site_count));
+  std::vector<double> rsrp(static_cast<std::size_t>(site_count));
   for (int cell = 0; cell < grid.cellCount(); ++cell) {
     const Point centre = grid.center(grid.cellAt(cell));
     for (int s = 0; s < site_count; ++s) {
       all[static_cast<std::size_t>(s)] = model.link(scenario.sites, s, centre, scenario.altitude_m);
     }
+    for (int s = 0; s < site_count; ++s)
+      rsrp[static_cast<std::size_t>(s)] = all[static_cast<std::size_t>(s)].rsrp_dbm;
     // Serving site: strongest RSRP; the lower index wins a tie.
-    int serving = 0;
-    for (int s = 1; s < site_count; ++s) {
-      if (all[static_cast<std::size_t>(s)].rsrp_dbm >
-          all[static_cast<std::size_t>(serving)].rsrp_dbm)
-        serving = s;
-    }
+    const int serving = strongestSite(rsrp);
     map.serving_site.push_back(serving);
+    if (model.rsrqFromInterference()) {
+      for (int s = 0; s < site_count; ++s) {
+        all[static_cast<std::size_t>(s)].rsrq_db = rsrqDb(rsrp, s, scenario.channel.interference);
+      }
+    }
     // Neighbours: nearest first; stable sort keeps the lower index first on a tie.
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {

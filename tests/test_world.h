@@ -11,7 +11,7 @@ namespace skyroute::testing {
 struct TestWorld {
   explicit TestWorld(const std::string& yaml, const std::string& name = "test.yaml")
       : scenario(parseScenario(yaml, name)),
-        radio(buildRadioMap(scenario, *makeChannelModel(scenario.channel))),
+        radio(buildRadioMap(scenario, *makeChannelModel(scenario))),
         world(scenario, radio) {}
   Scenario scenario;
   RadioMap radio;  // declared before world, which keeps a reference to it

@@ -30,7 +30,7 @@ void expectSameRun(const RunResult& a, const RunResult& b) {
 TEST(LockstepRunner, OneBatchOfManyLearnersEqualsSeparateDirectRuns) {
   Scenario scenario = loadScenario(kPaper);
   scenario.learning.episodes = 300;
-  const RadioMap radio = buildRadioMap(scenario, *makeChannelModel(scenario.channel));
+  const RadioMap radio = buildRadioMap(scenario, *makeChannelModel(scenario));
   const GridWorld world(scenario, radio);
   const std::vector<LearnerSlot> slots = {
       {"qlearning", 1}, {"qlearning", 2}, {"sarsa", 1}, {"expected_sarsa", 4}};
@@ -44,7 +44,7 @@ TEST(LockstepRunner, OneBatchOfManyLearnersEqualsSeparateDirectRuns) {
 TEST(LockstepRunner, ParallelEnvironmentsShareATableAndAreReproducible) {
   Scenario scenario = loadScenario(kPaper);
   scenario.learning.episodes = 400;
-  const RadioMap radio = buildRadioMap(scenario, *makeChannelModel(scenario.channel));
+  const RadioMap radio = buildRadioMap(scenario, *makeChannelModel(scenario));
   const auto a = runLockstepInProcess(scenario, radio, {{"qlearning", 3}}, 8);
   const auto b = runLockstepInProcess(scenario, radio, {{"qlearning", 3}}, 8);
   expectSameRun(a[0], b[0]);

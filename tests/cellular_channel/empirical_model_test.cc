@@ -101,12 +101,13 @@ TEST(EmpiricalModel, BadParameterIsLocated) {
 TEST(ChannelFactory, UnknownModelIsLocated) {
   const Scenario s = testing::tinyScenario("channel:\n  model: magic\n");
   try {
-    makeChannelModel(s.channel);
+    makeChannelModel(s);
     FAIL() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(),
                  "tiny.yaml:11:10: channel.model: unknown channel model 'magic' (known: empirical, "
-                 "ideal_disc)");
+                 "empirical_disc, empirical_fit, ideal_disc, tr36777_rma_av, tr36777_uma_av, "
+                 "tr36777_umi_av)");
   }
 }
 

@@ -14,7 +14,7 @@ namespace {
 TEST(PaperScenario, QLearningIsWithinOnePercentOfTheOptimumAndAheadOfSarsa) {
   const Scenario scenario =
       loadScenario(std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/paper.yaml");
-  const RadioMap radio = buildRadioMap(scenario, *makeChannelModel(scenario.channel));
+  const RadioMap radio = buildRadioMap(scenario, *makeChannelModel(scenario));
   const GridWorld world(scenario, radio);
   const double optimal = planOptimal(scenario, world, 0).greedy.stats.episode_return;
 

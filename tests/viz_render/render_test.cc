@@ -40,7 +40,7 @@ const std::vector<Cell> kKnownPath = {{0, 1}, {1, 1}, {2, 1}, {3, 1}, {4, 2},  {
 RenderInput smallInput() {
   RenderInput input;
   input.scenario = loadScenario(kSmall);
-  const auto model = makeChannelModel(input.scenario.channel);
+  const auto model = makeChannelModel(input.scenario);
   input.channel_model = model->name();
   input.coverage = sampleCoverage(input.scenario, *model, 25.0);
   PathToDraw path;

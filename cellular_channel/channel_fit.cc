@@ -1,0 +1,240 @@
+#include "cellular_channel/channel_fit.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+#include <Eigen/Dense>
+
+#include "common/rng.h"
+
+namespace skyroute {
+
+namespace {
+
+const std::vector<std::string> kColumns = {"enb_id",   "distance_2d_m", "elevation_angle_deg",
+                                           "height_m", "rsrp_dbm",      "rsrq_db"};
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream in(line);
+  for (std::string field; std::getline(in, field, ',');) {
+    while (!field.empty() && (field.back() == '\r' || field.back() == ' ')) field.pop_back();
+    fields.push_back(field);
+  }
+  return fields;
+}
+
+double slantLog(const DroneMeasurement& m, const FitOptions& o) {
+  const double dh = m.height_m - o.reference_height_m;
+  return std::log10(
+      std::max(std::sqrt(m.distance_2d_m * m.distance_2d_m + dh * dh), o.min_distance_m));
+}
+
+// Least squares of y on [cell intercepts or one intercept, log10 r, h] over `rows`.
+// Returns the coefficients: intercepts (one per cell in `cells` order, or one), b, c.
+Eigen::VectorXd solve(const std::vector<DroneMeasurement>& data,
+                      const std::vector<std::size_t>& rows, bool rsrq,
+                      const std::vector<std::string>* cells, const FitOptions& o) {
+  const int intercepts = cells ? static_cast<int>(cells->size()) : 1;
+  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rows.size()), intercepts + 2);
+  Eigen::VectorXd y(static_cast<Eigen::Index>(rows.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const DroneMeasurement& m = data[rows[i]];
+    const auto r = static_cast<Eigen::Index>(i);
+    int column = 0;
+    if (cells) {
+      column = static_cast<int>(std::find(cells->begin(), cells->end(), m.cell) - cells->begin());
+    }
+    x(r, column) = 1.0;
+    x(r, intercepts) = slantLog(m, o);
+    x(r, intercepts + 1) = m.height_m;
+    y(r) = rsrq ? m.rsrq_db : m.rsrp_dbm;
+  }
+  return x.colPivHouseholderQr().solve(y);
+}
+
+double predict(const Eigen::VectorXd& beta, const DroneMeasurement& m,
+               const std::vector<std::string>* cells, const FitOptions& o) {
+  const int intercepts = cells ? static_cast<int>(cells->size()) : 1;
+  double intercept = beta(0);
+  if (cells) {
+    const auto it = std::find(cells->begin(), cells->end(), m.cell);
+    // A cell absent from the training folds gets the mean intercept.
+    intercept = it != cells->end() ? beta(it - cells->begin()) : beta.head(intercepts).mean();
+  }
+  return intercept + beta(intercepts) * slantLog(m, o) + beta(intercepts + 1) * m.height_m;
+}
+
+double cvRmse(const std::vector<DroneMeasurement>& data, const std::vector<int>& fold, bool rsrq,
+              const std::vector<std::string>* cells, const FitOptions& o) {
+  double sse = 0.0;
+  for (int k = 0; k < o.folds; ++k) {
+    std::vector<std::size_t> train;
+    for (std::size_t i = 0; i < data.size(); ++i)
+      if (fold[i] != k) train.push_back(i);
+    const Eigen::VectorXd beta = solve(data, train, rsrq, cells, o);
+    for (std::size_t i = 0; i < data.size(); ++i) {
+      if (fold[i] != k) continue;
+      const double e =
+          (rsrq ? data[i].rsrq_db : data[i].rsrp_dbm) - predict(beta, data[i], cells, o);
+      sse += e * e;
+    }
+  }
+  return std::sqrt(sse / static_cast<double>(data.size()));
+}
+
+QuantityFit fitQuantity(const std::vector<DroneMeasurement>& data, const std::vector<int>& fold,
+                        bool rsrq, const std::vector<std::string>& cells, const FitOptions& o) {
+  std::vector<std::size_t> all(data.size());
+  std::iota(all.begin(), all.end(), 0);
+  const Eigen::VectorXd beta = solve(data, all, rsrq, nullptr, o);
+  QuantityFit q;
+  q.fit = {beta(0), beta(1), beta(2)};
+  double sse = 0.0;
+  for (const DroneMeasurement& m : data) {
+    const double e = (rsrq ? m.rsrq_db : m.rsrp_dbm) - predict(beta, m, nullptr, o);
+    sse += e * e;
+  }
+  q.train_rmse_db = std::sqrt(sse / static_cast<double>(data.size()));
+  q.cv_rmse_db = cvRmse(data, fold, rsrq, nullptr, o);
+  q.cv_rmse_site_offsets_db = cvRmse(data, fold, rsrq, &cells, o);
+  const Eigen::VectorXd per_cell = solve(data, all, rsrq, &cells, o);
+  const double mean = per_cell.head(static_cast<Eigen::Index>(cells.size())).mean();
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    q.site_offsets_db[cells[c]] = per_cell(static_cast<Eigen::Index>(c)) - mean;
+  }
+  return q;
+}
+
+}  // namespace
+
+std::vector<DroneMeasurement> readMeasurementsCsv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw FitError(path + ": cannot read the file");
+  std::string line;
+  if (!std::getline(in, line)) throw FitError(path + ": empty file, expected a header line");
+  const std::vector<std::string> header = splitCsv(line);
+  std::vector<int> index;
+  for (const std::string& column : kColumns) {
+    const auto it = std::find(header.begin(), header.end(), column);
+    if (it == header.end()) {
+      std::string expected;
+      for (const auto& c : kColumns) expected += (expected.empty() ? "" : ",") + c;
+      throw FitError(path + ":1: no column '" + column + "'; expected the layout " + expected +
+                     " (the suburban drone campaign's)");
+    }
+    index.push_back(static_cast<int>(it - header.begin()));
+  }
+  std::vector<DroneMeasurement> rows;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty() || line == "\r") continue;
+    const std::vector<std::string> f = splitCsv(line);
+    const auto number_at = [&](int column) {
+      const std::size_t i = static_cast<std::size_t>(index[static_cast<std::size_t>(column)]);
+      const std::string text = i < f.size() ? f[i] : "";
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (text.empty() || *end != '\0' || !std::isfinite(v)) {
+        throw FitError(path + ":" + std::to_string(number) + ": " +
+                       kColumns[static_cast<std::size_t>(column)] + " is not a number: '" + text +
+                       "'");
+      }
+      return v;
+    };
+    DroneMeasurement m;
+    m.cell =
+        static_cast<std::size_t>(index[0]) < f.size() ? f[static_cast<std::size_t>(index[0])] : "";
+    m.distance_2d_m = number_at(1);
+    m.height_m = number_at(3);
+    m.rsrp_dbm = number_at(4);
+    m.rsrq_db = number_at(5);
+    rows.push_back(m);
+  }
+  return rows;
+}
+
+ChannelFit fitEmpiricalModel(const std::vector<DroneMeasurement>& rows, const FitOptions& options) {
+  if (options.folds < 2) throw FitError("cross-validation needs at least 2 folds");
+  if (rows.size() < static_cast<std::size_t>(options.folds) * 3) {
+    throw FitError("too few measurements (" + std::to_string(rows.size()) + ") for " +
+                   std::to_string(options.folds) + " folds");
+  }
+  std::set<double> heights, distances;
+  std::set<std::string> cell_set;
+  for (const DroneMeasurement& m : rows) {
+    heights.insert(m.height_m);
+    distances.insert(m.distance_2d_m);
+    cell_set.insert(m.cell);
+  }
+  if (heights.size() < 2 || distances.size() < 2) {
+    throw FitError("the measurements need at least two heights and two distances to fit");
+  }
+  // Folds: a seeded shuffle dealt round-robin, so each fold is a random tenth (fifth...).
+  std::vector<std::size_t> order(rows.size());
+  std::iota(order.begin(), order.end(), 0);
+  Rng rng(options.seed, "channel_fit/folds");
+  for (std::size_t i = order.size(); i > 1; --i) {
+    std::swap(order[i - 1], order[rng.below(static_cast<std::uint32_t>(i))]);
+  }
+  std::vector<int> fold(rows.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    fold[order[i]] = static_cast<int>(i % static_cast<std::size_t>(options.folds));
+  const std::vector<std::string> cells(cell_set.begin(), cell_set.end());
+  ChannelFit fit;
+  fit.rows = rows.size();
+  fit.folds = options.folds;
+  fit.rsrp = fitQuantity(rows, fold, false, cells, options);
+  fit.rsrq = fitQuantity(rows, fold, true, cells, options);
+  return fit;
+}
+
+std::string fitYaml(const ChannelFit& fit, const std::string& data_path,
+                    const FitOptions& options) {
+  char line[512];
+  std::string out = "# empirical_fit coefficients, written by `skyroute channel fit`.\n";
+  out += "# Use with: channel: {model: empirical_fit, parameters: {fit_file: THIS_FILE}}\n";
+  out += "model: empirical_fit\n";
+  out += "data: \"" + data_path + "\"\n";
+  out += "rows: " + std::to_string(fit.rows) + "\n";
+  out += "parameters:\n";
+  const auto coefficients = [&](const char* key, const QuantityFit& q) {
+    std::snprintf(line, sizeof line,
+                  "  %s: {intercept_db: %.6g, log_distance_db: %.6g, height_db_per_m: %.6g}\n", key,
+                  q.fit.intercept_db, q.fit.log_distance_db, q.fit.height_db_per_m);
+    out += line;
+  };
+  coefficients("rsrp", fit.rsrp);
+  coefficients("rsrq", fit.rsrq);
+  std::snprintf(line, sizeof line,
+                "  residual_rmse_db: %.4g\n  reference_height_m: %g\n  min_distance_m: %g\n",
+                fit.rsrp.train_rmse_db, options.reference_height_m, options.min_distance_m);
+  out += line;
+  out += "validation:\n";
+  std::snprintf(line, sizeof line, "  folds: %d\n  seed: %llu\n", fit.folds,
+                static_cast<unsigned long long>(options.seed));
+  out += line;
+  const auto validation = [&](const char* key, const QuantityFit& q) {
+    std::snprintf(
+        line, sizeof line,
+        "  %s: {train_rmse_db: %.4f, cv_rmse_db: %.4f, cv_rmse_with_cell_offsets_db: %.4f}\n", key,
+        q.train_rmse_db, q.cv_rmse_db, q.cv_rmse_site_offsets_db);
+    out += line;
+  };
+  validation("rsrp", fit.rsrp);
+  validation("rsrq", fit.rsrq);
+  out += "  rsrp_cell_offsets_db: {";
+  bool first = true;
+  for (const auto& [cell, offset] : fit.rsrp.site_offsets_db) {
+    std::snprintf(line, sizeof line, "%s\"%s\": %.3f", first ? "" : ", ", cell.c_str(), offset);
+    out += line;
+    first = false;
+  }
+  out += "}\n";
+  return out;
+}
+
+}  // namespace skyroute

@@ -1,0 +1,35 @@
+#include "cellular_channel/interference.h"
+
+#include <cmath>
+
+namespace skyroute {
+
+namespace {
+double milliwatts(double dbm) {
+  return std::pow(10.0, dbm / 10.0);
+}
+}  // namespace
+
+double sinrDb(const std::vector<double>& rsrp_dbm, int serving, const InterferenceSpec& spec) {
+  double interference_mw = milliwatts(spec.noisePerResourceElementDbm());
+  for (std::size_t s = 0; s < rsrp_dbm.size(); ++s) {
+    if (static_cast<int>(s) != serving) interference_mw += spec.load * milliwatts(rsrp_dbm[s]);
+  }
+  return rsrp_dbm[static_cast<std::size_t>(serving)] - 10.0 * std::log10(interference_mw);
+}
+
+double rsrqDb(const std::vector<double>& rsrp_dbm, int serving, const InterferenceSpec& spec) {
+  double rssi_mw = 12.0 * milliwatts(spec.noisePerResourceElementDbm());
+  for (const double p : rsrp_dbm) rssi_mw += (2.0 + 10.0 * spec.load) * milliwatts(p);
+  return rsrp_dbm[static_cast<std::size_t>(serving)] - 10.0 * std::log10(rssi_mw);
+}
+
+int strongestSite(const std::vector<double>& rsrp_dbm) {
+  int best = 0;
+  for (std::size_t s = 1; s < rsrp_dbm.size(); ++s) {
+    if (rsrp_dbm[s] > rsrp_dbm[static_cast<std::size_t>(best)]) best = static_cast<int>(s);
+  }
+  return best;
+}
+
+}  // namespace skyroute
