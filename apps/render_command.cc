@@ -14,6 +14,7 @@
 #include "apps/report.h"
 #include "cellular_channel/channel_model.h"
 #include "cellular_channel/coverage_sampler.h"
+#include "cellular_channel/handover.h"
 #include "viz_render/render.h"
 
 namespace skyroute {
@@ -93,6 +94,8 @@ RenderInput renderInputFor(const RunFileContents& run, double sample_m,
 
   if (run.optimum) {
     input.paths.push_back(pathOf(displayName(kOptimalName), {&*run.optimum}, 0));
+    input.paths.back().handovers =
+        countHandovers(input.scenario, *model, run.optimum->greedy.path).handovers;
     input.optimal_return = run.optimum->greedy.stats.episode_return;
   } else {
     missing.push_back("the exact optimum: the run has no optimal policy (yet)");
@@ -117,6 +120,8 @@ RenderInput renderInputFor(const RunFileContents& run, double sample_m,
     const int colour = colour_index++;
     if (runs.empty()) continue;
     input.paths.push_back(pathOf(displayName(algorithm), runs, colour));
+    input.paths.back().handovers =
+        countHandovers(input.scenario, *model, input.paths.back().cells).handovers;
     CurvesToDraw curves;
     curves.label = displayName(algorithm);
     curves.colour_index = colour;
@@ -226,8 +231,26 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
         }
         if (any) algorithms.push_back(algorithm);
       }
-      const auto tables =
-          writeTables(options.out, input.scenario, experiment, summarise(experiment, algorithms));
+      std::vector<AlgorithmSummary> rows = summarise(experiment, algorithms);
+      const auto model = makeChannelModel(input.scenario);
+      // Seeds often share a path: count each distinct path once.
+      std::map<std::vector<std::pair<int, int>>, int> counted;
+      for (AlgorithmSummary& row : rows) {
+        std::vector<double> counts;
+        for (const RunResult* r : row.runs) {
+          std::vector<std::pair<int, int>> key;
+          for (const Cell& c : r->greedy.path) key.emplace_back(c.x, c.y);
+          auto it = counted.find(key);
+          if (it == counted.end()) {
+            it = counted
+                     .emplace(key, countHandovers(input.scenario, *model, r->greedy.path).handovers)
+                     .first;
+          }
+          counts.push_back(it->second);
+        }
+        row.handovers = meanInterval95(counts);
+      }
+      const auto tables = writeTables(options.out, input.scenario, experiment, rows);
       written.insert(written.end(), tables.begin(), tables.end());
     } else {
       missing.push_back("table.md, table.csv: the run has no optimum or no learner policy yet");

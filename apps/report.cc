@@ -192,19 +192,27 @@ std::string tableMarkdown(const Scenario& scenario, const Experiment& experiment
                    std::to_string(scenario.learning.episodes) +
                    " episodes; the greedy path after training, mean ± 95% confidence interval "
                    "across seeds.\n\n";
-  md +=
-      "| algorithm | steps | length (km) | coverage reliability (%) | return | "
-      "gap to optimum | gap (%) | reached destination |\n";
-  md += "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  const bool handovers = !rows.empty() && rows.front().handovers.count > 0;
+  md += "| algorithm | steps | length (km) | coverage reliability (%) | ";
+  md += handovers ? "handovers | " : "";
+  md += "return | gap to optimum | gap (%) | reached destination |\n";
+  md += handovers ? "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n"
+                  : "|---|---:|---:|---:|---:|---:|---:|---:|\n";
   char line[512];
   for (const AlgorithmSummary& row : rows) {
-    std::snprintf(line, sizeof line, "| %s | %s | %s | %s | %s | %s | %+.1f | %.0f%% |\n",
+    const std::string handover_cell = handovers ? cell("%.1f", row.handovers) + " | " : "";
+    std::snprintf(line, sizeof line, "| %s | %s | %s | %s | %s%s | %s | %+.1f | %.0f%% |\n",
                   row.algorithm.c_str(), cell("%.1f", row.steps).c_str(),
                   cell("%.2f", row.length_km).c_str(),
-                  cell("%.1f", row.coverage_reliability, 100.0).c_str(),
+                  cell("%.1f", row.coverage_reliability, 100.0).c_str(), handover_cell.c_str(),
                   cell("%.2f", row.episode_return).c_str(), cell("%.2f", row.gap).c_str(),
                   gapPercent(row), 100.0 * row.reached_goal_fraction);
     md += line;
+  }
+  if (handovers) {
+    md +=
+        "\nHandovers: serving-cell changes along the greedy path (A3 offset 3 dB, "
+        "time-to-trigger 320 ms, links sampled every 10 m).\n";
   }
   return md;
 }
@@ -213,7 +221,7 @@ std::string tableCsv(const std::vector<AlgorithmSummary>& rows) {
   std::string csv =
       "algorithm,seeds,steps_mean,steps_ci95,length_km_mean,length_km_ci95,"
       "coverage_reliability_mean,coverage_reliability_ci95,return_mean,return_ci95,gap_mean,"
-      "gap_ci95,gap_percent,reached_goal_fraction,optimal_return\n";
+      "gap_ci95,gap_percent,reached_goal_fraction,optimal_return,handovers_mean,handovers_ci95\n";
   for (const AlgorithmSummary& row : rows) {
     csv += row.algorithm + "," + std::to_string(row.runs.size());
     for (const MeanInterval* m :
@@ -221,7 +229,11 @@ std::string tableCsv(const std::vector<AlgorithmSummary>& rows) {
       csv += "," + exactNumber(m->mean) + "," + exactNumber(m->half_width);
     }
     csv += "," + exactNumber(gapPercent(row)) + "," + exactNumber(row.reached_goal_fraction) + "," +
-           exactNumber(row.optimal_return) + "\n";
+           exactNumber(row.optimal_return) + "," +
+           (row.handovers.count > 0
+                ? exactNumber(row.handovers.mean) + "," + exactNumber(row.handovers.half_width)
+                : std::string(",")) +
+           "\n";
   }
   return csv;
 }

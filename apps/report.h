@@ -20,7 +20,8 @@ struct AlgorithmSummary {
   MeanInterval length_km;
   MeanInterval coverage_reliability;  // fraction 0..1
   MeanInterval episode_return;
-  MeanInterval gap;  // return minus the optimal return
+  MeanInterval gap;        // return minus the optimal return
+  MeanInterval handovers;  // along the greedy path; count 0 when not computed
   double optimal_return = 0.0;
   double reached_goal_fraction = 0.0;
   std::vector<const RunResult*> runs;

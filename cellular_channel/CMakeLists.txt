@@ -6,6 +6,7 @@ add_library(skyroute_channel
   empirical_disc_model.cc
   empirical_fit_model.cc
   empirical_model.cc
+  handover.cc
   ideal_disc_model.cc
   link_responder.cc
   radio_map_builder.cc

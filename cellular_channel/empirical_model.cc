@@ -81,4 +81,12 @@ std::vector<Disc> EmpiricalModel::reliableZone(const std::vector<Site>& sites, d
   return zone;
 }
 
+EmpiricalModel::Budget EmpiricalModel::budget(const Site& site, double d2d,
+                                              double altitude_m) const {
+  Budget b;
+  b.path_loss_db = site.tx_power_dbm -
+                   (p_.rsrp.at(std::max(d2d, p_.min_distance_m), altitude_m) + rsrpOffset(site));
+  return b;
+}
+
 }  // namespace skyroute

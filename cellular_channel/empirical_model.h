@@ -66,6 +66,9 @@ class EmpiricalModel final : public ChannelModel {
   std::vector<Disc> reliableZone(const std::vector<Site>& sites, double altitude_m,
                                  const ReliableZoneSpec& spec) const override;
 
+  // The loss from the site's transmit power to the fitted RSRP.
+  Budget budget(const Site& site, double distance_2d_m, double altitude_m) const override;
+
   const EmpiricalParameters& parameters() const { return p_; }
 
  private:

@@ -41,4 +41,15 @@ std::vector<Disc> IdealDiscModel::reliableZone(const std::vector<Site>& sites, d
   return zone;
 }
 
+IdealDiscModel::Budget IdealDiscModel::budget(const Site& site, double d2d,
+                                              double altitude_m) const {
+  Budget b;
+  b.los_probability = 1.0;  // free space
+  Site at_origin = site;
+  at_origin.position = {0.0, 0.0};
+  b.path_loss_db = site.tx_power_dbm - 10.0 * std::log10(p_.subcarriers) -
+                   link({at_origin}, 0, {d2d, 0.0}, altitude_m).rsrp_dbm;
+  return b;
+}
+
 }  // namespace skyroute

@@ -35,6 +35,7 @@ class IdealDiscModel final : public ChannelModel {
                        double altitude_m) const override;
   std::vector<Disc> reliableZone(const std::vector<Site>& sites, double altitude_m,
                                  const ReliableZoneSpec& spec) const override;
+  Budget budget(const Site& site, double distance_2d_m, double altitude_m) const override;
 
  private:
   IdealDiscParameters p_;

@@ -20,6 +20,7 @@ skyroute_test(common_test
 
 skyroute_test(cellular_channel_test
   SOURCES cellular_channel/empirical_model_test.cc cellular_channel/ideal_disc_model_test.cc
+          cellular_channel/channel_models_test.cc
   LIBS skyroute_channel)
 
 skyroute_test(sim_world_test
@@ -32,7 +33,7 @@ skyroute_test(learner_test
   LIBS skyroute_learner skyroute_channel)
 
 skyroute_test(apps_test
-  SOURCES apps/train_command_test.cc apps/lockstep_runner_test.cc
+  SOURCES apps/train_command_test.cc apps/lockstep_runner_test.cc apps/channel_command_test.cc
   LIBS skyroute_app nlohmann_json::nlohmann_json)
 add_dependencies(apps_test skyroute)
 
@@ -73,3 +74,8 @@ skyroute_test(render_command_test
   SOURCES apps/render_command_test.cc
   LIBS skyroute_render)
 add_dependencies(render_command_test skyroute)
+
+# The fit against the real measurements, when this machine has them (skips otherwise).
+add_test(NAME validation.EmpiricalFitMeetsTheRmseBoundOnTheSuburbanData
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/validate-channel-fit.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(validation.EmpiricalFitMeetsTheRmseBoundOnTheSuburbanData PROPERTIES SKIP_RETURN_CODE 77)

@@ -324,6 +324,10 @@ cv::Mat drawPathsMap(const RenderInput& input, const RenderOptions& options,
     c.line({legend.x, y}, {legend.x + c.px(40), y}, line_colour, width);
     std::string text = path.label + ": " + formatted("%.2f km", path.length_km) + ", " +
                        formatted("%.1f %% in reliable coverage", 100.0 * path.coverage_reliability);
+    if (path.handovers >= 0) {
+      text += ", " + std::to_string(path.handovers) +
+              (path.handovers == 1 ? " handover" : " handovers");
+    }
     if (path.seeds_total > 1) {
       text += ", " + std::to_string(path.seeds_sharing) + " of " +
               std::to_string(path.seeds_total) + " seeds" +

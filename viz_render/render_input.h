@@ -21,6 +21,7 @@ struct PathToDraw {
   double length_km = 0.0;
   double coverage_reliability = 0.0;  // 0..1, eq. 4
   bool reached_goal = false;
+  int handovers = -1;     // serving-cell changes along `cells`; -1: not counted
   int seeds_sharing = 1;  // seeds whose greedy path is `cells`
   int seeds_total = 1;
   std::vector<std::vector<Cell>> other_paths;

@@ -223,6 +223,31 @@ TEST_F(Launch, SwappingTheChannelModelChangesTheResultsAccordingly) {
   EXPECT_THAT(d_summary, ::testing::Not(HasSubstr("\"coverage_reliability\": 0.0,")));
 }
 
+// Each channel model behind the channel process gives the in-process bits (shadowing,
+// interference and fit files included).
+TEST_F(Launch, EveryChannelModelRunsDistributedWithTheInProcessBits) {
+  const std::string base = readFile(small(60));
+  for (const char* model :
+       {"empirical_disc", "empirical_fit", "tr36777_rma_av", "tr36777_uma_av", "tr36777_umi_av"}) {
+    SCOPED_TRACE(model);
+    const std::string scenario = (dir_ / (std::string(model) + ".yaml")).string();
+    const bool disc = std::string(model) == "empirical_disc";  // takes no thresholds
+    std::ofstream(scenario) << base << "channel:\n  model: " << model << "\n"
+                            << (disc ? ""
+                                     : "  reliable_zone: {max_distance_m: 700, min_rsrp_dbm: -80}\n"
+                                       "  parameters: {shadowing: {enabled: true}}\n");
+    const std::string common = scenario + " --algo qlearning,optimal --seeds 1-2";
+    const fs::path dist = dir_ / (std::string(model) + "_dist");
+    const fs::path inproc = dir_ / (std::string(model) + "_inproc");
+    const auto d = runCommand(skyroute("launch " + common + " --out " + dist.string()));
+    ASSERT_EQ(d.status, 0) << d.output;
+    EXPECT_THAT(d.output, HasSubstr(std::string("channel ") + model));
+    ASSERT_EQ(runCommand(skyroute("train " + common + " --inproc --out " + inproc.string())).status,
+              0);
+    expectSameFiles(dist, inproc);
+  }
+}
+
 TEST_F(Launch, BadScenarioExitsTwoBeforeStartingAnything) {
   const std::string bad = (dir_ / "bad.yaml").string();
   std::ofstream(bad) << readFile(kSmall) << "unexpected: 1\n";

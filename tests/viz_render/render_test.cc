@@ -80,15 +80,6 @@ TEST(CurveStatistics, BandIsTheStudentIntervalAcrossSeeds) {
   EXPECT_NEAR(s.band_low[1], 3.0 - studentT975(1), 1e-12);
 }
 
-TEST(Interference, SinrIsServingPowerOverLoadedInterferencePlusNoise) {
-  InterferenceSpec spec;  // load 0.5, NF 9 dB, 15 kHz
-  EXPECT_NEAR(spec.noisePerResourceElementDbm(), -123.23908740944319, 1e-9);
-  // -70 dBm against 0.5 x -80 dBm plus noise, by hand: 13.0099 dB.
-  EXPECT_NEAR(sinrDb({-70.0, -80.0}, 0, spec), 13.009887968260415, 1e-9);
-  spec.load = 0.0;  // noise only
-  EXPECT_NEAR(sinrDb({-70.0, -80.0}, 0, spec), -70.0 + 123.23908740944319, 1e-9);
-}
-
 TEST(Ticks, AreOneTwoOrFiveTimesAPowerOfTen) {
   EXPECT_EQ(niceTicks(0.0, 3.0, 10), (std::vector<double>{0, 0.5, 1, 1.5, 2, 2.5, 3}));
   EXPECT_EQ(niceTicks(-83.0, -62.0, 6), (std::vector<double>{-80, -75, -70, -65}));

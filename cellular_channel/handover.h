@@ -1,0 +1,29 @@
+// Handovers along a flown path: the serving cell changes when a neighbour's RSRP exceeds
+// the serving one's by the A3 offset for the whole time-to-trigger (3GPP TS 36.331
+// event A3 with hysteresis folded into the offset). The UAV flies the path's cell
+// centres in straight segments at the scenario's speed; the links are sampled every
+// `sample_m` metres along it.
+#pragma once
+
+#include <vector>
+
+#include "cellular_channel/channel_model.h"
+
+namespace skyroute {
+
+struct HandoverSpec {
+  double a3_offset_db = 3.0;
+  double time_to_trigger_s = 0.32;
+  double sample_m = 10.0;
+};
+
+struct HandoverCount {
+  int handovers = 0;
+  std::vector<int> serving;  // the serving site at each sample, take-off first
+};
+
+// The take-off's strongest site serves first.
+HandoverCount countHandovers(const Scenario& scenario, const ChannelModel& model,
+                             const std::vector<Cell>& path, const HandoverSpec& spec = {});
+
+}  // namespace skyroute

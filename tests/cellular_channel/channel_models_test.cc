@@ -1,0 +1,293 @@
+// Every registered channel model against the same conformance rules (same seed same
+// values, probabilities in [0, 1], mean path loss not falling with distance, finite
+// values over the whole map), the TR 36.777 models against values worked out by hand
+// from the TR's tables, shadowing statistics, interference by hand, and the fit
+// against synthetic measurements with known coefficients.
+#include <cmath>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "cellular_channel/channel_fit.h"
+#include "cellular_channel/channel_model.h"
+#include "cellular_channel/coverage_sampler.h"
+#include "cellular_channel/handover.h"
+#include "cellular_channel/interference.h"
+#include "cellular_channel/shadowing.h"
+#include "cellular_channel/tr36777_model.h"
+#include "common/rng.h"
+
+namespace skyroute {
+namespace {
+
+const std::string kSmall = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml";
+
+// The small map under `model`, with shadowing on where the model has it.
+Scenario smallWith(const std::string& model) {
+  std::ifstream in(kSmall);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text += "channel:\n  model: " + model + "\n";
+  if (model.rfind("tr36777", 0) == 0 || model == "empirical_fit") {
+    text += "  parameters: {shadowing: {enabled: true, decorrelation_m: 50, seed: 7}}\n";
+  }
+  return parseScenario(text, kSmall);
+}
+
+class EveryModel : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryModel, TheSameScenarioGivesTheSameValues) {
+  const Scenario s = smallWith(GetParam());
+  const auto a = makeChannelModel(s);
+  const auto b = makeChannelModel(s);
+  EXPECT_EQ(a->name(), GetParam());
+  for (const Point p : {Point{10, 10}, Point{777.7, 333.3}, Point{2999, 1499}}) {
+    for (int site = 0; site < 3; ++site) {
+      const LinkMeasurement x = a->link(s.sites, site, p, 80.0);
+      const LinkMeasurement y = b->link(s.sites, site, p, 80.0);
+      EXPECT_EQ(x.rsrp_dbm, y.rsrp_dbm);
+      EXPECT_EQ(x.rsrq_db, y.rsrq_db);
+    }
+  }
+}
+
+TEST_P(EveryModel, ProbabilitiesAreProbabilitiesAndPathLossGrowsWithDistance) {
+  const Scenario s = smallWith(GetParam());
+  const auto model = makeChannelModel(s);
+  for (const double h : {1.5, 10.0, 22.5, 30.0, 80.0, 150.0, 300.0}) {
+    double previous = -1e9;
+    for (double d = 0.0; d <= 5000.0; d += 7.0) {
+      const ChannelModel::Budget b = model->budget(s.sites[0], d, h);
+      if (!std::isnan(b.los_probability)) {
+        EXPECT_GE(b.los_probability, 0.0) << "h " << h << " d " << d;
+        EXPECT_LE(b.los_probability, 1.0) << "h " << h << " d " << d;
+      }
+      ASSERT_FALSE(std::isnan(b.path_loss_db)) << "every model states its mean path loss";
+      EXPECT_GE(b.path_loss_db, previous - 1e-9) << "h " << h << " d " << d;
+      previous = b.path_loss_db;
+    }
+  }
+}
+
+TEST_P(EveryModel, EveryValueOverTheMapIsFinite) {
+  const Scenario s = smallWith(GetParam());
+  const auto model = makeChannelModel(s);
+  const RadioMap radio = buildRadioMap(s, *model);
+  for (const LinkMeasurement& l : radio.links) {
+    EXPECT_TRUE(std::isfinite(l.rsrp_dbm) && std::isfinite(l.rsrq_db));
+  }
+  const CoverageField field = sampleCoverage(s, *model, 50.0);
+  for (std::size_t i = 0; i < field.rsrp.size(); ++i) {
+    ASSERT_TRUE(std::isfinite(field.rsrp[i]) && std::isfinite(field.rsrq[i]) &&
+                std::isfinite(field.sinr[i]))
+        << i;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Registered, EveryModel, ::testing::ValuesIn(channelModelNames()));
+
+struct HandValue {
+  AerialScenario scenario;
+  double h, d;
+  double p_los, pl_los, pl_nlos, sigma_los;
+};
+
+// Worked out from TR 36.777 Tables B-1 to B-3 at fc = 1.8 GHz, h_BS = 25 m.
+const HandValue kHandValues[] = {
+    {AerialScenario::kUma, 80, 500, 0.93001813506005, 92.54024787089803, 108.33050945979579,
+     2.736594779323626},
+    {AerialScenario::kRma, 80, 500, 1.0, 92.86058971321131, 92.86058971321131, 2.906892163092668},
+    {AerialScenario::kUmi, 80, 500, 0.49566921612751147, 93.54496674298123, 115.13949659827519,
+     2.246644820586108},
+    {AerialScenario::kUma, 150, 1000, 1.0, 99.17951731131477, 112.45289005608355,
+     1.724115846342292},
+    {AerialScenario::kRma, 150, 1000, 1.0, 97.61455611470447, 97.61455611470447,
+     2.1066194900774335},
+    {AerialScenario::kUmi, 150, 1000, 0.31779384487761764, 99.5625589817766, 117.58033113146767, 2},
+    {AerialScenario::kUma, 40, 300, 0.9188431902199212, 87.61404590011311, 106.23418243036623,
+     3.563397224007116},
+    {AerialScenario::kRma, 40, 300, 1.0, 89.61852077232342, 91.22780584359644, 3.4941303760720217},
+    {AerialScenario::kUmi, 40, 300, 0.5184261679923183, 89.14877902255641, 114.37333331061562,
+     3.351600230178197},
+    // Below the aerial band, TR 38.901 UMa (h_E = 1 m, before the breakpoint of 5.19 km).
+    {AerialScenario::kUma, 10, 200, 0.12804773002754427, 83.75490668254785, 103.51730297321275,
+     4.0},
+};
+
+TEST(Tr36777, MatchesTheTablesWorkedOutByHand) {
+  const Tr36777Parameters p;
+  for (const HandValue& v : kHandValues) {
+    SCOPED_TRACE("scenario " + std::to_string(int(v.scenario)) + " h " + std::to_string(v.h) +
+                 " d " + std::to_string(v.d));
+    EXPECT_NEAR(tr36777::losProbability(v.scenario, v.d, v.h), v.p_los, 1e-12);
+    EXPECT_NEAR(tr36777::pathLossLos(v.scenario, v.d, v.h, 25.0, 1.8, p), v.pl_los, 1e-9);
+    EXPECT_NEAR(tr36777::pathLossNlos(v.scenario, v.d, v.h, 25.0, 1.8, p), v.pl_nlos, 1e-9);
+    EXPECT_NEAR(tr36777::shadowSigmaLos(v.scenario, v.h), v.sigma_los, 1e-12);
+  }
+  EXPECT_EQ(tr36777::shadowSigmaNlos(AerialScenario::kUmi, 80.0), 8.0);
+  EXPECT_EQ(tr36777::shadowSigmaNlos(AerialScenario::kRma, 5.0), 8.0);
+}
+
+TEST(Tr36777, TheMeanPathLossWeighsLosAndNlosInPower) {
+  Scenario s = smallWith("tr36777_uma_av");
+  s.channel.parameters.reset();  // no shadowing
+  const auto model = makeChannelModel(s);
+  Site site{"x", {0, 0}, 25.0, 46.0, 1800.0};
+  const double p = 0.93001813506005;
+  const double expected = -10 * std::log10(p * std::pow(10, -92.54024787089803 / 10) +
+                                           (1 - p) * std::pow(10, -108.33050945979579 / 10));
+  EXPECT_NEAR(model->budget(site, 500, 80).path_loss_db, expected, 1e-9);
+  // RSRP: 46 dBm over 600 subcarriers, minus that loss.
+  EXPECT_NEAR(model->link({site}, 0, {500, 0}, 80).rsrp_dbm, 46 - 10 * std::log10(600.0) - expected,
+              1e-9);
+}
+
+TEST(Interference, RsrqAndSinrByHand) {
+  InterferenceSpec spec;  // load 0.5, NF 9 dB, 15 kHz
+  EXPECT_NEAR(spec.noisePerResourceElementDbm(), -123.23908740944319, 1e-9);
+  EXPECT_NEAR(sinrDb({-70.0, -80.0}, 0, spec), 13.009887968260415, 1e-9);
+  spec.load = 0.0;
+  EXPECT_NEAR(sinrDb({-70.0, -80.0}, 0, spec), -70.0 + 123.23908740944319, 1e-9);
+  // One cell, no noise to speak of: RSRQ = 1/2 unloaded, 1/12 fully loaded.
+  EXPECT_NEAR(rsrqDb({-30.0}, 0, spec), -10 * std::log10(2.0), 1e-6);
+  spec.load = 1.0;
+  EXPECT_NEAR(rsrqDb({-30.0}, 0, spec), -10 * std::log10(12.0), 1e-6);
+  // Two equal cells, full load: each gets 1/24.
+  EXPECT_NEAR(rsrqDb({-30.0, -30.0}, 1, spec), -10 * std::log10(24.0), 1e-6);
+  EXPECT_EQ(strongestSite({-80, -70, -70}), 1);
+}
+
+TEST(Shadowing, IsSeededUnitVarianceAndDecorrelatesWithDistance) {
+  const std::vector<Site> sites = {Site{"a", {0, 0}}, Site{"b", {100, 0}}};
+  ShadowingSpec spec;
+  spec.enabled = true;
+  spec.decorrelation_m = 50.0;
+  const ShadowingField one(spec, sites), same(spec, sites);
+  EXPECT_EQ(one.at(0, {12.5, 99.0}), same.at(0, {12.5, 99.0}));
+  EXPECT_NE(one.at(0, {12.5, 99.0}), one.at(1, {12.5, 99.0}));  // one field per site
+  EXPECT_EQ(ShadowingField().at(0, {1, 1}), 0.0);               // disabled
+
+  // Over many seeds: mean 0, variance 1, correlation exp(-1) at the decorrelation distance.
+  double sum = 0, square = 0, product_near = 0, product_far = 0;
+  const int n = 4000;
+  Rng where(3, "test/points");
+  for (int i = 0; i < n; ++i) {
+    spec.seed = static_cast<std::uint64_t>(i + 1);
+    const ShadowingField f(spec, {sites[0]});
+    const Point p{where.uniform01() * 1e4, where.uniform01() * 1e4};
+    const double angle = where.uniform01() * 6.283185307179586;
+    const double v = f.at(0, p);
+    sum += v;
+    square += v * v;
+    product_near += v * f.at(0, {p.x + 50 * std::cos(angle), p.y + 50 * std::sin(angle)});
+    product_far += v * f.at(0, {p.x + 1000 * std::cos(angle), p.y + 1000 * std::sin(angle)});
+  }
+  EXPECT_NEAR(sum / n, 0.0, 0.06);
+  EXPECT_NEAR(square / n, 1.0, 0.08);
+  EXPECT_NEAR(product_near / n, std::exp(-1.0), 0.07);
+  EXPECT_NEAR(product_far / n, 0.0, 0.07);
+}
+
+TEST(ChannelFit, RecoversKnownCoefficientsFromSyntheticMeasurements) {
+  // RSRP = -40 - 20 log10(r) - 0.01 h, RSRQ = -2 - 4 log10(r) - 0.02 h, with +-0.5 dB
+  // alternating noise, so the residual RMSE is 0.5 dB.
+  std::vector<DroneMeasurement> rows;
+  int k = 0;
+  for (const double h : {10.0, 40.0, 70.0, 100.0}) {
+    for (double d = 20; d <= 1000; d += 10) {
+      const double r = std::sqrt(d * d + h * h);
+      const double noise = (k++ % 2 == 0) ? 0.5 : -0.5;
+      rows.push_back({k % 3 == 0 ? "cell-a" : "cell-b", d, h,
+                      -40 - 20 * std::log10(r) - 0.01 * h + noise,
+                      -2 - 4 * std::log10(r) - 0.02 * h - noise});
+    }
+  }
+  const ChannelFit fit = fitEmpiricalModel(rows, {});
+  EXPECT_NEAR(fit.rsrp.fit.intercept_db, -40.0, 0.05);
+  EXPECT_NEAR(fit.rsrp.fit.log_distance_db, -20.0, 0.02);
+  EXPECT_NEAR(fit.rsrp.fit.height_db_per_m, -0.01, 0.001);
+  EXPECT_NEAR(fit.rsrq.fit.log_distance_db, -4.0, 0.02);
+  EXPECT_NEAR(fit.rsrp.train_rmse_db, 0.5, 0.01);
+  EXPECT_NEAR(fit.rsrp.cv_rmse_db, 0.5, 0.02);
+  EXPECT_EQ(fit.rows, rows.size());
+  EXPECT_THAT(fitYaml(fit, "synthetic.csv", {}),
+              ::testing::HasSubstr("rsrp: {intercept_db: -39.98"));
+}
+
+TEST(ChannelFit, AWrongLayoutIsNamed) {
+  const std::string path = ::testing::TempDir() + "/wrong_layout.csv";
+  std::ofstream(path) << "enb,distance,height,rsrp\n1,100,50,-80\n";
+  try {
+    readMeasurementsCsv(path);
+    FAIL() << "no error";
+  } catch (const FitError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr(":1: no column 'enb_id'; expected the layout "
+                                               "enb_id,distance_2d_m,elevation_angle_deg,"));
+  }
+  std::ofstream(path) << "enb_id,distance_2d_m,elevation_angle_deg,height_m,rsrp_dbm,rsrq_db\n"
+                      << "1,100,3,50,-80,-9\n1,abc,3,50,-80,-9\n";
+  try {
+    readMeasurementsCsv(path);
+    FAIL() << "no error";
+  } catch (const FitError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr(":3: distance_2d_m is not a number: 'abc'"));
+  }
+}
+
+TEST(EmpiricalDisc, RefusesThresholdsThatBelongToTheEmpiricalModel) {
+  std::ifstream in(kSmall);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text += "channel: {model: empirical_disc, reliable_zone: {min_rsrp_dbm: -90}}\n";
+  EXPECT_THROW(makeChannelModel(parseScenario(text, "x.yaml")), ConfigError);
+}
+
+}  // namespace
+}  // namespace skyroute
+
+namespace skyroute {
+namespace {
+
+// Two sites at the ends of a straight 2.75 km flight along one row.
+Scenario twoSitesInARow() {
+  return parseScenario(R"(name: row
+area: {width_m: 3000, height_m: 500, cell_size_m: 250}
+flight: {altitude_m: 80, speed_mps: 15}
+sites:
+  - {name: A, x_m: 125, y_m: 125}
+  - {name: B, x_m: 2875, y_m: 125}
+start: [0, 0]
+goal: [11, 0]
+)",
+                       "row.yaml");
+}
+
+std::vector<Cell> theRow() {
+  std::vector<Cell> path;
+  for (int x = 0; x < 12; ++x) path.push_back({x, 0});
+  return path;
+}
+
+TEST(Handover, A3WithTimeToTriggerHandsOverOnceWhereTheOffsetIsExceeded) {
+  const Scenario s = twoSitesInARow();
+  const auto model = makeChannelModel(s);  // empirical: RSRP falls 10.55 dB per decade
+  const HandoverCount plain = countHandovers(s, *model, theRow(), {0.0, 0.0, 10.0});
+  EXPECT_EQ(plain.handovers, 1);
+  // Equal RSRP at x = 1500 m, the 138th sample after take-off (x = 125 + 10 k).
+  EXPECT_EQ(plain.serving[137], 0);
+  EXPECT_EQ(plain.serving[138], 1);
+  // 3 dB offset: B must be 1.925 x closer, x > 1934.8 m, first at sample 181; the
+  // 320 ms (4.8 m at 15 m/s) time-to-trigger holds at the next sample, 182.
+  const HandoverCount a3 = countHandovers(s, *model, theRow(), {3.0, 0.32, 10.0});
+  EXPECT_EQ(a3.handovers, 1);
+  EXPECT_EQ(a3.serving[181], 0);
+  EXPECT_EQ(a3.serving[182], 1);
+  // A time-to-trigger longer than the rest of the flight: no handover.
+  EXPECT_EQ(countHandovers(s, *model, theRow(), {3.0, 100.0, 10.0}).handovers, 0);
+  // There and back again: two.
+  std::vector<Cell> back = theRow();
+  for (int x = 10; x >= 0; --x) back.push_back({x, 0});
+  EXPECT_EQ(countHandovers(s, *model, back, {3.0, 0.32, 10.0}).handovers, 2);
+}
+
+}  // namespace
+}  // namespace skyroute
