@@ -107,8 +107,12 @@ int runChannelProbe(const ChannelCommandOptions& options, std::ostream& out, std
   }
   scenario.channel.model = options.model;
   scenario.altitude_m = options.height_m;
-  scenario.sites = {Site{
-      "probe", {0.0, 0.0}, options.site_height_m, options.tx_power_dbm, options.frequency_mhz}};
+  Site site;
+  site.name = "probe";
+  site.antenna_height_m = options.site_height_m;
+  site.tx_power_dbm = options.tx_power_dbm;
+  site.frequency_mhz = options.frequency_mhz;
+  scenario.sites = {site};
   std::unique_ptr<ChannelModel> model;
   if (const int status =
           reportingBadInput(err, [&] { return model = makeChannelModel(scenario), 0; })) {

@@ -36,7 +36,14 @@ int runInfo(const InfoOptions& options, std::ostream& out, std::ostream& err) {
   auto experiment = run.experiment();
   if (experiment) experiment->seconds = duration;
   std::vector<AlgorithmSummary> rows;
-  if (experiment && run.scenario) rows = summarise(*experiment, run.algorithms);
+  if (experiment && run.scenario) {
+    rows = summarise(*experiment, run.algorithms);
+    try {
+      addHandovers(rows, *run.scenario);
+    } catch (const ConfigError&) {
+      // The run's channel model needs files this machine lacks: no handover column.
+    }
+  }
 
   if (options.json) {
     nlohmann::json j;

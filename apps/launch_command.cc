@@ -332,7 +332,8 @@ int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err)
     Experiment experiment =
         experimentFromPolicies(launch.algorithms, launch.seeds, policies, *optimum, channel_model);
     experiment.seconds = std::chrono::duration<double>(Clock::now() - started).count();
-    const auto rows = summarise(experiment, launch.algorithms);
+    auto rows = summarise(experiment, launch.algorithms);
+    addHandovers(rows, launch.scenario);
     printTable(out, launch.scenario, experiment, rows);
     out << "distributed run " << launch.run_id << " on DDS domain " << launch.domain
         << "; process logs in " << launch.log_dir.string() << "\n";

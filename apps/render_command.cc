@@ -232,24 +232,7 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
         if (any) algorithms.push_back(algorithm);
       }
       std::vector<AlgorithmSummary> rows = summarise(experiment, algorithms);
-      const auto model = makeChannelModel(input.scenario);
-      // Seeds often share a path: count each distinct path once.
-      std::map<std::vector<std::pair<int, int>>, int> counted;
-      for (AlgorithmSummary& row : rows) {
-        std::vector<double> counts;
-        for (const RunResult* r : row.runs) {
-          std::vector<std::pair<int, int>> key;
-          for (const Cell& c : r->greedy.path) key.emplace_back(c.x, c.y);
-          auto it = counted.find(key);
-          if (it == counted.end()) {
-            it = counted
-                     .emplace(key, countHandovers(input.scenario, *model, r->greedy.path).handovers)
-                     .first;
-          }
-          counts.push_back(it->second);
-        }
-        row.handovers = meanInterval95(counts);
-      }
+      addHandovers(rows, input.scenario);
       const auto tables = writeTables(options.out, input.scenario, experiment, rows);
       written.insert(written.end(), tables.begin(), tables.end());
     } else {

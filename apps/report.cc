@@ -5,10 +5,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <ostream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
+
+#include "cellular_channel/channel_model.h"
 
 namespace skyroute {
 namespace {
@@ -99,6 +102,30 @@ std::vector<AlgorithmSummary> summarise(const Experiment& experiment,
   return rows;
 }
 
+void addHandovers(std::vector<AlgorithmSummary>& rows, const Scenario& scenario,
+                  const HandoverSpec& spec) {
+  const auto model = makeChannelModel(scenario);
+  // Seeds often share a path: count each distinct path once.
+  std::map<std::vector<std::pair<int, int>>, int> counted;
+  for (AlgorithmSummary& row : rows) {
+    std::vector<double> counts;
+    row.handovers_per_run.clear();
+    for (const RunResult* run : row.runs) {
+      std::vector<std::pair<int, int>> key;
+      for (const Cell& c : run->greedy.path) key.emplace_back(c.x, c.y);
+      auto it = counted.find(key);
+      if (it == counted.end()) {
+        it =
+            counted.emplace(key, countHandovers(scenario, *model, run->greedy.path, spec).handovers)
+                .first;
+      }
+      counts.push_back(it->second);
+      row.handovers_per_run.push_back(it->second);
+    }
+    row.handovers = meanInterval95(counts);
+  }
+}
+
 void printTable(std::ostream& out, const Scenario& scenario, const Experiment& experiment,
                 const std::vector<AlgorithmSummary>& rows) {
   const int seeds = rows.empty() ? 0 : static_cast<int>(rows.front().runs.size());
@@ -108,8 +135,10 @@ void printTable(std::ostream& out, const Scenario& scenario, const Experiment& e
       << " cells of " << scenario.grid.cellSize() << " m, " << seeds << " seed"
       << (seeds == 1 ? "" : "s") << ", " << scenario.learning.episodes
       << " episodes; greedy path, mean ± 95% CI\n";
+  const bool handovers = !rows.empty() && rows.front().handovers.count > 0;
   out << pad("algorithm", 16) << pad("steps", 17) << pad("length km", 19) << pad("coverage %", 17)
-      << pad("return", 19) << pad("gap to optimum", 25) << "reached\n";
+      << (handovers ? pad("handovers", 15) : "") << pad("return", 19) << pad("gap to optimum", 25)
+      << "reached\n";
   for (const AlgorithmSummary& row : rows) {
     const double percent = gapPercent(row);
     char gap[64];
@@ -118,6 +147,7 @@ void printTable(std::ostream& out, const Scenario& scenario, const Experiment& e
     out << pad(row.algorithm, 16) << pad(cell("%.1f", row.steps), 17)
         << pad(cell("%.2f", row.length_km), 19)
         << pad(cell("%.1f", row.coverage_reliability, 100.0), 17)
+        << (handovers ? pad(cell("%.1f", row.handovers), 15) : "")
         << pad(cell("%.2f", row.episode_return), 19) << pad(gap, 25) << line;
   }
   std::snprintf(line, sizeof line,
@@ -162,6 +192,9 @@ nlohmann::json summaryJson(const Scenario& scenario, const Experiment& experimen
                           {"return", s.episode_return},
                           {"gap", s.episode_return - row.optimal_return},
                           {"reached_goal", s.reached_goal}});
+      if (per_seed.size() <= row.handovers_per_run.size()) {
+        per_seed.back()["handovers"] = row.handovers_per_run[per_seed.size() - 1];
+      }
     }
     summary["algorithms"][row.algorithm] = {
         {"steps", row.steps.mean},
@@ -179,6 +212,10 @@ nlohmann::json summaryJson(const Scenario& scenario, const Experiment& experimen
           {"gap", interval(row.gap)}}},
         {"per_seed", per_seed},
     };
+    if (row.handovers.count > 0) {
+      summary["algorithms"][row.algorithm]["handovers"] = row.handovers.mean;
+      summary["algorithms"][row.algorithm]["intervals"]["handovers"] = interval(row.handovers);
+    }
   }
   return summary;
 }

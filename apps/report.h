@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/experiment.h"
+#include "cellular_channel/handover.h"
 #include "common/stats.h"
 
 namespace skyroute {
@@ -20,8 +21,9 @@ struct AlgorithmSummary {
   MeanInterval length_km;
   MeanInterval coverage_reliability;  // fraction 0..1
   MeanInterval episode_return;
-  MeanInterval gap;        // return minus the optimal return
-  MeanInterval handovers;  // along the greedy path; count 0 when not computed
+  MeanInterval gap;                    // return minus the optimal return
+  MeanInterval handovers;              // along the greedy path; count 0 when not computed
+  std::vector<int> handovers_per_run;  // parallel to `runs`, when computed
   double optimal_return = 0.0;
   double reached_goal_fraction = 0.0;
   std::vector<const RunResult*> runs;
@@ -29,6 +31,11 @@ struct AlgorithmSummary {
 
 std::vector<AlgorithmSummary> summarise(const Experiment& experiment,
                                         const std::vector<std::string>& algorithms);
+
+// Counts the handovers along every run's greedy path under the scenario's channel
+// model (cellular_channel/handover.h) into rows[].handovers.
+void addHandovers(std::vector<AlgorithmSummary>& rows, const Scenario& scenario,
+                  const HandoverSpec& spec = {});
 
 void printTable(std::ostream& out, const Scenario& scenario, const Experiment& experiment,
                 const std::vector<AlgorithmSummary>& rows);

@@ -103,7 +103,8 @@ int runTrain(const TrainOptions& options, std::ostream& out, std::ostream& err) 
       const RadioMap radio = buildRadioMap(scenario, *model);
       const Experiment experiment =
           runExperiment(scenario, radio, model->name(), experiment_options, err);
-      const auto rows = summarise(experiment, experiment_options.algorithms);
+      auto rows = summarise(experiment, experiment_options.algorithms);
+      addHandovers(rows, scenario);
       printTable(out, scenario, experiment, rows);
       if (!options.out.empty()) {
         writeOutputs(options.out, scenario, experiment, rows);

@@ -9,6 +9,7 @@ add_library(skyroute_channel
   handover.cc
   ideal_disc_model.cc
   link_responder.cc
+  measured_map_model.cc
   radio_map_builder.cc
   shadowing.cc
   tr36777_model.cc

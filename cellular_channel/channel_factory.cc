@@ -7,6 +7,7 @@
 #include "cellular_channel/empirical_fit_model.h"
 #include "cellular_channel/empirical_model.h"
 #include "cellular_channel/ideal_disc_model.h"
+#include "cellular_channel/measured_map_model.h"
 #include "cellular_channel/tr36777_model.h"
 #include "common/yaml_node.h"
 
@@ -37,6 +38,7 @@ const std::map<std::string, Maker>& registry() {
        [](const Scenario& s) {
          return std::make_unique<IdealDiscModel>(IdealDiscModel::readParameters(s.channel));
        }},
+      {"measured_map", [](const Scenario& s) { return std::make_unique<MeasuredMapModel>(s); }},
       {"tr36777_rma_av", aerial(AerialScenario::kRma)},
       {"tr36777_uma_av", aerial(AerialScenario::kUma)},
       {"tr36777_umi_av", aerial(AerialScenario::kUmi)},

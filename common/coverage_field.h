@@ -16,6 +16,9 @@ struct CoverageField {
   std::vector<float> rsrp;  // dBm, of the serving (strongest) site; row-major, row 0 south
   std::vector<float> rsrq;  // dB, of the serving site as the model gives it
   std::vector<float> sinr;  // dB, serving site against every other site and noise
+  // 0 where no site's link is known (a measured map without data there): the values
+  // hold the reporting floors and the figures show "no data".
+  std::vector<unsigned char> known;
   std::vector<Disc> reliable_zone;
 
   std::size_t index(int col, int row) const {

@@ -15,6 +15,9 @@ struct LinkMeasurement {
   double rsrp_dbm = 0.0;    // reference signal received power
   double rsrq_db = 0.0;     // reference signal received quality
   double distance_m = 0.0;  // horizontal distance to the site
+  // False where a measured model has no data: rsrp / rsrq then hold the reporting
+  // floors (-140 dBm, -19.5 dB), never an invented value.
+  bool known = true;
 };
 
 // What the channel says about one cell: from the radio map in one process, or from a

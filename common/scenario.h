@@ -23,6 +23,13 @@ struct Site {
   double antenna_height_m = 30.0;  // above ground
   double tx_power_dbm = 46.0;      // reference-signal power budget of the site
   double frequency_mhz = 1800.0;   // carrier
+  std::optional<int> pci;          // LTE physical cell id, to find the site in measurements
+};
+
+// WGS84 coordinates of the map's south-west corner, for geo-referenced measurements.
+struct GeoPoint {
+  double latitude_deg = 0.0;
+  double longitude_deg = 0.0;
 };
 
 // The paper's Table I. Move costs are per cell of length, so a diagonal move costs
@@ -96,6 +103,7 @@ struct Scenario {
   std::string description;
   std::string source_file;  // as given on the command line
   Grid grid;
+  std::optional<GeoPoint> geo_origin;  // area.origin
   double altitude_m = 80.0;
   double speed_mps = 15.0;
   std::vector<Site> sites;

@@ -29,7 +29,7 @@ void requireOnGrid(const ConfigNode& node, Cell cell, const Grid& grid) {
 
 Grid readArea(const ConfigNode& root) {
   const ConfigNode area = root.child("area");
-  area.allowOnlyKeys({"width_m", "height_m", "cell_size_m"});
+  area.allowOnlyKeys({"width_m", "height_m", "cell_size_m", "origin"});
   const double cell = area.number("cell_size_m", 250.0, 0.0, 1e5, true);
   const double width = area.child("width_m").asNumber();
   const double height = area.child("height_m").asNumber();
@@ -60,7 +60,8 @@ std::vector<Site> readSites(const ConfigNode& root) {
   std::set<std::string> names;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const ConfigNode node = list.at(i);
-    node.allowOnlyKeys({"name", "x_m", "y_m", "antenna_height_m", "tx_power_dbm", "frequency_mhz"});
+    node.allowOnlyKeys(
+        {"name", "x_m", "y_m", "antenna_height_m", "tx_power_dbm", "frequency_mhz", "pci"});
     Site site;
     site.name = node.string("name", "BS" + std::to_string(i + 1));
     if (!names.insert(site.name).second) {
@@ -70,6 +71,7 @@ std::vector<Site> readSites(const ConfigNode& root) {
     site.antenna_height_m = node.number("antenna_height_m", 30.0, 0.0, 500.0);
     site.tx_power_dbm = node.number("tx_power_dbm", 46.0, -30.0, 80.0);
     site.frequency_mhz = node.number("frequency_mhz", 1800.0, 400.0, 100000.0);
+    if (node.has("pci")) site.pci = static_cast<int>(node.integer("pci", 0, 0, 503));
     sites.push_back(site);
   }
   return sites;
@@ -255,6 +257,13 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
   s.name = root.string("name", "scenario");
   s.description = root.string("description", "");
   s.grid = readArea(root);
+  if (const auto origin = root.child("area").optionalChild("origin")) {
+    origin->allowOnlyKeys({"latitude_deg", "longitude_deg"});
+    origin->child("latitude_deg");  // both are required: child() names a missing one
+    origin->child("longitude_deg");
+    s.geo_origin = GeoPoint{origin->number("latitude_deg", 0.0, -85.0, 85.0),
+                            origin->number("longitude_deg", 0.0, -180.0, 180.0)};
+  }
   if (const auto flight = root.optionalChild("flight")) {
     flight->allowOnlyKeys({"altitude_m", "speed_mps"});
     s.altitude_m = flight->number("altitude_m", s.altitude_m, 0.0, 10000.0, true);

@@ -63,10 +63,13 @@ cv::Mat fieldOnPlot(const CoverageField& field, const std::vector<float>& values
 void drawHeatmap(MapFigure& f, const CoverageField& field, const std::vector<float>& values,
                  double lighten) {
   MapGeometry& g = f.geometry;
+  // The data range over the samples that have data.
   double lo = 0.0, hi = 0.0;
+  const cv::Mat known_mask(1, static_cast<int>(values.size()), CV_8U,
+                           const_cast<unsigned char*>(field.known.data()));
   cv::minMaxLoc(
       cv::Mat(1, static_cast<int>(values.size()), CV_32F, const_cast<float*>(values.data())), &lo,
-      &hi);
+      &hi, nullptr, nullptr, known_mask);
   g.field_min = lo;
   g.field_max = hi;
   const cv::Mat on_plot = fieldOnPlot(field, values, g);
@@ -78,6 +81,10 @@ void drawHeatmap(MapFigure& f, const CoverageField& field, const std::vector<flo
     cv::addWeighted(coloured, 1.0 - lighten, cv::Mat(coloured.size(), CV_8UC3, colour::kWhite),
                     lighten, 0.0, coloured);
   }
+  // No data: light grey (the mask resampled like the field, so edges stay close).
+  const std::vector<float> known_values(field.known.begin(), field.known.end());
+  const cv::Mat known_on_plot = fieldOnPlot(field, known_values, g);
+  coloured.setTo(colour::kLightGrey, known_on_plot < 0.5f);
   coloured.copyTo(f.canvas.image()(g.plot));
 }
 

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/apps/process_test_util.h"
+#include "tests/cellular_channel/drive_test_log.h"
 
 namespace skyroute {
 namespace {
@@ -39,6 +40,9 @@ class Launch : public testing::TempDirTest {
     std::ofstream(path) << text;
     return path;
   }
+
+  // `launch` and `train --inproc` of `common` (scenario and options) give the same files.
+  void runModel(const std::string& model, const std::string& common);
 
   void expectSameFiles(const fs::path& a, const fs::path& b) {
     for (const char* file : {"curves.csv", "paths.csv", "summary.json"}) {
@@ -237,6 +241,17 @@ TEST_F(Launch, EveryChannelModelRunsDistributedWithTheInProcessBits) {
                                      : "  reliable_zone: {max_distance_m: 700, min_rsrp_dbm: -80}\n"
                                        "  parameters: {shadowing: {enabled: true}}\n");
     const std::string common = scenario + " --algo qlearning,optimal --seeds 1-2";
+    runModel(model, common);
+  }
+  // The measured map over a generated drive-test log.
+  testing::writeDriveTestLogs(dir_ / "logs");
+  const std::string measured = (dir_ / "measured_map.yaml").string();
+  std::ofstream(measured) << testing::withMeasuredMap(base, dir_ / "logs");
+  runModel("measured_map", measured + " --algo qlearning,optimal --seeds 1-2");
+}
+
+void Launch::runModel(const std::string& model, const std::string& common) {
+  {
     const fs::path dist = dir_ / (std::string(model) + "_dist");
     const fs::path inproc = dir_ / (std::string(model) + "_inproc");
     const auto d = runCommand(skyroute("launch " + common + " --out " + dist.string()));

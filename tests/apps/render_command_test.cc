@@ -69,8 +69,9 @@ TEST_F(Render, ARecordedRunGivesEveryFigureAndTheTable) {
   EXPECT_THAT(table, HasSubstr("| algorithm | steps | length (km) | coverage reliability (%) | "
                                "handovers |"));
   EXPECT_THAT(table, HasSubstr("| qlearning |"));
-  EXPECT_THAT(table,
-              HasSubstr("| optimal | 16.0 ± 0.0 | 4.00 ± 0.00 | 92.5 ± 0.0 | 2.0 ± 0.0 | 4.80 ± 0.00 |"));
+  EXPECT_THAT(
+      table,
+      HasSubstr("| optimal | 16.0 ± 0.0 | 4.00 ± 0.00 | 92.5 ± 0.0 | 2.0 ± 0.0 | 4.80 ± 0.00 |"));
   const std::string csv = readFile(out / "table.csv");
   EXPECT_THAT(csv, HasSubstr("algorithm,seeds,steps_mean,steps_ci95,"));
   EXPECT_THAT(csv, HasSubstr("\noptimal,2,16,0,4,0,"));

@@ -86,7 +86,7 @@ TEST_F(TrainCommand, WritesTheTableAndTheThreeFiles) {
     ASSERT_TRUE(a.is_object()) << algorithm;
     EXPECT_EQ(a["per_seed"].size(), 3u);
     for (const char* key :
-         {"steps", "length_km", "coverage_reliability", "return", "optimal_return"})
+         {"steps", "length_km", "coverage_reliability", "handovers", "return", "optimal_return"})
       EXPECT_TRUE(a[key].is_number()) << algorithm << " " << key;
   }
   // The optimum on tiny: 5 moves from (0,0) to (3,2). The 500 m zone around (125,125)
@@ -95,6 +95,7 @@ TEST_F(TrainCommand, WritesTheTableAndTheThreeFiles) {
   // -0.3 - 0.3 - 1 - 1 + 10 = 7.4.
   EXPECT_NEAR(summary["algorithms"]["optimal"]["return"].get<double>(), 7.4, 1e-9);
   EXPECT_EQ(summary["algorithms"]["optimal"]["steps"].get<double>(), 5.0);
+  EXPECT_EQ(summary["algorithms"]["optimal"]["handovers"].get<double>(), 0.0);  // one site
 
   // curves.csv: a header and one row per learner, seed and episode (2 x 3 x 50).
   const std::string curves = readFile(out / "curves.csv");

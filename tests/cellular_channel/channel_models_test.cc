@@ -3,7 +3,10 @@
 // values over the whole map), the TR 36.777 models against values worked out by hand
 // from the TR's tables, shadowing statistics, interference by hand, and the fit
 // against synthetic measurements with known coefficients.
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include <gmock/gmock.h>
@@ -14,19 +17,34 @@
 #include "cellular_channel/coverage_sampler.h"
 #include "cellular_channel/handover.h"
 #include "cellular_channel/interference.h"
+#include "cellular_channel/measured_map_model.h"
 #include "cellular_channel/shadowing.h"
 #include "cellular_channel/tr36777_model.h"
 #include "common/rng.h"
+#include "tests/cellular_channel/drive_test_log.h"
 
 namespace skyroute {
 namespace {
 
 const std::string kSmall = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml";
 
+// The generated drive-test log of drive_test_log.h, written once per test process.
+std::filesystem::path generatedLogs() {
+  static const std::filesystem::path dir = [] {
+    const auto d =
+        std::filesystem::temp_directory_path() / ("skyroute_logs_" + std::to_string(::getpid()));
+    testing::writeDriveTestLogs(d);
+    return d;
+  }();
+  return dir;
+}
+
 // The small map under `model`, with shadowing on where the model has it.
 Scenario smallWith(const std::string& model) {
   std::ifstream in(kSmall);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (model == "measured_map")
+    return parseScenario(testing::withMeasuredMap(text, generatedLogs()), kSmall);
   text += "channel:\n  model: " + model + "\n";
   if (model.rfind("tr36777", 0) == 0 || model == "empirical_fit") {
     text += "  parameters: {shadowing: {enabled: true, decorrelation_m: 50, seed: 7}}\n";
@@ -62,6 +80,8 @@ TEST_P(EveryModel, ProbabilitiesAreProbabilitiesAndPathLossGrowsWithDistance) {
         EXPECT_GE(b.los_probability, 0.0) << "h " << h << " d " << d;
         EXPECT_LE(b.los_probability, 1.0) << "h " << h << " d " << d;
       }
+      // Measurements follow no distance law: the measured map states no path loss.
+      if (GetParam() == "measured_map") continue;
       ASSERT_FALSE(std::isnan(b.path_loss_db)) << "every model states its mean path loss";
       EXPECT_GE(b.path_loss_db, previous - 1e-9) << "h " << h << " d " << d;
       previous = b.path_loss_db;
@@ -132,7 +152,7 @@ TEST(Tr36777, TheMeanPathLossWeighsLosAndNlosInPower) {
   Scenario s = smallWith("tr36777_uma_av");
   s.channel.parameters.reset();  // no shadowing
   const auto model = makeChannelModel(s);
-  Site site{"x", {0, 0}, 25.0, 46.0, 1800.0};
+  Site site{"x", {0, 0}, 25.0, 46.0, 1800.0, std::nullopt};
   const double p = 0.93001813506005;
   const double expected = -10 * std::log10(p * std::pow(10, -92.54024787089803 / 10) +
                                            (1 - p) * std::pow(10, -108.33050945979579 / 10));
@@ -158,7 +178,8 @@ TEST(Interference, RsrqAndSinrByHand) {
 }
 
 TEST(Shadowing, IsSeededUnitVarianceAndDecorrelatesWithDistance) {
-  const std::vector<Site> sites = {Site{"a", {0, 0}}, Site{"b", {100, 0}}};
+  const std::vector<Site> sites = {Site{"a", {0, 0}, 30, 46, 1800, std::nullopt},
+                                   Site{"b", {100, 0}, 30, 46, 1800, std::nullopt}};
   ShadowingSpec spec;
   spec.enabled = true;
   spec.decorrelation_m = 50.0;
@@ -287,6 +308,77 @@ TEST(Handover, A3WithTimeToTriggerHandsOverOnceWhereTheOffsetIsExceeded) {
   std::vector<Cell> back = theRow();
   for (int x = 10; x >= 0; --x) back.push_back({x, 0});
   EXPECT_EQ(countHandovers(s, *model, back, {3.0, 0.32, 10.0}).handovers, 2);
+}
+
+}  // namespace
+}  // namespace skyroute
+
+namespace skyroute {
+namespace {
+
+TEST(MeasuredMap, GivesTheLoggedValuesInterpolatesBetweenAltitudesAndInventsNothing) {
+  const Scenario s = smallWith("measured_map");
+  const auto model = makeChannelModel(s);
+  const Point inside{1012.0, 737.0}, east{2800.0, 700.0};
+  // Site W is cell 1 (the serving cell of the log), C is cell 2 (detected), E has no pci.
+  const LinkMeasurement at60 = model->link(s.sites, 0, inside, 60.0);
+  EXPECT_TRUE(at60.known);
+  EXPECT_DOUBLE_EQ(at60.rsrp_dbm, -70.0);
+  EXPECT_DOUBLE_EQ(at60.rsrq_db, -8.0);
+  const LinkMeasurement at80 = model->link(s.sites, 0, inside, 80.0);  // halfway 60 -> 100
+  EXPECT_DOUBLE_EQ(at80.rsrp_dbm, -75.0);
+  EXPECT_DOUBLE_EQ(at80.rsrq_db, -10.0);
+  EXPECT_DOUBLE_EQ(model->link(s.sites, 1, inside, 80.0).rsrp_dbm, -90.0);
+  for (const LinkMeasurement& unknown :
+       {model->link(s.sites, 0, east, 80.0),       // nothing logged there
+        model->link(s.sites, 0, inside, 120.0),    // above the highest flight
+        model->link(s.sites, 0, inside, 40.0),     // below the lowest
+        model->link(s.sites, 2, inside, 80.0)}) {  // a site without pci
+    EXPECT_FALSE(unknown.known);
+    EXPECT_EQ(unknown.rsrp_dbm, kUnknownRsrpDbm);
+    EXPECT_EQ(unknown.rsrq_db, kUnknownRsrqDb);
+  }
+  // Layers farther than altitude_gap_m (40 m here) are not bridged: 60 and 100 m are
+  // 20 m from 80 m, so a 10 m gap leaves 80 m unknown.
+  std::ifstream in(kSmall);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string narrow = testing::withMeasuredMap(text, generatedLogs());
+  narrow.replace(narrow.find("altitude_gap_m: 40"), 18, "altitude_gap_m: 10");
+  const Scenario n = parseScenario(narrow, kSmall);
+  EXPECT_FALSE(makeChannelModel(n)->link(n.sites, 0, inside, 80.0).known);
+  EXPECT_TRUE(makeChannelModel(n)->link(n.sites, 0, inside, 100.0).known);
+  // Reliable: cells within 500 m of W or C that have data; none east of 2500 m.
+  const RadioMap radio = buildRadioMap(s, *model);
+  EXPECT_TRUE(radio.isReliable(s.grid.index({2, 1})));    // (625, 375): 180 m from W
+  EXPECT_FALSE(radio.isReliable(s.grid.index({11, 3})));  // (2875, 875): no data
+  EXPECT_FALSE(radio.isReliable(s.grid.index({8, 0})));   // (2125, 125): 730 m from C
+}
+
+TEST(MeasuredMap, NamesWhatIsMissing) {
+  std::ifstream in(kSmall);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string no_origin =
+      text + "channel: {model: measured_map, parameters: {data: /nonexistent}}\n";
+  try {
+    makeChannelModel(parseScenario(no_origin, "x.yaml"));
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("measured_map needs area.origin"));
+  }
+  std::string scenario = testing::withMeasuredMap(text, "/nonexistent/logs");
+  try {
+    makeChannelModel(parseScenario(scenario, "x.yaml"));
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("no directory /nonexistent/logs"));
+  }
+}
+
+TEST(MeasuredMap, ToMapIsTheLocalTangentPlane) {
+  const GeoPoint origin{2.9, 101.7};
+  const Point p = toMap(origin, 2.9 + 0.001, 101.7 + 0.001);
+  EXPECT_NEAR(p.y, 111.19508, 1e-4);  // 0.001 deg of latitude
+  EXPECT_NEAR(p.x, 111.19508 * std::cos(2.9 * 3.14159265358979 / 180), 1e-4);
 }
 
 }  // namespace

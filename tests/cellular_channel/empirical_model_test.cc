@@ -104,10 +104,11 @@ TEST(ChannelFactory, UnknownModelIsLocated) {
     makeChannelModel(s);
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(),
-                 "tiny.yaml:11:10: channel.model: unknown channel model 'magic' (known: empirical, "
-                 "empirical_disc, empirical_fit, ideal_disc, tr36777_rma_av, tr36777_uma_av, "
-                 "tr36777_umi_av)");
+    EXPECT_STREQ(
+        e.what(),
+        "tiny.yaml:11:10: channel.model: unknown channel model 'magic' (known: empirical, "
+        "empirical_disc, empirical_fit, ideal_disc, measured_map, tr36777_rma_av, tr36777_uma_av, "
+        "tr36777_umi_av)");
   }
 }
 
