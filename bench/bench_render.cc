@@ -88,6 +88,20 @@ void BM_RenderAllFigures(benchmark::State& state) {
   std::filesystem::remove_all(dir);
 }
 
+// The radio map (every cell, every site) and the coverage raster of the paper's map under
+// each channel model's scenario in scenarios/ (shadowing and interference as there).
+}  // namespace
+void BM_RadioMapAndCoverageByModel(benchmark::State& state, const std::string& model) {
+  const Scenario scenario =
+      loadScenario(std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/" + model + ".yaml");
+  const auto channel = makeChannelModel(scenario);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(buildRadioMap(scenario, *channel));
+    benchmark::DoNotOptimize(sampleCoverage(scenario, *channel, 25.0));
+  }
+}
+
+namespace {
 BENCHMARK(BM_SampleCoverage)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DrawCoverageMap)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DrawPathsMap)->Unit(benchmark::kMillisecond);
@@ -97,4 +111,20 @@ BENCHMARK(BM_RenderAllFigures)->Unit(benchmark::kMillisecond);
 }  // namespace
 }  // namespace skyroute
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  for (const char* model : {"paper", "empirical_fit", "tr36777_uma_av", "measured_map"}) {
+    // measured_map reads shared/data beside the repository: benchmarked when present.
+    if (std::string(model) == "measured_map" &&
+        !std::filesystem::exists(std::string(SKYROUTE_SOURCE_DIR) +
+                                 "/../shared/data/a2g_lte_drive_test")) {
+      continue;
+    }
+    benchmark::RegisterBenchmark(("BM_RadioMapAndCoverage/" + std::string(model)).c_str(),
+                                 skyroute::BM_RadioMapAndCoverageByModel, std::string(model))
+        ->Unit(benchmark::kMillisecond);
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -244,8 +244,12 @@ void drawScaleBar(MapFigure& f, const Scenario& scenario) {
 }
 
 void drawTitle(MapFigure& f, const std::string& title) {
-  f.canvas.text(title, {f.geometry.plot.x, f.canvas.px(30)}, kTitleSize, colour::kBlack,
-                Anchor::kLeft, false, true);
+  // Narrow (tall) maps get a smaller title, so it ends before the colour bar's label.
+  const int room = f.geometry.plot.width + f.canvas.px(10);
+  const int width = f.canvas.textSize(title, kTitleSize, true).width;
+  const double size = width > room ? kTitleSize * room / width : kTitleSize;
+  f.canvas.text(title, {f.geometry.plot.x, f.canvas.px(30)}, size, colour::kBlack, Anchor::kLeft,
+                false, true);
 }
 
 std::string modelTitle(const RenderInput& input) {
