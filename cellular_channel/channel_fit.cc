@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 
+#include "common/csv.h"
 #include "common/rng.h"
 
 namespace skyroute {
@@ -17,16 +18,6 @@ namespace {
 
 const std::vector<std::string> kColumns = {"enb_id",   "distance_2d_m", "elevation_angle_deg",
                                            "height_m", "rsrp_dbm",      "rsrq_db"};
-
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  for (std::string field; std::getline(in, field, ',');) {
-    while (!field.empty() && (field.back() == '\r' || field.back() == ' ')) field.pop_back();
-    fields.push_back(field);
-  }
-  return fields;
-}
 
 double slantLog(const DroneMeasurement& m, const FitOptions& o) {
   const double dh = m.height_m - o.reference_height_m;
@@ -117,7 +108,7 @@ std::vector<DroneMeasurement> readMeasurementsCsv(const std::string& path) {
   if (!in) throw FitError(path + ": cannot read the file");
   std::string line;
   if (!std::getline(in, line)) throw FitError(path + ": empty file, expected a header line");
-  const std::vector<std::string> header = splitCsv(line);
+  const std::vector<std::string> header = splitCsvLine(line);
   std::vector<int> index;
   for (const std::string& column : kColumns) {
     const auto it = std::find(header.begin(), header.end(), column);
@@ -132,7 +123,7 @@ std::vector<DroneMeasurement> readMeasurementsCsv(const std::string& path) {
   std::vector<DroneMeasurement> rows;
   for (int number = 2; std::getline(in, line); ++number) {
     if (line.empty() || line == "\r") continue;
-    const std::vector<std::string> f = splitCsv(line);
+    const std::vector<std::string> f = splitCsvLine(line);
     const auto number_at = [&](int column) {
       const std::size_t i = static_cast<std::size_t>(index[static_cast<std::size_t>(column)]);
       const std::string text = i < f.size() ? f[i] : "";

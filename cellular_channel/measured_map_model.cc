@@ -8,6 +8,7 @@
 #include <regex>
 #include <sstream>
 
+#include "common/csv.h"
 #include "common/yaml_node.h"
 
 namespace skyroute {
@@ -17,18 +18,6 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kEarthRadiusM = 6371008.8;
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
-
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::stringstream in(line);
-  while (std::getline(in, field, ',')) {
-    if (!field.empty() && field.back() == '\r') field.pop_back();
-    fields.push_back(field);
-  }
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
 
 bool parseNumber(const std::vector<std::string>& fields, int column, double& value) {
   if (column < 0 || static_cast<std::size_t>(column) >= fields.size()) return false;
@@ -101,11 +90,11 @@ std::vector<MeasuredLayer> readDriveTestLogs(const std::string& directory, const
     std::ifstream in(path);
     std::string line;
     if (!std::getline(in, line)) where.fail(path.string() + ": empty file");
-    const LogColumns c = findColumns(splitCsv(line), path.string(), where);
+    const LogColumns c = findColumns(splitCsvLine(line), path.string(), where);
     MeasuredLayer& layer = layers[altitude];
     layer.altitude_m = altitude;
     while (std::getline(in, line)) {
-      const std::vector<std::string> f = splitCsv(line);
+      const std::vector<std::string> f = splitCsvLine(line);
       double latitude = 0, longitude = 0;
       if (!parseNumber(f, c.latitude, latitude) || !parseNumber(f, c.longitude, longitude))
         continue;
