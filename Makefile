@@ -31,7 +31,7 @@ test: build
 demo: build
 	rm -rf $(DEMO_OUT)
 	$(BUILD)/bin/skyroute launch $(SCENARIO) --algo qlearning,sarsa,optimal --seeds $(DEMO_SEEDS) \
-	  --parallel-envs $(DEMO_PARALLEL_ENVS) --out $(DEMO_OUT) $(if $(RECORD),--record $(RECORD))
+	  --parallel-envs $(DEMO_PARALLEL_ENVS) --out $(DEMO_OUT) $(if $(RECORD),--record $(RECORD),--figures $(DEMO_OUT)/figures)
 	$(if $(RECORD),$(BUILD)/bin/skyroute info $(RECORD))
 	$(if $(RECORD),$(BUILD)/bin/skyroute render $(RECORD) --out $(DEMO_OUT)/figures)
 

@@ -342,6 +342,10 @@ int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err)
       out << "wrote " << options.out << "/summary.json, curves.csv, paths.csv\n";
     }
     if (!options.record.empty()) out << "recorded the run in " << options.record << "\n";
+    if (!options.figures.empty()) {
+      return drawFigures(options, launch.scenario, experiment, launch.algorithms, launch.seeds, out,
+                         err);
+    }
     return 0;
   } catch (const RunFailed& e) {
     stopAll();

@@ -195,8 +195,30 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
              })) {
     return status;
   }
+  return renderRun(run, options, /*from_file=*/!options.live, out, err);
+}
+
+RunFileContents runContentsOf(const Scenario& scenario, const Experiment& experiment,
+                              const std::vector<std::string>& algorithms,
+                              const std::vector<std::uint64_t>& seeds) {
+  RunFileContents run;
+  run.path = "the run";
+  run.metadata.complete = true;
+  run.scenario = scenario;
+  run.algorithms = algorithms;
+  run.seeds = seeds;
+  run.channel_model = experiment.channel_model;
+  run.optimum = experiment.optimum;
+  for (const RunResult& r : experiment.runs) {
+    if (r.algorithm != kOptimalName) run.policies[{r.algorithm, r.seed}] = r;
+  }
+  return run;
+}
+
+int renderRun(const RunFileContents& run, const RenderCommandOptions& options, bool from_file,
+              std::ostream& out, std::ostream& err) {
   std::vector<std::string> missing;
-  if (!options.live && !run.metadata.complete) {
+  if (from_file && !run.metadata.complete) {
     missing.push_back(run.path +
                       " is INCOMPLETE (its recorder stopped early): drawn from what it holds");
   }

@@ -41,6 +41,15 @@ RenderInput renderInputFor(const RunFileContents& run, double sample_m,
 // The name a figure or table shows for an algorithm ("qlearning" -> "Q-learning").
 std::string displayName(const std::string& algorithm);
 
+// The figures and tables of a run already in memory (train / launch --figures).
+// `from_file` says whether an incomplete recording must be pointed out.
+int renderRun(const RunFileContents& run, const RenderCommandOptions& options, bool from_file,
+              std::ostream& out, std::ostream& err);
+// What a finished experiment would have left in a run file.
+RunFileContents runContentsOf(const Scenario& scenario, const Experiment& experiment,
+                              const std::vector<std::string>& algorithms,
+                              const std::vector<std::uint64_t>& seeds);
+
 // 0 when every figure was written; 2 for bad input (no such file, no scenario); 1 when
 // a live run did not appear or a figure could not be written.
 int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostream& err);

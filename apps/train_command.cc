@@ -10,6 +10,7 @@
 
 #include "apps/bad_input.h"
 #include "apps/experiment.h"
+#include "apps/render_command.h"
 #include "apps/report.h"
 #include "cellular_channel/channel_model.h"
 #include "common/error.h"
@@ -20,6 +21,9 @@ namespace {
 
 void addDistributedOptions(CLI::App& command, TrainOptions& options) {
   command.add_flag("--quiet", options.quiet, "No progress line");
+  command.add_option("--figures", options.figures,
+                     "Also draw the run's figures and Table II files into this directory "
+                     "(as skyroute render)");
   command
       .add_option("--parallel-envs", options.parallel_envs,
                   "Environments per learner (default: the scenario's parallel_envs)")
@@ -86,6 +90,16 @@ CLI::App* addLaunchCommand(CLI::App& app, TrainOptions& options) {
   return launch;
 }
 
+int drawFigures(const TrainOptions& options, const Scenario& scenario, const Experiment& experiment,
+                const std::vector<std::string>& algorithms, const std::vector<std::uint64_t>& seeds,
+                std::ostream& out, std::ostream& err) {
+  RenderCommandOptions render;
+  render.out = options.figures;
+  render.quiet = options.quiet;
+  return renderRun(runContentsOf(scenario, experiment, algorithms, seeds), render,
+                   /*from_file=*/false, out, err);
+}
+
 int runTrain(const TrainOptions& options, std::ostream& out, std::ostream& err) {
   if (!options.inproc) return runLaunch(options, out, err);
   try {
@@ -109,6 +123,10 @@ int runTrain(const TrainOptions& options, std::ostream& out, std::ostream& err) 
       if (!options.out.empty()) {
         writeOutputs(options.out, scenario, experiment, rows);
         out << "wrote " << options.out << "/summary.json, curves.csv, paths.csv\n";
+      }
+      if (!options.figures.empty()) {
+        return drawFigures(options, scenario, experiment, experiment_options.algorithms,
+                           experiment_options.seeds, out, err);
       }
       return 0;
     });

@@ -2,6 +2,7 @@
 // requested seeds, print Table II and write the run's result files.
 #pragma once
 
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -29,7 +30,8 @@ struct TrainOptions {
   // "world=ssh host2" / "channel=ip netns exec ns1": run that process through the
   // command (on another host, in another namespace); the binary path stays the same.
   std::vector<std::string> via;
-  std::string record;  // run file to record every topic into (empty: no recording)
+  std::string record;   // run file to record every topic into (empty: no recording)
+  std::string figures;  // directory for the figures and tables (empty: none)
 };
 
 // Registers the subcommands and their options on `app`.
@@ -40,5 +42,12 @@ CLI::App* addLaunchCommand(CLI::App& app, TrainOptions& options);
 // (130 when interrupted).
 int runTrain(const TrainOptions& options, std::ostream& out, std::ostream& err);
 int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err);
+
+struct Experiment;
+struct Scenario;
+// --figures: draws `experiment` as `skyroute render` would draw its run file.
+int drawFigures(const TrainOptions& options, const Scenario& scenario, const Experiment& experiment,
+                const std::vector<std::string>& algorithms, const std::vector<std::uint64_t>& seeds,
+                std::ostream& out, std::ostream& err);
 
 }  // namespace skyroute

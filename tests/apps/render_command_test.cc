@@ -36,7 +36,8 @@ class Render : public ::testing::Test {
     const auto o = runCommand(skyroute("launch " + kSmall +
                                        " --algo qlearning,sarsa,optimal --seeds 1-2 --quiet "
                                        "--out " +
-                                       (dir_ / "launch").string() + " --record " + db_));
+                                       (dir_ / "launch").string() + " --figures " +
+                                       (dir_ / "launch_figures").string() + " --record " + db_));
     ASSERT_EQ(o.status, 0) << o.output;
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
@@ -99,6 +100,23 @@ TEST_F(Render, ALiveRunIsDrawnWhenItEndsLikeItsRunFile) {
   for (const char* name : kFigures) {
     EXPECT_EQ(readFile(live / name), readFile(from_file / name)) << name;
   }
+}
+
+TEST_F(Render, LaunchAndTrainDrawWhatRenderDrawsFromTheRunFile) {
+  const fs::path from_file = dir_ / "file_figures";
+  ASSERT_EQ(runCommand(skyroute("render " + db_ + " --out " + from_file.string())).status, 0);
+  const fs::path inproc = dir_ / "inproc_figures";
+  const auto t = runCommand(skyroute("train " + kSmall +
+                                     " --algo qlearning,sarsa,optimal --seeds 1-2 --inproc "
+                                     "--quiet --figures " +
+                                     inproc.string()));
+  ASSERT_EQ(t.status, 0) << t.output;
+  for (const char* name : kFigures) {
+    ASSERT_GT(readFile(from_file / name).size(), 1000u) << name;
+    EXPECT_EQ(readFile(dir_ / "launch_figures" / name), readFile(from_file / name)) << name;
+    EXPECT_EQ(readFile(inproc / name), readFile(from_file / name)) << name;
+  }
+  EXPECT_EQ(readFile(inproc / "table.csv"), readFile(from_file / "table.csv"));
 }
 
 TEST_F(Render, AMissingFileIsAClearError) {
