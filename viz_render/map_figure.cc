@@ -340,12 +340,16 @@ cv::Mat drawPathsMap(const RenderInput& input, const RenderOptions& options,
               (path.handovers == 1 ? " handover" : " handovers");
     }
     if (path.seeds_total > 1) {
-      text += ", " + std::to_string(path.seeds_sharing) + " of " +
+      text += "; path of " + std::to_string(path.seeds_sharing) + " of " +
               std::to_string(path.seeds_total) + " seeds" +
-              (path.other_paths.empty() ? "" : " (other seeds' paths faint)");
+              (path.other_paths.empty() ? "" : ", the others faint");
     }
     if (!path.reached_goal) text += ", does NOT reach the destination";
-    c.text(text, {legend.x + c.px(52), y + c.px(kTextSize / 2)}, kTextSize, colour::kBlack);
+    // A long entry is set smaller rather than cut at the image's edge.
+    const int room = c.width() - legend.x - c.px(52) - c.px(8);
+    const int text_width = c.textSize(text, kTextSize).width;
+    c.text(text, {legend.x + c.px(52), y + c.px(kTextSize / 2)},
+           text_width > room ? kTextSize * room / text_width : kTextSize, colour::kBlack);
   }
   drawTitle(f, input.scenario.name + ": greedy paths over RSRP " + modelTitle(input));
   if (geometry) *geometry = f.geometry;
