@@ -41,16 +41,11 @@ std::string seedList(const std::vector<std::uint64_t>& seeds) {
 // The greedy path most of `runs` share (the earliest seed's on a tie), the others faint.
 PathToDraw pathOf(const std::string& label, const std::vector<const RunResult*>& runs,
                   int colour_index) {
-  std::map<std::vector<std::pair<int, int>>, int> counts;
-  const auto key = [](const RunResult& r) {
-    std::vector<std::pair<int, int>> k;
-    for (const Cell& c : r.greedy.path) k.emplace_back(c.x, c.y);
-    return k;
-  };
-  for (const RunResult* r : runs) ++counts[key(*r)];
+  std::map<std::vector<Cell>, int> counts;
+  for (const RunResult* r : runs) ++counts[r->greedy.path];
   const RunResult* best = runs.front();
   for (const RunResult* r : runs) {
-    if (counts[key(*r)] > counts[key(*best)]) best = r;
+    if (counts[r->greedy.path] > counts[best->greedy.path]) best = r;
   }
   PathToDraw path;
   path.label = label;
@@ -59,12 +54,14 @@ PathToDraw pathOf(const std::string& label, const std::vector<const RunResult*>&
   path.length_km = best->greedy.stats.length_m / 1000.0;
   path.coverage_reliability = best->greedy.stats.coverageReliability();
   path.reached_goal = best->greedy.stats.reached_goal;
-  path.seeds_sharing = counts[key(*best)];
+  path.seeds_sharing = counts[best->greedy.path];
   path.seeds_total = static_cast<int>(runs.size());
-  std::vector<std::vector<std::pair<int, int>>> drawn = {key(*best)};
   for (const RunResult* r : runs) {
-    if (std::find(drawn.begin(), drawn.end(), key(*r)) != drawn.end()) continue;
-    drawn.push_back(key(*r));
+    const auto& drawn = path.other_paths;
+    if (r->greedy.path == best->greedy.path ||
+        std::find(drawn.begin(), drawn.end(), r->greedy.path) != drawn.end()) {
+      continue;
+    }
     path.other_paths.push_back(r->greedy.path);
   }
   return path;
@@ -80,22 +77,24 @@ std::string displayName(const std::string& algorithm) {
   return algorithm;
 }
 
-RenderInput renderInputFor(const RunFileContents& run, double sample_m,
-                           std::vector<std::string>& missing) {
+std::unique_ptr<ChannelModel> channelModelOf(const RunFileContents& run) {
   if (!run.scenario) {
     throw UsageError(run.path + " holds no readable scenario: there is no map to draw");
   }
+  return makeChannelModel(*run.scenario);
+}
+
+RenderInput renderInputFor(const RunFileContents& run, const ChannelModel& model,
+                           HandoverCounter& handovers, double sample_m,
+                           std::vector<std::string>& missing) {
   RenderInput input;
   input.scenario = *run.scenario;
-  const auto model = makeChannelModel(input.scenario);
-  input.channel_model = run.channel_model.empty() ? model->name() : run.channel_model;
-  input.coverage =
-      sampleCoverage(input.scenario, *model, coverageSpacing(input.scenario, sample_m));
+  input.channel_model = run.channel_model.empty() ? model.name() : run.channel_model;
+  input.coverage = sampleCoverage(input.scenario, model, coverageSpacing(input.scenario, sample_m));
 
   if (run.optimum) {
     input.paths.push_back(pathOf(displayName(kOptimalName), {&*run.optimum}, 0));
-    input.paths.back().handovers =
-        countHandovers(input.scenario, *model, run.optimum->greedy.path).handovers;
+    input.paths.back().handovers = handovers.count(run.optimum->greedy.path);
     input.optimal_return = run.optimum->greedy.stats.episode_return;
   } else {
     missing.push_back("the exact optimum: the run has no optimal policy (yet)");
@@ -120,8 +119,7 @@ RenderInput renderInputFor(const RunFileContents& run, double sample_m,
     const int colour = colour_index++;
     if (runs.empty()) continue;
     input.paths.push_back(pathOf(displayName(algorithm), runs, colour));
-    input.paths.back().handovers =
-        countHandovers(input.scenario, *model, input.paths.back().cells).handovers;
+    input.paths.back().handovers = handovers.count(input.paths.back().cells);
     CurvesToDraw curves;
     curves.label = displayName(algorithm);
     curves.colour_index = colour;
@@ -222,11 +220,13 @@ int renderRun(const RunFileContents& run, const RenderCommandOptions& options, b
     missing.push_back(run.path +
                       " is INCOMPLETE (its recorder stopped early): drawn from what it holds");
   }
-  RenderInput input;
-  if (const int status = reportingBadInput(
-          err, [&] { return input = renderInputFor(run, options.sample_m, missing), 0; })) {
+  std::unique_ptr<ChannelModel> model;
+  if (const int status = reportingBadInput(err, [&] { return model = channelModelOf(run), 0; })) {
     return status;
   }
+  // Counts each distinct path once for the legend and Table II alike.
+  HandoverCounter handovers(*run.scenario, *model);
+  const RenderInput input = renderInputFor(run, *model, handovers, options.sample_m, missing);
   std::vector<std::string> written;
   try {
     const RenderReport report = renderFigures(input, options.figure, options.out);
@@ -254,7 +254,7 @@ int renderRun(const RunFileContents& run, const RenderCommandOptions& options, b
         if (any) algorithms.push_back(algorithm);
       }
       std::vector<AlgorithmSummary> rows = summarise(experiment, algorithms);
-      addHandovers(rows, input.scenario);
+      addHandovers(rows, handovers);
       const auto tables = writeTables(options.out, input.scenario, experiment, rows);
       written.insert(written.end(), tables.begin(), tables.end());
     } else {

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "apps/run_file.h"
+#include "cellular_channel/channel_model.h"
+#include "cellular_channel/handover.h"
 #include "viz_render/render_input.h"
 
 namespace CLI {
@@ -31,11 +33,15 @@ struct RenderCommandOptions {
 void addRenderOptions(CLI::App& app, RenderCommandOptions& options, bool with_live);
 CLI::App* addRenderCommand(CLI::App& app, RenderCommandOptions& options);
 
-// The figures' input from what a run holds: greedy paths grouped by algorithm (the
-// exact optimum first), learning curves, the coverage field sampled from the run's own
-// channel model. `missing` receives what the run lacks. Throws UsageError when the run
-// has no scenario, ConfigError when its channel model is unknown here.
-RenderInput renderInputFor(const RunFileContents& run, double sample_m,
+// The run's own channel model. Throws UsageError when the run has no scenario,
+// ConfigError when its model is unknown here (or needs files this machine lacks).
+std::unique_ptr<ChannelModel> channelModelOf(const RunFileContents& run);
+
+// The figures' input from what a run holds (with a scenario): greedy paths grouped by
+// algorithm (the exact optimum first) with their handovers, learning curves, the
+// coverage field sampled from `model`. `missing` receives what the run lacks.
+RenderInput renderInputFor(const RunFileContents& run, const ChannelModel& model,
+                           HandoverCounter& handovers, double sample_m,
                            std::vector<std::string>& missing);
 
 // The name a figure or table shows for an algorithm ("qlearning" -> "Q-learning").

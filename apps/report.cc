@@ -102,28 +102,22 @@ std::vector<AlgorithmSummary> summarise(const Experiment& experiment,
   return rows;
 }
 
-void addHandovers(std::vector<AlgorithmSummary>& rows, const Scenario& scenario,
-                  const HandoverSpec& spec) {
-  const auto model = makeChannelModel(scenario);
-  // Seeds often share a path: count each distinct path once.
-  std::map<std::vector<std::pair<int, int>>, int> counted;
+void addHandovers(std::vector<AlgorithmSummary>& rows, HandoverCounter& counter) {
   for (AlgorithmSummary& row : rows) {
     std::vector<double> counts;
     row.handovers_per_run.clear();
     for (const RunResult* run : row.runs) {
-      std::vector<std::pair<int, int>> key;
-      for (const Cell& c : run->greedy.path) key.emplace_back(c.x, c.y);
-      auto it = counted.find(key);
-      if (it == counted.end()) {
-        it =
-            counted.emplace(key, countHandovers(scenario, *model, run->greedy.path, spec).handovers)
-                .first;
-      }
-      counts.push_back(it->second);
-      row.handovers_per_run.push_back(it->second);
+      row.handovers_per_run.push_back(counter.count(run->greedy.path));
+      counts.push_back(row.handovers_per_run.back());
     }
     row.handovers = meanInterval95(counts);
   }
+}
+
+void addHandovers(std::vector<AlgorithmSummary>& rows, const Scenario& scenario) {
+  const auto model = makeChannelModel(scenario);
+  HandoverCounter counter(scenario, *model);
+  addHandovers(rows, counter);
 }
 
 void printTable(std::ostream& out, const Scenario& scenario, const Experiment& experiment,

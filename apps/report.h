@@ -32,10 +32,10 @@ struct AlgorithmSummary {
 std::vector<AlgorithmSummary> summarise(const Experiment& experiment,
                                         const std::vector<std::string>& algorithms);
 
-// Counts the handovers along every run's greedy path under the scenario's channel
-// model (cellular_channel/handover.h) into rows[].handovers.
-void addHandovers(std::vector<AlgorithmSummary>& rows, const Scenario& scenario,
-                  const HandoverSpec& spec = {});
+// Counts the handovers along every run's greedy path (cellular_channel/handover.h) into
+// rows[].handovers, with `counter`'s model, or with the scenario's own.
+void addHandovers(std::vector<AlgorithmSummary>& rows, HandoverCounter& counter);
+void addHandovers(std::vector<AlgorithmSummary>& rows, const Scenario& scenario);
 
 void printTable(std::ostream& out, const Scenario& scenario, const Experiment& experiment,
                 const std::vector<AlgorithmSummary>& rows);

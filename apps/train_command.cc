@@ -118,7 +118,8 @@ int runTrain(const TrainOptions& options, std::ostream& out, std::ostream& err) 
       const Experiment experiment =
           runExperiment(scenario, radio, model->name(), experiment_options, err);
       auto rows = summarise(experiment, experiment_options.algorithms);
-      addHandovers(rows, scenario);
+      HandoverCounter handovers(scenario, *model);
+      addHandovers(rows, handovers);
       printTable(out, scenario, experiment, rows);
       if (!options.out.empty()) {
         writeOutputs(options.out, scenario, experiment, rows);

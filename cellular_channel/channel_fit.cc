@@ -125,11 +125,11 @@ std::vector<DroneMeasurement> readMeasurementsCsv(const std::string& path) {
     if (line.empty() || line == "\r") continue;
     const std::vector<std::string> f = splitCsvLine(line);
     const auto number_at = [&](int column) {
-      const std::size_t i = static_cast<std::size_t>(index[static_cast<std::size_t>(column)]);
-      const std::string text = i < f.size() ? f[i] : "";
-      char* end = nullptr;
-      const double v = std::strtod(text.c_str(), &end);
-      if (text.empty() || *end != '\0' || !std::isfinite(v)) {
+      const int i = index[static_cast<std::size_t>(column)];
+      double v = 0.0;
+      if (!csvNumber(f, i, v)) {
+        const std::string text =
+            static_cast<std::size_t>(i) < f.size() ? f[static_cast<std::size_t>(i)] : "";
         throw FitError(path + ":" + std::to_string(number) + ": " +
                        kColumns[static_cast<std::size_t>(column)] + " is not a number: '" + text +
                        "'");

@@ -55,6 +55,12 @@ std::unique_ptr<ChannelModel> makeChannelModel(const Scenario& scenario);
 
 std::vector<std::string> channelModelNames();
 
+// Every site's link at `p` at the flight altitude, with RSRQ formed from all of them
+// where the model asks for it (rsrqFromInterference), and their RSRP in `rsrp_dbm`:
+// what the radio map, the coverage field and the handover count all start from.
+void linksAt(const Scenario& scenario, const ChannelModel& model, Point p,
+             std::vector<LinkMeasurement>& links, std::vector<double>& rsrp_dbm);
+
 // Evaluates `model` over every cell centre of the scenario's grid at its altitude.
 RadioMap buildRadioMap(const Scenario& scenario, const ChannelModel& model);
 

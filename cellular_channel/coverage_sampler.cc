@@ -21,26 +21,18 @@ CoverageField sampleCoverage(const Scenario& scenario, const ChannelModel& model
   field.reliable_zone =
       model.reliableZone(scenario.sites, scenario.altitude_m, scenario.channel.reliable_zone);
 
-  const int site_count = static_cast<int>(scenario.sites.size());
-  std::vector<double> rsrp(static_cast<std::size_t>(site_count));
-  std::vector<double> rsrq(static_cast<std::size_t>(site_count));
+  std::vector<LinkMeasurement> links;
+  std::vector<double> rsrp;
   for (int row = 0; row < field.rows; ++row) {
     for (int col = 0; col < field.cols; ++col) {
-      const Point p = field.at(col, row);
+      linksAt(scenario, model, field.at(col, row), links, rsrp);
       bool any_known = false;
-      for (int s = 0; s < site_count; ++s) {
-        const LinkMeasurement link = model.link(scenario.sites, s, p, scenario.altitude_m);
-        rsrp[static_cast<std::size_t>(s)] = link.rsrp_dbm;
-        rsrq[static_cast<std::size_t>(s)] = link.rsrq_db;
-        any_known = any_known || link.known;
-      }
+      for (const LinkMeasurement& link : links) any_known = any_known || link.known;
       const int serving = strongestSite(rsrp);  // as in the radio map
       const std::size_t i = field.index(col, row);
       field.known[i] = any_known ? 1 : 0;
       field.rsrp[i] = static_cast<float>(rsrp[static_cast<std::size_t>(serving)]);
-      field.rsrq[i] = static_cast<float>(model.rsrqFromInterference()
-                                             ? rsrqDb(rsrp, serving, scenario.channel.interference)
-                                             : rsrq[static_cast<std::size_t>(serving)]);
+      field.rsrq[i] = static_cast<float>(links[static_cast<std::size_t>(serving)].rsrq_db);
       field.sinr[i] = static_cast<float>(sinrDb(rsrp, serving, scenario.channel.interference));
     }
   }

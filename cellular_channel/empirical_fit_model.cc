@@ -65,8 +65,7 @@ double EmpiricalFitModel::slantRange(double d2d, double altitude_m) const {
 }
 
 double EmpiricalFitModel::rsrpOffset(const Site& site) const {
-  return site.tx_power_dbm - p_.reference_tx_power_dbm -
-         20.0 * std::log10(site.frequency_mhz / p_.reference_frequency_mhz);
+  return siteRsrpOffsetDb(site, p_.reference_tx_power_dbm, p_.reference_frequency_mhz);
 }
 
 EmpiricalFitModel::Budget EmpiricalFitModel::budget(const Site& site, double d2d,

@@ -42,9 +42,14 @@ EmpiricalParameters EmpiricalModel::readParameters(const ChannelSpec& spec) {
   return p;
 }
 
+double siteRsrpOffsetDb(const Site& site, double reference_tx_power_dbm,
+                        double reference_frequency_mhz) {
+  return site.tx_power_dbm - reference_tx_power_dbm -
+         20.0 * std::log10(site.frequency_mhz / reference_frequency_mhz);
+}
+
 double EmpiricalModel::rsrpOffset(const Site& site) const {
-  return site.tx_power_dbm - p_.reference_tx_power_dbm -
-         20.0 * std::log10(site.frequency_mhz / p_.reference_frequency_mhz);
+  return siteRsrpOffsetDb(site, p_.reference_tx_power_dbm, p_.reference_frequency_mhz);
 }
 
 LinkMeasurement EmpiricalModel::link(const std::vector<Site>& sites, int site, Point uav,

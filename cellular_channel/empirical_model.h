@@ -45,6 +45,11 @@ class ConfigNode;
 LogDistanceFit readLogDistanceFit(const ConfigNode& parameters, const char* key,
                                   LogDistanceFit fit);
 
+// The RSRP offset of a site against a fit's reference transmitter: its transmit power
+// and carrier (free-space 20 log10 scaling) relative to the fit's.
+double siteRsrpOffsetDb(const Site& site, double reference_tx_power_dbm,
+                        double reference_frequency_mhz);
+
 struct EmpiricalParameters {
   LogDistanceFit rsrp{-49.6, -10.55, -0.0126};
   LogDistanceFit rsrq{-1.67, -3.72, -0.0151};

@@ -21,16 +21,14 @@ HandoverCount countHandovers(const Scenario& scenario, const ChannelModel& model
       points.push_back({a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t});
     }
   }
-  std::vector<double> rsrp(scenario.sites.size());
+  std::vector<LinkMeasurement> links;
+  std::vector<double> rsrp;
   int serving = -1, candidate = -1;
   double candidate_since_m = 0.0, flown_m = 0.0;
   const double trigger_m = spec.time_to_trigger_s * scenario.speed_mps;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (i > 0) flown_m += distance(points[i - 1], points[i]);
-    for (std::size_t s = 0; s < rsrp.size(); ++s) {
-      rsrp[s] =
-          model.link(scenario.sites, static_cast<int>(s), points[i], scenario.altitude_m).rsrp_dbm;
-    }
+    linksAt(scenario, model, points[i], links, rsrp);
     const int best = strongestSite(rsrp);
     if (serving < 0) {
       serving = best;
@@ -51,6 +49,14 @@ HandoverCount countHandovers(const Scenario& scenario, const ChannelModel& model
     result.serving.push_back(serving);
   }
   return result;
+}
+
+int HandoverCounter::count(const std::vector<Cell>& path) {
+  const auto it = counted_.find(path);
+  if (it != counted_.end()) return it->second;
+  const int handovers = countHandovers(scenario_, model_, path, spec_).handovers;
+  counted_.emplace(path, handovers);
+  return handovers;
 }
 
 }  // namespace skyroute

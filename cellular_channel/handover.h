@@ -5,6 +5,7 @@
 // `sample_m` metres along it.
 #pragma once
 
+#include <map>
 #include <vector>
 
 #include "cellular_channel/channel_model.h"
@@ -25,5 +26,20 @@ struct HandoverCount {
 // The take-off's strongest site serves first.
 HandoverCount countHandovers(const Scenario& scenario, const ChannelModel& model,
                              const std::vector<Cell>& path, const HandoverSpec& spec = {});
+
+// countHandovers for many paths of one scenario, each distinct path counted once (seeds
+// often share a greedy path). Keeps references: the scenario and model must outlive it.
+class HandoverCounter {
+ public:
+  HandoverCounter(const Scenario& scenario, const ChannelModel& model, HandoverSpec spec = {})
+      : scenario_(scenario), model_(model), spec_(spec) {}
+  int count(const std::vector<Cell>& path);
+
+ private:
+  const Scenario& scenario_;
+  const ChannelModel& model_;
+  HandoverSpec spec_;
+  std::map<std::vector<Cell>, int> counted_;
+};
 
 }  // namespace skyroute

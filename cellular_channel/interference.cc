@@ -18,10 +18,14 @@ double sinrDb(const std::vector<double>& rsrp_dbm, int serving, const Interferen
   return rsrp_dbm[static_cast<std::size_t>(serving)] - 10.0 * std::log10(interference_mw);
 }
 
-double rsrqDb(const std::vector<double>& rsrp_dbm, int serving, const InterferenceSpec& spec) {
+double rsrqDenominatorDb(const std::vector<double>& rsrp_dbm, const InterferenceSpec& spec) {
   double rssi_mw = 12.0 * milliwatts(spec.noisePerResourceElementDbm());
   for (const double p : rsrp_dbm) rssi_mw += (2.0 + 10.0 * spec.load) * milliwatts(p);
-  return rsrp_dbm[static_cast<std::size_t>(serving)] - 10.0 * std::log10(rssi_mw);
+  return 10.0 * std::log10(rssi_mw);
+}
+
+double rsrqDb(const std::vector<double>& rsrp_dbm, int serving, const InterferenceSpec& spec) {
+  return rsrp_dbm[static_cast<std::size_t>(serving)] - rsrqDenominatorDb(rsrp_dbm, spec);
 }
 
 int strongestSite(const std::vector<double>& rsrp_dbm) {

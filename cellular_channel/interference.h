@@ -19,6 +19,8 @@ namespace skyroute {
 
 double sinrDb(const std::vector<double>& rsrp_dbm, int serving, const InterferenceSpec& spec);
 double rsrqDb(const std::vector<double>& rsrp_dbm, int serving, const InterferenceSpec& spec);
+// RSRQ's denominator in dB, the same for every site at a point: RSRQ_s = RSRP_s - it.
+double rsrqDenominatorDb(const std::vector<double>& rsrp_dbm, const InterferenceSpec& spec);
 
 // The strongest site (the lower index on a tie).
 int strongestSite(const std::vector<double>& rsrp_dbm);

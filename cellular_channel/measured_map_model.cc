@@ -19,15 +19,6 @@ namespace fs = std::filesystem;
 constexpr double kEarthRadiusM = 6371008.8;
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
-bool parseNumber(const std::vector<std::string>& fields, int column, double& value) {
-  if (column < 0 || static_cast<std::size_t>(column) >= fields.size()) return false;
-  const std::string& text = fields[static_cast<std::size_t>(column)];
-  if (text.empty()) return false;
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return *end == '\0' && std::isfinite(value);
-}
-
 long long bucketKey(Point p, double bucket_m) {
   const auto bx = static_cast<long long>(std::floor(p.x / bucket_m));
   const auto by = static_cast<long long>(std::floor(p.y / bucket_m));
@@ -96,13 +87,12 @@ std::vector<MeasuredLayer> readDriveTestLogs(const std::string& directory, const
     while (std::getline(in, line)) {
       const std::vector<std::string> f = splitCsvLine(line);
       double latitude = 0, longitude = 0;
-      if (!parseNumber(f, c.latitude, latitude) || !parseNumber(f, c.longitude, longitude))
-        continue;
+      if (!csvNumber(f, c.latitude, latitude) || !csvNumber(f, c.longitude, longitude)) continue;
       const Point p = toMap(origin, latitude, longitude);
       for (const auto& cell : c.cells) {
         double pci = 0, rsrp = 0, rsrq = 0;
-        if (!parseNumber(f, cell[0], pci) || !parseNumber(f, cell[1], rsrp) ||
-            !parseNumber(f, cell[2], rsrq)) {
+        if (!csvNumber(f, cell[0], pci) || !csvNumber(f, cell[1], rsrp) ||
+            !csvNumber(f, cell[2], rsrq)) {
           continue;  // this cell was not logged in this row
         }
         auto& samples = layer.by_pci[static_cast<int>(pci)];

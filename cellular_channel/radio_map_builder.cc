@@ -6,6 +6,21 @@
 
 namespace skyroute {
 
+void linksAt(const Scenario& scenario, const ChannelModel& model, Point p,
+             std::vector<LinkMeasurement>& links, std::vector<double>& rsrp_dbm) {
+  const std::size_t site_count = scenario.sites.size();
+  links.resize(site_count);
+  rsrp_dbm.resize(site_count);
+  for (std::size_t s = 0; s < site_count; ++s) {
+    links[s] = model.link(scenario.sites, static_cast<int>(s), p, scenario.altitude_m);
+    rsrp_dbm[s] = links[s].rsrp_dbm;
+  }
+  if (model.rsrqFromInterference()) {
+    const double denominator_db = rsrqDenominatorDb(rsrp_dbm, scenario.channel.interference);
+    for (std::size_t s = 0; s < site_count; ++s) links[s].rsrq_db = rsrp_dbm[s] - denominator_db;
+  }
+}
+
 RadioMap buildRadioMap(const Scenario& scenario, const ChannelModel& model) {
   const Grid& grid = scenario.grid;
   const int site_count = static_cast<int>(scenario.sites.size());
@@ -18,24 +33,14 @@ RadioMap buildRadioMap(const Scenario& scenario, const ChannelModel& model) {
   map.serving_site.reserve(static_cast<std::size_t>(grid.cellCount()));
   map.reliable.reserve(static_cast<std::size_t>(grid.cellCount()));
 
-  std::vector<LinkMeasurement> all(static_cast<std::size_t>(site_count));
+  std::vector<LinkMeasurement> all;
   std::vector<int> order(static_cast<std::size_t>(site_count));
-  std::vector<double> rsrp(static_cast<std::size_t>(site_count));
+  std::vector<double> rsrp;
   for (int cell = 0; cell < grid.cellCount(); ++cell) {
     const Point centre = grid.center(grid.cellAt(cell));
-    for (int s = 0; s < site_count; ++s) {
-      all[static_cast<std::size_t>(s)] = model.link(scenario.sites, s, centre, scenario.altitude_m);
-    }
-    for (int s = 0; s < site_count; ++s)
-      rsrp[static_cast<std::size_t>(s)] = all[static_cast<std::size_t>(s)].rsrp_dbm;
+    linksAt(scenario, model, centre, all, rsrp);
     // Serving site: strongest RSRP; the lower index wins a tie.
-    const int serving = strongestSite(rsrp);
-    map.serving_site.push_back(serving);
-    if (model.rsrqFromInterference()) {
-      for (int s = 0; s < site_count; ++s) {
-        all[static_cast<std::size_t>(s)].rsrq_db = rsrqDb(rsrp, s, scenario.channel.interference);
-      }
-    }
+    map.serving_site.push_back(strongestSite(rsrp));
     // Neighbours: nearest first; stable sort keeps the lower index first on a tie.
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {

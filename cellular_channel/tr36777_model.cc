@@ -114,9 +114,14 @@ double pathLossLos(AerialScenario scenario, double d2d, double h_ut, double h_bs
 
 double pathLossNlos(AerialScenario scenario, double d2d, double h_ut, double h_bs, double fc,
                     const Tr36777Parameters& p) {
+  return pathLossNlosGivenLos(scenario, d2d, h_ut, h_bs, fc, p,
+                              pathLossLos(scenario, d2d, h_ut, h_bs, fc, p));
+}
+
+double pathLossNlosGivenLos(AerialScenario scenario, double d2d, double h_ut, double h_bs,
+                            double fc, const Tr36777Parameters& p, double los) {
   const double h = clampHeight(h_ut);
   const double d3d = distance3d(d2d, h, h_bs);
-  const double los = pathLossLos(scenario, d2d, h_ut, h_bs, fc, p);
   const bool terrestrial = h <= terrestrialTop(scenario);
   switch (scenario) {
     case AerialScenario::kRma:
@@ -227,7 +232,7 @@ Tr36777Model::Budget Tr36777Model::budget(const Site& site, double d2d, double a
   const double p_los = tr36777::losProbability(scenario_, d, altitude_m);
   const double w = p_.los == LosMode::kExpected ? p_los : (p_.los == LosMode::kLos ? 1.0 : 0.0);
   const double los = tr36777::pathLossLos(scenario_, d, altitude_m, h_bs, fc, p_);
-  const double nlos = tr36777::pathLossNlos(scenario_, d, altitude_m, h_bs, fc, p_);
+  const double nlos = tr36777::pathLossNlosGivenLos(scenario_, d, altitude_m, h_bs, fc, p_, los);
   b.los_probability = p_los;
   b.path_loss_db = -10.0 * std::log10(w * std::pow(10.0, -los / 10.0) +
                                       (1.0 - w) * std::pow(10.0, -nlos / 10.0));

@@ -49,6 +49,9 @@ double pathLossLos(AerialScenario scenario, double d2d_m, double h_ut_m, double 
                    double fc_ghz, const Tr36777Parameters& p);
 double pathLossNlos(AerialScenario scenario, double d2d_m, double h_ut_m, double h_bs_m,
                     double fc_ghz, const Tr36777Parameters& p);
+// The same with the LoS loss already known (the NLoS formulas bound it from below).
+double pathLossNlosGivenLos(AerialScenario scenario, double d2d_m, double h_ut_m, double h_bs_m,
+                            double fc_ghz, const Tr36777Parameters& p, double los_db);
 double shadowSigmaLos(AerialScenario scenario, double h_ut_m);
 double shadowSigmaNlos(AerialScenario scenario, double h_ut_m);
 }  // namespace tr36777

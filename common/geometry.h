@@ -16,6 +16,8 @@ struct Cell {
   int y = 0;  // row, 0 at the south edge
   friend bool operator==(Cell a, Cell b) { return a.x == b.x && a.y == b.y; }
   friend bool operator!=(Cell a, Cell b) { return !(a == b); }
+  // Row-major order, so paths (vectors of cells) can key a map.
+  friend bool operator<(Cell a, Cell b) { return a.y != b.y ? a.y < b.y : a.x < b.x; }
 };
 
 // A rectangular grid of square cells. Cells are indexed row-major: index = y * cols + x.
