@@ -26,6 +26,15 @@ find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
+# The version of the binaries, stored in every run file.
+execute_process(COMMAND git describe --always --dirty --tags
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE SKYROUTE_GIT_DESCRIBE
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SKYROUTE_GIT_DESCRIBE)
+  set(SKYROUTE_GIT_DESCRIBE "unknown")
+endif()
+set(SKYROUTE_VERSION "${PROJECT_VERSION}-${SKYROUTE_GIT_DESCRIBE}")
+
 add_subdirectory(common)
 add_subdirectory(idl)
 add_subdirectory(cellular_channel)
@@ -34,6 +43,9 @@ add_subdirectory(learner)
 add_subdirectory(transport)
 add_subdirectory(recorder)
 add_subdirectory(viz_render)
+add_subdirectory(results)
+add_subdirectory(experiment)
+add_subdirectory(launcher)
 add_subdirectory(apps)
 add_subdirectory(bench)
 

@@ -1,39 +1,32 @@
-# The command-line front end: a library with the commands (so tests can drive them)
-# and a thin main.
+# The command line only: each subcommand's CLI11 wiring over the libraries below (so
+# tests can drive them), and the thin mains of every executable.
 add_library(skyroute_app
   channel_command.cc
-  experiment.cc
   info_command.cc
-  run_file.cc
-  launch_command.cc
-  live_run.cc
-  lockstep_runner.cc
+  process_cli.cc
   render_command.cc
   replay_command.cc
-  report.cc
-  supervisor.cc
   train_command.cc
 )
 target_link_libraries(skyroute_app
-  PUBLIC skyroute_learner skyroute_channel skyroute_render skyroute_world skyroute_transport skyroute_run_storage
-         skyroute_common
-  PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE CLI11::CLI11 Threads::Threads)
+  PUBLIC skyroute_results skyroute_launcher skyroute_playback skyroute_experiment
+         skyroute_transport skyroute_common
+  PRIVATE skyroute_channel skyroute_run_storage CLI11::CLI11 Threads::Threads)
 
 add_executable(skyroute main.cc)
 target_link_libraries(skyroute PRIVATE skyroute_app CLI11::CLI11)
 
-# The distributed processes: thin mains over the component node libraries.
-add_executable(skyroute-world world_main.cc)
-target_link_libraries(skyroute-world PRIVATE skyroute_world_node CLI11::CLI11)
-add_executable(skyroute-channel channel_main.cc)
-target_link_libraries(skyroute-channel PRIVATE skyroute_channel_node CLI11::CLI11)
-add_executable(skyroute-learner learner_main.cc)
-target_link_libraries(skyroute-learner PRIVATE skyroute_learner_node CLI11::CLI11)
-# `skyroute launch` starts these, so building skyroute builds them.
-add_dependencies(skyroute skyroute-world skyroute-channel skyroute-learner)
-add_executable(skyroute-recorder recorder_main.cc)
-target_link_libraries(skyroute-recorder PRIVATE skyroute_recorder_node CLI11::CLI11)
+# The distributed processes: thin mains over the component node libraries; the shared
+# command line is compiled into each (process_cli.cc), so they link no other command.
+foreach(role world channel learner)
+  add_executable(skyroute-${role} ${role}_main.cc process_cli.cc)
+  target_link_libraries(skyroute-${role} PRIVATE skyroute_${role}_node CLI11::CLI11)
+  # `skyroute launch` starts these, so building skyroute builds them.
+  add_dependencies(skyroute skyroute-${role})
+endforeach()
+add_executable(skyroute-recorder recorder_main.cc process_cli.cc)
+target_link_libraries(skyroute-recorder PRIVATE skyroute_recorder_node skyroute_run_storage CLI11::CLI11)
+target_compile_definitions(skyroute-recorder PRIVATE SKYROUTE_VERSION="${SKYROUTE_VERSION}")
 add_dependencies(skyroute skyroute-recorder)
 add_executable(skyroute-render render_main.cc)
 target_link_libraries(skyroute-render PRIVATE skyroute_app CLI11::CLI11)

@@ -2,15 +2,14 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <ostream>
 
 #include <CLI/CLI.hpp>
 
-#include "apps/bad_input.h"
 #include "cellular_channel/channel_fit.h"
 #include "cellular_channel/channel_model.h"
 #include "cellular_channel/interference.h"
+#include "common/file_io.h"
 
 namespace skyroute {
 
@@ -86,11 +85,11 @@ int runChannelFit(const ChannelCommandOptions& options, std::ostream& out, std::
   report("RSRP", fit.rsrp);
   report("RSRQ", fit.rsrq);
   if (!options.out.empty()) {
-    std::ofstream file(options.out);
-    file << fitYaml(fit, options.data, fit_options);
-    if (!file) {
-      err << "error: cannot write " << options.out << "\n";
-      return 1;
+    try {
+      writeFileAtomically(options.out, fitYaml(fit, options.data, fit_options));
+    } catch (const std::runtime_error& e) {
+      err << "error: " << e.what() << "\n";
+      return kExitFailed;
     }
     out << "wrote " << options.out << "\n";
   }

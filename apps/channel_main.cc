@@ -1,7 +1,8 @@
 // skyroute-channel: the cellular channel emulator process.
 #include <CLI/CLI.hpp>
 
-#include "cellular_channel/channel_node.h"
+#include "apps/process_cli.h"
+#include "cellular_channel/node/channel_node.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -9,6 +10,6 @@ int main(int argc, char** argv) {
       "queries of a distributed run until it is shut down"};
   skyroute::ProcessOptions options;
   skyroute::addProcessOptions(app, options, false);
-  return skyroute::runProcessMain("skyroute-channel", argc, argv, app, skyroute::runChannelNode,
-                                  options);
+  return skyroute::runProcessMain("skyroute-channel", argc, argv, app, options,
+                                  [](const auto& o) { return skyroute::ChannelNode(o).run(); });
 }

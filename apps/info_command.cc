@@ -6,10 +6,12 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "apps/bad_input.h"
-#include "apps/report.h"
-#include "apps/run_file.h"
+#include "cellular_channel/channel_model.h"
 #include "common/error.h"
+#include "recorder/playback/run_file.h"
+#include "recorder/sqlite_run_storage.h"
+#include "results/result_files.h"
+#include "results/table.h"
 
 namespace skyroute {
 
@@ -21,54 +23,61 @@ CLI::App* addInfoCommand(CLI::App& app, InfoOptions& options) {
   return info;
 }
 
-int runInfo(const InfoOptions& options, std::ostream& out, std::ostream& err) {
-  RunFileContents run;
-  if (const int status =
-          reportingBadInput(err, [&] { return run = readRunFile(options.run_file), 0; })) {
-    return status;
+namespace {
+
+// Table II of the run, when every policy is in it.
+struct RunResults {
+  std::optional<Experiment> experiment;
+  ResultsTable table;
+};
+
+RunResults resultsOf(const RunFileContents& run) {
+  RunResults results;
+  if (!run.scenario) return results;
+  results.experiment = run.experiment();
+  if (!results.experiment) return results;
+  results.experiment->seconds = run.durationSeconds();
+  results.table = summarise(*results.experiment, run.algorithms);
+  try {
+    const auto model = makeChannelModel(*run.scenario);
+    HandoverCounter handovers(*run.scenario, *model);
+    addHandovers(results.table, handovers);
+  } catch (const ConfigError&) {
+    // The run's channel model needs files this machine lacks: no handover column.
   }
-  const auto& values = run.metadata.values;
-  const auto value = [&](const char* key) {
-    const auto it = values.find(key);
-    return it == values.end() ? std::string() : it->second;
-  };
+  return results;
+}
+
+double rateOf(const TopicSummary& t, double duration) {
+  return duration > 0 ? static_cast<double>(t.count) / duration : 0.0;
+}
+
+void printJson(const RunFileContents& run, const RunResults& results, std::ostream& out) {
   const double duration = run.durationSeconds();
-  auto experiment = run.experiment();
-  if (experiment) experiment->seconds = duration;
-  std::vector<AlgorithmSummary> rows;
-  if (experiment && run.scenario) {
-    rows = summarise(*experiment, run.algorithms);
-    try {
-      addHandovers(rows, *run.scenario);
-    } catch (const ConfigError&) {
-      // The run's channel model needs files this machine lacks: no handover column.
-    }
+  nlohmann::json j;
+  j["file"] = run.path;
+  j["complete"] = run.metadata.complete;
+  for (const auto& [k, v] : run.metadata.values)
+    if (k != "scenario_yaml") j["metadata"][k] = v;
+  j["duration_s"] = duration;
+  j["topics"] = nlohmann::json::array();
+  for (const TopicSummary& t : run.topics) {
+    j["topics"].push_back(
+        {{"name", t.name}, {"type", t.type}, {"count", t.count}, {"rate_hz", rateOf(t, duration)}});
   }
-
-  if (options.json) {
-    nlohmann::json j;
-    j["file"] = run.path;
-    j["complete"] = run.metadata.complete;
-    for (const auto& [k, v] : values)
-      if (k != "scenario_yaml") j["metadata"][k] = v;
-    j["duration_s"] = duration;
-    j["topics"] = nlohmann::json::array();
-    for (const TopicSummary& t : run.topics) {
-      j["topics"].push_back(
-          {{"name", t.name},
-           {"type", t.type},
-           {"count", t.count},
-           {"rate_hz", duration > 0 ? static_cast<double>(t.count) / duration : 0.0}});
-    }
-    if (experiment && run.scenario) {
-      const nlohmann::json summary = summaryJson(*run.scenario, *experiment, rows);
-      j["scenario"] = summary["scenario"];
-      j["algorithms"] = summary["algorithms"];
-    }
-    out << j.dump(2) << "\n";
-    return 0;
+  if (results.experiment) {
+    const nlohmann::json summary = summaryJson(*run.scenario, *results.experiment, results.table);
+    j["scenario"] = summary["scenario"];
+    j["algorithms"] = summary["algorithms"];
   }
+  out << j.dump(2) << "\n";
+}
 
+void printRunAndScenario(const RunFileContents& run, std::ostream& out) {
+  const auto value = [&](const char* key) {
+    const auto it = run.metadata.values.find(key);
+    return it == run.metadata.values.end() ? std::string() : it->second;
+  };
   out << "run file: " << run.path
       << (run.metadata.complete
               ? " (complete)"
@@ -76,32 +85,53 @@ int runInfo(const InfoOptions& options, std::ostream& out, std::ostream& err) {
       << "\n";
   out << "run " << value("run_id") << ", skyroute " << value("version") << ", started "
       << value("started_at") << (value("ended_at").empty() ? "" : ", ended " + value("ended_at"))
-      << ", " << duration << " s of samples\n";
-  if (run.scenario) {
-    const Scenario& s = *run.scenario;
-    out << "scenario " << s.name << " (" << s.source_file << "): " << s.grid.cols() << "x"
-        << s.grid.rows() << " cells of " << s.grid.cellSize() << " m, " << s.sites.size()
-        << " sites, start [" << s.start.x << ", " << s.start.y << "], goal [" << s.goal.x << ", "
-        << s.goal.y << "], " << actionSetName(s.actions) << " moves, channel "
-        << (run.channel_model.empty() ? s.channel.model : run.channel_model) << ", parallel_envs "
-        << s.parallel_envs << "\n";
-  } else {
+      << ", " << run.durationSeconds() << " s of samples\n";
+  if (!run.scenario) {
     out << "scenario: not in the run file\n";
+    return;
   }
+  const Scenario& s = *run.scenario;
+  out << "scenario " << s.name << " (" << s.source_file << "): " << s.grid.cols() << "x"
+      << s.grid.rows() << " cells of " << s.grid.cellSize() << " m, " << s.sites.size()
+      << " sites, start [" << s.start.x << ", " << s.start.y << "], goal [" << s.goal.x << ", "
+      << s.goal.y << "], " << actionSetName(s.actions) << " moves, channel "
+      << (run.channel_model.empty() ? s.channel.model : run.channel_model) << ", parallel_envs "
+      << s.parallel_envs << "\n";
+}
+
+void printText(const RunFileContents& run, const RunResults& results, std::ostream& out) {
+  printRunAndScenario(run, out);
+  const double duration = run.durationSeconds();
   char line[256];
   std::snprintf(line, sizeof line, "%-26s %-34s %10s %12s\n", "topic", "type", "samples",
                 "rate /s");
   out << line;
   for (const TopicSummary& t : run.topics) {
     std::snprintf(line, sizeof line, "%-26s %-34s %10lld %12.1f\n", t.name.c_str(), t.type.c_str(),
-                  static_cast<long long>(t.count),
-                  duration > 0 ? static_cast<double>(t.count) / duration : 0.0);
+                  static_cast<long long>(t.count), rateOf(t, duration));
     out << line;
   }
-  if (experiment && run.scenario) {
-    printTable(out, *run.scenario, *experiment, rows);
+  if (results.experiment) {
+    printTable(out, *run.scenario, *results.experiment, results.table);
   } else {
     out << "results: not in the run file (the run did not get as far as publishing every policy)\n";
+  }
+}
+
+}  // namespace
+
+int runInfo(const InfoOptions& options, std::ostream& out, std::ostream& err) {
+  RunFileContents run;
+  if (const int status = reportingBadInput(err, [&] {
+        return run = readRunFile(SqliteRunReader(options.run_file), options.run_file), 0;
+      })) {
+    return status;
+  }
+  const RunResults results = resultsOf(run);
+  if (options.json) {
+    printJson(run, results, out);
+  } else {
+    printText(run, results, out);
   }
   return 0;
 }

@@ -1,7 +1,8 @@
 // skyroute-learner: the RL learner process.
 #include <CLI/CLI.hpp>
 
-#include "learner/learner_node.h"
+#include "apps/process_cli.h"
+#include "learner/node/learner_node.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -9,6 +10,6 @@ int main(int argc, char** argv) {
       "the world process and publishes curves, policies and the exact optimum"};
   skyroute::ProcessOptions options;
   skyroute::addProcessOptions(app, options, true);
-  return skyroute::runProcessMain("skyroute-learner", argc, argv, app, skyroute::runLearnerNode,
-                                  options);
+  return skyroute::runProcessMain("skyroute-learner", argc, argv, app, options,
+                                  [](const auto& o) { return skyroute::LearnerNode(o).run(); });
 }

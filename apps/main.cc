@@ -5,6 +5,7 @@
 
 #include "apps/channel_command.h"
 #include "apps/info_command.h"
+#include "apps/process_cli.h"
 #include "apps/render_command.h"
 #include "apps/replay_command.h"
 #include "apps/train_command.h"
@@ -30,12 +31,7 @@ int main(int argc, char** argv) {
   const skyroute::ChannelCommands channel = skyroute::addChannelCommand(app, channel_options);
   skyroute::RenderCommandOptions render_options;
   CLI::App* render = skyroute::addRenderCommand(app, render_options);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int status = app.exit(e);
-    return status == 0 ? 0 : skyroute::kExitBadInput;
-  }
+  if (const int status = skyroute::parseCommandLine(app, argc, argv); status >= 0) return status;
   if (train->parsed()) return skyroute::runTrain(train_options, std::cout, std::cerr);
   if (launch->parsed()) return skyroute::runLaunch(launch_options, std::cout, std::cerr);
   if (info->parsed()) return skyroute::runInfo(info_options, std::cout, std::cerr);

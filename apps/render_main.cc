@@ -4,9 +4,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/process_cli.h"
 #include "apps/render_command.h"
 #include "common/allocator.h"
-#include "common/error.h"
 #include "transport/process_support.h"
 
 int main(int argc, char** argv) {
@@ -17,12 +17,7 @@ int main(int argc, char** argv) {
       "running or replayed run when it ends"};
   skyroute::RenderCommandOptions options;
   skyroute::addRenderOptions(app, options, /*with_live=*/true);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int status = app.exit(e);
-    return status == 0 ? 0 : skyroute::kExitBadInput;
-  }
+  if (const int status = skyroute::parseCommandLine(app, argc, argv); status >= 0) return status;
   skyroute::installStopSignals();
   return skyroute::runRender(options, std::cout, std::cerr);
 }

@@ -1,11 +1,14 @@
 // `skyroute replay RUN.db`: republishes a recorded run on DDS with its original timing
 // (scaled by --rate, or as fast as possible with --fast), so the renderer or any
 // subscriber receives it like a live run; `--resimulate` instead feeds the recorded
-// actions into a fresh world and channel and checks every observation bit for bit.
+// actions into a fresh world and channel and checks every observation bit for bit. The
+// player and the resimulation live in recorder/playback/.
 #pragma once
 
 #include <iosfwd>
 #include <string>
+
+#include "recorder/playback/player.h"
 
 namespace CLI {
 class App;
@@ -15,14 +18,8 @@ namespace skyroute {
 
 struct ReplayOptions {
   std::string run_file;
-  double rate = 1.0;
-  bool fast = false;
-  std::string topics;    // comma-separated; empty: all
-  double start_s = 0.0;  // seconds from the first sample
-  double end_s = -1.0;   // -1: to the end
-  int domain = 0;
+  PlayOptions play;
   bool resimulate = false;
-  bool quiet = false;
 };
 
 CLI::App* addReplayCommand(CLI::App& app, ReplayOptions& options);

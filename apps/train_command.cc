@@ -2,50 +2,109 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <iostream>
-#include <sstream>
 #include <thread>
 
 #include <CLI/CLI.hpp>
 
-#include "apps/bad_input.h"
-#include "apps/experiment.h"
-#include "apps/render_command.h"
-#include "apps/report.h"
 #include "cellular_channel/channel_model.h"
 #include "common/error.h"
 #include "common/seeds.h"
+#include "experiment/experiment.h"
+#include "results/run_report.h"
 
 namespace skyroute {
 namespace {
 
+constexpr const char* kAlgoHelp =
+    "Comma-separated algorithms: qlearning, sarsa, expected_sarsa, optimal";
+constexpr const char* kSeedsHelp = "Seeds, e.g. 1-30 or 1,2,5 (default: the scenario's `seeds`)";
+
+void addRunOptions(CLI::App& command, TrainOptions& options, const char* out_help) {
+  command.add_option("scenario", options.run.scenario, "Scenario YAML file")->required();
+  command.add_option("--algo", options.run.algorithms, kAlgoHelp)->capture_default_str();
+  command.add_option("--seeds", options.run.seeds, kSeedsHelp);
+  command.add_option("--out", options.run.out, out_help);
+}
+
 void addDistributedOptions(CLI::App& command, TrainOptions& options) {
+  LaunchOptions& run = options.run;
   command.add_flag("--quiet", options.quiet, "No progress line");
   command.add_option("--figures", options.figures,
                      "Also draw the run's figures and Table II files into this directory "
                      "(as skyroute render)");
   command
-      .add_option("--parallel-envs", options.parallel_envs,
+      .add_option("--parallel-envs", run.parallel_envs,
                   "Environments per learner (default: the scenario's parallel_envs)")
       ->check(CLI::Range(1, 4096));
   command
-      .add_option("--domain", options.domain,
-                  "DDS domain of a distributed run (default: one per run)")
+      .add_option("--domain", run.domain, "DDS domain of a distributed run (default: one per run)")
       ->check(CLI::Range(0, 232));
-  command.add_option("--run-id", options.run_id,
-                     "Run id of a distributed run (default: generated)");
-  command
-      .add_option("--timeout", options.timeout_s, "Seconds a distributed process waits for a peer")
+  command.add_option("--run-id", run.run_id, "Run id of a distributed run (default: generated)");
+  command.add_option("--timeout", run.timeout_s, "Seconds a distributed process waits for a peer")
       ->check(CLI::Range(0.1, 86400.0))
       ->capture_default_str();
-  command.add_option("--record", options.record,
+  command.add_option("--record", run.record,
                      "Record every topic of the distributed run into this SQLite run file");
-  command.add_option("--via", options.via,
+  command.add_option("--via", run.via,
                      "PROCESS=COMMAND: start world, channel or learner through COMMAND, e.g. "
                      "'world=ssh host2' or 'channel=ip netns exec ns1' (repeatable)");
-  command.add_option("--channel-exe", options.channel_exe,
+  command.add_option("--channel-exe", run.channel_exe,
                      "Channel process to run instead of skyroute-channel (any program that "
                      "speaks the topics)");
+}
+
+ReportOptions reportOptions(const TrainOptions& options) {
+  ReportOptions report;
+  report.out = options.run.out;
+  report.figures = options.figures;
+  report.quiet = options.quiet;
+  return report;
+}
+
+int runInProcess(const TrainOptions& options, std::ostream& out, std::ostream& err) {
+  Scenario scenario = loadScenario(options.run.scenario);
+  if (options.run.parallel_envs > 0) scenario.parallel_envs = options.run.parallel_envs;
+  const auto model = makeChannelModel(scenario);
+  ExperimentOptions experiment_options;
+  experiment_options.algorithms = parseNameList(options.run.algorithms);
+  experiment_options.seeds =
+      options.run.seeds.empty() ? scenario.seeds : parseSeedList(options.run.seeds);
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  experiment_options.jobs = options.jobs > 0 ? options.jobs : static_cast<int>(cores);
+  experiment_options.progress = !options.quiet && isatty(STDERR_FILENO);
+  const RadioMap radio = buildRadioMap(scenario, *model);
+  const Experiment experiment =
+      runExperiment(scenario, radio, model->name(), experiment_options, err);
+  return reportExperiment(scenario, *model, experiment, experiment_options.algorithms,
+                          experiment_options.seeds, reportOptions(options), out, err);
+}
+
+int runDistributed(const TrainOptions& options, std::ostream& out, std::ostream& err) {
+  LaunchOptions launch_options = options.run;
+  launch_options.progress = !options.quiet && isatty(STDERR_FILENO);
+  std::optional<Launch> launch;
+  if (const int status = reportingBadInput(err, [&] { return launch.emplace(launch_options), 0; }))
+    return status;
+  try {
+    const Experiment experiment = launch->run(err);
+    ReportOptions report = reportOptions(options);
+    report.notes.push_back("distributed run " + launch->runId() + " on DDS domain " +
+                           std::to_string(launch->domain()) + "; process logs in " +
+                           launch->logDirectory().string());
+    if (!options.run.record.empty())
+      report.notes.push_back("recorded the run in " + options.run.record);
+    const auto model = makeChannelModel(launch->scenario());
+    return reportExperiment(launch->scenario(), *model, experiment, launch->algorithms(),
+                            launch->seeds(), report, out, err);
+  } catch (const RunFailed& e) {
+    err << "\nerror: " << e.what() << "\n";
+    return e.status();
+  } catch (const std::exception& e) {
+    err << "\nerror: " << e.what() << "\n";
+    return kExitFailed;
+  }
 }
 
 }  // namespace
@@ -53,15 +112,7 @@ void addDistributedOptions(CLI::App& command, TrainOptions& options) {
 CLI::App* addTrainCommand(CLI::App& app, TrainOptions& options) {
   CLI::App* train = app.add_subcommand(
       "train", "Train learners on a scenario and compare them with the exact optimum");
-  train->add_option("scenario", options.scenario, "Scenario YAML file")->required();
-  train
-      ->add_option("--algo", options.algorithms,
-                   "Comma-separated algorithms: qlearning, sarsa, expected_sarsa, optimal")
-      ->capture_default_str();
-  train->add_option("--seeds", options.seeds,
-                    "Seeds, e.g. 1-30 or 1,2,5 (default: the scenario's `seeds`)");
-  train->add_option("--out", options.out,
-                    "Directory for summary.json, curves.csv, paths.csv (created)");
+  addRunOptions(*train, options, "Directory for summary.json, curves.csv, paths.csv (created)");
   train->add_flag("--inproc", options.inproc,
                   "Run every component in this process instead of as DDS processes");
   train
@@ -77,64 +128,24 @@ CLI::App* addLaunchCommand(CLI::App& app, TrainOptions& options) {
       "launch",
       "Run the experiment as separate DDS processes (world, channel, learner) and "
       "supervise them");
-  launch->add_option("scenario", options.scenario, "Scenario YAML file")->required();
-  launch
-      ->add_option("--algo", options.algorithms,
-                   "Comma-separated algorithms: qlearning, sarsa, expected_sarsa, optimal")
-      ->capture_default_str();
-  launch->add_option("--seeds", options.seeds,
-                     "Seeds, e.g. 1-30 or 1,2,5 (default: the scenario's `seeds`)");
-  launch->add_option("--out", options.out,
-                     "Directory for summary.json, curves.csv, paths.csv and logs/ (created)");
+  addRunOptions(*launch, options,
+                "Directory for summary.json, curves.csv, paths.csv and logs/ (created)");
   addDistributedOptions(*launch, options);
   return launch;
 }
 
-int drawFigures(const TrainOptions& options, const Scenario& scenario, const Experiment& experiment,
-                const std::vector<std::string>& algorithms, const std::vector<std::uint64_t>& seeds,
-                std::ostream& out, std::ostream& err) {
-  RenderCommandOptions render;
-  render.out = options.figures;
-  render.quiet = options.quiet;
-  return renderRun(runContentsOf(scenario, experiment, algorithms, seeds), render,
-                   /*from_file=*/false, out, err);
-}
-
 int runTrain(const TrainOptions& options, std::ostream& out, std::ostream& err) {
-  if (!options.inproc) return runLaunch(options, out, err);
+  if (!options.inproc) return runDistributed(options, out, err);
   try {
-    return reportingBadInput(err, [&] {
-      Scenario scenario = loadScenario(options.scenario);
-      if (options.parallel_envs > 0) scenario.parallel_envs = options.parallel_envs;
-      const auto model = makeChannelModel(scenario);
-      ExperimentOptions experiment_options;
-      experiment_options.algorithms = parseNameList(options.algorithms);
-      experiment_options.seeds =
-          options.seeds.empty() ? scenario.seeds : parseSeedList(options.seeds);
-      const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-      experiment_options.jobs = options.jobs > 0 ? options.jobs : static_cast<int>(cores);
-      experiment_options.progress = !options.quiet && isatty(STDERR_FILENO);
-      const RadioMap radio = buildRadioMap(scenario, *model);
-      const Experiment experiment =
-          runExperiment(scenario, radio, model->name(), experiment_options, err);
-      auto rows = summarise(experiment, experiment_options.algorithms);
-      HandoverCounter handovers(scenario, *model);
-      addHandovers(rows, handovers);
-      printTable(out, scenario, experiment, rows);
-      if (!options.out.empty()) {
-        writeOutputs(options.out, scenario, experiment, rows);
-        out << "wrote " << options.out << "/summary.json, curves.csv, paths.csv\n";
-      }
-      if (!options.figures.empty()) {
-        return drawFigures(options, scenario, experiment, experiment_options.algorithms,
-                           experiment_options.seeds, out, err);
-      }
-      return 0;
-    });
+    return reportingBadInput(err, [&] { return runInProcess(options, out, err); });
   } catch (const std::exception& e) {
     err << "error: " << e.what() << "\n";
-    return 1;
+    return kExitFailed;
   }
+}
+
+int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err) {
+  return runDistributed(options, out, err);
 }
 
 }  // namespace skyroute

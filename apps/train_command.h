@@ -1,11 +1,13 @@
-// `skyroute train`: load and check a scenario, train the requested algorithms for the
-// requested seeds, print Table II and write the run's result files.
+// `skyroute train` and `skyroute launch`: load and check a scenario, run the requested
+// algorithms for the requested seeds (in this process, or as supervised DDS processes),
+// print Table II and write the run's result files and figures. Both are thin: the
+// experiment runner, the launcher and the results are the libraries below.
 #pragma once
 
-#include <cstdint>
 #include <iosfwd>
 #include <string>
-#include <vector>
+
+#include "launcher/launch.h"
 
 namespace CLI {
 class App;
@@ -14,23 +16,10 @@ class App;
 namespace skyroute {
 
 struct TrainOptions {
-  std::string scenario;  // path of the scenario YAML
-  std::string algorithms = "qlearning,sarsa,optimal";
-  std::string seeds;    // empty: the scenario's `seeds`
-  std::string out;      // empty: print only
+  LaunchOptions run;    // scenario, algorithms, seeds, --out and the distributed options
   bool inproc = false;  // everything in this process instead of the DDS processes
   int jobs = 0;         // 0: one per core (in-process runs)
   bool quiet = false;   // no progress line
-  // Distributed runs (launch, or train without --inproc):
-  int parallel_envs = 0;    // 0: the scenario's
-  int domain = -1;          // -1: chosen per run from the launcher's pid
-  std::string run_id;       // empty: chosen per run
-  double timeout_s = 30.0;  // longest wait for a peer
-  std::string channel_exe;  // empty: skyroute-channel beside this binary
-  // "world=ssh host2" / "channel=ip netns exec ns1": run that process through the
-  // command (on another host, in another namespace); the binary path stays the same.
-  std::vector<std::string> via;
-  std::string record;   // run file to record every topic into (empty: no recording)
   std::string figures;  // directory for the figures and tables (empty: none)
 };
 
@@ -42,12 +31,5 @@ CLI::App* addLaunchCommand(CLI::App& app, TrainOptions& options);
 // (130 when interrupted).
 int runTrain(const TrainOptions& options, std::ostream& out, std::ostream& err);
 int runLaunch(const TrainOptions& options, std::ostream& out, std::ostream& err);
-
-struct Experiment;
-struct Scenario;
-// --figures: draws `experiment` as `skyroute render` would draw its run file.
-int drawFigures(const TrainOptions& options, const Scenario& scenario, const Experiment& experiment,
-                const std::vector<std::string>& algorithms, const std::vector<std::uint64_t>& seeds,
-                std::ostream& out, std::ostream& err);
 
 }  // namespace skyroute

@@ -1,7 +1,8 @@
 // skyroute-world: the world simulator process.
 #include <CLI/CLI.hpp>
 
-#include "sim_world/world_node.h"
+#include "apps/process_cli.h"
+#include "sim_world/node/world_node.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -9,6 +10,6 @@ int main(int argc, char** argv) {
       "asking the channel process about every cell, until it is shut down"};
   skyroute::ProcessOptions options;
   skyroute::addProcessOptions(app, options, true);
-  return skyroute::runProcessMain("skyroute-world", argc, argv, app, skyroute::runWorldNode,
-                                  options);
+  return skyroute::runProcessMain("skyroute-world", argc, argv, app, options,
+                                  [](const auto& o) { return skyroute::WorldNode(o).run(); });
 }

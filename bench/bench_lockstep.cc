@@ -17,12 +17,12 @@
 #include <thread>
 #include <vector>
 
-#include "apps/supervisor.h"
 #include "common/allocator.h"
 #include "common/lockstep.h"
 #include "common/rng.h"
 #include "idl/skyroute_runPubSubTypes.h"
 #include "idl/skyroute_stepPubSubTypes.h"
+#include "launcher/supervisor.h"
 #include "transport/control.h"
 #include "transport/dds_node.h"
 #include "transport/process_support.h"

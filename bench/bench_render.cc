@@ -30,7 +30,7 @@ const RenderInput& paperInput() {
     for (const char* label : {"exact optimum", "Q-learning", "SARSA"}) {
       PathToDraw path;
       path.label = label;
-      path.colour_index = colour;
+      path.colour_index = colour - 1;  // the optimum black, then the palette
       path.cells = optimum.greedy.path;
       path.length_km = optimum.greedy.stats.length_m / 1000.0;
       path.seeds_total = 30;

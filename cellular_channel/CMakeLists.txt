@@ -17,7 +17,4 @@ add_library(skyroute_channel
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(skyroute_channel PUBLIC skyroute_common PRIVATE Eigen3::Eigen)
 
-# The channel process around the model: DDS on top, kept apart so the in-process path
-# never links DDS.
-add_library(skyroute_channel_node channel_node.cc)
-target_link_libraries(skyroute_channel_node PUBLIC skyroute_channel skyroute_transport)
+add_subdirectory(node)

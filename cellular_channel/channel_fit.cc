@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
 #include <Eigen/Dense>
 
 #include "common/csv.h"
@@ -185,47 +186,48 @@ ChannelFit fitEmpiricalModel(const std::vector<DroneMeasurement>& rows, const Fi
 
 std::string fitYaml(const ChannelFit& fit, const std::string& data_path,
                     const FitOptions& options) {
-  char line[512];
-  std::string out = "# empirical_fit coefficients, written by `skyroute channel fit`.\n";
-  out += "# Use with: channel: {model: empirical_fit, parameters: {fit_file: THIS_FILE}}\n";
-  out += "model: empirical_fit\n";
-  out += "data: \"" + data_path + "\"\n";
-  out += "rows: " + std::to_string(fit.rows) + "\n";
-  out += "parameters:\n";
+  YAML::Emitter out;
+  out << YAML::Comment("empirical_fit coefficients, written by `skyroute channel fit`.")
+      << YAML::Newline
+      << YAML::Comment(
+             "Use with: channel: {model: empirical_fit, parameters: {fit_file: THIS_FILE}}");
+  out << YAML::BeginMap;
+  out << YAML::Key << "model" << YAML::Value << "empirical_fit";
+  out << YAML::Key << "data" << YAML::Value << YAML::DoubleQuoted << data_path;
+  out << YAML::Key << "rows" << YAML::Value << fit.rows;
   const auto coefficients = [&](const char* key, const QuantityFit& q) {
-    std::snprintf(line, sizeof line,
-                  "  %s: {intercept_db: %.6g, log_distance_db: %.6g, height_db_per_m: %.6g}\n", key,
-                  q.fit.intercept_db, q.fit.log_distance_db, q.fit.height_db_per_m);
-    out += line;
+    out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap
+        << YAML::DoublePrecision(6) << YAML::Key << "intercept_db" << YAML::Value
+        << q.fit.intercept_db << YAML::Key << "log_distance_db" << YAML::Value
+        << q.fit.log_distance_db << YAML::Key << "height_db_per_m" << YAML::Value
+        << q.fit.height_db_per_m << YAML::EndMap;
   };
+  out << YAML::Key << "parameters" << YAML::Value << YAML::BeginMap;
   coefficients("rsrp", fit.rsrp);
   coefficients("rsrq", fit.rsrq);
-  std::snprintf(line, sizeof line,
-                "  residual_rmse_db: %.4g\n  reference_height_m: %g\n  min_distance_m: %g\n",
-                fit.rsrp.train_rmse_db, options.reference_height_m, options.min_distance_m);
-  out += line;
-  out += "validation:\n";
-  std::snprintf(line, sizeof line, "  folds: %d\n  seed: %llu\n", fit.folds,
-                static_cast<unsigned long long>(options.seed));
-  out += line;
+  out << YAML::Key << "residual_rmse_db" << YAML::Value << YAML::DoublePrecision(4)
+      << fit.rsrp.train_rmse_db;
+  out << YAML::Key << "reference_height_m" << YAML::Value << options.reference_height_m;
+  out << YAML::Key << "min_distance_m" << YAML::Value << options.min_distance_m;
+  out << YAML::EndMap;
   const auto validation = [&](const char* key, const QuantityFit& q) {
-    std::snprintf(
-        line, sizeof line,
-        "  %s: {train_rmse_db: %.4f, cv_rmse_db: %.4f, cv_rmse_with_cell_offsets_db: %.4f}\n", key,
-        q.train_rmse_db, q.cv_rmse_db, q.cv_rmse_site_offsets_db);
-    out += line;
+    out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap
+        << YAML::DoublePrecision(5) << YAML::Key << "train_rmse_db" << YAML::Value
+        << q.train_rmse_db << YAML::Key << "cv_rmse_db" << YAML::Value << q.cv_rmse_db << YAML::Key
+        << "cv_rmse_with_cell_offsets_db" << YAML::Value << q.cv_rmse_site_offsets_db
+        << YAML::EndMap;
   };
+  out << YAML::Key << "validation" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "folds" << YAML::Value << fit.folds;
+  out << YAML::Key << "seed" << YAML::Value << options.seed;
   validation("rsrp", fit.rsrp);
   validation("rsrq", fit.rsrq);
-  out += "  rsrp_cell_offsets_db: {";
-  bool first = true;
-  for (const auto& [cell, offset] : fit.rsrp.site_offsets_db) {
-    std::snprintf(line, sizeof line, "%s\"%s\": %.3f", first ? "" : ", ", cell.c_str(), offset);
-    out += line;
-    first = false;
-  }
-  out += "}\n";
-  return out;
+  out << YAML::Key << "rsrp_cell_offsets_db" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  for (const auto& [cell, offset] : fit.rsrp.site_offsets_db)
+    out << YAML::Key << YAML::DoubleQuoted << cell << YAML::Value << YAML::DoublePrecision(4)
+        << offset;
+  out << YAML::EndMap << YAML::EndMap << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
 }
 
 }  // namespace skyroute

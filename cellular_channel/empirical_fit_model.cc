@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/file_io.h"
 #include "common/yaml_node.h"
 
 namespace skyroute {
@@ -47,11 +48,9 @@ EmpiricalFitParameters EmpiricalFitModel::readParameters(const ChannelSpec& spec
     namespace fs = std::filesystem;
     fs::path path = node.child("fit_file").asString();
     if (path.is_relative()) path = fs::path(scenario_file).parent_path() / path;
-    std::ifstream in(path);
-    if (!in) node.child("fit_file").fail("cannot read " + path.string());
-    std::stringstream text;
-    text << in.rdbuf();
-    const ConfigNode fit = ConfigNode::parse(text.str(), path.string());
+    const std::optional<std::string> text = readFile(path.string());
+    if (!text) node.child("fit_file").fail("cannot read " + path.string());
+    const ConfigNode fit = ConfigNode::parse(*text, path.string());
     applyParameters(fit.child("parameters"), p, false);
   }
   applyParameters(node, p, true);

@@ -34,6 +34,7 @@ class HandoverCounter {
   HandoverCounter(const Scenario& scenario, const ChannelModel& model, HandoverSpec spec = {})
       : scenario_(scenario), model_(model), spec_(spec) {}
   int count(const std::vector<Cell>& path);
+  const HandoverSpec& spec() const { return spec_; }
 
  private:
   const Scenario& scenario_;

@@ -191,16 +191,9 @@ Tr36777Parameters Tr36777Model::readParameters(const ChannelSpec& spec) {
                       "building_height_m", "street_width_m", "shadowing"});
   p.resource_blocks = static_cast<int>(node.integer("resource_blocks", p.resource_blocks, 6, 275));
   p.antenna_gain_dbi = node.number("antenna_gain_dbi", p.antenna_gain_dbi, -50.0, 50.0);
-  const std::string los = node.string("los", "expected");
-  if (los == "expected") {
-    p.los = LosMode::kExpected;
-  } else if (los == "los") {
-    p.los = LosMode::kLos;
-  } else if (los == "nlos") {
-    p.los = LosMode::kNlos;
-  } else {
-    node.child("los").fail("must be expected, los or nlos, got '" + los + "'");
-  }
+  static constexpr Named<LosMode> kLosModeNames[] = {
+      {"expected", LosMode::kExpected}, {"los", LosMode::kLos}, {"nlos", LosMode::kNlos}};
+  p.los = node.choice("los", LosMode::kExpected, kLosModeNames);
   p.min_distance_m = node.number("min_distance_m", p.min_distance_m, 0.0, 1000.0, true);
   p.building_height_m = node.number("building_height_m", p.building_height_m, 5.0, 50.0);
   p.street_width_m = node.number("street_width_m", p.street_width_m, 5.0, 50.0);

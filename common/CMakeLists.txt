@@ -1,7 +1,9 @@
 add_library(skyroute_common
   allocator.cc
   error.cc
+  file_io.cc
   geometry.cc
+  lockstep.cc
   rng.cc
   scenario.cc
   scenario_reader.cc

@@ -8,6 +8,8 @@
 #include <string>
 #include <string_view>
 
+#include "common/named.h"
+
 namespace skyroute {
 
 enum class ActionSet { kStandard, kKings };
@@ -38,14 +40,11 @@ inline int actionCount(ActionSet set) {
   return set == ActionSet::kStandard ? 4 : 8;
 }
 
-inline const char* actionSetName(ActionSet set) {
-  return set == ActionSet::kStandard ? "standard" : "kings";
-}
+inline constexpr Named<ActionSet> kActionSetNames[] = {{"standard", ActionSet::kStandard},
+                                                       {"kings", ActionSet::kKings}};
 
-inline std::optional<ActionSet> parseActionSet(std::string_view name) {
-  if (name == "standard") return ActionSet::kStandard;
-  if (name == "kings") return ActionSet::kKings;
-  return std::nullopt;
+inline const char* actionSetName(ActionSet set) {
+  return nameOf(kActionSetNames, set);
 }
 
 }  // namespace skyroute

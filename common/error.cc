@@ -18,7 +18,7 @@ std::string formatConfigError(const SourceLocation& where, const std::string& ke
 }  // namespace
 
 ConfigError::ConfigError(SourceLocation where, std::string key_path, std::string message)
-    : std::runtime_error(formatConfigError(where, key_path, message)),
+    : InputError(formatConfigError(where, key_path, message)),
       where_(std::move(where)),
       key_path_(std::move(key_path)),
       message_(std::move(message)) {}

@@ -3,13 +3,20 @@
 // exit with status 2 before writing anything.
 #pragma once
 
+#include <ostream>
 #include <stdexcept>
 #include <string>
 
+#include "common/exit_status.h"
+
 namespace skyroute {
 
-// Exit status for bad input (configuration or command line), as the CLI promises.
-inline constexpr int kExitBadInput = 2;
+// Input a user can fix (a scenario, a command line, a file that is not a run file): one
+// line naming what is wrong, exit status 2, nothing written.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct SourceLocation {
   std::string file;
@@ -17,7 +24,7 @@ struct SourceLocation {
   int column = 0;  // 1-based; 0 when unknown
 };
 
-class ConfigError : public std::runtime_error {
+class ConfigError : public InputError {
  public:
   ConfigError(SourceLocation where, std::string key_path, std::string message);
 
@@ -32,9 +39,21 @@ class ConfigError : public std::runtime_error {
 };
 
 // A bad command-line argument (seed list, algorithm name, ...).
-class UsageError : public std::runtime_error {
+class UsageError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
+
+// Runs `body`; bad input becomes one "error: ..." line on `err` and kExitBadInput.
+// Other exceptions pass through.
+template <class Body>
+int reportingBadInput(std::ostream& err, Body&& body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    err << "error: " << e.what() << "\n";
+  }
+  return kExitBadInput;
+}
 
 }  // namespace skyroute

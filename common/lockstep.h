@@ -10,11 +10,24 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "common/radio_map.h"
 
 namespace skyroute {
+
+// Who flies in which slot: learners in algorithm-major order, seeds in the order given,
+// `parallel_envs` environments each, so slot = learner * parallel_envs + env. The exact
+// planner ("optimal") is not a learner and has no slot.
+struct LearnerSlot {
+  std::string algorithm;
+  std::uint64_t seed = 0;
+};
+std::vector<LearnerSlot> learnerSlots(const std::vector<std::string>& algorithms,
+                                      const std::vector<std::uint64_t>& seeds);
+// The seed every slot's world resets with.
+std::vector<std::uint64_t> slotSeeds(const std::vector<LearnerSlot>& learners, int parallel_envs);
 
 // Special actions of a slot: start a new episode, or nothing left to do.
 inline constexpr std::int32_t kActionReset = -1;

@@ -1,18 +1,15 @@
 #include "common/scenario.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
+
+#include "common/file_io.h"
 
 namespace skyroute {
 
 Scenario loadScenario(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError({path, 0, 0}, "", "cannot open the scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ConfigError({path, 0, 0}, "", "cannot read the scenario file");
-  return parseScenario(text.str(), path);
+  const std::optional<std::string> text = readFile(path);
+  if (!text) throw ConfigError({path, 0, 0}, "", "cannot open the scenario file");
+  return parseScenario(*text, path);
 }
 
 double InterferenceSpec::noisePerResourceElementDbm() const {
@@ -20,19 +17,11 @@ double InterferenceSpec::noisePerResourceElementDbm() const {
 }
 
 const char* epsilonScheduleName(EpsilonSchedule schedule) {
-  switch (schedule) {
-    case EpsilonSchedule::kConstant:
-      return "constant";
-    case EpsilonSchedule::kLinear:
-      return "linear";
-    case EpsilonSchedule::kExponential:
-      return "exponential";
-  }
-  return "?";
+  return nameOf(kEpsilonScheduleNames, schedule);
 }
 
 const char* stateEncodingName(StateEncoding encoding) {
-  return encoding == StateEncoding::kCell ? "cell" : "cell_heading";
+  return nameOf(kStateEncodingNames, encoding);
 }
 
 }  // namespace skyroute

@@ -12,6 +12,7 @@
 #include "common/actions.h"
 #include "common/error.h"
 #include "common/geometry.h"
+#include "common/named.h"
 
 namespace skyroute {
 
@@ -76,6 +77,10 @@ struct ChannelSpec {
 };
 
 enum class EpsilonSchedule { kConstant, kLinear, kExponential };
+inline constexpr Named<EpsilonSchedule> kEpsilonScheduleNames[] = {
+    {"constant", EpsilonSchedule::kConstant},
+    {"linear", EpsilonSchedule::kLinear},
+    {"exponential", EpsilonSchedule::kExponential}};
 
 // Epsilon for episode k: constant = start; linear goes from start to end over
 // decay_episodes; exponential multiplies by a constant factor so it reaches end after
@@ -88,6 +93,8 @@ struct EpsilonSpec {
 };
 
 enum class StateEncoding { kCell, kCellHeading };
+inline constexpr Named<StateEncoding> kStateEncodingNames[] = {
+    {"cell", StateEncoding::kCell}, {"cell_heading", StateEncoding::kCellHeading}};
 
 struct LearningSpec {
   double alpha = 0.1;  // step size of eq. 1 and 2

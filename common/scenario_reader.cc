@@ -160,19 +160,9 @@ EpsilonSpec readEpsilon(const ConfigNode& learning) {
   e.start = node->number("start", e.start, 0.0, 1.0);
   e.end = node->number("end", e.end, 0.0, 1.0);
   if (e.end > e.start) node->child("end").fail("must not exceed epsilon.start");
-  const std::string schedule = node->string("schedule", "exponential");
-  if (schedule == "constant") {
-    e.schedule = EpsilonSchedule::kConstant;
-  } else if (schedule == "linear") {
-    e.schedule = EpsilonSchedule::kLinear;
-  } else if (schedule == "exponential") {
-    e.schedule = EpsilonSchedule::kExponential;
-    if (e.end <= 0.0 && e.start > 0.0) {
-      node->child("end").fail("must be above 0 for the exponential schedule");
-    }
-  } else {
-    node->child("schedule")
-        .fail("unknown schedule '" + schedule + "' (expected constant, linear or exponential)");
+  e.schedule = node->choice("schedule", EpsilonSchedule::kExponential, kEpsilonScheduleNames);
+  if (e.schedule == EpsilonSchedule::kExponential && e.end <= 0.0 && e.start > 0.0) {
+    node->child("end").fail("must be above 0 for the exponential schedule");
   }
   e.decay_episodes =
       static_cast<int>(node->integer("decay_episodes", e.decay_episodes, 1, 100'000'000));
@@ -188,15 +178,7 @@ LearningSpec readLearning(const ConfigNode& root) {
   l.gamma = node->number("gamma", l.gamma, 0.0, 1.0);
   l.episodes = static_cast<int>(node->integer("episodes", l.episodes, 1, 100'000'000));
   l.q_init = node->number("q_init", l.q_init, -1e6, 1e6);
-  const std::string state = node->string("state", "cell");
-  if (state == "cell") {
-    l.state = StateEncoding::kCell;
-  } else if (state == "cell_heading") {
-    l.state = StateEncoding::kCellHeading;
-  } else {
-    node->child("state").fail("unknown state encoding '" + state +
-                              "' (expected cell or cell_heading)");
-  }
+  l.state = node->choice("state", StateEncoding::kCell, kStateEncodingNames);
   l.epsilon = readEpsilon(*node);
   return l;
 }
@@ -272,12 +254,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
   s.sites = readSites(root);
   s.no_fly = readNoFly(root, s.grid);
 
-  const std::string actions = root.string("actions", "standard");
-  const auto action_set = parseActionSet(actions);
-  if (!action_set) {
-    root.child("actions").fail("unknown action set '" + actions + "' (expected standard or kings)");
-  }
-  s.actions = *action_set;
+  s.actions = root.choice("actions", ActionSet::kStandard, kActionSetNames);
   s.rewards = readRewards(root);
   if (const auto episode = root.optionalChild("episode")) {
     episode->allowOnlyKeys({"max_steps"});

@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "common/error.h"
+#include "common/named.h"
 
 namespace skyroute {
 
@@ -55,6 +56,19 @@ class ConfigNode {
                 bool min_open = false, bool max_open = false) const;
   long long integer(const std::string& key, long long fallback, long long min, long long max) const;
   std::string string(const std::string& key, const std::string& fallback) const;
+  // An optional key naming one of `names`; an unknown name fails listing the allowed.
+  template <class Enum, std::size_t N>
+  Enum choice(const std::string& key, Enum fallback, const Named<Enum> (&names)[N]) const {
+    const auto node = optionalChild(key);
+    if (!node) return fallback;
+    const std::string value = node->asString();
+    std::string list;
+    for (const Named<Enum>& n : names) {
+      if (value == n.name) return n.value;
+      list += (list.empty() ? "" : ", ") + std::string(n.name);
+    }
+    node->fail("unknown value '" + value + "' (expected one of: " + list + ")");
+  }
 
   const YAML::Node& raw() const { return node_; }
 

@@ -1,6 +1,6 @@
 // The interface of a learning agent, driven one step at a time by observations, so the
 // same object learns in one process or behind DDS topics. Learners are chosen by name
-// (makeLearner) from the command line.
+// (makeLearner, learner/algorithms.h) from the command line.
 #pragma once
 
 #include <cstdint>
@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "common/q_table.h"
 #include "common/scenario.h"
-#include "learner/q_table.h"
 #include "sim_world/grid_world.h"
 
 namespace skyroute {
@@ -59,12 +59,5 @@ class StateEncoder {
   int cells_;
   int actions_;
 };
-
-// The learner names makeLearner knows: qlearning, sarsa, expected_sarsa.
-std::vector<std::string> learnerNames();
-
-// Throws UsageError for an unknown name.
-std::unique_ptr<Learner> makeLearner(const std::string& name, const LearningSpec& spec,
-                                     const GridWorld& world, std::uint64_t seed, int envs = 1);
 
 }  // namespace skyroute

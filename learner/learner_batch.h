@@ -15,11 +15,6 @@
 
 namespace skyroute {
 
-struct LearnerSlot {
-  std::string algorithm;
-  std::uint64_t seed = 0;
-};
-
 struct FinishedEpisode {
   LearnerSlot learner;
   EpisodeRecord record;
@@ -70,17 +65,5 @@ class LearnerBatch {
   long long episodes_done_ = 0;
   std::vector<FinishedEpisode> finished_;
 };
-
-}  // namespace skyroute
-
-namespace skyroute {
-
-// The learners of a run in batch order: algorithm-major, seeds in the order given. The
-// exact planner ("optimal") is not a learner and is left out.
-std::vector<LearnerSlot> learnerSlots(const std::vector<std::string>& algorithms,
-                                      const std::vector<std::uint64_t>& seeds);
-
-// The seed of every slot of such a batch with `parallel_envs` environments each.
-std::vector<std::uint64_t> slotSeeds(const std::vector<LearnerSlot>& learners, int parallel_envs);
 
 }  // namespace skyroute

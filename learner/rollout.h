@@ -10,11 +10,6 @@
 
 namespace skyroute {
 
-struct Rollout {
-  std::vector<Cell> path;  // from the take-off cell, one entry per step after it
-  EpisodeStats stats;
-};
-
 using Policy = std::function<int(const Observation&)>;
 
 // Runs until the destination or the step limit.

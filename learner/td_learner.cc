@@ -1,5 +1,7 @@
 #include "learner/td_learner.h"
 
+#include "learner/algorithms.h"
+
 namespace skyroute {
 
 TdLearner::TdLearner(TdTarget target, const LearningSpec& spec, StateEncoder encoder, int actions,
@@ -13,15 +15,7 @@ TdLearner::TdLearner(TdTarget target, const LearningSpec& spec, StateEncoder enc
       context_(static_cast<std::size_t>(envs)) {}
 
 std::string TdLearner::name() const {
-  switch (target_) {
-    case TdTarget::kQLearning:
-      return "qlearning";
-    case TdTarget::kSarsa:
-      return "sarsa";
-    case TdTarget::kExpectedSarsa:
-      return "expected_sarsa";
-  }
-  return "?";
+  return algorithmOf(target_).name;
 }
 
 int TdLearner::beginEpisode(int env, int episode, const Observation& first) {

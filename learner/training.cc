@@ -1,6 +1,6 @@
 #include "learner/training.h"
 
-#include "learner/learner.h"
+#include "learner/algorithms.h"
 #include "learner/optimal_planner.h"
 
 namespace skyroute {

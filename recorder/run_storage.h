@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "common/error.h"
+
 namespace skyroute {
 
 // One recorded sample: the topic, its type, the serialized CDR payload as received and
@@ -39,9 +41,11 @@ struct TopicSummary {
   std::int64_t last_receive_ns = 0;
 };
 
-class RunStorageError : public std::runtime_error {
+// A run file that cannot be opened, read or written. To the tools that read one it is
+// bad input (exit 2); the recorder, which writes, reports it as a storage failure.
+class RunStorageError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 class RunWriter {

@@ -4,6 +4,7 @@
 #include <zlib.h>
 
 #include <filesystem>
+#include <utility>
 
 namespace skyroute {
 namespace {
@@ -31,14 +32,39 @@ CREATE INDEX samples_by_topic ON samples(topic_id, id);
   throw RunStorageError(path + ": " + what + ": " + (db ? sqlite3_errmsg(db) : "out of memory"));
 }
 
-sqlite3_stmt* prepare(sqlite3* db, const std::string& path, const char* sql) {
-  sqlite3_stmt* statement = nullptr;
-  if (sqlite3_prepare_v2(db, sql, -1, &statement, nullptr) != SQLITE_OK)
+}  // namespace
+
+SqliteStatement::SqliteStatement(sqlite3* db, const std::string& path, const char* sql) {
+  if (sqlite3_prepare_v2(db, sql, -1, &statement_, nullptr) != SQLITE_OK) {
+    sqlite3_finalize(statement_);
+    statement_ = nullptr;
     fail(db, path, "cannot prepare");
-  return statement;
+  }
 }
 
-}  // namespace
+SqliteStatement SqliteStatement::tryPrepare(sqlite3* db, const char* sql) {
+  SqliteStatement s;
+  if (sqlite3_prepare_v2(db, sql, -1, &s.statement_, nullptr) != SQLITE_OK) {
+    sqlite3_finalize(s.statement_);
+    s.statement_ = nullptr;
+  }
+  return s;
+}
+
+SqliteStatement::~SqliteStatement() {
+  sqlite3_finalize(statement_);
+}
+
+SqliteStatement::SqliteStatement(SqliteStatement&& other) noexcept
+    : statement_(std::exchange(other.statement_, nullptr)) {}
+
+SqliteStatement& SqliteStatement::operator=(SqliteStatement&& other) noexcept {
+  if (this != &other) {
+    sqlite3_finalize(statement_);
+    statement_ = std::exchange(other.statement_, nullptr);
+  }
+  return *this;
+}
 
 SqliteRunWriter::SqliteRunWriter(const std::string& path, int batch_samples,
                                  std::chrono::milliseconds batch_interval)
@@ -60,12 +86,13 @@ SqliteRunWriter::SqliteRunWriter(const std::string& path, int batch_samples,
     exec(("PRAGMA application_id=" + std::to_string(kRunFileApplicationId)).c_str());
     exec(("PRAGMA user_version=" + std::to_string(kRunFileSchemaVersion)).c_str());
     exec(kSchema);
-    insert_sample_ =
-        prepare(db_, path_,
-                "INSERT INTO samples(topic_id, writer_guid, sequence, source_ns, "
-                "receive_ns, encoding, size, payload) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
-    insert_topic_ = prepare(db_, path_, "INSERT INTO topics(name, type) VALUES (?, ?)");
-    set_metadata_ = prepare(db_, path_, "INSERT OR REPLACE INTO run(key, value) VALUES (?, ?)");
+    insert_sample_ = SqliteStatement(db_, path_,
+                                     "INSERT INTO samples(topic_id, writer_guid, sequence, "
+                                     "source_ns, receive_ns, encoding, size, payload) VALUES "
+                                     "(?, ?, ?, ?, ?, ?, ?, ?)");
+    insert_topic_ = SqliteStatement(db_, path_, "INSERT INTO topics(name, type) VALUES (?, ?)");
+    set_metadata_ =
+        SqliteStatement(db_, path_, "INSERT OR REPLACE INTO run(key, value) VALUES (?, ?)");
   } catch (...) {
     sqlite3_close(db_);
     db_ = nullptr;
@@ -77,9 +104,9 @@ SqliteRunWriter::SqliteRunWriter(const std::string& path, int batch_samples,
 SqliteRunWriter::~SqliteRunWriter() {
   if (deflater_) deflateEnd(deflater_.get());
   if (in_transaction_) sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr);
-  sqlite3_finalize(insert_sample_);
-  sqlite3_finalize(insert_topic_);
-  sqlite3_finalize(set_metadata_);
+  insert_sample_ = {};
+  insert_topic_ = {};
+  set_metadata_ = {};
   sqlite3_close(db_);
 }
 
@@ -192,15 +219,12 @@ SqliteRunReader::SqliteRunReader(const std::string& path) : path_(path) {
     throw RunStorageError(message);
   }
   const auto pragma = [&](const char* sql) -> std::int64_t {
-    sqlite3_stmt* statement = nullptr;
-    if (sqlite3_prepare_v2(db_, sql, -1, &statement, nullptr) != SQLITE_OK) {
-      const std::string message = path_ + ": not a skyroute run file (" + sqlite3_errmsg(db_) + ")";
-      sqlite3_finalize(statement);
-      throw RunStorageError(message);
+    const SqliteStatement statement = SqliteStatement::tryPrepare(db_, sql);
+    if (!statement) {
+      throw RunStorageError(path_ + ": not a skyroute run file (" + sqlite3_errmsg(db_) + ")");
     }
     std::int64_t value = -1;
     if (sqlite3_step(statement) == SQLITE_ROW) value = sqlite3_column_int64(statement, 0);
-    sqlite3_finalize(statement);
     return value;
   };
   try {
@@ -226,19 +250,18 @@ SqliteRunReader::~SqliteRunReader() {
 
 RunMetadata SqliteRunReader::metadata() const {
   RunMetadata m;
-  sqlite3_stmt* statement = prepare(db_, path_, "SELECT key, value FROM run");
+  const SqliteStatement statement(db_, path_, "SELECT key, value FROM run");
   while (sqlite3_step(statement) == SQLITE_ROW) {
     m.values[reinterpret_cast<const char*>(sqlite3_column_text(statement, 0))] =
         reinterpret_cast<const char*>(sqlite3_column_text(statement, 1));
   }
-  sqlite3_finalize(statement);
   m.complete = m.values.count("complete") && m.values["complete"] == "1";
   return m;
 }
 
 std::vector<TopicSummary> SqliteRunReader::topics() const {
   std::vector<TopicSummary> result;
-  sqlite3_stmt* statement = prepare(
+  const SqliteStatement statement(
       db_, path_,
       "SELECT t.name, t.type, COUNT(s.id), COALESCE(MIN(s.receive_ns), 0), "
       "COALESCE(MAX(s.receive_ns), 0) FROM topics t LEFT JOIN samples s ON s.topic_id = t.id "
@@ -252,7 +275,6 @@ std::vector<TopicSummary> SqliteRunReader::topics() const {
     t.last_receive_ns = sqlite3_column_int64(statement, 4);
     result.push_back(t);
   }
-  sqlite3_finalize(statement);
   return result;
 }
 
@@ -269,7 +291,7 @@ void SqliteRunReader::forEach(const std::vector<std::string>& topics, std::int64
     sql += ")";
   }
   sql += " ORDER BY s.id";
-  sqlite3_stmt* statement = prepare(db_, path_, sql.c_str());
+  const SqliteStatement statement(db_, path_, sql.c_str());
   sqlite3_bind_int64(statement, 1, from_ns);
   sqlite3_bind_int64(statement, 2, to_ns);
   for (std::size_t i = 0; i < topics.size(); ++i) {
@@ -294,16 +316,13 @@ void SqliteRunReader::forEach(const std::vector<std::string>& topics, std::int64
       sample.payload.resize(size);
       if (uncompress(sample.payload.data(), &size, bytes, static_cast<uLong>(stored)) != Z_OK ||
           size != sample.payload.size()) {
-        sqlite3_finalize(statement);
         throw RunStorageError(path_ + ": a stored payload is damaged (it does not inflate)");
       }
     } else {
-      sqlite3_finalize(statement);
       throw RunStorageError(path_ + ": unknown payload encoding '" + encoding + "'");
     }
     if (!visit(sample)) break;
   }
-  sqlite3_finalize(statement);
   if (rc != SQLITE_ROW && rc != SQLITE_DONE) fail(db_, path_, "cannot read the samples");
 }
 

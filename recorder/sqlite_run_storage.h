@@ -20,6 +20,26 @@ inline constexpr int kRunFileSchemaVersion = 1;
 // PRAGMA application_id of skyroute run files: "SKYR".
 inline constexpr int kRunFileApplicationId = 0x534B5952;
 
+// One prepared SQLite statement, finalized when it goes out of scope (also when a
+// visitor throws half-way through the rows).
+class SqliteStatement {
+ public:
+  SqliteStatement() = default;
+  // Throws RunStorageError naming `path` when the statement does not prepare.
+  SqliteStatement(sqlite3* db, const std::string& path, const char* sql);
+  // Null when the statement does not prepare (sqlite3_errmsg(db) says why).
+  static SqliteStatement tryPrepare(sqlite3* db, const char* sql);
+  ~SqliteStatement();
+  SqliteStatement(SqliteStatement&& other) noexcept;
+  SqliteStatement& operator=(SqliteStatement&& other) noexcept;
+
+  operator sqlite3_stmt*() const { return statement_; }
+  explicit operator bool() const { return statement_ != nullptr; }
+
+ private:
+  sqlite3_stmt* statement_ = nullptr;
+};
+
 class SqliteRunWriter final : public RunWriter {
  public:
   // Creates `path` (it must not exist). Commits after `batch_samples` samples or when
@@ -40,9 +60,9 @@ class SqliteRunWriter final : public RunWriter {
 
   std::string path_;
   sqlite3* db_ = nullptr;
-  sqlite3_stmt* insert_sample_ = nullptr;
-  sqlite3_stmt* insert_topic_ = nullptr;
-  sqlite3_stmt* set_metadata_ = nullptr;
+  SqliteStatement insert_sample_;
+  SqliteStatement insert_topic_;
+  SqliteStatement set_metadata_;
   std::map<std::string, std::int64_t> topic_ids_;
   std::vector<std::uint8_t> compressed_;  // reused buffer
   // One deflate state for the whole file: setting one up per sample (what compress2()

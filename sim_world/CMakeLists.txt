@@ -4,7 +4,4 @@ add_library(skyroute_world
 )
 target_link_libraries(skyroute_world PUBLIC skyroute_common)
 
-# The world process around the MDP: DDS on top, kept apart so the in-process path never
-# links DDS.
-add_library(skyroute_world_node world_node.cc)
-target_link_libraries(skyroute_world_node PUBLIC skyroute_world skyroute_learner skyroute_transport)
+add_subdirectory(node)

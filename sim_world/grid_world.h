@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "common/radio_map.h"
+#include "common/run_result.h"
 #include "common/scenario.h"
 
 namespace skyroute {
@@ -59,16 +60,6 @@ struct StepResult {
 };
 
 // Totals of the episode so far; coverage reliability is eq. 4.
-struct EpisodeStats {
-  int steps = 0;
-  double episode_return = 0.0;
-  double length_m = 0.0;
-  double reliable_length_m = 0.0;
-  bool reached_goal = false;
-
-  double coverageReliability() const { return length_m > 0.0 ? reliable_length_m / length_m : 0.0; }
-};
-
 class GridWorld {
  public:
   GridWorld(const Scenario& scenario, const RadioMap& radio);

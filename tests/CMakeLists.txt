@@ -32,8 +32,12 @@ skyroute_test(learner_test
           learner/paper_scenario_test.cc
   LIBS skyroute_learner skyroute_channel)
 
+skyroute_test(experiment_test
+  SOURCES experiment/lockstep_runner_test.cc
+  LIBS skyroute_experiment skyroute_channel)
+
 skyroute_test(apps_test
-  SOURCES apps/train_command_test.cc apps/lockstep_runner_test.cc apps/channel_command_test.cc
+  SOURCES apps/train_command_test.cc apps/channel_command_test.cc
   LIBS skyroute_app nlohmann_json::nlohmann_json)
 add_dependencies(apps_test skyroute)
 
@@ -44,7 +48,7 @@ add_dependencies(launch_test skyroute)
 
 skyroute_test(bad_messages_test
   SOURCES apps/bad_messages_test.cc
-  LIBS skyroute_app skyroute_transport)
+  LIBS skyroute_launcher skyroute_transport)
 add_dependencies(bad_messages_test skyroute-world skyroute-channel)
 
 # Multi-host over the Discovery Server, with network namespaces (skips without root).
@@ -79,3 +83,8 @@ add_dependencies(render_command_test skyroute)
 add_test(NAME validation.EmpiricalFitMeetsTheRmseBoundOnTheSuburbanData
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/validate-channel-fit.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(validation.EmpiricalFitMeetsTheRmseBoundOnTheSuburbanData PROPERTIES SKIP_RETURN_CODE 77)
+
+# The layer rule of docs/architecture.md over every #include of the tree.
+skyroute_test(architecture_test
+  SOURCES architecture/layers_test.cc
+  LIBS)

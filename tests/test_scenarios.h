@@ -6,7 +6,7 @@
 
 #include "common/scenario.h"
 
-namespace skyroute::testing {
+namespace skyroute::test {
 
 // 4 x 3 cells of 250 m, one site in cell (0, 0); start (0, 0), goal (3, 2).
 inline const char* const kTinyYaml = R"(name: tiny
@@ -24,9 +24,9 @@ inline Scenario tinyScenario(const std::string& extra = "") {
   return parseScenario(std::string(kTinyYaml) + extra, "tiny.yaml");
 }
 
-}  // namespace skyroute::testing
+}  // namespace skyroute::test
 
-namespace skyroute::testing {
+namespace skyroute::test {
 
 // 3 x 3 cells of 100 m; site A at the centre of (0, 0) with a 100 m reliable zone, so
 // (0, 0), (1, 0), (0, 1) are reliable (centres 0, 100, 100 m away) and (1, 1) is not
@@ -43,4 +43,4 @@ inline Scenario handScenario(const std::string& extra = "") {
   return parseScenario(std::string(kHandYaml) + extra, "hand.yaml");
 }
 
-}  // namespace skyroute::testing
+}  // namespace skyroute::test

@@ -6,7 +6,7 @@
 #include "cellular_channel/channel_model.h"
 #include "sim_world/grid_world.h"
 
-namespace skyroute::testing {
+namespace skyroute::test {
 
 struct TestWorld {
   explicit TestWorld(const std::string& yaml, const std::string& name = "test.yaml")
@@ -18,4 +18,4 @@ struct TestWorld {
   GridWorld world;
 };
 
-}  // namespace skyroute::testing
+}  // namespace skyroute::test

@@ -5,10 +5,11 @@ add_library(skyroute_transport
   control.cc
   dds_node.cc
   messages.cc
+  process_node.cc
   process_options.cc
   process_support.cc
 )
-target_link_libraries(skyroute_transport PUBLIC skyroute_idl skyroute_learner skyroute_common PRIVATE CLI11::CLI11)
+target_link_libraries(skyroute_transport PUBLIC skyroute_idl skyroute_common)
 target_compile_definitions(skyroute_transport PRIVATE
   SKYROUTE_QOS_INSTALLED="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/skyroute_qos.xml")
 # The profile file travels with the binaries.

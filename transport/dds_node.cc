@@ -28,7 +28,8 @@ std::string qosFilePath(const std::string& override_path) {
   return SKYROUTE_QOS_INSTALLED;
 }
 
-DdsNode::DdsNode(const std::string& participant_name, int domain, const std::string& qos_file) {
+DdsNode::DdsNode(const std::string& participant_name, int domain, const std::string& qos_file,
+                 dds::DomainParticipantListener* listener) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   if (factory->load_XML_profiles_file(qos_file) != ReturnCode::RETCODE_OK) {
     throw DdsError("cannot load the QoS profiles from " + qos_file);
@@ -39,7 +40,8 @@ DdsNode::DdsNode(const std::string& participant_name, int domain, const std::str
     throw DdsError("no participant profile 'skyroute_participant' in " + qos_file);
   }
   qos.name(participant_name);
-  participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain), qos);
+  // A listener given here hears every discovery, also those during the creation.
+  participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain), qos, listener);
   if (!participant_)
     throw DdsError("cannot create a DDS participant on domain " + std::to_string(domain));
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);

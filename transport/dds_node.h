@@ -13,6 +13,7 @@
 
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -54,7 +55,10 @@ std::string qosFilePath(const std::string& override_path = "");
 
 class DdsNode {
  public:
-  DdsNode(const std::string& participant_name, int domain, const std::string& qos_file);
+  // `listener` (optional, not owned, must outlive the node) hears the participant's
+  // discovery from its first moment.
+  DdsNode(const std::string& participant_name, int domain, const std::string& qos_file,
+          eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
   ~DdsNode();
   DdsNode(const DdsNode&) = delete;
   DdsNode& operator=(const DdsNode&) = delete;

@@ -193,7 +193,7 @@ RadioMap fromMsg(const msg::RadioMap& m, const Grid& grid) {
   return radio;
 }
 
-msg::Policy toPolicyMsg(const std::string& run_id, const RunResult& run, const Grid& /*grid*/) {
+msg::Policy toPolicyMsg(const std::string& run_id, const RunResult& run) {
   msg::Policy m;
   m.run_id(run_id);
   m.algorithm(run.algorithm);

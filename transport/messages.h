@@ -8,9 +8,9 @@
 
 #include "common/lockstep.h"
 #include "common/radio_map.h"
+#include "common/run_result.h"
 #include "idl/skyroute_run.h"
 #include "idl/skyroute_step.h"
-#include "learner/training.h"
 
 namespace skyroute {
 
@@ -35,7 +35,7 @@ msg::RadioMap toMsg(const std::string& run_id, const std::string& model, const R
 // Checks the map against the grid it must cover.
 RadioMap fromMsg(const msg::RadioMap& m, const Grid& expected_grid);
 
-msg::Policy toPolicyMsg(const std::string& run_id, const RunResult& run, const Grid& grid);
+msg::Policy toPolicyMsg(const std::string& run_id, const RunResult& run);
 RunResult fromPolicyMsg(const msg::Policy& m);
 
 }  // namespace skyroute

@@ -1,40 +1,8 @@
 #include "transport/process_options.h"
 
-#include <sstream>
-
-#include <CLI/CLI.hpp>
-
-#include "common/allocator.h"
-#include "common/error.h"
 #include "common/seeds.h"
-#include "transport/dds_node.h"
-#include "transport/process_support.h"
 
 namespace skyroute {
-
-void addProcessOptions(CLI::App& app, ProcessOptions& options, bool with_learners) {
-  app.add_option("scenario", options.scenario_file, "Scenario YAML file")->required();
-  app.add_option("--run-id", options.run_id, "Id of the run; messages of other runs are dropped")
-      ->capture_default_str();
-  app.add_option("--domain", options.domain, "DDS domain of the run")
-      ->check(CLI::Range(0, 232))
-      ->capture_default_str();
-  app.add_option("--qos", options.qos_file,
-                 "Fast DDS XML profile file (default: skyroute_qos.xml)");
-  app.add_option("--timeout", options.timeout_s, "Seconds to wait for a peer before giving up")
-      ->check(CLI::Range(0.1, 86400.0))
-      ->capture_default_str();
-  app.add_flag("--expect-recorder", options.expect_recorder,
-               "Start stepping only once skyroute-recorder also reads the lockstep topics");
-  if (with_learners) {
-    app.add_option("--algo", options.algorithms, "Comma-separated algorithms")
-        ->capture_default_str();
-    app.add_option("--seeds", options.seeds, "Seeds, e.g. 1-30 (default: the scenario's)");
-    app.add_option("--parallel-envs", options.parallel_envs,
-                   "Environments per learner (default: the scenario's parallel_envs)")
-        ->check(CLI::Range(1, 4096));
-  }
-}
 
 RunSpec resolveRun(const ProcessOptions& options) {
   RunSpec spec;
@@ -43,31 +11,6 @@ RunSpec resolveRun(const ProcessOptions& options) {
   spec.seeds = options.seeds.empty() ? spec.scenario.seeds : parseSeedList(options.seeds);
   if (options.parallel_envs > 0) spec.scenario.parallel_envs = options.parallel_envs;
   return spec;
-}
-
-int runProcessMain(const std::string& process, int argc, char** argv, CLI::App& app,
-                   int (*body)(const ProcessOptions&), ProcessOptions& options) {
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int status = app.exit(e);
-    return status == 0 ? 0 : kExitBadInput;
-  }
-  installStopSignals();
-  dieWithParent();
-  keepFreedMemoryForReuse();
-  try {
-    return body(options);
-  } catch (const ConfigError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const UsageError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    logLine(process, std::string("fatal: ") + e.what());
-    return 1;
-  }
 }
 
 }  // namespace skyroute

@@ -1,5 +1,5 @@
-// The command-line options every skyroute process shares, and how its main reports a
-// bad scenario (exit 2, the same message as `skyroute train`).
+// The options every skyroute DDS process shares, as plain data (the command line that
+// fills them is apps/process_cli.h), and the run they resolve to.
 #pragma once
 
 #include <chrono>
@@ -8,10 +8,6 @@
 #include <vector>
 
 #include "common/scenario.h"
-
-namespace CLI {
-class App;
-}
 
 namespace skyroute {
 
@@ -33,9 +29,6 @@ struct ProcessOptions {
   }
 };
 
-// Adds the shared options; `with_learners` adds --algo and --seeds.
-void addProcessOptions(CLI::App& app, ProcessOptions& options, bool with_learners);
-
 // The resolved run: scenario, algorithms, seeds. Throws ConfigError / UsageError.
 struct RunSpec {
   Scenario scenario;
@@ -43,10 +36,5 @@ struct RunSpec {
   std::vector<std::uint64_t> seeds;
 };
 RunSpec resolveRun(const ProcessOptions& options);
-
-// Runs `body` with the errors of bad input mapped to exit status 2 and a one-line
-// message; any other exception is exit 1.
-int runProcessMain(const std::string& process, int argc, char** argv, CLI::App& app,
-                   int (*body)(const ProcessOptions&), ProcessOptions& options);
 
 }  // namespace skyroute

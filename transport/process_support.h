@@ -8,12 +8,9 @@
 #include <map>
 #include <string>
 
-namespace skyroute {
+#include "common/exit_status.h"
 
-// Exit status of a process stopped by SIGINT / SIGTERM before its run ended (after
-// cleaning up), and of one that lost a peer.
-inline constexpr int kExitInterrupted = 130;
-inline constexpr int kExitLostPeer = 3;
+namespace skyroute {
 
 // Set by SIGINT or SIGTERM once installStopSignals() ran.
 std::atomic<bool>& stopRequested();

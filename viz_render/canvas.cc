@@ -31,8 +31,8 @@ const cv::Mat& viridisTable() {
 
 }  // namespace
 
-cv::Scalar seriesColour(const std::string& label, int index) {
-  if (label == "optimal" || label == "exact optimum") return colour::kBlack;
+cv::Scalar seriesColour(int index) {
+  if (index < 0) return colour::kBlack;
   static const cv::Scalar palette[] = {colour::kOrange,        colour::kSkyBlue,
                                        colour::kReddishPurple, colour::kBluishGreen,
                                        colour::kVermillion,    colour::kBlue};
@@ -65,6 +65,33 @@ std::string tickLabel(double value, double step) {
   char text[64];
   std::snprintf(text, sizeof text, "%.*f", decimals, value);
   return text;
+}
+
+void drawTicks(Canvas& c, TickSide side, double lo, double hi, int target, double text_size,
+               const std::function<cv::Point(double)>& where,
+               const std::function<void(cv::Point)>& gridline) {
+  const std::vector<double> ticks = niceTicks(lo, hi, target);
+  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
+  for (const double t : ticks) {
+    const cv::Point p = where(t);
+    if (gridline) gridline(p);
+    const std::string label = tickLabel(t, step);
+    switch (side) {
+      case TickSide::kBelow:
+        c.line(p, {p.x, p.y + c.px(5)}, colour::kBlack, 1);
+        c.text(label, {p.x, p.y + c.px(19)}, text_size, colour::kBlack, Anchor::kCentre);
+        break;
+      case TickSide::kLeft:
+        c.line(p, {p.x - c.px(5), p.y}, colour::kBlack, 1);
+        c.text(label, {p.x - c.px(8), p.y + c.px(text_size / 2)}, text_size, colour::kBlack,
+               Anchor::kRight);
+        break;
+      case TickSide::kRight:
+        c.line(p, {p.x + c.px(5), p.y}, colour::kBlack, 1);
+        c.text(label, {p.x + c.px(8), p.y + c.px(text_size / 2)}, text_size, colour::kBlack);
+        break;
+    }
+  }
 }
 
 std::string formatted(const char* format, double value) {

@@ -4,6 +4,7 @@
 // `Canvas::px` turns into pixels, so a figure looks the same at every image size.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,7 @@ inline const cv::Scalar kYellow{66, 228, 240};
 }  // namespace colour
 
 // The colour of series `index`: the exact optimum black, learners from the palette.
-cv::Scalar seriesColour(const std::string& label, int index);
+cv::Scalar seriesColour(int index);
 
 // The viridis colour of `value` on [lo, hi] (clamped).
 cv::Vec3b viridis(double value, double lo, double hi);
@@ -74,4 +75,13 @@ class Canvas {
   double unit_px_;
 };
 
+// Where an axis's tick labels go: below an x axis, left of a y axis, right of a colour bar.
+enum class TickSide { kBelow, kLeft, kRight };
+
+// Draws the ticks of the nice values in [lo, hi] (about `target` of them): a 5-unit mark
+// on `side` of where(value) and the label with as many decimals as the step needs, in
+// black at `text_size`. With `gridline`, each tick first draws its gridline.
+void drawTicks(Canvas& c, TickSide side, double lo, double hi, int target, double text_size,
+               const std::function<cv::Point(double)>& where,
+               const std::function<void(cv::Point)>& gridline = nullptr);
 }  // namespace skyroute

@@ -92,28 +92,22 @@ void fitRange(CurveGeometry& g, const std::vector<CurveSummary>& summaries,
 
 void drawPanel(Canvas& c, const CurveGeometry& g, const RenderInput& input,
                const std::vector<CurveSummary>& summaries) {
-  const std::vector<double> x_ticks = niceTicks(g.x_min, g.x_max, 8);
-  const std::vector<double> y_ticks = niceTicks(g.y_min, g.y_max, 6);
-  const double x_step = x_ticks.size() > 1 ? x_ticks[1] - x_ticks[0] : 1.0;
-  const double y_step = y_ticks.size() > 1 ? y_ticks[1] - y_ticks[0] : 1.0;
-  for (const double t : x_ticks) {
-    const cv::Point p = g.toPixel(t, g.y_min);
-    c.line({p.x, g.plot.y}, p, colour::kLightGrey, 1);
-    c.line(p, {p.x, p.y + c.px(5)}, colour::kBlack, 1);
-    c.text(tickLabel(t, x_step), {p.x, p.y + c.px(19)}, kTextSize, colour::kBlack, Anchor::kCentre);
-  }
-  for (const double t : y_ticks) {
-    const cv::Point p = g.toPixel(g.x_min, t);
-    c.line(p, {g.plot.br().x, p.y}, colour::kLightGrey, 1);
-    c.line(p, {p.x - c.px(5), p.y}, colour::kBlack, 1);
-    c.text(tickLabel(t, y_step), {p.x - c.px(8), p.y + c.px(kTextSize / 2)}, kTextSize,
-           colour::kBlack, Anchor::kRight);
-  }
+  drawTicks(
+      c, TickSide::kBelow, g.x_min, g.x_max, 8, kTextSize,
+      [&](double t) { return g.toPixel(t, g.y_min); },
+      [&](cv::Point p) {
+        c.line({p.x, g.plot.y}, p, colour::kLightGrey, 1);
+      });
+  drawTicks(
+      c, TickSide::kLeft, g.y_min, g.y_max, 6, kTextSize,
+      [&](double t) { return g.toPixel(g.x_min, t); },
+      [&](cv::Point p) {
+        c.line(p, {g.plot.br().x, p.y}, colour::kLightGrey, 1);
+      });
   const auto first = static_cast<std::size_t>(std::max(0.0, g.x_min - 1.0));
   for (std::size_t i = 0; i < summaries.size(); ++i) {
     const CurveSummary& s = summaries[i];
-    const cv::Scalar line_colour =
-        seriesColour(input.curves[i].label, input.curves[i].colour_index);
+    const cv::Scalar line_colour = seriesColour(input.curves[i].colour_index);
     std::vector<cv::Point> raw, smooth, band;
     for (std::size_t e = first; e < s.raw_mean.size(); ++e) {
       const double x = static_cast<double>(e + 1);
@@ -168,8 +162,8 @@ void drawLegend(Canvas& c, const CurveGeometry& g, const RenderInput& input) {
   for (int i = 0; i < rows; ++i) {
     const CurvesToDraw& curves = input.curves[static_cast<std::size_t>(i)];
     const int y = legend.y + c.px(22.0 * i + 16);
-    c.line({legend.x + c.px(10), y}, {legend.x + c.px(46), y},
-           seriesColour(curves.label, curves.colour_index), 2.6);
+    c.line({legend.x + c.px(10), y}, {legend.x + c.px(46), y}, seriesColour(curves.colour_index),
+           2.6);
     c.text(labels[static_cast<std::size_t>(i)], {legend.x + c.px(56), y + c.px(kTextSize / 2)},
            kTextSize, colour::kBlack);
   }

@@ -101,15 +101,11 @@ void drawColourBar(MapFigure& f, const FieldLayer& layer) {
              cv::Scalar(v[0], v[1], v[2]));
   }
   c.rectangle(bar, colour::kBlack, 1);
-  const std::vector<double> ticks = niceTicks(g.field_min, g.field_max, 6);
-  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
-  for (const double t : ticks) {
+  drawTicks(c, TickSide::kRight, g.field_min, g.field_max, 6, kTextSize, [&](double t) {
     const int y = bar.y + static_cast<int>(std::lround(
                               (g.field_max - t) / (g.field_max - g.field_min) * (bar.height - 1)));
-    c.line({bar.x + bar.width, y}, {bar.x + bar.width + c.px(5), y}, colour::kBlack, 1);
-    c.text(tickLabel(t, step), {bar.x + bar.width + c.px(8), y + c.px(kTextSize / 2)}, kTextSize,
-           colour::kBlack);
-  }
+    return cv::Point(bar.x + bar.width, y);
+  });
   c.text(layer.quantity + " (" + layer.unit + ")", {bar.x + bar.width / 2, bar.y - c.px(10)},
          kTextSize, colour::kBlack, Anchor::kCentre);
 }
@@ -205,21 +201,12 @@ void drawAxes(MapFigure& f, const Scenario& scenario) {
   c.rectangle(g.plot, colour::kBlack, 1.2);
   const double width_km = scenario.grid.cols() * scenario.grid.cellSize() / 1000.0;
   const double height_km = scenario.grid.rows() * scenario.grid.cellSize() / 1000.0;
-  const std::vector<double> x_ticks = niceTicks(0.0, width_km, 10);
-  const double x_step = x_ticks.size() > 1 ? x_ticks[1] - x_ticks[0] : 1.0;
-  for (const double t : x_ticks) {
-    const cv::Point p = g.toPixel({t * 1000.0, 0.0});
-    c.line(p, {p.x, p.y + c.px(5)}, colour::kBlack, 1);
-    c.text(tickLabel(t, x_step), {p.x, p.y + c.px(19)}, kTextSize, colour::kBlack, Anchor::kCentre);
-  }
-  const std::vector<double> y_ticks = niceTicks(0.0, height_km, 6);
-  const double y_step = y_ticks.size() > 1 ? y_ticks[1] - y_ticks[0] : 1.0;
-  for (const double t : y_ticks) {
-    const cv::Point p = g.toPixel({0.0, t * 1000.0});
-    c.line(p, {p.x - c.px(5), p.y}, colour::kBlack, 1);
-    c.text(tickLabel(t, y_step), {p.x - c.px(8), p.y + c.px(kTextSize / 2)}, kTextSize,
-           colour::kBlack, Anchor::kRight);
-  }
+  drawTicks(c, TickSide::kBelow, 0.0, width_km, 10, kTextSize, [&](double t) {
+    return g.toPixel({t * 1000.0, 0.0});
+  });
+  drawTicks(c, TickSide::kLeft, 0.0, height_km, 6, kTextSize, [&](double t) {
+    return g.toPixel({0.0, t * 1000.0});
+  });
   c.text("x (km east)", {g.plot.x + g.plot.width / 2, g.plot.br().y + c.px(40)}, kTextSize,
          colour::kBlack, Anchor::kCentre);
   c.verticalText("y (km north)", {g.plot.x - c.px(44), g.plot.y + g.plot.height / 2}, kTextSize,
@@ -307,7 +294,7 @@ cv::Mat drawPathsMap(const RenderInput& input, const RenderOptions& options,
   // stay visible as nested stripes.
   for (std::size_t i = 0; i < input.paths.size(); ++i) {
     const PathToDraw& path = input.paths[i];
-    const cv::Scalar line_colour = seriesColour(path.label, path.colour_index);
+    const cv::Scalar line_colour = seriesColour(path.colour_index);
     for (const auto& other : path.other_paths) {
       c.polyline(pathPixels(f.geometry, grid, other), line_colour, 1.2);
     }
@@ -316,7 +303,7 @@ cv::Mat drawPathsMap(const RenderInput& input, const RenderOptions& options,
     const PathToDraw& path = input.paths[i];
     const double width = std::max(2.0, 8.0 - 2.5 * static_cast<double>(i));
     const std::vector<cv::Point> points = pathPixels(f.geometry, grid, path.cells);
-    const cv::Scalar line_colour = seriesColour(path.label, path.colour_index);
+    const cv::Scalar line_colour = seriesColour(path.colour_index);
     if (line_colour != colour::kBlack) c.polyline(points, colour::kBlack, width + 1.6);
     c.polyline(points, line_colour, width);
   }
@@ -328,7 +315,7 @@ cv::Mat drawPathsMap(const RenderInput& input, const RenderOptions& options,
     const PathToDraw& path = input.paths[i];
     const int y = legend.y + c.px(kLegendRow * static_cast<double>(i) + 8);
     const double width = std::max(2.0, 8.0 - 2.5 * static_cast<double>(i));
-    const cv::Scalar line_colour = seriesColour(path.label, path.colour_index);
+    const cv::Scalar line_colour = seriesColour(path.colour_index);
     if (line_colour != colour::kBlack) {
       c.line({legend.x, y}, {legend.x + c.px(40), y}, colour::kBlack, width + 1.6);
     }

@@ -16,7 +16,7 @@ namespace skyroute {
 // paths, drawn faint.
 struct PathToDraw {
   std::string label;        // "Q-learning"
-  int colour_index = 0;     // into the line palette; the exact optimum is always black
+  int colour_index = 0;     // into the line palette; -1 for black (the exact optimum)
   std::vector<Cell> cells;  // take-off first
   double length_km = 0.0;
   double coverage_reliability = 0.0;  // 0..1, eq. 4

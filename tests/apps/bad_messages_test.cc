@@ -11,10 +11,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "apps/supervisor.h"
 #include "common/lockstep.h"
 #include "idl/skyroute_runPubSubTypes.h"
 #include "idl/skyroute_stepPubSubTypes.h"
+#include "launcher/supervisor.h"
 #include "tests/apps/process_test_util.h"
 #include "transport/control.h"
 #include "transport/dds_node.h"
@@ -65,8 +65,8 @@ TEST(BadMessages, AreCountedAndDroppedWithoutDesynchronisingTheLockstep) {
   ChildProcess world("skyroute-world", world_args, (dir / "world.log").string());
   ASSERT_TRUE(waitForReaders(action_writer, 1, std::chrono::seconds(20), stop));
   ASSERT_TRUE(waitForWriters(observation_reader, 1, std::chrono::seconds(20), stop));
-  for (int i = 0;
-       i < 200 && testing::readFile(dir / "world.log").find("ready") == std::string::npos; ++i) {
+  for (int i = 0; i < 200 && test::readFile(dir / "world.log").find("ready") == std::string::npos;
+       ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
 
@@ -126,7 +126,7 @@ TEST(BadMessages, AreCountedAndDroppedWithoutDesynchronisingTheLockstep) {
   }
   ASSERT_TRUE(world.poll());
   EXPECT_TRUE(exitedCleanly(*world.poll())) << describeWaitStatus(*world.poll());
-  const std::string log = testing::readFile(dir / "world.log");
+  const std::string log = test::readFile(dir / "world.log");
   EXPECT_THAT(log, HasSubstr("5 bad messages dropped"));
   EXPECT_THAT(log, HasSubstr("skyroute_action: unknown run id"));
   EXPECT_THAT(log, HasSubstr("skyroute_action: step number out of order"));

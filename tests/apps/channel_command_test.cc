@@ -10,9 +10,9 @@
 namespace skyroute {
 namespace {
 
+using test::runCommand;
+using test::skyroute;
 using ::testing::HasSubstr;
-using testing::runCommand;
-using testing::skyroute;
 
 TEST(ChannelProbe, PrintsTheLinkOfATr36777ModelAsTheTablesGiveIt) {
   // UMa-AV, 80 m high, 500 m away, 1.8 GHz, site 25 m: P_LoS by hand 0.93002.

@@ -18,10 +18,10 @@ namespace skyroute {
 namespace {
 
 namespace fs = std::filesystem;
+using test::readFile;
+using test::runCommand;
+using test::skyroute;
 using ::testing::HasSubstr;
-using testing::readFile;
-using testing::runCommand;
-using testing::skyroute;
 
 const std::string kSmall = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml";
 
@@ -30,7 +30,7 @@ std::string pattern(const std::string& text) {
   return "[" + text.substr(0, 1) + "]" + text.substr(1);
 }
 
-class Launch : public testing::TempDirTest {
+class Launch : public test::TempDirTest {
  protected:
   // The small test map with `episodes` episodes per learner.
   std::string small(int episodes) {
@@ -107,7 +107,7 @@ TEST_F(Launch, KillingTheChannelStopsTheRunWithin5sNamingIt) {
   EXPECT_LT(seconds, 5.0);
   EXPECT_THAT(result.output, HasSubstr("skyroute-channel was killed by signal 9"));
   EXPECT_THAT(result.output, HasSubstr("Last lines of"));
-  EXPECT_EQ(testing::processesMentioning(run_id), 0) << "processes left behind";
+  EXPECT_EQ(test::processesMentioning(run_id), 0) << "processes left behind";
 }
 
 TEST_F(Launch, AHungProcessIsNamedWithin5s) {
@@ -129,7 +129,7 @@ TEST_F(Launch, AHungProcessIsNamedWithin5s) {
   // Named within 5 s; stopping a frozen process then takes up to 2 s more (SIGKILL).
   EXPECT_LT(seconds, 7.0);
   EXPECT_THAT(result.output, HasSubstr("skyroute-world stopped answering"));
-  EXPECT_EQ(testing::processesMentioning(run_id), 0) << "processes left behind";
+  EXPECT_EQ(test::processesMentioning(run_id), 0) << "processes left behind";
 }
 
 TEST_F(Launch, CtrlCStopsEverythingCleanly) {
@@ -146,7 +146,7 @@ TEST_F(Launch, CtrlCStopsEverythingCleanly) {
   const auto result = launched.get();
   EXPECT_EQ(result.status, 130);
   EXPECT_THAT(result.output, HasSubstr("interrupted"));
-  EXPECT_EQ(testing::processesMentioning(run_id), 0) << "processes left behind";
+  EXPECT_EQ(test::processesMentioning(run_id), 0) << "processes left behind";
   // The processes were stopped with SIGTERM and cleaned up: they say so and exit 130.
   EXPECT_THAT(readFile(dir_ / "o" / "logs" / "skyroute-world.log"), HasSubstr("slot steps;"));
 }
@@ -166,7 +166,7 @@ TEST_F(Launch, KillingTheLauncherLeavesNoOrphans) {
   int left = -1;
   for (int i = 0; i < 50 && left != 0; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    left = testing::processesMentioning(run_id);
+    left = test::processesMentioning(run_id);
   }
   EXPECT_EQ(left, 0) << "processes left behind after the launcher was killed";
 }
@@ -244,9 +244,9 @@ TEST_F(Launch, EveryChannelModelRunsDistributedWithTheInProcessBits) {
     runModel(model, common);
   }
   // The measured map over a generated drive-test log.
-  testing::writeDriveTestLogs(dir_ / "logs");
+  test::writeDriveTestLogs(dir_ / "logs");
   const std::string measured = (dir_ / "measured_map.yaml").string();
-  std::ofstream(measured) << testing::withMeasuredMap(base, dir_ / "logs");
+  std::ofstream(measured) << test::withMeasuredMap(base, dir_ / "logs");
   runModel("measured_map", measured + " --algo qlearning,optimal --seeds 1-2");
 }
 

@@ -14,7 +14,7 @@
 
 #include <gtest/gtest.h>
 
-namespace skyroute::testing {
+namespace skyroute::test {
 
 // A fresh directory per test (named by suite, test and pid), removed afterwards.
 class TempDirTest : public ::testing::Test {
@@ -70,4 +70,4 @@ inline int processesMentioning(const std::string& marker) {
   return std::stoi(o.output);
 }
 
-}  // namespace skyroute::testing
+}  // namespace skyroute::test

@@ -16,11 +16,11 @@ namespace skyroute {
 namespace {
 
 namespace fs = std::filesystem;
+using test::readFile;
+using test::runCommand;
+using test::skyroute;
 using ::testing::HasSubstr;
 using ::testing::Not;
-using testing::readFile;
-using testing::runCommand;
-using testing::skyroute;
 
 const std::string kSmall = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml";
 const char* const kFigures[] = {"coverage_rsrp.png", "coverage_rsrq.png", "coverage_sinr.png",

@@ -1,52 +1,30 @@
 // `skyroute train` as a user runs it: the real binary, its exit status, its files.
-#include <sys/wait.h>
-
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/apps/process_test_util.h"
+
+namespace skyroute {
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-struct Outcome {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
+using test::Outcome;
+using test::readFile;
 
 Outcome run(const std::string& arguments) {
-  const std::string command = std::string(SKYROUTE_BIN_DIR) + "/skyroute " + arguments + " 2>&1";
-  Outcome outcome;
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[4096];
-  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;)
-    outcome.output.append(buffer, n);
-  const int status = pclose(pipe);
-  outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return outcome;
+  return test::runCommand(test::skyroute(arguments));
 }
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-class TrainCommand : public ::testing::Test {
+class TrainCommand : public test::TempDirTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("skyroute_train_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    TempDirTest::SetUp();
     scenario_ = (dir_ / "tiny.yaml").string();
     std::ofstream(scenario_) << R"(name: tiny
 area: {width_m: 1000, height_m: 750, cell_size_m: 250}
@@ -56,8 +34,6 @@ goal: [3, 2]
 learning: {episodes: 50, alpha: 0.5}
 )";
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
   std::string scenario_;
 };
 
@@ -107,15 +83,22 @@ TEST_F(TrainCommand, WritesTheTableAndTheThreeFiles) {
   EXPECT_THAT(paths, HasSubstr("optimal,1,5,3,2\n"));
 }
 
+// --jobs spreads the in-process runs (12 here) over threads; one UAV per learner or
+// three side by side, the files are the same.
 TEST_F(TrainCommand, SameSeedsGiveIdenticalFilesWhateverTheThreadCount) {
-  const Outcome a =
-      run("train " + scenario_ + " --seeds 1-4 --jobs 1 --out " + (dir_ / "a").string());
-  const Outcome b =
-      run("train " + scenario_ + " --seeds 1-4 --jobs 3 --out " + (dir_ / "b").string());
-  ASSERT_EQ(a.status, 0) << a.output;
-  ASSERT_EQ(b.status, 0) << b.output;
-  for (const char* file : {"curves.csv", "paths.csv", "summary.json"}) {
-    EXPECT_EQ(readFile(dir_ / "a" / file), readFile(dir_ / "b" / file)) << file;
+  for (const char* envs : {"1", "3"}) {
+    const auto train = [&](const char* jobs) {
+      const fs::path out = dir_ / (std::string(envs) + "_" + jobs);
+      const Outcome o = run("train " + scenario_ + " --inproc --seeds 1-4 --parallel-envs " + envs +
+                            " --jobs " + jobs + " --out " + out.string());
+      EXPECT_EQ(o.status, 0) << o.output;
+      return out;
+    };
+    const fs::path a = train("1"), b = train("3");
+    for (const char* file : {"curves.csv", "paths.csv", "summary.json"}) {
+      ASSERT_FALSE(readFile(a / file).empty()) << file;
+      EXPECT_EQ(readFile(a / file), readFile(b / file)) << file << " with " << envs << " envs";
+    }
   }
 }
 
@@ -139,3 +122,4 @@ TEST_F(TrainCommand, BadArgumentsExitTwo) {
 }
 
 }  // namespace
+}  // namespace skyroute

@@ -11,6 +11,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include "cellular_channel/channel_fit.h"
 #include "cellular_channel/channel_model.h"
@@ -33,7 +34,7 @@ std::filesystem::path generatedLogs() {
   static const std::filesystem::path dir = [] {
     const auto d =
         std::filesystem::temp_directory_path() / ("skyroute_logs_" + std::to_string(::getpid()));
-    testing::writeDriveTestLogs(d);
+    test::writeDriveTestLogs(d);
     return d;
   }();
   return dir;
@@ -44,7 +45,7 @@ Scenario smallWith(const std::string& model) {
   std::ifstream in(kSmall);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (model == "measured_map")
-    return parseScenario(testing::withMeasuredMap(text, generatedLogs()), kSmall);
+    return parseScenario(test::withMeasuredMap(text, generatedLogs()), kSmall);
   text += "channel:\n  model: " + model + "\n";
   if (model.rfind("tr36777", 0) == 0 || model == "empirical_fit") {
     text += "  parameters: {shadowing: {enabled: true, decorrelation_m: 50, seed: 7}}\n";
@@ -235,6 +236,29 @@ TEST(ChannelFit, RecoversKnownCoefficientsFromSyntheticMeasurements) {
               ::testing::HasSubstr("rsrp: {intercept_db: -39.98"));
 }
 
+// The fit file is YAML a reader accepts whatever the data path holds: a colon, quotes, a
+// '#' and a backslash would each break hand-written YAML.
+TEST(ChannelFit, TheFitFileReadsBackWhateverTheDataPathHolds) {
+  std::vector<DroneMeasurement> rows;
+  for (double d = 50; d <= 1000; d += 50) {
+    for (const double h : {20.0, 60.0}) {
+      const double r = std::sqrt(d * d + h * h);
+      rows.push_back({"cell \"a\"", d, h, -30 - 20 * std::log10(r), -1 - 5 * std::log10(r)});
+    }
+  }
+  const ChannelFit fit = fitEmpiricalModel(rows, {});
+  const std::string path = "runs: 2024 #1/\"drone\" log\\x.csv";
+  const YAML::Node yaml = YAML::Load(fitYaml(fit, path, {}));
+  EXPECT_EQ(yaml["data"].as<std::string>(), path);
+  EXPECT_EQ(yaml["model"].as<std::string>(), "empirical_fit");
+  EXPECT_EQ(yaml["rows"].as<std::size_t>(), rows.size());
+  EXPECT_NEAR(yaml["parameters"]["rsrp"]["intercept_db"].as<double>(), -30.0, 1e-4);
+  EXPECT_NEAR(yaml["parameters"]["rsrp"]["log_distance_db"].as<double>(), -20.0, 1e-4);
+  EXPECT_NEAR(yaml["parameters"]["rsrq"]["log_distance_db"].as<double>(), -5.0, 1e-4);
+  EXPECT_EQ(yaml["validation"]["folds"].as<int>(), fit.folds);
+  EXPECT_TRUE(yaml["validation"]["rsrp_cell_offsets_db"]["cell \"a\""].IsDefined());
+}
+
 TEST(ChannelFit, AWrongLayoutIsNamed) {
   const std::string path = ::testing::TempDir() + "/wrong_layout.csv";
   std::ofstream(path) << "enb,distance,height,rsrp\n1,100,50,-80\n";
@@ -342,7 +366,7 @@ TEST(MeasuredMap, GivesTheLoggedValuesInterpolatesBetweenAltitudesAndInventsNoth
   // 20 m from 80 m, so a 10 m gap leaves 80 m unknown.
   std::ifstream in(kSmall);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::string narrow = testing::withMeasuredMap(text, generatedLogs());
+  std::string narrow = test::withMeasuredMap(text, generatedLogs());
   narrow.replace(narrow.find("altitude_gap_m: 40"), 18, "altitude_gap_m: 10");
   const Scenario n = parseScenario(narrow, kSmall);
   EXPECT_FALSE(makeChannelModel(n)->link(n.sites, 0, inside, 80.0).known);
@@ -365,7 +389,7 @@ TEST(MeasuredMap, NamesWhatIsMissing) {
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("measured_map needs area.origin"));
   }
-  std::string scenario = testing::withMeasuredMap(text, "/nonexistent/logs");
+  std::string scenario = test::withMeasuredMap(text, "/nonexistent/logs");
   try {
     makeChannelModel(parseScenario(scenario, "x.yaml"));
     FAIL();

@@ -11,7 +11,7 @@
 #include <fstream>
 #include <string>
 
-namespace skyroute::testing {
+namespace skyroute::test {
 
 inline constexpr double kLogOriginLatitude = 2.9;
 inline constexpr double kLogOriginLongitude = 101.7;
@@ -55,4 +55,4 @@ inline std::string withMeasuredMap(std::string small_yaml, const std::filesystem
          "\", radius_m: 60, altitude_gap_m: 40}\n";
 }
 
-}  // namespace skyroute::testing
+}  // namespace skyroute::test

@@ -74,7 +74,7 @@ TEST(EmpiricalModel, RsrpThresholdShrinksTheDisc) {
 }
 
 TEST(EmpiricalModel, ParametersFromTheScenario) {
-  const Scenario s = testing::tinyScenario(R"(channel:
+  const Scenario s = test::tinyScenario(R"(channel:
   parameters:
     rsrp: {intercept_db: -40, log_distance_db: -20, height_db_per_m: 0}
     min_distance_m: 1
@@ -84,7 +84,7 @@ TEST(EmpiricalModel, ParametersFromTheScenario) {
 }
 
 TEST(EmpiricalModel, BadParameterIsLocated) {
-  const Scenario s = testing::tinyScenario(R"(channel:
+  const Scenario s = test::tinyScenario(R"(channel:
   parameters:
     rsrp: {log_distance_db: 3}
 )");
@@ -99,7 +99,7 @@ TEST(EmpiricalModel, BadParameterIsLocated) {
 }
 
 TEST(ChannelFactory, UnknownModelIsLocated) {
-  const Scenario s = testing::tinyScenario("channel:\n  model: magic\n");
+  const Scenario s = test::tinyScenario("channel:\n  model: magic\n");
   try {
     makeChannelModel(s);
     FAIL() << "no error";
@@ -117,7 +117,7 @@ TEST(RadioMap, ServingSiteIsTheStrongestAndNeighboursTheNearest) {
   // A is nearer (d = 353.6 m vs 559.0 m) but B is 10 dB stronger at the source:
   // A: -49.6 - 10.55 log10(353.55) - 1.008 = -77.50; B: 10 - 49.6 - 10.55 log10(559.02)
   // - 1.008 = -69.60. So B serves while A is the nearest neighbour.
-  const Scenario s = testing::tinyScenario(R"(channel: {neighbours: 2}
+  const Scenario s = test::tinyScenario(R"(channel: {neighbours: 2}
 )");
   Scenario two = s;
   Site b;

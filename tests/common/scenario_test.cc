@@ -23,11 +23,11 @@ std::string errorOf(const std::string& yaml) {
 }
 
 std::string tinyWith(const std::string& extra) {
-  return std::string(testing::kTinyYaml) + extra;
+  return std::string(test::kTinyYaml) + extra;
 }
 
 TEST(Scenario, TinyScenarioGetsThePapersDefaults) {
-  const Scenario s = testing::tinyScenario();
+  const Scenario s = test::tinyScenario();
   EXPECT_EQ(s.name, "tiny");
   EXPECT_EQ(s.grid.cols(), 4);
   EXPECT_EQ(s.grid.rows(), 3);
@@ -48,7 +48,7 @@ TEST(Scenario, TinyScenarioGetsThePapersDefaults) {
 }
 
 TEST(Scenario, ReadsEveryKey) {
-  const Scenario s = testing::tinyScenario(R"(seeds: [3, 5]
+  const Scenario s = test::tinyScenario(R"(seeds: [3, 5]
 flight: {altitude_m: 60, speed_mps: 12}
 no_fly:
   - [1, 1]
@@ -69,15 +69,26 @@ learning:
 )");
   EXPECT_EQ(s.seeds, (std::vector<std::uint64_t>{3, 5}));
   EXPECT_EQ(s.altitude_m, 60.0);
+  EXPECT_EQ(s.speed_mps, 12.0);
   EXPECT_EQ(s.no_fly, (std::vector<Cell>{{1, 1}, {2, 0}, {2, 1}}));
   EXPECT_EQ(s.actions, ActionSet::kKings);
+  EXPECT_EQ(s.rewards.goal, 5.0);
+  EXPECT_EQ(s.rewards.move, -2.0);
+  EXPECT_EQ(s.rewards.invalid, -20.0);
   EXPECT_EQ(s.rewards.reliable_move, -0.5);
   EXPECT_EQ(s.max_steps, 50);
   EXPECT_EQ(s.channel.neighbours, 1);
+  EXPECT_EQ(s.channel.reliable_zone.max_distance_m, 300.0);
+  EXPECT_EQ(s.channel.reliable_zone.max_altitude_m, 70.0);
   EXPECT_EQ(*s.channel.reliable_zone.min_rsrp_dbm, -90.0);
   EXPECT_EQ(*s.channel.reliable_zone.min_rsrq_db, -12.0);
+  EXPECT_EQ(s.learning.alpha, 0.5);
   EXPECT_EQ(s.learning.gamma, 0.9);
+  EXPECT_EQ(s.learning.episodes, 10);
+  EXPECT_EQ(s.learning.q_init, 1.5);
   EXPECT_EQ(s.learning.state, StateEncoding::kCellHeading);
+  EXPECT_EQ(s.learning.epsilon.start, 0.5);
+  EXPECT_EQ(s.learning.epsilon.end, 0.1);
   EXPECT_EQ(s.learning.epsilon.schedule, EpsilonSchedule::kLinear);
   EXPECT_EQ(s.learning.epsilon.decay_episodes, 4);
 }
@@ -118,14 +129,17 @@ TEST(ScenarioErrors, OutOfRange) {
 
 TEST(ScenarioErrors, UnknownEnumValues) {
   EXPECT_EQ(errorOf(tinyWith("actions: queens\n")),
-            "bad.yaml:10:10: actions: unknown action set 'queens' (expected standard or kings)");
+            "bad.yaml:10:10: actions: unknown value 'queens' (expected one of: standard, kings)");
   EXPECT_EQ(errorOf(tinyWith("learning:\n  epsilon: {schedule: cosine}\n")),
-            "bad.yaml:11:23: learning.epsilon.schedule: unknown schedule 'cosine' (expected "
-            "constant, linear or exponential)");
+            "bad.yaml:11:23: learning.epsilon.schedule: unknown value 'cosine' (expected one of: "
+            "constant, linear, exponential)");
+  EXPECT_EQ(errorOf(tinyWith("learning: {state: grid}\n")),
+            "bad.yaml:10:19: learning.state: unknown value 'grid' (expected one of: cell, "
+            "cell_heading)");
 }
 
 TEST(ScenarioErrors, StartOffTheGrid) {
-  std::string yaml = testing::kTinyYaml;
+  std::string yaml = test::kTinyYaml;
   yaml.replace(yaml.find("start: [0, 0]"), 13, "start: [4, 0]");
   EXPECT_EQ(errorOf(yaml),
             "bad.yaml:8:8: start: cell [4, 0] is off the grid (columns 0..3, rows 0..2)");
@@ -151,13 +165,13 @@ TEST(ScenarioErrors, DiagonalMovesSlipThroughACornerGap) {
 }
 
 TEST(ScenarioErrors, MissingRequiredKey) {
-  std::string yaml = testing::kTinyYaml;
+  std::string yaml = test::kTinyYaml;
   yaml.erase(yaml.find("sites:"), yaml.find("start:") - yaml.find("sites:"));
   EXPECT_EQ(errorOf(yaml), "bad.yaml:1:1: sites: missing required key");
 }
 
 TEST(ScenarioErrors, AreaNotAWholeNumberOfCells) {
-  std::string yaml = testing::kTinyYaml;
+  std::string yaml = test::kTinyYaml;
   yaml.replace(yaml.find("width_m: 1000"), 13, "width_m: 1100");
   EXPECT_EQ(errorOf(yaml),
             "bad.yaml:3:12: area.width_m: must be a whole number of cells of cell_size_m = 250 m");
@@ -169,7 +183,7 @@ TEST(ScenarioErrors, YamlSyntaxError) {
 }
 
 TEST(ScenarioErrors, DuplicateSiteName) {
-  std::string yaml = testing::kTinyYaml;
+  std::string yaml = test::kTinyYaml;
   yaml.insert(yaml.find("start:"), "  - {name: A, x_m: 500, y_m: 500}\n");
   EXPECT_EQ(errorOf(yaml), "bad.yaml:8:12: sites[1].name: site name 'A' is used twice");
 }

@@ -23,7 +23,7 @@ channel: {reliable_zone: {max_distance_m: 100}}
 )";
 
 TEST(OptimalPlanner, TakesTheCoveredDetour) {
-  testing::TestWorld s(kDetour);
+  test::TestWorld s(kDetour);
   const OptimalPlan plan = solveOptimal(s.world, 1.0);
   EXPECT_TRUE(plan.converged);
   EXPECT_NEAR(plan.values[static_cast<std::size_t>(s.world.startCell())], 7.1, 1e-12);
@@ -40,7 +40,7 @@ TEST(OptimalPlanner, TakesTheCoveredDetour) {
 }
 
 TEST(OptimalPlanner, DiscountingIsHonoured) {
-  testing::TestWorld s(kDetour);
+  test::TestWorld s(kDetour);
   // gamma = 0.5 from (3, 1): the goal at once, +10; from (3, 0): -1 + 0.5 * 10 = 4.
   const OptimalPlan plan = solveOptimal(s.world, 0.5);
   EXPECT_DOUBLE_EQ(plan.values[static_cast<std::size_t>(s.scenario.grid.index({3, 1}))], 10.0);
@@ -50,7 +50,7 @@ TEST(OptimalPlanner, DiscountingIsHonoured) {
 TEST(OptimalPlanner, StepLimitBoundsTheHorizon) {
   // With at most 3 steps the goal (6 steps away) is out of reach; the best three moves
   // head into the zone: (1,1) -1, (1,2) -0.3, (2,2) -0.3 = -1.6.
-  testing::TestWorld s(std::string(kDetour) + "episode: {max_steps: 3}\n");
+  test::TestWorld s(std::string(kDetour) + "episode: {max_steps: 3}\n");
   ASSERT_EQ(s.world.maxSteps(), 3);
   const OptimalPlan plan = solveOptimal(s.world, 1.0);
   EXPECT_FALSE(plan.converged);

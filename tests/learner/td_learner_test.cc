@@ -35,21 +35,21 @@ std::vector<Cell> straightPath() {
 }
 
 TEST(TdLearner, QLearningFindsTheKnownOptimalPath) {
-  testing::TestWorld s(kCorridor);
+  test::TestWorld s(kCorridor);
   const RunResult run = trainLearner("qlearning", s.scenario, s.world, 1);
   EXPECT_EQ(run.greedy.path, straightPath());
   EXPECT_NEAR(run.greedy.stats.episode_return, 7.7, 1e-12);
 }
 
 TEST(TdLearner, SarsaFindsTheKnownOptimalPath) {
-  testing::TestWorld s(kCorridor);
+  test::TestWorld s(kCorridor);
   const RunResult run = trainLearner("sarsa", s.scenario, s.world, 1);
   EXPECT_EQ(run.greedy.path, straightPath());
   EXPECT_NEAR(run.greedy.stats.episode_return, 7.7, 1e-12);
 }
 
 TEST(TdLearner, SameSeedGivesBitIdenticalTablesAndCurves) {
-  testing::TestWorld s(kCorridor);
+  test::TestWorld s(kCorridor);
   for (const char* algorithm : {"qlearning", "sarsa", "expected_sarsa"}) {
     const RunResult a = trainLearner(algorithm, s.scenario, s.world, 7);
     const RunResult b = trainLearner(algorithm, s.scenario, s.world, 7);
@@ -92,7 +92,7 @@ int cellsOnTheCliffEdge(const std::vector<Cell>& path) {
 }
 
 TEST(TdLearner, CliffWalkingQLearningHugsTheEdgeSarsaKeepsAMargin) {
-  testing::TestWorld s(kCliff);
+  test::TestWorld s(kCliff);
   int sarsa_reached = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const RunResult q = trainLearner("qlearning", s.scenario, s.world, seed);

@@ -19,14 +19,14 @@ namespace skyroute {
 namespace {
 
 namespace fs = std::filesystem;
+using test::readFile;
+using test::runCommand;
+using test::skyroute;
 using ::testing::HasSubstr;
-using testing::readFile;
-using testing::runCommand;
-using testing::skyroute;
 
 const std::string kSmall = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml";
 
-class Recording : public testing::TempDirTest {
+class Recording : public test::TempDirTest {
  protected:
   long long sentBy(const std::string& learner_log, const std::string& topic) {
     std::smatch match;
@@ -93,7 +93,7 @@ TEST_F(Recording, AKilledRecorderLeavesASoundFileMarkedIncomplete) {
   const auto result = launched.get();
   EXPECT_NE(result.status, 0);
   EXPECT_THAT(result.output, HasSubstr("skyroute-recorder was killed by signal 9"));
-  EXPECT_EQ(testing::processesMentioning(run_id), 0);
+  EXPECT_EQ(test::processesMentioning(run_id), 0);
 
   EXPECT_EQ(runCommand("sqlite3 " + db + " 'PRAGMA integrity_check'").output, "ok\n");
   const auto info = runCommand(skyroute("info " + db));

@@ -21,9 +21,9 @@ namespace skyroute {
 namespace {
 
 namespace fs = std::filesystem;
+using test::runCommand;
+using test::skyroute;
 using ::testing::HasSubstr;
-using testing::runCommand;
-using testing::skyroute;
 
 const std::string kSmall = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml";
 

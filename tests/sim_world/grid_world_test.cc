@@ -13,9 +13,9 @@ namespace {
 
 constexpr int kE = 0, kN = 1, kW = 2, kNE = 4;  // kMoves order
 
-struct HandWorld : testing::TestWorld {
+struct HandWorld : test::TestWorld {
   explicit HandWorld(const std::string& extra)
-      : TestWorld(std::string(testing::kHandYaml) + extra, "hand.yaml") {}
+      : TestWorld(std::string(test::kHandYaml) + extra, "hand.yaml") {}
 };
 
 TEST(GridWorld, ResetObservesTheTakeOffCell) {

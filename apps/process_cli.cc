@@ -1,0 +1,61 @@
+#include "apps/process_cli.h"
+
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "common/allocator.h"
+#include "common/error.h"
+#include "transport/process_support.h"
+
+namespace skyroute {
+
+void addProcessOptions(CLI::App& app, ProcessOptions& options, bool with_learners) {
+  app.add_option("scenario", options.scenario_file, "Scenario YAML file")->required();
+  app.add_option("--run-id", options.run_id, "Id of the run; messages of other runs are dropped")
+      ->capture_default_str();
+  app.add_option("--domain", options.domain, "DDS domain of the run")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+  app.add_option("--qos", options.qos_file,
+                 "Fast DDS XML profile file (default: skyroute_qos.xml)");
+  app.add_option("--timeout", options.timeout_s, "Seconds to wait for a peer before giving up")
+      ->check(CLI::Range(0.1, 86400.0))
+      ->capture_default_str();
+  app.add_flag("--expect-recorder", options.expect_recorder,
+               "Start stepping only once skyroute-recorder also reads the lockstep topics");
+  if (with_learners) {
+    app.add_option("--algo", options.algorithms, "Comma-separated algorithms")
+        ->capture_default_str();
+    app.add_option("--seeds", options.seeds, "Seeds, e.g. 1-30 (default: the scenario's)");
+    app.add_option("--parallel-envs", options.parallel_envs,
+                   "Environments per learner (default: the scenario's parallel_envs)")
+        ->check(CLI::Range(1, 4096));
+  }
+}
+
+int parseCommandLine(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int status = app.exit(e);
+    return status == 0 ? kExitOk : kExitBadInput;
+  }
+  return -1;
+}
+
+int runProcessMain(const std::string& process, int argc, char** argv, CLI::App& app,
+                   ProcessOptions& options, const std::function<int(const ProcessOptions&)>& body) {
+  if (const int status = parseCommandLine(app, argc, argv); status >= 0) return status;
+  installStopSignals();
+  dieWithParent();
+  keepFreedMemoryForReuse();
+  try {
+    return reportingBadInput(std::cerr, [&] { return body(options); });
+  } catch (const std::exception& e) {
+    logLine(process, std::string("fatal: ") + e.what());
+    return kExitFailed;
+  }
+}
+
+}  // namespace skyroute

@@ -1,0 +1,45 @@
+#include "cellular_channel/node/channel_node.h"
+
+#include "cellular_channel/link_responder.h"
+#include "idl/skyroute_stepPubSubTypes.h"
+
+namespace skyroute {
+
+ChannelNode::ChannelNode(const ProcessOptions& options)
+    : ProcessNode("skyroute-channel", options),
+      scenario_(loadScenario(options.scenario_file)),
+      model_(makeChannelModel(scenario_)),
+      radio_map_(buildRadioMap(scenario_, *model_)) {
+  radio_writer_ = publish<msg::RadioMapPubSubType>(topic::kRadioMap, profile::kLatched);
+  subscribe<msg::LinkQueryPubSubType>(topic::kLinkQuery, profile::kLockstep,
+                                      [this](const auto& m) { onLinkQuery(m); });
+  report_writer_ = publish<msg::LinkReportPubSubType>(topic::kLinkReport, profile::kLockstep);
+}
+
+void ChannelNode::onLinkQuery(const msg::LinkQuery& m) {
+  msg::LinkReport reply = toMsg(options_.run_id, answerLinkQuery(fromMsg(m), radio_map_));
+  report_writer_->write(&reply);
+  ++answered_;
+}
+
+int ChannelNode::serve() {
+  msg::RadioMap radio_message = toMsg(options_.run_id, model_->name(), radio_map_);
+  radio_writer_->write(&radio_message);
+  log("model " + model_->name() + ", radio map of " + std::to_string(radio_map_.grid.cellCount()) +
+      " cells published on domain " + std::to_string(options_.domain));
+  if (const Wait w = matched(report_writer_, options_.lockstepReaders()); w != Wait::kDone)
+    return notDone(w, "skyroute-world: no world subscribed to link reports within the timeout");
+  sendControl(command::kReady);
+
+  const Wait end = serveUntil([&] { return endOfRun().has_value(); });
+  int status = endOfRun().value_or(kExitInterrupted);
+  if (end == Wait::kTimedOut) {
+    status =
+        lostPeer("skyroute-world: no link query for " + std::to_string(options_.timeout_s) + " s");
+  }
+  if (status == kExitOk) awaitAcknowledgments({report_writer_});
+  log(std::to_string(answered_) + " link queries answered; " + bad_.summary());
+  return status;
+}
+
+}  // namespace skyroute

@@ -1,0 +1,29 @@
+// The channel process (skyroute-channel): builds the scenario's channel model, publishes
+// its radio map (transient-local, so late joiners get it) and answers every link query
+// of the lockstep cycle until the run's shutdown.
+#pragma once
+
+#include <memory>
+
+#include "cellular_channel/channel_model.h"
+#include "transport/process_node.h"
+
+namespace skyroute {
+
+class ChannelNode : public ProcessNode {
+ public:
+  explicit ChannelNode(const ProcessOptions& options);
+
+ private:
+  int serve() override;
+  void onLinkQuery(const msg::LinkQuery& m);
+
+  const Scenario scenario_;
+  const std::unique_ptr<ChannelModel> model_;
+  const RadioMap radio_map_;
+  eprosima::fastdds::dds::DataWriter* radio_writer_;
+  eprosima::fastdds::dds::DataWriter* report_writer_;
+  long long answered_ = 0;
+};
+
+}  // namespace skyroute

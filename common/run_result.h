@@ -1,0 +1,54 @@
+// What one run of an algorithm gives, as plain data: the learning curve, the greedy path
+// flown after training with its metrics, and the learned Q-table. Learners, the exact
+// planner, the messages and the result files all share this shape.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/geometry.h"
+#include "common/q_table.h"
+
+namespace skyroute {
+
+// The algorithm name of the exact planner in --algo.
+inline constexpr const char* kOptimalName = "optimal";
+
+// Metrics of one episode (eq. 4: coverage reliability is the reliable share of the length).
+struct EpisodeStats {
+  int steps = 0;
+  double episode_return = 0.0;
+  double length_m = 0.0;
+  double reliable_length_m = 0.0;
+  bool reached_goal = false;
+
+  double coverageReliability() const { return length_m > 0.0 ? reliable_length_m / length_m : 0.0; }
+};
+
+// A fixed policy flown once: the path and its episode metrics.
+struct Rollout {
+  std::vector<Cell> path;  // from the take-off cell, one entry per step after it
+  EpisodeStats stats;
+};
+
+// One point of the learning curve.
+struct EpisodeRecord {
+  int episode = 0;
+  double episode_return = 0.0;
+  int steps = 0;
+  double coverage_reliability = 0.0;
+  double epsilon = 0.0;
+  bool reached_goal = false;
+};
+
+struct RunResult {
+  std::string algorithm;
+  std::uint64_t seed = 0;
+  std::vector<EpisodeRecord> curve;  // empty for the exact optimum
+  Rollout greedy;                    // the learned (or optimal) policy flown once
+  std::optional<QTable> q_table;     // learners only
+};
+
+}  // namespace skyroute

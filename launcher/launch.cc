@@ -1,0 +1,338 @@
+#include "launcher/launch.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <ctime>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+
+#include "cellular_channel/channel_model.h"
+#include "common/error.h"
+#include "common/lockstep.h"
+#include "common/progress_line.h"
+#include "common/seeds.h"
+#include "idl/skyroute_runPubSubTypes.h"
+#include "idl/skyroute_stepPubSubTypes.h"
+#include "launcher/supervisor.h"
+#include "learner/algorithms.h"
+#include "transport/control.h"
+#include "transport/dds_node.h"
+#include "transport/messages.h"
+#include "transport/process_support.h"
+
+namespace skyroute {
+namespace {
+
+namespace fs = std::filesystem;
+using SteadyClock = std::chrono::steady_clock;
+
+constexpr auto kPoll = std::chrono::milliseconds(20);
+constexpr auto kStopGrace = std::chrono::milliseconds(2000);
+// After every process has left, the last policies may still be in flight.
+constexpr auto kRecordsGrace = std::chrono::seconds(5);
+
+// Reserves a DDS domain for this run on this machine: the first of 10..159, starting at
+// one chosen by the pid, whose lock file this process can hold. The lock goes with the
+// process, so a killed launcher frees its domain.
+int reserveDomain(int& lock_fd) {
+  constexpr int kFirst = 10, kCount = 150;
+  const int start = static_cast<int>(getpid() % kCount);
+  for (int k = 0; k < kCount; ++k) {
+    const int domain = kFirst + (start + k) % kCount;
+    const std::string path =
+        (fs::temp_directory_path() / ("skyroute-domain-" + std::to_string(domain) + ".lock"))
+            .string();
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd < 0) continue;
+    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
+      lock_fd = fd;
+      return domain;
+    }
+    ::close(fd);
+  }
+  throw std::runtime_error("no free DDS domain among 10..159 on this machine");
+}
+
+// The full path of `program` as the shell would find it on $PATH.
+std::string findProgram(const std::string& program) {
+  if (program.find('/') != std::string::npos) return program;
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path ? path : "/usr/bin:/bin");
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    const fs::path candidate = fs::path(dir) / program;
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate.string();
+  }
+  throw UsageError("--via: cannot find '" + program + "' on PATH");
+}
+
+// Names the participants whose discovery lease expired: a process that stopped
+// answering (hung, stopped, cut off) without exiting. Called on a DDS thread.
+class PeerWatch : public eprosima::fastdds::dds::DomainParticipantListener {
+ public:
+  void on_participant_discovery(
+      eprosima::fastdds::dds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    if (info.status != eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT)
+      return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    dropped_.push_back(info.info.m_participantName.to_string());
+  }
+  std::vector<std::string> takeDropped() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return std::exchange(dropped_, {});
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::string> dropped_;
+};
+
+std::string lastLines(const ChildProcess& child) {
+  return "Last lines of " + child.logPath() + ":\n" + tailOfFile(child.logPath(), 12);
+}
+
+// The launcher's view of the run: the records the processes publish, and the
+// processes themselves. Every check throws RunFailed.
+class RunWatch {
+ public:
+  RunWatch(int domain, std::string run_id, std::vector<std::unique_ptr<ChildProcess>>& children)
+      : node_("skyroute-launch", domain, qosFilePath(), &peers_),
+        run_id_(std::move(run_id)),
+        children_(children) {
+    policy_reader_ = node_.makeReader<msg::PolicyPubSubType>(topic::kPolicy, profile::kRecords);
+    stats_reader_ =
+        node_.makeReader<msg::EpisodeStatsPubSubType>(topic::kEpisodeStats, profile::kRecords);
+    control_reader_ = node_.makeReader<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
+    radio_reader_ = node_.makeReader<msg::RadioMapPubSubType>(topic::kRadioMap, profile::kLatched);
+  }
+
+  // Takes what arrived; true once every process has exited cleanly.
+  bool poll(std::atomic<long long>& episodes_done) {
+    takeRecords(episodes_done);
+    checkPeers();
+    if (abort_reason_) throw RunFailed(*abort_reason_ + "; stopped every process", 1);
+    return allExited();
+  }
+
+  // Waits a moment for records still in flight; throws when a policy stays missing.
+  void awaitEveryPolicy(const std::function<bool(const RunContents&)>& complete) {
+    const auto deadline = SteadyClock::now() + kRecordsGrace;
+    while (!complete(run_) && SteadyClock::now() < deadline) {
+      std::this_thread::sleep_for(kPoll);
+      takePolicies();
+    }
+    if (!complete(run_)) throw RunFailed("the processes ended without every policy arriving", 1);
+  }
+
+  RunContents& run() { return run_; }
+  bool shutdownSeen() const { return shutdown_seen_; }
+
+ private:
+  void takePolicies() {
+    takeAll<msg::Policy>(policy_reader_, [&](const msg::Policy& m, const auto&) {
+      if (m.run_id() == run_id_) run_.addPolicy(fromPolicyMsg(m));
+    });
+  }
+
+  void takeRecords(std::atomic<long long>& episodes_done) {
+    takePolicies();
+    takeAll<msg::EpisodeStats>(stats_reader_, [&](const msg::EpisodeStats& m, const auto&) {
+      if (m.run_id() == run_id_) episodes_done += static_cast<long long>(m.episode().size());
+    });
+    takeAll<msg::RadioMap>(radio_reader_, [&](const msg::RadioMap& m, const auto&) {
+      if (m.run_id() == run_id_) run_.channel_model = m.model();
+    });
+    takeAll<msg::Control>(control_reader_, [&](const msg::Control& m, const auto&) {
+      if (m.run_id() != run_id_) return;
+      if (m.command() == command::kShutdown) shutdown_seen_ = true;
+      if (m.command() == command::kAbort && !abort_reason_)
+        abort_reason_ = m.sender() + " aborted the run: " + m.reason();
+    });
+  }
+
+  void checkPeers() {
+    for (const std::string& name : peers_.takeDropped()) {
+      for (auto& child : children_) {
+        if (child->name() != name || child->poll()) continue;
+        throw RunFailed(name +
+                            " stopped answering (its DDS participant lease of 3 s expired); "
+                            "stopped every process. " +
+                            lastLines(*child),
+                        1);
+      }
+    }
+  }
+
+  bool allExited() {
+    bool all = true;
+    for (auto& child : children_) {
+      const auto status = child->poll();
+      if (!status) {
+        all = false;
+      } else if (!exitedCleanly(*status)) {
+        throw RunFailed(child->name() + " " + describeWaitStatus(*status) +
+                            "; stopped the other processes. " + lastLines(*child),
+                        1);
+      }
+    }
+    return all;
+  }
+
+  PeerWatch peers_;  // before node_: it hears node_'s discovery
+  DdsNode node_;
+  std::string run_id_;
+  std::vector<std::unique_ptr<ChildProcess>>& children_;
+  eprosima::fastdds::dds::DataReader* policy_reader_;
+  eprosima::fastdds::dds::DataReader* stats_reader_;
+  eprosima::fastdds::dds::DataReader* control_reader_;
+  eprosima::fastdds::dds::DataReader* radio_reader_;
+  RunContents run_;
+  bool shutdown_seen_ = false;
+  std::optional<std::string> abort_reason_;  // the first process to give up, and why
+};
+
+}  // namespace
+
+Launch::Launch(const LaunchOptions& options) : options_(options) {
+  scenario_ = loadScenario(options.scenario);
+  makeChannelModel(scenario_);  // checks the model's parameters
+  if (options.parallel_envs > 0) scenario_.parallel_envs = options.parallel_envs;
+  algorithms_ = parseNameList(options.algorithms);
+  checkAlgorithmNames(algorithms_);
+  seeds_ = options.seeds.empty() ? scenario_.seeds : parseSeedList(options.seeds);
+  const long pid = static_cast<long>(getpid());
+  run_id_ = options.run_id.empty()
+                ? "run-" + std::to_string(pid) + "-" + std::to_string(std::time(nullptr))
+                : options.run_id;
+  // A domain per run keeps concurrent runs apart (reserved in run()); the run id
+  // filters anything that still crosses.
+  domain_ = options.domain;
+  for (const std::string& item : options.via) {
+    const auto eq = item.find('=');
+    const std::string process = item.substr(0, eq);
+    if (eq == std::string::npos ||
+        (process != "world" && process != "channel" && process != "learner")) {
+      throw UsageError("--via '" + item +
+                       "': expected world=COMMAND, channel=COMMAND or learner=COMMAND");
+    }
+    std::istringstream words(item.substr(eq + 1));
+    for (std::string word; words >> word;) via_[process].push_back(word);
+    if (via_[process].empty()) throw UsageError("--via '" + item + "': no command");
+  }
+  if (!options.record.empty()) checkRecordPath();
+  log_dir_ = options.out.empty() ? fs::temp_directory_path() / ("skyroute-" + run_id_)
+                                 : fs::path(options.out) / "logs";
+}
+
+void Launch::checkRecordPath() {
+  const fs::path record(options_.record);
+  if (fs::exists(record))
+    throw UsageError("--record " + options_.record + ": already exists; not overwritten");
+  const fs::path parent = record.has_parent_path() ? record.parent_path() : fs::path(".");
+  // Inside --out the directory is created with the results; elsewhere it must exist.
+  const auto relative =
+      options_.out.empty()
+          ? fs::path("..")
+          : fs::weakly_canonical(parent).lexically_relative(fs::weakly_canonical(options_.out));
+  const bool inside_out = !relative.empty() && *relative.begin() != "..";
+  if (!inside_out) {
+    if (!fs::is_directory(parent))
+      throw UsageError("--record " + options_.record + ": no directory " + parent.string());
+    if (::access(parent.c_str(), W_OK) != 0)
+      throw UsageError("--record " + options_.record + ": cannot write in " + parent.string());
+  }
+  record_dir_ = parent;
+}
+
+std::vector<std::string> Launch::processArguments(const std::string& exe,
+                                                  bool with_learners) const {
+  std::vector<std::string> args = {
+      exe,        options_.scenario,       "--run-id",  run_id_,
+      "--domain", std::to_string(domain_), "--timeout", std::to_string(options_.timeout_s)};
+  if (!options_.record.empty()) args.push_back("--expect-recorder");
+  if (with_learners) {
+    std::string seeds;
+    for (std::uint64_t s : seeds_) seeds += (seeds.empty() ? "" : ",") + std::to_string(s);
+    args.insert(args.end(), {"--algo", options_.algorithms, "--seeds", seeds, "--parallel-envs",
+                             std::to_string(scenario_.parallel_envs)});
+  }
+  return args;
+}
+
+void Launch::startProcesses(std::vector<std::unique_ptr<ChildProcess>>& children) const {
+  const std::string bin = executableDirectory();
+  const auto start = [&](const std::string& role, std::vector<std::string> argv) {
+    if (const auto it = via_.find(role); it != via_.end()) {
+      argv.insert(argv.begin(), it->second.begin(), it->second.end());
+      argv[0] = findProgram(argv[0]);
+    }
+    const std::string name = "skyroute-" + role;
+    children.push_back(
+        std::make_unique<ChildProcess>(name, argv, (log_dir_ / (name + ".log")).string()));
+  };
+  if (!options_.record.empty()) {
+    start("recorder", {bin + "/skyroute-recorder", "--out", options_.record, "--run-id", run_id_,
+                       "--domain", std::to_string(domain_), "--scenario", options_.scenario,
+                       "--timeout", std::to_string(options_.timeout_s)});
+  }
+  start("channel", processArguments(options_.channel_exe.empty() ? bin + "/skyroute-channel"
+                                                                 : options_.channel_exe,
+                                    false));
+  start("world", processArguments(bin + "/skyroute-world", true));
+  start("learner", processArguments(bin + "/skyroute-learner", true));
+}
+
+Experiment Launch::run(std::ostream& progress_out) {
+  installStopSignals();
+  int domain_lock = -1;
+  if (domain_ < 0) domain_ = reserveDomain(domain_lock);
+  std::vector<std::unique_ptr<ChildProcess>> children;
+  struct StopAll {
+    std::vector<std::unique_ptr<ChildProcess>>& children;
+    ~StopAll() {
+      for (auto& child : children) child->stop(kStopGrace);
+    }
+  } stop_all{children};
+  fs::create_directories(log_dir_);
+  if (!record_dir_.empty()) fs::create_directories(record_dir_);
+  const auto started = SteadyClock::now();
+  RunWatch watch(domain_, run_id_, children);
+  watch.run().algorithms = algorithms_;
+  watch.run().seeds = seeds_;
+
+  startProcesses(children);
+
+  const long long total_episodes =
+      static_cast<long long>(learnerSlots(algorithms_, seeds_).size()) *
+      scenario_.learning.episodes;
+  std::atomic<long long> episodes_done{0};
+  std::optional<ProgressLine> progress;
+  if (options_.progress && total_episodes > 0)
+    progress.emplace(progress_out, "distributed training", total_episodes, episodes_done);
+  const auto complete = [&](const RunContents& run) {
+    return run.optimum && run.policies.size() == learnerSlots(algorithms_, seeds_).size();
+  };
+  while (!watch.poll(episodes_done)) {
+    if (stopRequested()) throw RunFailed("interrupted; stopped every process", kExitInterrupted);
+    std::this_thread::sleep_for(kPoll);
+  }
+  if (!watch.shutdownSeen() || !complete(watch.run())) watch.awaitEveryPolicy(complete);
+  progress.reset();
+  const RunContents& run = watch.run();
+  Experiment experiment =
+      experimentFromPolicies(algorithms_, seeds_, run.policies, *run.optimum,
+                             run.channel_model.empty() ? "?" : run.channel_model);
+  experiment.seconds = std::chrono::duration<double>(SteadyClock::now() - started).count();
+  return experiment;
+}
+
+}  // namespace skyroute

@@ -1,0 +1,82 @@
+// `skyroute launch`: starts skyroute-channel, skyroute-world and skyroute-learner (and
+// skyroute-recorder with --record) for one run on a DDS domain of its own, supervises
+// them, and collects the learners' policies from the policy topic into the same
+// Experiment an in-process run gives. A process that exits badly, stops answering or
+// aborts the run stops every other one, and is named.
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "common/scenario.h"
+#include "results/run_contents.h"
+
+namespace skyroute {
+
+class ChildProcess;
+
+struct LaunchOptions {
+  std::string scenario;  // path of the scenario YAML
+  std::string algorithms = "qlearning,sarsa,optimal";
+  std::string seeds;        // empty: the scenario's
+  std::string out;          // where the logs go (out/logs); empty: a temporary folder
+  int parallel_envs = 0;    // 0: the scenario's
+  int domain = -1;          // -1: reserved per run on this machine
+  std::string run_id;       // empty: chosen per run
+  double timeout_s = 30.0;  // longest wait for a peer
+  std::string channel_exe;  // empty: skyroute-channel beside this binary
+  // "world=ssh host2" / "channel=ip netns exec ns1": run that process through the
+  // command (on another host, in another namespace); the binary path stays the same.
+  std::vector<std::string> via;
+  std::string record;  // run file to record every topic into (empty: no recording)
+  bool progress = false;
+};
+
+// A run that did not end well: what happened, and the exit status it asks for.
+class RunFailed : public std::runtime_error {
+ public:
+  RunFailed(const std::string& what, int status) : std::runtime_error(what), status_(status) {}
+  int status() const { return status_; }
+
+ private:
+  int status_;
+};
+
+class Launch {
+ public:
+  // Checks everything before any process starts; throws InputError for bad input.
+  explicit Launch(const LaunchOptions& options);
+
+  // Starts and supervises the processes until the run ends; throws RunFailed.
+  Experiment run(std::ostream& progress_out);
+
+  const Scenario& scenario() const { return scenario_; }
+  const std::vector<std::string>& algorithms() const { return algorithms_; }
+  const std::vector<std::uint64_t>& seeds() const { return seeds_; }
+  const std::string& runId() const { return run_id_; }
+  int domain() const { return domain_; }
+  const std::filesystem::path& logDirectory() const { return log_dir_; }
+
+ private:
+  void checkRecordPath();
+  std::vector<std::string> processArguments(const std::string& exe, bool with_learners) const;
+  // The recorder first (with --record), then the channel, the world and the learner.
+  void startProcesses(std::vector<std::unique_ptr<ChildProcess>>& children) const;
+
+  LaunchOptions options_;
+  Scenario scenario_;
+  std::vector<std::string> algorithms_;
+  std::vector<std::uint64_t> seeds_;
+  std::string run_id_;
+  int domain_ = -1;
+  std::filesystem::path log_dir_;
+  std::filesystem::path record_dir_;  // where the run file goes (created when inside --out)
+  std::map<std::string, std::vector<std::string>> via_;  // process -> command prefix
+};
+
+}  // namespace skyroute

@@ -1,0 +1,42 @@
+// The registry of algorithms, by the name given in --algo: what figures and tables call
+// each one, its colour, and how to build it. Every list of algorithms in the project is
+// read from here; adding a learner means adding one row.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "learner/learner.h"
+#include "learner/td_learner.h"
+
+namespace skyroute {
+
+struct Algorithm {
+  const char* name;                   // in --algo, result files and messages
+  const char* display_name;           // in figures and tables
+  int colour;                         // slot of the line palette; -1 for black (the exact optimum)
+  std::optional<TdTarget> td_target;  // a TD learner's target; none for the exact planner
+};
+
+// Every algorithm, learners first, the exact planner ("optimal") last.
+const std::vector<Algorithm>& algorithms();
+// nullptr for an unknown name.
+const Algorithm* findAlgorithm(const std::string& name);
+const Algorithm& algorithmOf(TdTarget target);
+
+std::vector<std::string> algorithmNames();  // all, as --algo accepts them
+std::vector<std::string> learnerNames();    // those makeLearner builds
+// Throws UsageError naming the first unknown one and listing the known.
+void checkAlgorithmNames(const std::vector<std::string>& names);
+// The name a figure or table shows ("qlearning" -> "Q-learning"); an unknown name as is.
+std::string displayName(const std::string& name);
+// The palette slot of an algorithm; -1 (black) for the optimum and unknown names.
+int colourOf(const std::string& name);
+
+// Throws UsageError for a name that is not a learner.
+std::unique_ptr<Learner> makeLearner(const std::string& name, const LearningSpec& spec,
+                                     const GridWorld& world, std::uint64_t seed, int envs = 1);
+
+}  // namespace skyroute

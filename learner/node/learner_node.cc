@@ -1,0 +1,139 @@
+#include "learner/node/learner_node.h"
+
+#include "common/file_io.h"
+#include "idl/skyroute_stepPubSubTypes.h"
+#include "learner/training.h"
+
+namespace skyroute {
+
+namespace {
+// How often the learning curve's new points go out on episode_stats.
+constexpr auto kStatsInterval = std::chrono::milliseconds(200);
+}  // namespace
+
+LearnerNode::LearnerNode(const ProcessOptions& options)
+    : ProcessNode("skyroute-learner", options), run_(resolveRun(options)) {
+  scenario_writer_ = publish<msg::ScenarioTextPubSubType>(topic::kScenario, profile::kLatched);
+  subscribeRadioMap(run_.scenario.grid);
+  action_writer_ = publish<msg::ActionBatchPubSubType>(topic::kAction, profile::kLockstep);
+  observation_reader_ = subscribe<msg::ObservationBatchPubSubType>(
+      topic::kObservation, profile::kLockstep, [this](const auto& m) { onObservation(m); });
+  stats_writer_ = publish<msg::EpisodeStatsPubSubType>(topic::kEpisodeStats, profile::kRecords);
+  policy_writer_ = publish<msg::PolicyPubSubType>(topic::kPolicy, profile::kRecords);
+}
+
+int LearnerNode::lostPeer(const std::string& why) {
+  ProcessNode::lostPeer(why);
+  sendControl(command::kAbort, "lost peer " + why);
+  awaitAcknowledgments({}, /*limit_s=*/1.0);
+  return kExitLostPeer;
+}
+
+int LearnerNode::waitForPeers() {
+  msg::ScenarioText scenario;
+  scenario.run_id(options_.run_id);
+  scenario.source_file(options_.scenario_file);
+  scenario.yaml(readFile(options_.scenario_file).value_or(""));
+  scenario.algorithms(options_.algorithms);
+  scenario.seeds(run_.seeds);
+  scenario.parallel_envs(run_.scenario.parallel_envs);
+  scenario_writer_->write(&scenario);
+
+  const auto peersReady = [&] { return radio_ && readyPeers().size() >= 2; };
+  if (serveUntil(peersReady) == Wait::kStopped) return kExitInterrupted;
+  if (!radio_) return lostPeer("skyroute-channel: no radio map within the timeout");
+  if (!readyPeers().count("skyroute-world"))
+    return lostPeer("skyroute-world: not ready within the timeout");
+  if (const Wait w = matched(action_writer_, options_.lockstepReaders()); w != Wait::kDone)
+    return notDone(w, "skyroute-world: not matched within the timeout");
+  if (const Wait w = matched(observation_reader_, 1); w != Wait::kDone)
+    return notDone(w, "skyroute-world: not matched within the timeout");
+  return kExitOk;
+}
+
+void LearnerNode::onObservation(const msg::ObservationBatch& m) {
+  if (!batch_ || m.tick() != actions_.tick || batch_->finished())
+    throw BadMessage("step number out of order");
+  const ObservationBatch observations = fromMsg(m);
+  if (observations.size() != batch_->slots()) throw BadMessage("wrong batch size");
+  actions_ = batch_->step(observations);
+  if (batch_->finished()) return;
+  msg::ActionBatch out = toMsg(options_.run_id, actions_);
+  action_writer_->write(&out);
+  ++actions_sent_;
+}
+
+void LearnerNode::publishEpisodeStats(bool now) {
+  const auto time = std::chrono::steady_clock::now();
+  if (!now && time - last_stats_ <= kStatsInterval) return;
+  last_stats_ = time;
+  const std::vector<FinishedEpisode> finished = batch_->takeFinished();
+  if (finished.empty()) return;
+  msg::EpisodeStats m;
+  m.run_id(options_.run_id);
+  m.tick(actions_.tick);
+  for (const FinishedEpisode& f : finished) {
+    m.algorithm().push_back(f.learner.algorithm);
+    m.seed().push_back(f.learner.seed);
+    m.episode().push_back(f.record.episode);
+    m.episode_return().push_back(f.record.episode_return);
+    m.steps().push_back(f.record.steps);
+    m.coverage_reliability().push_back(f.record.coverage_reliability);
+    m.epsilon().push_back(f.record.epsilon);
+    m.reached_goal().push_back(f.record.reached_goal ? 1 : 0);
+  }
+  stats_writer_->write(&m);
+  ++stats_sent_;
+}
+
+int LearnerNode::learn() {
+  actions_ = batch_->start();
+  msg::ActionBatch first = toMsg(options_.run_id, actions_);
+  action_writer_->write(&first);
+  actions_sent_ = 1;
+  last_stats_ = std::chrono::steady_clock::now();
+  while (!batch_->finished()) {
+    const Wait w = serveOnce();
+    if (w != Wait::kDone)
+      return notDone(
+          w, "skyroute-world: no observation for " + std::to_string(options_.timeout_s) + " s");
+    if (endOfRun() == kExitFailed) return kExitFailed;
+    publishEpisodeStats(batch_->finished());
+  }
+  return kExitOk;
+}
+
+void LearnerNode::publishResults(const GridWorld& world_model) {
+  for (const RunResult& result : batch_->results(world_model)) {
+    msg::Policy m = toPolicyMsg(options_.run_id, result);
+    policy_writer_->write(&m);
+    ++policies_sent_;
+  }
+  // The exact optimum on the radio map received, so a swapped channel changes it too.
+  msg::Policy optimum = toPolicyMsg(options_.run_id, planOptimal(run_.scenario, world_model, 0));
+  policy_writer_->write(&optimum);
+  ++policies_sent_;
+  awaitAcknowledgments({stats_writer_, policy_writer_, action_writer_});
+  sendControl(command::kShutdown);
+  awaitAcknowledgments({});
+}
+
+int LearnerNode::serve() {
+  if (const int status = waitForPeers(); status != kExitOk) return status;
+  const GridWorld world_model(run_.scenario, *radio_);
+  const auto learners = learnerSlots(run_.algorithms, run_.seeds);
+  batch_.emplace(run_.scenario, world_model, learners, run_.scenario.parallel_envs);
+  log(std::to_string(learners.size()) + " learners, " + std::to_string(batch_->slots()) +
+      " environments per batch");
+  if (const int status = learn(); status != kExitOk) return status;
+  publishResults(world_model);
+  log(std::to_string(batch_->episodesDone()) + " episodes in " + std::to_string(actions_.tick) +
+      " ticks; " + bad_.summary());
+  // What was written, so a recording can be checked against it.
+  log("sent: " + std::string(topic::kAction) + "=" + std::to_string(actions_sent_) + " " +
+      topic::kEpisodeStats + "=" + std::to_string(stats_sent_) + " " + topic::kPolicy + "=" +
+      std::to_string(policies_sent_));
+  return kExitOk;
+}
+
+}  // namespace skyroute

@@ -1,0 +1,126 @@
+#include "results/result_files.h"
+
+#include <charconv>
+#include <filesystem>
+
+#include "common/file_io.h"
+
+namespace skyroute {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json interval(const MeanInterval& m) {
+  return {{"mean", m.mean}, {"ci95_half_width", m.half_width}, {"n", m.count}};
+}
+
+nlohmann::json metricValue(const MetricColumn& column, double value) {
+  return column.integral ? nlohmann::json(static_cast<int>(value)) : nlohmann::json(value);
+}
+
+nlohmann::json scenarioJson(const Scenario& scenario, const Experiment& experiment) {
+  return {
+      {"name", scenario.name},
+      {"file", scenario.source_file},
+      {"grid",
+       {{"cols", scenario.grid.cols()},
+        {"rows", scenario.grid.rows()},
+        {"cell_size_m", scenario.grid.cellSize()}}},
+      {"altitude_m", scenario.altitude_m},
+      {"sites", scenario.sites.size()},
+      {"start", {scenario.start.x, scenario.start.y}},
+      {"goal", {scenario.goal.x, scenario.goal.y}},
+      {"actions", actionSetName(scenario.actions)},
+      {"channel_model", experiment.channel_model},
+      {"episodes", scenario.learning.episodes},
+      {"max_steps", scenario.max_steps},
+      {"gamma", scenario.learning.gamma},
+  };
+}
+
+nlohmann::json rowJson(const ResultsTable& table, const AlgorithmSummary& row) {
+  const auto& columns = pathMetrics();
+  nlohmann::json json = {{"optimal_return", row.optimal_return},
+                         {"reached_goal_fraction", row.reached_goal_fraction}};
+  nlohmann::json per_seed = nlohmann::json::array();
+  for (std::size_t i = 0; i < row.runs.size(); ++i) {
+    nlohmann::json seed = {{"seed", row.runs[i]->seed},
+                           {"reached_goal", row.runs[i]->greedy.stats.reached_goal}};
+    for (int m = 0; m < kPathMetricCount; ++m)
+      if (table.shows(PathMetric(m)))
+        seed[columns[m].key] = metricValue(columns[m], row.per_run[i][m]);
+    per_seed.push_back(seed);
+  }
+  for (int m = 0; m < kPathMetricCount; ++m) {
+    if (!table.shows(PathMetric(m))) continue;
+    json[columns[m].key] = row.metric[m].mean;
+    json["intervals"][columns[m].key] = interval(row.metric[m]);
+  }
+  json["per_seed"] = per_seed;
+  return json;
+}
+
+std::string curvesCsv(const Experiment& experiment) {
+  std::string curves = "algorithm,seed,episode,return,steps,coverage_reliability,epsilon\n";
+  for (const RunResult& run : experiment.runs) {
+    const std::string prefix = run.algorithm + "," + std::to_string(run.seed) + ",";
+    for (const EpisodeRecord& e : run.curve) {
+      curves += prefix + std::to_string(e.episode) + "," + exactNumber(e.episode_return) + "," +
+                std::to_string(e.steps) + "," + exactNumber(e.coverage_reliability) + "," +
+                exactNumber(e.epsilon) + "\n";
+    }
+  }
+  return curves;
+}
+
+std::string pathsCsv(const Experiment& experiment) {
+  std::string paths = "algorithm,seed,step,cell_x,cell_y\n";
+  for (const RunResult& run : experiment.runs) {
+    const std::string prefix = run.algorithm + "," + std::to_string(run.seed) + ",";
+    for (std::size_t step = 0; step < run.greedy.path.size(); ++step) {
+      paths += prefix + std::to_string(step) + "," + std::to_string(run.greedy.path[step].x) + "," +
+               std::to_string(run.greedy.path[step].y) + "\n";
+    }
+  }
+  return paths;
+}
+
+}  // namespace
+
+std::string exactNumber(double value) {
+  char text[32];
+  const auto result = std::to_chars(text, text + sizeof text, value);
+  return std::string(text, result.ptr);
+}
+
+nlohmann::json summaryJson(const Scenario& scenario, const Experiment& experiment,
+                           const ResultsTable& table) {
+  nlohmann::json summary;
+  summary["scenario"] = scenarioJson(scenario, experiment);
+  summary["algorithms"] = nlohmann::json::object();
+  for (const AlgorithmSummary& row : table.rows)
+    summary["algorithms"][row.algorithm] = rowJson(table, row);
+  return summary;
+}
+
+void writeOutputs(const std::string& directory, const Scenario& scenario,
+                  const Experiment& experiment, const ResultsTable& table) {
+  const fs::path dir(directory);
+  fs::create_directories(dir);
+  writeFileAtomically((dir / "summary.json").string(),
+                      summaryJson(scenario, experiment, table).dump(2) + "\n");
+  writeFileAtomically((dir / "curves.csv").string(), curvesCsv(experiment));
+  writeFileAtomically((dir / "paths.csv").string(), pathsCsv(experiment));
+}
+
+std::vector<std::string> writeTables(const std::string& directory, const Scenario& scenario,
+                                     const Experiment& experiment, const ResultsTable& table) {
+  const fs::path dir(directory);
+  fs::create_directories(dir);
+  const std::string md = (dir / "table.md").string(), csv = (dir / "table.csv").string();
+  writeFileAtomically(md, tableMarkdown(scenario, experiment, table));
+  writeFileAtomically(csv, tableCsv(table));
+  return {md, csv};
+}
+
+}  // namespace skyroute

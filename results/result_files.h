@@ -1,0 +1,30 @@
+// The files a run leaves for scripts and plots: summary.json (Table II with every seed's
+// values), curves.csv (the learning curves), paths.csv (every greedy path), and Table II
+// as table.md / table.csv. Each file is written to a temporary name and renamed, so a
+// reader never sees half of one.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "results/table.h"
+
+namespace skyroute {
+
+nlohmann::json summaryJson(const Scenario& scenario, const Experiment& experiment,
+                           const ResultsTable& table);
+
+// Writes summary.json, curves.csv and paths.csv into `directory` (created if needed).
+void writeOutputs(const std::string& directory, const Scenario& scenario,
+                  const Experiment& experiment, const ResultsTable& table);
+
+// Writes table.md and table.csv into `directory`; returns their paths.
+std::vector<std::string> writeTables(const std::string& directory, const Scenario& scenario,
+                                     const Experiment& experiment, const ResultsTable& table);
+
+// Shortest decimal text that reads back as the same double.
+std::string exactNumber(double value);
+
+}  // namespace skyroute

@@ -1,0 +1,201 @@
+#include "results/table.h"
+
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+
+#include "results/result_files.h"
+
+namespace skyroute {
+namespace {
+
+std::string cell(const MetricColumn& column, const MeanInterval& m) {
+  char value[32];
+  std::snprintf(value, sizeof value, column.format, m.mean * column.scale);
+  if (m.count <= 1) return value;
+  char hw[32];
+  std::snprintf(hw, sizeof hw, column.format, m.half_width * column.scale);
+  return std::string(value) + " ± " + hw;
+}
+
+// Pads to `width` characters on screen; "±" is two bytes but one character.
+std::string pad(const std::string& text, std::size_t width) {
+  std::size_t shown = 0;
+  for (unsigned char c : text) shown += (c & 0xC0) != 0x80 ? 1 : 0;
+  return shown >= width ? text + " " : text + std::string(width - shown, ' ');
+}
+
+int seedCount(const ResultsTable& table) {
+  return table.rows.empty() ? 0 : static_cast<int>(table.rows.front().runs.size());
+}
+
+MetricValues valuesOf(const RunResult& run, double optimal) {
+  const EpisodeStats& s = run.greedy.stats;
+  MetricValues v{};
+  v[kSteps] = s.steps;
+  v[kLengthKm] = s.length_m / 1000.0;
+  v[kCoverage] = s.coverageReliability();
+  v[kReturn] = s.episode_return;
+  v[kGap] = s.episode_return - optimal;
+  return v;
+}
+
+void summariseMetric(AlgorithmSummary& row, PathMetric m) {
+  std::vector<double> values;
+  for (const MetricValues& v : row.per_run) values.push_back(v[m]);
+  row.metric[m] = meanInterval95(values);
+}
+
+}  // namespace
+
+const std::array<MetricColumn, kPathMetricCount>& pathMetrics() {
+  static const std::array<MetricColumn, kPathMetricCount> columns = {{
+      {"steps", "steps", "steps", 17, "%.1f", 1.0, true, false},
+      {"length_km", "length (km)", "length km", 19, "%.2f", 1.0, false, false},
+      {"coverage_reliability", "coverage reliability (%)", "coverage %", 17, "%.1f", 100.0, false,
+       false},
+      {"handovers", "handovers", "handovers", 15, "%.1f", 1.0, true, true},
+      {"return", "return", "return", 19, "%.2f", 1.0, false, false},
+      {"gap", "gap to optimum", "gap to optimum", 25, "%.2f", 1.0, false, false},
+  }};
+  return columns;
+}
+
+double AlgorithmSummary::gapPercent() const {
+  return optimal_return != 0.0 ? 100.0 * metric[kGap].mean / std::fabs(optimal_return) : 0.0;
+}
+
+ResultsTable summarise(const Experiment& experiment, const std::vector<std::string>& algorithms) {
+  const double optimal = experiment.optimum.greedy.stats.episode_return;
+  ResultsTable table;
+  for (const auto& algorithm : algorithms) {
+    AlgorithmSummary row;
+    row.algorithm = algorithm;
+    row.optimal_return = optimal;
+    int reached = 0;
+    for (const RunResult& run : experiment.runs) {
+      if (run.algorithm != algorithm) continue;
+      row.runs.push_back(&run);
+      row.per_run.push_back(valuesOf(run, optimal));
+      reached += run.greedy.stats.reached_goal ? 1 : 0;
+    }
+    for (int m = 0; m < kPathMetricCount; ++m)
+      if (!pathMetrics()[m].optional) summariseMetric(row, static_cast<PathMetric>(m));
+    row.reached_goal_fraction = row.runs.empty() ? 0.0 : double(reached) / double(row.runs.size());
+    table.rows.push_back(row);
+  }
+  return table;
+}
+
+void addHandovers(ResultsTable& table, HandoverCounter& counter) {
+  for (AlgorithmSummary& row : table.rows) {
+    for (std::size_t i = 0; i < row.runs.size(); ++i)
+      row.per_run[i][kHandovers] = counter.count(row.runs[i]->greedy.path);
+    summariseMetric(row, kHandovers);
+  }
+  table.handovers = counter.spec();
+}
+
+void printTable(std::ostream& out, const Scenario& scenario, const Experiment& experiment,
+                const ResultsTable& table) {
+  const int seeds = seedCount(table);
+  char line[512];
+  out << "Table II: " << scenario.name << " (" << scenario.source_file << "), channel "
+      << experiment.channel_model << ", " << scenario.grid.cols() << "x" << scenario.grid.rows()
+      << " cells of " << scenario.grid.cellSize() << " m, " << seeds << " seed"
+      << (seeds == 1 ? "" : "s") << ", " << scenario.learning.episodes
+      << " episodes; greedy path, mean ± 95% CI\n";
+  const auto& columns = pathMetrics();
+  out << pad("algorithm", 16);
+  for (int m = 0; m < kPathMetricCount; ++m)
+    if (table.shows(PathMetric(m))) out << pad(columns[m].short_heading, columns[m].terminal_width);
+  out << "reached\n";
+  for (const AlgorithmSummary& row : table.rows) {
+    out << pad(row.algorithm, 16);
+    for (int m = 0; m < kPathMetricCount; ++m) {
+      if (!table.shows(PathMetric(m))) continue;
+      std::string text = cell(columns[m], row.metric[m]);
+      if (m == kGap) {
+        std::snprintf(line, sizeof line, " (%+.1f%%)", row.gapPercent());
+        text += line;
+      }
+      out << pad(text, columns[m].terminal_width);
+    }
+    std::snprintf(line, sizeof line, "%3.0f%%\n", 100.0 * row.reached_goal_fraction);
+    out << line;
+  }
+  const EpisodeStats& optimum = experiment.optimum.greedy.stats;
+  std::snprintf(line, sizeof line,
+                "optimum: return %.2f, %d steps, %.2f km, coverage %.1f%%; %lld episodes, "
+                "%lld learner steps in %.2f s\n",
+                optimum.episode_return, optimum.steps, optimum.length_m / 1000.0,
+                100.0 * optimum.coverageReliability(), experiment.episodes,
+                experiment.learner_steps, experiment.seconds);
+  out << line;
+}
+
+std::string tableMarkdown(const Scenario& scenario, const Experiment& experiment,
+                          const ResultsTable& table) {
+  const int seeds = seedCount(table);
+  std::string md = "**Table II.** " + scenario.name + ", channel model `" +
+                   experiment.channel_model + "`, " + std::to_string(seeds) +
+                   (seeds == 1 ? " seed" : " seeds") + ", " +
+                   std::to_string(scenario.learning.episodes) +
+                   " episodes; the greedy path after training, mean ± 95% confidence interval "
+                   "across seeds.\n\n";
+  const auto& columns = pathMetrics();
+  std::string heading = "| algorithm | ", rule = "|---|";
+  for (int m = 0; m < kPathMetricCount; ++m) {
+    if (!table.shows(PathMetric(m))) continue;
+    heading += std::string(columns[m].heading) + " | ";
+    rule += "---:|";
+  }
+  md += heading + "gap (%) | reached destination |\n" + rule + "---:|---:|\n";
+  char tail[64];
+  for (const AlgorithmSummary& row : table.rows) {
+    md += "| " + row.algorithm + " | ";
+    for (int m = 0; m < kPathMetricCount; ++m)
+      if (table.shows(PathMetric(m))) md += cell(columns[m], row.metric[m]) + " | ";
+    std::snprintf(tail, sizeof tail, "%+.1f | %.0f%% |\n", row.gapPercent(),
+                  100.0 * row.reached_goal_fraction);
+    md += tail;
+  }
+  if (table.handovers) {
+    char spec[128];
+    std::snprintf(spec, sizeof spec,
+                  "A3 offset %g dB, time-to-trigger %g ms, links sampled every %g m",
+                  table.handovers->a3_offset_db, table.handovers->time_to_trigger_s * 1000.0,
+                  table.handovers->sample_m);
+    md += std::string("\nHandovers: serving-cell changes along the greedy path (") + spec + ").\n";
+  }
+  return md;
+}
+
+std::string tableCsv(const ResultsTable& table) {
+  const auto& columns = pathMetrics();
+  // Optional columns come last, so the columns of older tables keep their places.
+  std::vector<int> first, last;
+  for (int m = 0; m < kPathMetricCount; ++m) (columns[m].optional ? last : first).push_back(m);
+  std::string csv = "algorithm,seeds";
+  for (int m : first)
+    csv += std::string(",") + columns[m].key + "_mean," + columns[m].key + "_ci95";
+  csv += ",gap_percent,reached_goal_fraction,optimal_return";
+  for (int m : last) csv += std::string(",") + columns[m].key + "_mean," + columns[m].key + "_ci95";
+  csv += "\n";
+  for (const AlgorithmSummary& row : table.rows) {
+    csv += row.algorithm + "," + std::to_string(row.runs.size());
+    for (int m : first)
+      csv += "," + exactNumber(row.metric[m].mean) + "," + exactNumber(row.metric[m].half_width);
+    csv += "," + exactNumber(row.gapPercent()) + "," + exactNumber(row.reached_goal_fraction) +
+           "," + exactNumber(row.optimal_return);
+    for (int m : last) {
+      csv += table.shows(PathMetric(m)) ? "," + exactNumber(row.metric[m].mean) + "," +
+                                              exactNumber(row.metric[m].half_width)
+                                        : std::string(",,");
+    }
+    csv += "\n";
+  }
+  return csv;
+}
+
+}  // namespace skyroute

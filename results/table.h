@@ -1,0 +1,68 @@
+// Table II, the paper's comparison, as one model: a row per algorithm (its greedy path
+// across seeds), the columns (name, heading, unit, format) defined once in
+// pathMetrics(), and the writers that show it on the terminal, as Markdown, as CSV and
+// in summary.json.
+#pragma once
+
+#include <array>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cellular_channel/handover.h"
+#include "common/stats.h"
+#include "results/run_contents.h"
+
+namespace skyroute {
+
+// The metrics of a greedy path, in the order the tables show them.
+enum PathMetric { kSteps, kLengthKm, kCoverage, kHandovers, kReturn, kGap, kPathMetricCount };
+
+struct MetricColumn {
+  const char* key;            // summary.json and table.csv ("length_km")
+  const char* heading;        // Markdown ("length (km)")
+  const char* short_heading;  // the terminal ("length km")
+  int terminal_width;
+  const char* format;  // of the shown value and its half-width
+  double scale;        // shown = value * scale (100: a fraction shown in %)
+  bool integral;       // whole numbers per seed
+  bool optional;       // shown only when computed (handovers); last in table.csv
+};
+const std::array<MetricColumn, kPathMetricCount>& pathMetrics();
+
+using MetricValues = std::array<double, kPathMetricCount>;
+
+// One row of Table II: the greedy path of an algorithm across seeds.
+struct AlgorithmSummary {
+  std::string algorithm;
+  std::vector<const RunResult*> runs;
+  std::vector<MetricValues> per_run;  // parallel to `runs`
+  std::array<MeanInterval, kPathMetricCount> metric;
+  double optimal_return = 0.0;
+  double reached_goal_fraction = 0.0;
+
+  double gapPercent() const;
+};
+
+struct ResultsTable {
+  std::vector<AlgorithmSummary> rows;
+  std::optional<HandoverSpec> handovers;  // how they were counted, once they were
+
+  bool shows(PathMetric m) const { return !pathMetrics()[m].optional || handovers.has_value(); }
+};
+
+ResultsTable summarise(const Experiment& experiment, const std::vector<std::string>& algorithms);
+
+// Counts the handovers along every run's greedy path with `counter`'s model.
+void addHandovers(ResultsTable& table, HandoverCounter& counter);
+
+void printTable(std::ostream& out, const Scenario& scenario, const Experiment& experiment,
+                const ResultsTable& table);
+// Values mean ± 95% half-width, for papers.
+std::string tableMarkdown(const Scenario& scenario, const Experiment& experiment,
+                          const ResultsTable& table);
+// One column per mean and half-width, exact numbers, for scripts.
+std::string tableCsv(const ResultsTable& table);
+
+}  // namespace skyroute

@@ -1,0 +1,66 @@
+#include "sim_world/node/world_node.h"
+
+#include "idl/skyroute_stepPubSubTypes.h"
+
+namespace skyroute {
+
+WorldNode::WorldNode(const ProcessOptions& options)
+    : ProcessNode("skyroute-world", options), run_(resolveRun(options)) {
+  subscribeRadioMap(run_.scenario.grid);
+  subscribe<msg::ActionBatchPubSubType>(topic::kAction, profile::kLockstep,
+                                        [this](const auto& m) { onAction(m); });
+  query_writer_ = publish<msg::LinkQueryPubSubType>(topic::kLinkQuery, profile::kLockstep);
+  subscribe<msg::LinkReportPubSubType>(topic::kLinkReport, profile::kLockstep,
+                                       [this](const auto& m) { onLinkReport(m); });
+  observation_writer_ =
+      publish<msg::ObservationBatchPubSubType>(topic::kObservation, profile::kLockstep);
+}
+
+void WorldNode::onAction(const msg::ActionBatch& m) {
+  if (!worlds_ || query_pending_ || m.tick() != next_action_tick_)
+    throw BadMessage("step number out of order");
+  msg::LinkQuery query = toMsg(options_.run_id, worlds_->begin(fromMsg(m)));
+  query_writer_->write(&query);
+  query_pending_ = true;
+  pending_tick_ = m.tick();
+}
+
+void WorldNode::onLinkReport(const msg::LinkReport& m) {
+  if (!query_pending_ || m.tick() != pending_tick_) throw BadMessage("step number out of order");
+  const LinkReport report = fromMsg(m);
+  if (report.serving_site.size() != worlds_->slots()) throw BadMessage("wrong batch size");
+  msg::ObservationBatch out = toMsg(options_.run_id, worlds_->finish(report));
+  observation_writer_->write(&out);
+  query_pending_ = false;
+  next_action_tick_ = pending_tick_ + 1;
+  steps_ += static_cast<long long>(worlds_->slots());
+}
+
+int WorldNode::serve() {
+  const std::string timeout = std::to_string(options_.timeout_s) + " s";
+  if (const Wait w = serveUntil([&] { return radio_.has_value(); }); w != Wait::kDone)
+    return notDone(w, "skyroute-channel: no radio map within " + timeout);
+  worlds_.emplace(
+      GridWorld(run_.scenario, *radio_),
+      slotSeeds(learnerSlots(run_.algorithms, run_.seeds), run_.scenario.parallel_envs));
+  for (auto* writer : {query_writer_, observation_writer_}) {
+    if (const Wait w = matched(writer, options_.lockstepReaders()); w != Wait::kDone)
+      return notDone(w, "the channel or the learner: did not subscribe within " + timeout);
+  }
+  sendControl(command::kReady);
+  log(std::to_string(worlds_->slots()) + " environments ready");
+
+  const Wait end = serveUntil([&] { return endOfRun().has_value(); });
+  int status = endOfRun().value_or(kExitInterrupted);
+  if (end == Wait::kTimedOut) {
+    status = lostPeer(std::string(query_pending_ ? "skyroute-channel: no link report"
+                                                 : "skyroute-learner: no action") +
+                      " for " + timeout);
+  }
+  if (status == kExitOk) awaitAcknowledgments({query_writer_, observation_writer_});
+  log(std::to_string(next_action_tick_) + " ticks, " + std::to_string(steps_) + " slot steps; " +
+      bad_.summary());
+  return status;
+}
+
+}  // namespace skyroute

@@ -1,0 +1,118 @@
+// The skeleton of every skyroute DDS process, shaped as the Fast DDS examples are: the
+// constructor makes the participant and the endpoints from the QoS profile
+// (skyroute_qos.xml), `run()` waits for the peers and serves one handler per topic until
+// the run ends, `stop()` ends it early. Every process gets the same handling around its
+// own logic: samples of other runs and samples that fail their checks are counted and
+// dropped (BadMessages), a silent peer is named and ends the process with
+// kExitLostPeer, the control topic's ready / shutdown / abort are read in one place.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <initializer_list>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "common/exit_status.h"
+#include "idl/skyroute_runPubSubTypes.h"
+#include "idl/skyroute_stepPubSubTypes.h"
+#include "transport/control.h"
+#include "transport/dds_node.h"
+#include "transport/messages.h"
+#include "transport/process_options.h"
+#include "transport/process_support.h"
+
+namespace skyroute {
+
+class ProcessNode {
+ public:
+  virtual ~ProcessNode() = default;
+  ProcessNode(const ProcessNode&) = delete;
+  ProcessNode& operator=(const ProcessNode&) = delete;
+
+  // Runs the process's part of the run; returns an ExitStatus.
+  int run();
+  // Ends run() at its next wait (as SIGINT / SIGTERM do), with kExitInterrupted.
+  void stop() { stopRequested().store(true); }
+
+ protected:
+  ProcessNode(const char* name, const ProcessOptions& options);
+
+  // The process's own run, from waiting for its peers to its last acknowledgement.
+  virtual int serve() = 0;
+
+  template <class PubSubType>
+  eprosima::fastdds::dds::DataWriter* publish(const char* topic_name, const char* profile_name) {
+    return dds_.makeWriter<PubSubType>(topic_name, profile_name);
+  }
+
+  // Every valid sample of this run on `topic_name` goes to `on_sample(message)`; a sample
+  // of another run, or one whose handler throws (BadMessage for a failed check), is
+  // counted as bad, logged once per kind with its writer, and dropped.
+  template <class PubSubType, class Handler>
+  eprosima::fastdds::dds::DataReader* subscribe(const char* topic_name, const char* profile_name,
+                                                Handler on_sample) {
+    using Message = typename PubSubType::type;
+    auto* reader = dds_.makeReader<PubSubType>(topic_name, profile_name);
+    waiter_.attach(reader);
+    takers_.push_back([this, reader, topic_name, on_sample] {
+      takeAll<Message>(reader, [&](const Message& m, const auto& info) {
+        if (m.run_id() != options_.run_id)
+          return bad_.record(topic_name, "unknown run id", guidText(info));
+        try {
+          on_sample(m);
+        } catch (const std::exception& e) {
+          bad_.record(topic_name, e.what(), guidText(info));
+        }
+      });
+    });
+    return reader;
+  }
+
+  enum class Wait { kDone, kTimedOut, kStopped };
+  // Waits up to --timeout for data and hands every waiting sample to its handler.
+  Wait serveOnce();
+  // Serves until `done()` holds (checked after every pass), or nothing came for --timeout.
+  Wait serveUntil(const std::function<bool()>& done);
+  // Waits until `writer` has `readers` matched readers (the peer, and the recorder with
+  // --expect-recorder), or `reader` has `writers` matched writers.
+  Wait matched(eprosima::fastdds::dds::DataWriter* writer, int readers);
+  Wait matched(eprosima::fastdds::dds::DataReader* reader, int writers);
+
+  void sendControl(const char* command, const std::string& reason = "");
+  // After a normal end every reader (the recorder too) must have what was sent: waits
+  // for `writers` and the control writer, each up to `limit_s` (default --timeout).
+  void awaitAcknowledgments(std::initializer_list<eprosima::fastdds::dds::DataWriter*> writers,
+                            double limit_s = 0.0);
+  // Names the peer that did not answer in the log; returns kExitLostPeer.
+  virtual int lostPeer(const std::string& why);
+  // The status for a wait that did not get what it waited for: kExitInterrupted when
+  // stopped, else lostPeer(why).
+  int notDone(Wait wait, const std::string& why);
+
+  // Keeps the channel's radio map for `grid` in radio_ once it comes (latched topic).
+  void subscribeRadioMap(const Grid& grid);
+  std::optional<RadioMap> radio_;
+  void log(const std::string& line) const { logLine(name_, line); }
+
+  // Who said "ready" on the control topic, and how the run ended when it did:
+  // kExitOk on shutdown, kExitFailed on abort.
+  const std::set<std::string>& readyPeers() const { return ready_; }
+  std::optional<int> endOfRun() const { return end_of_run_; }
+
+  const char* const name_;
+  const ProcessOptions& options_;
+  DdsNode dds_;
+  BadMessages bad_;
+
+ private:
+  DataWaiter waiter_;
+  std::vector<std::function<void()>> takers_;
+  eprosima::fastdds::dds::DataWriter* control_writer_ = nullptr;
+  std::set<std::string> ready_;
+  std::optional<int> end_of_run_;
+};
+
+}  // namespace skyroute
