@@ -8,10 +8,11 @@ add_library(skyroute_app
   replay_command.cc
   train_command.cc
 )
+# PUBLIC: what the commands' headers show (their options); the rest is private.
 target_link_libraries(skyroute_app
-  PUBLIC skyroute_results skyroute_launcher skyroute_playback skyroute_experiment
-         skyroute_transport skyroute_common
-  PRIVATE skyroute_channel skyroute_run_storage CLI11::CLI11 Threads::Threads)
+  PUBLIC skyroute_launcher skyroute_playback skyroute_results skyroute_transport skyroute_common
+  PRIVATE skyroute_experiment skyroute_learner skyroute_channel skyroute_run_storage CLI11::CLI11
+          Threads::Threads)
 
 add_executable(skyroute main.cc)
 target_link_libraries(skyroute PRIVATE skyroute_app CLI11::CLI11)

@@ -12,18 +12,22 @@
 #include "common/error.h"
 #include "common/seeds.h"
 #include "experiment/experiment.h"
+#include "learner/algorithms.h"
 #include "results/run_report.h"
 
 namespace skyroute {
 namespace {
 
-constexpr const char* kAlgoHelp =
-    "Comma-separated algorithms: qlearning, sarsa, expected_sarsa, optimal";
+std::string algorithmsHelp() {
+  std::string names;
+  for (const std::string& name : algorithmNames()) names += (names.empty() ? "" : ", ") + name;
+  return "Comma-separated algorithms: " + names;
+}
 constexpr const char* kSeedsHelp = "Seeds, e.g. 1-30 or 1,2,5 (default: the scenario's `seeds`)";
 
 void addRunOptions(CLI::App& command, TrainOptions& options, const char* out_help) {
   command.add_option("scenario", options.run.scenario, "Scenario YAML file")->required();
-  command.add_option("--algo", options.run.algorithms, kAlgoHelp)->capture_default_str();
+  command.add_option("--algo", options.run.algorithms, algorithmsHelp())->capture_default_str();
   command.add_option("--seeds", options.run.seeds, kSeedsHelp);
   command.add_option("--out", options.run.out, out_help);
 }

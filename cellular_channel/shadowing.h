@@ -4,8 +4,9 @@
 // drawn from the spectrum of that correlation (in 2-D, p(k) ~ k (1 + k^2 d^2)^-3/2), so
 // it is defined everywhere, seeded, and the same for every UAV at the same place.
 //
-// Parameters (`channel.parameters.shadowing`, all optional):
-//   enabled: false          decorrelation_m: 50 (m)       seed: 1
+// Parameters (`channel.parameters.shadowing`, all optional). Without a `shadowing:`
+// block there is none; a `shadowing:` block turns it on unless it says `enabled: false`.
+//   enabled: true (when the block is given)    decorrelation_m: 50 (m)    seed: 1
 //   sigma_db: model default (dB; the TR 36.777 models use their table's sigma by height)
 #pragma once
 

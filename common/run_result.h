@@ -15,6 +15,8 @@ namespace skyroute {
 
 // The algorithm name of the exact planner in --algo.
 inline constexpr const char* kOptimalName = "optimal";
+// --algo by default: the paper's comparison.
+inline constexpr const char* kDefaultAlgorithms = "qlearning,sarsa,optimal";
 
 // Metrics of one episode (eq. 4: coverage reliability is the reliable share of the length).
 struct EpisodeStats {

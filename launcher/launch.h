@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "common/run_result.h"
 #include "common/scenario.h"
 #include "results/run_contents.h"
 
@@ -22,7 +23,7 @@ class ChildProcess;
 
 struct LaunchOptions {
   std::string scenario;  // path of the scenario YAML
-  std::string algorithms = "qlearning,sarsa,optimal";
+  std::string algorithms = kDefaultAlgorithms;
   std::string seeds;        // empty: the scenario's
   std::string out;          // where the logs go (out/logs); empty: a temporary folder
   int parallel_envs = 0;    // 0: the scenario's

@@ -1,5 +1,10 @@
 # Unit tests per component (mirroring the source folders) and end-to-end tests of the
-# command line. Every test asserts exact expected behaviour; none asserts a duration.
+# command line. Every test asserts exact expected behaviour; none measures speed (that is
+# bench/). Two launch tests bound a time because the time is the behaviour promised: a
+# process that dies is named within 5 s (the launcher polls every 20 ms, so the bound
+# holds on any load), and a hung one within 7 s (its 3 s DDS participant lease, then up
+# to 2 s to SIGKILL it, plus 2 s of slack). Waits for a process to come up are polls with
+# a generous limit, never a sleep that a slow machine could outrun.
 include(GoogleTest)
 
 function(skyroute_test name)
@@ -60,6 +65,10 @@ find_package(SQLite3 REQUIRED)
 skyroute_test(recorder_test
   SOURCES recorder/sqlite_run_storage_test.cc
   LIBS skyroute_run_storage SQLite::SQLite3)
+skyroute_test(recorder_node_test
+  SOURCES recorder/recorder_node_test.cc
+  LIBS skyroute_recorder_node)
+
 skyroute_test(recording_test
   SOURCES recorder/recorder_test.cc
   LIBS nlohmann_json::nlohmann_json Threads::Threads)

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "common/run_result.h"
 #include "common/scenario.h"
 
 namespace skyroute {
@@ -16,7 +17,7 @@ struct ProcessOptions {
   std::string run_id = "run";
   int domain = 0;
   std::string qos_file;  // empty: qosFilePath()
-  std::string algorithms = "qlearning,sarsa,optimal";
+  std::string algorithms = kDefaultAlgorithms;
   std::string seeds;             // empty: the scenario's
   double timeout_s = 30.0;       // longest wait for a peer before giving up
   int parallel_envs = 0;         // 0: the scenario's

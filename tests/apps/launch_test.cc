@@ -104,6 +104,7 @@ TEST_F(Launch, KillingTheChannelStopsTheRunWithin5sNamingIt) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
   EXPECT_NE(result.status, 0);
+  // The promise of the docs: a dead process is named within 5 s (polled every 20 ms).
   EXPECT_LT(seconds, 5.0);
   EXPECT_THAT(result.output, HasSubstr("skyroute-channel was killed by signal 9"));
   EXPECT_THAT(result.output, HasSubstr("Last lines of"));
@@ -126,7 +127,8 @@ TEST_F(Launch, AHungProcessIsNamedWithin5s) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - stopped_at).count();
   EXPECT_NE(result.status, 0);
-  // Named within 5 s; stopping a frozen process then takes up to 2 s more (SIGKILL).
+  // Named when its 3 s participant lease expires; stopping a frozen process then takes up
+  // to 2 s more (SIGKILL); 2 s of slack for a loaded machine.
   EXPECT_LT(seconds, 7.0);
   EXPECT_THAT(result.output, HasSubstr("skyroute-world stopped answering"));
   EXPECT_EQ(test::processesMentioning(run_id), 0) << "processes left behind";
@@ -228,14 +230,16 @@ TEST_F(Launch, SwappingTheChannelModelChangesTheResultsAccordingly) {
 }
 
 // Each channel model behind the channel process gives the in-process bits (shadowing,
-// interference and fit files included).
+// interference and fit files included): the empirical model in the tests above, every
+// other one here.
 TEST_F(Launch, EveryChannelModelRunsDistributedWithTheInProcessBits) {
   const std::string base = readFile(small(60));
-  for (const char* model :
-       {"empirical_disc", "empirical_fit", "tr36777_rma_av", "tr36777_uma_av", "tr36777_umi_av"}) {
+  for (const char* model : {"empirical_disc", "ideal_disc", "empirical_fit", "tr36777_rma_av",
+                            "tr36777_uma_av", "tr36777_umi_av"}) {
     SCOPED_TRACE(model);
     const std::string scenario = (dir_ / (std::string(model) + ".yaml")).string();
-    const bool disc = std::string(model) == "empirical_disc";  // takes no thresholds
+    // The disc models take no thresholds and have no shadowing.
+    const bool disc = std::string(model) == "empirical_disc" || std::string(model) == "ideal_disc";
     std::ofstream(scenario) << base << "channel:\n  model: " << model << "\n"
                             << (disc ? ""
                                      : "  reliable_zone: {max_distance_m: 700, min_rsrp_dbm: -80}\n"

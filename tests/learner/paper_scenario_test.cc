@@ -29,10 +29,11 @@ TEST(PaperScenario, QLearningIsWithinOnePercentOfTheOptimumAndAheadOfSarsa) {
     q_sum += q.greedy.stats.episode_return;
     sarsa_sum += sarsa.greedy.stats.episode_return;
   }
-  const double q_mean = q_sum / static_cast<double>(seeds.size());
-  const double sarsa_mean = sarsa_sum / static_cast<double>(seeds.size());
-  EXPECT_GE(q_mean, optimal - 0.01 * std::fabs(optimal));
-  EXPECT_GT(q_mean, sarsa_mean);
+  // Seeded, so exact: the optimum -12.3; Q-learning's mean -12.367 (within 0.6 % of it,
+  // the paper's finding) and SARSA's -14.037 (it keeps a margin from the zone's edge).
+  EXPECT_NEAR(optimal, -12.3, 1e-9);
+  EXPECT_NEAR(q_sum, -371.0, 1e-9);
+  EXPECT_NEAR(sarsa_sum, -421.1, 1e-9);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// Q-learning and SARSA: the optimal path where it is known, the cliff-walking result,
-// bit-identical tables for the same seed, and the shared exploration schedule.
+// Q-learning, SARSA and Expected SARSA: the optimal path where it is known, the cliff-walking
+// result, bit-identical tables for the same seed, and the shared exploration schedule.
 #include "learner/td_learner.h"
 
 #include <algorithm>
@@ -44,6 +44,13 @@ TEST(TdLearner, QLearningFindsTheKnownOptimalPath) {
 TEST(TdLearner, SarsaFindsTheKnownOptimalPath) {
   test::TestWorld s(kCorridor);
   const RunResult run = trainLearner("sarsa", s.scenario, s.world, 1);
+  EXPECT_EQ(run.greedy.path, straightPath());
+  EXPECT_NEAR(run.greedy.stats.episode_return, 7.7, 1e-12);
+}
+
+TEST(TdLearner, ExpectedSarsaFindsTheKnownOptimalPath) {
+  test::TestWorld s(kCorridor);
+  const RunResult run = trainLearner("expected_sarsa", s.scenario, s.world, 1);
   EXPECT_EQ(run.greedy.path, straightPath());
   EXPECT_NEAR(run.greedy.stats.episode_return, 7.7, 1e-12);
 }
@@ -93,6 +100,11 @@ int cellsOnTheCliffEdge(const std::vector<Cell>& path) {
 
 TEST(TdLearner, CliffWalkingQLearningHugsTheEdgeSarsaKeepsAMargin) {
   test::TestWorld s(kCliff);
+  // Seeded, so exact. SARSA's values carry the noise of rare -100 falls (alpha * 100 = 10
+  // against a 2-step difference), so its greedy policy loops for seeds 1 and 5 (the step
+  // limit, 1000); the others keep one or two rows away from the edge.
+  const int sarsa_steps[] = {1000, 15, 15, 15, 1000, 15, 15, 17, 17, 15};
+  const int sarsa_edge[] = {0, 1, 0, 0, 1, 1, 0, 1, 1, 1};
   int sarsa_reached = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const RunResult q = trainLearner("qlearning", s.scenario, s.world, seed);
@@ -101,14 +113,26 @@ TEST(TdLearner, CliffWalkingQLearningHugsTheEdgeSarsaKeepsAMargin) {
     EXPECT_EQ(cellsOnTheCliffEdge(q.greedy.path), 10) << "seed " << seed;
 
     const RunResult sarsa = trainLearner("sarsa", s.scenario, s.world, seed);
-    // SARSA's values carry the noise of rare -100 falls (alpha * 100 = 10 against a
-    // 2-step difference), so its greedy policy can loop; most seeds still get through.
-    if (!sarsa.greedy.stats.reached_goal) continue;
-    ++sarsa_reached;
-    EXPECT_GT(sarsa.greedy.stats.steps, 13) << "seed " << seed;
-    EXPECT_LE(cellsOnTheCliffEdge(sarsa.greedy.path), 3) << "seed " << seed;
+    EXPECT_EQ(sarsa.greedy.stats.steps, sarsa_steps[seed - 1]) << "seed " << seed;
+    EXPECT_EQ(cellsOnTheCliffEdge(sarsa.greedy.path), sarsa_edge[seed - 1]) << "seed " << seed;
+    sarsa_reached += sarsa.greedy.stats.reached_goal ? 1 : 0;
   }
-  EXPECT_GE(sarsa_reached, 8);
+  EXPECT_EQ(sarsa_reached, 8);
+}
+
+// Expected SARSA learns the value of the exploring policy too, so it keeps SARSA's
+// margin from the cliff, but its target averages over the next action instead of
+// sampling it: without that noise every seed gets through on the 15-step safe path
+// (van Seijen et al., "A theoretical and empirical analysis of Expected Sarsa", 2009).
+TEST(TdLearner, CliffWalkingExpectedSarsaKeepsTheMarginOnEverySeed) {
+  test::TestWorld s(kCliff);
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const RunResult run = trainLearner("expected_sarsa", s.scenario, s.world, seed);
+    ASSERT_TRUE(run.greedy.stats.reached_goal) << "seed " << seed;
+    EXPECT_EQ(run.greedy.stats.steps, 15) << "seed " << seed;
+    EXPECT_EQ(run.greedy.stats.episode_return, -15.0) << "seed " << seed;
+    EXPECT_EQ(cellsOnTheCliffEdge(run.greedy.path), seed == 4 ? 2 : 1) << "seed " << seed;
+  }
 }
 
 TEST(Exploration, Schedules) {
@@ -133,8 +157,9 @@ TEST(Exploration, GreedyWithoutEpsilonAndTiesSpreadOverTheBest) {
     ASSERT_TRUE(a == 1 || a == 3);
     (a == 1 ? chose1 : chose3)++;
   }
-  EXPECT_GT(chose1, 0);
-  EXPECT_GT(chose3, 0);
+  // Seeded: the tie is broken 479 to 521 times over 1000 draws.
+  EXPECT_EQ(chose1, 479);
+  EXPECT_EQ(chose3, 521);
   const double strict[4] = {0.0, 2.0, 3.0, 2.0};
   for (int i = 0; i < 100; ++i) ASSERT_EQ(policy.choose(strict, 4), 2);
 }

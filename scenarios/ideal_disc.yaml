@@ -1,0 +1,85 @@
+# The paper's experiment with the `ideal_disc` channel: free-space links and a reliable
+# disc of 500 m around every site at any altitude, the "coverage disc" picture the paper
+# names as the limit of its assumption. Same map and learning as paper.yaml.
+#
+# The paper's experiment (Behjati, Nordin, Abdullah: "Maximizing UAV Cellular
+# Connectivity with Reinforcement Learning for BVLoS Path Planning").
+#
+# What the paper gives: a 10 km x 4 km suburban task space, a grid whose steps are
+# 250 m (52 steps = 13 km), 4 moves, reward Table I, reliable coverage within 500 m of
+# a site up to 85 m altitude (its reference [14]), Q-learning against SARSA.
+# What it does not give, and how it was chosen here:
+# - The site layout. Ten sites form a winding corridor from the south-west take-off to
+#   the north-east destination, 1.0-1.4 km apart, so neighbouring 500 m discs nearly
+#   touch but leave gaps the UAV must cross without reliable coverage; four sites off
+#   the corridor tempt detours that do not pay. A restricted area (an aerodrome) and a
+#   built-up strip are no-fly cells (the paper's invalid states), so the straight line
+#   is blocked and the learner must choose between a short uncovered route and a longer
+#   covered one.
+# - Heights, powers and carrier: 30 m masts, 46 dBm, 1800 MHz, flight at 80 m (below
+#   the 85 m limit), as in the suburban campaign of reference [14].
+# - Learning parameters: not published; alpha, the epsilon schedule and the number of
+#   episodes were chosen so that both learners converge within 3000 episodes.
+name: paper-ideal_disc
+description: 10 km x 4 km suburban BVLoS corridor, 14 LTE sites, two no-fly areas
+seeds: 1-30
+
+area:
+  width_m: 10000
+  height_m: 4000
+  cell_size_m: 250
+
+flight:
+  altitude_m: 80
+  speed_mps: 15
+
+sites:
+  - {name: BS01, x_m: 500, y_m: 750}
+  - {name: BS02, x_m: 1500, y_m: 1250}
+  - {name: BS03, x_m: 2600, y_m: 1500}
+  - {name: BS04, x_m: 3600, y_m: 1000}
+  - {name: BS05, x_m: 4700, y_m: 900}
+  - {name: BS06, x_m: 5750, y_m: 1500}
+  - {name: BS07, x_m: 6500, y_m: 2400}
+  - {name: BS08, x_m: 7600, y_m: 2700}
+  - {name: BS09, x_m: 8700, y_m: 3000}
+  - {name: BS10, x_m: 9500, y_m: 3500}
+  - {name: BS11, x_m: 3000, y_m: 3300}
+  - {name: BS12, x_m: 5200, y_m: 3200}
+  - {name: BS13, x_m: 8000, y_m: 800}
+  - {name: BS14, x_m: 1500, y_m: 3200}
+
+start: [1, 2]
+goal: [38, 13]
+
+no_fly:
+  - {from: [15, 5], to: [19, 11]}   # aerodrome control zone
+  - {from: [27, 8], to: [28, 15]}   # built-up strip
+
+actions: standard
+
+rewards:
+  goal: 10
+  move: -1
+  invalid: -10
+  reliable_move: -0.3
+
+episode:
+  max_steps: 1000
+
+channel:
+  model: ideal_disc
+  parameters: {radius_m: 500}
+  neighbours: 3
+
+learning:
+  alpha: 0.2
+  gamma: 1.0
+  episodes: 3000
+  q_init: 0
+  state: cell
+  epsilon:
+    start: 1.0
+    end: 0.01
+    schedule: exponential
+    decay_episodes: 2000
