@@ -65,7 +65,7 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
       return kExitBadInput;
     } catch (const std::runtime_error& e) {
       err << "error: " << e.what() << "\n";
-      return 1;
+      return kExitFailed;
     }
     return renderRun(run, options.figures, /*from_file=*/false, out, err);
   }

@@ -152,7 +152,7 @@ int renderRun(const RunContents& run, const RunFigureOptions& options, bool from
     }
   } catch (const std::exception& e) {
     err << "error: " << e.what() << "\n";
-    return 1;
+    return kExitFailed;
   }
   if (!options.quiet) {
     for (const std::string& path : written) out << path << "\n";

@@ -23,7 +23,8 @@ namespace {
 
 struct Layer {
   int level;
-  std::string folder;  // "learner/node/"
+  std::string folder;   // "learner/node/"
+  std::string library;  // "skyroute_learner_node"
 };
 
 std::string fileText(const fs::path& path) {
@@ -35,11 +36,11 @@ std::string fileText(const fs::path& path) {
 
 std::vector<Layer> layerTable(const std::string& doc) {
   std::vector<Layer> layers;
-  const std::regex row(R"(^\|\s*(\d+)\s*\|\s*`([a-z_/]+/)`\s*\|)");
+  const std::regex row(R"(^\|\s*(\d+)\s*\|\s*`([a-z_/]+/)`\s*\|\s*`([a-z_]+)`\s*\|)");
   std::istringstream lines(doc);
   for (std::string line; std::getline(lines, line);) {
     std::smatch m;
-    if (std::regex_search(line, m, row)) layers.push_back({std::stoi(m[1]), m[2]});
+    if (std::regex_search(line, m, row)) layers.push_back({std::stoi(m[1]), m[2], m[3]});
   }
   return layers;
 }
@@ -97,6 +98,35 @@ std::vector<std::string> layerViolations(const fs::path& root, const std::vector
   return problems;
 }
 
+// The same rule for what each folder's CMakeLists.txt links: a skyroute_* library of a
+// higher or equal layer (other than its own) is a problem.
+std::vector<std::string> linkViolations(const fs::path& root, const std::vector<Layer>& layers) {
+  std::map<std::string, const Layer*> by_library;
+  for (const Layer& l : layers) by_library[l.library] = &l;
+  std::vector<std::string> problems;
+  const std::regex links(R"(target_link_libraries\(\s*(\w+)([^)]*)\))");
+  const std::regex library(R"(\bskyroute_\w+)");
+  for (const Layer& own : layers) {
+    const std::string text = fileText(root / own.folder / "CMakeLists.txt");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), links);
+         it != std::sregex_iterator(); ++it) {
+      const auto target = by_library.find((*it)[1]);
+      if (target == by_library.end() || target->second != &own) continue;  // an executable
+      const std::string used_text = (*it)[2];
+      for (auto u = std::sregex_iterator(used_text.begin(), used_text.end(), library);
+           u != std::sregex_iterator(); ++u) {
+        const auto used = by_library.find(u->str());
+        if (used == by_library.end() || used->second == &own || used->second->level < own.level)
+          continue;
+        problems.push_back(own.library + " links " + u->str() + ": layer " +
+                           std::to_string(own.level) + " may link only lower layers, not " +
+                           std::to_string(used->second->level));
+      }
+    }
+  }
+  return problems;
+}
+
 std::string joined(const std::vector<std::string>& lines) {
   std::string text;
   for (const auto& l : lines) text += l + "\n";
@@ -111,9 +141,11 @@ TEST(Layers, EveryIncludeOfTheTreeGoesDownTheTableOfTheArchitectureDoc) {
   ASSERT_GE(layers.size(), 10u) << "no layer table in docs/architecture.md";
   const auto problems = layerViolations(root, layers);
   EXPECT_THAT(problems, IsEmpty()) << joined(problems);
+  const auto links = linkViolations(root, layers);
+  EXPECT_THAT(links, IsEmpty()) << joined(links);
 }
 
-TEST(Layers, AnUpwardOrSidewaysIncludeAndAnUnlistedFolderAreCaught) {
+TEST(Layers, AnUpwardOrSidewaysIncludeOrLinkAndAnUnlistedFolderAreCaught) {
   const fs::path root = fs::temp_directory_path() / "skyroute_layers_test";
   fs::remove_all(root);
   for (const char* dir : {"low", "mid", "mid/node", "side", "stray"})
@@ -128,8 +160,8 @@ TEST(Layers, AnUpwardOrSidewaysIncludeAndAnUnlistedFolderAreCaught) {
   write("side/e.cc", "#include \"mid/c.h\"\n");
   write("stray/f.cc", "int f();\n");
   const std::vector<Layer> layers = layerTable(
-      "| 0 | `low/` | `a` | x |\n| 1 | `mid/` | `b` | x |\n| 2 | `mid/node/` | `c` | x |\n"
-      "| 1 | `side/` | `d` | x |\n");
+      "| 0 | `low/` | `skyroute_a` | x |\n| 1 | `mid/` | `skyroute_b` | x |\n"
+      "| 2 | `mid/node/` | `skyroute_c` | x |\n| 1 | `side/` | `skyroute_d` | x |\n");
   const auto problems = layerViolations(root, layers);
   ASSERT_EQ(problems.size(), 3u) << joined(problems);
   EXPECT_THAT(joined(problems),
@@ -137,5 +169,14 @@ TEST(Layers, AnUpwardOrSidewaysIncludeAndAnUnlistedFolderAreCaught) {
                         "layers, not mid/node/ (layer 2)"));
   EXPECT_THAT(joined(problems), HasSubstr("side/e.cc:1 includes mid/c.h: side/ (layer 1)"));
   EXPECT_THAT(joined(problems), HasSubstr("stray/f.cc: its folder is not in the layer table"));
+  write("low/CMakeLists.txt",
+        "add_library(skyroute_a a.cc)\n"
+        "target_link_libraries(skyroute_a PUBLIC skyroute_b)\n");
+  write("mid/CMakeLists.txt",
+        "target_link_libraries(skyroute_b PRIVATE skyroute_a yaml-cpp)\n"
+        "add_executable(tool t.cc)\ntarget_link_libraries(tool skyroute_c)\n");
+  const auto links = linkViolations(root, layers);
+  ASSERT_EQ(links.size(), 1u) << joined(links);
+  EXPECT_EQ(links[0], "skyroute_a links skyroute_b: layer 0 may link only lower layers, not 1");
   fs::remove_all(root);
 }
