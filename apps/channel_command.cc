@@ -9,6 +9,7 @@
 #include "cellular_channel/channel_fit.h"
 #include "cellular_channel/channel_model.h"
 #include "cellular_channel/interference.h"
+#include "common/error.h"
 #include "common/file_io.h"
 
 namespace skyroute {
@@ -60,6 +61,11 @@ int runChannelFit(const ChannelCommandOptions& options, std::ostream& out, std::
   if (options.model != "empirical_fit") {
     err << "error: --model " << options.model << ": only empirical_fit is fitted to measurements\n";
     return kExitBadInput;
+  }
+  if (!options.out.empty()) {
+    if (const int status =
+            reportingBadInput(err, [&] { return checkOutputFile(options.out, "--out"), 0; }))
+      return status;
   }
   FitOptions fit_options;
   fit_options.folds = options.folds;

@@ -70,7 +70,7 @@ void printJson(const RunFileContents& run, const RunResults& results, std::ostre
     j["scenario"] = summary["scenario"];
     j["algorithms"] = summary["algorithms"];
   }
-  out << j.dump(2) << "\n";
+  out << jsonText(j);
 }
 
 void printRunAndScenario(const RunFileContents& run, std::ostream& out) {

@@ -10,6 +10,7 @@
 
 #include "cellular_channel/channel_model.h"
 #include "common/error.h"
+#include "common/file_io.h"
 #include "common/seeds.h"
 #include "experiment/experiment.h"
 #include "learner/algorithms.h"
@@ -59,6 +60,12 @@ void addDistributedOptions(CLI::App& command, TrainOptions& options) {
                      "speaks the topics)");
 }
 
+// Outputs are checked before any work, so a bad path never costs a training.
+void checkOutputs(const TrainOptions& options) {
+  if (!options.run.out.empty()) checkOutputDirectory(options.run.out, "--out");
+  if (!options.figures.empty()) checkOutputDirectory(options.figures, "--figures");
+}
+
 ReportOptions reportOptions(const TrainOptions& options) {
   ReportOptions report;
   report.out = options.run.out;
@@ -73,8 +80,10 @@ int runInProcess(const TrainOptions& options, std::ostream& out, std::ostream& e
   const auto model = makeChannelModel(scenario);
   ExperimentOptions experiment_options;
   experiment_options.algorithms = parseNameList(options.run.algorithms);
+  checkAlgorithmNames(experiment_options.algorithms);
   experiment_options.seeds =
       options.run.seeds.empty() ? scenario.seeds : parseSeedList(options.run.seeds);
+  checkOutputs(options);
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   experiment_options.jobs = options.jobs > 0 ? options.jobs : static_cast<int>(cores);
   experiment_options.progress = !options.quiet && isatty(STDERR_FILENO);
@@ -89,7 +98,11 @@ int runDistributed(const TrainOptions& options, std::ostream& out, std::ostream&
   LaunchOptions launch_options = options.run;
   launch_options.progress = !options.quiet && isatty(STDERR_FILENO);
   std::optional<Launch> launch;
-  if (const int status = reportingBadInput(err, [&] { return launch.emplace(launch_options), 0; }))
+  if (const int status = reportingBadInput(err, [&] {
+        launch.emplace(launch_options);
+        checkOutputs(options);
+        return 0;
+      }))
     return status;
   try {
     const Experiment experiment = launch->run(err);

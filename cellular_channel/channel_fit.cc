@@ -19,6 +19,21 @@ namespace {
 
 const std::vector<std::string> kColumns = {"enb_id",   "distance_2d_m", "elevation_angle_deg",
                                            "height_m", "rsrp_dbm",      "rsrq_db"};
+// What a measurement may hold, by column of kColumns: [lo, hi], or (lo, hi] when
+// `lo_open`; one absurd row would bend the whole fit.
+struct PhysicalRange {
+  double lo, hi;
+  bool lo_open;
+  const char* meaning;
+};
+const PhysicalRange kPhysical[] = {
+    {0, 0, false, ""},  // enb_id: a name
+    {0.0, 100000.0, true, "a horizontal distance in (0, 100 km]"},
+    {-90.0, 90.0, false, "an angle in [-90, 90] degrees"},
+    {0.0, 10000.0, false, "a height above ground in [0, 10 km]"},
+    {-180.0, 0.0, false, "an RSRP in [-180, 0] dBm"},
+    {-50.0, 10.0, false, "an RSRQ in [-50, 10] dB"},
+};
 
 double slantLog(const DroneMeasurement& m, const FitOptions& o) {
   const double dh = m.height_m - o.reference_height_m;
@@ -127,13 +142,20 @@ std::vector<DroneMeasurement> readMeasurementsCsv(const std::string& path) {
     const std::vector<std::string> f = splitCsvLine(line);
     const auto number_at = [&](int column) {
       const int i = index[static_cast<std::size_t>(column)];
+      const std::string where =
+          path + ":" + std::to_string(number) + ": " + kColumns[static_cast<std::size_t>(column)];
       double v = 0.0;
-      if (!csvNumber(f, i, v)) {
+      if (!csvNumber(f, i, v) || !std::isfinite(v)) {
         const std::string text =
             static_cast<std::size_t>(i) < f.size() ? f[static_cast<std::size_t>(i)] : "";
-        throw FitError(path + ":" + std::to_string(number) + ": " +
-                       kColumns[static_cast<std::size_t>(column)] + " is not a number: '" + text +
-                       "'");
+        throw FitError(where + " is not a number: '" + text + "'");
+      }
+      const PhysicalRange& range = kPhysical[static_cast<std::size_t>(column)];
+      if ((range.lo_open ? v <= range.lo : v < range.lo) || v > range.hi) {
+        char value[32];
+        std::snprintf(value, sizeof value, "%g", v);
+        throw FitError(where + " = " + value + " is not a physical value (expected " +
+                       range.meaning + ")");
       }
       return v;
     };

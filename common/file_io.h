@@ -14,4 +14,11 @@ std::optional<std::string> readFile(const std::string& path);
 // when the write fails. Throws std::runtime_error naming the file.
 void writeFileAtomically(const std::string& path, const std::string& content);
 
+// Throws UsageError ("OPTION PATH: why") unless `directory` is, or can be made as, a
+// folder this process can write in: every part of it that exists is a folder, and the
+// deepest existing one is writable. For checking outputs before any work is done.
+void checkOutputDirectory(const std::string& directory, const std::string& option);
+// The same for the folder that will hold the file `path`.
+void checkOutputFile(const std::string& path, const std::string& option);
+
 }  // namespace skyroute

@@ -1,5 +1,7 @@
 #include "learner/algorithms.h"
 
+#include <algorithm>
+
 #include "common/error.h"
 #include "common/run_result.h"
 
@@ -41,6 +43,13 @@ std::vector<std::string> learnerNames() {
 }
 
 void checkAlgorithmNames(const std::vector<std::string>& names) {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    // Two runs under one name would share their results' keys.
+    if (std::find(names.begin(), names.begin() + static_cast<long>(i), names[i]) !=
+        names.begin() + static_cast<long>(i)) {
+      throw UsageError("algorithm '" + names[i] + "' is given twice");
+    }
+  }
   for (const auto& name : names) {
     if (findAlgorithm(name)) continue;
     std::string list;

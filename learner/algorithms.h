@@ -28,7 +28,8 @@ const Algorithm& algorithmOf(TdTarget target);
 
 std::vector<std::string> algorithmNames();  // all, as --algo accepts them
 std::vector<std::string> learnerNames();    // those makeLearner builds
-// Throws UsageError naming the first unknown one and listing the known.
+// Throws UsageError for a name given twice, or naming the first unknown one and listing
+// the known.
 void checkAlgorithmNames(const std::vector<std::string>& names);
 // The name a figure or table shows ("qlearning" -> "Q-learning"); an unknown name as is.
 std::string displayName(const std::string& name);

@@ -87,6 +87,10 @@ std::string pathsCsv(const Experiment& experiment) {
 
 }  // namespace
 
+std::string jsonText(const nlohmann::json& json) {
+  return json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
 std::string exactNumber(double value) {
   char text[32];
   const auto result = std::to_chars(text, text + sizeof text, value);
@@ -108,7 +112,7 @@ void writeOutputs(const std::string& directory, const Scenario& scenario,
   const fs::path dir(directory);
   fs::create_directories(dir);
   writeFileAtomically((dir / "summary.json").string(),
-                      summaryJson(scenario, experiment, table).dump(2) + "\n");
+                      jsonText(summaryJson(scenario, experiment, table)));
   writeFileAtomically((dir / "curves.csv").string(), curvesCsv(experiment));
   writeFileAtomically((dir / "paths.csv").string(), pathsCsv(experiment));
 }

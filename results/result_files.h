@@ -24,6 +24,10 @@ void writeOutputs(const std::string& directory, const Scenario& scenario,
 std::vector<std::string> writeTables(const std::string& directory, const Scenario& scenario,
                                      const Experiment& experiment, const ResultsTable& table);
 
+// JSON text, indented by two; text that is not UTF-8 (a Latin-1 scenario name, a file
+// name with any bytes) is written with U+FFFD in place of each bad byte, never refused.
+std::string jsonText(const nlohmann::json& json);
+
 // Shortest decimal text that reads back as the same double.
 std::string exactNumber(double value);
 

@@ -121,5 +121,46 @@ TEST_F(TrainCommand, BadArgumentsExitTwo) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// Found before any work, in process and distributed: two runs under one name would
+// share their results.
+TEST_F(TrainCommand, AnAlgorithmGivenTwiceIsRefused) {
+  for (const char* mode : {" --inproc", ""}) {
+    const Outcome o = run("train " + scenario_ + " --algo sarsa,optimal,sarsa" + mode);
+    EXPECT_EQ(o.status, 2) << o.output;
+    EXPECT_THAT(o.output, HasSubstr("error: algorithm 'sarsa' is given twice"));
+    EXPECT_THAT(o.output, ::testing::Not(HasSubstr("Table II")));
+  }
+}
+
+// A Latin-1 name is legal YAML text to a user; summary.json stays valid UTF-8 JSON, with
+// U+FFFD for the byte that is not UTF-8.
+TEST_F(TrainCommand, ANameThatIsNotUtf8StillGivesValidJson) {
+  std::string yaml = readFile(scenario_);
+  yaml.replace(yaml.find("name: tiny"), 10, "name: caf\xe9");
+  std::ofstream(scenario_) << yaml;
+  const fs::path out = dir_ / "out";
+  const Outcome o = run("train " + scenario_ + " --inproc --seeds 1 --out " + out.string());
+  ASSERT_EQ(o.status, 0) << o.output;
+  const auto summary = nlohmann::json::parse(readFile(out / "summary.json"));
+  EXPECT_EQ(summary["scenario"]["name"], "caf\xef\xbf\xbd");
+}
+
+// An output that cannot be written is found before the training, not after it.
+TEST_F(TrainCommand, AnUnwritableOutputIsRefusedBeforeTraining) {
+  const fs::path file = dir_ / "a_file";
+  std::ofstream(file) << "x";
+  for (const std::string& option : {std::string("--out"), std::string("--figures")}) {
+    for (const fs::path& target : {file, file / "sub"}) {
+      const Outcome o =
+          run("train " + scenario_ + " --inproc --quiet " + option + " " + target.string());
+      EXPECT_EQ(o.status, 2) << o.output;
+      EXPECT_THAT(o.output, HasSubstr("error: " + option + " " + target.string() + ": " +
+                                      file.string() + " is a file, not a folder"));
+      EXPECT_THAT(o.output, ::testing::Not(HasSubstr("Table II")));
+    }
+  }
+  EXPECT_EQ(readFile(file), "x");
+}
+
 }  // namespace
 }  // namespace skyroute

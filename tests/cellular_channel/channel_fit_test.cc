@@ -81,5 +81,28 @@ TEST(ChannelFit, AWrongLayoutIsNamed) {
   }
 }
 
+// Rows no drone can measure are refused with their line, before they bend the fit.
+TEST(ChannelFit, NonPhysicalRowsAreRefusedWithTheirLine) {
+  const std::string path = ::testing::TempDir() + "/non_physical.csv";
+  const std::string header = "enb_id,distance_2d_m,elevation_angle_deg,height_m,rsrp_dbm,rsrq_db\n";
+  const std::pair<const char*, const char*> cases[] = {
+      {"1,1e308,3,50,-80,-9", ":3: distance_2d_m = 1e+308 is not a physical value"},
+      {"1,0,3,50,-80,-9", ":3: distance_2d_m = 0 is not a physical value"},
+      {"1,-5,3,50,-80,-9", ":3: distance_2d_m = -5 is not a physical value"},
+      {"1,100,3,1e300,-80,-9", ":3: height_m = 1e+300 is not a physical value"},
+      {"1,100,3,50,20,-9", ":3: rsrp_dbm = 20 is not a physical value"},
+      {"1,100,3,50,-80,inf", ":3: rsrq_db is not a number: 'inf'"},
+  };
+  for (const auto& [row, message] : cases) {
+    std::ofstream(path) << header << "1,100,3,50,-80,-9\n" << row << "\n";
+    try {
+      readMeasurementsCsv(path);
+      ADD_FAILURE() << "no error for " << row;
+    } catch (const FitError& e) {
+      EXPECT_THAT(e.what(), ::testing::HasSubstr(path + message)) << row;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace skyroute
