@@ -30,7 +30,13 @@ int main(int argc, char** argv) {
   try {
     SqliteRunWriter storage(options.out);  // fails now for an unwritable path
     storeRunMetadata(storage, options, SKYROUTE_VERSION);
-    return RecorderNode(options, storage).run();
+    const int status = RecorderNode(options, storage).run();
+    if (storage.stayedInWal()) {
+      logLine("skyroute-recorder", "a reader held " + options.out +
+                                       " at the end: it stays in WAL mode (complete, "
+                                       "its -wal beside it until the last reader closes it)");
+    }
+    return status;
   } catch (const RunStorageError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitStorageFailed;

@@ -139,7 +139,12 @@ class RunWatch {
  private:
   void takePolicies() {
     takeAll<msg::Policy>(policy_reader_, [&](const msg::Policy& m, const auto&) {
-      if (m.run_id() == run_id_) run_.addPolicy(fromPolicyMsg(m));
+      if (m.run_id() != run_id_) return;
+      try {
+        run_.addPolicy(fromPolicyMsg(m));
+      } catch (const BadMessage&) {
+        // Dropped: a missing policy is named when the run ends.
+      }
     });
   }
 

@@ -32,6 +32,22 @@ CREATE INDEX samples_by_topic ON samples(topic_id, id);
   throw RunStorageError(path + ": " + what + ": " + (db ? sqlite3_errmsg(db) : "out of memory"));
 }
 
+// A text column of a row, where NULL (a damaged or hand-edited file) is refused.
+std::string textColumn(sqlite3_stmt* row, int column, const std::string& path,
+                       const std::string& what) {
+  const unsigned char* text = sqlite3_column_text(row, column);
+  if (!text) throw RunStorageError(path + ": damaged run file: " + what + " is NULL");
+  return std::string(reinterpret_cast<const char*>(text),
+                     static_cast<std::size_t>(sqlite3_column_bytes(row, column)));
+}
+
+// zlib deflates at most about 1032:1, so a payload claiming more than this many bytes
+// per stored byte is damaged; it is refused before anything is allocated for it.
+constexpr std::int64_t kMaxInflation = 1100;
+
+// How long a writer or reader waits for a lock another connection holds.
+constexpr int kBusyTimeoutMs = 5000;
+
 }  // namespace
 
 SqliteStatement::SqliteStatement(sqlite3* db, const std::string& path, const char* sql) {
@@ -78,6 +94,9 @@ SqliteRunWriter::SqliteRunWriter(const std::string& path, int batch_samples,
     db_ = nullptr;
     throw RunStorageError(message);
   }
+  // Readers may hold the file for a moment (a checkpoint, a schema read): wait for them
+  // instead of failing the run.
+  sqlite3_busy_timeout(db_, kBusyTimeoutMs);
   try {
     exec("PRAGMA journal_mode=WAL");
     // A committed batch survives the recorder being killed (not a power cut); a killed
@@ -206,8 +225,13 @@ void SqliteRunWriter::finish() {
   if (sqlite3_step(set_metadata_) != SQLITE_DONE) fail(db_, path_, "cannot mark the run complete");
   sqlite3_reset(set_metadata_);
   commit();
-  // A finished run file is one self-contained file: no -wal or -shm beside it.
-  exec("PRAGMA journal_mode=DELETE");
+  // A finished run file is one self-contained file: no -wal or -shm beside it. That
+  // needs the file to itself; while a reader holds a transaction (`skyroute info` in a
+  // loop, pandas) the file stays in WAL mode, complete and readable, rather than the
+  // reader costing the run. The next writer or reader that closes it last folds the WAL
+  // in.
+  if (sqlite3_exec(db_, "PRAGMA journal_mode=DELETE", nullptr, nullptr, nullptr) != SQLITE_OK)
+    stayed_in_wal_ = true;
 }
 
 SqliteRunReader::SqliteRunReader(const std::string& path) : path_(path) {
@@ -218,6 +242,9 @@ SqliteRunReader::SqliteRunReader(const std::string& path) : path_(path) {
     db_ = nullptr;
     throw RunStorageError(message);
   }
+  // A live run file is being written: wait for the writer's moment instead of calling the
+  // file unreadable.
+  sqlite3_busy_timeout(db_, kBusyTimeoutMs);
   const auto pragma = [&](const char* sql) -> std::int64_t {
     const SqliteStatement statement = SqliteStatement::tryPrepare(db_, sql);
     if (!statement) {
@@ -252,8 +279,8 @@ RunMetadata SqliteRunReader::metadata() const {
   RunMetadata m;
   const SqliteStatement statement(db_, path_, "SELECT key, value FROM run");
   while (sqlite3_step(statement) == SQLITE_ROW) {
-    m.values[reinterpret_cast<const char*>(sqlite3_column_text(statement, 0))] =
-        reinterpret_cast<const char*>(sqlite3_column_text(statement, 1));
+    const std::string key = textColumn(statement, 0, path_, "a key of the run table");
+    m.values[key] = textColumn(statement, 1, path_, "the run table's " + key);
   }
   m.complete = m.values.count("complete") && m.values["complete"] == "1";
   return m;
@@ -268,8 +295,8 @@ std::vector<TopicSummary> SqliteRunReader::topics() const {
       "GROUP BY t.id ORDER BY t.name");
   while (sqlite3_step(statement) == SQLITE_ROW) {
     TopicSummary t;
-    t.name = reinterpret_cast<const char*>(sqlite3_column_text(statement, 0));
-    t.type = reinterpret_cast<const char*>(sqlite3_column_text(statement, 1));
+    t.name = textColumn(statement, 0, path_, "a topic's name");
+    t.type = textColumn(statement, 1, path_, "a topic's type");
     t.count = sqlite3_column_int64(statement, 2);
     t.first_receive_ns = sqlite3_column_int64(statement, 3);
     t.last_receive_ns = sqlite3_column_int64(statement, 4);
@@ -300,19 +327,34 @@ void SqliteRunReader::forEach(const std::vector<std::string>& topics, std::int64
   StoredSample sample;
   int rc;
   while ((rc = sqlite3_step(statement)) == SQLITE_ROW) {
-    sample.topic = reinterpret_cast<const char*>(sqlite3_column_text(statement, 0));
-    sample.type = reinterpret_cast<const char*>(sqlite3_column_text(statement, 1));
-    sample.writer_guid = reinterpret_cast<const char*>(sqlite3_column_text(statement, 2));
+    sample.topic = textColumn(statement, 0, path_, "a sample's topic");
+    sample.type = textColumn(statement, 1, path_, "a sample's type");
+    sample.writer_guid = textColumn(statement, 2, path_, "a sample's writer");
     sample.sequence = sqlite3_column_int64(statement, 3);
     sample.source_time_ns = sqlite3_column_int64(statement, 4);
     sample.receive_time_ns = sqlite3_column_int64(statement, 5);
     const auto* bytes = static_cast<const std::uint8_t*>(sqlite3_column_blob(statement, 6));
     const auto stored = static_cast<std::size_t>(sqlite3_column_bytes(statement, 6));
-    const std::string encoding = reinterpret_cast<const char*>(sqlite3_column_text(statement, 7));
+    const std::string encoding = textColumn(statement, 7, path_, "a sample's encoding");
+    const std::int64_t claimed = sqlite3_column_int64(statement, 8);
+    if (sqlite3_column_type(statement, 6) != SQLITE_BLOB && stored > 0) {
+      throw RunStorageError(path_ + ": damaged run file: a payload of " + sample.topic +
+                            " is not a blob");
+    }
     if (encoding == kEncodingCdr) {
+      if (claimed != static_cast<std::int64_t>(stored)) {
+        throw RunStorageError(path_ + ": damaged run file: a payload of " + sample.topic + " has " +
+                              std::to_string(stored) + " bytes, its size says " +
+                              std::to_string(claimed));
+      }
       sample.payload.assign(bytes, bytes + stored);
     } else if (encoding == kEncodingCdrZlib) {
-      uLongf size = static_cast<uLongf>(sqlite3_column_int64(statement, 8));
+      if (claimed <= 0 || claimed > kMaxInflation * static_cast<std::int64_t>(stored) + 64) {
+        throw RunStorageError(path_ + ": damaged run file: a deflated payload of " + sample.topic +
+                              " claims " + std::to_string(claimed) + " bytes from " +
+                              std::to_string(stored));
+      }
+      uLongf size = static_cast<uLongf>(claimed);
       sample.payload.resize(size);
       if (uncompress(sample.payload.data(), &size, bytes, static_cast<uLong>(stored)) != Z_OK ||
           size != sample.payload.size()) {

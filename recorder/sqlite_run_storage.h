@@ -52,6 +52,9 @@ class SqliteRunWriter final : public RunWriter {
   void write(const StoredSample& sample) override;
   void commit() override;
   void finish() override;
+  // After finish(): a reader held the file, so it is still in WAL mode (complete, with
+  // its -wal beside it) instead of one file.
+  bool stayedInWal() const { return stayed_in_wal_; }
 
  private:
   void exec(const char* sql);
@@ -74,6 +77,7 @@ class SqliteRunWriter final : public RunWriter {
   int pending_ = 0;
   std::chrono::steady_clock::time_point last_commit_;
   bool in_transaction_ = false;
+  bool stayed_in_wal_ = false;
 };
 
 class SqliteRunReader final : public RunReader {

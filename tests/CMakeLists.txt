@@ -65,13 +65,17 @@ find_package(SQLite3 REQUIRED)
 skyroute_test(recorder_test
   SOURCES recorder/sqlite_run_storage_test.cc
   LIBS skyroute_run_storage SQLite::SQLite3)
+skyroute_test(run_file_test
+  SOURCES recorder/run_file_test.cc
+  LIBS skyroute_playback skyroute_run_storage)
+
 skyroute_test(recorder_node_test
   SOURCES recorder/recorder_node_test.cc
   LIBS skyroute_recorder_node)
 
 skyroute_test(recording_test
   SOURCES recorder/recorder_test.cc
-  LIBS nlohmann_json::nlohmann_json Threads::Threads)
+  LIBS nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads)
 add_dependencies(recording_test skyroute)
 find_package(ZLIB REQUIRED)
 skyroute_test(replay_test

@@ -68,7 +68,11 @@ RunFileContents readRunFile(const RunReader& reader, const std::string& path,
                      if (!decodePayload<msg::PolicyPubSubType>(s.payload, m))
                        return ++run.undecodable, true;
                      if (!ours(m.run_id())) return true;
-                     run.addPolicy(fromPolicyMsg(m));
+                     try {
+                       run.addPolicy(fromPolicyMsg(m));
+                     } catch (const BadMessage&) {
+                       ++run.undecodable;  // decodes as CDR, but its lengths disagree
+                     }
                    }
                    return true;
                  });

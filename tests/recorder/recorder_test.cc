@@ -11,6 +11,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 #include <nlohmann/json.hpp>
 
 #include "tests/apps/process_test_util.h"
@@ -105,6 +106,37 @@ TEST_F(Recording, AKilledRecorderLeavesASoundFileMarkedIncomplete) {
   for (const auto& t : j["topics"])
     if (t["name"] == "skyroute_action") actions = t["count"];
   EXPECT_GT(actions, 100);  // 1.5 s of stepping were committed before the kill
+}
+
+// A reader holding a read transaction on the live file (`skyroute info` in a loop,
+// sqlite3, pandas) when the recorder finishes must not cost the run: it used to fail the
+// recorder with "database is locked" and the launcher wrote no results.
+TEST_F(Recording, AReaderHoldingTheFileNeverStopsTheRun) {
+  const std::string db = (dir_ / "run.db").string();
+  auto launched = std::async(std::launch::async, [&] {
+    return runCommand(skyroute("launch " + kSmall + " --algo qlearning --seeds 1-2 --record " + db +
+                               " --out " + (dir_ / "o").string()));
+  });
+  sqlite3* reader = nullptr;
+  for (int i = 0; i < 300 && !reader; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (fs::exists(db) &&
+        sqlite3_open_v2(db.c_str(), &reader, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+      sqlite3_close(reader);
+      reader = nullptr;
+    }
+  }
+  ASSERT_NE(reader, nullptr);
+  ASSERT_EQ(sqlite3_exec(reader, "BEGIN; SELECT COUNT(*) FROM samples;", nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  const auto o = launched.get();  // the transaction is held all the while
+  sqlite3_exec(reader, "COMMIT", nullptr, nullptr, nullptr);
+  sqlite3_close(reader);
+  ASSERT_EQ(o.status, 0) << o.output;
+  EXPECT_TRUE(fs::exists(dir_ / "o" / "summary.json"));
+  const auto info = runCommand(skyroute("info --json " + db));
+  ASSERT_EQ(info.status, 0) << info.output;
+  EXPECT_TRUE(nlohmann::json::parse(info.output)["complete"].get<bool>());
 }
 
 TEST_F(Recording, AnUnwritableRecordPathIsRefusedBeforeAnythingStarts) {

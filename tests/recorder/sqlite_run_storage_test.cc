@@ -196,5 +196,63 @@ TEST_F(RunStorage, RefusesWhatIsNotACurrentRunFile) {
   EXPECT_NE(error, "no error");
 }
 
+// Every field of a run file is untrusted: a NULL where text belongs, a size that does not
+// fit the payload, or a deflated size no zlib stream can reach is named as damage; nothing
+// crashes and nothing is allocated for a size the payload cannot have.
+TEST_F(RunStorage, DamagedFieldsAreRefusedNotTrusted) {
+  {
+    SqliteRunWriter writer(path_);
+    writer.setMetadata("run_id", "r");
+    writer.write(sample("plain", 1));
+    StoredSample big = sample("deflated", 2);
+    big.payload.assign(4000, 7);  // stored deflated
+    writer.write(big);
+    writer.finish();
+  }
+  const auto damagedBy = [&](const char* sql) {
+    const std::string copy = (dir_ / "damaged.db").string();
+    fs::copy_file(path_, copy, fs::copy_options::overwrite_existing);
+    sqlite3* db = nullptr;
+    EXPECT_EQ(sqlite3_open(copy.c_str(), &db), SQLITE_OK);
+    EXPECT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sql;
+    sqlite3_close(db);
+    try {
+      const SqliteRunReader reader(copy);
+      reader.metadata();
+      reader.topics();
+      reader.forEach({}, 0, INT64_MAX, [](const StoredSample&) { return true; });
+    } catch (const RunStorageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // The schema says NOT NULL; a file made by another tool (or damaged) need not.
+  const std::string unconstrained_run =
+      "CREATE TABLE r2 (key, value); INSERT INTO r2 SELECT * FROM run; DROP TABLE run; "
+      "ALTER TABLE r2 RENAME TO run; ";
+  const std::string unconstrained_samples =
+      "CREATE TABLE s2 (id INTEGER PRIMARY KEY, topic_id, writer_guid, sequence, source_ns, "
+      "receive_ns, encoding, size, payload); INSERT INTO s2 SELECT * FROM samples; "
+      "DROP TABLE samples; ALTER TABLE s2 RENAME TO samples; ";
+  EXPECT_THAT(
+      damagedBy((unconstrained_run + "UPDATE run SET value = NULL WHERE key = 'run_id'").c_str()),
+      HasSubstr("damaged.db: damaged run file: the run table's run_id is NULL"));
+  EXPECT_THAT(damagedBy((unconstrained_samples + "UPDATE samples SET encoding = NULL").c_str()),
+              HasSubstr("damaged run file: a sample's encoding is NULL"));
+  EXPECT_THAT(damagedBy((unconstrained_samples + "UPDATE samples SET writer_guid = NULL").c_str()),
+              HasSubstr("damaged run file: a sample's writer is NULL"));
+  EXPECT_THAT(damagedBy("UPDATE samples SET size = -1 WHERE encoding = 'cdr'"),
+              HasSubstr("a payload of plain has 4 bytes, its size says -1"));
+  EXPECT_THAT(damagedBy("UPDATE samples SET size = -1 WHERE encoding = 'cdr+zlib'"),
+              HasSubstr("a deflated payload of deflated claims -1 bytes"));
+  EXPECT_THAT(damagedBy("UPDATE samples SET size = 20000000000 WHERE encoding = 'cdr+zlib'"),
+              HasSubstr("a deflated payload of deflated claims 20000000000 bytes"));
+  EXPECT_THAT(damagedBy("UPDATE samples SET size = 3000000000 WHERE encoding = 'cdr+zlib'"),
+              HasSubstr("claims 3000000000 bytes"));
+  EXPECT_THAT(damagedBy("UPDATE samples SET payload = 'text' WHERE encoding = 'cdr'"),
+              HasSubstr("a payload of plain is not a blob"));
+  EXPECT_EQ(damagedBy("UPDATE run SET value = 'x' WHERE key = 'run_id'"), "no error");
+}
+
 }  // namespace
 }  // namespace skyroute
