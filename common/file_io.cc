@@ -1,5 +1,7 @@
 #include "common/file_io.h"
 
+#include <pthread.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -23,18 +25,52 @@ std::optional<std::string> readFile(const std::string& path) {
   return text.str();
 }
 
-void writeFileAtomically(const std::string& path, const std::string& content) {
-  const std::string temporary = path + ".tmp";
-  bool written = false;
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << content;
-    out.flush();
-    written = static_cast<bool>(out);
+namespace {
+
+std::string temporaryOf(const std::string& path) {
+  return path + ".tmp";
+}
+
+bool writeWhole(const std::string& path, const std::string& content) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << content;
+  out.flush();
+  return static_cast<bool>(out);
+}
+
+// Blocks the signals that end a process from the terminal for its lifetime; one that
+// came meanwhile is delivered when it ends.
+class SignalsDeferred {
+ public:
+  SignalsDeferred() {
+    sigset_t blocked;
+    sigemptyset(&blocked);
+    for (int signal : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&blocked, signal);
+    pthread_sigmask(SIG_BLOCK, &blocked, &previous_);
   }
-  if (!written || std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw std::runtime_error("cannot write " + path);
+  ~SignalsDeferred() { pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+
+ private:
+  sigset_t previous_;
+};
+
+}  // namespace
+
+void writeFileAtomically(const std::string& path, const std::string& content) {
+  writeFilesAtomically({{path, content}});
+}
+
+void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files) {
+  const SignalsDeferred deferred;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (writeWhole(temporaryOf(files[i].first), files[i].second)) continue;
+    for (std::size_t k = 0; k <= i; ++k) std::remove(temporaryOf(files[k].first).c_str());
+    throw std::runtime_error("cannot write " + files[i].first + " (" + std::strerror(errno) +
+                             "); the files of the set are left as they were");
+  }
+  for (const auto& [path, content] : files) {
+    if (std::rename(temporaryOf(path).c_str(), path.c_str()) != 0)
+      throw std::runtime_error("cannot rename " + temporaryOf(path) + " to " + path);
   }
 }
 

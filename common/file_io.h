@@ -4,6 +4,8 @@
 
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace skyroute {
 
@@ -13,6 +15,12 @@ std::optional<std::string> readFile(const std::string& path);
 // Writes `content` to `path` + ".tmp" and renames it to `path`; the temporary is removed
 // when the write fails. Throws std::runtime_error naming the file.
 void writeFileAtomically(const std::string& path, const std::string& content);
+
+// Writes a set of files that belong together (path, content): every one to a temporary
+// name first, and only when all are written are they renamed into place, so a full disk
+// never leaves a new file beside an old one; what a failed write left is removed.
+// SIGINT, SIGTERM and SIGHUP wait until the set is complete. Throws std::runtime_error.
+void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files);
 
 // Throws UsageError ("OPTION PATH: why") unless `directory` is, or can be made as, a
 // folder this process can write in: every part of it that exists is a folder, and the

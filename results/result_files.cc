@@ -111,10 +111,10 @@ void writeOutputs(const std::string& directory, const Scenario& scenario,
                   const Experiment& experiment, const ResultsTable& table) {
   const fs::path dir(directory);
   fs::create_directories(dir);
-  writeFileAtomically((dir / "summary.json").string(),
-                      jsonText(summaryJson(scenario, experiment, table)));
-  writeFileAtomically((dir / "curves.csv").string(), curvesCsv(experiment));
-  writeFileAtomically((dir / "paths.csv").string(), pathsCsv(experiment));
+  writeFilesAtomically(
+      {{(dir / "summary.json").string(), jsonText(summaryJson(scenario, experiment, table))},
+       {(dir / "curves.csv").string(), curvesCsv(experiment)},
+       {(dir / "paths.csv").string(), pathsCsv(experiment)}});
 }
 
 std::vector<std::string> writeTables(const std::string& directory, const Scenario& scenario,
@@ -122,8 +122,7 @@ std::vector<std::string> writeTables(const std::string& directory, const Scenari
   const fs::path dir(directory);
   fs::create_directories(dir);
   const std::string md = (dir / "table.md").string(), csv = (dir / "table.csv").string();
-  writeFileAtomically(md, tableMarkdown(scenario, experiment, table));
-  writeFileAtomically(csv, tableCsv(table));
+  writeFilesAtomically({{md, tableMarkdown(scenario, experiment, table)}, {csv, tableCsv(table)}});
   return {md, csv};
 }
 

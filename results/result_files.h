@@ -1,7 +1,8 @@
 // The files a run leaves for scripts and plots: summary.json (Table II with every seed's
 // values), curves.csv (the learning curves), paths.csv (every greedy path), and Table II
-// as table.md / table.csv. Each file is written to a temporary name and renamed, so a
-// reader never sees half of one.
+// as table.md / table.csv. Each set is written to temporary names and renamed once all
+// are written (common/file_io.h), so a reader never sees half a file, nor a new file
+// beside an old one after a full disk or a Ctrl-C.
 #pragma once
 
 #include <string>

@@ -1,6 +1,9 @@
 // `skyroute train` as a user runs it: the real binary, its exit status, its files.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -143,6 +146,37 @@ TEST_F(TrainCommand, ANameThatIsNotUtf8StillGivesValidJson) {
   ASSERT_EQ(o.status, 0) << o.output;
   const auto summary = nlohmann::json::parse(readFile(out / "summary.json"));
   EXPECT_EQ(summary["scenario"]["name"], "caf\xef\xbf\xbd");
+}
+
+// summary.json, curves.csv and paths.csv are one set: a disk that fills while the set is
+// written leaves the previous run's set as it was, and no temporary file behind.
+TEST_F(TrainCommand, AFullDiskLeavesThePreviousSetOfResultFilesWhole) {
+  const fs::path tiny = dir_ / "tiny";
+  fs::create_directories(tiny);
+  if (test::runCommand("mount -t tmpfs -o size=64k tmpfs " + tiny.string()).status != 0) {
+    GTEST_SKIP() << "cannot mount a small tmpfs here (needs root)";
+  }
+  const Outcome first = run("train " + scenario_ + " --inproc --seeds 1 --out " + tiny.string());
+  std::map<std::string, std::string> before;
+  for (const char* file : {"summary.json", "curves.csv", "paths.csv"})
+    before[file] = readFile(tiny / file);
+  // 4 seeds x 2 learners x 3000 episodes of curves do not fit in 64 kB.
+  std::string yaml = readFile(scenario_);
+  yaml.replace(yaml.find("episodes: 50"), 12, "episodes: 3000");
+  std::ofstream(scenario_) << yaml;
+  const Outcome second = run("train " + scenario_ + " --inproc --seeds 1-4 --out " + tiny.string());
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(tiny)) left.push_back(entry.path().filename());
+  std::map<std::string, std::string> after;
+  for (const char* file : {"summary.json", "curves.csv", "paths.csv"})
+    after[file] = readFile(tiny / file);
+  test::runCommand("umount " + tiny.string());
+  ASSERT_EQ(first.status, 0) << first.output;
+  EXPECT_EQ(second.status, 1) << second.output;
+  EXPECT_THAT(second.output, HasSubstr("the files of the set are left as they were"));
+  EXPECT_EQ(after, before);
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"curves.csv", "paths.csv", "summary.json"}));
 }
 
 // An output that cannot be written is found before the training, not after it.
