@@ -11,12 +11,27 @@ namespace skyroute {
 namespace {
 
 constexpr long long kMaxCells = 4'000'000;
+// The largest map side and site offset the geometry represents exactly enough (10,000 km:
+// squares of distances stay far from overflow and from losing the metres).
+constexpr double kMaxExtentM = 1e7;
+// The smallest cell: below a centimetre the grid is not a map any more.
+constexpr double kMinCellM = 0.01;
 
 Cell readCell(const ConfigNode& node) {
   if (!node.isSequence() || node.size() != 2) {
     node.fail("expected a cell as [x, y], got something else");
   }
-  return {static_cast<int>(node.at(0).asInteger()), static_cast<int>(node.at(1).asInteger())};
+  // Bounded before it becomes an int, so 4294967297 is not cell 1.
+  const auto coordinate = [&](std::size_t i) {
+    const ConfigNode c = node.at(i);
+    const long long v = c.asInteger();
+    if (v < 0 || v >= kMaxCells) {
+      c.fail("must be a cell index in 0.." + std::to_string(kMaxCells - 1) + ", got " +
+             std::to_string(v));
+    }
+    return static_cast<int>(v);
+  };
+  return {coordinate(0), coordinate(1)};
 }
 
 void requireOnGrid(const ConfigNode& node, Cell cell, const Grid& grid) {
@@ -30,12 +45,13 @@ void requireOnGrid(const ConfigNode& node, Cell cell, const Grid& grid) {
 Grid readArea(const ConfigNode& root) {
   const ConfigNode area = root.child("area");
   area.allowOnlyKeys({"width_m", "height_m", "cell_size_m", "origin"});
-  const double cell = area.number("cell_size_m", 250.0, 0.0, 1e5, true);
+  const double cell = area.number("cell_size_m", 250.0, kMinCellM, 1e5);
   const double width = area.child("width_m").asNumber();
   const double height = area.child("height_m").asNumber();
   const auto cellsAlong = [&](const char* key, double extent) {
     const ConfigNode node = area.child(key);
-    if (extent <= 0.0) node.fail(rangeMessage(extent, 0.0, 1e7, true, false));
+    if (!(extent > 0.0 && extent <= kMaxExtentM))
+      node.fail(rangeMessage(extent, 0.0, kMaxExtentM, true, false));
     const double cells = extent / cell;
     if (std::fabs(cells - std::round(cells)) > 1e-9 || cells < 1.0) {
       node.fail("must be a whole number of cells of cell_size_m = " +
@@ -67,7 +83,9 @@ std::vector<Site> readSites(const ConfigNode& root) {
     if (!names.insert(site.name).second) {
       node.child("name").fail("site name '" + site.name + "' is used twice");
     }
-    site.position = {node.child("x_m").asNumber(), node.child("y_m").asNumber()};
+    for (const char* key : {"x_m", "y_m"}) node.child(key);  // required: names a missing one
+    site.position = {node.number("x_m", 0.0, -kMaxExtentM, kMaxExtentM),
+                     node.number("y_m", 0.0, -kMaxExtentM, kMaxExtentM)};
     site.antenna_height_m = node.number("antenna_height_m", 30.0, 0.0, 500.0);
     site.tx_power_dbm = node.number("tx_power_dbm", 46.0, -30.0, 80.0);
     site.frequency_mhz = node.number("frequency_mhz", 1800.0, 400.0, 100000.0);

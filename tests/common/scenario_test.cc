@@ -145,6 +145,27 @@ TEST(ScenarioErrors, StartOffTheGrid) {
             "bad.yaml:8:8: start: cell [4, 0] is off the grid (columns 0..3, rows 0..2)");
 }
 
+// Numbers are bounded to what the model represents, and the key that is wrong is named:
+// a cell index no longer wraps (4294967297 was cell 1), a huge map or a tiny cell no
+// longer blames another key, a site a light-year away no longer gives full coverage.
+TEST(ScenarioErrors, NumbersBeyondWhatTheModelRepresents) {
+  const auto with = [](const char* from, const char* to) {
+    std::string yaml = test::kTinyYaml;
+    yaml.replace(yaml.find(from), std::string(from).size(), to);
+    return errorOf(yaml);
+  };
+  EXPECT_EQ(with("start: [0, 0]", "start: [4294967297, 1]"),
+            "bad.yaml:8:9: start[0]: must be a cell index in 0..3999999, got 4294967297");
+  EXPECT_EQ(with("width_m: 1000", "width_m: 4611686018427388928"),
+            "bad.yaml:3:12: area.width_m: must be in (0, 1e+07], got 4.61169e+18");
+  EXPECT_EQ(with("width_m: 1000", "width_m: 1e308"),
+            "bad.yaml:3:12: area.width_m: must be in (0, 1e+07], got 1e+308");
+  EXPECT_EQ(with("cell_size_m: 250", "cell_size_m: 1e-320"),
+            "bad.yaml:5:16: area.cell_size_m: must be in [0.01, 100000], got 9.99989e-321");
+  EXPECT_EQ(with("x_m: 125", "x_m: 1e153"),
+            "bad.yaml:7:20: sites[0].x_m: must be in [-1e+07, 1e+07], got 1e+153");
+}
+
 TEST(ScenarioErrors, GoalOnANoFlyCell) {
   EXPECT_EQ(errorOf(tinyWith("no_fly: [[3, 2]]\n")),
             "bad.yaml:9:7: goal: the destination cell is a no-fly cell");
