@@ -2,6 +2,7 @@
 # tests can drive them), and the thin mains of every executable.
 add_library(skyroute_app
   channel_command.cc
+  cli_checks.cc
   info_command.cc
   process_cli.cc
   render_command.cc
@@ -20,12 +21,12 @@ target_link_libraries(skyroute PRIVATE skyroute_app CLI11::CLI11)
 # The distributed processes: thin mains over the component node libraries; the shared
 # command line is compiled into each (process_cli.cc), so they link no other command.
 foreach(role world channel learner)
-  add_executable(skyroute-${role} ${role}_main.cc process_cli.cc)
+  add_executable(skyroute-${role} ${role}_main.cc process_cli.cc cli_checks.cc)
   target_link_libraries(skyroute-${role} PRIVATE skyroute_${role}_node CLI11::CLI11)
   # `skyroute launch` starts these, so building skyroute builds them.
   add_dependencies(skyroute skyroute-${role})
 endforeach()
-add_executable(skyroute-recorder recorder_main.cc process_cli.cc)
+add_executable(skyroute-recorder recorder_main.cc process_cli.cc cli_checks.cc)
 target_link_libraries(skyroute-recorder PRIVATE skyroute_recorder_node skyroute_run_storage CLI11::CLI11)
 target_compile_definitions(skyroute-recorder PRIVATE SKYROUTE_VERSION="${SKYROUTE_VERSION}")
 add_dependencies(skyroute skyroute-recorder)

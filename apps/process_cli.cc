@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/cli_checks.h"
+
 #include "common/allocator.h"
 #include "common/error.h"
 #include "transport/process_support.h"
@@ -20,7 +22,7 @@ void addProcessOptions(CLI::App& app, ProcessOptions& options, bool with_learner
   app.add_option("--qos", options.qos_file,
                  "Fast DDS XML profile file (default: skyroute_qos.xml)");
   app.add_option("--timeout", options.timeout_s, "Seconds to wait for a peer before giving up")
-      ->check(CLI::Range(0.1, 86400.0))
+      ->check(finiteRange(0.1, 86400.0))
       ->capture_default_str();
   app.add_flag("--expect-recorder", options.expect_recorder,
                "Start stepping only once skyroute-recorder also reads the lockstep topics");

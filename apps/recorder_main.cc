@@ -3,6 +3,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/cli_checks.h"
+
 #include "apps/process_cli.h"
 #include "common/allocator.h"
 #include "common/exit_status.h"
@@ -22,6 +24,7 @@ int main(int argc, char** argv) {
   app.add_option("--qos", options.qos_file, "Fast DDS XML profile file");
   app.add_option("--scenario", options.scenario_file, "Scenario file to store with the run");
   app.add_option("--timeout", options.timeout_s, "Seconds without any sample before giving up")
+      ->check(finiteRange(0.1, 86400.0))
       ->capture_default_str();
   if (const int status = parseCommandLine(app, argc, argv); status >= 0) return status;
   installStopSignals();

@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/cli_checks.h"
+
 #include "common/error.h"
 #include "launcher/live_run.h"
 #include "recorder/playback/run_file.h"
@@ -22,11 +24,11 @@ void addRenderOptions(CLI::App& app, RenderCommandOptions& options, bool with_li
       ->capture_default_str();
   app.add_option("--scale", options.figures.figure.scale,
                  "Text and line size factor, like a dpi setting (1 = the default look)")
-      ->check(CLI::Range(0.25, 8.0))
+      ->check(finiteRange(0.25, 8.0))
       ->capture_default_str();
   app.add_option("--sample", options.figures.sample_m,
                  "Coverage raster spacing in metres (default: a tenth of a cell)")
-      ->check(CLI::PositiveNumber);
+      ->check(finiteRange(0.01, 1e6));
   app.add_flag("--quiet", options.figures.quiet, "Print only errors");
   if (!with_live) return;
   app.add_flag("--live", options.live,
@@ -37,6 +39,7 @@ void addRenderOptions(CLI::App& app, RenderCommandOptions& options, bool with_li
   app.add_option("--run-id", options.run_id, "Live run to wait for (default: the first seen)");
   app.add_option("--timeout", options.timeout_s,
                  "Seconds to wait for a live run to appear and to end")
+      ->check(finiteRange(0.1, 604800.0))
       ->capture_default_str();
 }
 

@@ -2,6 +2,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/cli_checks.h"
+
 #include "common/error.h"
 #include "recorder/playback/resimulation.h"
 #include "recorder/sqlite_run_storage.h"
@@ -14,14 +16,16 @@ CLI::App* addReplayCommand(CLI::App& app, ReplayOptions& options) {
   replay->add_option("run_file", options.run_file, "Run file (SQLite) written by --record")
       ->required();
   replay->add_option("--rate", options.play.rate, "Speed relative to the recording")
-      ->check(CLI::PositiveNumber);
+      ->check(finiteRange(1e-3, 1e6));
   replay->add_flag("--fast", options.play.fast,
                    "As fast as possible, ignoring the recorded timing");
   replay->add_option("--topics", options.play.topics,
                      "Comma-separated topics to replay (default: all)");
-  replay->add_option("--start", options.play.start_s,
-                     "Start at this many seconds into the recording");
-  replay->add_option("--end", options.play.end_s, "Stop at this many seconds into the recording");
+  replay
+      ->add_option("--start", options.play.start_s, "Start at this many seconds into the recording")
+      ->check(finiteRange(0.0, 1e7));
+  replay->add_option("--end", options.play.end_s, "Stop at this many seconds into the recording")
+      ->check(finiteRange(0.0, 1e7));
   replay->add_option("--domain", options.play.domain, "DDS domain to publish on")
       ->check(CLI::Range(0, 232));
   replay->add_flag("--resimulate", options.resimulate,

@@ -8,6 +8,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/cli_checks.h"
+
 #include "cellular_channel/channel_model.h"
 #include "common/error.h"
 #include "common/file_io.h"
@@ -48,7 +50,7 @@ void addDistributedOptions(CLI::App& command, TrainOptions& options) {
       ->check(CLI::Range(0, 232));
   command.add_option("--run-id", run.run_id, "Run id of a distributed run (default: generated)");
   command.add_option("--timeout", run.timeout_s, "Seconds a distributed process waits for a peer")
-      ->check(CLI::Range(0.1, 86400.0))
+      ->check(finiteRange(0.1, 86400.0))
       ->capture_default_str();
   command.add_option("--record", run.record,
                      "Record every topic of the distributed run into this SQLite run file");

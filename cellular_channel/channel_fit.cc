@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 
 #include "common/csv.h"
+#include "common/file_io.h"
 #include "common/rng.h"
 
 namespace skyroute {
@@ -120,6 +121,8 @@ QuantityFit fitQuantity(const std::vector<DroneMeasurement>& data, const std::ve
 }  // namespace
 
 std::vector<DroneMeasurement> readMeasurementsCsv(const std::string& path) {
+  // Read line by line, so size is no limit; a device (/dev/zero) would never end.
+  if (const auto why = unreadableDataFile(path, UINTMAX_MAX)) throw FitError(path + ": " + *why);
   std::ifstream in(path);
   if (!in) throw FitError(path + ": cannot read the file");
   std::string line;

@@ -48,6 +48,8 @@ EmpiricalFitParameters EmpiricalFitModel::readParameters(const ChannelSpec& spec
     namespace fs = std::filesystem;
     fs::path path = node.child("fit_file").asString();
     if (path.is_relative()) path = fs::path(scenario_file).parent_path() / path;
+    if (const auto why = unreadableDataFile(path.string(), kMaxScenarioBytes))
+      node.child("fit_file").fail(path.string() + " " + *why);
     const std::optional<std::string> text = readFile(path.string());
     if (!text) node.child("fit_file").fail("cannot read " + path.string());
     const ConfigNode fit = ConfigNode::parse(*text, path.string());

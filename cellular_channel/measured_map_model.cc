@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "common/csv.h"
+#include "common/file_io.h"
 #include "common/yaml_node.h"
 
 namespace skyroute {
@@ -78,6 +79,8 @@ std::vector<MeasuredLayer> readDriveTestLogs(const std::string& directory, const
     const std::string file = path.filename().string();
     if (!std::regex_match(file, match, name)) continue;
     const double altitude = std::stod(match[1].str());
+    if (const auto why = unreadableDataFile(path.string(), UINTMAX_MAX))
+      where.fail(path.string() + " " + *why);
     std::ifstream in(path);
     std::string line;
     if (!std::getline(in, line)) where.fail(path.string() + ": empty file");

@@ -5,12 +5,13 @@ namespace {
 
 std::string formatConfigError(const SourceLocation& where, const std::string& key_path,
                               const std::string& message) {
+  // Parameters given on a command line (`channel probe --model`) come from no file.
   std::string text = where.file;
   if (where.line > 0) {
     text += ":" + std::to_string(where.line);
     if (where.column > 0) text += ":" + std::to_string(where.column);
   }
-  text += ": ";
+  if (!text.empty()) text += ": ";
   if (!key_path.empty()) text += key_path + ": ";
   return text + message;
 }

@@ -25,6 +25,28 @@ std::optional<std::string> readFile(const std::string& path) {
   return text.str();
 }
 
+std::optional<std::string> unreadableDataFile(const std::string& path, std::uintmax_t max_bytes) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) return "does not exist";
+  if (fs::is_directory(status)) return "is a folder, not a file";
+  if (!fs::is_regular_file(status)) return "is not a regular file (a device or a pipe)";
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > max_bytes) {
+    return "is " + std::to_string(size / 1000000) + " MB, more than the " +
+           std::to_string(max_bytes / 1000000) + " MB such a file may have";
+  }
+  return std::nullopt;
+}
+
+std::string readDataFile(const std::string& path, std::uintmax_t max_bytes) {
+  if (const auto why = unreadableDataFile(path, max_bytes)) throw InputError(path + ": " + *why);
+  const std::optional<std::string> text = readFile(path);
+  if (!text) throw InputError(path + ": cannot read it");
+  return *text;
+}
+
 namespace {
 
 std::string temporaryOf(const std::string& path) {

@@ -2,6 +2,7 @@
 // never sees half of it (write a temporary beside it, then rename over it).
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -11,6 +12,16 @@ namespace skyroute {
 
 // The file's bytes; nullopt when it cannot be opened or read.
 std::optional<std::string> readFile(const std::string& path);
+
+// Why `path` cannot be read as a data file of at most `max_bytes` ("does not exist",
+// "is a folder, not a
+// file", "is not a regular file (a device, a pipe)", "is 70 MB, more than the 16 MB
+// allowed"); nullopt when it can. A device such as /dev/zero would be read forever.
+std::optional<std::string> unreadableDataFile(const std::string& path, std::uintmax_t max_bytes);
+
+// The whole of a data file that passes unreadableDataFile; throws InputError
+// "PATH: why" otherwise.
+std::string readDataFile(const std::string& path, std::uintmax_t max_bytes);
 
 // Writes `content` to `path` + ".tmp" and renames it to `path`; the temporary is removed
 // when the write fails. Throws std::runtime_error naming the file.

@@ -7,8 +7,10 @@
 namespace skyroute {
 
 Scenario loadScenario(const std::string& path) {
+  if (const auto why = unreadableDataFile(path, kMaxScenarioBytes))
+    throw ConfigError({path, 0, 0}, "", "the scenario file " + *why);
   const std::optional<std::string> text = readFile(path);
-  if (!text) throw ConfigError({path, 0, 0}, "", "cannot open the scenario file");
+  if (!text) throw ConfigError({path, 0, 0}, "", "cannot read the scenario file");
   return parseScenario(*text, path);
 }
 

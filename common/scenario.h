@@ -129,6 +129,11 @@ struct Scenario {
 };
 
 // Reads and validates a scenario. Throws ConfigError naming file, line, column and key.
+// A scenario file is text a person or a script wrote (the paper's is 3 kB; no-fly
+// rectangles cover any area in a line). More than 4 MB is a mistake, or /dev/zero, and
+// is refused before it is read: yaml-cpp needs about 130 bytes per byte of YAML.
+inline constexpr std::uintmax_t kMaxScenarioBytes = 4'000'000;
+
 Scenario loadScenario(const std::string& path);
 // The same for YAML text; `source_name` is used in messages.
 Scenario parseScenario(const std::string& yaml_text, const std::string& source_name);

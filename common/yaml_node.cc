@@ -31,7 +31,16 @@ ConfigNode::ConfigNode(YAML::Node node, std::string key_path,
 ConfigNode ConfigNode::parse(const std::string& text, const std::string& source_name) {
   auto file = std::make_shared<const std::string>(source_name);
   try {
-    YAML::Node root = YAML::Load(text);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.empty() || documents.front().IsNull()) {
+      throw ConfigError({source_name, 1, 1}, "", "the file is empty: expected a YAML map of keys");
+    }
+    if (documents.size() > 1) {
+      const YAML::Mark second = documents[1].Mark();
+      throw ConfigError({source_name, second.line + 1, second.column + 1}, "",
+                        "a second YAML document: a file holds one (remove the '---')");
+    }
+    const YAML::Node& root = documents.front();
     ConfigNode node(root, "", file);
     if (!root.IsMap()) {
       throw ConfigError({source_name, node.mark_.line + 1, node.mark_.column + 1}, "",
@@ -70,6 +79,11 @@ ConfigNode ConfigNode::child(const std::string& key) const {
 
 std::optional<ConfigNode> ConfigNode::optionalChild(const std::string& key) const {
   requireMap();
+  if (node_[key].IsDefined() && node_[key].IsNull()) {
+    // `episodes: ~` is not the default: it is a value someone forgot.
+    ConfigNode(node_[key], key_path_.empty() ? key : key_path_ + "." + key, file_)
+        .fail("has no value (leave the key out for its default)");
+  }
   if (!has(key)) return std::nullopt;
   return child(key);
 }

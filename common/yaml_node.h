@@ -31,8 +31,8 @@ class ConfigNode {
   bool isSequence() const { return node_.IsSequence(); }
   bool isScalar() const { return node_.IsScalar(); }
 
-  // Map access. `child` requires the key; `optionalChild` returns nothing when absent
-  // or null.
+  // Map access. `child` requires the key; `optionalChild` returns nothing when absent,
+  // and fails for a key given without a value (`key: ~`).
   bool has(const std::string& key) const;
   ConfigNode child(const std::string& key) const;
   std::optional<ConfigNode> optionalChild(const std::string& key) const;

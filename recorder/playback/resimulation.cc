@@ -92,6 +92,7 @@ struct Resimulation {
       const auto it = recorded.find(m.tick());
       if (it == recorded.end()) {
         problem = "no recorded observation for tick " + std::to_string(m.tick());
+        unanswered_tick = m.tick();
         return false;
       }
       if (it->second != canonicalHash(replayed)) {
@@ -115,6 +116,7 @@ struct Resimulation {
   std::optional<std::uint32_t> mismatch;
   std::optional<msg::ObservationBatch> mismatched;
   std::string problem;
+  std::optional<std::uint32_t> unanswered_tick;  // an action whose observation is not there
 };
 
 }  // namespace
@@ -150,6 +152,14 @@ int resimulate(const RunFileContents& run, const RunReader& reader, std::ostream
     out << "MISMATCH at tick " << *sim.mismatch << " after " << sim.ticks
         << " matching ticks: " << detail << "\n";
     return kExitFailed;
+  }
+  // A recorder that stopped early may hold an action whose observation it never stored:
+  // the end of what it has, not a difference.
+  if (!run.complete && (sim.problem.empty() || sim.unanswered_tick)) {
+    out << "the recording is INCOMPLETE (its recorder stopped early): resimulated its " << sim.ticks
+        << " ticks with a fresh world and channel (" << sim.model->name()
+        << "), every observation it holds matches bit for bit\n";
+    return kExitOk;
   }
   if (!sim.problem.empty()) {
     out << "cannot resimulate: " << sim.problem << " (after " << sim.ticks << " matching ticks)\n";

@@ -70,5 +70,34 @@ TEST(ChannelFit, WritesAFitFileThatTheModelReads) {
   std::filesystem::remove_all(dir);
 }
 
+// A model named on the command line has no file to point at; a data file that is a
+// device or a folder is named as such instead of read forever or misread.
+TEST(ChannelCommand, BadModelsAndDataFilesAreNamedPlainly) {
+  const auto probe =
+      test::runCommand(test::skyroute("channel probe --model nope --height 80 --distance 10"));
+  EXPECT_EQ(probe.status, 2);
+  EXPECT_THAT(probe.output, HasSubstr("error: channel.model: unknown channel model 'nope'"));
+  const auto fit = test::runCommand(test::skyroute("channel fit /dev/zero"));
+  EXPECT_EQ(fit.status, 2);
+  EXPECT_THAT(fit.output, HasSubstr("/dev/zero: is not a regular file (a device or a pipe)"));
+  const std::string small = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml";
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("skyroute_fitfile_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  for (const std::string& fit_file : {std::string("/dev/zero"), dir.string()}) {
+    const std::string scenario = (dir / "s.yaml").string();
+    std::ofstream(scenario) << test::readFile(small)
+                            << "channel: {model: empirical_fit, parameters: {fit_file: " << fit_file
+                            << "}}\n";
+    const auto o = test::runCommand(test::skyroute("train " + scenario + " --inproc"));
+    EXPECT_EQ(o.status, 2) << fit_file;
+    EXPECT_THAT(o.output, HasSubstr("channel.parameters.fit_file: " + fit_file +
+                                    (fit_file == dir.string() ? " is a folder, not a file"
+                                                              : " is not a regular file")))
+        << o.output;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace skyroute

@@ -179,6 +179,49 @@ TEST_F(TrainCommand, AFullDiskLeavesThePreviousSetOfResultFilesWhole) {
   EXPECT_EQ(left, (std::vector<std::string>{"curves.csv", "paths.csv", "summary.json"}));
 }
 
+// Files that would be read forever or are not files are refused before reading.
+TEST_F(TrainCommand, AScenarioThatIsNotARegularFileIsRefused) {
+  const Outcome device = run("train /dev/zero --inproc");
+  EXPECT_EQ(device.status, 2);
+  EXPECT_THAT(device.output,
+              HasSubstr("/dev/zero: the scenario file is not a regular file (a device or a pipe)"));
+  const Outcome folder = run("train " + dir_.string() + " --inproc");
+  EXPECT_EQ(folder.status, 2);
+  EXPECT_THAT(folder.output,
+              HasSubstr(dir_.string() + ": the scenario file is a folder, not a file"));
+  const fs::path big = dir_ / "big.yaml";
+  std::ofstream(big) << std::string(4'000'001, '#');
+  const Outcome huge = run("train " + big.string() + " --inproc");
+  EXPECT_EQ(huge.status, 2);
+  EXPECT_THAT(huge.output, HasSubstr("is 4 MB, more than the 4 MB such a file may have"));
+}
+
+// NaN passes every CLI11 range (it compares false), and the bound of PositiveNumber
+// printed as 309 digits: every number option is checked to be finite and in range.
+TEST_F(TrainCommand, NumbersOnTheCommandLineAreFiniteAndInRange) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"train " + scenario_ + " --timeout nan",
+       "--timeout: must be a number in [0.1, 86400], got 'nan'"},
+      {"replay /nonexistent.db --rate 0", "--rate: must be a number in [0.001, 1e+06], got '0'"},
+      {"replay /nonexistent.db --rate nan",
+       "--rate: must be a number in [0.001, 1e+06], got 'nan'"},
+      {"replay /nonexistent.db --start 1e300",
+       "--start: must be a number in [0, 1e+07], got '1e300'"},
+      {"render /nonexistent.db --scale nan", "--scale: must be a number in [0.25, 8], got 'nan'"},
+  };
+  for (const auto& [arguments, message] : cases) {
+    const Outcome o = run(arguments);
+    EXPECT_EQ(o.status, 2) << arguments;
+    EXPECT_THAT(o.output, HasSubstr(message)) << arguments;
+  }
+  for (const char* timeout : {"0", "-5", "nan"}) {
+    const Outcome o = test::runCommand(std::string(SKYROUTE_BIN_DIR) +
+                                       "/skyroute-recorder --out x.db --timeout " + timeout);
+    EXPECT_EQ(o.status, 2) << timeout;
+    EXPECT_THAT(o.output, HasSubstr("--timeout: must be a number in [0.1, 86400]")) << timeout;
+  }
+}
+
 // An output that cannot be written is found before the training, not after it.
 TEST_F(TrainCommand, AnUnwritableOutputIsRefusedBeforeTraining) {
   const fs::path file = dir_ / "a_file";

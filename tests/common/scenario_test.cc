@@ -166,6 +166,16 @@ TEST(ScenarioErrors, NumbersBeyondWhatTheModelRepresents) {
             "bad.yaml:7:20: sites[0].x_m: must be in [-1e+07, 1e+07], got 1e+153");
 }
 
+// What used to pass in silence or without a line: an empty file, a second document
+// (ignored), a key without a value (taken as the default).
+TEST(ScenarioErrors, EmptyFileSecondDocumentAndKeyWithoutValue) {
+  EXPECT_EQ(errorOf(""), "bad.yaml:1:1: the file is empty: expected a YAML map of keys");
+  EXPECT_EQ(errorOf(tinyWith("---\nname: other\n")),
+            "bad.yaml:11:1: a second YAML document: a file holds one (remove the '---')");
+  EXPECT_EQ(errorOf(tinyWith("learning: {episodes: ~}\n")),
+            "bad.yaml:10:22: learning.episodes: has no value (leave the key out for its default)");
+}
+
 TEST(ScenarioErrors, GoalOnANoFlyCell) {
   EXPECT_EQ(errorOf(tinyWith("no_fly: [[3, 2]]\n")),
             "bad.yaml:9:7: goal: the destination cell is a no-fly cell");
@@ -229,7 +239,7 @@ TEST(ScenarioErrors, MissingFile) {
     loadScenario("/nonexistent/scenario.yaml");
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/scenario.yaml: cannot open the scenario file");
+    EXPECT_STREQ(e.what(), "/nonexistent/scenario.yaml: the scenario file does not exist");
   }
 }
 

@@ -106,6 +106,12 @@ TEST_F(Recording, AKilledRecorderLeavesASoundFileMarkedIncomplete) {
   for (const auto& t : j["topics"])
     if (t["name"] == "skyroute_action") actions = t["count"];
   EXPECT_GT(actions, 100);  // 1.5 s of stepping were committed before the kill
+  // What the incomplete file holds still resimulates bit for bit; that it ends early is
+  // said, and is not a difference (exit 0, not 1).
+  const auto resimulated = runCommand(skyroute("replay --resimulate " + db));
+  EXPECT_EQ(resimulated.status, 0) << resimulated.output;
+  EXPECT_THAT(resimulated.output, HasSubstr("the recording is INCOMPLETE"));
+  EXPECT_THAT(resimulated.output, HasSubstr("every observation it holds matches"));
 }
 
 // A reader holding a read transaction on the live file (`skyroute info` in a loop,
