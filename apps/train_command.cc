@@ -13,9 +13,11 @@
 #include "cellular_channel/channel_model.h"
 #include "common/error.h"
 #include "common/file_io.h"
+#include "common/lockstep.h"
 #include "common/seeds.h"
 #include "experiment/experiment.h"
 #include "learner/algorithms.h"
+#include "learner/training.h"
 #include "results/run_report.h"
 
 namespace skyroute {
@@ -86,6 +88,8 @@ int runInProcess(const TrainOptions& options, std::ostream& out, std::ostream& e
   experiment_options.seeds =
       options.run.seeds.empty() ? scenario.seeds : parseSeedList(options.run.seeds);
   checkOutputs(options);
+  checkTrainingFits(scenario,
+                    learnerSlots(experiment_options.algorithms, experiment_options.seeds).size());
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   experiment_options.jobs = options.jobs > 0 ? options.jobs : static_cast<int>(cores);
   experiment_options.progress = !options.quiet && isatty(STDERR_FILENO);
@@ -118,7 +122,7 @@ int runDistributed(const TrainOptions& options, std::ostream& out, std::ostream&
     return reportExperiment(launch->scenario(), *model, experiment, launch->algorithms(),
                             launch->seeds(), report, out, err);
   } catch (const RunFailed& e) {
-    err << "\nerror: " << e.what() << "\n";
+    if (!e.reported()) err << "\nerror: " << e.what() << "\n";
     return e.status();
   } catch (const std::exception& e) {
     err << "\nerror: " << e.what() << "\n";

@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -24,6 +25,7 @@
 #include "idl/skyroute_stepPubSubTypes.h"
 #include "launcher/supervisor.h"
 #include "learner/algorithms.h"
+#include "learner/training.h"
 #include "transport/control.h"
 #include "transport/dds_node.h"
 #include "transport/messages.h"
@@ -74,17 +76,24 @@ std::string findProgram(const std::string& program) {
   throw UsageError("--via: cannot find '" + program + "' on PATH");
 }
 
-// Names the participants whose discovery lease expired: a process that stopped
-// answering (hung, stopped, cut off) without exiting. Called on a DDS thread.
+// Names the participants of this run whose discovery lease expired: a process that
+// stopped answering (hung, stopped, cut off) without exiting. A participant counts when
+// it announced this run's id (its user data) on discovery: a stray process of the same
+// name, or another run's on the same domain, is not ours. Called on a DDS thread.
 class PeerWatch : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
+  explicit PeerWatch(std::string run_id) : run_id_(std::move(run_id)) {}
+
   void on_participant_discovery(
       eprosima::fastdds::dds::DomainParticipant*,
       eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
-    if (info.status != eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT)
-      return;
+    using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
     std::lock_guard<std::mutex> lock(mutex_);
-    dropped_.push_back(info.info.m_participantName.to_string());
+    if (info.status == Status::DISCOVERED_PARTICIPANT) {
+      if (runIdOf(info.info.m_userData) == run_id_) ours_.insert(info.info.m_guid);
+    } else if (info.status == Status::DROPPED_PARTICIPANT && ours_.erase(info.info.m_guid) > 0) {
+      dropped_.push_back(info.info.m_participantName.to_string());
+    }
   }
   std::vector<std::string> takeDropped() {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -92,7 +101,9 @@ class PeerWatch : public eprosima::fastdds::dds::DomainParticipantListener {
   }
 
  private:
+  const std::string run_id_;
   std::mutex mutex_;
+  std::set<eprosima::fastrtps::rtps::GUID_t> ours_;
   std::vector<std::string> dropped_;
 };
 
@@ -105,7 +116,8 @@ std::string lastLines(const ChildProcess& child) {
 class RunWatch {
  public:
   RunWatch(int domain, std::string run_id, std::vector<std::unique_ptr<ChildProcess>>& children)
-      : node_("skyroute-launch", domain, qosFilePath(), &peers_),
+      : peers_(run_id),
+        node_("skyroute-launch", domain, qosFilePath(), &peers_, run_id),
         run_id_(std::move(run_id)),
         children_(children) {
     policy_reader_ = node_.makeReader<msg::PolicyPubSubType>(topic::kPolicy, profile::kRecords);
@@ -214,6 +226,7 @@ Launch::Launch(const LaunchOptions& options) : options_(options) {
   algorithms_ = parseNameList(options.algorithms);
   checkAlgorithmNames(algorithms_);
   seeds_ = options.seeds.empty() ? scenario_.seeds : parseSeedList(options.seeds);
+  checkTrainingFits(scenario_, learnerSlots(algorithms_, seeds_).size());
   const long pid = static_cast<long>(getpid());
   run_id_ = options.run_id.empty()
                 ? "run-" + std::to_string(pid) + "-" + std::to_string(std::time(nullptr))
@@ -326,11 +339,19 @@ Experiment Launch::run(std::ostream& progress_out) {
   const auto complete = [&](const RunContents& run) {
     return run.optimum && run.policies.size() == learnerSlots(algorithms_, seeds_).size();
   };
-  while (!watch.poll(episodes_done)) {
-    if (stopRequested()) throw RunFailed("interrupted; stopped every process", kExitInterrupted);
-    std::this_thread::sleep_for(kPoll);
+  try {
+    while (!watch.poll(episodes_done)) {
+      if (stopRequested()) throw RunFailed("interrupted; stopped every process", kExitInterrupted);
+      std::this_thread::sleep_for(kPoll);
+    }
+    if (!watch.shutdownSeen() || !complete(watch.run())) watch.awaitEveryPolicy(complete);
+  } catch (const RunFailed& e) {
+    // Named the moment it is known; stopping the others (up to 2 s for a frozen one)
+    // comes after.
+    progress.reset();
+    progress_out << "\nerror: " << e.what() << std::endl;
+    throw RunFailed(e.what(), e.status(), /*reported=*/true);
   }
-  if (!watch.shutdownSeen() || !complete(watch.run())) watch.awaitEveryPolicy(complete);
   progress.reset();
   const RunContents& run = watch.run();
   Experiment experiment =

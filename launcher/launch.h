@@ -41,11 +41,15 @@ struct LaunchOptions {
 // A run that did not end well: what happened, and the exit status it asks for.
 class RunFailed : public std::runtime_error {
  public:
-  RunFailed(const std::string& what, int status) : std::runtime_error(what), status_(status) {}
+  RunFailed(const std::string& what, int status, bool reported = false)
+      : std::runtime_error(what), status_(status), reported_(reported) {}
   int status() const { return status_; }
+  // Already printed (as "error: ...") when it was found.
+  bool reported() const { return reported_; }
 
  private:
   int status_;
+  bool reported_;
 };
 
 class Launch {
@@ -53,7 +57,8 @@ class Launch {
   // Checks everything before any process starts; throws InputError for bad input.
   explicit Launch(const LaunchOptions& options);
 
-  // Starts and supervises the processes until the run ends; throws RunFailed.
+  // Starts and supervises the processes until the run ends; throws RunFailed, printed
+  // on `progress_out` the moment the failure is found (before the others are stopped).
   Experiment run(std::ostream& progress_out);
 
   const Scenario& scenario() const { return scenario_; }

@@ -1,5 +1,9 @@
 #include "learner/training.h"
 
+#include <unistd.h>
+
+#include "common/error.h"
+
 #include "learner/algorithms.h"
 #include "learner/optimal_planner.h"
 
@@ -30,6 +34,31 @@ RunResult trainLearner(const std::string& algorithm, const Scenario& scenario, G
       world, [&](const Observation& o) { return learner->greedyAction(o); }, seed);
   result.q_table = learner->qTable();
   return result;
+}
+
+std::uint64_t trainingBytes(const Scenario& scenario, std::size_t learner_runs) {
+  const auto actions = static_cast<std::uint64_t>(actionCount(scenario.actions));
+  const StateEncoder encoder(scenario.learning.state, scenario.grid.cellCount(),
+                             static_cast<int>(actions));
+  const std::uint64_t per_run =
+      static_cast<std::uint64_t>(scenario.learning.episodes) * sizeof(EpisodeRecord) +
+      static_cast<std::uint64_t>(encoder.stateCount()) * actions * sizeof(double);
+  return 2 * per_run * learner_runs;
+}
+
+std::uint64_t checkTrainingFits(const Scenario& scenario, std::size_t learner_runs) {
+  const std::uint64_t needed = trainingBytes(scenario, learner_runs);
+  const auto pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  const std::uint64_t machine =
+      pages > 0 && page > 0 ? std::uint64_t(pages) * std::uint64_t(page) : 0;
+  if (machine > 0 && needed > machine) {
+    throw UsageError("the run needs at least " + std::to_string(needed / 1000000000) + " GB (" +
+                     std::to_string(learner_runs) + " learner runs of " +
+                     std::to_string(scenario.learning.episodes) +
+                     " episodes with their Q-tables), more than this machine's " +
+                     std::to_string(machine / 1000000000) + " GB: fewer episodes or seeds");
+  }
+  return needed;
 }
 
 RunResult planOptimal(const Scenario& scenario, GridWorld world, std::uint64_t seed) {

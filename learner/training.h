@@ -20,6 +20,14 @@ namespace skyroute {
 RunResult trainLearner(const std::string& algorithm, const Scenario& scenario, GridWorld world,
                        std::uint64_t seed, std::atomic<long long>* episodes_done = nullptr);
 
+// The memory `learner_runs` training runs of `scenario` hold at their end: each one's
+// learning curve (one EpisodeRecord per episode) and Q-table, counted twice (the runs and
+// the results built from them). A lower bound, for refusing a run that cannot fit
+// before it starts.
+std::uint64_t trainingBytes(const Scenario& scenario, std::size_t learner_runs);
+// Throws UsageError when trainingBytes exceeds this machine's memory; returns the bytes.
+std::uint64_t checkTrainingFits(const Scenario& scenario, std::size_t learner_runs);
+
 // The exact optimum (value iteration) as a run; the seed only labels it.
 RunResult planOptimal(const Scenario& scenario, GridWorld world, std::uint64_t seed);
 

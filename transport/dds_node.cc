@@ -29,7 +29,7 @@ std::string qosFilePath(const std::string& override_path) {
 }
 
 DdsNode::DdsNode(const std::string& participant_name, int domain, const std::string& qos_file,
-                 dds::DomainParticipantListener* listener) {
+                 dds::DomainParticipantListener* listener, const std::string& run_id) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   if (factory->load_XML_profiles_file(qos_file) != ReturnCode::RETCODE_OK) {
     throw DdsError("cannot load the QoS profiles from " + qos_file);
@@ -40,6 +40,9 @@ DdsNode::DdsNode(const std::string& participant_name, int domain, const std::str
     throw DdsError("no participant profile 'skyroute_participant' in " + qos_file);
   }
   qos.name(participant_name);
+  // Peers tell the processes of one run from any other participant on the domain by it.
+  qos.user_data().data_vec(
+      std::vector<eprosima::fastrtps::rtps::octet>(run_id.begin(), run_id.end()));
   // A listener given here hears every discovery, also those during the creation.
   participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain), qos, listener);
   if (!participant_)
@@ -159,6 +162,11 @@ std::string guidText(const dds::SampleInfo& info) {
   std::ostringstream out;
   out << eprosima::fastrtps::rtps::iHandle2GUID(info.publication_handle);
   return out.str();
+}
+
+std::string runIdOf(const dds::UserDataQosPolicy& user_data) {
+  const auto& bytes = user_data.data_vec();
+  return std::string(bytes.begin(), bytes.end());
 }
 
 }  // namespace skyroute

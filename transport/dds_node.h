@@ -56,9 +56,11 @@ std::string qosFilePath(const std::string& override_path = "");
 class DdsNode {
  public:
   // `listener` (optional, not owned, must outlive the node) hears the participant's
-  // discovery from its first moment.
+  // discovery from its first moment. `run_id` goes into the participant's user data, so
+  // the launcher watches the processes of its run and no stranger of the same name.
   DdsNode(const std::string& participant_name, int domain, const std::string& qos_file,
-          eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
+          eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr,
+          const std::string& run_id = "");
   ~DdsNode();
   DdsNode(const DdsNode&) = delete;
   DdsNode& operator=(const DdsNode&) = delete;
@@ -121,6 +123,9 @@ bool waitForReaders(eprosima::fastdds::dds::DataWriter* writer, int count,
                     std::chrono::milliseconds timeout, const std::atomic<bool>& stop);
 bool waitForWriters(eprosima::fastdds::dds::DataReader* reader, int count,
                     std::chrono::milliseconds timeout, const std::atomic<bool>& stop);
+
+// The run id a discovered participant announces in its user data (see DdsNode).
+std::string runIdOf(const eprosima::fastdds::dds::UserDataQosPolicy& user_data);
 
 // The writer's GUID as text, to say where a bad message came from.
 std::string guidText(const eprosima::fastdds::dds::SampleInfo& info);

@@ -5,7 +5,7 @@ namespace skyroute {
 ProcessNode::ProcessNode(const char* name, const ProcessOptions& options)
     : name_(name),
       options_(options),
-      dds_(name, options.domain, qosFilePath(options.qos_file)),
+      dds_(name, options.domain, qosFilePath(options.qos_file), nullptr, options.run_id),
       bad_(name) {
   control_writer_ = publish<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
   auto* control_reader =

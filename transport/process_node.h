@@ -71,6 +71,19 @@ class ProcessNode {
     return reader;
   }
 
+  // Writes `sample`, retrying while the writer's history is full: a reader that died
+  // without leaving (a stray process, a killed recorder) holds a keep-all writer until
+  // its lease expires (3 s), and a write that gave up would lose a lockstep step. False
+  // when stopped or after --timeout.
+  template <class Message>
+  bool send(eprosima::fastdds::dds::DataWriter* writer, Message& sample) {
+    const auto deadline = std::chrono::steady_clock::now() + options_.timeout();
+    while (!writer->write(&sample)) {
+      if (stopRequested() || std::chrono::steady_clock::now() > deadline) return false;
+    }
+    return true;
+  }
+
   enum class Wait { kDone, kTimedOut, kStopped };
   // Waits up to --timeout for data and hands every waiting sample to its handler.
   Wait serveOnce();

@@ -18,13 +18,13 @@ ChannelNode::ChannelNode(const ProcessOptions& options)
 
 void ChannelNode::onLinkQuery(const msg::LinkQuery& m) {
   msg::LinkReport reply = toMsg(options_.run_id, answerLinkQuery(fromMsg(m), radio_map_));
-  report_writer_->write(&reply);
+  send(report_writer_, reply);
   ++answered_;
 }
 
 int ChannelNode::serve() {
   msg::RadioMap radio_message = toMsg(options_.run_id, model_->name(), radio_map_);
-  radio_writer_->write(&radio_message);
+  send(radio_writer_, radio_message);
   log("model " + model_->name() + ", radio map of " + std::to_string(radio_map_.grid.cellCount()) +
       " cells published on domain " + std::to_string(options_.domain));
   if (const Wait w = matched(report_writer_, options_.lockstepReaders()); w != Wait::kDone)

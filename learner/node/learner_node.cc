@@ -37,7 +37,7 @@ int LearnerNode::waitForPeers() {
   scenario.algorithms(options_.algorithms);
   scenario.seeds(run_.seeds);
   scenario.parallel_envs(run_.scenario.parallel_envs);
-  scenario_writer_->write(&scenario);
+  send(scenario_writer_, scenario);
 
   const auto peersReady = [&] { return radio_ && readyPeers().size() >= 2; };
   if (serveUntil(peersReady) == Wait::kStopped) return kExitInterrupted;
@@ -59,7 +59,7 @@ void LearnerNode::onObservation(const msg::ObservationBatch& m) {
   actions_ = batch_->step(observations);
   if (batch_->finished()) return;
   msg::ActionBatch out = toMsg(options_.run_id, actions_);
-  action_writer_->write(&out);
+  send(action_writer_, out);
   ++actions_sent_;
 }
 
@@ -82,14 +82,14 @@ void LearnerNode::publishEpisodeStats(bool now) {
     m.epsilon().push_back(f.record.epsilon);
     m.reached_goal().push_back(f.record.reached_goal ? 1 : 0);
   }
-  stats_writer_->write(&m);
+  send(stats_writer_, m);
   ++stats_sent_;
 }
 
 int LearnerNode::learn() {
   actions_ = batch_->start();
   msg::ActionBatch first = toMsg(options_.run_id, actions_);
-  action_writer_->write(&first);
+  send(action_writer_, first);
   actions_sent_ = 1;
   last_stats_ = std::chrono::steady_clock::now();
   while (!batch_->finished()) {
@@ -106,12 +106,12 @@ int LearnerNode::learn() {
 void LearnerNode::publishResults(const GridWorld& world_model) {
   for (const RunResult& result : batch_->results(world_model)) {
     msg::Policy m = toPolicyMsg(options_.run_id, result);
-    policy_writer_->write(&m);
+    send(policy_writer_, m);
     ++policies_sent_;
   }
   // The exact optimum on the radio map received, so a swapped channel changes it too.
   msg::Policy optimum = toPolicyMsg(options_.run_id, planOptimal(run_.scenario, world_model, 0));
-  policy_writer_->write(&optimum);
+  send(policy_writer_, optimum);
   ++policies_sent_;
   awaitAcknowledgments({stats_writer_, policy_writer_, action_writer_});
   sendControl(command::kShutdown);

@@ -77,9 +77,9 @@ RecorderNode::RecorderNode(const RecorderOptions& options, RunWriter& storage)
     : options_(options),
       storage_(storage),
       discovery_(std::make_unique<TopicDiscovery>()),
-      node_(kName, options.domain, qosFilePath(options.qos_file), discovery_.get()),
-      control_node_(std::string(kName) + "-control", options.domain,
-                    qosFilePath(options.qos_file)) {
+      node_(kName, options.domain, qosFilePath(options.qos_file), discovery_.get(), options.run_id),
+      control_node_(std::string(kName) + "-control", options.domain, qosFilePath(options.qos_file),
+                    nullptr, options.run_id) {
   control_writer_ =
       control_node_.makeWriter<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
   last_sample_ = std::chrono::steady_clock::now();

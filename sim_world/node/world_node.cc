@@ -20,7 +20,7 @@ void WorldNode::onAction(const msg::ActionBatch& m) {
   if (!worlds_ || query_pending_ || m.tick() != next_action_tick_)
     throw BadMessage("step number out of order");
   msg::LinkQuery query = toMsg(options_.run_id, worlds_->begin(fromMsg(m)));
-  query_writer_->write(&query);
+  send(query_writer_, query);
   query_pending_ = true;
   pending_tick_ = m.tick();
 }
@@ -30,7 +30,7 @@ void WorldNode::onLinkReport(const msg::LinkReport& m) {
   const LinkReport report = fromMsg(m);
   if (report.serving_site.size() != worlds_->slots()) throw BadMessage("wrong batch size");
   msg::ObservationBatch out = toMsg(options_.run_id, worlds_->finish(report));
-  observation_writer_->write(&out);
+  send(observation_writer_, out);
   query_pending_ = false;
   next_action_tick_ = pending_tick_ + 1;
   steps_ += static_cast<long long>(worlds_->slots());

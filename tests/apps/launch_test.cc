@@ -115,23 +115,53 @@ TEST_F(Launch, AHungProcessIsNamedWithin5s) {
   const std::string scenario = small(20000);
   const std::string run_id = "hangtest" + std::to_string(::getpid());
   auto launched = std::async(std::launch::async, [&] {
-    return runCommand(skyroute("launch " + scenario + " --algo qlearning --seeds 1-4 --run-id " +
-                               run_id + " --out " + (dir_ / "o").string()));
+    return test::runCommandWatching(
+        skyroute("launch " + scenario + " --algo qlearning --seeds 1-4 --run-id " + run_id +
+                 " --out " + (dir_ / "o").string()),
+        "skyroute-world stopped answering");
   });
   waitForWorld();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const auto stopped_at = std::chrono::steady_clock::now();
   ASSERT_EQ(runCommand("pkill -STOP -f -- '" + pattern("skyroute-world .*" + run_id) + "'").status,
             0);
-  const auto result = launched.get();
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - stopped_at).count();
+  const auto watched = launched.get();
+  const auto& result = watched.outcome;
   EXPECT_NE(result.status, 0);
-  // Named when its 3 s participant lease expires; stopping a frozen process then takes up
-  // to 2 s more (SIGKILL); 2 s of slack for a loaded machine.
-  EXPECT_LT(seconds, 7.0);
-  EXPECT_THAT(result.output, HasSubstr("skyroute-world stopped answering"));
+  ASSERT_TRUE(watched.seen_at.has_value()) << result.output;
+  // Named when its 3 s participant lease expires (announced every 0.5 s), before the 2 s
+  // it takes to stop the frozen process: within the 5 s promised.
+  EXPECT_LT(std::chrono::duration<double>(*watched.seen_at - stopped_at).count(), 5.0);
   EXPECT_EQ(test::processesMentioning(run_id), 0) << "processes left behind";
+}
+
+// A stray skyroute-world started by hand on the run's domain, for another run id, and
+// then killed is not the run's process: its lease expiring must not abort the run (the
+// launcher watches the participants that announced its run id, not names).
+TEST_F(Launch, AStrayProcessOfTheSameNameDoesNotAbortTheRun) {
+  const std::string scenario = small(2500);  // about 15 s distributed
+  const std::string domain = std::to_string(180 + ::getpid() % 40);
+  const std::string stray = "stray" + std::to_string(::getpid());
+  auto launched = std::async(std::launch::async, [&] {
+    return runCommand(skyroute("launch " + scenario + " --algo qlearning --seeds 1 --domain " +
+                               domain + " --out " + (dir_ / "o").string()));
+  });
+  waitForWorld();
+  ASSERT_EQ(
+      runCommand("(" + std::string(SKYROUTE_BIN_DIR) + "/skyroute-world " + scenario +
+                 " --domain " + domain + " --run-id " + stray + " --timeout 60 > /dev/null 2>&1 &)")
+          .status,
+      0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));  // discovered by then
+  ASSERT_EQ(runCommand("pkill -KILL -f -- '" + pattern("skyroute-world .*" + stray) + "'").status,
+            0);
+  // The stray's 3 s lease expires while the run goes on (it used to abort the run then).
+  ASSERT_EQ(launched.wait_for(std::chrono::seconds(4)), std::future_status::timeout)
+      << "the run ended before the stray's lease expired: make it longer";
+  const auto result = launched.get();
+  EXPECT_EQ(result.status, 0) << result.output;
+  EXPECT_THAT(result.output, ::testing::Not(HasSubstr("stopped answering")));
+  EXPECT_THAT(result.output, HasSubstr("Table II"));
 }
 
 TEST_F(Launch, CtrlCStopsEverythingCleanly) {

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -49,6 +50,25 @@ inline Outcome runCommand(const std::string& command) {
   outcome.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return outcome;
+}
+
+// runCommand, also noting when `needle` first appeared in the output (as it is written,
+// not when the command ends).
+struct WatchedOutcome {
+  Outcome outcome;
+  std::optional<std::chrono::steady_clock::time_point> seen_at;
+};
+inline WatchedOutcome runCommandWatching(const std::string& command, const std::string& needle) {
+  WatchedOutcome watched;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  for (int c; (c = fgetc(pipe)) != EOF;) {
+    watched.outcome.output.push_back(static_cast<char>(c));
+    if (!watched.seen_at && watched.outcome.output.find(needle) != std::string::npos)
+      watched.seen_at = std::chrono::steady_clock::now();
+  }
+  const int status = pclose(pipe);
+  watched.outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return watched;
 }
 
 inline std::string skyroute(const std::string& arguments) {

@@ -196,6 +196,21 @@ TEST_F(TrainCommand, AScenarioThatIsNotARegularFileIsRefused) {
   EXPECT_THAT(huge.output, HasSubstr("is 4 MB, more than the 4 MB such a file may have"));
 }
 
+// 30 seeds x 2 learners x 1e8 episodes of curves is 576 GB: refused before the training,
+// in process and distributed, instead of growing until the machine kills it.
+TEST_F(TrainCommand, ARunThatCannotFitInMemoryIsRefusedBeforeItStarts) {
+  std::string yaml = readFile(scenario_);
+  yaml.replace(yaml.find("episodes: 50"), 12, "episodes: 100000000");
+  std::ofstream(scenario_) << yaml;
+  for (const char* mode : {" --inproc", ""}) {
+    const Outcome o = run("train " + scenario_ + " --seeds 1-30" + mode);
+    EXPECT_EQ(o.status, 2) << o.output;
+    EXPECT_THAT(o.output, HasSubstr("error: the run needs at least 576 GB (60 learner runs of "
+                                    "100000000 episodes with their Q-tables), more than this "
+                                    "machine's"));
+  }
+}
+
 // NaN passes every CLI11 range (it compares false), and the bound of PositiveNumber
 // printed as 309 digits: every number option is checked to be finite and in range.
 TEST_F(TrainCommand, NumbersOnTheCommandLineAreFiniteAndInRange) {

@@ -123,18 +123,19 @@ TEST_F(Recording, AReaderHoldingTheFileNeverStopsTheRun) {
     return runCommand(skyroute("launch " + kSmall + " --algo qlearning --seeds 1-2 --record " + db +
                                " --out " + (dir_ / "o").string()));
   });
+  // A read transaction, once the recorder has made its tables.
   sqlite3* reader = nullptr;
   for (int i = 0; i < 300 && !reader; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    if (fs::exists(db) &&
-        sqlite3_open_v2(db.c_str(), &reader, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    if (!fs::exists(db)) continue;
+    sqlite3_open_v2(db.c_str(), &reader, SQLITE_OPEN_READONLY, nullptr);
+    if (sqlite3_exec(reader, "BEGIN; SELECT COUNT(*) FROM samples;", nullptr, nullptr, nullptr) !=
+        SQLITE_OK) {
       sqlite3_close(reader);
       reader = nullptr;
     }
   }
-  ASSERT_NE(reader, nullptr);
-  ASSERT_EQ(sqlite3_exec(reader, "BEGIN; SELECT COUNT(*) FROM samples;", nullptr, nullptr, nullptr),
-            SQLITE_OK);
+  ASSERT_NE(reader, nullptr) << "no readable run file";
   const auto o = launched.get();  // the transaction is held all the while
   sqlite3_exec(reader, "COMMIT", nullptr, nullptr, nullptr);
   sqlite3_close(reader);
