@@ -13,6 +13,15 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
+# SKYROUTE_SANITIZE=address,undefined (or thread) builds everything with the sanitizers:
+# `make test SANITIZE=address,undefined` runs the suite so, in a build tree of its own.
+set(SKYROUTE_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+if(SKYROUTE_SANITIZE)
+  add_compile_options(-fsanitize=${SKYROUTE_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${SKYROUTE_SANITIZE})
+endif()
+
 # Warnings on and clean for every target of the project.
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 

@@ -1,5 +1,8 @@
 # Thin wrapper over CMake: the README's two commands, each working alone on a fresh machine.
-BUILD ?= build
+# SANITIZE=address,undefined (or thread): a sanitizer build in a tree of its own.
+SANITIZE ?=
+comma := ,
+BUILD ?= $(if $(SANITIZE),build-sanitize-$(subst $(comma),-,$(SANITIZE)),build)
 JOBS ?= $(shell nproc)
 SCENARIO ?= scenarios/paper.yaml
 DEMO_OUT ?= out/demo
@@ -10,7 +13,11 @@ DEMO_PARALLEL_ENVS ?= 16
 # The demo records every topic into this run file (about 1.3 GB); RECORD= skips it.
 RECORD ?= $(DEMO_OUT)/run.db
 
-.PHONY: all deps configure build test demo bench clean format
+# The in-process unit tests under AddressSanitizer and UndefinedBehaviorSanitizer (CI).
+UNIT_TESTS = common_test cellular_channel_test sim_world_test learner_test experiment_test \
+             recorder_test viz_render_test architecture_test
+
+.PHONY: all deps configure build test demo bench clean format sanitize-unit
 
 all: build
 
@@ -18,7 +25,7 @@ deps:
 	bash scripts/install-deps.sh
 
 $(BUILD)/build.ninja: | deps
-	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DSKYROUTE_SANITIZE=$(SANITIZE)
 
 configure: $(BUILD)/build.ninja
 
@@ -40,6 +47,14 @@ bench: build
 	$(BUILD)/bin/bench_codec
 	$(BUILD)/bin/bench_lockstep --steps 5000
 	$(BUILD)/bin/bench_render --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+
+sanitize-unit: deps
+	cmake -S . -B build-sanitize-unit -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DSKYROUTE_SANITIZE=address,undefined
+	cmake --build build-sanitize-unit -j $(JOBS) --target $(UNIT_TESTS)
+	set -e; for t in $(UNIT_TESTS); do \
+	  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 build-sanitize-unit/bin/$$t \
+	    --gtest_brief=1; done
 
 clean:
 	rm -rf $(BUILD)

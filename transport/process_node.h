@@ -13,6 +13,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "common/exit_status.h"
@@ -80,6 +81,9 @@ class ProcessNode {
     const auto deadline = std::chrono::steady_clock::now() + options_.timeout();
     while (!writer->write(&sample)) {
       if (stopRequested() || std::chrono::steady_clock::now() > deadline) return false;
+      // Leave the writer to the DDS threads meanwhile: they answer the peers' heartbeats
+      // and keep this participant's lease alive.
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     return true;
   }
