@@ -4,6 +4,7 @@
 #include <zlib.h>
 
 #include <filesystem>
+#include <fstream>
 #include <utility>
 
 namespace skyroute {
@@ -44,6 +45,30 @@ std::string textColumn(sqlite3_stmt* row, int column, const std::string& path,
 // zlib deflates at most about 1032:1, so a payload claiming more than this many bytes
 // per stored byte is damaged; it is refused before anything is allocated for it.
 constexpr std::int64_t kMaxInflation = 1100;
+
+// What a reader says of a file SQLite cannot read, by its error code.
+std::string unreadableBecause(int code, const std::string& sqlite_message) {
+  switch (code) {
+    case SQLITE_NOTADB:
+      return "not a skyroute run file (not an SQLite database)";
+    case SQLITE_CORRUPT:
+      return "the run file is damaged or truncated (" + sqlite_message + ")";
+    case SQLITE_BUSY:
+    case SQLITE_LOCKED:
+      return "the run file stayed locked by its writer (" + sqlite_message + "); try again";
+    default:
+      return "not a skyroute run file (" + sqlite_message + ")";
+  }
+}
+
+// An SQLite file whose header says WAL mode (bytes 18-19 are 2) with no -wal beside it:
+// a copy of a live run file, whose recent pages are still in the -wal.
+bool inWalWithoutItsWal(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char header[20] = {};
+  if (!in.read(header, sizeof header) || std::string(header, 15) != "SQLite format 3") return false;
+  return header[18] == 2 && header[19] == 2 && !std::filesystem::exists(path + "-wal");
+}
 
 // How long a writer or reader waits for a lock another connection holds.
 constexpr int kBusyTimeoutMs = 5000;
@@ -236,6 +261,8 @@ void SqliteRunWriter::finish() {
 
 SqliteRunReader::SqliteRunReader(const std::string& path) : path_(path) {
   if (!std::filesystem::is_regular_file(path)) throw RunStorageError(path + ": no such run file");
+  // Before opening: SQLite makes an empty -wal beside a WAL-mode file when it opens it.
+  const bool wal_missing = inWalWithoutItsWal(path);
   if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
     const std::string message = path + ": cannot open: " + sqlite3_errmsg(db_);
     sqlite3_close(db_);
@@ -247,16 +274,22 @@ SqliteRunReader::SqliteRunReader(const std::string& path) : path_(path) {
   sqlite3_busy_timeout(db_, kBusyTimeoutMs);
   const auto pragma = [&](const char* sql) -> std::int64_t {
     const SqliteStatement statement = SqliteStatement::tryPrepare(db_, sql);
-    if (!statement) {
-      throw RunStorageError(path_ + ": not a skyroute run file (" + sqlite3_errmsg(db_) + ")");
-    }
-    std::int64_t value = -1;
-    if (sqlite3_step(statement) == SQLITE_ROW) value = sqlite3_column_int64(statement, 0);
-    return value;
+    const int rc = statement ? sqlite3_step(statement) : sqlite3_errcode(db_);
+    if (rc == SQLITE_ROW) return sqlite3_column_int64(statement, 0);
+    if (rc == SQLITE_DONE) return -1;
+    throw RunStorageError(
+        path_ + ": " +
+        unreadableBecause(sqlite3_extended_errcode(db_) & 0xff, sqlite3_errmsg(db_)));
   };
   try {
     if (pragma("PRAGMA application_id") != kRunFileApplicationId) {
-      throw RunStorageError(path + ": not a skyroute run file");
+      throw RunStorageError(path + ": " +
+                            (wal_missing ? "not a whole run file: it is in WAL mode and its "
+                                           "-wal is not beside it (copy " +
+                                               path +
+                                               "-wal with it, or copy it once its "
+                                               "recording has finished)"
+                                         : std::string("not a skyroute run file")));
     }
     const std::int64_t version = pragma("PRAGMA user_version");
     if (version != kRunFileSchemaVersion) {

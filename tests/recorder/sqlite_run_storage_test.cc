@@ -191,9 +191,27 @@ TEST_F(RunStorage, RefusesWhatIsNotACurrentRunFile) {
     writer.finish();
   }
   fs::resize_file(truncated, fs::file_size(truncated) / 3);
-  const std::string error = errorOpening(truncated);
-  EXPECT_THAT(error, HasSubstr(truncated));
-  EXPECT_NE(error, "no error");
+  EXPECT_THAT(errorOpening(truncated),
+              HasSubstr(truncated + ": the run file is damaged or truncated"));
+  EXPECT_THAT(errorOpening(text), HasSubstr("not a skyroute run file (not an SQLite database)"));
+}
+
+// A copy of a live run file without its -wal is named as such, not "not a run file".
+TEST_F(RunStorage, ACopyOfALiveFileWithoutItsWalIsNamed) {
+  const std::string copy = (dir_ / "copy.db").string();
+  SqliteRunWriter writer(path_);  // live: everything is still in the -wal
+  writer.write(sample("action", 1));
+  writer.commit();
+  fs::copy_file(path_, copy);
+  EXPECT_EQ(errorOpening(copy), copy +
+                                    ": not a whole run file: it is in WAL mode and its -wal is "
+                                    "not beside it (copy " +
+                                    copy +
+                                    "-wal with it, or copy it once its recording has "
+                                    "finished)");
+  // (Opening the copy made an empty -wal beside it, as SQLite does.)
+  fs::copy_file(path_ + "-wal", copy + "-wal", fs::copy_options::overwrite_existing);
+  EXPECT_EQ(errorOpening(copy), "no error");
 }
 
 // Every field of a run file is untrusted: a NULL where text belongs, a size that does not
