@@ -66,8 +66,10 @@ std::vector<std::string> layerViolations(const fs::path& root, const std::vector
   for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
        ++it) {
     const std::string name = it->path().filename().string();
-    if (it->is_directory() && (name == "build" || name == "tests" || name == "bench" ||
-                               name == "node_modules" || name[0] == '.')) {
+    // Build trees (build/, build-sanitize-*/, any with a CMakeCache.txt) hold generated code.
+    if (it->is_directory() &&
+        (name.rfind("build", 0) == 0 || name == "tests" || name == "bench" ||
+         name == "node_modules" || name[0] == '.' || fs::exists(it->path() / "CMakeCache.txt"))) {
       it.disable_recursion_pending();
       continue;
     }
