@@ -5,7 +5,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <utility>
 
 namespace skyroute {
 namespace {
@@ -74,38 +73,6 @@ bool inWalWithoutItsWal(const std::string& path) {
 constexpr int kBusyTimeoutMs = 5000;
 
 }  // namespace
-
-SqliteStatement::SqliteStatement(sqlite3* db, const std::string& path, const char* sql) {
-  if (sqlite3_prepare_v2(db, sql, -1, &statement_, nullptr) != SQLITE_OK) {
-    sqlite3_finalize(statement_);
-    statement_ = nullptr;
-    fail(db, path, "cannot prepare");
-  }
-}
-
-SqliteStatement SqliteStatement::tryPrepare(sqlite3* db, const char* sql) {
-  SqliteStatement s;
-  if (sqlite3_prepare_v2(db, sql, -1, &s.statement_, nullptr) != SQLITE_OK) {
-    sqlite3_finalize(s.statement_);
-    s.statement_ = nullptr;
-  }
-  return s;
-}
-
-SqliteStatement::~SqliteStatement() {
-  sqlite3_finalize(statement_);
-}
-
-SqliteStatement::SqliteStatement(SqliteStatement&& other) noexcept
-    : statement_(std::exchange(other.statement_, nullptr)) {}
-
-SqliteStatement& SqliteStatement::operator=(SqliteStatement&& other) noexcept {
-  if (this != &other) {
-    sqlite3_finalize(statement_);
-    statement_ = std::exchange(other.statement_, nullptr);
-  }
-  return *this;
-}
 
 SqliteRunWriter::SqliteRunWriter(const std::string& path, int batch_samples,
                                  std::chrono::milliseconds batch_interval)

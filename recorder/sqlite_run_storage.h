@@ -8,9 +8,9 @@
 #include <string>
 
 #include "recorder/run_storage.h"
+#include "recorder/sqlite_statement.h"
 
 struct sqlite3;
-struct sqlite3_stmt;
 struct z_stream_s;
 
 namespace skyroute {
@@ -19,26 +19,6 @@ namespace skyroute {
 inline constexpr int kRunFileSchemaVersion = 1;
 // PRAGMA application_id of skyroute run files: "SKYR".
 inline constexpr int kRunFileApplicationId = 0x534B5952;
-
-// One prepared SQLite statement, finalized when it goes out of scope (also when a
-// visitor throws half-way through the rows).
-class SqliteStatement {
- public:
-  SqliteStatement() = default;
-  // Throws RunStorageError naming `path` when the statement does not prepare.
-  SqliteStatement(sqlite3* db, const std::string& path, const char* sql);
-  // Null when the statement does not prepare (sqlite3_errmsg(db) says why).
-  static SqliteStatement tryPrepare(sqlite3* db, const char* sql);
-  ~SqliteStatement();
-  SqliteStatement(SqliteStatement&& other) noexcept;
-  SqliteStatement& operator=(SqliteStatement&& other) noexcept;
-
-  operator sqlite3_stmt*() const { return statement_; }
-  explicit operator bool() const { return statement_ != nullptr; }
-
- private:
-  sqlite3_stmt* statement_ = nullptr;
-};
 
 class SqliteRunWriter final : public RunWriter {
  public:
