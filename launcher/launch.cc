@@ -8,13 +8,9 @@
 #include <cstdlib>
 #include <ctime>
 #include <memory>
-#include <mutex>
 #include <optional>
-#include <set>
 #include <sstream>
 #include <thread>
-
-#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
 #include "cellular_channel/channel_model.h"
 #include "common/error.h"
@@ -23,6 +19,7 @@
 #include "common/seeds.h"
 #include "idl/skyroute_runPubSubTypes.h"
 #include "idl/skyroute_stepPubSubTypes.h"
+#include "launcher/run_watch.h"
 #include "launcher/supervisor.h"
 #include "learner/algorithms.h"
 #include "learner/training.h"
@@ -39,8 +36,6 @@ using SteadyClock = std::chrono::steady_clock;
 
 constexpr auto kPoll = std::chrono::milliseconds(20);
 constexpr auto kStopGrace = std::chrono::milliseconds(2000);
-// After every process has left, the last policies may still be in flight.
-constexpr auto kRecordsGrace = std::chrono::seconds(5);
 
 // Reserves a DDS domain for this run on this machine: the first of 10..159, starting at
 // one chosen by the pid, whose lock file this process can hold. The lock goes with the
@@ -75,147 +70,6 @@ std::string findProgram(const std::string& program) {
   }
   throw UsageError("--via: cannot find '" + program + "' on PATH");
 }
-
-// Names the participants of this run whose discovery lease expired: a process that
-// stopped answering (hung, stopped, cut off) without exiting. A participant counts when
-// it announced this run's id (its user data) on discovery: a stray process of the same
-// name, or another run's on the same domain, is not ours. Called on a DDS thread.
-class PeerWatch : public eprosima::fastdds::dds::DomainParticipantListener {
- public:
-  explicit PeerWatch(std::string run_id) : run_id_(std::move(run_id)) {}
-
-  void on_participant_discovery(
-      eprosima::fastdds::dds::DomainParticipant*,
-      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
-    using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (info.status == Status::DISCOVERED_PARTICIPANT) {
-      if (runIdOf(info.info.m_userData) == run_id_) ours_.insert(info.info.m_guid);
-    } else if (info.status == Status::DROPPED_PARTICIPANT && ours_.erase(info.info.m_guid) > 0) {
-      dropped_.push_back(info.info.m_participantName.to_string());
-    }
-  }
-  std::vector<std::string> takeDropped() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return std::exchange(dropped_, {});
-  }
-
- private:
-  const std::string run_id_;
-  std::mutex mutex_;
-  std::set<eprosima::fastrtps::rtps::GUID_t> ours_;
-  std::vector<std::string> dropped_;
-};
-
-std::string lastLines(const ChildProcess& child) {
-  return "Last lines of " + child.logPath() + ":\n" + tailOfFile(child.logPath(), 12);
-}
-
-// The launcher's view of the run: the records the processes publish, and the
-// processes themselves. Every check throws RunFailed.
-class RunWatch {
- public:
-  RunWatch(int domain, std::string run_id, std::vector<std::unique_ptr<ChildProcess>>& children)
-      : peers_(run_id),
-        node_("skyroute-launch", domain, qosFilePath(), &peers_, run_id),
-        run_id_(std::move(run_id)),
-        children_(children) {
-    policy_reader_ = node_.makeReader<msg::PolicyPubSubType>(topic::kPolicy, profile::kRecords);
-    stats_reader_ =
-        node_.makeReader<msg::EpisodeStatsPubSubType>(topic::kEpisodeStats, profile::kRecords);
-    control_reader_ = node_.makeReader<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
-    radio_reader_ = node_.makeReader<msg::RadioMapPubSubType>(topic::kRadioMap, profile::kLatched);
-  }
-
-  // Takes what arrived; true once every process has exited cleanly.
-  bool poll(std::atomic<long long>& episodes_done) {
-    takeRecords(episodes_done);
-    checkPeers();
-    if (abort_reason_) throw RunFailed(*abort_reason_ + "; stopped every process", 1);
-    return allExited();
-  }
-
-  // Waits a moment for records still in flight; throws when a policy stays missing.
-  void awaitEveryPolicy(const std::function<bool(const RunContents&)>& complete) {
-    const auto deadline = SteadyClock::now() + kRecordsGrace;
-    while (!complete(run_) && SteadyClock::now() < deadline) {
-      std::this_thread::sleep_for(kPoll);
-      takePolicies();
-    }
-    if (!complete(run_)) throw RunFailed("the processes ended without every policy arriving", 1);
-  }
-
-  RunContents& run() { return run_; }
-  bool shutdownSeen() const { return shutdown_seen_; }
-
- private:
-  void takePolicies() {
-    takeAll<msg::Policy>(policy_reader_, [&](const msg::Policy& m, const auto&) {
-      if (m.run_id() != run_id_) return;
-      try {
-        run_.addPolicy(fromPolicyMsg(m));
-      } catch (const BadMessage&) {
-        // Dropped: a missing policy is named when the run ends.
-      }
-    });
-  }
-
-  void takeRecords(std::atomic<long long>& episodes_done) {
-    takePolicies();
-    takeAll<msg::EpisodeStats>(stats_reader_, [&](const msg::EpisodeStats& m, const auto&) {
-      if (m.run_id() == run_id_) episodes_done += static_cast<long long>(m.episode().size());
-    });
-    takeAll<msg::RadioMap>(radio_reader_, [&](const msg::RadioMap& m, const auto&) {
-      if (m.run_id() == run_id_) run_.channel_model = m.model();
-    });
-    takeAll<msg::Control>(control_reader_, [&](const msg::Control& m, const auto&) {
-      if (m.run_id() != run_id_) return;
-      if (m.command() == command::kShutdown) shutdown_seen_ = true;
-      if (m.command() == command::kAbort && !abort_reason_)
-        abort_reason_ = m.sender() + " aborted the run: " + m.reason();
-    });
-  }
-
-  void checkPeers() {
-    for (const std::string& name : peers_.takeDropped()) {
-      for (auto& child : children_) {
-        if (child->name() != name || child->poll()) continue;
-        throw RunFailed(name +
-                            " stopped answering (its DDS participant lease of 3 s expired); "
-                            "stopped every process. " +
-                            lastLines(*child),
-                        1);
-      }
-    }
-  }
-
-  bool allExited() {
-    bool all = true;
-    for (auto& child : children_) {
-      const auto status = child->poll();
-      if (!status) {
-        all = false;
-      } else if (!exitedCleanly(*status)) {
-        throw RunFailed(child->name() + " " + describeWaitStatus(*status) +
-                            "; stopped the other processes. " + lastLines(*child),
-                        1);
-      }
-    }
-    return all;
-  }
-
-  PeerWatch peers_;  // before node_: it hears node_'s discovery
-  DdsNode node_;
-  std::string run_id_;
-  std::vector<std::unique_ptr<ChildProcess>>& children_;
-  eprosima::fastdds::dds::DataReader* policy_reader_;
-  eprosima::fastdds::dds::DataReader* stats_reader_;
-  eprosima::fastdds::dds::DataReader* control_reader_;
-  eprosima::fastdds::dds::DataReader* radio_reader_;
-  RunContents run_;
-  bool shutdown_seen_ = false;
-  std::optional<std::string> abort_reason_;  // the first process to give up, and why
-};
 
 }  // namespace
 
@@ -323,11 +177,13 @@ Experiment Launch::run(std::ostream& progress_out) {
   fs::create_directories(log_dir_);
   if (!record_dir_.empty()) fs::create_directories(record_dir_);
   const auto started = SteadyClock::now();
-  RunWatch watch(domain_, run_id_, children);
+  RunWatch watch(domain_, run_id_, children,
+                 std::chrono::milliseconds(static_cast<long long>(options_.timeout_s * 1000.0)));
   watch.run().algorithms = algorithms_;
   watch.run().seeds = seeds_;
 
   startProcesses(children);
+  watch.watchStarted();
 
   const long long total_episodes =
       static_cast<long long>(learnerSlots(algorithms_, seeds_).size()) *

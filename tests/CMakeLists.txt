@@ -51,6 +51,20 @@ skyroute_test(launch_test
   LIBS Threads::Threads)
 add_dependencies(launch_test skyroute)
 
+# Hangs the main thread it is signalled to, in the processes the stall test starts.
+add_library(hang_main_thread MODULE apps/hang_main_thread.cc)
+skyroute_test(stalled_process_test
+  SOURCES apps/stalled_process_test.cc
+  LIBS Threads::Threads)
+target_compile_definitions(stalled_process_test PRIVATE
+  SKYROUTE_HANG_LIB="$<TARGET_FILE:hang_main_thread>")
+add_dependencies(stalled_process_test skyroute hang_main_thread)
+
+skyroute_test(foreign_flood_test
+  SOURCES apps/foreign_flood_test.cc
+  LIBS skyroute_transport Threads::Threads)
+add_dependencies(foreign_flood_test skyroute)
+
 skyroute_test(bad_messages_test
   SOURCES apps/bad_messages_test.cc
   LIBS skyroute_launcher skyroute_transport)
@@ -101,3 +115,7 @@ set_tests_properties(validation.EmpiricalFitMeetsTheRmseBoundOnTheSuburbanData P
 skyroute_test(architecture_test
   SOURCES architecture/layers_test.cc
   LIBS)
+
+skyroute_test(launcher_test
+  SOURCES launcher/heartbeat_watch_test.cc
+  LIBS skyroute_launcher)

@@ -4,10 +4,12 @@
 add_library(skyroute_transport
   control.cc
   dds_node.cc
+  heartbeat.cc
   messages.cc
   process_node.cc
   process_options.cc
   process_support.cc
+  run_filter.cc
 )
 target_link_libraries(skyroute_transport PUBLIC skyroute_idl skyroute_common)
 target_compile_definitions(skyroute_transport PRIVATE

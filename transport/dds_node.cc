@@ -10,6 +10,7 @@
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 
 namespace skyroute {
 
@@ -47,6 +48,11 @@ DdsNode::DdsNode(const std::string& participant_name, int domain, const std::str
   participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain), qos, listener);
   if (!participant_)
     throw DdsError("cannot create a DDS participant on domain " + std::to_string(domain));
+  if (participant_->register_content_filter_factory(kRunIdFilterClass, &run_filter_) !=
+      ReturnCode::RETCODE_OK) {
+    factory->delete_participant(participant_);
+    throw DdsError("cannot register the run id filter");
+  }
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) {
@@ -74,8 +80,16 @@ dds::Topic* DdsNode::topicFor(const std::string& name, dds::TypeSupport type) {
 
 dds::DataWriter* DdsNode::makeWriter(const std::string& topic_name, dds::TypeSupport type,
                                      const char* profile_name) {
-  auto* writer =
-      publisher_->create_datawriter_with_profile(topicFor(topic_name, type), profile_name);
+  dds::DataWriterQos qos;
+  if (publisher_->get_datawriter_qos_from_profile(profile_name, qos) != ReturnCode::RETCODE_OK)
+    throw DdsError(std::string("no writer profile '") + profile_name + "'");
+  // The run id filters are evaluated at the readers only. With writer-side filtering
+  // (Fast DDS 2.9) a recorded run of 1024-slot batches, fragmented samples with two
+  // filtered readers (the peer and the recorder), stalled at tick 132 here, as in
+  // eProsima/Fast-DDS#6017; an evaluation at the reader costs a few bytes' comparison.
+  qos.writer_resource_limits().reader_filters_allocation =
+      eprosima::fastrtps::ResourceLimitedContainerConfig::fixed_size_configuration(0);
+  auto* writer = publisher_->create_datawriter(topicFor(topic_name, type), qos);
   if (!writer) throw DdsError("cannot create a writer for " + topic_name);
   return writer;
 }
@@ -84,6 +98,21 @@ dds::DataReader* DdsNode::makeReader(const std::string& topic_name, dds::TypeSup
                                      const char* profile_name) {
   auto* reader =
       subscriber_->create_datareader_with_profile(topicFor(topic_name, type), profile_name);
+  if (!reader) throw DdsError("cannot create a reader for " + topic_name);
+  return reader;
+}
+
+dds::DataReader* DdsNode::makeRunReader(const std::string& topic_name, dds::TypeSupport type,
+                                        const char* profile_name, const std::string& run_id) {
+  // One filtered topic per topic and run; a second reader of it shares the first's.
+  const std::string name = topic_name + "/run=" + run_id;
+  auto* filtered = participant_->lookup_topicdescription(name);
+  if (filtered == nullptr) {
+    filtered = participant_->create_contentfilteredtopic(name, topicFor(topic_name, type), run_id,
+                                                         {topic_name}, kRunIdFilterClass);
+  }
+  if (filtered == nullptr) throw DdsError("cannot filter " + topic_name + " on run id " + run_id);
+  auto* reader = subscriber_->create_datareader_with_profile(filtered, profile_name);
   if (!reader) throw DdsError("cannot create a reader for " + topic_name);
   return reader;
 }

@@ -22,6 +22,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "transport/run_filter.h"
+
 namespace skyroute {
 
 class DdsError : public std::runtime_error {
@@ -40,6 +42,7 @@ inline constexpr const char* kObservation = "skyroute_observation";
 inline constexpr const char* kEpisodeStats = "skyroute_episode_stats";
 inline constexpr const char* kPolicy = "skyroute_policy";
 inline constexpr const char* kControl = "skyroute_control";
+inline constexpr const char* kHeartbeat = "skyroute_heartbeat";  // to the launcher, not recorded
 }  // namespace topic
 
 // QoS profile names in skyroute_qos.xml.
@@ -47,6 +50,7 @@ namespace profile {
 inline constexpr const char* kLockstep = "lockstep";
 inline constexpr const char* kLatched = "latched";
 inline constexpr const char* kRecords = "records";
+inline constexpr const char* kHeartbeat = "heartbeat";
 }  // namespace profile
 
 // The profile file: `override` if given, else $SKYROUTE_QOS, else the copy next to the
@@ -68,10 +72,8 @@ class DdsNode {
   template <class PubSubType>
   eprosima::fastdds::dds::DataWriter* makeWriter(const std::string& topic_name,
                                                  const char* profile_name) {
-    auto* topic = topicFor(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
-    auto* writer = publisher_->create_datawriter_with_profile(topic, profile_name);
-    if (!writer) throw DdsError("cannot create a writer for " + topic_name);
-    return writer;
+    return makeWriter(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSubType()),
+                      profile_name);
   }
 
   template <class PubSubType>
@@ -82,6 +84,22 @@ class DdsNode {
     if (!reader) throw DdsError("cannot create a reader for " + topic_name);
     return reader;
   }
+
+  // A reader that takes only the samples of `run_id` (transport/run_filter.h): samples of
+  // other runs are dropped before they reach its history, and counted (foreignSamples).
+  template <class PubSubType>
+  eprosima::fastdds::dds::DataReader* makeRunReader(const std::string& topic_name,
+                                                    const char* profile_name,
+                                                    const std::string& run_id) {
+    return makeRunReader(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSubType()),
+                         profile_name, run_id);
+  }
+  eprosima::fastdds::dds::DataReader* makeRunReader(const std::string& topic_name,
+                                                    eprosima::fastdds::dds::TypeSupport type,
+                                                    const char* profile_name,
+                                                    const std::string& run_id);
+  // What the run readers have dropped so far, per reader.
+  std::vector<ForeignSamples> foreignSamples() const { return run_filter_.foreignSamples(); }
 
   // Endpoints of a type known only at run time (RawType).
   eprosima::fastdds::dds::DataWriter* makeWriter(const std::string& topic_name,
@@ -97,6 +115,7 @@ class DdsNode {
   eprosima::fastdds::dds::Topic* topicFor(const std::string& name,
                                           eprosima::fastdds::dds::TypeSupport type);
 
+  RunIdFilterFactory run_filter_;  // outlives the participant, which uses it
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

@@ -6,15 +6,14 @@ ProcessNode::ProcessNode(const char* name, const ProcessOptions& options)
     : name_(name),
       options_(options),
       dds_(name, options.domain, qosFilePath(options.qos_file), nullptr, options.run_id),
+      heartbeat_(dds_, options.run_id, name),
       bad_(name) {
   control_writer_ = publish<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
-  auto* control_reader =
-      dds_.makeReader<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
+  auto* control_reader = dds_.makeRunReader<msg::ControlPubSubType>(
+      topic::kControl, profile::kRecords, options.run_id);
   waiter_.attach(control_reader);
-  // Control messages of other runs are not bad, just someone else's.
   takers_.push_back([this, control_reader] {
     takeAll<msg::Control>(control_reader, [&](const msg::Control& m, const auto&) {
-      if (m.run_id() != options_.run_id) return;
       if (m.command() == command::kReady) ready_.insert(m.sender());
       if (m.command() == command::kShutdown && !end_of_run_) end_of_run_ = kExitOk;
       if (m.command() == command::kAbort && !end_of_run_) end_of_run_ = kExitFailed;
@@ -23,16 +22,55 @@ ProcessNode::ProcessNode(const char* name, const ProcessOptions& options)
 }
 
 int ProcessNode::run() {
-  return serve();
+  const int status = serve();
+  heartbeat_.finishing();
+  return status;
+}
+
+ProcessNode::Wait ProcessNode::inSlices(
+    const std::function<bool(std::chrono::milliseconds)>& attempt,
+    std::chrono::milliseconds limit) {
+  using Clock = std::chrono::steady_clock;
+  const auto& stop = stopRequested();
+  const auto deadline = Clock::now() + limit;
+  while (!stop) {
+    heartbeat_.touch();
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+    if (left.count() <= 0) return Wait::kTimedOut;
+    if (attempt(std::min<std::chrono::milliseconds>(left, heartbeat::kPeriod))) {
+      heartbeat_.touch();
+      return Wait::kDone;
+    }
+  }
+  return Wait::kStopped;
 }
 
 ProcessNode::Wait ProcessNode::serveOnce() {
   const auto& stop = stopRequested();
-  const bool data = waiter_.wait(options_.timeout(), stop);
-  if (stop) return Wait::kStopped;
-  if (!data) return Wait::kTimedOut;
+  const Wait w =
+      inSlices([&](auto slice) { return waiter_.wait(slice, stop); }, options_.timeout());
+  if (w != Wait::kDone) return w;
   for (const auto& take : takers_) take();
+  if (std::chrono::steady_clock::now() - foreign_checked_ > heartbeat::kPeriod)
+    countForeignSamples();
   return Wait::kDone;
+}
+
+void ProcessNode::countForeignSamples() {
+  foreign_checked_ = std::chrono::steady_clock::now();
+  for (const ForeignSamples& f : dds_.foreignSamples()) {
+    // Control messages of other runs are not bad, just someone else's.
+    if (f.topic == topic::kControl) continue;
+    std::uint64_t& counted = foreign_counted_[f.topic];
+    bad_.record(f.topic, "unknown run id", f.first_writer, f.count - counted);
+    counted = f.count;
+  }
+}
+
+std::string ProcessNode::badSummary() {
+  countForeignSamples();
+  return bad_.summary();
 }
 
 ProcessNode::Wait ProcessNode::serveUntil(const std::function<bool()>& done) {
@@ -44,14 +82,14 @@ ProcessNode::Wait ProcessNode::serveUntil(const std::function<bool()>& done) {
 
 ProcessNode::Wait ProcessNode::matched(eprosima::fastdds::dds::DataWriter* writer, int readers) {
   const auto& stop = stopRequested();
-  if (waitForReaders(writer, readers, options_.timeout(), stop)) return Wait::kDone;
-  return stop ? Wait::kStopped : Wait::kTimedOut;
+  return inSlices([&](auto slice) { return waitForReaders(writer, readers, slice, stop); },
+                  options_.timeout());
 }
 
 ProcessNode::Wait ProcessNode::matched(eprosima::fastdds::dds::DataReader* reader, int writers) {
   const auto& stop = stopRequested();
-  if (waitForWriters(reader, writers, options_.timeout(), stop)) return Wait::kDone;
-  return stop ? Wait::kStopped : Wait::kTimedOut;
+  return inSlices([&](auto slice) { return waitForWriters(reader, writers, slice, stop); },
+                  options_.timeout());
 }
 
 void ProcessNode::sendControl(const char* command, const std::string& reason) {
@@ -60,10 +98,21 @@ void ProcessNode::sendControl(const char* command, const std::string& reason) {
 
 void ProcessNode::awaitAcknowledgments(
     std::initializer_list<eprosima::fastdds::dds::DataWriter*> writers, double limit_s) {
-  const eprosima::fastrtps::Duration_t timeout(
-      static_cast<std::int32_t>(limit_s > 0.0 ? limit_s : options_.timeout_s), 0);
-  for (auto* writer : writers) writer->wait_for_acknowledgments(timeout);
-  control_writer_->wait_for_acknowledgments(timeout);
+  const auto limit = std::chrono::milliseconds(
+      static_cast<long long>((limit_s > 0.0 ? limit_s : options_.timeout_s) * 1000.0));
+  std::vector<eprosima::fastdds::dds::DataWriter*> all(writers);
+  all.push_back(control_writer_);
+  for (auto* writer : all) {
+    inSlices(
+        [writer](std::chrono::milliseconds slice) {
+          const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(slice).count();
+          return writer->wait_for_acknowledgments(
+                     eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1000000000),
+                                                    static_cast<std::uint32_t>(ns % 1000000000))) ==
+                 eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+        },
+        limit);
+  }
 }
 
 int ProcessNode::lostPeer(const std::string& why) {

@@ -4,12 +4,14 @@
 // the run ends, `stop()` ends it early. Every process gets the same handling around its
 // own logic: samples of other runs and samples that fail their checks are counted and
 // dropped (BadMessages), a silent peer is named and ends the process with
-// kExitLostPeer, the control topic's ready / shutdown / abort are read in one place.
+// kExitLostPeer, the control topic's ready / shutdown / abort are read in one place, and
+// a heartbeat tells the launcher the main thread is alive (every wait below touches it).
 #pragma once
 
 #include <chrono>
 #include <functional>
 #include <initializer_list>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -21,6 +23,7 @@
 #include "idl/skyroute_stepPubSubTypes.h"
 #include "transport/control.h"
 #include "transport/dds_node.h"
+#include "transport/heartbeat.h"
 #include "transport/messages.h"
 #include "transport/process_options.h"
 #include "transport/process_support.h"
@@ -50,18 +53,17 @@ class ProcessNode {
   }
 
   // Every valid sample of this run on `topic_name` goes to `on_sample(message)`; a sample
-  // of another run, or one whose handler throws (BadMessage for a failed check), is
-  // counted as bad, logged once per kind with its writer, and dropped.
+  // of another run (dropped by the run id filter before it takes a place in the reader's
+  // history), or one whose handler throws (BadMessage for a failed check), is counted as
+  // bad, logged once per kind with its writer, and dropped.
   template <class PubSubType, class Handler>
   eprosima::fastdds::dds::DataReader* subscribe(const char* topic_name, const char* profile_name,
                                                 Handler on_sample) {
     using Message = typename PubSubType::type;
-    auto* reader = dds_.makeReader<PubSubType>(topic_name, profile_name);
+    auto* reader = dds_.makeRunReader<PubSubType>(topic_name, profile_name, options_.run_id);
     waiter_.attach(reader);
     takers_.push_back([this, reader, topic_name, on_sample] {
       takeAll<Message>(reader, [&](const Message& m, const auto& info) {
-        if (m.run_id() != options_.run_id)
-          return bad_.record(topic_name, "unknown run id", guidText(info));
         try {
           on_sample(m);
         } catch (const std::exception& e) {
@@ -80,6 +82,7 @@ class ProcessNode {
   bool send(eprosima::fastdds::dds::DataWriter* writer, Message& sample) {
     const auto deadline = std::chrono::steady_clock::now() + options_.timeout();
     while (!writer->write(&sample)) {
+      heartbeat_.touch();
       if (stopRequested() || std::chrono::steady_clock::now() > deadline) return false;
       // Leave the writer to the DDS threads meanwhile: they answer the peers' heartbeats
       // and keep this participant's lease alive.
@@ -89,6 +92,10 @@ class ProcessNode {
   }
 
   enum class Wait { kDone, kTimedOut, kStopped };
+  // Runs `attempt(slice)` in heartbeat-period slices until it succeeds, --timeout (or
+  // `limit`) passes or the process is stopped; touches the heartbeat between slices.
+  Wait inSlices(const std::function<bool(std::chrono::milliseconds)>& attempt,
+                std::chrono::milliseconds limit);
   // Waits up to --timeout for data and hands every waiting sample to its handler.
   Wait serveOnce();
   // Serves until `done()` holds (checked after every pass), or nothing came for --timeout.
@@ -113,6 +120,8 @@ class ProcessNode {
   void subscribeRadioMap(const Grid& grid);
   std::optional<RadioMap> radio_;
   void log(const std::string& line) const { logLine(name_, line); }
+  // The bad messages so far, samples of other runs included, in one line.
+  std::string badSummary();
 
   // Who said "ready" on the control topic, and how the run ended when it did:
   // kExitOk on shutdown, kExitFailed on abort.
@@ -122,11 +131,17 @@ class ProcessNode {
   const char* const name_;
   const ProcessOptions& options_;
   DdsNode dds_;
+  Heartbeat heartbeat_;  // nodes report their tick and their long steps (Heartbeat::Busy)
   BadMessages bad_;
 
  private:
+  // Counts what the run id filters dropped since the last call as bad messages.
+  void countForeignSamples();
+
   DataWaiter waiter_;
   std::vector<std::function<void()>> takers_;
+  std::map<std::string, std::uint64_t> foreign_counted_;  // per topic
+  std::chrono::steady_clock::time_point foreign_checked_;
   eprosima::fastdds::dds::DataWriter* control_writer_ = nullptr;
   std::set<std::string> ready_;
   std::optional<int> end_of_run_;

@@ -50,10 +50,13 @@ void logLine(const std::string& process, const std::string& message) {
 }
 
 void BadMessages::record(const std::string& topic, const std::string& reason,
-                         const std::string& source) {
-  ++total_;
+                         const std::string& source, std::uint64_t count) {
+  if (count == 0) return;
+  total_ += count;
   const std::string key = topic + ": " + reason;
-  if (counts_[key]++ == 0) {
+  const std::uint64_t before = counts_[key];
+  counts_[key] += count;
+  if (before == 0) {
     logLine(process_, "dropped a bad message on " + key + " (from " + source +
                           "); further ones of this kind are only counted");
   }

@@ -28,7 +28,8 @@ void logLine(const std::string& process, const std::string& message);
 class BadMessages {
  public:
   explicit BadMessages(std::string process) : process_(std::move(process)) {}
-  void record(const std::string& topic, const std::string& reason, const std::string& source);
+  void record(const std::string& topic, const std::string& reason, const std::string& source,
+              std::uint64_t count = 1);
   std::uint64_t total() const { return total_; }
   // One line with the counts per reason (for the process's exit summary).
   std::string summary() const;

@@ -91,6 +91,27 @@
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
 
+    <!-- Heartbeats to the launcher: the newest one counts, a lost one is replaced half
+         a second later, so nothing is resent or kept. -->
+    <data_writer profile_name="heartbeat">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="heartbeat">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+
     <!-- The recorder's readers: every sample, never dropped (a slow recorder slows the
          run down rather than lose anything); the durability follows the writer's. -->
     <data_reader profile_name="record_volatile">

@@ -20,6 +20,7 @@ void ChannelNode::onLinkQuery(const msg::LinkQuery& m) {
   msg::LinkReport reply = toMsg(options_.run_id, answerLinkQuery(fromMsg(m), radio_map_));
   send(report_writer_, reply);
   ++answered_;
+  heartbeat_.tick(m.tick());
 }
 
 int ChannelNode::serve() {
@@ -38,7 +39,7 @@ int ChannelNode::serve() {
         lostPeer("skyroute-world: no link query for " + std::to_string(options_.timeout_s) + " s");
   }
   if (status == kExitOk) awaitAcknowledgments({report_writer_});
-  log(std::to_string(answered_) + " link queries answered; " + bad_.summary());
+  log(std::to_string(answered_) + " link queries answered; " + badSummary());
   return status;
 }
 

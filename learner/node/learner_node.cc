@@ -57,6 +57,7 @@ void LearnerNode::onObservation(const msg::ObservationBatch& m) {
   const ObservationBatch observations = fromMsg(m);
   if (observations.size() != batch_->slots()) throw BadMessage("wrong batch size");
   actions_ = batch_->step(observations);
+  heartbeat_.tick(actions_.tick);
   if (batch_->finished()) return;
   msg::ActionBatch out = toMsg(options_.run_id, actions_);
   send(action_writer_, out);
@@ -104,15 +105,18 @@ int LearnerNode::learn() {
 }
 
 void LearnerNode::publishResults(const GridWorld& world_model) {
-  for (const RunResult& result : batch_->results(world_model)) {
+  std::vector<RunResult> results;
+  {
+    const Heartbeat::Busy busy(heartbeat_, "computing the greedy paths and the optimum");
+    results = batch_->results(world_model);
+    // The exact optimum on the radio map received, so a swapped channel changes it too.
+    results.push_back(planOptimal(run_.scenario, world_model, 0));
+  }
+  for (const RunResult& result : results) {
     msg::Policy m = toPolicyMsg(options_.run_id, result);
     send(policy_writer_, m);
     ++policies_sent_;
   }
-  // The exact optimum on the radio map received, so a swapped channel changes it too.
-  msg::Policy optimum = toPolicyMsg(options_.run_id, planOptimal(run_.scenario, world_model, 0));
-  send(policy_writer_, optimum);
-  ++policies_sent_;
   awaitAcknowledgments({stats_writer_, policy_writer_, action_writer_});
   sendControl(command::kShutdown);
   awaitAcknowledgments({});
@@ -122,13 +126,16 @@ int LearnerNode::serve() {
   if (const int status = waitForPeers(); status != kExitOk) return status;
   const GridWorld world_model(run_.scenario, *radio_);
   const auto learners = learnerSlots(run_.algorithms, run_.seeds);
-  batch_.emplace(run_.scenario, world_model, learners, run_.scenario.parallel_envs);
+  {
+    const Heartbeat::Busy busy(heartbeat_, "preparing the learners");
+    batch_.emplace(run_.scenario, world_model, learners, run_.scenario.parallel_envs);
+  }
   log(std::to_string(learners.size()) + " learners, " + std::to_string(batch_->slots()) +
       " environments per batch");
   if (const int status = learn(); status != kExitOk) return status;
   publishResults(world_model);
   log(std::to_string(batch_->episodesDone()) + " episodes in " + std::to_string(actions_.tick) +
-      " ticks; " + bad_.summary());
+      " ticks; " + badSummary());
   // What was written, so a recording can be checked against it.
   log("sent: " + std::string(topic::kAction) + "=" + std::to_string(actions_sent_) + " " +
       topic::kEpisodeStats + "=" + std::to_string(stats_sent_) + " " + topic::kPolicy + "=" +

@@ -79,7 +79,8 @@ RecorderNode::RecorderNode(const RecorderOptions& options, RunWriter& storage)
       discovery_(std::make_unique<TopicDiscovery>()),
       node_(kName, options.domain, qosFilePath(options.qos_file), discovery_.get(), options.run_id),
       control_node_(std::string(kName) + "-control", options.domain, qosFilePath(options.qos_file),
-                    nullptr, options.run_id) {
+                    nullptr, options.run_id),
+      heartbeat_(control_node_, options.run_id, kName) {
   control_writer_ =
       control_node_.makeWriter<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
   last_sample_ = std::chrono::steady_clock::now();
@@ -93,10 +94,13 @@ void RecorderNode::stop() {
 
 void RecorderNode::subscribeDiscovered() {
   for (const DiscoveredTopic& t : discovery_->take()) {
-    if (!subscribed_.insert(t.name).second) continue;
+    if (t.name == topic::kHeartbeat || !subscribed_.insert(t.name).second) continue;
     dds::TypeSupport type(new RawType(t.type));
-    auto* reader = node_.makeReader(
-        t.name, type, t.transient_local ? "record_transient_local" : "record_volatile");
+    // Only the run's samples: a foreign writer on the domain neither floods the file nor
+    // holds the run's keep-all writers back through a recorder busy with its samples.
+    auto* reader = node_.makeRunReader(
+        t.name, type, t.transient_local ? "record_transient_local" : "record_volatile",
+        options_.run_id);
     subscriptions_.push_back({t.name, t.type, reader});
     waiter_.attach(reader);
     logLine(kName, "recording " + t.name + " (" + t.type + ")");
@@ -135,6 +139,9 @@ void RecorderNode::storeWaiting() {
       sample.receive_time_ns = nanoseconds(info.reception_timestamp);
       storage_.write(sample);
       ++stored_;
+      // A lagging recorder may find thousands waiting: each one stored is progress.
+      heartbeat_.touch();
+      heartbeat_.tick(static_cast<std::uint64_t>(stored_));
       last_sample_ = std::chrono::steady_clock::now();
       if (s.topic == topic::kControl) noteEndOfRun(sample);
     }
@@ -158,6 +165,7 @@ int RecorderNode::run() {
   const auto silence = std::chrono::milliseconds(static_cast<long long>(options_.timeout_s * 1000));
   try {
     while (!stop) {
+      heartbeat_.touch();
       subscribeDiscovered();
       waiter_.wait(std::chrono::milliseconds(50), stop);
       storeWaiting();
@@ -181,6 +189,7 @@ int RecorderNode::run() {
 }
 
 int RecorderNode::finish(int status) {
+  heartbeat_.finishing();
   if (status == kExitOk) {
     storage_.setMetadata("ended_at", isoNow());
     storage_.finish();

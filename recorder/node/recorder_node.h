@@ -6,8 +6,9 @@
 //
 // It has the shape of the other processes (constructor makes the endpoints, run(),
 // stop()) without ProcessNode's fixed topic list: its readers come from discovery, and
-// its control writer lives on a second participant, because a participant registers one
-// type per name and the raw readers own the names.
+// its control writer and its heartbeat live on a second participant, because a
+// participant registers one type per name and the raw readers own the names. Heartbeats
+// are the one topic it does not record: they say how a process fares, not what it did.
 #pragma once
 
 #include <chrono>
@@ -18,6 +19,7 @@
 
 #include "recorder/run_storage.h"
 #include "transport/dds_node.h"
+#include "transport/heartbeat.h"
 
 namespace skyroute {
 
@@ -58,6 +60,7 @@ class RecorderNode {
   std::unique_ptr<TopicDiscovery> discovery_;  // before node_: it hears node_'s discovery
   DdsNode node_;
   DdsNode control_node_;
+  Heartbeat heartbeat_;  // on control_node_; its tick is the number of samples stored
   eprosima::fastdds::dds::DataWriter* control_writer_;
   std::vector<Subscription> subscriptions_;
   std::set<std::string> subscribed_;

@@ -33,6 +33,7 @@ void WorldNode::onLinkReport(const msg::LinkReport& m) {
   send(observation_writer_, out);
   query_pending_ = false;
   next_action_tick_ = pending_tick_ + 1;
+  heartbeat_.tick(next_action_tick_);
   steps_ += static_cast<long long>(worlds_->slots());
 }
 
@@ -40,9 +41,12 @@ int WorldNode::serve() {
   const std::string timeout = std::to_string(options_.timeout_s) + " s";
   if (const Wait w = serveUntil([&] { return radio_.has_value(); }); w != Wait::kDone)
     return notDone(w, "skyroute-channel: no radio map within " + timeout);
-  worlds_.emplace(
-      GridWorld(run_.scenario, *radio_),
-      slotSeeds(learnerSlots(run_.algorithms, run_.seeds), run_.scenario.parallel_envs));
+  {
+    const Heartbeat::Busy busy(heartbeat_, "building the environments");
+    worlds_.emplace(
+        GridWorld(run_.scenario, *radio_),
+        slotSeeds(learnerSlots(run_.algorithms, run_.seeds), run_.scenario.parallel_envs));
+  }
   for (auto* writer : {query_writer_, observation_writer_}) {
     if (const Wait w = matched(writer, options_.lockstepReaders()); w != Wait::kDone)
       return notDone(w, "the channel or the learner: did not subscribe within " + timeout);
@@ -59,7 +63,7 @@ int WorldNode::serve() {
   }
   if (status == kExitOk) awaitAcknowledgments({query_writer_, observation_writer_});
   log(std::to_string(next_action_tick_) + " ticks, " + std::to_string(steps_) + " slot steps; " +
-      bad_.summary());
+      badSummary());
   return status;
 }
 

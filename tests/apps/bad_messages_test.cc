@@ -15,6 +15,7 @@
 #include "idl/skyroute_runPubSubTypes.h"
 #include "idl/skyroute_stepPubSubTypes.h"
 #include "launcher/supervisor.h"
+#include "tests/apps/foreign_writer.h"
 #include "tests/apps/process_test_util.h"
 #include "transport/control.h"
 #include "transport/dds_node.h"
@@ -60,6 +61,8 @@ TEST(BadMessages, AreCountedAndDroppedWithoutDesynchronisingTheLockstep) {
       node.makeReader<msg::ObservationBatchPubSubType>(topic::kObservation, profile::kLockstep);
   auto* control_writer =
       node.makeWriter<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
+  // A foreign tool's writer, which knows nothing of skyroute's run id filter.
+  test::ForeignWriter<msg::ActionBatchPubSubType> foreign(domain, topic::kAction);
 
   ChildProcess channel("skyroute-channel", channel_args, (dir / "channel.log").string());
   ChildProcess world("skyroute-world", world_args, (dir / "world.log").string());
@@ -84,12 +87,15 @@ TEST(BadMessages, AreCountedAndDroppedWithoutDesynchronisingTheLockstep) {
     return got;
   };
 
-  // Four bad action batches: another run, a step out of order, the wrong batch size,
-  // a move outside the action set. None may produce an observation.
+  // Five bad action batches: another run's (from the foreign tool and from a skyroute
+  // writer), a step out of order, the wrong batch size, a move outside the action set.
+  // None may produce an observation.
+  ASSERT_TRUE(waitForReaders(foreign.writer(), 1, std::chrono::seconds(20), stop));
   auto bad1 = actions("someone-else", 0, {kActionReset});
   auto bad2 = actions(run_id, 5, {kActionReset});
   auto bad3 = actions(run_id, 0, {kActionReset, kActionReset});
   auto bad4 = actions(run_id, 0, {99});
+  foreign.writer()->write(&bad1);
   for (msg::ActionBatch* m : {&bad1, &bad2, &bad3, &bad4}) action_writer->write(m);
 
   auto reset = actions(run_id, 0, {kActionReset});
@@ -127,8 +133,8 @@ TEST(BadMessages, AreCountedAndDroppedWithoutDesynchronisingTheLockstep) {
   ASSERT_TRUE(world.poll());
   EXPECT_TRUE(exitedCleanly(*world.poll())) << describeWaitStatus(*world.poll());
   const std::string log = test::readFile(dir / "world.log");
-  EXPECT_THAT(log, HasSubstr("5 bad messages dropped"));
-  EXPECT_THAT(log, HasSubstr("skyroute_action: unknown run id"));
+  EXPECT_THAT(log, HasSubstr("6 bad messages dropped"));
+  EXPECT_THAT(log, HasSubstr("[skyroute_action: unknown run id] x2"));
   EXPECT_THAT(log, HasSubstr("skyroute_action: step number out of order"));
   EXPECT_THAT(log, HasSubstr("skyroute_action: action batch of 2 slots, expected 1"));
   EXPECT_THAT(log, HasSubstr("skyroute_action: slot 0: action 99 is outside the action set"));

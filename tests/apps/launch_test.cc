@@ -25,21 +25,10 @@ using ::testing::HasSubstr;
 
 const std::string kSmall = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml";
 
-// A pkill / pgrep pattern that does not match the shell running it: "[k]illtest".
-std::string pattern(const std::string& text) {
-  return "[" + text.substr(0, 1) + "]" + text.substr(1);
-}
-
 class Launch : public test::TempDirTest {
  protected:
   // The small test map with `episodes` episodes per learner.
-  std::string small(int episodes) {
-    const std::string path = (dir_ / "small.yaml").string();
-    std::string text = readFile(kSmall);
-    text.replace(text.find("episodes: 200"), 13, "episodes: " + std::to_string(episodes));
-    std::ofstream(path) << text;
-    return path;
-  }
+  std::string small(int episodes) { return test::smallScenario(dir_, episodes); }
 
   // `launch` and `train --inproc` of `common` (scenario and options) give the same files.
   void runModel(const std::string& model, const std::string& common);
@@ -54,12 +43,8 @@ class Launch : public test::TempDirTest {
 
   // Waits until the run's world process is stepping.
   void waitForWorld() {
-    const fs::path world_log = dir_ / "o" / "logs" / "skyroute-world.log";
-    for (int i = 0; i < 300 && readFile(world_log).find("environments ready") == std::string::npos;
-         ++i) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    ASSERT_THAT(readFile(world_log), HasSubstr("environments ready"));
+    ASSERT_TRUE(
+        test::waitForLogLine(dir_ / "o" / "logs" / "skyroute-world.log", "environments ready"));
   }
 };
 
@@ -99,7 +84,9 @@ TEST_F(Launch, KillingTheChannelStopsTheRunWithin5sNamingIt) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const auto killed_at = std::chrono::steady_clock::now();
   ASSERT_EQ(
-      runCommand("pkill -KILL -f -- '" + pattern("skyroute-channel .*" + run_id) + "'").status, 0);
+      runCommand("pkill -KILL -f -- '" + test::pgrepPattern("skyroute-channel .*" + run_id) + "'")
+          .status,
+      0);
   const auto result = launched.get();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
@@ -108,30 +95,6 @@ TEST_F(Launch, KillingTheChannelStopsTheRunWithin5sNamingIt) {
   EXPECT_LT(seconds, 5.0);
   EXPECT_THAT(result.output, HasSubstr("skyroute-channel was killed by signal 9"));
   EXPECT_THAT(result.output, HasSubstr("Last lines of"));
-  EXPECT_EQ(test::processesMentioning(run_id), 0) << "processes left behind";
-}
-
-TEST_F(Launch, AHungProcessIsNamedWithin5s) {
-  const std::string scenario = small(20000);
-  const std::string run_id = "hangtest" + std::to_string(::getpid());
-  auto launched = std::async(std::launch::async, [&] {
-    return test::runCommandWatching(
-        skyroute("launch " + scenario + " --algo qlearning --seeds 1-4 --run-id " + run_id +
-                 " --out " + (dir_ / "o").string()),
-        "skyroute-world stopped answering");
-  });
-  waitForWorld();
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  const auto stopped_at = std::chrono::steady_clock::now();
-  ASSERT_EQ(runCommand("pkill -STOP -f -- '" + pattern("skyroute-world .*" + run_id) + "'").status,
-            0);
-  const auto watched = launched.get();
-  const auto& result = watched.outcome;
-  EXPECT_NE(result.status, 0);
-  ASSERT_TRUE(watched.seen_at.has_value()) << result.output;
-  // Named when its 3 s participant lease expires (announced every 0.5 s), before the 2 s
-  // it takes to stop the frozen process: within the 5 s promised.
-  EXPECT_LT(std::chrono::duration<double>(*watched.seen_at - stopped_at).count(), 5.0);
   EXPECT_EQ(test::processesMentioning(run_id), 0) << "processes left behind";
 }
 
@@ -153,8 +116,10 @@ TEST_F(Launch, AStrayProcessOfTheSameNameDoesNotAbortTheRun) {
           .status,
       0);
   std::this_thread::sleep_for(std::chrono::milliseconds(1000));  // discovered by then
-  ASSERT_EQ(runCommand("pkill -KILL -f -- '" + pattern("skyroute-world .*" + stray) + "'").status,
-            0);
+  ASSERT_EQ(
+      runCommand("pkill -KILL -f -- '" + test::pgrepPattern("skyroute-world .*" + stray) + "'")
+          .status,
+      0);
   // The stray's 3 s lease expires while the run goes on (it used to abort the run then).
   ASSERT_EQ(launched.wait_for(std::chrono::seconds(4)), std::future_status::timeout)
       << "the run ended before the stray's lease expired: make it longer";
@@ -173,8 +138,10 @@ TEST_F(Launch, CtrlCStopsEverythingCleanly) {
                                run_id + " --out " + (dir_ / "o").string()));
   });
   waitForWorld();
-  ASSERT_EQ(runCommand("pkill -INT -f -- '" + pattern("skyroute launch .*" + run_id) + "'").status,
-            0);
+  ASSERT_EQ(
+      runCommand("pkill -INT -f -- '" + test::pgrepPattern("skyroute launch .*" + run_id) + "'")
+          .status,
+      0);
   const auto result = launched.get();
   EXPECT_EQ(result.status, 130);
   EXPECT_THAT(result.output, HasSubstr("interrupted"));
@@ -192,8 +159,10 @@ TEST_F(Launch, KillingTheLauncherLeavesNoOrphans) {
                                run_id + " --out " + (dir_ / "o").string()));
   });
   waitForWorld();
-  ASSERT_EQ(runCommand("pkill -KILL -f -- '" + pattern("skyroute launch .*" + run_id) + "'").status,
-            0);
+  ASSERT_EQ(
+      runCommand("pkill -KILL -f -- '" + test::pgrepPattern("skyroute launch .*" + run_id) + "'")
+          .status,
+      0);
   launched.get();
   int left = -1;
   for (int i = 0; i < 50 && left != 0; ++i) {

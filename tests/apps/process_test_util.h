@@ -12,6 +12,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -82,12 +83,40 @@ inline std::string readFile(const std::filesystem::path& path) {
   return text.str();
 }
 
+// A pkill / pgrep pattern that does not match the shell running it: "[k]illtest".
+inline std::string pgrepPattern(const std::string& text) {
+  return "[" + text.substr(0, 1) + "]" + text.substr(1);
+}
+
 // Processes whose command line mentions `marker` (a run id), other than this test.
 inline int processesMentioning(const std::string& marker) {
-  // "[m]arker" matches the marker but not this pgrep's own shell.
-  const std::string pattern = "[" + marker.substr(0, 1) + "]" + marker.substr(1);
-  const Outcome o = runCommand("pgrep -f -- '" + pattern + "' | wc -l");
+  const Outcome o = runCommand("pgrep -f -- '" + pgrepPattern(marker) + "' | wc -l");
   return std::stoi(o.output);
+}
+
+// The pid of the one process whose command line matches the regular expression `what`
+// ("skyroute-world .*run-7"); -1 when there is none.
+inline int pidOf(const std::string& what) {
+  const Outcome o = runCommand("pgrep -f -- '" + pgrepPattern(what) + "'");
+  return o.status == 0 ? std::stoi(o.output) : -1;
+}
+
+// tests/data/small.yaml with `episodes` episodes per learner, written into `dir`.
+inline std::string smallScenario(const std::filesystem::path& dir, int episodes) {
+  const std::string path = (dir / "small.yaml").string();
+  std::string text = readFile(std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml");
+  text.replace(text.find("episodes: 200"), 13, "episodes: " + std::to_string(episodes));
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Polls (up to 15 s) until the file at `log` holds `line`; false if it never does.
+inline bool waitForLogLine(const std::filesystem::path& log, const std::string& line) {
+  for (int i = 0; i < 300; ++i) {
+    if (readFile(log).find(line) != std::string::npos) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return false;
 }
 
 }  // namespace skyroute::test

@@ -1,0 +1,62 @@
+#include "launcher/heartbeat_watch.h"
+
+#include <cstdio>
+
+#include "transport/heartbeat.h"
+
+namespace skyroute {
+
+namespace {
+
+std::string seconds(std::chrono::steady_clock::duration d) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f s", std::chrono::duration<double>(d).count());
+  return text;
+}
+
+}  // namespace
+
+void HeartbeatWatch::started(const std::string& name, Clock::time_point at) {
+  watched_[name] = Watched{at, std::nullopt, at};
+}
+
+void HeartbeatWatch::heard(const Beat& beat, Clock::time_point at) {
+  const auto it = watched_.find(beat.sender);
+  if (it == watched_.end()) return;  // not a process this launcher started
+  it->second.last = beat;
+  it->second.heard_at = at;
+}
+
+std::optional<Stall> HeartbeatWatch::stalled(
+    Clock::time_point now, const std::function<bool(const std::string&)>& running) const {
+  for (const auto& [name, w] : watched_) {
+    if (!running(name)) continue;
+    if (auto what = check(name, w, now)) return Stall{name, *what};
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> HeartbeatWatch::check(const std::string& name, const Watched& w,
+                                                 Clock::time_point now) const {
+  if (!w.last) {
+    if (now - w.started <= step_limit_) return std::nullopt;
+    return name + " sent no heartbeat within " + seconds(step_limit_) + " of starting (--timeout)";
+  }
+  const Beat& beat = *w.last;
+  const std::string at_tick = " (at tick " + std::to_string(beat.tick) + ")";
+  if (now - w.heard_at >= heartbeat::kSilenceLimit) {
+    return name + " stopped answering: no heartbeat for " + seconds(now - w.heard_at) + at_tick;
+  }
+  const auto idle = std::chrono::milliseconds(beat.main_idle_ms);
+  if (beat.busy.empty() && idle >= heartbeat::kSilenceLimit) {
+    return name + " stopped making progress: its main thread has been idle for " + seconds(idle) +
+           at_tick + " while its DDS threads still answer";
+  }
+  if (!beat.busy.empty() && idle > step_limit_) {
+    return name + " has been " + beat.busy + " for " + seconds(idle) + ", longer than " +
+           seconds(step_limit_) + " (--timeout)" + at_tick;
+  }
+  return std::nullopt;
+}
+
+}  // namespace skyroute

@@ -1,0 +1,178 @@
+#include "launcher/run_watch.h"
+
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+
+#include "idl/skyroute_runPubSubTypes.h"
+#include "idl/skyroute_stepPubSubTypes.h"
+#include "transport/control.h"
+#include "transport/messages.h"
+#include "transport/process_support.h"
+
+namespace skyroute {
+
+namespace {
+
+using SteadyClock = std::chrono::steady_clock;
+constexpr auto kPoll = std::chrono::milliseconds(20);
+// After every process has left, the last policies may still be in flight.
+constexpr auto kRecordsGrace = std::chrono::seconds(5);
+
+std::string lastLines(const ChildProcess& child) {
+  return "Last lines of " + child.logPath() + ":\n" + tailOfFile(child.logPath(), 12);
+}
+
+}  // namespace
+
+// Names the participants of this run whose discovery lease expired: a process that
+// stopped answering (hung, stopped, cut off) without exiting. A participant counts when
+// it announced this run's id (its user data) on discovery: a stray process of the same
+// name, or another run's on the same domain, is not ours. Called on a DDS thread.
+class PeerWatch : public eprosima::fastdds::dds::DomainParticipantListener {
+ public:
+  explicit PeerWatch(std::string run_id) : run_id_(std::move(run_id)) {}
+
+  void on_participant_discovery(
+      eprosima::fastdds::dds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (info.status == Status::DISCOVERED_PARTICIPANT) {
+      if (runIdOf(info.info.m_userData) == run_id_) ours_.insert(info.info.m_guid);
+    } else if (info.status == Status::DROPPED_PARTICIPANT && ours_.erase(info.info.m_guid) > 0) {
+      dropped_.push_back(info.info.m_participantName.to_string());
+    }
+  }
+  std::vector<std::string> takeDropped() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return std::exchange(dropped_, {});
+  }
+
+ private:
+  const std::string run_id_;
+  std::mutex mutex_;
+  std::set<eprosima::fastrtps::rtps::GUID_t> ours_;
+  std::vector<std::string> dropped_;
+};
+
+RunWatch::RunWatch(int domain, std::string run_id,
+                   std::vector<std::unique_ptr<ChildProcess>>& children,
+                   std::chrono::milliseconds step_limit)
+    : peers_(std::make_unique<PeerWatch>(run_id)),
+      node_("skyroute-launch", domain, qosFilePath(), peers_.get(), run_id),
+      run_id_(std::move(run_id)),
+      children_(children),
+      beats_(step_limit) {
+  // Only the run's samples reach these readers (transport/run_filter.h): a foreign writer
+  // on the domain cannot flood them.
+  policy_reader_ =
+      node_.makeRunReader<msg::PolicyPubSubType>(topic::kPolicy, profile::kRecords, run_id_);
+  stats_reader_ = node_.makeRunReader<msg::EpisodeStatsPubSubType>(topic::kEpisodeStats,
+                                                                   profile::kRecords, run_id_);
+  control_reader_ =
+      node_.makeRunReader<msg::ControlPubSubType>(topic::kControl, profile::kRecords, run_id_);
+  radio_reader_ =
+      node_.makeRunReader<msg::RadioMapPubSubType>(topic::kRadioMap, profile::kLatched, run_id_);
+  heartbeat_reader_ = node_.makeRunReader<msg::HeartbeatPubSubType>(topic::kHeartbeat,
+                                                                    profile::kHeartbeat, run_id_);
+}
+
+RunWatch::~RunWatch() = default;
+
+void RunWatch::watchStarted() {
+  const auto now = SteadyClock::now();
+  for (const auto& child : children_) beats_.started(child->name(), now);
+}
+
+bool RunWatch::poll(std::atomic<long long>& episodes_done) {
+  takeRecords(episodes_done);
+  checkPeers();
+  if (abort_reason_) throw RunFailed(*abort_reason_ + "; stopped every process", 1);
+  return allExited();
+}
+
+void RunWatch::awaitEveryPolicy(const std::function<bool(const RunContents&)>& complete) {
+  const auto deadline = SteadyClock::now() + kRecordsGrace;
+  while (!complete(run_) && SteadyClock::now() < deadline) {
+    std::this_thread::sleep_for(kPoll);
+    takePolicies();
+  }
+  if (!complete(run_)) throw RunFailed("the processes ended without every policy arriving", 1);
+}
+
+void RunWatch::takePolicies() {
+  takeAll<msg::Policy>(policy_reader_, [&](const msg::Policy& m, const auto&) {
+    if (m.run_id() != run_id_) return;
+    try {
+      run_.addPolicy(fromPolicyMsg(m));
+    } catch (const BadMessage&) {
+      // Dropped: a missing policy is named when the run ends.
+    }
+  });
+}
+
+void RunWatch::takeRecords(std::atomic<long long>& episodes_done) {
+  takePolicies();
+  takeAll<msg::EpisodeStats>(stats_reader_, [&](const msg::EpisodeStats& m, const auto&) {
+    if (m.run_id() == run_id_) episodes_done += static_cast<long long>(m.episode().size());
+  });
+  takeAll<msg::RadioMap>(radio_reader_, [&](const msg::RadioMap& m, const auto&) {
+    if (m.run_id() == run_id_) run_.channel_model = m.model();
+  });
+  takeAll<msg::Control>(control_reader_, [&](const msg::Control& m, const auto&) {
+    if (m.run_id() != run_id_) return;
+    if (m.command() == command::kShutdown) shutdown_seen_ = true;
+    if (m.command() == command::kAbort && !abort_reason_)
+      abort_reason_ = m.sender() + " aborted the run: " + m.reason();
+  });
+  const auto now = SteadyClock::now();
+  takeAll<msg::Heartbeat>(heartbeat_reader_, [&](const msg::Heartbeat& m, const auto&) {
+    if (m.run_id() == run_id_)
+      beats_.heard({m.sender(), m.tick(), m.busy(), m.main_idle_ms()}, now);
+  });
+}
+
+ChildProcess* RunWatch::runningChild(const std::string& name) {
+  for (auto& child : children_)
+    if (child->name() == name && !child->poll()) return child.get();
+  return nullptr;
+}
+
+void RunWatch::checkPeers() {
+  for (const std::string& name : peers_->takeDropped()) {
+    if (ChildProcess* child = runningChild(name)) {
+      throw RunFailed(name +
+                          " stopped answering (its DDS participant lease of 3 s expired); "
+                          "stopped every process. " +
+                          lastLines(*child),
+                      1);
+    }
+  }
+  const auto stalled = beats_.stalled(
+      SteadyClock::now(), [&](const std::string& name) { return runningChild(name) != nullptr; });
+  if (stalled) {
+    throw RunFailed(
+        stalled->what + "; stopped every process. " + lastLines(*runningChild(stalled->process)),
+        1);
+  }
+}
+
+bool RunWatch::allExited() {
+  bool all = true;
+  for (auto& child : children_) {
+    const auto status = child->poll();
+    if (!status) {
+      all = false;
+    } else if (!exitedCleanly(*status)) {
+      throw RunFailed(child->name() + " " + describeWaitStatus(*status) +
+                          "; stopped the other processes. " + lastLines(*child),
+                      1);
+    }
+  }
+  return all;
+}
+
+}  // namespace skyroute

@@ -1,0 +1,65 @@
+// The launcher's view of a distributed run while it runs: the records its processes
+// publish (policies, episode counts, the channel model, the control topic) and the
+// processes themselves, watched three ways: their exit status, their DDS participant's
+// lease, and their heartbeats (launcher/heartbeat_watch.h). Only participants and beats
+// that carry the run's id count, so a stray process or another run on the same domain
+// is never taken for one of ours. Every check throws RunFailed naming the process.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "launcher/heartbeat_watch.h"
+#include "launcher/launch.h"
+#include "launcher/supervisor.h"
+#include "results/run_contents.h"
+#include "transport/dds_node.h"
+
+namespace skyroute {
+
+class PeerWatch;
+
+class RunWatch {
+ public:
+  // `step_limit`: the longest a process may take to start or to do one long step.
+  RunWatch(int domain, std::string run_id, std::vector<std::unique_ptr<ChildProcess>>& children,
+           std::chrono::milliseconds step_limit);
+  ~RunWatch();
+
+  // Every child started so far is watched from now on.
+  void watchStarted();
+  // Takes what arrived; true once every process has exited cleanly.
+  bool poll(std::atomic<long long>& episodes_done);
+  // Waits a moment for records still in flight; throws when a policy stays missing.
+  void awaitEveryPolicy(const std::function<bool(const RunContents&)>& complete);
+
+  RunContents& run() { return run_; }
+  bool shutdownSeen() const { return shutdown_seen_; }
+
+ private:
+  void takePolicies();
+  void takeRecords(std::atomic<long long>& episodes_done);
+  void checkPeers();
+  bool allExited();
+  ChildProcess* runningChild(const std::string& name);
+
+  std::unique_ptr<PeerWatch> peers_;  // before node_: it hears node_'s discovery
+  DdsNode node_;
+  std::string run_id_;
+  std::vector<std::unique_ptr<ChildProcess>>& children_;
+  HeartbeatWatch beats_;
+  eprosima::fastdds::dds::DataReader* policy_reader_;
+  eprosima::fastdds::dds::DataReader* stats_reader_;
+  eprosima::fastdds::dds::DataReader* control_reader_;
+  eprosima::fastdds::dds::DataReader* radio_reader_;
+  eprosima::fastdds::dds::DataReader* heartbeat_reader_;
+  RunContents run_;
+  bool shutdown_seen_ = false;
+  std::optional<std::string> abort_reason_;  // the first process to give up, and why
+};
+
+}  // namespace skyroute

@@ -1,0 +1,92 @@
+// The launcher's heartbeat rules with times set by hand (no clock is read).
+#include "launcher/heartbeat_watch.h"
+
+#include <set>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace skyroute {
+namespace {
+
+using ::testing::HasSubstr;
+using Clock = HeartbeatWatch::Clock;
+using ms = std::chrono::milliseconds;
+
+class HeartbeatRules : public ::testing::Test {
+ protected:
+  HeartbeatRules() : watch_(ms(30000)) {
+    watch_.started("skyroute-world", t0_);
+    watch_.started("skyroute-channel", t0_);
+  }
+  std::optional<Stall> at(long long ms_after_start) {
+    return watch_.stalled(t0_ + ms(ms_after_start),
+                          [&](const std::string& name) { return running_.count(name) > 0; });
+  }
+  void beat(const std::string& sender, long long at_ms, std::uint64_t tick, std::uint32_t idle_ms,
+            const std::string& busy = "") {
+    watch_.heard({sender, tick, busy, idle_ms}, t0_ + ms(at_ms));
+  }
+
+  const Clock::time_point t0_ = Clock::time_point() + std::chrono::hours(1);
+  HeartbeatWatch watch_;
+  std::set<std::string> running_ = {"skyroute-world", "skyroute-channel"};
+};
+
+TEST_F(HeartbeatRules, AProcessThatNeverBeatsIsNamedAfterTheStartLimit) {
+  beat("skyroute-world", 29900, 0, 0, "starting");
+  EXPECT_FALSE(at(30000));  // exactly the limit: still allowed
+  const auto stall = at(30001);
+  ASSERT_TRUE(stall);
+  EXPECT_EQ(stall->process, "skyroute-channel");
+  EXPECT_EQ(stall->what,
+            "skyroute-channel sent no heartbeat within 30.0 s of starting (--timeout)");
+}
+
+TEST_F(HeartbeatRules, SilenceOfThreeSecondsIsStoppedAnswering) {
+  beat("skyroute-world", 1000, 41, 2);
+  beat("skyroute-channel", 1000, 40, 1);
+  beat("skyroute-channel", 1500, 77, 1);
+  EXPECT_FALSE(at(3999));  // the world last beat 2.999 s ago
+  const auto stall = at(4000);
+  ASSERT_TRUE(stall);
+  EXPECT_EQ(stall->what, "skyroute-world stopped answering: no heartbeat for 3.0 s (at tick 41)");
+}
+
+TEST_F(HeartbeatRules, AnIdleMainThreadOutsideALongStepIsNamed) {
+  beat("skyroute-world", 1000, 10, 0);
+  beat("skyroute-channel", 1000, 1243, 2999);
+  EXPECT_FALSE(at(1000));
+  beat("skyroute-channel", 1500, 1243, 3499);
+  const auto stall = at(1500);
+  ASSERT_TRUE(stall);
+  EXPECT_EQ(stall->process, "skyroute-channel");
+  EXPECT_EQ(stall->what,
+            "skyroute-channel stopped making progress: its main thread has been idle for 3.5 s "
+            "(at tick 1243) while its DDS threads still answer");
+}
+
+TEST_F(HeartbeatRules, ALongStepIsAllowedUpToTheLimitThenNamed) {
+  beat("skyroute-world", 1000, 10, 0);
+  beat("skyroute-channel", 1000, 5, 29000, "computing the optimum");
+  EXPECT_FALSE(at(1000));
+  beat("skyroute-channel", 1500, 5, 30500, "computing the optimum");
+  const auto stall = at(1500);
+  ASSERT_TRUE(stall);
+  EXPECT_EQ(stall->what,
+            "skyroute-channel has been computing the optimum for 30.5 s, longer than 30.0 s "
+            "(--timeout) (at tick 5)");
+}
+
+TEST_F(HeartbeatRules, ProcessesThatEndedOrWereNeverStartedAreNotWatched) {
+  beat("skyroute-world", 1000, 10, 0);
+  beat("skyroute-channel", 1000, 10, 0);
+  beat("skyroute-learner", 1000, 10, 99999);  // a stranger to this watch: ignored
+  running_.erase("skyroute-world");           // it exited; its exit status tells
+  EXPECT_FALSE(at(3500));
+  ASSERT_TRUE(at(4000));
+  EXPECT_EQ(at(4000)->process, "skyroute-channel");
+}
+
+}  // namespace
+}  // namespace skyroute
