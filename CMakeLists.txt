@@ -22,6 +22,18 @@ if(SKYROUTE_SANITIZE)
   add_link_options(-fsanitize=${SKYROUTE_SANITIZE})
 endif()
 
+# SKYROUTE_FUZZ=ON (clang): the libFuzzer targets of fuzz/, every library instrumented
+# for coverage and built with ASan and UBSan (`make fuzz`, `make fuzz-corpus`).
+option(SKYROUTE_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(SKYROUTE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SKYROUTE_FUZZ needs clang (CXX=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Warnings on and clean for every target of the project.
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
@@ -57,6 +69,9 @@ add_subdirectory(experiment)
 add_subdirectory(launcher)
 add_subdirectory(apps)
 add_subdirectory(bench)
+if(SKYROUTE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

@@ -17,7 +17,12 @@ RECORD ?= $(DEMO_OUT)/run.db
 UNIT_TESTS = common_test cellular_channel_test sim_world_test learner_test experiment_test \
              recorder_test viz_render_test architecture_test
 
-.PHONY: all deps configure build test demo bench clean format sanitize-unit
+# The libFuzzer targets (fuzz/), built with clang in a tree of their own.
+FUZZ_BUILD = build-fuzz
+FUZZ_SECONDS ?= 600
+
+.PHONY: all deps configure build test demo bench clean format sanitize-unit fuzz-build fuzz \
+        fuzz-corpus
 
 all: build
 
@@ -55,6 +60,19 @@ sanitize-unit: deps
 	set -e; for t in $(UNIT_TESTS); do \
 	  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 build-sanitize-unit/bin/$$t \
 	    --gtest_brief=1; done
+
+fuzz-build: deps
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DSKYROUTE_FUZZ=ON
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_targets
+
+# Every target for FUZZ_SECONDS (default 10 minutes), JOBS at a time.
+fuzz: fuzz-build
+	bash scripts/fuzz.sh run $(FUZZ_BUILD) $(FUZZ_SECONDS) $(JOBS)
+
+# Every checked-in input through its target once (CI).
+fuzz-corpus: fuzz-build
+	bash scripts/fuzz.sh corpus $(FUZZ_BUILD)
 
 clean:
 	rm -rf $(BUILD)

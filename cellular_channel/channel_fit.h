@@ -11,12 +11,14 @@
 #include <vector>
 
 #include "cellular_channel/empirical_model.h"
+#include "common/error.h"
 
 namespace skyroute {
 
-class FitError : public std::runtime_error {
+// Bad measurements or a fit they cannot support: input the user can fix (exit 2).
+class FitError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 struct DroneMeasurement {

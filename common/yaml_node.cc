@@ -1,8 +1,12 @@
 #include "common/yaml_node.h"
 
 #include <cmath>
+#include <optional>
 #include <set>
 #include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 namespace skyroute {
 namespace {
@@ -20,6 +24,66 @@ std::string formatNumber(double value) {
   return out.str();
 }
 
+// The first line (1-based) with something other than blanks, comments and document
+// markers; 0 when there is none.
+int firstContentLine(const std::string& text) {
+  std::istringstream lines(text);
+  int number = 0;
+  for (std::string line; std::getline(lines, line);) {
+    ++number;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    const std::string rest = line.substr(first, 3);
+    if (rest == "---" || rest == "...") continue;
+    return number;
+  }
+  return 0;
+}
+
+// Where the second YAML document of a stream starts, if it holds anything. yaml-cpp 0.7's
+// LoadAll loops for ever on some malformed input (a document that yields a lone null
+// without consuming a token is handled again and again: jbeder/yaml-cpp#1319, fixed in
+// 0.8, found here by fuzz/fuzz_scenario.cc), so the documents are walked here with
+// events only, at most two, and an empty one ends the stream as in that fix.
+class DocumentWalker : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark&) override { content_ = false; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { saw(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    saw(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    saw(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    saw(mark);
+  }
+  void OnMapEnd() override {}
+
+  std::optional<YAML::Mark> secondDocument(const std::string& text) {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    if (!parser.HandleNextDocument(*this)) return std::nullopt;
+    if (!parser.HandleNextDocument(*this) || !content_) return std::nullopt;
+    return first_;
+  }
+
+ private:
+  // Where the document's first node starts.
+  void saw(const YAML::Mark& mark) {
+    if (!content_) first_ = mark;
+    content_ = true;
+  }
+  YAML::Mark first_;
+  bool content_ = false;
+};
+
 }  // namespace
 
 ConfigNode::ConfigNode(YAML::Node node, std::string key_path,
@@ -31,16 +95,19 @@ ConfigNode::ConfigNode(YAML::Node node, std::string key_path,
 ConfigNode ConfigNode::parse(const std::string& text, const std::string& source_name) {
   auto file = std::make_shared<const std::string>(source_name);
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.empty() || documents.front().IsNull()) {
+    const YAML::Node root = YAML::Load(text);
+    if (!root.IsDefined() || root.IsNull()) {
+      // yaml-cpp 0.7 reads some malformed text (a leading ',') as an empty document.
+      if (const int line = firstContentLine(text)) {
+        throw ConfigError({source_name, line, 1}, "",
+                          "YAML syntax error: no YAML map of keys could be read here");
+      }
       throw ConfigError({source_name, 1, 1}, "", "the file is empty: expected a YAML map of keys");
     }
-    if (documents.size() > 1) {
-      const YAML::Mark second = documents[1].Mark();
-      throw ConfigError({source_name, second.line + 1, second.column + 1}, "",
+    if (const auto second = DocumentWalker().secondDocument(text)) {
+      throw ConfigError({source_name, second->line + 1, second->column + 1}, "",
                         "a second YAML document: a file holds one (remove the '---')");
     }
-    const YAML::Node& root = documents.front();
     ConfigNode node(root, "", file);
     if (!root.IsMap()) {
       throw ConfigError({source_name, node.mark_.line + 1, node.mark_.column + 1}, "",

@@ -14,6 +14,8 @@ packages=(
   libeigen3-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libyaml-cpp-dev libsqlite3-dev sqlite3 zlib1g-dev nlohmann-json3-dev
+  # the fuzz targets (make fuzz): clang with its libFuzzer and sanitizer runtimes
+  clang libclang-rt-14-dev
   # command line, tests, benchmarks
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
 )

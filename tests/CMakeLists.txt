@@ -119,3 +119,7 @@ skyroute_test(architecture_test
 skyroute_test(launcher_test
   SOURCES launcher/heartbeat_watch_test.cc
   LIBS skyroute_launcher)
+
+skyroute_test(transport_test
+  SOURCES transport/run_filter_test.cc
+  LIBS skyroute_transport)

@@ -12,6 +12,7 @@ namespace skyroute {
 
 template <class PubSubType, class Message>
 bool decodePayload(const std::vector<std::uint8_t>& bytes, Message& message) {
+  if (bytes.empty()) return false;  // not even the encapsulation header
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
   std::memcpy(payload.data, bytes.data(), bytes.size());
   payload.length = static_cast<std::uint32_t>(bytes.size());

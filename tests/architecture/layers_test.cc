@@ -66,9 +66,10 @@ std::vector<std::string> layerViolations(const fs::path& root, const std::vector
   for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
        ++it) {
     const std::string name = it->path().filename().string();
-    // Build trees (build/, build-sanitize-*/, any with a CMakeCache.txt) hold generated code.
+    // Build trees (build/, build-sanitize-*/, any with a CMakeCache.txt) hold generated code;
+    // tests/, bench/ and fuzz/ are harnesses that may use every layer.
     if (it->is_directory() &&
-        (name.rfind("build", 0) == 0 || name == "tests" || name == "bench" ||
+        (name.rfind("build", 0) == 0 || name == "tests" || name == "bench" || name == "fuzz" ||
          name == "node_modules" || name[0] == '.' || fs::exists(it->path() / "CMakeCache.txt"))) {
       it.disable_recursion_pending();
       continue;

@@ -176,6 +176,18 @@ TEST(ScenarioErrors, EmptyFileSecondDocumentAndKeyWithoutValue) {
             "bad.yaml:10:22: learning.episodes: has no value (leave the key out for its default)");
 }
 
+// Found by fuzz/fuzz_scenario.cc: yaml-cpp 0.7's LoadAll looped for ever (memory
+// growing) on a stream that starts with ',' (jbeder/yaml-cpp#1319); it reads it as an
+// empty document, which is a syntax error at the first line with content.
+TEST(ScenarioErrors, TextThatYamlCppReadsAsNothingIsASyntaxErrorNotAHang) {
+  EXPECT_EQ(errorOf("\n,\n"),
+            "bad.yaml:2:1: YAML syntax error: no YAML map of keys could be read here");
+  EXPECT_EQ(errorOf(", height_m: 25}\nstart: [0, 0]\n"),
+            "bad.yaml:1:1: YAML syntax error: no YAML map of keys could be read here");
+  EXPECT_EQ(errorOf("# a comment\n---\n"),
+            "bad.yaml:1:1: the file is empty: expected a YAML map of keys");
+}
+
 TEST(ScenarioErrors, GoalOnANoFlyCell) {
   EXPECT_EQ(errorOf(tinyWith("no_fly: [[3, 2]]\n")),
             "bad.yaml:9:7: goal: the destination cell is a no-fly cell");
