@@ -88,11 +88,14 @@ int runInProcess(const TrainOptions& options, std::ostream& out, std::ostream& e
   experiment_options.seeds =
       options.run.seeds.empty() ? scenario.seeds : parseSeedList(options.run.seeds);
   checkOutputs(options);
-  checkTrainingFits(scenario,
-                    learnerSlots(experiment_options.algorithms, experiment_options.seeds).size());
+  const std::size_t runs =
+      learnerSlots(experiment_options.algorithms, experiment_options.seeds).size();
+  const std::uint64_t needed = checkTrainingFits(scenario, runs);
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   experiment_options.jobs = options.jobs > 0 ? options.jobs : static_cast<int>(cores);
   experiment_options.progress = !options.quiet && isatty(STDERR_FILENO);
+  if (experiment_options.progress || needed >= kStatedTrainingBytes)
+    err << "memory: " << trainingMemoryNote(needed, runs, scenario.learning.episodes) << "\n";
   const RadioMap radio = buildRadioMap(scenario, *model);
   const Experiment experiment =
       runExperiment(scenario, radio, model->name(), experiment_options, err);

@@ -80,7 +80,7 @@ Launch::Launch(const LaunchOptions& options) : options_(options) {
   algorithms_ = parseNameList(options.algorithms);
   checkAlgorithmNames(algorithms_);
   seeds_ = options.seeds.empty() ? scenario_.seeds : parseSeedList(options.seeds);
-  checkTrainingFits(scenario_, learnerSlots(algorithms_, seeds_).size());
+  training_bytes_ = checkTrainingFits(scenario_, learnerSlots(algorithms_, seeds_).size());
   const long pid = static_cast<long>(getpid());
   run_id_ = options.run_id.empty()
                 ? "run-" + std::to_string(pid) + "-" + std::to_string(std::time(nullptr))
@@ -182,6 +182,12 @@ Experiment Launch::run(std::ostream& progress_out) {
   watch.run().algorithms = algorithms_;
   watch.run().seeds = seeds_;
 
+  if (options_.progress || training_bytes_ >= kStatedTrainingBytes) {
+    progress_out << "memory: the learner holds "
+                 << trainingMemoryNote(training_bytes_, learnerSlots(algorithms_, seeds_).size(),
+                                       scenario_.learning.episodes)
+                 << "\n";
+  }
   startProcesses(children);
   watch.watchStarted();
 

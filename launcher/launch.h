@@ -80,6 +80,7 @@ class Launch {
   std::vector<std::uint64_t> seeds_;
   std::string run_id_;
   int domain_ = -1;
+  std::uint64_t training_bytes_ = 0;  // what the learner process will hold
   std::filesystem::path log_dir_;
   std::filesystem::path record_dir_;  // where the run file goes (created when inside --out)
   std::map<std::string, std::vector<std::string>> via_;  // process -> command prefix

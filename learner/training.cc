@@ -1,5 +1,7 @@
 #include "learner/training.h"
 
+#include <cstdio>
+
 #include <unistd.h>
 
 #include "common/error.h"
@@ -59,6 +61,21 @@ std::uint64_t checkTrainingFits(const Scenario& scenario, std::size_t learner_ru
                      std::to_string(machine / 1000000000) + " GB: fewer episodes or seeds");
   }
   return needed;
+}
+
+std::string trainingMemoryNote(std::uint64_t bytes, std::size_t learner_runs, int episodes) {
+  char amount[32];
+  const double b = static_cast<double>(bytes);
+  if (b < 1e6) {
+    std::snprintf(amount, sizeof amount, "%.1f kB", b / 1e3);
+  } else if (b < 1e9) {
+    std::snprintf(amount, sizeof amount, "%.1f MB", b / 1e6);
+  } else {
+    std::snprintf(amount, sizeof amount, "%.1f GB", b / 1e9);
+  }
+  return std::string("about ") + amount + " for " + std::to_string(learner_runs) +
+         " learner runs of " + std::to_string(episodes) +
+         " episodes (learning curves and Q-tables)";
 }
 
 RunResult planOptimal(const Scenario& scenario, GridWorld world, std::uint64_t seed) {

@@ -27,6 +27,11 @@ RunResult trainLearner(const std::string& algorithm, const Scenario& scenario, G
 std::uint64_t trainingBytes(const Scenario& scenario, std::size_t learner_runs);
 // Throws UsageError when trainingBytes exceeds this machine's memory; returns the bytes.
 std::uint64_t checkTrainingFits(const Scenario& scenario, std::size_t learner_runs);
+// What a run will hold, stated before it starts: "about 1.9 MB for 4 learner runs of 200
+// episodes (learning curves and Q-tables)".
+std::string trainingMemoryNote(std::uint64_t bytes, std::size_t learner_runs, int episodes);
+// Runs that need this much say so even without a progress display.
+inline constexpr std::uint64_t kStatedTrainingBytes = 100'000'000;
 
 // The exact optimum (value iteration) as a run; the seed only labels it.
 RunResult planOptimal(const Scenario& scenario, GridWorld world, std::uint64_t seed);

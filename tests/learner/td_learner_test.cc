@@ -164,6 +164,21 @@ TEST(Exploration, GreedyWithoutEpsilonAndTiesSpreadOverTheBest) {
   for (int i = 0; i < 100; ++i) ASSERT_EQ(policy.choose(strict, 4), 2);
 }
 
+// What a run holds, stated before it starts. The corridor: 15 cells x 4 actions of
+// doubles, 400 episode records of 48 bytes (x86-64: two ints padded, three doubles, a
+// padded bool), twice (the runs and their results), for 3 runs:
+// 2 x 3 x (400 x 48 + 15 x 4 x 8) = 118 080 bytes.
+TEST(TrainingMemory, IsCountedAndStatedBeforeTheRun) {
+  static_assert(sizeof(EpisodeRecord) == 48);
+  const Scenario corridor = parseScenario(kCorridor, "corridor.yaml");
+  EXPECT_EQ(trainingBytes(corridor, 3), 118080u);
+  EXPECT_EQ(trainingMemoryNote(118080, 3, 400),
+            "about 118.1 kB for 3 learner runs of 400 episodes (learning curves and Q-tables)");
+  EXPECT_EQ(trainingMemoryNote(2'345'678'901, 60, 100000000).substr(0, 12), "about 2.3 GB");
+  EXPECT_EQ(trainingMemoryNote(999'999, 1, 1).substr(0, 15), "about 1000.0 kB");
+  EXPECT_EQ(trainingMemoryNote(1'000'000, 1, 1).substr(0, 12), "about 1.0 MB");
+}
+
 TEST(StateEncoder, CellTimesHeading) {
   const StateEncoder cell(StateEncoding::kCell, 10, 4);
   const StateEncoder heading(StateEncoding::kCellHeading, 10, 4);
