@@ -17,11 +17,16 @@ RECORD ?= $(DEMO_OUT)/run.db
 UNIT_TESTS = common_test cellular_channel_test sim_world_test learner_test experiment_test \
              recorder_test viz_render_test architecture_test
 
+# The threaded parts under ThreadSanitizer: the experiment runner's worker threads, the
+# recorder's DDS threads and main loop (CI).
+THREAD_TESTS = experiment_test recorder_node_test launcher_test
+
 # The libFuzzer targets (fuzz/), built with clang in a tree of their own.
 FUZZ_BUILD = build-fuzz
 FUZZ_SECONDS ?= 600
 
-.PHONY: all deps configure build test demo bench clean format sanitize-unit fuzz-build fuzz \
+.PHONY: all deps configure build test demo bench clean format sanitize-unit sanitize-thread \
+        fuzz-build fuzz \
         fuzz-corpus
 
 all: build
@@ -60,6 +65,14 @@ sanitize-unit: deps
 	set -e; for t in $(UNIT_TESTS); do \
 	  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 build-sanitize-unit/bin/$$t \
 	    --gtest_brief=1; done
+
+sanitize-thread: deps
+	cmake -S . -B build-sanitize-thread -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DSKYROUTE_SANITIZE=thread
+	cmake --build build-sanitize-thread -j $(JOBS) --target $(THREAD_TESTS)
+	set -e; for t in $(THREAD_TESTS); do \
+	  TSAN_OPTIONS="halt_on_error=1 suppressions=$(CURDIR)/scripts/tsan.supp" \
+	    build-sanitize-thread/bin/$$t --gtest_brief=1; done
 
 fuzz-build: deps
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -122,8 +122,15 @@ int runDistributed(const TrainOptions& options, std::ostream& out, std::ostream&
     if (!options.run.record.empty())
       report.notes.push_back("recorded the run in " + options.run.record);
     const auto model = makeChannelModel(launch->scenario());
-    return reportExperiment(launch->scenario(), *model, experiment, launch->algorithms(),
-                            launch->seeds(), report, out, err);
+    const int status = reportExperiment(launch->scenario(), *model, experiment,
+                                        launch->algorithms(), launch->seeds(), report, out, err);
+    if (const auto& failure = launch->recordingFailure()) {
+      err << "error: the run ended and its results are written, but its recording failed: "
+          << *failure << "\n"
+          << options.run.record << " holds what was stored until then, marked incomplete\n";
+      return status == kExitOk ? kExitStorageFailed : status;
+    }
+    return status;
   } catch (const RunFailed& e) {
     if (!e.reported()) err << "\nerror: " << e.what() << "\n";
     return e.status();

@@ -19,6 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kEarthRadiusM = 6371008.8;
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
+constexpr int kMaxPci = 1007;  // LTE uses 0-503, NR 0-1007 (3GPP TS 36.211, TS 38.211)
 
 long long bucketKey(Point p, double bucket_m) {
   const auto bx = static_cast<long long>(std::floor(p.x / bucket_m));
@@ -65,6 +66,32 @@ Point toMap(const GeoPoint& origin, double latitude_deg, double longitude_deg) {
           (latitude_deg - origin.latitude_deg) * kDegree * kEarthRadiusM};
 }
 
+// One row of a log into its layer; a row without a position, or a cell not logged in
+// it, adds nothing. Positions and cell ids out of their range go to `bad` (they would
+// not fit the map's arithmetic: found by fuzz/fuzz_drive_test_log.cc).
+template <class Bad>
+void addLogRow(MeasuredLayer& layer, const std::vector<std::string>& f, const LogColumns& c,
+               const GeoPoint& origin, double bucket_m, Bad bad) {
+  double latitude = 0, longitude = 0;
+  if (!csvNumber(f, c.latitude, latitude) || !csvNumber(f, c.longitude, longitude)) return;
+  if (std::abs(latitude) > 90.0 || std::abs(longitude) > 180.0)
+    bad("latitude or longitude out of range: " + f[c.latitude] + ", " + f[c.longitude]);
+  const Point p = toMap(origin, latitude, longitude);
+  for (const auto& cell : c.cells) {
+    double pci = 0, rsrp = 0, rsrq = 0;
+    if (!csvNumber(f, cell[0], pci) || !csvNumber(f, cell[1], rsrp) ||
+        !csvNumber(f, cell[2], rsrq)) {
+      continue;  // this cell was not logged in this row
+    }
+    if (pci < 0 || pci > kMaxPci || pci != std::floor(pci))
+      bad("'" + f[cell[0]] + "' is not a physical cell id (0-" + std::to_string(kMaxPci) + ")");
+    auto& samples = layer.by_pci[static_cast<int>(pci)];
+    layer.buckets[static_cast<int>(pci)][bucketKey(p, bucket_m)].push_back(
+        static_cast<int>(samples.size()));
+    samples.push_back({p, rsrp, rsrq});
+  }
+}
+
 std::vector<MeasuredLayer> readDriveTestLogs(const std::string& directory, const GeoPoint& origin,
                                              double bucket_m, const ConfigNode& where) {
   std::error_code error;
@@ -87,22 +114,10 @@ std::vector<MeasuredLayer> readDriveTestLogs(const std::string& directory, const
     const LogColumns c = findColumns(splitCsvLine(line), path.string(), where);
     MeasuredLayer& layer = layers[altitude];
     layer.altitude_m = altitude;
-    while (std::getline(in, line)) {
-      const std::vector<std::string> f = splitCsvLine(line);
-      double latitude = 0, longitude = 0;
-      if (!csvNumber(f, c.latitude, latitude) || !csvNumber(f, c.longitude, longitude)) continue;
-      const Point p = toMap(origin, latitude, longitude);
-      for (const auto& cell : c.cells) {
-        double pci = 0, rsrp = 0, rsrq = 0;
-        if (!csvNumber(f, cell[0], pci) || !csvNumber(f, cell[1], rsrp) ||
-            !csvNumber(f, cell[2], rsrq)) {
-          continue;  // this cell was not logged in this row
-        }
-        auto& samples = layer.by_pci[static_cast<int>(pci)];
-        layer.buckets[static_cast<int>(pci)][bucketKey(p, bucket_m)].push_back(
-            static_cast<int>(samples.size()));
-        samples.push_back({p, rsrp, rsrq});
-      }
+    for (int number = 2; std::getline(in, line); ++number) {
+      addLogRow(layer, splitCsvLine(line), c, origin, bucket_m, [&](const std::string& what) {
+        where.fail(path.string() + ":" + std::to_string(number) + ": " + what);
+      });
     }
   }
   if (layers.empty()) where.fail("no drive-test log (<height>m.csv) in " + directory);

@@ -177,8 +177,12 @@ Experiment Launch::run(std::ostream& progress_out) {
   fs::create_directories(log_dir_);
   if (!record_dir_.empty()) fs::create_directories(record_dir_);
   const auto started = SteadyClock::now();
+  const auto complete = [&](const RunContents& run) {
+    return run.optimum && run.policies.size() == learnerSlots(algorithms_, seeds_).size();
+  };
   RunWatch watch(domain_, run_id_, children,
-                 std::chrono::milliseconds(static_cast<long long>(options_.timeout_s * 1000.0)));
+                 std::chrono::milliseconds(static_cast<long long>(options_.timeout_s * 1000.0)),
+                 complete);
   watch.run().algorithms = algorithms_;
   watch.run().seeds = seeds_;
 
@@ -198,15 +202,12 @@ Experiment Launch::run(std::ostream& progress_out) {
   std::optional<ProgressLine> progress;
   if (options_.progress && total_episodes > 0)
     progress.emplace(progress_out, "distributed training", total_episodes, episodes_done);
-  const auto complete = [&](const RunContents& run) {
-    return run.optimum && run.policies.size() == learnerSlots(algorithms_, seeds_).size();
-  };
   try {
     while (!watch.poll(episodes_done)) {
       if (stopRequested()) throw RunFailed("interrupted; stopped every process", kExitInterrupted);
       std::this_thread::sleep_for(kPoll);
     }
-    if (!watch.shutdownSeen() || !complete(watch.run())) watch.awaitEveryPolicy(complete);
+    if (!watch.shutdownSeen() || !complete(watch.run())) watch.awaitEveryPolicy();
   } catch (const RunFailed& e) {
     // Named the moment it is known; stopping the others (up to 2 s for a frozen one)
     // comes after.
@@ -215,6 +216,7 @@ Experiment Launch::run(std::ostream& progress_out) {
     throw RunFailed(e.what(), e.status(), /*reported=*/true);
   }
   progress.reset();
+  recording_failure_ = watch.recordingFailure();
   const RunContents& run = watch.run();
   Experiment experiment =
       experimentFromPolicies(algorithms_, seeds_, run.policies, *run.optimum,

@@ -9,6 +9,7 @@
 #include <iosfwd>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -67,6 +68,9 @@ class Launch {
   const std::string& runId() const { return run_id_; }
   int domain() const { return domain_; }
   const std::filesystem::path& logDirectory() const { return log_dir_; }
+  // After run(): why the recorder failed once the learner had ended the run, if it did.
+  // The experiment is whole; the run file is not.
+  const std::optional<std::string>& recordingFailure() const { return recording_failure_; }
 
  private:
   void checkRecordPath();
@@ -81,6 +85,7 @@ class Launch {
   std::string run_id_;
   int domain_ = -1;
   std::uint64_t training_bytes_ = 0;  // what the learner process will hold
+  std::optional<std::string> recording_failure_;
   std::filesystem::path log_dir_;
   std::filesystem::path record_dir_;  // where the run file goes (created when inside --out)
   std::map<std::string, std::vector<std::string>> via_;  // process -> command prefix

@@ -20,6 +20,7 @@ using SteadyClock = std::chrono::steady_clock;
 constexpr auto kPoll = std::chrono::milliseconds(20);
 // After every process has left, the last policies may still be in flight.
 constexpr auto kRecordsGrace = std::chrono::seconds(5);
+constexpr const char* kRecorder = "skyroute-recorder";
 
 std::string lastLines(const ChildProcess& child) {
   return "Last lines of " + child.logPath() + ":\n" + tailOfFile(child.logPath(), 12);
@@ -60,8 +61,10 @@ class PeerWatch : public eprosima::fastdds::dds::DomainParticipantListener {
 
 RunWatch::RunWatch(int domain, std::string run_id,
                    std::vector<std::unique_ptr<ChildProcess>>& children,
-                   std::chrono::milliseconds step_limit)
-    : peers_(std::make_unique<PeerWatch>(run_id)),
+                   std::chrono::milliseconds step_limit,
+                   std::function<bool(const RunContents&)> complete)
+    : complete_(std::move(complete)),
+      peers_(std::make_unique<PeerWatch>(run_id)),
       node_("skyroute-launch", domain, qosFilePath(), peers_.get(), run_id),
       run_id_(std::move(run_id)),
       children_(children),
@@ -90,17 +93,23 @@ void RunWatch::watchStarted() {
 bool RunWatch::poll(std::atomic<long long>& episodes_done) {
   takeRecords(episodes_done);
   checkPeers();
-  if (abort_reason_) throw RunFailed(*abort_reason_ + "; stopped every process", 1);
+  if (abort_reason_) {
+    if (abort_sender_ == kRecorder) {
+      recorderFailed(*abort_reason_);
+    } else {
+      throw RunFailed(*abort_reason_ + "; stopped every process", 1);
+    }
+  }
   return allExited();
 }
 
-void RunWatch::awaitEveryPolicy(const std::function<bool(const RunContents&)>& complete) {
+void RunWatch::awaitEveryPolicy() {
   const auto deadline = SteadyClock::now() + kRecordsGrace;
-  while (!complete(run_) && SteadyClock::now() < deadline) {
+  while (!complete_(run_) && SteadyClock::now() < deadline) {
     std::this_thread::sleep_for(kPoll);
     takePolicies();
   }
-  if (!complete(run_)) throw RunFailed("the processes ended without every policy arriving", 1);
+  if (!complete_(run_)) throw RunFailed("the processes ended without every policy arriving", 1);
 }
 
 void RunWatch::takePolicies() {
@@ -125,8 +134,10 @@ void RunWatch::takeRecords(std::atomic<long long>& episodes_done) {
   takeAll<msg::Control>(control_reader_, [&](const msg::Control& m, const auto&) {
     if (m.run_id() != run_id_) return;
     if (m.command() == command::kShutdown) shutdown_seen_ = true;
-    if (m.command() == command::kAbort && !abort_reason_)
+    if (m.command() == command::kAbort && !abort_reason_) {
       abort_reason_ = m.sender() + " aborted the run: " + m.reason();
+      abort_sender_ = m.sender();
+    }
   });
   const auto now = SteadyClock::now();
   takeAll<msg::Heartbeat>(heartbeat_reader_, [&](const msg::Heartbeat& m, const auto&) {
@@ -136,14 +147,33 @@ void RunWatch::takeRecords(std::atomic<long long>& episodes_done) {
 }
 
 ChildProcess* RunWatch::runningChild(const std::string& name) {
+  if (name == kRecorder && recording_failure_) return nullptr;  // given up on
   for (auto& child : children_)
     if (child->name() == name && !child->poll()) return child.get();
   return nullptr;
 }
 
+void RunWatch::recorderFailed(const std::string& what) {
+  if (recording_failure_) return;
+  // Its abort may come before the learner's last records: they are in flight.
+  const auto deadline = SteadyClock::now() + kRecordsGrace;
+  std::atomic<long long> ignored{0};
+  while (!(shutdown_seen_ && complete_(run_)) && SteadyClock::now() < deadline) {
+    std::this_thread::sleep_for(kPoll);
+    takeRecords(ignored);
+  }
+  if (!(shutdown_seen_ && complete_(run_))) throw RunFailed(what + "; stopped every process", 1);
+  // The learner had ended the run: its results stand, only the recording is lost.
+  recording_failure_ = what;
+}
+
 void RunWatch::checkPeers() {
   for (const std::string& name : peers_->takeDropped()) {
     if (ChildProcess* child = runningChild(name)) {
+      if (name == kRecorder) {
+        recorderFailed(name + " stopped answering (its DDS participant lease of 3 s expired)");
+        continue;
+      }
       throw RunFailed(name +
                           " stopped answering (its DDS participant lease of 3 s expired); "
                           "stopped every process. " +
@@ -153,7 +183,9 @@ void RunWatch::checkPeers() {
   }
   const auto stalled = beats_.stalled(
       SteadyClock::now(), [&](const std::string& name) { return runningChild(name) != nullptr; });
-  if (stalled) {
+  if (stalled && stalled->process == kRecorder) {
+    recorderFailed(stalled->what);
+  } else if (stalled) {
     throw RunFailed(
         stalled->what + "; stopped every process. " + lastLines(*runningChild(stalled->process)),
         1);
@@ -163,9 +195,12 @@ void RunWatch::checkPeers() {
 bool RunWatch::allExited() {
   bool all = true;
   for (auto& child : children_) {
+    if (child->name() == kRecorder && recording_failure_) continue;  // stopped at the end
     const auto status = child->poll();
     if (!status) {
       all = false;
+    } else if (!exitedCleanly(*status) && child->name() == kRecorder) {
+      recorderFailed(child->name() + " " + describeWaitStatus(*status) + ". " + lastLines(*child));
     } else if (!exitedCleanly(*status)) {
       throw RunFailed(child->name() + " " + describeWaitStatus(*status) +
                           "; stopped the other processes. " + lastLines(*child),

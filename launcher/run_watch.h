@@ -25,9 +25,10 @@ class PeerWatch;
 
 class RunWatch {
  public:
-  // `step_limit`: the longest a process may take to start or to do one long step.
+  // `step_limit`: the longest a process may take to start or to do one long step;
+  // `complete`: whether the run's contents hold every result it is to give.
   RunWatch(int domain, std::string run_id, std::vector<std::unique_ptr<ChildProcess>>& children,
-           std::chrono::milliseconds step_limit);
+           std::chrono::milliseconds step_limit, std::function<bool(const RunContents&)> complete);
   ~RunWatch();
 
   // Every child started so far is watched from now on.
@@ -35,10 +36,13 @@ class RunWatch {
   // Takes what arrived; true once every process has exited cleanly.
   bool poll(std::atomic<long long>& episodes_done);
   // Waits a moment for records still in flight; throws when a policy stays missing.
-  void awaitEveryPolicy(const std::function<bool(const RunContents&)>& complete);
+  void awaitEveryPolicy();
 
   RunContents& run() { return run_; }
   bool shutdownSeen() const { return shutdown_seen_; }
+  // Why the recorder failed after the learner had ended the run (the results stand, the
+  // run file is incomplete); nothing when it did not.
+  const std::optional<std::string>& recordingFailure() const { return recording_failure_; }
 
  private:
   void takePolicies();
@@ -46,7 +50,11 @@ class RunWatch {
   void checkPeers();
   bool allExited();
   ChildProcess* runningChild(const std::string& name);
+  // A recorder that fails (aborts, exits badly, stops answering) fails the run, unless
+  // the learner had ended it with every result: then only the recording is lost.
+  void recorderFailed(const std::string& what);
 
+  std::function<bool(const RunContents&)> complete_;
   std::unique_ptr<PeerWatch> peers_;  // before node_: it hears node_'s discovery
   DdsNode node_;
   std::string run_id_;
@@ -60,6 +68,8 @@ class RunWatch {
   RunContents run_;
   bool shutdown_seen_ = false;
   std::optional<std::string> abort_reason_;  // the first process to give up, and why
+  std::string abort_sender_;
+  std::optional<std::string> recording_failure_;
 };
 
 }  // namespace skyroute

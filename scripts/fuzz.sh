@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer targets of fuzz/ (built in BUILD by `make fuzz-build`).
-#   fuzz.sh run BUILD SECONDS JOBS  each target for SECONDS, JOBS at a time; what the fuzzer
+#   fuzz.sh run BUILD SECONDS JOBS [TARGET...]
+#                                   each target (or those named) for SECONDS, JOBS at a
+#                                   time; what the fuzzer
 #                                   learns stays in BUILD/corpus/<target>, findings go to
 #                                   BUILD/crashes/<target>/ and fail the run
 #   fuzz.sh corpus BUILD            every checked-in input (seeds and the regressions of
@@ -35,6 +37,8 @@ run_one() {
 case $mode in
   run)
     seconds=$3 jobs=$4
+    shift 4
+    if [ $# -gt 0 ]; then targets=("$@"); fi
     export -f run_one seeds
     export build root
     printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c "run_one {} $seconds"

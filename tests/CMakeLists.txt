@@ -89,7 +89,7 @@ skyroute_test(recorder_node_test
 
 skyroute_test(recording_test
   SOURCES recorder/recorder_test.cc
-  LIBS nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads)
+  LIBS skyroute_transport nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads)
 add_dependencies(recording_test skyroute)
 find_package(ZLIB REQUIRED)
 skyroute_test(replay_test

@@ -327,6 +327,37 @@ TEST(MeasuredMap, NamesWhatIsMissing) {
   }
 }
 
+// Found by fuzz/fuzz_drive_test_log.cc: a cell id of -1e23 was cast to int (undefined
+// behaviour); ids and positions out of range are refused with file and line.
+TEST(MeasuredMap, RefusesCellIdsAndPositionsOutOfRangeWithTheirLine) {
+  using ::testing::HasSubstr;
+  std::ifstream in(kSmall);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto logs =
+      std::filesystem::temp_directory_path() / ("skyroute_bad_logs_" + std::to_string(::getpid()));
+  const std::string header =
+      "Time,Latitude,Longitude,Physical cell identity (LTE pcell),RSRP (LTE pcell),"
+      "RSRQ (LTE pcell)\n";
+  const auto errorFor = [&](const std::string& row) {
+    std::filesystem::create_directories(logs);
+    std::ofstream(logs / "60m.csv") << header << "0,2.9,101.7,1,-70,-8\n" << row << "\n";
+    try {
+      makeChannelModel(parseScenario(test::withMeasuredMap(text, logs), "x.yaml"));
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string file = (logs / "60m.csv").string();
+  EXPECT_THAT(errorFor("0,2.9,101.7,-1e23,-70,-8"),
+              HasSubstr(file + ":3: '-1e23' is not a physical cell id (0-1007)"));
+  EXPECT_THAT(errorFor("0,2.9,101.7,1.5,-70,-8"), HasSubstr("'1.5' is not a physical cell id"));
+  EXPECT_THAT(errorFor("0,2.9,101.7,1008,-70,-8"), HasSubstr("'1008' is not a physical cell id"));
+  EXPECT_THAT(errorFor("0,91,101.7,1,-70,-8"),
+              HasSubstr(file + ":3: latitude or longitude out of range: 91, 101.7"));
+  std::filesystem::remove_all(logs);
+}
+
 TEST(MeasuredMap, ToMapIsTheLocalTangentPlane) {
   const GeoPoint origin{2.9, 101.7};
   const Point p = toMap(origin, 2.9 + 0.001, 101.7 + 0.001);

@@ -14,7 +14,9 @@
 #include <sqlite3.h>
 #include <nlohmann/json.hpp>
 
+#include "idl/skyroute_runPubSubTypes.h"
 #include "tests/apps/process_test_util.h"
+#include "transport/dds_node.h"
 
 namespace skyroute {
 namespace {
@@ -177,6 +179,39 @@ TEST_F(Recording, AFullDiskStopsTheRunNamingTheRecorderAndTheCause) {
   EXPECT_NE(o.status, 0);
   EXPECT_THAT(o.output, HasSubstr("skyroute-recorder aborted the run: "));
   EXPECT_THAT(o.output, HasSubstr("database or disk is full"));
+}
+
+// The recorder dies after the learner has ended the run: the results stand and are
+// written, the run exits 4 naming the recorder, and the run file is sound and marked
+// incomplete. A writer of the run's that the test keeps open holds the recorder (it
+// waits for every writer of the run to leave), so it is surely alive when it is killed.
+TEST_F(Recording, ARecorderLostAfterTheRunEndedLosesOnlyTheRecording) {
+  const std::string run_id = "recfail" + std::to_string(getpid());
+  const int domain = 160 + static_cast<int>(getpid() % 20);
+  DdsNode lingering("test-lingering-writer", domain, qosFilePath(), nullptr, run_id);
+  lingering.makeWriter<msg::EpisodeStatsPubSubType>(topic::kEpisodeStats, profile::kRecords);
+  const std::string db = (dir_ / "run.db").string();
+  auto launched = std::async(std::launch::async, [&] {
+    return runCommand(skyroute("launch " + kSmall + " --algo qlearning --seeds 1 --run-id " +
+                               run_id + " --domain " + std::to_string(domain) + " --record " + db +
+                               " --out " + (dir_ / "o").string()));
+  });
+  ASSERT_TRUE(test::waitForLogLine(dir_ / "o" / "logs" / "skyroute-learner.log", "sent:"));
+  ASSERT_EQ(
+      runCommand("pkill -KILL -f -- '" + test::pgrepPattern("skyroute-recorder .*" + run_id) + "'")
+          .status,
+      0);
+  const auto o = launched.get();
+  EXPECT_EQ(o.status, 4) << o.output;
+  EXPECT_THAT(o.output, HasSubstr("Table II"));
+  EXPECT_THAT(o.output, HasSubstr("error: the run ended and its results are written, but its "
+                                  "recording failed: skyroute-recorder was killed by signal 9"));
+  for (const char* file : {"summary.json", "curves.csv", "paths.csv"})
+    EXPECT_TRUE(fs::exists(dir_ / "o" / file)) << file;
+  const auto info = runCommand(skyroute("info " + db));
+  EXPECT_EQ(info.status, 0) << info.output;
+  EXPECT_THAT(info.output, HasSubstr("INCOMPLETE: the recorder did not finish it"));
+  EXPECT_EQ(test::processesMentioning(run_id), 0) << "processes left behind";
 }
 
 TEST_F(Recording, InfoRefusesWhatIsNotARunFile) {
