@@ -42,8 +42,13 @@ configure: $(BUILD)/build.ninja
 build: deps configure
 	cmake --build $(BUILD) -j $(JOBS)
 
+# Fast DDS 2.9 as Debian builds it deletes an RTPSReader through a pointer of the wrong
+# size (ASan's new-delete-type-mismatch in RTPSReader::~RTPSReader, in every DDS process
+# at exit): the whole-suite ASan run turns that one check off, and only there.
+SANITIZER_ENV = $(if $(findstring address,$(SANITIZE)),ASAN_OPTIONS=new_delete_type_mismatch=0,)
+
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS)
 
 demo: build
 	rm -rf $(DEMO_OUT)

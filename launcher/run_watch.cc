@@ -146,6 +146,15 @@ void RunWatch::takeRecords(std::atomic<long long>& episodes_done) {
   });
 }
 
+bool RunWatch::learnerEnded() {
+  for (auto& child : children_) {
+    if (child->name() != "skyroute-learner") continue;
+    const auto status = child->poll();
+    return status && exitedCleanly(*status);
+  }
+  return false;
+}
+
 ChildProcess* RunWatch::runningChild(const std::string& name) {
   if (name == kRecorder && recording_failure_) return nullptr;  // given up on
   for (auto& child : children_)
@@ -155,7 +164,9 @@ ChildProcess* RunWatch::runningChild(const std::string& name) {
 
 void RunWatch::recorderFailed(const std::string& what) {
   if (recording_failure_) return;
-  // Its abort may come before the learner's last records: they are in flight.
+  // Mid-run, a lost recorder stops the run at once (it is named within 5 s).
+  if (!shutdown_seen_ && !learnerEnded()) throw RunFailed(what + "; stopped every process", 1);
+  // The learner has ended the run; its last records may still be in flight.
   const auto deadline = SteadyClock::now() + kRecordsGrace;
   std::atomic<long long> ignored{0};
   while (!(shutdown_seen_ && complete_(run_)) && SteadyClock::now() < deadline) {
