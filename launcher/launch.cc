@@ -17,15 +17,10 @@
 #include "common/lockstep.h"
 #include "common/progress_line.h"
 #include "common/seeds.h"
-#include "idl/skyroute_runPubSubTypes.h"
-#include "idl/skyroute_stepPubSubTypes.h"
 #include "launcher/run_watch.h"
 #include "launcher/supervisor.h"
 #include "learner/algorithms.h"
 #include "learner/training.h"
-#include "transport/control.h"
-#include "transport/dds_node.h"
-#include "transport/messages.h"
 #include "transport/process_support.h"
 
 namespace skyroute {

@@ -1,5 +1,6 @@
 #include "transport/heartbeat.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "idl/skyroute_runPubSubTypes.h"
@@ -34,6 +35,8 @@ Heartbeat::~Heartbeat() {
 
 void Heartbeat::touch() {
   last_touch_ns_.store(steadyNanoseconds(), std::memory_order_relaxed);
+  // A plain load first: the exchange is needed once, the touch comes with every sample.
+  if (busy_.load(std::memory_order_relaxed) != kStarting) return;
   const char* expected = kStarting;
   busy_.compare_exchange_strong(expected, nullptr);
 }
