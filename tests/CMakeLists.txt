@@ -117,7 +117,7 @@ skyroute_test(architecture_test
   LIBS)
 
 skyroute_test(launcher_test
-  SOURCES launcher/heartbeat_watch_test.cc
+  SOURCES launcher/heartbeat_watch_test.cc launcher/run_watch_test.cc
   LIBS skyroute_launcher)
 
 skyroute_test(transport_test
