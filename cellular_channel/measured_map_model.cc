@@ -17,8 +17,6 @@ namespace skyroute {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kEarthRadiusM = 6371008.8;
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
 constexpr int kMaxPci = 1007;  // LTE uses 0-503, NR 0-1007 (3GPP TS 36.211, TS 38.211)
 
 long long bucketKey(Point p, double bucket_m) {
@@ -60,23 +58,17 @@ LogColumns findColumns(const std::vector<std::string>& header, const std::string
 
 }  // namespace
 
-Point toMap(const GeoPoint& origin, double latitude_deg, double longitude_deg) {
-  return {(longitude_deg - origin.longitude_deg) * kDegree * kEarthRadiusM *
-              std::cos(origin.latitude_deg * kDegree),
-          (latitude_deg - origin.latitude_deg) * kDegree * kEarthRadiusM};
-}
-
 // One row of a log into its layer; a row without a position, or a cell not logged in
 // it, adds nothing. Positions and cell ids out of their range go to `bad` (they would
 // not fit the map's arithmetic: found by fuzz/fuzz_drive_test_log.cc).
 template <class Bad>
 void addLogRow(MeasuredLayer& layer, const std::vector<std::string>& f, const LogColumns& c,
-               const GeoPoint& origin, double bucket_m, Bad bad) {
+               const MapProjection& projection, double bucket_m, Bad bad) {
   double latitude = 0, longitude = 0;
   if (!csvNumber(f, c.latitude, latitude) || !csvNumber(f, c.longitude, longitude)) return;
   if (std::abs(latitude) > 90.0 || std::abs(longitude) > 180.0)
     bad("latitude or longitude out of range: " + f[c.latitude] + ", " + f[c.longitude]);
-  const Point p = toMap(origin, latitude, longitude);
+  const Point p = projection.toMap({latitude, longitude});
   for (const auto& cell : c.cells) {
     double pci = 0, rsrp = 0, rsrq = 0;
     if (!csvNumber(f, cell[0], pci) || !csvNumber(f, cell[1], rsrp) ||
@@ -92,8 +84,9 @@ void addLogRow(MeasuredLayer& layer, const std::vector<std::string>& f, const Lo
   }
 }
 
-std::vector<MeasuredLayer> readDriveTestLogs(const std::string& directory, const GeoPoint& origin,
-                                             double bucket_m, const ConfigNode& where) {
+std::vector<MeasuredLayer> readDriveTestLogs(const std::string& directory,
+                                             const MapProjection& projection, double bucket_m,
+                                             const ConfigNode& where) {
   std::error_code error;
   if (!fs::is_directory(directory, error)) where.fail("no directory " + directory);
   std::map<double, MeasuredLayer> layers;
@@ -115,7 +108,7 @@ std::vector<MeasuredLayer> readDriveTestLogs(const std::string& directory, const
     MeasuredLayer& layer = layers[altitude];
     layer.altitude_m = altitude;
     for (int number = 2; std::getline(in, line); ++number) {
-      addLogRow(layer, splitCsvLine(line), c, origin, bucket_m, [&](const std::string& what) {
+      addLogRow(layer, splitCsvLine(line), c, projection, bucket_m, [&](const std::string& what) {
         where.fail(path.string() + ":" + std::to_string(number) + ": " + what);
       });
     }
@@ -142,7 +135,8 @@ MeasuredMapModel::MeasuredMapModel(const Scenario& scenario) : grid_(scenario.gr
   }
   fs::path directory = data.asString();
   if (directory.is_relative()) directory = fs::path(scenario.source_file).parent_path() / directory;
-  layers_ = readDriveTestLogs(directory.string(), *scenario.geo_origin, radius_m_, data);
+  layers_ = readDriveTestLogs(directory.string(), mapProjection(scenario, "measured_map"),
+                              radius_m_, data);
 }
 
 bool MeasuredMapModel::layerValue(const MeasuredLayer& layer, int pci, Point p, double& rsrp,
@@ -178,7 +172,13 @@ LinkMeasurement MeasuredMapModel::link(const std::vector<Site>& sites, int site,
                                        double altitude_m) const {
   const Site& s = sites[static_cast<std::size_t>(site)];
   LinkMeasurement m{site, kUnknownRsrpDbm, kUnknownRsrqDb, distance(uav, s.position), false};
-  if (!s.pci) return m;
+  const auto logged = [&](int pci) {
+    return std::any_of(layers_.begin(), layers_.end(),
+                       [&](const MeasuredLayer& layer) { return layer.by_pci.count(pci) > 0; });
+  };
+  const auto found = std::find_if(s.pcis.begin(), s.pcis.end(), logged);
+  if (found == s.pcis.end()) return m;
+  const int pci = *found;
   // The nearest layer at or below and at or above the altitude that have data here,
   // each within altitude_gap_m; a layer at the altitude itself is used alone.
   const auto first_above =
@@ -188,7 +188,7 @@ LinkMeasurement MeasuredMapModel::link(const std::vector<Site>& sites, int site,
   const MeasuredLayer* upper = nullptr;
   for (auto it = first_above; it != layers_.end() && it->altitude_m - altitude_m <= altitude_gap_m_;
        ++it) {
-    if (layerValue(*it, *s.pci, uav, rsrp_hi, rsrq_hi)) {
+    if (layerValue(*it, pci, uav, rsrp_hi, rsrq_hi)) {
       upper = &*it;
       break;
     }
@@ -201,7 +201,7 @@ LinkMeasurement MeasuredMapModel::link(const std::vector<Site>& sites, int site,
   for (auto it = first_above; it != layers_.begin();) {
     --it;
     if (altitude_m - it->altitude_m > altitude_gap_m_) break;
-    if (layerValue(*it, *s.pci, uav, rsrp_lo, rsrq_lo)) {
+    if (layerValue(*it, pci, uav, rsrp_lo, rsrq_lo)) {
       lower = &*it;
       break;
     }

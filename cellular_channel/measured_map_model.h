@@ -4,14 +4,14 @@
 // serving cell as `Physical cell identity (LTE pcell)`, `RSRP (LTE pcell)`,
 // `RSRQ (LTE pcell)`, and up to nine detected cells as `... (LTE detected) - k`).
 //
-// Each sample goes onto the map through the scenario's `area.origin` (a local tangent
-// plane: x east, y north, in metres from the origin, R = 6371008.8 m). A site is found in
-// the logs by its `pci`. The link of a site at a point and altitude is the inverse-
-// distance-squared mean (in dB) of that cell's samples within `radius_m`, taken from the
-// logged altitude itself when it has samples there, else interpolated linearly between
-// the nearest layers below and above that have (each at most `altitude_gap_m` away: a
-// sparse log at one altitude is bridged by its neighbours). Where that is not possible
-// (no sample within the radius, data on one side of the altitude only, a site without
+// Each sample goes onto the map through the scenario's projection (`area.origin`,
+// common/geo.h: x east, y north, in metres from the origin, through PROJ). A site is
+// found in the logs by its `pci` (the first of its cells' PCIs that the logs hold). The link of a
+// site at a point and altitude is the inverse- distance-squared mean (in dB) of that cell's samples
+// within `radius_m`, taken from the logged altitude itself when it has samples there, else
+// interpolated linearly between the nearest layers below and above that have (each at most
+// `altitude_gap_m` away: a sparse log at one altitude is bridged by its neighbours). Where that is
+// not possible (no sample within the radius, data on one side of the altitude only, a site without
 // pci) the link is unknown: `known = false` with the reporting floors, never invented.
 //
 // Parameters (`channel.parameters`):
@@ -50,13 +50,11 @@ struct MeasuredLayer {
   std::map<int, std::unordered_map<long long, std::vector<int>>> buckets;  // by pci
 };
 
-// WGS84 to metres east / north of `origin` on the local tangent plane.
-Point toMap(const GeoPoint& origin, double latitude_deg, double longitude_deg);
-
 // Reads every "<h>m*.csv" log of `directory`. Throws ConfigError (at `where`) for a
 // missing directory, a file without the needed columns, or no log at all.
-std::vector<MeasuredLayer> readDriveTestLogs(const std::string& directory, const GeoPoint& origin,
-                                             double bucket_m, const ConfigNode& where);
+std::vector<MeasuredLayer> readDriveTestLogs(const std::string& directory,
+                                             const MapProjection& projection, double bucket_m,
+                                             const ConfigNode& where);
 
 class MeasuredMapModel final : public ChannelModel {
  public:

@@ -1,15 +1,19 @@
+find_package(ZLIB REQUIRED)
 add_library(skyroute_common
   allocator.cc
   error.cc
   file_io.cc
+  geo.cc
   geometry.cc
   lockstep.cc
   rng.cc
   scenario.cc
+  scenario_places.cc
   scenario_reader.cc
   seeds.cc
   stats.cc
+  tower_list.cc
   yaml_node.cc
 )
 target_include_directories(skyroute_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(skyroute_common PUBLIC yaml-cpp)
+target_link_libraries(skyroute_common PUBLIC yaml-cpp PRIVATE PROJ::proj ZLIB::ZLIB)

@@ -27,3 +27,17 @@ const char* stateEncodingName(StateEncoding encoding) {
 }
 
 }  // namespace skyroute
+
+namespace skyroute {
+
+MapProjection mapProjection(const Scenario& scenario, const std::string& needed_by) {
+  if (!scenario.geo_origin) {
+    throw InputError(scenario.source_file + ": " + needed_by +
+                     " needs the scenario placed on the earth: add area.origin "
+                     "{latitude_deg, longitude_deg} (its south-west corner)");
+  }
+  return MapProjection(*scenario.geo_origin, scenario.grid.cols() * scenario.grid.cellSize(),
+                       scenario.grid.rows() * scenario.grid.cellSize());
+}
+
+}  // namespace skyroute

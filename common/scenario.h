@@ -11,6 +11,7 @@
 
 #include "common/actions.h"
 #include "common/error.h"
+#include "common/geo.h"
 #include "common/geometry.h"
 #include "common/named.h"
 
@@ -24,13 +25,7 @@ struct Site {
   double antenna_height_m = 30.0;  // above ground
   double tx_power_dbm = 46.0;      // reference-signal power budget of the site
   double frequency_mhz = 1800.0;   // carrier
-  std::optional<int> pci;          // LTE physical cell id, to find the site in measurements
-};
-
-// WGS84 coordinates of the map's south-west corner, for geo-referenced measurements.
-struct GeoPoint {
-  double latitude_deg = 0.0;
-  double longitude_deg = 0.0;
+  std::vector<int> pcis;           // LTE / NR physical cell ids of its cells (measurements)
 };
 
 // The paper's Table I. Move costs are per cell of length, so a diagonal move costs
@@ -110,7 +105,7 @@ struct Scenario {
   std::string description;
   std::string source_file;  // as given on the command line
   Grid grid;
-  std::optional<GeoPoint> geo_origin;  // area.origin
+  std::optional<GeoPoint> geo_origin;  // area.origin: the south-west corner on the earth
   double altitude_m = 80.0;
   double speed_mps = 15.0;
   std::vector<Site> sites;
@@ -126,7 +121,14 @@ struct Scenario {
   // Episodes of one learner run side by side in lockstep, sharing its Q-table; 1 is the
   // paper's single UAV.
   int parallel_envs = 1;
+  // What the loader decided that the user should see: places snapped to cells, the
+  // sites a tower list gave.
+  std::vector<std::string> placement_notes;
 };
+
+// The map's projection (common/geo.h). Throws InputError when the scenario has no
+// area.origin, naming what needed it.
+MapProjection mapProjection(const Scenario& scenario, const std::string& needed_by);
 
 // Reads and validates a scenario. Throws ConfigError naming file, line, column and key.
 // A scenario file is text a person or a script wrote (the paper's is 3 kB; no-fly

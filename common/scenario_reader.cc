@@ -4,7 +4,9 @@
 #include <set>
 
 #include "common/scenario.h"
+#include "common/scenario_places.h"
 #include "common/seeds.h"
+#include "common/tower_list.h"
 #include "common/yaml_node.h"
 
 namespace skyroute {
@@ -16,31 +18,6 @@ constexpr long long kMaxCells = 4'000'000;
 constexpr double kMaxExtentM = 1e7;
 // The smallest cell: below a centimetre the grid is not a map any more.
 constexpr double kMinCellM = 0.01;
-
-Cell readCell(const ConfigNode& node) {
-  if (!node.isSequence() || node.size() != 2) {
-    node.fail("expected a cell as [x, y], got something else");
-  }
-  // Bounded before it becomes an int, so 4294967297 is not cell 1.
-  const auto coordinate = [&](std::size_t i) {
-    const ConfigNode c = node.at(i);
-    const long long v = c.asInteger();
-    if (v < 0 || v >= kMaxCells) {
-      c.fail("must be a cell index in 0.." + std::to_string(kMaxCells - 1) + ", got " +
-             std::to_string(v));
-    }
-    return static_cast<int>(v);
-  };
-  return {coordinate(0), coordinate(1)};
-}
-
-void requireOnGrid(const ConfigNode& node, Cell cell, const Grid& grid) {
-  if (!grid.contains(cell)) {
-    node.fail("cell [" + std::to_string(cell.x) + ", " + std::to_string(cell.y) +
-              "] is off the grid (columns 0.." + std::to_string(grid.cols() - 1) + ", rows 0.." +
-              std::to_string(grid.rows() - 1) + ")");
-  }
-}
 
 Grid readArea(const ConfigNode& root) {
   const ConfigNode area = root.child("area");
@@ -68,34 +45,62 @@ Grid readArea(const ConfigNode& root) {
   return Grid(static_cast<int>(cols), static_cast<int>(rows), cell);
 }
 
-std::vector<Site> readSites(const ConfigNode& root) {
-  const ConfigNode list = root.child("sites");
-  list.requireSequence();
-  if (list.size() == 0) list.fail("at least one base-station site is needed");
+void readPcis(const ConfigNode& node, Site& site) {
+  const auto pci = node.optionalChild("pci");
+  if (!pci) return;
+  const auto add = [&](const ConfigNode& item) {
+    const long long v = item.asInteger();
+    if (v < 0 || v > 1007)
+      item.fail("must be a physical cell id in 0..1007, got " + std::to_string(v));
+    site.pcis.push_back(static_cast<int>(v));
+  };
+  if (!pci->isSequence()) return add(*pci);
+  for (std::size_t i = 0; i < pci->size(); ++i) add(pci->at(i));
+}
+
+// `sites` (each on the map or on the earth) and the sites of `sites_from`, a tower list.
+std::vector<Site> readSites(const ConfigNode& root, const PlaceContext& places) {
   std::vector<Site> sites;
   std::set<std::string> names;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const ConfigNode node = list.at(i);
-    node.allowOnlyKeys(
-        {"name", "x_m", "y_m", "antenna_height_m", "tx_power_dbm", "frequency_mhz", "pci"});
+  const auto list = root.optionalChild("sites");
+  if (list) list->requireSequence();
+  for (std::size_t i = 0; list && i < list->size(); ++i) {
+    const ConfigNode node = list->at(i);
+    node.allowOnlyKeys({"name", "x_m", "y_m", "latitude_deg", "longitude_deg", "antenna_height_m",
+                        "tx_power_dbm", "frequency_mhz", "pci"});
     Site site;
     site.name = node.string("name", "BS" + std::to_string(i + 1));
     if (!names.insert(site.name).second) {
       node.child("name").fail("site name '" + site.name + "' is used twice");
     }
-    for (const char* key : {"x_m", "y_m"}) node.child(key);  // required: names a missing one
-    site.position = {node.number("x_m", 0.0, -kMaxExtentM, kMaxExtentM),
-                     node.number("y_m", 0.0, -kMaxExtentM, kMaxExtentM)};
+    site.position = readPosition(node, places);
     site.antenna_height_m = node.number("antenna_height_m", 30.0, 0.0, 500.0);
     site.tx_power_dbm = node.number("tx_power_dbm", 46.0, -30.0, 80.0);
     site.frequency_mhz = node.number("frequency_mhz", 1800.0, 400.0, 100000.0);
-    if (node.has("pci")) site.pci = static_cast<int>(node.integer("pci", 0, 0, 503));
+    readPcis(node, site);
     sites.push_back(site);
   }
+  if (const auto from = root.optionalChild("sites_from")) {
+    const TowerListSpec spec = readTowerListSpec(*from, from->file());
+    if (!places.projection) from->fail("a tower list needs area.origin to place its towers");
+    TowerSelection selection;
+    for (Site& site : readTowerList(spec, *places.projection, places.grid, selection)) {
+      if (!names.insert(site.name).second) {
+        from->fail("site name '" + site.name + "' of the tower list is also in sites");
+      }
+      sites.push_back(std::move(site));
+    }
+    if (selection.sites == 0) from->fail("no tower is left: " + selection.summary(spec));
+    places.notes.push_back("sites_from " + selection.summary(spec));
+  }
+  if (sites.empty()) root.child("sites").fail("at least one base-station site is needed");
   return sites;
 }
 
-std::vector<Cell> readNoFly(const ConfigNode& root, const Grid& grid) {
+// No-fly areas: cells, inclusive rectangles of cells (`from`, `to`: cells or places) and
+// polygons of places (the cells whose centre is inside).
+std::vector<Cell> readNoFly(const ConfigNode& root, const PlaceContext& places) {
+  const Grid& grid = places.grid;
   std::vector<Cell> cells;
   const auto list = root.optionalChild("no_fly");
   if (!list) return cells;
@@ -108,19 +113,19 @@ std::vector<Cell> readNoFly(const ConfigNode& root, const Grid& grid) {
   };
   for (std::size_t i = 0; i < list->size(); ++i) {
     const ConfigNode item = list->at(i);
-    if (item.isMap()) {  // an inclusive rectangle of cells
+    const std::string what = "no_fly[" + std::to_string(i) + "]";
+    if (item.isMap() && item.has("polygon")) {
+      item.allowOnlyKeys({"polygon"});
+      for (Cell c : polygonCells(item.child("polygon"), places)) add(c);
+    } else if (item.isMap() && (item.has("from") || item.has("to"))) {
       item.allowOnlyKeys({"from", "to"});
-      const Cell from = readCell(item.child("from"));
-      const Cell to = readCell(item.child("to"));
-      requireOnGrid(item.child("from"), from, grid);
-      requireOnGrid(item.child("to"), to, grid);
+      const Cell from = readPlaceCell(item.child("from"), places, what + ".from");
+      const Cell to = readPlaceCell(item.child("to"), places, what + ".to");
       if (to.x < from.x || to.y < from.y) item.fail("'to' must not be west or south of 'from'");
       for (int y = from.y; y <= to.y; ++y)
         for (int x = from.x; x <= to.x; ++x) add({x, y});
     } else {
-      const Cell c = readCell(item);
-      requireOnGrid(item, c, grid);
-      add(c);
+      add(readPlaceCell(item, places, what));
     }
   }
   return cells;
@@ -249,9 +254,9 @@ bool goalReachable(const Scenario& s) {
 
 Scenario parseScenario(const std::string& yaml_text, const std::string& source_name) {
   const ConfigNode root = ConfigNode::parse(yaml_text, source_name);
-  root.allowOnlyKeys({"name", "description", "seeds", "area", "flight", "sites", "start", "goal",
-                      "no_fly", "actions", "rewards", "episode", "channel", "learning",
-                      "parallel_envs"});
+  root.allowOnlyKeys({"name", "description", "seeds", "area", "flight", "sites", "sites_from",
+                      "start", "goal", "no_fly", "actions", "rewards", "episode", "channel",
+                      "learning", "parallel_envs"});
   Scenario s;
   s.source_file = source_name;
   s.name = root.string("name", "scenario");
@@ -269,8 +274,11 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
     s.altitude_m = flight->number("altitude_m", s.altitude_m, 0.0, 10000.0, true);
     s.speed_mps = flight->number("speed_mps", s.speed_mps, 0.0, 500.0, true);
   }
-  s.sites = readSites(root);
-  s.no_fly = readNoFly(root, s.grid);
+  std::optional<MapProjection> projection;
+  if (s.geo_origin) projection.emplace(mapProjection(s, "area.origin"));
+  const PlaceContext places{s.grid, projection ? &*projection : nullptr, s.placement_notes};
+  s.sites = readSites(root, places);
+  s.no_fly = readNoFly(root, places);
 
   s.actions = root.choice("actions", ActionSet::kStandard, kActionSetNames);
   s.rewards = readRewards(root);
@@ -285,10 +293,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
 
   const ConfigNode start = root.child("start");
   const ConfigNode goal = root.child("goal");
-  s.start = readCell(start);
-  s.goal = readCell(goal);
-  requireOnGrid(start, s.start, s.grid);
-  requireOnGrid(goal, s.goal, s.grid);
+  s.start = readPlaceCell(start, places, "start");
+  s.goal = readPlaceCell(goal, places, "goal");
   for (Cell c : s.no_fly) {
     if (c == s.start) start.fail("the take-off cell is a no-fly cell");
     if (c == s.goal) goal.fail("the destination cell is a no-fly cell");

@@ -14,6 +14,9 @@ packages=(
   libeigen3-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libyaml-cpp-dev libsqlite3-dev sqlite3 zlib1g-dev nlohmann-json3-dev
+  # geography: PROJ for every WGS84 <-> map conversion (issue 12); GDAL's ogrinfo and
+  # PROJ's cs2cs read the exports and check the coordinates in the tests
+  libproj-dev proj-bin gdal-bin
   # the fuzz targets (make fuzz): clang with its libFuzzer and sanitizer runtimes
   clang libclang-rt-14-dev
   # command line, tests, benchmarks

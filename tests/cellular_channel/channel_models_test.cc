@@ -151,7 +151,7 @@ TEST(Tr36777, TheMeanPathLossWeighsLosAndNlosInPower) {
   Scenario s = smallWith("tr36777_uma_av");
   s.channel.parameters.reset();  // no shadowing
   const auto model = makeChannelModel(s);
-  Site site{"x", {0, 0}, 25.0, 46.0, 1800.0, std::nullopt};
+  Site site{"x", {0, 0}, 25.0, 46.0, 1800.0, {}};
   const double p = 0.93001813506005;
   const double expected = -10 * std::log10(p * std::pow(10, -92.54024787089803 / 10) +
                                            (1 - p) * std::pow(10, -108.33050945979579 / 10));
@@ -177,8 +177,8 @@ TEST(Interference, RsrqAndSinrByHand) {
 }
 
 TEST(Shadowing, IsSeededUnitVarianceAndDecorrelatesWithDistance) {
-  const std::vector<Site> sites = {Site{"a", {0, 0}, 30, 46, 1800, std::nullopt},
-                                   Site{"b", {100, 0}, 30, 46, 1800, std::nullopt}};
+  const std::vector<Site> sites = {Site{"a", {0, 0}, 30, 46, 1800, {}},
+                                   Site{"b", {100, 0}, 30, 46, 1800, {}}};
   ShadowingSpec spec;
   spec.enabled = true;
   spec.decorrelation_m = 50.0;
@@ -356,13 +356,6 @@ TEST(MeasuredMap, RefusesCellIdsAndPositionsOutOfRangeWithTheirLine) {
   EXPECT_THAT(errorFor("0,91,101.7,1,-70,-8"),
               HasSubstr(file + ":3: latitude or longitude out of range: 91, 101.7"));
   std::filesystem::remove_all(logs);
-}
-
-TEST(MeasuredMap, ToMapIsTheLocalTangentPlane) {
-  const GeoPoint origin{2.9, 101.7};
-  const Point p = toMap(origin, 2.9 + 0.001, 101.7 + 0.001);
-  EXPECT_NEAR(p.y, 111.19508, 1e-4);  // 0.001 deg of latitude
-  EXPECT_NEAR(p.x, 111.19508 * std::cos(2.9 * 3.14159265358979 / 180), 1e-4);
 }
 
 }  // namespace
