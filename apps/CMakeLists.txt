@@ -4,6 +4,7 @@ add_library(skyroute_app
   channel_command.cc
   cli_checks.cc
   info_command.cc
+  mission_commands.cc
   process_cli.cc
   render_command.cc
   replay_command.cc
@@ -12,7 +13,7 @@ add_library(skyroute_app
 # PUBLIC: what the commands' headers show (their options); the rest is private.
 target_link_libraries(skyroute_app
   PUBLIC skyroute_launcher skyroute_playback skyroute_results skyroute_transport skyroute_common
-  PRIVATE skyroute_experiment skyroute_learner skyroute_channel skyroute_run_storage CLI11::CLI11
+  PRIVATE skyroute_mission skyroute_experiment skyroute_learner skyroute_channel skyroute_run_storage CLI11::CLI11
           Threads::Threads)
 
 add_executable(skyroute main.cc)

@@ -5,6 +5,7 @@
 
 #include "apps/channel_command.h"
 #include "apps/info_command.h"
+#include "apps/mission_commands.h"
 #include "apps/process_cli.h"
 #include "apps/render_command.h"
 #include "apps/replay_command.h"
@@ -31,6 +32,10 @@ int main(int argc, char** argv) {
   const skyroute::ChannelCommands channel = skyroute::addChannelCommand(app, channel_options);
   skyroute::RenderCommandOptions render_options;
   CLI::App* render = skyroute::addRenderCommand(app, render_options);
+  skyroute::ExportOptions export_options;
+  CLI::App* export_command = skyroute::addExportCommand(app, export_options);
+  skyroute::EvaluateOptions evaluate_options;
+  CLI::App* evaluate = skyroute::addEvaluateCommand(app, evaluate_options);
   if (const int status = skyroute::parseCommandLine(app, argc, argv); status >= 0) return status;
   if (train->parsed()) return skyroute::runTrain(train_options, std::cout, std::cerr);
   if (launch->parsed()) return skyroute::runLaunch(launch_options, std::cout, std::cerr);
@@ -41,5 +46,7 @@ int main(int argc, char** argv) {
     return skyroute::runChannelProbe(channel_options, std::cout, std::cerr);
   }
   if (render->parsed()) return skyroute::runRender(render_options, std::cout, std::cerr);
+  if (export_command->parsed()) return skyroute::runExport(export_options, std::cout, std::cerr);
+  if (evaluate->parsed()) return skyroute::runEvaluate(evaluate_options, std::cout, std::cerr);
   return skyroute::kExitBadInput;
 }

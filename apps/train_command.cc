@@ -80,6 +80,8 @@ ReportOptions reportOptions(const TrainOptions& options) {
 
 int runInProcess(const TrainOptions& options, std::ostream& out, std::ostream& err) {
   Scenario scenario = loadScenario(options.run.scenario);
+  if (!options.quiet)
+    for (const std::string& note : scenario.placement_notes) err << "placed: " << note << "\n";
   if (options.run.parallel_envs > 0) scenario.parallel_envs = options.run.parallel_envs;
   const auto model = makeChannelModel(scenario);
   ExperimentOptions experiment_options;

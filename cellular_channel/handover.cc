@@ -6,21 +6,39 @@
 
 namespace skyroute {
 
-HandoverCount countHandovers(const Scenario& scenario, const ChannelModel& model,
-                             const std::vector<Cell>& path, const HandoverSpec& spec) {
-  HandoverCount result;
-  if (path.empty() || scenario.sites.empty()) return result;
-  // The points flown, every sample_m along the segments between cell centres.
-  std::vector<Point> points = {scenario.grid.center(path.front())};
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const Point a = scenario.grid.center(path[i - 1]), b = scenario.grid.center(path[i]);
+std::vector<Point> samplesAlong(const std::vector<Point>& vertices, double sample_m) {
+  std::vector<Point> points;
+  if (vertices.empty()) return points;
+  points.push_back(vertices.front());
+  double next_m = sample_m;  // distance from take-off of the next sample
+  double leg_start_m = 0.0;
+  for (std::size_t i = 1; i < vertices.size(); ++i) {
+    const Point a = vertices[i - 1], b = vertices[i];
     const double length = distance(a, b);
-    const int steps = static_cast<int>(std::ceil(length / spec.sample_m));
-    for (int k = 1; k <= steps; ++k) {
-      const double t = static_cast<double>(k) / steps;
+    // A sample closer than a millimetre to the leg's end is the end itself, so that a
+    // straight run flown as one leg or as many gives the same samples.
+    for (; next_m < leg_start_m + length - 1e-3; next_m += sample_m) {
+      const double t = (next_m - leg_start_m) / length;
       points.push_back({a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t});
     }
+    leg_start_m += length;
   }
+  if (vertices.size() > 1) points.push_back(vertices.back());
+  return points;
+}
+
+HandoverCount countHandovers(const Scenario& scenario, const ChannelModel& model,
+                             const std::vector<Cell>& path, const HandoverSpec& spec) {
+  std::vector<Point> vertices;
+  for (Cell c : path) vertices.push_back(scenario.grid.center(c));
+  return countHandoversAlong(scenario, model, vertices, spec);
+}
+
+HandoverCount countHandoversAlong(const Scenario& scenario, const ChannelModel& model,
+                                  const std::vector<Point>& vertices, const HandoverSpec& spec) {
+  HandoverCount result;
+  if (vertices.empty() || scenario.sites.empty()) return result;
+  const std::vector<Point> points = samplesAlong(vertices, spec.sample_m);
   std::vector<LinkMeasurement> links;
   std::vector<double> rsrp;
   int serving = -1, candidate = -1;

@@ -15,14 +15,14 @@ bool insideAnyDisc(Point p, const std::vector<Disc>& discs) {
                      [p](const Disc& d) { return distance(p, d.center) <= d.radius_m; });
 }
 
-double lengthInsideDiscs(Point a, Point b, const std::vector<Disc>& discs) {
+std::vector<Interval> intervalsInsideDiscs(Point a, Point b, const std::vector<Disc>& discs) {
   const double dx = b.x - a.x;
   const double dy = b.y - a.y;
-  const double length = std::hypot(dx, dy);
-  if (length == 0.0) return 0.0;
+  std::vector<Interval> merged;
+  if (dx == 0.0 && dy == 0.0) return merged;
 
   // Segment a + t (b - a), t in [0, 1]; |a + t d - c|^2 <= r^2 is a quadratic in t.
-  std::vector<std::pair<double, double>> intervals;
+  std::vector<Interval> intervals;
   const double qa = dx * dx + dy * dy;
   for (const Disc& disc : discs) {
     const double fx = a.x - disc.center.x;
@@ -34,24 +34,25 @@ double lengthInsideDiscs(Point a, Point b, const std::vector<Disc>& discs) {
     const double root = std::sqrt(discriminant);
     const double t0 = std::max(0.0, (-qb - root) / (2.0 * qa));
     const double t1 = std::min(1.0, (-qb + root) / (2.0 * qa));
-    if (t1 > t0) intervals.emplace_back(t0, t1);
+    if (t1 > t0) intervals.push_back({t0, t1});
   }
-  std::sort(intervals.begin(), intervals.end());
-
-  double covered = 0.0;
-  double run_start = -1.0;
-  double run_end = -1.0;
-  for (const auto& [t0, t1] : intervals) {
-    if (t0 > run_end) {
-      covered += run_end - run_start;
-      run_start = t0;
-      run_end = t1;
+  std::sort(intervals.begin(), intervals.end(), [](const Interval& x, const Interval& y) {
+    return x.begin != y.begin ? x.begin < y.begin : x.end < y.end;
+  });
+  for (const Interval& i : intervals) {
+    if (merged.empty() || i.begin > merged.back().end) {
+      merged.push_back(i);
     } else {
-      run_end = std::max(run_end, t1);
+      merged.back().end = std::max(merged.back().end, i.end);
     }
   }
-  covered += run_end - run_start;
-  return covered * length;
+  return merged;
+}
+
+double lengthInsideDiscs(Point a, Point b, const std::vector<Disc>& discs) {
+  double covered = 0.0;
+  for (const Interval& i : intervalsInsideDiscs(a, b, discs)) covered += i.end - i.begin;
+  return covered * distance(a, b);
 }
 
 }  // namespace skyroute

@@ -50,6 +50,15 @@ struct Disc {
 
 double distance(Point a, Point b);
 
+// A part of a segment a + t (b - a), t from `begin` to `end` in [0, 1].
+struct Interval {
+  double begin = 0.0;
+  double end = 0.0;
+};
+
+// The parts of the segment a-b inside at least one of the discs, merged and in order.
+std::vector<Interval> intervalsInsideDiscs(Point a, Point b, const std::vector<Disc>& discs);
+
 // Length in metres of the segment a-b that lies inside at least one of the discs.
 // Exact: each disc cuts the segment in one interval; the union of intervals is measured.
 double lengthInsideDiscs(Point a, Point b, const std::vector<Disc>& discs);

@@ -181,6 +181,9 @@ Experiment Launch::run(std::ostream& progress_out) {
   watch.run().algorithms = algorithms_;
   watch.run().seeds = seeds_;
 
+  if (options_.progress)
+    for (const std::string& note : scenario_.placement_notes)
+      progress_out << "placed: " << note << "\n";
   if (options_.progress || training_bytes_ >= kStatedTrainingBytes) {
     progress_out << "memory: the learner holds "
                  << trainingMemoryNote(training_bytes_, learnerSlots(algorithms_, seeds_).size(),

@@ -1,8 +1,11 @@
 #include "results/result_files.h"
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
+#include <sstream>
 
+#include "common/error.h"
 #include "common/file_io.h"
 
 namespace skyroute {
@@ -124,6 +127,81 @@ std::vector<std::string> writeTables(const std::string& directory, const Scenari
   const std::string md = (dir / "table.md").string(), csv = (dir / "table.csv").string();
   writeFilesAtomically({{md, tableMarkdown(scenario, experiment, table)}, {csv, tableCsv(table)}});
   return {md, csv};
+}
+
+namespace {
+
+nlohmann::json readJsonFile(const fs::path& path) {
+  const std::optional<std::string> text = readFile(path.string());
+  if (!text) throw InputError(path.string() + ": cannot read it (is this a train --out folder?)");
+  nlohmann::json json = nlohmann::json::parse(*text, nullptr, false);
+  if (json.is_discarded()) throw InputError(path.string() + ": not JSON");
+  return json;
+}
+
+// paths.csv rows: algorithm,seed,step,cell_x,cell_y.
+void readPaths(const fs::path& path, PolicyMap& policies, std::vector<std::string>& algorithms) {
+  const std::optional<std::string> text = readFile(path.string());
+  if (!text) throw InputError(path.string() + ": cannot read it");
+  std::istringstream in(*text);
+  std::string line;
+  std::getline(in, line);
+  for (int number = 2; std::getline(in, line); ++number) {
+    std::istringstream fields(line);
+    std::string algorithm, seed, step, x, y;
+    if (!std::getline(fields, algorithm, ',') || !std::getline(fields, seed, ',') ||
+        !std::getline(fields, step, ',') || !std::getline(fields, x, ',') ||
+        !std::getline(fields, y)) {
+      throw InputError(path.string() + ":" + std::to_string(number) +
+                       ": expected algorithm,seed,step,cell_x,cell_y");
+    }
+    try {
+      RunResult& run = policies[{algorithm, std::stoull(seed)}];
+      run.algorithm = algorithm;
+      run.seed = std::stoull(seed);
+      run.greedy.path.push_back({std::stoi(x), std::stoi(y)});
+    } catch (const std::exception&) {
+      throw InputError(path.string() + ":" + std::to_string(number) + ": not a number");
+    }
+    if (std::find(algorithms.begin(), algorithms.end(), algorithm) == algorithms.end())
+      algorithms.push_back(algorithm);
+  }
+}
+
+}  // namespace
+
+RunContents readOutputDirectory(const std::string& directory, const std::string& scenario_file) {
+  const fs::path dir(directory);
+  const nlohmann::json summary = readJsonFile(dir / "summary.json");
+  RunContents run;
+  run.path = directory;
+  run.complete = true;
+  std::string file = scenario_file;
+  if (file.empty()) {
+    if (!summary.contains("scenario") || !summary["scenario"].contains("file")) {
+      throw InputError((dir / "summary.json").string() +
+                       ": names no scenario file (give --scenario)");
+    }
+    file = summary["scenario"]["file"].get<std::string>();
+  }
+  run.scenario = loadScenario(file);
+  run.channel_model = summary["scenario"].value("channel_model", run.scenario->channel.model);
+  PolicyMap paths;
+  readPaths(dir / "paths.csv", paths, run.algorithms);
+  for (auto& [key, policy] : paths) {
+    const auto& per_seed = summary["algorithms"][key.first]["per_seed"];
+    for (const auto& row : per_seed) {
+      if (row.value("seed", 0ULL) != key.second) continue;
+      policy.greedy.stats.episode_return = row.value("return", 0.0);
+      policy.greedy.stats.length_m = 1000.0 * row.value("length_km", 0.0);
+      policy.greedy.stats.reached_goal = row.value("reached_goal", false);
+      policy.greedy.stats.steps = row.value("steps", 0);
+    }
+    if (!std::count(run.seeds.begin(), run.seeds.end(), key.second))
+      run.seeds.push_back(key.second);
+    run.addPolicy(policy);
+  }
+  return run;
 }
 
 }  // namespace skyroute

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "results/run_contents.h"
 #include "results/table.h"
 
 namespace skyroute {
@@ -24,6 +25,13 @@ void writeOutputs(const std::string& directory, const Scenario& scenario,
 // Writes table.md and table.csv into `directory`; returns their paths.
 std::vector<std::string> writeTables(const std::string& directory, const Scenario& scenario,
                                      const Experiment& experiment, const ResultsTable& table);
+
+// What `train` / `launch --out DIR` left in DIR, read back: the scenario (loaded again
+// from the file summary.json names, or `scenario_file` when given), every greedy path of
+// paths.csv with its per-seed metrics from summary.json. Throws InputError naming what
+// is missing or unreadable; ConfigError for the scenario.
+RunContents readOutputDirectory(const std::string& directory,
+                                const std::string& scenario_file = "");
 
 // JSON text, indented by two; text that is not UTF-8 (a Latin-1 scenario name, a file
 // name with any bytes) is written with U+FFFD in place of each bad byte, never refused.

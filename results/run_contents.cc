@@ -1,6 +1,7 @@
 #include "results/run_contents.h"
 
 #include <algorithm>
+#include <map>
 #include <stdexcept>
 
 namespace skyroute {
@@ -98,6 +99,17 @@ RunContents runContentsOf(const Scenario& scenario, const Experiment& experiment
     if (r.algorithm != kOptimalName) run.policies[{r.algorithm, r.seed}] = r;
   }
   return run;
+}
+
+const RunResult* mostSharedPath(const std::vector<const RunResult*>& runs, int& sharing) {
+  std::map<std::vector<Cell>, int> counts;
+  for (const RunResult* r : runs) ++counts[r->greedy.path];
+  const RunResult* best = runs.front();
+  for (const RunResult* r : runs) {
+    if (counts[r->greedy.path] > counts[best->greedy.path]) best = r;
+  }
+  sharing = counts[best->greedy.path];
+  return best;
 }
 
 }  // namespace skyroute

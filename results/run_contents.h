@@ -58,6 +58,10 @@ struct RunContents {
   bool wantsOptimum() const;
 };
 
+// The run whose greedy path most of `runs` share (the earliest on a tie); `sharing`
+// receives how many share it. `runs` must not be empty.
+const RunResult* mostSharedPath(const std::vector<const RunResult*>& runs, int& sharing);
+
 // What a finished experiment would have left in a run file.
 RunContents runContentsOf(const Scenario& scenario, const Experiment& experiment,
                           const std::vector<std::string>& algorithms,

@@ -13,8 +13,6 @@
 
 namespace skyroute {
 
-namespace {
-
 // The most samples the coverage raster takes: keeps rendering well under a second.
 constexpr double kMaxCoverageSamples = 400000.0;
 
@@ -26,6 +24,8 @@ double coverageSpacing(const Scenario& scenario, double requested_m) {
                   std::sqrt(width_m * height_m / kMaxCoverageSamples));
 }
 
+namespace {
+
 std::string seedList(const std::vector<std::uint64_t>& seeds) {
   std::string text;
   for (const std::uint64_t s : seeds) text += (text.empty() ? "" : ", ") + std::to_string(s);
@@ -35,12 +35,8 @@ std::string seedList(const std::vector<std::uint64_t>& seeds) {
 // The greedy path most of `runs` share (the earliest seed's on a tie), the others faint.
 PathToDraw pathOf(const std::string& label, const std::vector<const RunResult*>& runs,
                   int colour_index) {
-  std::map<std::vector<Cell>, int> counts;
-  for (const RunResult* r : runs) ++counts[r->greedy.path];
-  const RunResult* best = runs.front();
-  for (const RunResult* r : runs) {
-    if (counts[r->greedy.path] > counts[best->greedy.path]) best = r;
-  }
+  int sharing = 0;
+  const RunResult* best = mostSharedPath(runs, sharing);
   PathToDraw path;
   path.label = label;
   path.colour_index = colour_index;
@@ -48,7 +44,7 @@ PathToDraw pathOf(const std::string& label, const std::vector<const RunResult*>&
   path.length_km = best->greedy.stats.length_m / 1000.0;
   path.coverage_reliability = best->greedy.stats.coverageReliability();
   path.reached_goal = best->greedy.stats.reached_goal;
-  path.seeds_sharing = counts[best->greedy.path];
+  path.seeds_sharing = sharing;
   path.seeds_total = static_cast<int>(runs.size());
   for (const RunResult* r : runs) {
     const auto& drawn = path.other_paths;

@@ -24,6 +24,10 @@ struct RunFigureOptions {
   bool quiet = false;     // print only errors
 };
 
+// The coverage raster's spacing: `requested_m`, or a tenth of a cell with at most 400k
+// samples over the map when 0.
+double coverageSpacing(const Scenario& scenario, double requested_m);
+
 // The run's own channel model. Throws UsageError when the run has no scenario,
 // ConfigError when its model is unknown here (or needs files this machine lacks).
 std::unique_ptr<ChannelModel> channelModelOf(const RunContents& run);

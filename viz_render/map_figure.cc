@@ -302,7 +302,11 @@ cv::Mat drawPathsMap(const RenderInput& input, const RenderOptions& options,
   for (std::size_t i = 0; i < input.paths.size(); ++i) {
     const PathToDraw& path = input.paths[i];
     const double width = std::max(2.0, 8.0 - 2.5 * static_cast<double>(i));
-    const std::vector<cv::Point> points = pathPixels(f.geometry, grid, path.cells);
+    std::vector<cv::Point> points = pathPixels(f.geometry, grid, path.cells);
+    if (!path.points.empty()) {
+      points.clear();
+      for (const Point p : path.points) points.push_back(f.geometry.toPixel(p));
+    }
     const cv::Scalar line_colour = seriesColour(path.colour_index);
     if (line_colour != colour::kBlack) c.polyline(points, colour::kBlack, width + 1.6);
     c.polyline(points, line_colour, width);

@@ -18,6 +18,9 @@ struct PathToDraw {
   std::string label;        // "Q-learning"
   int colour_index = 0;     // into the line palette; -1 for black (the exact optimum)
   std::vector<Cell> cells;  // take-off first
+  // When given, the path is drawn through these (metres on the map) instead of the
+  // cells' centres: a mission's waypoints.
+  std::vector<Point> points;
   double length_km = 0.0;
   double coverage_reliability = 0.0;  // 0..1, eq. 4
   bool reached_goal = false;

@@ -1,0 +1,168 @@
+#include "apps/mission_commands.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <ostream>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/cli_checks.h"
+#include "cellular_channel/channel_model.h"
+#include "common/error.h"
+#include "common/file_io.h"
+#include "mission/evaluation.h"
+#include "mission/export_formats.h"
+#include "mission/route_choice.h"
+#include "recorder/playback/run_file.h"
+#include "recorder/sqlite_run_storage.h"
+#include "results/result_files.h"
+
+namespace fs = std::filesystem;
+
+namespace skyroute {
+namespace {
+
+template <class Enum, std::size_t N>
+std::map<std::string, Enum> cliChoices(const Named<Enum> (&names)[N]) {
+  std::map<std::string, Enum> choices;
+  for (const Named<Enum>& n : names) choices.emplace(n.name, n.value);
+  return choices;
+}
+
+RunContents readSource(const ExportOptions& options) {
+  if (fs::is_directory(options.source))
+    return readOutputDirectory(options.source, options.scenario_file);
+  RunContents run = readRunFile(SqliteRunReader(options.source), options.source, false);
+  if (!options.scenario_file.empty()) run.scenario = loadScenario(options.scenario_file);
+  if (!run.scenario)
+    throw InputError(options.source + " holds no readable scenario (give --scenario)");
+  return run;
+}
+
+}  // namespace
+
+CLI::App* addExportCommand(CLI::App& app, ExportOptions& options) {
+  CLI::App* cmd = app.add_subcommand(
+      "export",
+      "Write a route of a run as a flight plan a ground station flies (QGroundControl .plan, "
+      "QGC WPL waypoints) or as a map (GeoJSON, KML); the scenario must be placed on the "
+      "earth (area.origin)");
+  cmd->add_option("source", options.source, "Run file (--record) or a train/launch --out folder")
+      ->required();
+  cmd->add_option("--algo", options.algorithm,
+                  "optimal, a learner of the run (qlearning, sarsa, ...), or best (the learner "
+                  "whose shared greedy path has the highest return)")
+      ->capture_default_str();
+  cmd->add_option("--seed", options.seed,
+                  "The seed whose greedy path to export (default: the path most seeds share)");
+  std::string formats;
+  for (const ExportFormat& f : exportFormats())
+    formats += std::string(formats.empty() ? "" : ", ") + f.name;
+  cmd->add_option("--format", options.format, "One of: " + formats);
+  cmd->add_flag("--all", options.all, "Write every format into --out DIR as route.<format>");
+  cmd->add_option("--out", options.out, "File to write (with --all: a folder)")->required();
+  cmd->add_option("--scenario", options.scenario_file,
+                  "Scenario file to use instead of the one the run names");
+  cmd->add_option("--end", options.mission.end,
+                  "After the destination: rtl (return to launch) or land")
+      ->transform(CLI::CheckedTransformer(cliChoices(kMissionEndNames)))
+      ->capture_default_str();
+  cmd->add_option("--autopilot", options.mission.autopilot,
+                  "px4 or ardupilot (the plan's firmwareType)")
+      ->transform(CLI::CheckedTransformer(cliChoices(kAutopilotNames)))
+      ->capture_default_str();
+  cmd->add_option("--home-amsl", options.mission.home_amsl_m,
+                  "Take-off height above mean sea level in metres, for plannedHomePosition")
+      ->check(finiteRange(-500.0, 9000.0))
+      ->capture_default_str();
+  return cmd;
+}
+
+int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err) {
+  if (options.all == !options.format.empty()) {
+    err << "error: give either --format NAME or --all\n";
+    return kExitBadInput;
+  }
+  std::vector<std::pair<std::string, std::string>> files;
+  const int status = reportingBadInput(err, [&] {
+    const RunContents run = readSource(options);
+    const ChosenRoute route = chooseRoute(run, options.algorithm, options.seed);
+    const auto model = makeChannelModel(*run.scenario);
+    MissionLabels labels = route.labels;
+    if (labels.channel_model.empty()) labels.channel_model = model->name();
+    const MissionDocument mission =
+        missionDocument(*run.scenario, *model, route.path, labels, options.mission);
+    if (options.all) {
+      for (const ExportFormat& f : exportFormats()) {
+        files.emplace_back((fs::path(options.out) / (std::string("route.") + f.extension)).string(),
+                           f.write(mission));
+      }
+    } else {
+      files.emplace_back(options.out, exportFormat(options.format).write(mission));
+    }
+    char summary[160];
+    std::snprintf(summary, sizeof summary,
+                  "%zu waypoints, %.3f km, %.1f %% in reliable coverage, %d handovers",
+                  mission.waypoints.size(), mission.metrics.length_m / 1000.0,
+                  100.0 * mission.metrics.coverageReliability(), mission.metrics.handovers);
+    out << labels.algorithm << ", seed " << labels.seed << " (" << labels.route << "): " << summary
+        << "\n";
+    return 0;
+  });
+  if (status != 0) return status;
+  try {
+    if (options.all) fs::create_directories(options.out);
+    writeFilesAtomically(files);
+  } catch (const std::exception& e) {
+    err << "error: " << e.what() << "\n";
+    return kExitFailed;
+  }
+  for (const auto& [path, text] : files) out << "wrote " << path << "\n";
+  return 0;
+}
+
+CLI::App* addEvaluateCommand(CLI::App& app, EvaluateOptions& options) {
+  CLI::App* cmd = app.add_subcommand(
+      "evaluate",
+      "Fly a mission made elsewhere (QGroundControl .plan, QGC WPL, GeoJSON LineString) "
+      "through a scenario's channel model: length, coverage reliability, handovers, no-fly "
+      "crossings, the longest stretch outside reliable coverage, and the exact optimum "
+      "between its ends");
+  cmd->add_option("mission", options.mission, "The mission file")->required();
+  cmd->add_option("scenario", options.scenario, "The scenario (placed on the earth)")->required();
+  cmd->add_option("--out", options.out, "Folder for evaluation.json and evaluation.png");
+  cmd->add_flag("--json", options.json, "Print the evaluation as JSON");
+  cmd->add_option("--speed", options.speed_mps, "Cruise speed in m/s (default: the mission's)")
+      ->check(finiteRange(0.1, 500.0));
+  cmd->add_option("--size", options.width_px, "Width of the figure in pixels")
+      ->check(CLI::Range(320, 12000))
+      ->capture_default_str();
+  return cmd;
+}
+
+int runEvaluate(const EvaluateOptions& options, std::ostream& out, std::ostream& err) {
+  Evaluation evaluation;
+  if (const int status = reportingBadInput(err, [&] {
+        const Scenario scenario = loadScenario(options.scenario);
+        evaluation =
+            evaluateMission(scenario, readFlightPlan(options.mission), {options.speed_mps});
+        return 0;
+      })) {
+    return status;
+  }
+  const nlohmann::ordered_json json = evaluationJson(evaluation);
+  out << (options.json ? json.dump(2) + "\n" : evaluationText(evaluation));
+  if (options.out.empty()) return 0;
+  try {
+    fs::create_directories(options.out);
+    writeFileAtomically((fs::path(options.out) / "evaluation.json").string(), json.dump(2) + "\n");
+    const std::string figure = drawEvaluation(evaluation, options.out, options.width_px);
+    if (!options.json) out << "wrote " << figure << "\n";
+  } catch (const std::exception& e) {
+    err << "error: " << e.what() << "\n";
+    return kExitFailed;
+  }
+  return 0;
+}
+
+}  // namespace skyroute

@@ -1,0 +1,205 @@
+#include "mission/flight_plan.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "common/error.h"
+#include "common/file_io.h"
+#include "mission/export_formats.h"
+
+namespace skyroute {
+namespace {
+
+using Json = nlohmann::json;
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+// MAVLink commands that move nothing and sense nothing of the link: listed, skipped.
+bool changesNothingForCoverage(int command) {
+  return (command >= 176 && command <= 252 && command != 177 /* DO_JUMP */) ||
+         (command >= 2000 && command <= 2600) /* camera, video, gimbal */ ||
+         command == 93 /* NAV_DELAY */ || command == 530 || command == 531 || command == 1000 ||
+         command == 1001 || command == 3000 /* gimbal */;
+}
+
+struct Flyer {
+  FlightPlan plan;
+  std::optional<GeoPoint> home;
+
+  [[noreturn]] void fail(const std::string& item, const std::string& why) const {
+    throw InputError(plan.source + ": " + item + ": " + why);
+  }
+  void fly(GeoPoint p, double altitude, const std::string& item) {
+    if (plan.return_to) fail(item, "an item after the return to launch is never flown");
+    if (!(std::fabs(p.latitude_deg) <= 90.0 && std::fabs(p.longitude_deg) <= 180.0)) {
+      fail(item, "latitude / longitude out of range");
+    }
+    plan.points.push_back(p);
+    plan.altitudes_m.push_back(altitude);
+    plan.point_items.push_back(item);
+  }
+  // One MAVLink mission item.
+  void item(int command, int frame, const double params[7], const std::string& name) {
+    const GeoPoint at{params[4], params[5]};
+    const bool positioned = !(params[4] == 0.0 && params[5] == 0.0);
+    double altitude = params[6];
+    if (frame == mavlink::kFrameGlobal) altitude = kNan;  // above sea level: home's is unknown
+    if (frame != mavlink::kFrameGlobal && frame != mavlink::kFrameGlobalRelativeAlt &&
+        frame != mavlink::kFrameMission && frame != 5 && frame != 6) {
+      fail(name, "frame " + std::to_string(frame) + " is not a global frame skyroute can place");
+    }
+    switch (command) {
+      case mavlink::kCmdNavTakeoff:
+        if (positioned) return fly(at, altitude, name);
+        if (!home) fail(name, "a take-off without a position needs the plan's home");
+        return fly(*home, altitude, name);
+      case mavlink::kCmdNavWaypoint:
+      case 82:  // NAV_SPLINE_WAYPOINT: flown as a straight leg
+      case mavlink::kCmdNavLand:
+        if (!positioned) {
+          if (command == mavlink::kCmdNavLand) return;  // lands where it is
+          fail(name, "a waypoint without a position");
+        }
+        return fly(at, altitude, name);
+      case mavlink::kCmdNavReturnToLaunch:
+        if (plan.points.empty()) fail(name, "return to launch before any position");
+        plan.return_to = home ? *home : plan.points.front();
+        return;
+      default:
+        if (changesNothingForCoverage(command)) {
+          plan.skipped.push_back(name + ": MAVLink command " + std::to_string(command));
+          return;
+        }
+        fail(name, "MAVLink command " + std::to_string(command) +
+                       " is not one skyroute can fly (take-off, waypoint, spline waypoint, "
+                       "land, return to launch)");
+    }
+  }
+};
+
+double paramOf(const Json& params, std::size_t i) {
+  return params.size() > i && params[i].is_number() ? params[i].get<double>()
+                                                    : (i == 3 ? kNan : 0.0);
+}
+
+FlightPlan parseQgcPlan(const Json& root, Flyer flyer) {
+  const Json& mission = root.contains("mission") ? root["mission"] : Json();
+  if (!mission.is_object()) flyer.fail("mission", "a plan needs a mission object");
+  if (mission.value("version", 0) != 2) flyer.fail("mission", "version must be 2");
+  if (mission.contains("cruiseSpeed") && mission["cruiseSpeed"].is_number())
+    flyer.plan.cruise_speed_mps = mission["cruiseSpeed"].get<double>();
+  const Json& home =
+      mission.contains("plannedHomePosition") ? mission["plannedHomePosition"] : Json();
+  if (home.is_array() && home.size() >= 2 && home[0].is_number() && home[1].is_number()) {
+    flyer.home = GeoPoint{home[0].get<double>(), home[1].get<double>()};
+  }
+  if (!mission.contains("items") || !mission["items"].is_array()) flyer.fail("mission", "no items");
+  int index = 0;
+  for (const Json& item : mission["items"]) {
+    const std::string name = "item " + std::to_string(++index);
+    const std::string type = item.value("type", "");
+    if (type != "SimpleItem") {
+      flyer.fail(name,
+                 "a " + (type.empty() ? std::string("item without type") : type) +
+                     (item.contains("complexItemType") ? " (" + item["complexItemType"].dump() + ")"
+                                                       : "") +
+                     " cannot be flown by skyroute: draw it as waypoints");
+    }
+    if (!item.contains("command") || !item["command"].is_number_integer() ||
+        !item.contains("params") || !item["params"].is_array()) {
+      flyer.fail(name, "a SimpleItem needs command and params");
+    }
+    double params[7];
+    for (std::size_t i = 0; i < 7; ++i) params[i] = paramOf(item["params"], i);
+    flyer.item(item["command"].get<int>(), item.value("frame", 3), params, name);
+  }
+  return flyer.plan;
+}
+
+FlightPlan parseQgcWpl(const std::string& text, Flyer flyer) {
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    std::istringstream fields(line);
+    double f[12];
+    int n = 0;
+    while (n < 12 && fields >> f[n]) ++n;
+    std::string rest;
+    if (n != 12 || (fields >> rest)) {
+      flyer.fail("line " + std::to_string(number), "a QGC WPL row has 12 tab-separated numbers");
+    }
+    const int index = static_cast<int>(f[0]);
+    const double params[7] = {f[4], f[5], f[6], f[7], f[8], f[9], f[10]};
+    if (index == 0 && flyer.plan.points.empty() && !flyer.home) {
+      flyer.home = GeoPoint{f[8], f[9]};  // row 0: home
+      continue;
+    }
+    flyer.item(static_cast<int>(f[3]), static_cast<int>(f[2]), params,
+               "item " + std::to_string(index) + " (line " + std::to_string(number) + ")");
+  }
+  return flyer.plan;
+}
+
+const Json* firstLineString(const Json& node) {
+  if (!node.is_object()) return nullptr;
+  const std::string type = node.value("type", "");
+  if (type == "LineString") return &node;
+  if (type == "Feature" && node.contains("geometry")) return firstLineString(node["geometry"]);
+  if (type == "FeatureCollection" && node.contains("features") && node["features"].is_array()) {
+    for (const Json& f : node["features"])
+      if (const Json* line = firstLineString(f)) return line;
+  }
+  return nullptr;
+}
+
+FlightPlan parseGeoJson(const Json& root, Flyer flyer) {
+  const Json* line = firstLineString(root);
+  if (!line || !(*line)["coordinates"].is_array()) flyer.fail("GeoJSON", "holds no LineString");
+  int index = 0;
+  for (const Json& p : (*line)["coordinates"]) {
+    const std::string name = "position " + std::to_string(++index);
+    if (!p.is_array() || p.size() < 2 || !p[0].is_number() || !p[1].is_number())
+      flyer.fail(name, "a position is [longitude, latitude] or [longitude, latitude, altitude]");
+    flyer.fly({p[1].get<double>(), p[0].get<double>()},
+              p.size() > 2 && p[2].is_number() ? p[2].get<double>() : kNan, name);
+  }
+  return flyer.plan;
+}
+
+}  // namespace
+
+FlightPlan parseFlightPlan(const std::string& text, const std::string& source) {
+  Flyer flyer;
+  flyer.plan.source = source;
+  FlightPlan plan;
+  const Json root = text.rfind("QGC WPL", 0) == 0 ? Json() : Json::parse(text, nullptr, false);
+  if (text.rfind("QGC WPL", 0) == 0) {
+    flyer.plan.format = "waypoints";
+    plan = parseQgcWpl(text, flyer);
+  } else if (root.is_discarded() || !root.is_object()) {
+    throw InputError(source + ": neither a QGroundControl plan, a QGC WPL file nor GeoJSON");
+  } else if (root.value("fileType", "") == "Plan") {
+    flyer.plan.format = "plan";
+    plan = parseQgcPlan(root, flyer);
+  } else {
+    flyer.plan.format = "geojson";
+    plan = parseGeoJson(root, flyer);
+  }
+  if (plan.points.size() < 2)
+    throw InputError(source + ": the mission flies fewer than two positions");
+  return plan;
+}
+
+FlightPlan readFlightPlan(const std::string& path) {
+  if (const auto why = unreadableDataFile(path, 64'000'000)) throw InputError(path + " " + *why);
+  const std::optional<std::string> text = readFile(path);
+  if (!text) throw InputError(path + ": cannot read the mission");
+  return parseFlightPlan(*text, path);
+}
+
+}  // namespace skyroute

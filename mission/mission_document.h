@@ -1,0 +1,84 @@
+// A route ready to leave skyroute as a flight plan: its waypoints on the earth, the
+// route's metrics, the sites, the no-fly areas and the reliable zone, as plain data that
+// every export format (export_formats.h) writes. Built from a path of cells (a learner's
+// greedy path, or the exact optimum) through the scenario's projection (common/geo.h).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cellular_channel/channel_model.h"
+#include "common/named.h"
+#include "common/scenario.h"
+#include "mission/route.h"
+
+namespace skyroute {
+
+enum class MissionEnd { kReturnToLaunch, kLand };
+inline constexpr Named<MissionEnd> kMissionEndNames[] = {{"rtl", MissionEnd::kReturnToLaunch},
+                                                         {"land", MissionEnd::kLand}};
+
+// The autopilot the plan is for (MAVLink MAV_AUTOPILOT: PX4 12, ArduPilot 3).
+enum class Autopilot { kPx4, kArduPilot };
+inline constexpr Named<Autopilot> kAutopilotNames[] = {{"px4", Autopilot::kPx4},
+                                                       {"ardupilot", Autopilot::kArduPilot}};
+
+struct MissionOptions {
+  MissionEnd end = MissionEnd::kReturnToLaunch;
+  Autopilot autopilot = Autopilot::kPx4;
+  double home_amsl_m = 0.0;      // the take-off's height above mean sea level, if known
+  double hover_speed_mps = 5.0;  // QGroundControl's default for multirotors
+};
+
+// Where the route came from, for every format's metadata.
+struct MissionLabels {
+  std::string algorithm;  // "optimal", "qlearning"
+  std::string seed;       // the seed whose path it is ("7"), "all" for the optimum
+  std::string route;      // which path: "the greedy path of 25 of 30 seeds"
+  std::string channel_model;
+};
+
+struct MissionSite {
+  std::string name;
+  GeoPoint at;
+  std::vector<int> pcis;
+  double antenna_height_m = 0.0;
+  double frequency_mhz = 0.0;
+};
+
+// A stretch of the route inside or outside the reliable zone.
+struct CoveragePiece {
+  std::vector<GeoPoint> line;
+  bool reliable = false;
+};
+
+struct MissionDocument {
+  std::string scenario_name;
+  std::string scenario_file;
+  MissionLabels labels;
+  MissionOptions options;
+  double altitude_m = 0.0;  // above the take-off
+  double speed_mps = 0.0;
+  std::vector<Point> vertices;      // on the map: take-off, each turn, destination
+  std::vector<GeoPoint> waypoints;  // the same on the earth
+  RouteMetrics metrics;
+  std::vector<std::string> leg_serving_site;  // the name of each leg's serving site
+  std::vector<CoveragePiece> coverage;
+  std::vector<MissionSite> sites;
+  std::vector<std::vector<GeoPoint>> no_fly;         // rings, counter-clockwise, not closed
+  std::vector<std::vector<GeoPoint>> reliable_zone;  // one ring per disc, the same way
+  std::string projection;                            // PROJ definition of the map
+
+  GeoPoint home() const { return waypoints.front(); }
+};
+
+// Throws InputError when the scenario is not placed on the earth or the path is empty.
+MissionDocument missionDocument(const Scenario& scenario, const ChannelModel& model,
+                                const std::vector<Cell>& path, const MissionLabels& labels,
+                                const MissionOptions& options);
+
+// The no-fly cells as few rectangles (runs of a row, stacked while they match), each
+// as its four corners on the map, counter-clockwise from the south-west.
+std::vector<std::vector<Point>> noFlyRectangles(const Scenario& scenario);
+
+}  // namespace skyroute

@@ -1,0 +1,52 @@
+// A route as a ground station flies it: straight legs between waypoints, and what the
+// scenario's channel says along them. The metrics are Table II's, measured the same way
+// along any polyline, so a learned path and a mission drawn by hand compare alike:
+// length, coverage reliability (eq. 4, exact along each leg from the reliable zone's
+// discs), handovers (cellular_channel/handover.h along the legs), and the longest
+// continuous stretch outside reliable coverage.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cellular_channel/channel_model.h"
+#include "common/scenario.h"
+
+namespace skyroute {
+
+struct LegMetrics {
+  double length_m = 0.0;
+  double reliable_m = 0.0;    // inside the reliable zone
+  int serving_site = -1;      // the strongest site over most of the leg's samples
+  double min_rsrp_dbm = 0.0;  // of the strongest site, over the leg's samples
+  double min_sinr_db = 0.0;   // of the strongest site, over the leg's samples
+  bool crosses_no_fly = false;
+
+  double coverageReliability() const { return length_m > 0.0 ? reliable_m / length_m : 0.0; }
+};
+
+struct RouteMetrics {
+  double length_m = 0.0;
+  double reliable_length_m = 0.0;
+  int handovers = 0;
+  double longest_outside_m = 0.0;  // the longest continuous stretch outside the zone
+  std::vector<LegMetrics> legs;
+
+  double coverageReliability() const { return length_m > 0.0 ? reliable_length_m / length_m : 0.0; }
+};
+
+// The cell centres of `path` (take-off first) where the heading changes, with the
+// first and the last: straight runs become one leg.
+std::vector<Point> turnPoints(const Grid& grid, const std::vector<Cell>& path);
+
+// The metrics of flying straight between `vertices` at the scenario's altitude.
+RouteMetrics measureRoute(const Scenario& scenario, const ChannelModel& model,
+                          const std::vector<Point>& vertices);
+
+// True when the segment a-b passes through the inside of a no-fly cell (touching its
+// edge or corner is not crossing, as a diagonal move past a corner is not).
+bool crossesNoFly(const Scenario& scenario, const std::vector<char>& no_fly, Point a, Point b);
+// One flag per cell of the grid: no-fly or not.
+std::vector<char> noFlyFlags(const Scenario& scenario);
+
+}  // namespace skyroute
