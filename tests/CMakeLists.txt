@@ -20,8 +20,8 @@ endfunction()
 
 skyroute_test(common_test
   SOURCES common/scenario_test.cc common/geometry_test.cc common/rng_test.cc
-          common/seeds_stats_test.cc
-  LIBS skyroute_common)
+          common/seeds_stats_test.cc common/geo_test.cc
+  LIBS skyroute_common ZLIB::ZLIB)
 
 skyroute_test(cellular_channel_test
   SOURCES cellular_channel/empirical_model_test.cc cellular_channel/ideal_disc_model_test.cc
@@ -40,6 +40,11 @@ skyroute_test(learner_test
 skyroute_test(experiment_test
   SOURCES experiment/lockstep_runner_test.cc
   LIBS skyroute_experiment skyroute_channel)
+
+skyroute_test(mission_test
+  SOURCES mission/route_test.cc mission/export_formats_test.cc mission/real_readers_test.cc
+          mission/flight_plan_test.cc
+  LIBS skyroute_mission skyroute_channel nlohmann_json::nlohmann_json)
 
 skyroute_test(apps_test
   SOURCES apps/train_command_test.cc apps/channel_command_test.cc
@@ -105,6 +110,11 @@ skyroute_test(render_command_test
   SOURCES apps/render_command_test.cc
   LIBS skyroute_render)
 add_dependencies(render_command_test skyroute)
+
+skyroute_test(mission_commands_test
+  SOURCES apps/mission_commands_test.cc
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(mission_commands_test skyroute)
 
 # The fit against the real measurements, when this machine has them (skips otherwise).
 add_test(NAME validation.EmpiricalFitMeetsTheRmseBoundOnTheSuburbanData
