@@ -56,6 +56,8 @@ demo: build
 	  --parallel-envs $(DEMO_PARALLEL_ENVS) --out $(DEMO_OUT) $(if $(RECORD),--record $(RECORD),--figures $(DEMO_OUT)/figures)
 	$(if $(RECORD),$(BUILD)/bin/skyroute info $(RECORD))
 	$(if $(RECORD),$(BUILD)/bin/skyroute render $(RECORD) --out $(DEMO_OUT)/figures)
+	$(BUILD)/bin/skyroute export $(or $(RECORD),$(DEMO_OUT)) --algo optimal --all --out $(DEMO_OUT)/optimal
+	$(BUILD)/bin/skyroute export $(or $(RECORD),$(DEMO_OUT)) --algo best --all --out $(DEMO_OUT)/best_learned
 
 bench: build
 	$(BUILD)/bin/bench_training --benchmark_repetitions=5 --benchmark_report_aggregates_only=true

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -17,11 +18,33 @@ using Json = nlohmann::json;
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 // MAVLink commands that move nothing and sense nothing of the link: listed, skipped.
+// DO_ (176-252, not DO_JUMP), CONDITION_ (112-159), NAV_DELAY, camera and video
+// (2000-2600, 530-531), gimbal (1000-1001).
 bool changesNothingForCoverage(int command) {
-  return (command >= 176 && command <= 252 && command != 177 /* DO_JUMP */) ||
-         (command >= 2000 && command <= 2600) /* camera, video, gimbal */ ||
-         command == 93 /* NAV_DELAY */ || command == 530 || command == 531 || command == 1000 ||
-         command == 1001 || command == 3000 /* gimbal */;
+  return (command >= 176 && command <= 252 && command != 177) ||
+         (command >= 112 && command <= 159) || (command >= 2000 && command <= 2600) ||
+         command == 93 || command == 530 || command == 531 || command == 1000 || command == 1001;
+}
+
+// The names of the commonest of them (MAVLink common.xml), for the list of skipped items.
+std::string commandName(int command) {
+  static const std::map<int, const char*> names = {{93, "MAV_CMD_NAV_DELAY"},
+                                                   {112, "MAV_CMD_CONDITION_DELAY"},
+                                                   {178, "MAV_CMD_DO_CHANGE_SPEED"},
+                                                   {183, "MAV_CMD_DO_SET_SERVO"},
+                                                   {203, "MAV_CMD_DO_DIGICAM_CONTROL"},
+                                                   {205, "MAV_CMD_DO_MOUNT_CONTROL"},
+                                                   {206, "MAV_CMD_DO_SET_CAM_TRIGG_DIST"},
+                                                   {214, "MAV_CMD_DO_SET_CAM_TRIGG_INTERVAL"},
+                                                   {530, "MAV_CMD_SET_CAMERA_MODE"},
+                                                   {1000, "MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW"},
+                                                   {2000, "MAV_CMD_IMAGE_START_CAPTURE"},
+                                                   {2001, "MAV_CMD_IMAGE_STOP_CAPTURE"},
+                                                   {2500, "MAV_CMD_VIDEO_START_CAPTURE"},
+                                                   {2501, "MAV_CMD_VIDEO_STOP_CAPTURE"}};
+  const auto it = names.find(command);
+  return (it == names.end() ? std::string("MAVLink command") : std::string(it->second)) + " (" +
+         std::to_string(command) + ")";
 }
 
 struct Flyer {
@@ -69,7 +92,7 @@ struct Flyer {
         return;
       default:
         if (changesNothingForCoverage(command)) {
-          plan.skipped.push_back(name + ": MAVLink command " + std::to_string(command));
+          plan.skipped.push_back(name + ": " + commandName(command));
           return;
         }
         fail(name, "MAVLink command " + std::to_string(command) +

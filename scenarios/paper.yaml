@@ -14,6 +14,9 @@
 #   covered one.
 # - Heights, powers and carrier: 30 m masts, 46 dBm, 1800 MHz, flight at 80 m (below
 #   the 85 m limit), as in the suburban campaign of reference [14].
+# - A place on the earth: not given. The map's south-west corner is put near Bangi,
+#   Selangor, where the authors work (area.origin), so that its routes export as flight
+#   plans and maps (skyroute export); nothing else depends on it.
 # - Learning parameters: not published; alpha, the epsilon schedule and the number of
 #   episodes were chosen so that both learners converge within 3000 episodes.
 name: paper
@@ -24,6 +27,7 @@ area:
   width_m: 10000
   height_m: 4000
   cell_size_m: 250
+  origin: {latitude_deg: 2.900, longitude_deg: 101.740}
 
 flight:
   altitude_m: 80

@@ -56,8 +56,8 @@ TEST(FlightPlan, ItemsThatChangeNothingForCoverageAreListedAndSkipped) {
   EXPECT_EQ(plan.points[1].longitude_deg, 101.75);
   EXPECT_EQ(plan.altitudes_m[1], 50.0);
   EXPECT_EQ(plan.cruise_speed_mps, 12.0);
-  EXPECT_EQ(plan.skipped, (std::vector<std::string>{"item 2: MAVLink command 178",
-                                                    "item 4: MAVLink command 2000"}));
+  EXPECT_EQ(plan.skipped, (std::vector<std::string>{"item 2: MAV_CMD_DO_CHANGE_SPEED (178)",
+                                                    "item 4: MAV_CMD_IMAGE_START_CAPTURE (2000)"}));
 }
 
 TEST(FlightPlan, WhatCannotBeFlownIsAClearErrorNamingTheItem) {
