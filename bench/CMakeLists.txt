@@ -17,3 +17,6 @@ target_link_libraries(bench_storage PRIVATE skyroute_run_storage benchmark::benc
 add_executable(bench_render bench_render.cc)
 target_link_libraries(bench_render PRIVATE skyroute_render skyroute_learner skyroute_channel benchmark::benchmark)
 target_compile_definitions(bench_render PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_tower_list bench_tower_list.cc)
+target_link_libraries(bench_tower_list PRIVATE skyroute_common ZLIB::ZLIB CLI11::CLI11)

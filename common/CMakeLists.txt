@@ -1,4 +1,3 @@
-find_package(ZLIB REQUIRED)
 add_library(skyroute_common
   allocator.cc
   error.cc

@@ -9,7 +9,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <memory>
+#include <tuple>
 
 #include "common/csv.h"
 #include "common/yaml_node.h"
@@ -155,41 +157,84 @@ bool wantedNetwork(const TowerRow& row, const TowerListSpec& spec) {
          std::find(spec.nets.begin(), spec.nets.end(), row.net) != spec.nets.end();
 }
 
-// The group this cell belongs to, or null for a new mast.
-MastGroup* groupOf(std::vector<MastGroup>& groups, const TowerRow& row, const TowerListSpec& spec) {
-  for (MastGroup& g : groups) {
-    if (g.radio != row.radio || g.mcc != row.mcc || g.net != row.net) continue;
-    if (row.radio == "LTE" ? g.enb == (row.cell >> 8)
-                           : distance(g.first, row.position) <= spec.merge_within_m) {
-      return &g;
+// The masts being gathered, found by eNB id (LTE) or by a bucket of positions
+// `merge_within_m` wide (the others: the 3 x 3 buckets around a cell hold every site
+// within that distance), so that a list of many masts merges in one pass.
+class MastGroups {
+ public:
+  explicit MastGroups(const TowerListSpec& spec) : spec_(spec) {}
+
+  void add(const TowerRow& row) {
+    MastGroup* group = find(row);
+    if (!group) group = &create(row);
+    group->sum = {group->sum.x + row.position.x, group->sum.y + row.position.y};
+    ++group->cells;
+    const bool has_pci =
+        (row.radio == "LTE" && row.unit <= 503) || (row.radio == "NR" && row.unit <= 1007);
+    auto& pcis = group->site.pcis;
+    if (has_pci && row.unit >= 0 && std::find(pcis.begin(), pcis.end(), row.unit) == pcis.end()) {
+      pcis.push_back(static_cast<int>(row.unit));
     }
   }
-  return nullptr;
-}
 
-void addCell(std::vector<MastGroup>& groups, const TowerRow& row, const TowerListSpec& spec) {
-  MastGroup* group = groupOf(groups, row, spec);
-  if (!group) {
+  std::vector<Site> sites() {
+    std::vector<Site> sites;
+    for (MastGroup& g : groups_) {
+      g.site.position = {g.sum.x / g.cells, g.sum.y / g.cells};
+      sites.push_back(g.site);
+    }
+    return sites;
+  }
+
+ private:
+  using Key = std::tuple<std::string, int, int, long long, long long>;  // radio, mcc, net, a, b
+
+  std::pair<long long, long long> bucket(Point p) const {
+    const double size = std::max(spec_.merge_within_m, 1.0);
+    return {static_cast<long long>(std::floor(p.x / size)),
+            static_cast<long long>(std::floor(p.y / size))};
+  }
+
+  MastGroup* find(const TowerRow& row) {
+    if (row.radio == "LTE") {
+      const auto it = index_.find({row.radio, row.mcc, row.net, row.cell >> 8, 0});
+      return it == index_.end() ? nullptr : &groups_[it->second.front()];
+    }
+    const auto [bx, by] = bucket(row.position);
+    for (long long dx = -1; dx <= 1; ++dx) {
+      for (long long dy = -1; dy <= 1; ++dy) {
+        const auto it = index_.find({row.radio, row.mcc, row.net, bx + dx, by + dy});
+        if (it == index_.end()) continue;
+        for (std::size_t g : it->second) {
+          if (distance(groups_[g].first, row.position) <= spec_.merge_within_m) return &groups_[g];
+        }
+      }
+    }
+    return nullptr;
+  }
+
+  MastGroup& create(const TowerRow& row) {
     MastGroup g;
     g.radio = row.radio, g.mcc = row.mcc, g.net = row.net, g.first = row.position;
-    if (row.radio == "LTE") g.enb = row.cell >> 8;
+    const bool lte = row.radio == "LTE";
+    if (lte) g.enb = row.cell >> 8;
     g.site.name = row.radio + "-" + std::to_string(row.mcc) + "-" + std::to_string(row.net) + "-" +
-                  std::to_string(row.radio == "LTE" ? g.enb : row.cell);
-    g.site.antenna_height_m = spec.antenna_height_m;
-    g.site.tx_power_dbm = spec.tx_power_dbm;
-    g.site.frequency_mhz = spec.frequency_mhz.at(row.radio);
-    groups.push_back(g);
-    group = &groups.back();
+                  std::to_string(lte ? g.enb : row.cell);
+    g.site.antenna_height_m = spec_.antenna_height_m;
+    g.site.tx_power_dbm = spec_.tx_power_dbm;
+    g.site.frequency_mhz = spec_.frequency_mhz.at(row.radio);
+    const auto [bx, by] = bucket(row.position);
+    index_[lte ? Key{row.radio, row.mcc, row.net, g.enb, 0}
+               : Key{row.radio, row.mcc, row.net, bx, by}]
+        .push_back(groups_.size());
+    groups_.push_back(g);
+    return groups_.back();
   }
-  group->sum = {group->sum.x + row.position.x, group->sum.y + row.position.y};
-  ++group->cells;
-  const bool has_pci =
-      (row.radio == "LTE" && row.unit <= 503) || (row.radio == "NR" && row.unit <= 1007);
-  auto& pcis = group->site.pcis;
-  if (has_pci && row.unit >= 0 && std::find(pcis.begin(), pcis.end(), row.unit) == pcis.end()) {
-    pcis.push_back(static_cast<int>(row.unit));
-  }
-}
+
+  const TowerListSpec& spec_;
+  std::vector<MastGroup> groups_;  // in the order of their first cell in the list
+  std::map<Key, std::vector<std::size_t>> index_;
+};
 
 }  // namespace
 
@@ -217,7 +262,7 @@ std::vector<Site> readTowerList(const TowerListSpec& spec, const MapProjection& 
   selection = {};
   const GeoBox box = boxAround(projection, grid, spec.margin_m);
   const double w = grid.cols() * grid.cellSize(), h = grid.rows() * grid.cellSize();
-  std::vector<MastGroup> groups;
+  MastGroups groups(spec);
   LineReader reader(spec.path);
   std::string line;
   for (int number = 1; reader.next(line); ++number) {
@@ -254,13 +299,9 @@ std::vector<Site> readTowerList(const TowerListSpec& spec, const MapProjection& 
       continue;
     }
     ++selection.cells;
-    addCell(groups, row, spec);
+    groups.add(row);
   }
-  std::vector<Site> sites;
-  for (MastGroup& g : groups) {
-    g.site.position = {g.sum.x / g.cells, g.sum.y / g.cells};
-    sites.push_back(g.site);
-  }
+  std::vector<Site> sites = groups.sites();
   selection.sites = static_cast<long long>(sites.size());
   return sites;
 }

@@ -3,7 +3,7 @@
 # -fsanitize=fuzzer-no-link plus ASan and UBSan (top-level CMakeLists.txt), the targets
 # with -fsanitize=fuzzer. Seed and regression inputs live in fuzz/corpus/<target>/.
 set(SKYROUTE_FUZZ_TARGETS fuzz_scenario fuzz_fit_csv fuzz_drive_test_log fuzz_run_file
-    fuzz_messages PARENT_SCOPE)
+    fuzz_messages fuzz_tower_list fuzz_flight_plan PARENT_SCOPE)
 
 function(skyroute_fuzz_target name)
   add_executable(${name} ${name}.cc)
@@ -17,5 +17,7 @@ skyroute_fuzz_target(fuzz_fit_csv skyroute_channel)
 skyroute_fuzz_target(fuzz_drive_test_log skyroute_channel)
 skyroute_fuzz_target(fuzz_run_file skyroute_playback skyroute_run_storage)
 skyroute_fuzz_target(fuzz_messages skyroute_transport)
+skyroute_fuzz_target(fuzz_tower_list skyroute_common)
+skyroute_fuzz_target(fuzz_flight_plan skyroute_mission)
 add_custom_target(fuzz_targets DEPENDS fuzz_scenario fuzz_fit_csv fuzz_drive_test_log
-                                       fuzz_run_file fuzz_messages)
+                                       fuzz_run_file fuzz_messages fuzz_tower_list fuzz_flight_plan)

@@ -1,7 +1,6 @@
 # Run files: their storage (SQLite, no DDS) here; the recorder process around it (DDS, no
 # SQL) in node/; reading runs back, playing and resimulating them in playback/.
 find_package(SQLite3 REQUIRED)
-find_package(ZLIB REQUIRED)
 add_library(skyroute_run_storage sqlite_run_storage.cc sqlite_statement.cc)
 target_link_libraries(skyroute_run_storage PUBLIC skyroute_common)
 target_link_libraries(skyroute_run_storage PRIVATE SQLite::SQLite3 ZLIB::ZLIB)

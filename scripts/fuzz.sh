@@ -11,13 +11,16 @@
 set -euo pipefail
 mode=$1 build=$2
 root=$(cd "$(dirname "$0")/.." && pwd)
-targets=(fuzz_scenario fuzz_fit_csv fuzz_drive_test_log fuzz_run_file fuzz_messages)
+targets=(fuzz_scenario fuzz_fit_csv fuzz_drive_test_log fuzz_run_file fuzz_messages fuzz_tower_list
+         fuzz_flight_plan)
 
-# The inputs a target starts from: its corpus, and for the scenario reader every
-# scenario of the project.
+# The inputs a target starts from: its corpus, and the project's own files of its
+# kind (scenarios, the tower list, the missions).
 seeds() {
   echo "$root/fuzz/corpus/$1"
   if [ "$1" = fuzz_scenario ]; then echo "$root/scenarios"; fi
+  if [ "$1" = fuzz_tower_list ]; then echo "$root/scenarios/towers"; fi
+  if [ "$1" = fuzz_flight_plan ]; then echo "$root/scenarios/missions"; fi
 }
 
 run_one() {
