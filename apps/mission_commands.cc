@@ -22,13 +22,6 @@ namespace fs = std::filesystem;
 namespace skyroute {
 namespace {
 
-template <class Enum, std::size_t N>
-std::map<std::string, Enum> cliChoices(const Named<Enum> (&names)[N]) {
-  std::map<std::string, Enum> choices;
-  for (const Named<Enum>& n : names) choices.emplace(n.name, n.value);
-  return choices;
-}
-
 RunContents readSource(const ExportOptions& options) {
   if (fs::is_directory(options.source))
     return readOutputDirectory(options.source, options.scenario_file);
@@ -63,13 +56,11 @@ CLI::App* addExportCommand(CLI::App& app, ExportOptions& options) {
   cmd->add_option("--out", options.out, "File to write (with --all: a folder)")->required();
   cmd->add_option("--scenario", options.scenario_file,
                   "Scenario file to use instead of the one the run names");
-  cmd->add_option("--end", options.mission.end,
-                  "After the destination: rtl (return to launch) or land")
-      ->transform(CLI::CheckedTransformer(cliChoices(kMissionEndNames)))
+  cmd->add_option("--end", options.end, "After the destination: rtl (return to launch) or land")
+      ->check(CLI::IsMember(namesOf(kMissionEndNames)))
       ->capture_default_str();
-  cmd->add_option("--autopilot", options.mission.autopilot,
-                  "px4 or ardupilot (the plan's firmwareType)")
-      ->transform(CLI::CheckedTransformer(cliChoices(kAutopilotNames)))
+  cmd->add_option("--autopilot", options.autopilot, "px4 or ardupilot (the plan's firmwareType)")
+      ->check(CLI::IsMember(namesOf(kAutopilotNames)))
       ->capture_default_str();
   cmd->add_option("--home-amsl", options.mission.home_amsl_m,
                   "Take-off height above mean sea level in metres, for plannedHomePosition")
@@ -90,8 +81,11 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
     const auto model = makeChannelModel(*run.scenario);
     MissionLabels labels = route.labels;
     if (labels.channel_model.empty()) labels.channel_model = model->name();
+    MissionOptions mission_options = options.mission;
+    mission_options.end = valueNamed(kMissionEndNames, options.end, MissionEnd::kReturnToLaunch);
+    mission_options.autopilot = valueNamed(kAutopilotNames, options.autopilot, Autopilot::kPx4);
     const MissionDocument mission =
-        missionDocument(*run.scenario, *model, route.path, labels, options.mission);
+        missionDocument(*run.scenario, *model, route.path, labels, mission_options);
     if (options.all) {
       for (const ExportFormat& f : exportFormats()) {
         files.emplace_back((fs::path(options.out) / (std::string("route.") + f.extension)).string(),

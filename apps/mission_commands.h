@@ -25,7 +25,9 @@ struct ExportOptions {
   std::string format;
   bool all = false;
   std::string out;
-  MissionOptions mission;
+  std::string end = "rtl";        // kMissionEndNames
+  std::string autopilot = "px4";  // kAutopilotNames
+  MissionOptions mission;         // end and autopilot set from the names above
 };
 
 struct EvaluateOptions {

@@ -130,13 +130,20 @@ FlightPlan parseQgcPlan(const Json& root, Flyer flyer) {
                                                        : "") +
                      " cannot be flown by skyroute: draw it as waypoints");
     }
-    if (!item.contains("command") || !item["command"].is_number_integer() ||
-        !item.contains("params") || !item["params"].is_array()) {
+    if (!item.contains("command") || !item.contains("params") || !item["params"].is_array()) {
       flyer.fail(name, "a SimpleItem needs command and params");
     }
     double params[7];
     for (std::size_t i = 0; i < 7; ++i) params[i] = paramOf(item["params"], i);
-    flyer.item(item["command"].get<int>(), item.value("frame", 3), params, name);
+    const auto whole = [&](const char* key, long long fallback) {
+      if (!item.contains(key)) return static_cast<int>(fallback);
+      const Json& v = item[key];
+      if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > 65535) {
+        flyer.fail(name, std::string(key) + " must be a whole number in 0..65535");
+      }
+      return static_cast<int>(v.get<long long>());
+    };
+    flyer.item(whole("command", 0), whole("frame", mavlink::kFrameGlobalRelativeAlt), params, name);
   }
   return flyer.plan;
 }
@@ -155,6 +162,15 @@ FlightPlan parseQgcWpl(const std::string& text, Flyer flyer) {
     std::string rest;
     if (n != 12 || (fields >> rest)) {
       flyer.fail("line " + std::to_string(number), "a QGC WPL row has 12 tab-separated numbers");
+    }
+    // Index, current, frame, command and autocontinue are whole numbers (found by
+    // fuzz/fuzz_flight_plan.cc: 1e11 does not fit an int).
+    const std::string where = "line " + std::to_string(number);
+    for (const int column : {0, 1, 2, 3, 11}) {
+      if (!(f[column] >= 0.0 && f[column] <= 65535.0 && f[column] == std::floor(f[column]))) {
+        flyer.fail(where,
+                   "column " + std::to_string(column + 1) + " must be a whole number in 0..65535");
+      }
     }
     const int index = static_cast<int>(f[0]);
     const double params[7] = {f[4], f[5], f[6], f[7], f[8], f[9], f[10]};

@@ -79,6 +79,14 @@ TEST(FlightPlan, WhatCannotBeFlownIsAClearErrorNamingTheItem) {
   EXPECT_THAT(
       errorOf("QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t2.9\t101.7\t0\t1\n1\t0\t3\t16\t0\t0\n"),
       HasSubstr("m.plan: line 3: a QGC WPL row has 12 tab-separated numbers"));
+  // Found by fuzz/fuzz_flight_plan.cc: a frame of 1e11 was cast to int.
+  EXPECT_EQ(errorOf("QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t2.9\t101.7\t0\t1\n"
+                    "1\t0\t99999999993\t16\t0\t0\t0\t0\t2.9\t101.7\t80\t1\n"),
+            "m.plan: line 3: column 3 must be a whole number in 0..65535");
+  EXPECT_EQ(
+      errorOf(planWith(
+          R"({"type": "SimpleItem", "command": 1e20, "frame": 3, "params": [0,0,0,0,2.9,101.7,50]})")),
+      "m.plan: item 1: command must be a whole number in 0..65535");
   EXPECT_THAT(errorOf("{\"type\": \"Point\", \"coordinates\": [101.7, 2.9]}"),
               HasSubstr("holds no LineString"));
   EXPECT_THAT(errorOf("not a mission"), HasSubstr("neither a QGroundControl plan"));
