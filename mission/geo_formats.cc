@@ -2,7 +2,8 @@
 // altitude], no "crs" member, polygon rings closed and counter-clockwise) and KML 2.2
 // (OGC 07-147r2: "lon,lat,alt" tuples, the route relativeToGround). Both hold the route,
 // its legs or its stretches by coverage, the sites, the no-fly areas and (GeoJSON) the
-// reliable zone.
+// reliable zone. GeoJSON heights are the flight altitude plus --home-amsl (RFC 7946 asks for
+// heights above the ellipsoid; the take-off's is not known to skyroute).
 #include <cstdio>
 
 #include "mission/export_formats.h"
@@ -76,18 +77,25 @@ std::string kmlData(const Json& metadata) {
 }  // namespace
 
 std::string writeGeoJson(const MissionDocument& m) {
+  // RFC 7946 heights are above the ellipsoid; skyroute knows the flight altitude above
+  // the take-off, so it writes that plus the take-off's height given by --home-amsl.
+  const double height = m.altitude_m + m.options.home_amsl_m;
   Json features = Json::array();
   Json route = Json::array();
-  for (const GeoPoint& p : m.waypoints) route.push_back(position(p, m.altitude_m));
+  for (const GeoPoint& p : m.waypoints) route.push_back(position(p, height));
   Json route_properties = missionMetadata(m);
   route_properties["kind"] = "route";
+  char reference[96];
+  std::snprintf(reference, sizeof reference,
+                "flight altitude above the take-off plus %.1f m (--home-amsl)",
+                m.options.home_amsl_m);
+  route_properties["altitude_reference"] = reference;
   features.push_back(feature({{"type", "LineString"}, {"coordinates", route}}, route_properties));
   for (std::size_t i = 0; i < m.metrics.legs.size(); ++i) {
     const LegMetrics& leg = m.metrics.legs[i];
     features.push_back(feature(
         {{"type", "LineString"},
-         {"coordinates",
-          {position(m.waypoints[i], m.altitude_m), position(m.waypoints[i + 1], m.altitude_m)}}},
+         {"coordinates", {position(m.waypoints[i], height), position(m.waypoints[i + 1], height)}}},
         {{"kind", "leg"},
          {"leg", i + 1},
          {"length_m", leg.length_m},
@@ -98,7 +106,8 @@ std::string writeGeoJson(const MissionDocument& m) {
          {"crosses_no_fly", leg.crosses_no_fly}}));
   }
   for (const MissionSite& site : m.sites) {
-    features.push_back(feature({{"type", "Point"}, {"coordinates", position(site.at, 0.0)}},
+    const Json at = Json::array({site.at.longitude_deg, site.at.latitude_deg});
+    features.push_back(feature({{"type", "Point"}, {"coordinates", at}},
                                {{"kind", "site"},
                                 {"name", site.name},
                                 {"pci", site.pcis},
