@@ -102,42 +102,54 @@ struct Flyer {
   }
 };
 
+// o[key], or null when o is not an object or has no such key: the reader never indexes
+// what is not there (found by fuzz/fuzz_flight_plan.cc: a LineString without
+// coordinates was indexed past its end).
+const Json& field(const Json& o, const char* key) {
+  static const Json null;
+  if (!o.is_object()) return null;
+  const auto it = o.find(key);
+  return it == o.end() ? null : *it;
+}
+
+std::string textOf(const Json& v) {
+  return v.is_string() ? v.get<std::string>() : "";
+}
+
 double paramOf(const Json& params, std::size_t i) {
   return params.size() > i && params[i].is_number() ? params[i].get<double>()
                                                     : (i == 3 ? kNan : 0.0);
 }
 
 FlightPlan parseQgcPlan(const Json& root, Flyer flyer) {
-  const Json& mission = root.contains("mission") ? root["mission"] : Json();
+  const Json& mission = field(root, "mission");
   if (!mission.is_object()) flyer.fail("mission", "a plan needs a mission object");
-  if (mission.value("version", 0) != 2) flyer.fail("mission", "version must be 2");
-  if (mission.contains("cruiseSpeed") && mission["cruiseSpeed"].is_number())
-    flyer.plan.cruise_speed_mps = mission["cruiseSpeed"].get<double>();
-  const Json& home =
-      mission.contains("plannedHomePosition") ? mission["plannedHomePosition"] : Json();
+  if (field(mission, "version") != 2) flyer.fail("mission", "version must be 2");
+  if (field(mission, "cruiseSpeed").is_number())
+    flyer.plan.cruise_speed_mps = field(mission, "cruiseSpeed").get<double>();
+  const Json& home = field(mission, "plannedHomePosition");
   if (home.is_array() && home.size() >= 2 && home[0].is_number() && home[1].is_number()) {
     flyer.home = GeoPoint{home[0].get<double>(), home[1].get<double>()};
   }
-  if (!mission.contains("items") || !mission["items"].is_array()) flyer.fail("mission", "no items");
+  if (!field(mission, "items").is_array()) flyer.fail("mission", "no items");
   int index = 0;
-  for (const Json& item : mission["items"]) {
+  for (const Json& item : field(mission, "items")) {
     const std::string name = "item " + std::to_string(++index);
-    const std::string type = item.value("type", "");
+    const std::string type = textOf(field(item, "type"));
     if (type != "SimpleItem") {
-      flyer.fail(name,
-                 "a " + (type.empty() ? std::string("item without type") : type) +
-                     (item.contains("complexItemType") ? " (" + item["complexItemType"].dump() + ")"
-                                                       : "") +
-                     " cannot be flown by skyroute: draw it as waypoints");
+      const Json& complex = field(item, "complexItemType");
+      flyer.fail(name, (type.empty() ? std::string("an item without a type") : "a " + type) +
+                           (complex.is_null() ? "" : " (" + complex.dump() + ")") +
+                           " cannot be flown by skyroute: draw it as waypoints");
     }
-    if (!item.contains("command") || !item.contains("params") || !item["params"].is_array()) {
+    if (field(item, "command").is_null() || !field(item, "params").is_array()) {
       flyer.fail(name, "a SimpleItem needs command and params");
     }
     double params[7];
-    for (std::size_t i = 0; i < 7; ++i) params[i] = paramOf(item["params"], i);
+    for (std::size_t i = 0; i < 7; ++i) params[i] = paramOf(field(item, "params"), i);
     const auto whole = [&](const char* key, long long fallback) {
-      if (!item.contains(key)) return static_cast<int>(fallback);
-      const Json& v = item[key];
+      const Json& v = field(item, key);
+      if (v.is_null()) return static_cast<int>(fallback);
       if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > 65535) {
         flyer.fail(name, std::string(key) + " must be a whole number in 0..65535");
       }
@@ -184,23 +196,25 @@ FlightPlan parseQgcWpl(const std::string& text, Flyer flyer) {
   return flyer.plan;
 }
 
-const Json* firstLineString(const Json& node) {
-  if (!node.is_object()) return nullptr;
-  const std::string type = node.value("type", "");
-  if (type == "LineString") return &node;
-  if (type == "Feature" && node.contains("geometry")) return firstLineString(node["geometry"]);
-  if (type == "FeatureCollection" && node.contains("features") && node["features"].is_array()) {
-    for (const Json& f : node["features"])
-      if (const Json* line = firstLineString(f)) return line;
+// The first LineString with coordinates, depth first, at most 8 levels down (a
+// collection of features of geometries is 3): deeper nesting is no flight plan.
+const Json* firstLineString(const Json& node, int depth = 0) {
+  if (depth > 8) return nullptr;
+  const std::string type = textOf(field(node, "type"));
+  if (type == "LineString" && field(node, "coordinates").is_array()) return &node;
+  if (type == "Feature") return firstLineString(field(node, "geometry"), depth + 1);
+  if (type == "FeatureCollection" && field(node, "features").is_array()) {
+    for (const Json& f : field(node, "features"))
+      if (const Json* line = firstLineString(f, depth + 1)) return line;
   }
   return nullptr;
 }
 
 FlightPlan parseGeoJson(const Json& root, Flyer flyer) {
   const Json* line = firstLineString(root);
-  if (!line || !(*line)["coordinates"].is_array()) flyer.fail("GeoJSON", "holds no LineString");
+  if (!line) flyer.fail("GeoJSON", "holds no LineString");
   int index = 0;
-  for (const Json& p : (*line)["coordinates"]) {
+  for (const Json& p : field(*line, "coordinates")) {
     const std::string name = "position " + std::to_string(++index);
     if (!p.is_array() || p.size() < 2 || !p[0].is_number() || !p[1].is_number())
       flyer.fail(name, "a position is [longitude, latitude] or [longitude, latitude, altitude]");
@@ -222,7 +236,7 @@ FlightPlan parseFlightPlan(const std::string& text, const std::string& source) {
     plan = parseQgcWpl(text, flyer);
   } else if (root.is_discarded() || !root.is_object()) {
     throw InputError(source + ": neither a QGroundControl plan, a QGC WPL file nor GeoJSON");
-  } else if (root.value("fileType", "") == "Plan") {
+  } else if (textOf(field(root, "fileType")) == "Plan") {
     flyer.plan.format = "plan";
     plan = parseQgcPlan(root, flyer);
   } else {

@@ -90,6 +90,13 @@ TEST(FlightPlan, WhatCannotBeFlownIsAClearErrorNamingTheItem) {
   EXPECT_THAT(errorOf("{\"type\": \"Point\", \"coordinates\": [101.7, 2.9]}"),
               HasSubstr("holds no LineString"));
   EXPECT_THAT(errorOf("not a mission"), HasSubstr("neither a QGroundControl plan"));
+  // Found by fuzz/fuzz_flight_plan.cc: a LineString without coordinates was indexed.
+  EXPECT_THAT(errorOf(R"({"type": "Feature", "geometry": {"type": "LineString"}})"),
+              HasSubstr("m.plan: GeoJSON: holds no LineString"));
+  EXPECT_THAT(errorOf(R"({"fileType": "Plan", "mission": {"version": "2"}})"),
+              HasSubstr("m.plan: mission: version must be 2"));
+  EXPECT_THAT(errorOf(R"({"fileType": "Plan", "mission": {"version": 2, "items": [{"type": 7}]}})"),
+              HasSubstr("m.plan: item 1: an item without a type cannot be flown"));
 }
 
 TEST(Evaluate, AMissionLeavingTheMapNamesTheItem) {
