@@ -20,3 +20,6 @@ target_compile_definitions(bench_render PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_S
 
 add_executable(bench_tower_list bench_tower_list.cc)
 target_link_libraries(bench_tower_list PRIVATE skyroute_common ZLIB::ZLIB CLI11::CLI11)
+
+add_executable(bench_optimum bench_optimum.cc)
+target_link_libraries(bench_optimum PRIVATE skyroute_learner skyroute_channel CLI11::CLI11)

@@ -3,6 +3,7 @@ add_library(skyroute_learner
   exploration.cc
   learner_batch.cc
   optimal_planner.cc
+  shortest_path.cc
   rollout.cc
   td_learner.cc
   training.cc

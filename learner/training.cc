@@ -8,6 +8,7 @@
 
 #include "learner/algorithms.h"
 #include "learner/optimal_planner.h"
+#include "learner/shortest_path.h"
 
 namespace skyroute {
 
@@ -79,7 +80,7 @@ std::string trainingMemoryNote(std::uint64_t bytes, std::size_t learner_runs, in
 }
 
 RunResult planOptimal(const Scenario& scenario, GridWorld world, std::uint64_t seed) {
-  const OptimalPlan plan = solveOptimal(world, scenario.learning.gamma);
+  const OptimalPlan plan = solveExactOptimum(world, scenario.learning.gamma);
   RunResult result;
   result.algorithm = kOptimalName;
   result.seed = seed;

@@ -33,7 +33,8 @@ std::string trainingMemoryNote(std::uint64_t bytes, std::size_t learner_runs, in
 // Runs that need this much say so even without a progress display.
 inline constexpr std::uint64_t kStatedTrainingBytes = 100'000'000;
 
-// The exact optimum (value iteration) as a run; the seed only labels it.
+// The exact optimum (learner/shortest_path.h: Dijkstra where the optimum is a shortest
+// path, value iteration otherwise) as a run; the seed only labels it.
 RunResult planOptimal(const Scenario& scenario, GridWorld world, std::uint64_t seed);
 
 }  // namespace skyroute

@@ -1,0 +1,97 @@
+// The exact optimum at city scale: square maps with a hexagonal layout of sites 1.2 km
+// apart (the maps of issue 13's table, generated here), kings moves, the empirical model.
+// For each map: the radio map, value iteration, and Dijkstra (learner/shortest_path.h),
+// medians of --repetitions runs, and whether the two agree on the route.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "cellular_channel/channel_model.h"
+#include "learner/optimal_planner.h"
+#include "learner/shortest_path.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string hexagonalScenario(double side_m, double cell_m, int& sites) {
+  std::string yaml = "name: hex\narea: {width_m: " + std::to_string(side_m) +
+                     ", height_m: " + std::to_string(side_m) +
+                     ", cell_size_m: " + std::to_string(cell_m) + "}\nsites:\n";
+  const double spacing = 1200.0, row_step = spacing * std::sqrt(3.0) / 2.0;
+  sites = 0;
+  for (int row = 0; row * row_step <= side_m; ++row) {
+    for (double x = (row % 2) * spacing / 2.0; x <= side_m; x += spacing) {
+      yaml += "  - {x_m: " + std::to_string(x) + ", y_m: " + std::to_string(row * row_step) + "}\n";
+      ++sites;
+    }
+  }
+  const int cells = static_cast<int>(std::lround(side_m / cell_m));
+  yaml += "start: [0, 0]\ngoal: [" + std::to_string(cells - 1) + ", " + std::to_string(cells - 1) +
+          "]\nactions: kings\nepisode: {max_steps: " + std::to_string(8 * cells) + "}\n";
+  return yaml;
+}
+
+template <class Body>
+double medianSeconds(int repetitions, Body body) {
+  std::vector<double> seconds;
+  for (int r = 0; r < repetitions; ++r) {
+    const auto start = Clock::now();
+    body();
+    seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+  }
+  std::sort(seconds.begin(), seconds.end());
+  return seconds[seconds.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"The exact optimum by value iteration and by Dijkstra on generated city-scale maps"};
+  int repetitions = 3;
+  std::vector<std::string> maps = {"10000:250", "20000:100", "40000:100"};
+  app.add_option("--repetitions", repetitions, "Runs per measurement")->capture_default_str();
+  app.add_option("--maps", maps, "Maps as SIDE_M:CELL_M (40000:50 is the 640,000-cell map)");
+  CLI11_PARSE(app, argc, argv);
+  std::printf(
+      "| map | cells | sites | radio map | value iteration | Dijkstra | ratio | same route "
+      "|\n|---|---|---|---|---|---|---|---|\n");
+  for (const std::string& m : maps) {
+    const double side = std::stod(m.substr(0, m.find(':'))),
+                 cell = std::stod(m.substr(m.find(':') + 1));
+    int sites = 0;
+    const skyroute::Scenario scenario =
+        skyroute::parseScenario(hexagonalScenario(side, cell, sites), "hex.yaml");
+    const auto model = skyroute::makeChannelModel(scenario);
+    skyroute::RadioMap radio;
+    const auto start = Clock::now();
+    radio = skyroute::buildRadioMap(scenario, *model);
+    const double radio_s = std::chrono::duration<double>(Clock::now() - start).count();
+    const skyroute::GridWorld world(scenario, radio);
+    skyroute::OptimalPlan iterated, shortest;
+    const double vi_s =
+        medianSeconds(repetitions, [&] { iterated = skyroute::solveOptimal(world, 1.0); });
+    const double dijkstra_s =
+        medianSeconds(repetitions, [&] { shortest = *skyroute::solveShortestPath(world, 1.0); });
+    int cell_index = world.startCell();
+    bool same = true;
+    for (int step = 0; cell_index != world.goalCell() && step < world.maxSteps(); ++step) {
+      same = same && iterated.policy[static_cast<std::size_t>(cell_index)] ==
+                         shortest.policy[static_cast<std::size_t>(cell_index)];
+      cell_index =
+          world.transition(cell_index, iterated.policy[static_cast<std::size_t>(cell_index)]).next;
+    }
+    std::printf(
+        "| %.0f km, %.0f m cells | %d | %d | %.2f s | %.3f s (%d sweeps) | %.4f s | %.0f x | %s "
+        "|\n",
+        side / 1000.0, cell, scenario.grid.cellCount(), sites, radio_s, vi_s, iterated.sweeps,
+        dijkstra_s, vi_s / dijkstra_s, same ? "yes" : "NO");
+    std::fflush(stdout);
+  }
+  return 0;
+}

@@ -1,0 +1,134 @@
+// The shortest-path optimum (Dijkstra) against value iteration, its oracle: the same
+// values bit for bit along the optimal route, the same policy and the same route, on
+// every scenario of scenarios/ and on random maps; and value iteration wherever the
+// shortest path is not the optimum.
+#include "learner/shortest_path.h"
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "common/rng.h"
+#include "learner/training.h"
+#include "tests/test_world.h"
+
+namespace skyroute {
+namespace {
+
+// The route from the take-off under `plan`, at most max_steps moves.
+std::vector<int> route(const GridWorld& world, const OptimalPlan& plan) {
+  std::vector<int> cells = {world.startCell()};
+  while (cells.back() != world.goalCell() && static_cast<int>(cells.size()) <= world.maxSteps()) {
+    cells.push_back(
+        world.transition(cells.back(), plan.policy[static_cast<std::size_t>(cells.back())]).next);
+  }
+  return cells;
+}
+
+void expectTheSameOptimum(const GridWorld& world, const std::string& what) {
+  const OptimalPlan iterated = solveOptimal(world, 1.0);
+  const std::optional<OptimalPlan> shortest = solveShortestPath(world, 1.0);
+  ASSERT_TRUE(shortest.has_value()) << what;
+  const std::vector<int> cells = route(world, iterated);
+  EXPECT_EQ(route(world, *shortest), cells) << what;
+  for (int c : cells) {
+    EXPECT_EQ(shortest->values[static_cast<std::size_t>(c)],
+              iterated.values[static_cast<std::size_t>(c)])
+        << what << ", cell " << c;
+  }
+}
+
+TEST(ShortestPath, EqualsValueIterationOnEveryScenario) {
+  int compared = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(SKYROUTE_SOURCE_DIR) + "/scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    Scenario scenario;
+    std::unique_ptr<ChannelModel> model;
+    try {
+      scenario = loadScenario(entry.path().string());
+      model = makeChannelModel(scenario);
+    } catch (const InputError&) {
+      continue;  // a model whose data this machine lacks (measured_map)
+    }
+    const RadioMap radio = buildRadioMap(scenario, *model);
+    expectTheSameOptimum(GridWorld(scenario, radio), entry.path().filename().string());
+    ++compared;
+  }
+  EXPECT_GE(compared, 8);
+}
+
+// Maps of 4..12 x 3..9 cells of 100 m with 1-4 sites, up to a fifth of the cells
+// no-fly, either move set and random rewards (costs), from a fixed seed.
+TEST(ShortestPath, EqualsValueIterationOnRandomMaps) {
+  Rng rng(2026, "tests.random_maps");
+  int compared = 0;
+  for (int map = 0; map < 200; ++map) {
+    const int cols = 4 + static_cast<int>(rng.uniform01() * 9),
+              rows = 3 + static_cast<int>(rng.uniform01() * 7);
+    std::string yaml = "name: random\narea: {width_m: " + std::to_string(cols * 100) +
+                       ", height_m: " + std::to_string(rows * 100) +
+                       ", cell_size_m: 100}\nsites:\n";
+    for (int s = 0, n = 1 + static_cast<int>(rng.uniform01() * 4); s < n; ++s) {
+      yaml += "  - {x_m: " + std::to_string(rng.uniform01() * cols * 100) +
+              ", y_m: " + std::to_string(rng.uniform01() * rows * 100) + "}\n";
+    }
+    yaml += "start: [0, 0]\ngoal: [" + std::to_string(cols - 1) + ", " + std::to_string(rows - 1) +
+            "]\n";
+    yaml += std::string("actions: ") + (rng.uniform01() < 0.5 ? "standard" : "kings") + "\n";
+    yaml += "rewards: {goal: " + std::to_string(20 * rng.uniform01() - 5) +
+            ", move: " + std::to_string(-2 * rng.uniform01()) +
+            ", reliable_move: " + std::to_string(-rng.uniform01()) + "}\n";
+    yaml += "channel: {reliable_zone: {max_distance_m: 150}}\nno_fly:\n";
+    int no_fly = 0;
+    for (int i = 0; i < cols * rows / 5; ++i) {
+      const int x = static_cast<int>(rng.uniform01() * cols),
+                y = static_cast<int>(rng.uniform01() * rows);
+      if ((x == 0 && y == 0) || (x == cols - 1 && y == rows - 1)) continue;
+      yaml += "  - [" + std::to_string(x) + ", " + std::to_string(y) + "]\n";
+      ++no_fly;
+    }
+    if (no_fly == 0) yaml.erase(yaml.size() - std::string("no_fly:\n").size());
+    try {
+      const test::TestWorld t(yaml);
+      expectTheSameOptimum(t.world, "random map " + std::to_string(map) + ":\n" + yaml);
+      ++compared;
+    } catch (const ConfigError&) {
+      // the no-fly cells cut the destination off: not a map
+    }
+  }
+  EXPECT_GE(compared, 150);
+}
+
+const char* const kOpen = R"(name: open
+area: {width_m: 500, height_m: 300, cell_size_m: 100}
+sites: [{name: A, x_m: 250, y_m: 250}]
+start: [0, 1]
+goal: [4, 1]
+)";
+
+TEST(ShortestPath, ValueIterationStaysWhereTheShortestPathIsNotTheOptimum) {
+  const test::TestWorld open(kOpen);
+  EXPECT_TRUE(solveShortestPath(open.world, 1.0).has_value());
+  EXPECT_FALSE(solveShortestPath(open.world, 0.95).has_value());  // discounted
+  const test::TestWorld paid(std::string(kOpen) + "rewards: {reliable_move: 0.5}\n");
+  EXPECT_FALSE(solveShortestPath(paid.world, 1.0).has_value());  // a move that pays
+  const test::TestWorld short_episodes(std::string(kOpen) + "episode: {max_steps: 3}\n");
+  EXPECT_FALSE(solveShortestPath(short_episodes.world, 1.0).has_value());  // 4 moves needed
+  // Where it does not apply, the exact optimum is value iteration's.
+  const OptimalPlan exact = solveExactOptimum(short_episodes.world, 1.0);
+  EXPECT_EQ(exact.values, solveOptimal(short_episodes.world, 1.0).values);
+  EXPECT_EQ(exact.sweeps, 3);
+}
+
+TEST(ShortestPath, GivesTheOptimalRunAsValueIterationDid) {
+  const test::TestWorld open(kOpen);
+  const RunResult run = planOptimal(open.scenario, open.world, 0);
+  EXPECT_TRUE(run.greedy.stats.reached_goal);
+  EXPECT_EQ(run.greedy.stats.steps, 4);
+  // Every cell is within the default 500 m of A: three moves at -0.3, then the goal.
+  EXPECT_NEAR(run.greedy.stats.episode_return, 9.1, 1e-12);
+}
+
+}  // namespace
+}  // namespace skyroute
