@@ -40,8 +40,8 @@ void writeList(const std::string& path, long long rows, bool gzip) {
     if (i % 3 == 0) lat = 2.0 + 1.8 * rng.uniform01(), lon = 100.8 + 1.8 * rng.uniform01();
     std::snprintf(row, sizeof row,
                   "LTE,502,%d,%lld,%lld,%lld,%.6f,%.6f,1000,%d,1,1262304000,1262307600,0\n",
-                  12 + static_cast<int>((i / 3) % 3), 10000 + i % 500, (i / 3) << 8 | (i % 3), i % 504,
-                  lon, lat, 1 + static_cast<int>(i % 9));
+                  12 + static_cast<int>((i / 3) % 3), 10000 + i % 500, (i / 3) << 8 | (i % 3),
+                  i % 504, lon, lat, 1 + static_cast<int>(i % 9));
     gzputs(out, row);
   }
   gzclose(out);

@@ -6,9 +6,6 @@
 namespace skyroute {
 namespace {
 
-constexpr long long kMaxCellIndex = 4'000'000;
-constexpr double kMaxExtentM = 1e7;
-
 bool hasAny(const ConfigNode& node, std::initializer_list<const char*> keys) {
   for (const char* key : keys)
     if (node.has(key)) return true;
@@ -23,8 +20,8 @@ Cell readCellIndices(const ConfigNode& node) {
   const auto coordinate = [&](std::size_t i) {
     const ConfigNode c = node.at(i);
     const long long v = c.asInteger();
-    if (v < 0 || v >= kMaxCellIndex) {
-      c.fail("must be a cell index in 0.." + std::to_string(kMaxCellIndex - 1) + ", got " +
+    if (v < 0 || v >= kMaxCells) {
+      c.fail("must be a cell index in 0.." + std::to_string(kMaxCells - 1) + ", got " +
              std::to_string(v));
     }
     return static_cast<int>(v);

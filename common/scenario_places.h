@@ -13,6 +13,12 @@
 
 namespace skyroute {
 
+// The most cells a map may have (and so the bound of a cell index).
+inline constexpr long long kMaxCells = 4'000'000;
+// The largest map side and site offset the geometry represents exactly enough (10,000 km:
+// squares of distances stay far from overflow and from losing the metres).
+inline constexpr double kMaxExtentM = 1e7;
+
 struct PlaceContext {
   const Grid& grid;
   const MapProjection* projection;  // null without area.origin

@@ -12,10 +12,6 @@
 namespace skyroute {
 namespace {
 
-constexpr long long kMaxCells = 4'000'000;
-// The largest map side and site offset the geometry represents exactly enough (10,000 km:
-// squares of distances stay far from overflow and from losing the metres).
-constexpr double kMaxExtentM = 1e7;
 // The smallest cell: below a centimetre the grid is not a map any more.
 constexpr double kMinCellM = 0.01;
 
