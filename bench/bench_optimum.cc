@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -57,7 +58,18 @@ int main(int argc, char** argv) {
   std::vector<std::string> maps = {"10000:250", "20000:100", "40000:100"};
   app.add_option("--repetitions", repetitions, "Runs per measurement")->capture_default_str();
   app.add_option("--maps", maps, "Maps as SIDE_M:CELL_M (40000:50 is the 640,000-cell map)");
+  std::string write_to;
+  app.add_option("--write-scenario", write_to,
+                 "Write the first map's scenario to this YAML file and stop (for skyroute train)");
   CLI11_PARSE(app, argc, argv);
+  if (!write_to.empty()) {
+    const std::string& m = maps.front();
+    int sites = 0;
+    std::ofstream(write_to) << hexagonalScenario(std::stod(m.substr(0, m.find(':'))),
+                                                 std::stod(m.substr(m.find(':') + 1)), sites);
+    std::printf("%s: %d sites\n", write_to.c_str(), sites);
+    return 0;
+  }
   std::printf(
       "| map | cells | sites | radio map | value iteration | Dijkstra | ratio | same route "
       "|\n|---|---|---|---|---|---|---|---|\n");

@@ -12,9 +12,10 @@ add_library(skyroute_channel
   measured_map_model.cc
   radio_map_builder.cc
   shadowing.cc
+  site_search.cc
   tr36777_model.cc
 )
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-target_link_libraries(skyroute_channel PUBLIC skyroute_common PRIVATE Eigen3::Eigen)
+target_link_libraries(skyroute_channel PUBLIC skyroute_common PRIVATE Eigen3::Eigen Threads::Threads)
 
 add_subdirectory(node)

@@ -34,6 +34,24 @@ class ChannelModel {
   // describes a loaded network (a fit to measurements).
   virtual bool rsrqFromInterference() const { return false; }
 
+  // An upper bound on the RSRP any of `sites` gives a UAV at `altitude_m` that is
+  // `distance_2d_m` or farther from it, non-increasing in the distance: the radio map
+  // asks sites nearest first and stops where no farther one can be the strongest
+  // (site_index.h). +inf, the default, means "no bound": every site is asked.
+  virtual double rsrpCeilingDbm(const std::vector<Site>& sites, double distance_2d_m,
+                                double altitude_m) const {
+    (void)sites, (void)distance_2d_m, (void)altitude_m;
+    return std::numeric_limits<double>::infinity();
+  }
+  // A lower bound on the RSRP any of `sites` gives a UAV `distance_2d_m` or closer,
+  // non-increasing in the distance: with rsrpCeilingDbm it brackets the power of far
+  // sites summed in aggregate. -inf, the default: far sites are summed one by one.
+  virtual double rsrpFloorDbm(const std::vector<Site>& sites, double distance_2d_m,
+                              double altitude_m) const {
+    (void)sites, (void)distance_2d_m, (void)altitude_m;
+    return -std::numeric_limits<double>::infinity();
+  }
+
   // The parts of a link's budget, for `skyroute channel probe`; NaN where the model has
   // no such notion.
   struct Budget {

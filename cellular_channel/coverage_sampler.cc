@@ -1,7 +1,11 @@
 #include "cellular_channel/coverage_sampler.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "cellular_channel/site_search.h"
+#include "common/parallel.h"
 
 namespace skyroute {
 
@@ -21,21 +25,27 @@ CoverageField sampleCoverage(const Scenario& scenario, const ChannelModel& model
   field.reliable_zone =
       model.reliableZone(scenario.sites, scenario.altitude_m, scenario.channel.reliable_zone);
 
-  std::vector<LinkMeasurement> links;
-  std::vector<double> rsrp;
-  for (int row = 0; row < field.rows; ++row) {
-    for (int col = 0; col < field.cols; ++col) {
-      linksAt(scenario, model, field.at(col, row), links, rsrp);
-      bool any_known = false;
-      for (const LinkMeasurement& link : links) any_known = any_known || link.known;
-      const int serving = strongestSite(rsrp);  // as in the radio map
-      const std::size_t i = field.index(col, row);
-      field.known[i] = any_known ? 1 : 0;
-      field.rsrp[i] = static_cast<float>(rsrp[static_cast<std::size_t>(serving)]);
-      field.rsrq[i] = static_cast<float>(links[static_cast<std::size_t>(serving)].rsrq_db);
-      field.sinr[i] = static_cast<float>(sinrDb(rsrp, serving, scenario.channel.interference));
+  const SiteSearch search(scenario, model);
+  std::vector<double> error_db(static_cast<std::size_t>(field.rows), 0.0);
+  parallelBlocks(field.rows, [&](int begin, int end) {
+    NearbyLinks near;
+    for (int row = begin; row < end; ++row) {
+      for (int col = 0; col < field.cols; ++col) {
+        search.linksAt(field.at(col, row), 1, /*need_power=*/true, near);
+        bool any_known = false;
+        for (const LinkMeasurement& link : near.links) any_known = any_known || link.known;
+        const int serving = strongestSite(near.rsrp_dbm);  // as in the radio map
+        const std::size_t i = field.index(col, row);
+        field.known[i] = any_known ? 1 : 0;
+        field.rsrp[i] = static_cast<float>(near.rsrp_dbm[static_cast<std::size_t>(serving)]);
+        field.rsrq[i] = static_cast<float>(near.links[static_cast<std::size_t>(serving)].rsrq_db);
+        field.sinr[i] = static_cast<float>(sinrDb(near, serving, scenario.channel.interference));
+        const std::size_t r = static_cast<std::size_t>(row);
+        error_db[r] = std::max(error_db[r], errorBoundDb(near, scenario.channel.interference));
+      }
     }
-  }
+  });
+  field.interference_error_db = *std::max_element(error_db.begin(), error_db.end());
   return field;
 }
 

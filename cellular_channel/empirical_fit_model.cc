@@ -92,6 +92,22 @@ LinkMeasurement EmpiricalFitModel::link(const std::vector<Site>& sites, int site
   return m;
 }
 
+double EmpiricalFitModel::rsrpCeilingDbm(const std::vector<Site>& sites, double distance_2d_m,
+                                         double altitude_m) const {
+  const double sigma = p_.shadowing.sigma_db.value_or(p_.residual_rmse_db);
+  const double lift = shadowing_.enabled() ? std::abs(sigma) * ShadowingField::kMaxMagnitude : 0.0;
+  return p_.rsrp.at(slantRange(distance_2d_m, altitude_m), altitude_m) +
+         largestRsrpOffsetDb(sites, p_.reference_tx_power_dbm, p_.reference_frequency_mhz) + lift;
+}
+
+double EmpiricalFitModel::rsrpFloorDbm(const std::vector<Site>& sites, double distance_2d_m,
+                                       double altitude_m) const {
+  const double sigma = p_.shadowing.sigma_db.value_or(p_.residual_rmse_db);
+  const double lift = shadowing_.enabled() ? std::abs(sigma) * ShadowingField::kMaxMagnitude : 0.0;
+  return p_.rsrp.at(slantRange(distance_2d_m, altitude_m), altitude_m) +
+         smallestRsrpOffsetDb(sites, p_.reference_tx_power_dbm, p_.reference_frequency_mhz) - lift;
+}
+
 std::vector<Disc> EmpiricalFitModel::reliableZone(const std::vector<Site>& sites, double altitude_m,
                                                   const ReliableZoneSpec& spec) const {
   std::vector<Disc> zone;

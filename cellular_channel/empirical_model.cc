@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/yaml_node.h"
 
@@ -46,6 +47,38 @@ double siteRsrpOffsetDb(const Site& site, double reference_tx_power_dbm,
                         double reference_frequency_mhz) {
   return site.tx_power_dbm - reference_tx_power_dbm -
          20.0 * std::log10(site.frequency_mhz / reference_frequency_mhz);
+}
+
+double largestRsrpOffsetDb(const std::vector<Site>& sites, double reference_tx_power_dbm,
+                           double reference_frequency_mhz) {
+  double largest = -std::numeric_limits<double>::infinity();
+  for (const Site& site : sites) {
+    largest =
+        std::max(largest, siteRsrpOffsetDb(site, reference_tx_power_dbm, reference_frequency_mhz));
+  }
+  return largest;
+}
+
+double smallestRsrpOffsetDb(const std::vector<Site>& sites, double reference_tx_power_dbm,
+                            double reference_frequency_mhz) {
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const Site& site : sites) {
+    smallest =
+        std::min(smallest, siteRsrpOffsetDb(site, reference_tx_power_dbm, reference_frequency_mhz));
+  }
+  return smallest;
+}
+
+double EmpiricalModel::rsrpFloorDbm(const std::vector<Site>& sites, double distance_2d_m,
+                                    double altitude_m) const {
+  return p_.rsrp.at(std::max(distance_2d_m, p_.min_distance_m), altitude_m) +
+         smallestRsrpOffsetDb(sites, p_.reference_tx_power_dbm, p_.reference_frequency_mhz);
+}
+
+double EmpiricalModel::rsrpCeilingDbm(const std::vector<Site>& sites, double distance_2d_m,
+                                      double altitude_m) const {
+  return p_.rsrp.at(std::max(distance_2d_m, p_.min_distance_m), altitude_m) +
+         largestRsrpOffsetDb(sites, p_.reference_tx_power_dbm, p_.reference_frequency_mhz);
 }
 
 double EmpiricalModel::rsrpOffset(const Site& site) const {

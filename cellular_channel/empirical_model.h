@@ -49,6 +49,11 @@ LogDistanceFit readLogDistanceFit(const ConfigNode& parameters, const char* key,
 // and carrier (free-space 20 log10 scaling) relative to the fit's.
 double siteRsrpOffsetDb(const Site& site, double reference_tx_power_dbm,
                         double reference_frequency_mhz);
+// The largest (smallest) of those offsets over `sites`: -inf (+inf) for none.
+double largestRsrpOffsetDb(const std::vector<Site>& sites, double reference_tx_power_dbm,
+                           double reference_frequency_mhz);
+double smallestRsrpOffsetDb(const std::vector<Site>& sites, double reference_tx_power_dbm,
+                            double reference_frequency_mhz);
 
 struct EmpiricalParameters {
   LogDistanceFit rsrp{-49.6, -10.55, -0.0126};
@@ -71,6 +76,11 @@ class EmpiricalModel final : public ChannelModel {
   std::vector<Disc> reliableZone(const std::vector<Site>& sites, double altitude_m,
                                  const ReliableZoneSpec& spec) const override;
 
+  // The fit at the distance plus the largest site offset (the fit falls with distance).
+  double rsrpCeilingDbm(const std::vector<Site>& sites, double distance_2d_m,
+                        double altitude_m) const override;
+  double rsrpFloorDbm(const std::vector<Site>& sites, double distance_2d_m,
+                      double altitude_m) const override;
   // The loss from the site's transmit power to the fitted RSRP.
   Budget budget(const Site& site, double distance_2d_m, double altitude_m) const override;
 

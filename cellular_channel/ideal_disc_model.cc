@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/yaml_node.h"
 
@@ -31,6 +32,28 @@ LinkMeasurement IdealDiscModel::link(const std::vector<Site>& sites, int site, P
   m.rsrp_dbm = s.tx_power_dbm - 10.0 * std::log10(p_.subcarriers) - fspl;
   m.rsrq_db = p_.rsrq_db;
   return m;
+}
+
+double IdealDiscModel::rsrpCeilingDbm(const std::vector<Site>& sites, double distance_2d_m,
+                                      double altitude_m) const {
+  (void)altitude_m;
+  double strongest = -std::numeric_limits<double>::infinity();
+  for (const Site& s : sites) {
+    strongest = std::max(strongest, s.tx_power_dbm - 20.0 * std::log10(s.frequency_mhz));
+  }
+  return strongest - 10.0 * std::log10(p_.subcarriers) + 27.55 -
+         20.0 * std::log10(std::max(1.0, distance_2d_m));
+}
+
+double IdealDiscModel::rsrpFloorDbm(const std::vector<Site>& sites, double distance_2d_m,
+                                    double altitude_m) const {
+  double weakest = std::numeric_limits<double>::infinity(), height_gap = 0.0;
+  for (const Site& s : sites) {
+    weakest = std::min(weakest, s.tx_power_dbm - 20.0 * std::log10(s.frequency_mhz));
+    height_gap = std::max(height_gap, std::abs(altitude_m - s.antenna_height_m));
+  }
+  return weakest - 10.0 * std::log10(p_.subcarriers) + 27.55 -
+         20.0 * std::log10(std::max(1.0, std::hypot(distance_2d_m, height_gap)));
 }
 
 std::vector<Disc> IdealDiscModel::reliableZone(const std::vector<Site>& sites, double,

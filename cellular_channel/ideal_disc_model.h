@@ -36,6 +36,11 @@ class IdealDiscModel final : public ChannelModel {
   std::vector<Disc> reliableZone(const std::vector<Site>& sites, double altitude_m,
                                  const ReliableZoneSpec& spec) const override;
   Budget budget(const Site& site, double distance_2d_m, double altitude_m) const override;
+  // Free space over the horizontal distance (never longer than the 3-D one).
+  double rsrpCeilingDbm(const std::vector<Site>& sites, double distance_2d_m,
+                        double altitude_m) const override;
+  double rsrpFloorDbm(const std::vector<Site>& sites, double distance_2d_m,
+                      double altitude_m) const override;
 
  private:
   IdealDiscParameters p_;

@@ -3,6 +3,9 @@
 
 #include "cellular_channel/channel_model.h"
 #include "cellular_channel/interference.h"
+#include "cellular_channel/site_search.h"
+#include "common/disc_index.h"
+#include "common/parallel.h"
 
 namespace skyroute {
 
@@ -29,29 +32,41 @@ RadioMap buildRadioMap(const Scenario& scenario, const ChannelModel& model) {
   map.neighbours = std::min(scenario.channel.neighbours, site_count);
   map.reliable_zone =
       model.reliableZone(scenario.sites, scenario.altitude_m, scenario.channel.reliable_zone);
-  map.links.reserve(static_cast<std::size_t>(grid.cellCount() * map.neighbours));
-  map.serving_site.reserve(static_cast<std::size_t>(grid.cellCount()));
-  map.reliable.reserve(static_cast<std::size_t>(grid.cellCount()));
+  const std::size_t cells = static_cast<std::size_t>(grid.cellCount());
+  map.links.resize(cells * static_cast<std::size_t>(map.neighbours));
+  map.serving_site.resize(cells);
+  map.reliable.resize(cells);
 
-  std::vector<LinkMeasurement> all;
-  std::vector<int> order(static_cast<std::size_t>(site_count));
-  std::vector<double> rsrp;
-  for (int cell = 0; cell < grid.cellCount(); ++cell) {
-    const Point centre = grid.center(grid.cellAt(cell));
-    linksAt(scenario, model, centre, all, rsrp);
-    // Serving site: strongest RSRP; the lower index wins a tie.
-    map.serving_site.push_back(strongestSite(rsrp));
-    // Neighbours: nearest first; stable sort keeps the lower index first on a tie.
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-      return all[static_cast<std::size_t>(a)].distance_m <
-             all[static_cast<std::size_t>(b)].distance_m;
-    });
-    for (int k = 0; k < map.neighbours; ++k) {
-      map.links.push_back(all[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])]);
+  const SiteSearch search(scenario, model);
+  const DiscIndex zone(map.reliable_zone, grid.cellSize(), {0.0, 0.0},
+                       {grid.cols() * grid.cellSize(), grid.rows() * grid.cellSize()});
+  const bool need_power = model.rsrqFromInterference();
+  std::vector<double> error_db(cells, 0.0);
+  parallelBlocks(grid.cellCount(), [&](int begin, int end) {
+    NearbyLinks near;
+    std::vector<int> order;
+    for (int cell = begin; cell < end; ++cell) {
+      const Point centre = grid.center(grid.cellAt(cell));
+      search.linksAt(centre, map.neighbours, need_power, near);
+      const std::size_t c = static_cast<std::size_t>(cell);
+      // Serving site: strongest RSRP; the lower index wins a tie.
+      map.serving_site[c] = near.links[static_cast<std::size_t>(strongestSite(near.rsrp_dbm))].site;
+      // Neighbours: nearest first; stable sort keeps the lower index first on a tie.
+      order.resize(near.links.size());
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        return near.links[static_cast<std::size_t>(a)].distance_m <
+               near.links[static_cast<std::size_t>(b)].distance_m;
+      });
+      for (int k = 0; k < map.neighbours; ++k) {
+        map.links[c * static_cast<std::size_t>(map.neighbours) + static_cast<std::size_t>(k)] =
+            near.links[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])];
+      }
+      map.reliable[c] = zone.inside(centre) ? 1 : 0;
+      if (need_power) error_db[c] = errorBoundDb(near, scenario.channel.interference);
     }
-    map.reliable.push_back(insideAnyDisc(centre, map.reliable_zone) ? 1 : 0);
-  }
+  });
+  map.interference_error_db = *std::max_element(error_db.begin(), error_db.end());
   return map;
 }
 

@@ -36,6 +36,8 @@ ShadowingSpec readShadowing(const ConfigNode* parameters);
 class ShadowingField {
  public:
   static constexpr int kWaves = 48;
+  // The largest |at()| can be: kWaves cosines of amplitude sqrt(2 / kWaves).
+  static constexpr double kMaxMagnitude = 9.797958971132712;  // sqrt(2 kWaves)
 
   ShadowingField() = default;
   // One field per site, from stream "shadowing/<site name>" of `spec.seed`.

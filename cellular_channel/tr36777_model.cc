@@ -1,7 +1,9 @@
 #include "cellular_channel/tr36777_model.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 
 #include "cellular_channel/interference.h"
 #include "common/yaml_node.h"
@@ -233,6 +235,44 @@ Tr36777Model::Budget Tr36777Model::budget(const Site& site, double d2d, double a
       p_.shadowing.sigma_db.value_or(w * tr36777::shadowSigmaLos(scenario_, altitude_m) +
                                      (1.0 - w) * tr36777::shadowSigmaNlos(scenario_, altitude_m));
   return b;
+}
+
+double Tr36777Model::rsrpBoundDbm(const std::vector<Site>& sites, double d2d, double altitude_m,
+                                  bool ceiling) const {
+  // Sites differ only in height, carrier and power: each kind once.
+  std::vector<std::array<double, 3>> kinds;
+  for (const Site& s : sites)
+    kinds.push_back({s.antenna_height_m, s.frequency_mhz, s.tx_power_dbm});
+  std::sort(kinds.begin(), kinds.end());
+  kinds.erase(std::unique(kinds.begin(), kinds.end()), kinds.end());
+  const double d = std::max(d2d, p_.min_distance_m);
+  double bound =
+      ceiling ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+  for (const auto& [h_bs, frequency_mhz, tx_power_dbm] : kinds) {
+    const double fc = frequency_mhz / 1000.0;
+    const double los = tr36777::pathLossLos(scenario_, d, altitude_m, h_bs, fc, p_);
+    const double nlos = tr36777::pathLossNlosGivenLos(scenario_, d, altitude_m, h_bs, fc, p_, los);
+    Site kind;
+    kind.tx_power_dbm = tx_power_dbm;
+    const double rsrp = rsPowerDbm(kind) - (ceiling ? std::min(los, nlos) : std::max(los, nlos));
+    bound = ceiling ? std::max(bound, rsrp) : std::min(bound, rsrp);
+  }
+  if (!shadowing_.enabled()) return bound;
+  const double sigma =
+      p_.shadowing.sigma_db.value_or(std::max(tr36777::shadowSigmaLos(scenario_, altitude_m),
+                                              tr36777::shadowSigmaNlos(scenario_, altitude_m)));
+  const double lift = std::abs(sigma) * ShadowingField::kMaxMagnitude;
+  return ceiling ? bound + lift : bound - lift;
+}
+
+double Tr36777Model::rsrpCeilingDbm(const std::vector<Site>& sites, double distance_2d_m,
+                                    double altitude_m) const {
+  return rsrpBoundDbm(sites, distance_2d_m, altitude_m, true);
+}
+
+double Tr36777Model::rsrpFloorDbm(const std::vector<Site>& sites, double distance_2d_m,
+                                  double altitude_m) const {
+  return rsrpBoundDbm(sites, distance_2d_m, altitude_m, false);
 }
 
 double Tr36777Model::meanPathLoss(const Site& site, double d2d, double altitude_m) const {

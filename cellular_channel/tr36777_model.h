@@ -71,11 +71,21 @@ class Tr36777Model final : public ChannelModel {
   bool rsrqFromInterference() const override { return true; }
   Budget budget(const Site& site, double distance_2d_m, double altitude_m) const override;
 
+  // The mean path loss lies between the LoS and the NLoS one, both growing with distance
+  // (Table B-2), and shadowing moves it by at most sigma ShadowingField::kMaxMagnitude.
+  double rsrpCeilingDbm(const std::vector<Site>& sites, double distance_2d_m,
+                        double altitude_m) const override;
+  double rsrpFloorDbm(const std::vector<Site>& sites, double distance_2d_m,
+                      double altitude_m) const override;
+
   // Mean path loss (no shadowing) of `site` at horizontal distance d2d.
   double meanPathLoss(const Site& site, double d2d_m, double altitude_m) const;
 
  private:
   double rsPowerDbm(const Site& site) const;
+  // The strongest (ceiling) or weakest RSRP any of `sites` can give at d2d.
+  double rsrpBoundDbm(const std::vector<Site>& sites, double d2d, double altitude_m,
+                      bool ceiling) const;
 
   AerialScenario scenario_;
   Tr36777Parameters p_;

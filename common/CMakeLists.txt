@@ -1,10 +1,12 @@
 add_library(skyroute_common
   allocator.cc
+  disc_index.cc
   error.cc
   file_io.cc
   geo.cc
   geometry.cc
   lockstep.cc
+  point_index.cc
   rng.cc
   scenario.cc
   scenario_places.cc

@@ -20,6 +20,9 @@ struct CoverageField {
   // hold the reporting floors and the figures show "no data".
   std::vector<unsigned char> known;
   std::vector<Disc> reliable_zone;
+  // The most the far-site aggregate can have moved any sample's SINR or RSRQ (dB); 0
+  // when every site's power was summed (channel.interference.exact_within_m unset).
+  double interference_error_db = 0.0;
 
   std::size_t index(int col, int row) const {
     return static_cast<std::size_t>(row) * static_cast<std::size_t>(cols) +

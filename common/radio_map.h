@@ -38,6 +38,9 @@ struct RadioMap {
   // The reliable zone at the flight altitude as a union of discs, so coverage along a
   // segment (eq. 4) is measured exactly rather than only at cell centres.
   std::vector<Disc> reliable_zone;
+  // The most the far-site aggregate (channel.interference.exact_within_m) can have moved
+  // any cell's RSRQ, in dB; 0 when every site's power was summed.
+  double interference_error_db = 0.0;
 
   const LinkMeasurement* linksOf(int cell) const {
     return links.data() + static_cast<std::size_t>(cell) * static_cast<std::size_t>(neighbours);

@@ -55,6 +55,9 @@ struct InterferenceSpec {
   double load = 0.5;             // 0..1
   double noise_figure_db = 9.0;  // UE receiver
   double subcarrier_khz = 15.0;  // LTE numerology
+  // Unset: every site's power is summed. Set: sites this close are summed exactly and
+  // farther ones in aggregate, with a stated bound on the error (site_search.h).
+  std::optional<double> exact_within_m;
 
   // Thermal noise power in one resource element: -174 dBm/Hz + 10 log10(B) + NF.
   double noisePerResourceElementDbm() const;

@@ -157,12 +157,15 @@ ChannelSpec readChannel(const ConfigNode& root) {
     if (zone->has("min_rsrq_db")) z.min_rsrq_db = zone->number("min_rsrq_db", 0, -60, 0);
   }
   if (const auto interference = node->optionalChild("interference")) {
-    interference->allowOnlyKeys({"load", "noise_figure_db", "subcarrier_khz"});
+    interference->allowOnlyKeys({"load", "noise_figure_db", "subcarrier_khz", "exact_within_m"});
     auto& i = spec.interference;
     i.load = interference->number("load", i.load, 0.0, 1.0);
     i.noise_figure_db = interference->number("noise_figure_db", i.noise_figure_db, 0.0, 30.0);
     i.subcarrier_khz =
         interference->number("subcarrier_khz", i.subcarrier_khz, 0.0, 1e4, /*min_open=*/true);
+    if (interference->has("exact_within_m")) {
+      i.exact_within_m = interference->number("exact_within_m", 0.0, 0.0, 1e7, /*min_open=*/true);
+    }
   }
   if (const auto parameters = node->optionalChild("parameters")) {
     parameters->requireMap();

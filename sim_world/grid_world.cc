@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "common/disc_index.h"
+
 namespace skyroute {
 
 GridWorld::GridWorld(const Scenario& scenario, const RadioMap& radio)
@@ -23,6 +25,8 @@ GridWorld::GridWorld(const Scenario& scenario, const RadioMap& radio)
   const auto blocked = [&](int cell) { return model->no_fly[static_cast<std::size_t>(cell)] != 0; };
 
   model->table.resize(static_cast<std::size_t>(grid_.cellCount() * action_count_));
+  const DiscIndex zone(radio.reliable_zone, grid_.cellSize(), {0.0, 0.0},
+                       {grid_.cols() * grid_.cellSize(), grid_.rows() * grid_.cellSize()});
   for (int cell = 0; cell < grid_.cellCount(); ++cell) {
     const Cell from = grid_.cellAt(cell);
     for (int a = 0; a < action_count_; ++a) {
@@ -37,8 +41,7 @@ GridWorld::GridWorld(const Scenario& scenario, const RadioMap& radio)
       t.next = grid_.index(to);
       t.length_cells = move.length_cells;
       t.length_m = move.length_cells * grid_.cellSize();
-      t.reliable_length_m =
-          lengthInsideDiscs(grid_.center(from), grid_.center(to), radio.reliable_zone);
+      t.reliable_length_m = zone.lengthInside(grid_.center(from), grid_.center(to));
       t.reaches_goal = t.next == goal_;
       t.reward = reward(t, radio.isReliable(t.next));
     }
