@@ -23,3 +23,7 @@ target_link_libraries(bench_tower_list PRIVATE skyroute_common ZLIB::ZLIB CLI11:
 
 add_executable(bench_optimum bench_optimum.cc)
 target_link_libraries(bench_optimum PRIVATE skyroute_learner skyroute_channel CLI11::CLI11)
+
+add_executable(bench_city_scale bench_city_scale.cc)
+target_link_libraries(bench_city_scale PRIVATE skyroute_results skyroute_render skyroute_learner skyroute_channel CLI11::CLI11)
+add_dependencies(bench_city_scale skyroute)

@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench/city_scale_maps.h"
 #include "cellular_channel/channel_model.h"
 #include "learner/optimal_planner.h"
 #include "learner/shortest_path.h"
@@ -19,24 +20,6 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::string hexagonalScenario(double side_m, double cell_m, int& sites) {
-  std::string yaml = "name: hex\narea: {width_m: " + std::to_string(side_m) +
-                     ", height_m: " + std::to_string(side_m) +
-                     ", cell_size_m: " + std::to_string(cell_m) + "}\nsites:\n";
-  const double spacing = 1200.0, row_step = spacing * std::sqrt(3.0) / 2.0;
-  sites = 0;
-  for (int row = 0; row * row_step <= side_m; ++row) {
-    for (double x = (row % 2) * spacing / 2.0; x <= side_m; x += spacing) {
-      yaml += "  - {x_m: " + std::to_string(x) + ", y_m: " + std::to_string(row * row_step) + "}\n";
-      ++sites;
-    }
-  }
-  const int cells = static_cast<int>(std::lround(side_m / cell_m));
-  yaml += "start: [0, 0]\ngoal: [" + std::to_string(cells - 1) + ", " + std::to_string(cells - 1) +
-          "]\nactions: kings\nepisode: {max_steps: " + std::to_string(8 * cells) + "}\n";
-  return yaml;
-}
 
 template <class Body>
 double medianSeconds(int repetitions, Body body) {
@@ -65,8 +48,8 @@ int main(int argc, char** argv) {
   if (!write_to.empty()) {
     const std::string& m = maps.front();
     int sites = 0;
-    std::ofstream(write_to) << hexagonalScenario(std::stod(m.substr(0, m.find(':'))),
-                                                 std::stod(m.substr(m.find(':') + 1)), sites);
+    std::ofstream(write_to) << skyroute::bench::hexagonalScenario(
+        std::stod(m.substr(0, m.find(':'))), std::stod(m.substr(m.find(':') + 1)), 0.0, sites);
     std::printf("%s: %d sites\n", write_to.c_str(), sites);
     return 0;
   }
@@ -77,8 +60,8 @@ int main(int argc, char** argv) {
     const double side = std::stod(m.substr(0, m.find(':'))),
                  cell = std::stod(m.substr(m.find(':') + 1));
     int sites = 0;
-    const skyroute::Scenario scenario =
-        skyroute::parseScenario(hexagonalScenario(side, cell, sites), "hex.yaml");
+    const skyroute::Scenario scenario = skyroute::parseScenario(
+        skyroute::bench::hexagonalScenario(side, cell, 0.0, sites), "hex.yaml");
     const auto model = skyroute::makeChannelModel(scenario);
     skyroute::RadioMap radio;
     const auto start = Clock::now();

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "cellular_channel/interference.h"
+#include "cellular_channel/site_search.h"
 
 namespace skyroute {
 
@@ -39,19 +40,28 @@ HandoverCount countHandoversAlong(const Scenario& scenario, const ChannelModel& 
   HandoverCount result;
   if (vertices.empty() || scenario.sites.empty()) return result;
   const std::vector<Point> points = samplesAlong(vertices, spec.sample_m);
-  std::vector<LinkMeasurement> links;
-  std::vector<double> rsrp;
+  // The strongest site from the sites that can be it (site_search.h), the serving one's
+  // power from its own link where the search did not ask it.
+  const SiteSearch search(scenario, model);
+  NearbyLinks near;
+  const auto powerOf = [&](int site, Point p) {
+    for (std::size_t k = 0; k < near.links.size(); ++k) {
+      if (near.links[k].site == site) return near.rsrp_dbm[k];
+    }
+    return model.link(scenario.sites, site, p, scenario.altitude_m).rsrp_dbm;
+  };
   int serving = -1, candidate = -1;
   double candidate_since_m = 0.0, flown_m = 0.0;
   const double trigger_m = spec.time_to_trigger_s * scenario.speed_mps;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (i > 0) flown_m += distance(points[i - 1], points[i]);
-    linksAt(scenario, model, points[i], links, rsrp);
-    const int best = strongestSite(rsrp);
+    search.linksAt(points[i], 1, /*need_power=*/false, near);
+    const std::size_t strongest = static_cast<std::size_t>(strongestSite(near.rsrp_dbm));
+    const int best = near.links[strongest].site;
     if (serving < 0) {
       serving = best;
-    } else if (best != serving && rsrp[static_cast<std::size_t>(best)] >
-                                      rsrp[static_cast<std::size_t>(serving)] + spec.a3_offset_db) {
+    } else if (best != serving &&
+               near.rsrp_dbm[strongest] > powerOf(serving, points[i]) + spec.a3_offset_db) {
       if (best != candidate) {
         candidate = best;
         candidate_since_m = flown_m;

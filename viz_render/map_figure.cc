@@ -165,9 +165,14 @@ void drawReliableZone(MapFigure& f, const std::vector<Disc>& zone) {
   cv::drawContours(plot, outline, -1, colour::kWhite, f.canvas.px(1.6), cv::LINE_AA);
 }
 
+constexpr std::size_t kMaxLabelledSites = 100;
+
 void drawSites(MapFigure& f, const Scenario& scenario) {
   Canvas& c = f.canvas;
   const int r = c.px(7);
+  // A city's hundreds of masts would be a carpet of names: beyond kMaxLabelledSites the
+  // markers stand alone.
+  const bool labelled = scenario.sites.size() <= kMaxLabelledSites;
   for (const Site& site : scenario.sites) {
     const cv::Point p = f.geometry.toPixel(site.position);
     const std::vector<cv::Point> triangle = {
@@ -175,6 +180,7 @@ void drawSites(MapFigure& f, const Scenario& scenario) {
     cv::fillPoly(c.image(), std::vector<std::vector<cv::Point>>{triangle}, colour::kWhite,
                  cv::LINE_AA);
     cv::polylines(c.image(), triangle, true, colour::kBlack, c.px(1.2), cv::LINE_AA);
+    if (!labelled) continue;
     c.text(site.name, {p.x + r + c.px(2), p.y - r / 2}, kTextSize, colour::kBlack, Anchor::kLeft,
            /*halo=*/true, /*bold=*/true);
   }

@@ -1,6 +1,10 @@
 #include "viz_render/render.h"
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
+#include <functional>
+#include <future>
 #include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
@@ -29,27 +33,40 @@ RenderReport renderFigures(const RenderInput& input, const RenderOptions& option
                            const std::string& directory) {
   std::filesystem::create_directories(directory);
   RenderReport report;
-  const auto write = [&](const cv::Mat& image, const std::string& name) {
-    const std::string path = (std::filesystem::path(directory) / name).string();
-    writePng(image, path);
-    report.written.push_back(path);
-  };
+  // Each figure is drawn and written on its own thread (they share only the input); the
+  // report lists them in this order whatever order they finish in.
+  std::vector<std::pair<std::string, std::function<cv::Mat()>>> figures;
   const CoverageField& field = input.coverage;
-  write(drawCoverageMap(input, {"RSRP", "dBm", &field.rsrp}, options), "coverage_rsrp.png");
-  write(drawCoverageMap(input, {"RSRQ", "dB", &field.rsrq}, options), "coverage_rsrq.png");
-  write(drawCoverageMap(input, {"SINR", "dB", &field.sinr}, options), "coverage_sinr.png");
+  for (const FieldLayer& layer :
+       {FieldLayer{"RSRP", "dBm", &field.rsrp}, FieldLayer{"RSRQ", "dB", &field.rsrq},
+        FieldLayer{"SINR", "dB", &field.sinr}}) {
+    std::string name = layer.quantity;
+    std::transform(name.begin(), name.end(), name.begin(), [](char c) { return std::tolower(c); });
+    figures.emplace_back("coverage_" + name + ".png", [&input, &options, layer] {
+      return drawCoverageMap(input, layer, options);
+    });
+  }
   if (input.paths.empty()) {
     report.missing.push_back("paths.png: the run has no greedy paths yet");
   } else {
-    write(drawPathsMap(input, options), "paths.png");
+    figures.emplace_back("paths.png", [&] { return drawPathsMap(input, options); });
   }
   bool any_curve = false;
   for (const CurvesToDraw& c : input.curves) any_curve = any_curve || !c.returns_by_seed.empty();
   if (!any_curve) {
     report.missing.push_back("learning_curves.png: the run has no learning curves yet");
   } else {
-    write(drawLearningCurves(input, options), "learning_curves.png");
+    figures.emplace_back("learning_curves.png", [&] { return drawLearningCurves(input, options); });
   }
+  std::vector<std::future<std::string>> written;
+  for (const auto& [name, draw] : figures) {
+    written.push_back(std::async(std::launch::async, [&directory, name = name, draw = draw] {
+      const std::string path = (std::filesystem::path(directory) / name).string();
+      writePng(draw(), path);
+      return path;
+    }));
+  }
+  for (auto& w : written) report.written.push_back(w.get());  // rethrows a failed write
   return report;
 }
 

@@ -1,0 +1,199 @@
+// City scale (issue 13): on the generated maps of city_scale_maps.h, the time of each part
+// of a run, medians of --repetitions, and the whole `skyroute train --algo optimal`
+// (with and without --figures) as a child process, with its peak memory from wait4.
+// The last rows give each part's growth exponent: the slope of log time over log cells.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "bench/city_scale_maps.h"
+#include "cellular_channel/channel_model.h"
+#include "cellular_channel/coverage_sampler.h"
+#include "learner/shortest_path.h"
+#include "learner/training.h"
+#include "results/run_figures.h"
+#include "viz_render/render.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+template <class Body>
+double medianSeconds(int repetitions, Body body) {
+  std::vector<double> seconds;
+  for (int r = 0; r < repetitions; ++r) {
+    const auto start = Clock::now();
+    body();
+    seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+  }
+  std::sort(seconds.begin(), seconds.end());
+  return seconds[seconds.size() / 2];
+}
+
+struct ChildRun {
+  double seconds = 0.0;
+  double peak_mb = 0.0;
+  int status = -1;
+};
+
+// Runs `argv` with output to /dev/null; wall time and the child's peak resident memory.
+ChildRun runChild(const std::vector<std::string>& argv) {
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  const auto start = Clock::now();
+  pid_t pid = 0;
+  ChildRun run;
+  if (posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ) != 0) return run;
+  int status = 0;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  run.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  run.peak_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  posix_spawn_file_actions_destroy(&actions);
+  return run;
+}
+
+ChildRun medianChild(int repetitions, const std::vector<std::string>& argv) {
+  std::vector<ChildRun> runs;
+  for (int r = 0; r < repetitions; ++r) runs.push_back(runChild(argv));
+  std::sort(runs.begin(), runs.end(),
+            [](const ChildRun& a, const ChildRun& b) { return a.seconds < b.seconds; });
+  return runs[runs.size() / 2];
+}
+
+// Slope of log(y) over log(x) by least squares.
+double growthExponent(const std::vector<double>& x, const std::vector<double>& y) {
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) mx += std::log(x[i]), my += std::log(y[i]);
+  mx /= static_cast<double>(x.size()), my /= static_cast<double>(x.size());
+  double sxy = 0, sxx = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxy += (std::log(x[i]) - mx) * (std::log(y[i]) - my);
+    sxx += (std::log(x[i]) - mx) * (std::log(x[i]) - mx);
+  }
+  return sxx > 0 ? sxy / sxx : 0.0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Each part of a run, and the whole run, on generated city-scale maps"};
+  int repetitions = 3;
+  std::vector<std::string> maps = {"10000:250", "20000:100", "40000:100", "40000:50"};
+  double exact_within_m = 3000.0;
+  std::string skyroute = (fs::path(argv[0]).parent_path() / "skyroute").string();
+  app.add_option("--repetitions", repetitions, "Runs per measurement")->capture_default_str();
+  app.add_option("--maps", maps, "Maps as SIDE_M:CELL_M")->capture_default_str();
+  app.add_option("--exact-within", exact_within_m,
+                 "channel.interference.exact_within_m of the maps (0: every site one by one)")
+      ->capture_default_str();
+  app.add_option("--skyroute", skyroute, "The skyroute executable")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  const fs::path work =
+      fs::temp_directory_path() / ("bench_city_scale_" + std::to_string(getpid()));
+  fs::create_directories(work);
+  std::map<std::string, std::vector<double>> series;
+  std::vector<double> cell_counts;
+  std::printf(
+      "| map | cells | sites | radio map | transitions | optimum | one Q-learning episode | "
+      "coverage field | drawing | `train --algo optimal` | peak | with `--figures` | peak | "
+      "bound |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const std::string& m : maps) {
+    const double side = std::stod(m.substr(0, m.find(':'))),
+                 cell = std::stod(m.substr(m.find(':') + 1));
+    int sites = 0;
+    const std::string yaml = skyroute::bench::hexagonalScenario(side, cell, exact_within_m, sites);
+    const fs::path file =
+        work / ("hex_" + m.substr(0, m.find(':')) + "_" + m.substr(m.find(':') + 1) + ".yaml");
+    std::ofstream(file) << yaml;
+    skyroute::Scenario scenario = skyroute::parseScenario(yaml, file.string());
+    const auto model = skyroute::makeChannelModel(scenario);
+    skyroute::RadioMap radio;
+    const double radio_s =
+        medianSeconds(repetitions, [&] { radio = skyroute::buildRadioMap(scenario, *model); });
+    std::optional<skyroute::GridWorld> world;
+    const double world_s = medianSeconds(repetitions, [&] { world.emplace(scenario, radio); });
+    const double optimum_s =
+        medianSeconds(repetitions, [&] { skyroute::solveExactOptimum(*world, 1.0); });
+    scenario.learning.episodes = 1;
+    const double episode_s = medianSeconds(
+        repetitions, [&] { skyroute::trainLearner("qlearning", scenario, *world, 1); });
+    skyroute::RenderInput input;
+    input.scenario = scenario;
+    input.channel_model = model->name();
+    const double coverage_s = medianSeconds(repetitions, [&] {
+      input.coverage =
+          skyroute::sampleCoverage(scenario, *model, skyroute::coverageSpacing(scenario, 0.0));
+    });
+    const skyroute::RunResult optimum = skyroute::planOptimal(scenario, *world, 0);
+    skyroute::PathToDraw path;
+    path.label = "exact optimum";
+    path.colour_index = -1;
+    path.cells = optimum.greedy.path;
+    path.seeds_total = 1;
+    input.paths.push_back(path);
+    skyroute::RenderOptions options;
+    const fs::path figures = work / "figures";
+    const double drawing_s = medianSeconds(repetitions, [&] {
+      fs::remove_all(figures);
+      skyroute::renderFigures(input, options, figures.string());
+    });
+    const ChildRun whole =
+        medianChild(repetitions, {skyroute, "train", file.string(), "--algo", "optimal", "--inproc",
+                                  "--quiet", "--out", (work / "out").string()});
+    const ChildRun drawn =
+        medianChild(repetitions, {skyroute, "train", file.string(), "--algo", "optimal", "--inproc",
+                                  "--quiet", "--out", (work / "out_f").string(), "--figures",
+                                  (work / "figures_f").string()});
+    fs::remove_all(work / "out"), fs::remove_all(work / "out_f"),
+        fs::remove_all(work / "figures_f");
+    std::printf(
+        "| %.0f km, %.0f m cells | %d | %d | %.3f s | %.3f s | %.3f s | %.3f s | %.3f s | %.3f s | "
+        "%.2f s%s | %.0f MB | %.2f s | %.0f MB | %.2f dB |\n",
+        side / 1000.0, cell, scenario.grid.cellCount(), sites, radio_s, world_s, optimum_s,
+        episode_s, coverage_s, drawing_s, whole.seconds, whole.status == 0 ? "" : " (failed)",
+        whole.peak_mb, drawn.seconds, drawn.peak_mb, input.coverage.interference_error_db);
+    std::fflush(stdout);
+    cell_counts.push_back(scenario.grid.cellCount());
+    for (const auto& [name, value] : {std::pair{"radio map", radio_s},
+                                      {"transitions", world_s},
+                                      {"optimum", optimum_s},
+                                      {"one episode", episode_s},
+                                      {"coverage field", coverage_s},
+                                      {"drawing", drawing_s},
+                                      {"train --algo optimal", whole.seconds},
+                                      {"with --figures", drawn.seconds}}) {
+      series[name].push_back(value);
+    }
+  }
+  fs::remove_all(work);
+  if (cell_counts.size() < 2) return 0;
+  std::printf("\n| part | growth exponent (time ~ cells^k) |\n|---|---|\n");
+  for (const auto& [name, values] : series) {
+    std::printf("| %s | %.2f |\n", name.c_str(), growthExponent(cell_counts, values));
+  }
+  return 0;
+}

@@ -1,0 +1,33 @@
+// The maps of issue 13's table: square maps with a hexagonal layout of sites 1.2 km
+// apart, kings moves, the empirical model, start and goal in opposite corners. Far
+// sites are summed in aggregate beyond `exact_within_m` (0: every site one by one).
+#pragma once
+
+#include <cmath>
+#include <string>
+
+namespace skyroute::bench {
+
+inline std::string hexagonalScenario(double side_m, double cell_m, double exact_within_m,
+                                     int& sites) {
+  std::string yaml = "name: hex\narea: {width_m: " + std::to_string(side_m) +
+                     ", height_m: " + std::to_string(side_m) +
+                     ", cell_size_m: " + std::to_string(cell_m) + "}\nsites:\n";
+  const double spacing = 1200.0, row_step = spacing * std::sqrt(3.0) / 2.0;
+  sites = 0;
+  for (int row = 0; row * row_step <= side_m; ++row) {
+    for (double x = (row % 2) * spacing / 2.0; x <= side_m; x += spacing) {
+      yaml += "  - {x_m: " + std::to_string(x) + ", y_m: " + std::to_string(row * row_step) + "}\n";
+      ++sites;
+    }
+  }
+  const int cells = static_cast<int>(std::lround(side_m / cell_m));
+  yaml += "start: [0, 0]\ngoal: [" + std::to_string(cells - 1) + ", " + std::to_string(cells - 1) +
+          "]\nactions: kings\nepisode: {max_steps: " + std::to_string(8 * cells) + "}\n";
+  if (exact_within_m > 0.0) {
+    yaml += "channel: {interference: {exact_within_m: " + std::to_string(exact_within_m) + "}}\n";
+  }
+  return yaml;
+}
+
+}  // namespace skyroute::bench
