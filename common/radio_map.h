@@ -3,6 +3,7 @@
 // observations, so the world never depends on a particular channel model.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "common/geometry.h"
@@ -41,6 +42,12 @@ struct RadioMap {
   // The most the far-site aggregate (channel.interference.exact_within_m) can have moved
   // any cell's RSRQ, in dB; 0 when every site's power was summed.
   double interference_error_db = 0.0;
+
+  // What a map of `cells` cells with `neighbours` links each holds.
+  static std::uint64_t bytesFor(std::uint64_t cells, int neighbours) {
+    return cells * (static_cast<std::uint64_t>(neighbours) * sizeof(LinkMeasurement) + sizeof(int) +
+                    sizeof(char));
+  }
 
   const LinkMeasurement* linksOf(int cell) const {
     return links.data() + static_cast<std::size_t>(cell) * static_cast<std::size_t>(neighbours);

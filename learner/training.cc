@@ -46,7 +46,11 @@ std::uint64_t trainingBytes(const Scenario& scenario, std::size_t learner_runs) 
   const std::uint64_t per_run =
       static_cast<std::uint64_t>(scenario.learning.episodes) * sizeof(EpisodeRecord) +
       static_cast<std::uint64_t>(encoder.stateCount()) * actions * sizeof(double);
-  return 2 * per_run * learner_runs;
+  const std::uint64_t cells = static_cast<std::uint64_t>(scenario.grid.cellCount());
+  const int neighbours =
+      std::min(scenario.channel.neighbours, static_cast<int>(scenario.sites.size()));
+  return 2 * per_run * learner_runs + RadioMap::bytesFor(cells, neighbours) +
+         GridWorld::bytesFor(cells, static_cast<int>(actions));
 }
 
 std::uint64_t checkTrainingFits(const Scenario& scenario, std::size_t learner_runs) {
@@ -58,7 +62,7 @@ std::uint64_t checkTrainingFits(const Scenario& scenario, std::size_t learner_ru
     throw UsageError("the run needs at least " + std::to_string(needed / 1000000000) + " GB (" +
                      std::to_string(learner_runs) + " learner runs of " +
                      std::to_string(scenario.learning.episodes) +
-                     " episodes with their Q-tables), more than this machine's " +
+                     " episodes with their Q-tables, and the map), more than this machine's " +
                      std::to_string(machine / 1000000000) + " GB: fewer episodes or seeds");
   }
   return needed;
@@ -76,7 +80,7 @@ std::string trainingMemoryNote(std::uint64_t bytes, std::size_t learner_runs, in
   }
   return std::string("about ") + amount + " for " + std::to_string(learner_runs) +
          " learner runs of " + std::to_string(episodes) +
-         " episodes (learning curves and Q-tables)";
+         " episodes (learning curves, Q-tables, radio map and transitions)";
 }
 
 RunResult planOptimal(const Scenario& scenario, GridWorld world, std::uint64_t seed) {

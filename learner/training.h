@@ -20,15 +20,15 @@ namespace skyroute {
 RunResult trainLearner(const std::string& algorithm, const Scenario& scenario, GridWorld world,
                        std::uint64_t seed, std::atomic<long long>* episodes_done = nullptr);
 
-// The memory `learner_runs` training runs of `scenario` hold at their end: each one's
-// learning curve (one EpisodeRecord per episode) and Q-table, counted twice (the runs and
-// the results built from them). A lower bound, for refusing a run that cannot fit
-// before it starts.
+// The memory `learner_runs` training runs of `scenario` hold at their end: the radio map
+// and the world's transition table once, and each run's learning curve (one
+// EpisodeRecord per episode) and Q-table twice (the runs and the results built from
+// them). A lower bound, for refusing a run that cannot fit before it starts.
 std::uint64_t trainingBytes(const Scenario& scenario, std::size_t learner_runs);
 // Throws UsageError when trainingBytes exceeds this machine's memory; returns the bytes.
 std::uint64_t checkTrainingFits(const Scenario& scenario, std::size_t learner_runs);
 // What a run will hold, stated before it starts: "about 1.9 MB for 4 learner runs of 200
-// episodes (learning curves and Q-tables)".
+// episodes (learning curves, Q-tables, radio map and transitions)".
 std::string trainingMemoryNote(std::uint64_t bytes, std::size_t learner_runs, int episodes);
 // Runs that need this much say so even without a progress display.
 inline constexpr std::uint64_t kStatedTrainingBytes = 100'000'000;

@@ -64,6 +64,12 @@ class GridWorld {
  public:
   GridWorld(const Scenario& scenario, const RadioMap& radio);
 
+  // What the world of `cells` cells and `actions` moves holds: a Transition per pair
+  // and a no-fly flag per cell (shared by copies of the world).
+  static std::uint64_t bytesFor(std::uint64_t cells, int actions) {
+    return cells * (static_cast<std::uint64_t>(actions) * sizeof(Transition) + sizeof(char));
+  }
+
   Observation reset(std::uint64_t seed);
   StepResult step(int action) { return complete(radio_.cellLink(propose(action))); }
 

@@ -13,6 +13,7 @@
 
 #include "cellular_channel/channel_model.h"
 #include "cellular_channel/coverage_sampler.h"
+#include "cellular_channel/handover.h"
 #include "cellular_channel/interference.h"
 #include "common/disc_index.h"
 #include "common/rng.h"
@@ -169,6 +170,52 @@ TEST(SiteSearch, FarSitesInAggregateMoveSinrByLessThanTheStatedBound) {
     std::printf("%s: SINR moved by at most %.4f dB, bound %.4f dB\n", model.c_str(), worst,
                 field.interference_error_db);
   }
+}
+
+// The handover count of handover.h as it was: the strongest of every site at each sample.
+int everySiteHandovers(const Scenario& s, const ChannelModel& model,
+                       const std::vector<Point>& route, const HandoverSpec& spec) {
+  std::vector<LinkMeasurement> links;
+  std::vector<double> rsrp;
+  int serving = -1, candidate = -1, handovers = 0;
+  double since = 0.0, flown = 0.0;
+  const std::vector<Point> points = samplesAlong(route, spec.sample_m);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (i > 0) flown += distance(points[i - 1], points[i]);
+    linksAt(s, model, points[i], links, rsrp);
+    const int best = strongestSite(rsrp);
+    if (serving < 0) {
+      serving = best;
+    } else if (best != serving && rsrp[static_cast<std::size_t>(best)] >
+                                      rsrp[static_cast<std::size_t>(serving)] + spec.a3_offset_db) {
+      if (best != candidate) candidate = best, since = flown;
+      if (flown - since >= spec.time_to_trigger_s * s.speed_mps)
+        serving = best, candidate = -1, ++handovers;
+    } else {
+      candidate = -1;
+    }
+  }
+  return handovers;
+}
+
+TEST(SiteSearch, HandoversAlongRandomRoutesAreThoseOfEverySite) {
+  Rng rng(11, "handover_search_test");
+  int total = 0;
+  for (const std::string model : {"empirical", "empirical_fit", "ideal_disc", "tr36777_uma_av"}) {
+    for (int map = 0; map < 6; ++map) {
+      const bool shadowing = map % 2 == 1 && model != "empirical" && model != "ideal_disc";
+      const Scenario s = parseScenario(randomScenario(rng, model, shadowing), "random.yaml");
+      const auto channel = makeChannelModel(s);
+      const double side = s.grid.cols() * s.grid.cellSize();
+      std::vector<Point> route;
+      for (int v = 0; v < 6; ++v) route.push_back({rng.uniform01() * side, rng.uniform01() * side});
+      const HandoverSpec spec{};
+      const int expected = everySiteHandovers(s, *channel, route, spec);
+      EXPECT_EQ(countHandoversAlong(s, *channel, route, spec).handovers, expected) << model << map;
+      total += expected;
+    }
+  }
+  EXPECT_GT(total, 0);  // the routes do hand over
 }
 
 TEST(DiscIndex, AnswersAsTheDiscsDoOneByOne) {

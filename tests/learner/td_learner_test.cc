@@ -167,13 +167,17 @@ TEST(Exploration, GreedyWithoutEpsilonAndTiesSpreadOverTheBest) {
 // What a run holds, stated before it starts. The corridor: 15 cells x 4 actions of
 // doubles, 400 episode records of 48 bytes (x86-64: two ints padded, three doubles, a
 // padded bool), twice (the runs and their results), for 3 runs:
-// 2 x 3 x (400 x 48 + 15 x 4 x 8) = 118 080 bytes.
+// 2 x 3 x (400 x 48 + 15 x 4 x 8) = 118 080 bytes; and once the radio map, 15 cells x
+// (one link of 40 bytes + a serving site of 4 + a reliable flag of 1) = 675, and the
+// transitions, 15 x (4 x 48 + a no-fly flag of 1) = 2 895: 121 650 bytes.
 TEST(TrainingMemory, IsCountedAndStatedBeforeTheRun) {
   static_assert(sizeof(EpisodeRecord) == 48);
+  static_assert(sizeof(LinkMeasurement) == 40 && sizeof(Transition) == 48);
   const Scenario corridor = parseScenario(kCorridor, "corridor.yaml");
-  EXPECT_EQ(trainingBytes(corridor, 3), 118080u);
-  EXPECT_EQ(trainingMemoryNote(118080, 3, 400),
-            "about 118.1 kB for 3 learner runs of 400 episodes (learning curves and Q-tables)");
+  EXPECT_EQ(trainingBytes(corridor, 3), 121650u);
+  EXPECT_EQ(trainingMemoryNote(121650, 3, 400),
+            "about 121.7 kB for 3 learner runs of 400 episodes (learning curves, Q-tables, radio "
+            "map and transitions)");
   EXPECT_EQ(trainingMemoryNote(2'345'678'901, 60, 100000000).substr(0, 12), "about 2.3 GB");
   EXPECT_EQ(trainingMemoryNote(999'999, 1, 1).substr(0, 15), "about 1000.0 kB");
   EXPECT_EQ(trainingMemoryNote(1'000'000, 1, 1).substr(0, 12), "about 1.0 MB");
