@@ -65,6 +65,8 @@ bench: build
 	$(BUILD)/bin/bench_lockstep --steps 5000
 	$(BUILD)/bin/bench_render --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 	$(BUILD)/bin/bench_tower_list --rows 2000000 --repetitions 5
+	$(BUILD)/bin/bench_optimum
+	$(BUILD)/bin/bench_city_scale
 
 sanitize-unit: deps
 	cmake -S . -B build-sanitize-unit -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -121,14 +121,31 @@ int main(int argc, char** argv) {
       "| map | cells | sites | radio map | transitions | optimum | one Q-learning episode | "
       "coverage field | drawing | `train --algo optimal` | peak | with `--figures` | peak | "
       "bound |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  // The whole runs first, while this process is small: a spawned child's peak memory
+  // (ru_maxrss) starts from its parent's resident size at the exec.
+  std::vector<std::pair<ChildRun, ChildRun>> children;
   for (const std::string& m : maps) {
+    int sites = 0;
+    const fs::path file = work / ("hex_" + std::to_string(children.size()) + ".yaml");
+    std::ofstream(file) << skyroute::bench::hexagonalScenario(std::stod(m.substr(0, m.find(':'))),
+                                                              std::stod(m.substr(m.find(':') + 1)),
+                                                              exact_within_m, sites);
+    children.emplace_back(
+        medianChild(repetitions, {skyroute, "train", file.string(), "--algo", "optimal", "--inproc",
+                                  "--quiet", "--out", (work / "out").string()}),
+        medianChild(repetitions, {skyroute, "train", file.string(), "--algo", "optimal", "--inproc",
+                                  "--quiet", "--out", (work / "out_f").string(), "--figures",
+                                  (work / "figures_f").string()}));
+    fs::remove_all(work / "out"), fs::remove_all(work / "out_f");
+    fs::remove_all(work / "figures_f");
+  }
+  for (std::size_t map_index = 0; map_index < maps.size(); ++map_index) {
+    const std::string& m = maps[map_index];
     const double side = std::stod(m.substr(0, m.find(':'))),
                  cell = std::stod(m.substr(m.find(':') + 1));
     int sites = 0;
     const std::string yaml = skyroute::bench::hexagonalScenario(side, cell, exact_within_m, sites);
-    const fs::path file =
-        work / ("hex_" + m.substr(0, m.find(':')) + "_" + m.substr(m.find(':') + 1) + ".yaml");
-    std::ofstream(file) << yaml;
+    const fs::path file = work / ("hex_" + std::to_string(map_index) + ".yaml");
     skyroute::Scenario scenario = skyroute::parseScenario(yaml, file.string());
     const auto model = skyroute::makeChannelModel(scenario);
     skyroute::RadioMap radio;
@@ -161,15 +178,7 @@ int main(int argc, char** argv) {
       fs::remove_all(figures);
       skyroute::renderFigures(input, options, figures.string());
     });
-    const ChildRun whole =
-        medianChild(repetitions, {skyroute, "train", file.string(), "--algo", "optimal", "--inproc",
-                                  "--quiet", "--out", (work / "out").string()});
-    const ChildRun drawn =
-        medianChild(repetitions, {skyroute, "train", file.string(), "--algo", "optimal", "--inproc",
-                                  "--quiet", "--out", (work / "out_f").string(), "--figures",
-                                  (work / "figures_f").string()});
-    fs::remove_all(work / "out"), fs::remove_all(work / "out_f"),
-        fs::remove_all(work / "figures_f");
+    const auto& [whole, drawn] = children[map_index];
     std::printf(
         "| %.0f km, %.0f m cells | %d | %d | %.3f s | %.3f s | %.3f s | %.3f s | %.3f s | %.3f s | "
         "%.2f s%s | %.0f MB | %.2f s | %.0f MB | %.2f dB |\n",
