@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
         medianSeconds(repetitions, [&] { shortest = *skyroute::solveShortestPath(world, 1.0); });
     int cell_index = world.startCell();
     bool same = true;
-    for (int step = 0; cell_index != world.goalCell() && step < world.maxSteps(); ++step) {
+    for (int step = 0; !world.isGoal(cell_index) && step < world.maxSteps(); ++step) {
       same = same && iterated.policy[static_cast<std::size_t>(cell_index)] ==
                          shortest.policy[static_cast<std::size_t>(cell_index)];
       cell_index =

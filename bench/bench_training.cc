@@ -58,7 +58,7 @@ void BM_BareQLearningLoop(benchmark::State& state) {
   long long steps = 0;
   std::uint64_t seed = 1;
   for (auto _ : state) {
-    std::vector<double> q(static_cast<std::size_t>(w.cellCount() * actions), l.q_init);
+    std::vector<double> q(static_cast<std::size_t>(w.stateCount() * actions), l.q_init);
     EpsilonGreedy policy(seed++, "learner.exploration");
     for (int episode = 0; episode < l.episodes; ++episode) {
       policy.setEpsilon(epsilonAt(l.epsilon, episode));

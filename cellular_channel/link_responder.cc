@@ -17,7 +17,7 @@ LinkReport answerLinkQuery(const LinkQuery& query, const RadioMap& radio) {
   for (std::size_t i = 0; i < slots; ++i) {
     const std::int32_t cell = query.cells[i];
     if (cell == -1) continue;  // an idle slot
-    if (cell < 0 || cell >= radio.grid.cellCount()) {
+    if (cell < 0 || cell >= radio.stateCount()) {
       throw std::invalid_argument("link query for cell " + std::to_string(cell) +
                                   " outside the grid");
     }

@@ -24,7 +24,37 @@ void linksAt(const Scenario& scenario, const ChannelModel& model, Point p,
   }
 }
 
+namespace {
+RadioMap buildLayer(const Scenario& scenario, const ChannelModel& model);
+}  // namespace
+
 RadioMap buildRadioMap(const Scenario& scenario, const ChannelModel& model) {
+  if (scenario.altitudes_m.size() <= 1) return buildLayer(scenario, model);
+  // One map per layer at its altitude, the layers one after the other.
+  RadioMap map;
+  for (std::size_t layer = 0; layer < scenario.altitudes_m.size(); ++layer) {
+    Scenario at = scenario;
+    at.altitude_m = scenario.altitudes_m[layer];
+    at.altitudes_m = {at.altitude_m};
+    RadioMap one = buildLayer(at, model);
+    if (layer == 0) {
+      map = std::move(one);
+      continue;
+    }
+    ++map.layers;
+    map.links.insert(map.links.end(), one.links.begin(), one.links.end());
+    map.serving_site.insert(map.serving_site.end(), one.serving_site.begin(),
+                            one.serving_site.end());
+    map.reliable.insert(map.reliable.end(), one.reliable.begin(), one.reliable.end());
+    map.higher_zones.push_back(std::move(one.reliable_zone));
+    map.interference_error_db = std::max(map.interference_error_db, one.interference_error_db);
+  }
+  return map;
+}
+
+namespace {
+
+RadioMap buildLayer(const Scenario& scenario, const ChannelModel& model) {
   const Grid& grid = scenario.grid;
   const int site_count = static_cast<int>(scenario.sites.size());
   RadioMap map;
@@ -69,5 +99,7 @@ RadioMap buildRadioMap(const Scenario& scenario, const ChannelModel& model) {
   map.interference_error_db = *std::max_element(error_db.begin(), error_db.end());
   return map;
 }
+
+}  // namespace
 
 }  // namespace skyroute

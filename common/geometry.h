@@ -14,10 +14,13 @@ struct Point {
 struct Cell {
   int x = 0;  // column, 0 at the west edge
   int y = 0;  // row, 0 at the south edge
-  friend bool operator==(Cell a, Cell b) { return a.x == b.x && a.y == b.y; }
+  int z = 0;  // altitude layer (flight.altitudes_m), 0 the lowest
+  friend bool operator==(Cell a, Cell b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
   friend bool operator!=(Cell a, Cell b) { return !(a == b); }
-  // Row-major order, so paths (vectors of cells) can key a map.
-  friend bool operator<(Cell a, Cell b) { return a.y != b.y ? a.y < b.y : a.x < b.x; }
+  // Layer, then row-major order, so paths (vectors of cells) can key a map.
+  friend bool operator<(Cell a, Cell b) {
+    return a.z != b.z ? a.z < b.z : a.y != b.y ? a.y < b.y : a.x < b.x;
+  }
 };
 
 // A rectangular grid of square cells. Cells are indexed row-major: index = y * cols + x.

@@ -30,15 +30,24 @@ struct CellLink {
   int link_count = 0;
 };
 
+// With altitude layers (flight.altitudes_m) a "cell" below is a state: layer * the
+// grid's cellCount() + the grid's cell index, layer 0 the lowest.
 struct RadioMap {
   Grid grid;
+  int layers = 1;
   int neighbours = 0;                  // links per cell, nearest site first
-  std::vector<LinkMeasurement> links;  // cellCount() * neighbours
+  std::vector<LinkMeasurement> links;  // cells * layers * neighbours
   std::vector<int> serving_site;       // per cell: the strongest RSRP over all sites
   std::vector<char> reliable;          // per cell: its centre lies in the reliable zone
-  // The reliable zone at the flight altitude as a union of discs, so coverage along a
-  // segment (eq. 4) is measured exactly rather than only at cell centres.
+  // The reliable zone at the flight altitude (layer 0's) as a union of discs, so
+  // coverage along a segment (eq. 4) is measured exactly rather than only at cell centres.
   std::vector<Disc> reliable_zone;
+  std::vector<std::vector<Disc>> higher_zones;  // layers 1 ..: theirs
+
+  const std::vector<Disc>& zoneOf(int layer) const {
+    return layer == 0 ? reliable_zone : higher_zones[static_cast<std::size_t>(layer) - 1];
+  }
+  int stateCount() const { return grid.cellCount() * layers; }
   // The most the far-site aggregate (channel.interference.exact_within_m) can have moved
   // any cell's RSRQ, in dB; 0 when every site's power was summed.
   double interference_error_db = 0.0;

@@ -35,6 +35,12 @@ struct RewardTable {
   double move = -1.0;           // a move to a valid cell outside the reliable zone
   double invalid = -10.0;       // a move off the grid or into a no-fly cell; the UAV stays
   double reliable_move = -0.3;  // a move to a valid cell inside the reliable zone
+  // Per metre of height changed by a climb / a descent between altitude layers (not in
+  // the paper, which flies at one altitude). Defaults: a metre of descent costs what a
+  // metre flown level costs at the paper's `move` over its 250 m cells (-1 / 250), a
+  // metre climbed two and a half times that, as climbing needs more power.
+  double climb_per_m = -0.01;
+  double descend_per_m = -0.004;
 };
 
 // A point is in the reliable zone when some site is within max_distance_m horizontally,
@@ -103,13 +109,20 @@ struct LearningSpec {
   EpsilonSpec epsilon;
 };
 
+// The most altitude layers a scenario may give (flight.altitudes_m).
+inline constexpr int kMaxLayers = 64;
+
 struct Scenario {
   std::string name;
   std::string description;
   std::string source_file;  // as given on the command line
   Grid grid;
   std::optional<GeoPoint> geo_origin;  // area.origin: the south-west corner on the earth
-  double altitude_m = 80.0;
+  double altitude_m = 80.0;            // of the take-off layer: what one-altitude code reads
+  // The altitude layers, ascending (flight.altitudes_m); one entry, altitude_m, unless
+  // given. The UAV takes off in layer start_layer and arrives over the goal in any.
+  std::vector<double> altitudes_m = {80.0};
+  int start_layer = 0;
   double speed_mps = 15.0;
   std::vector<Site> sites;
   Cell start;

@@ -1,4 +1,5 @@
 // Reads a scenario from YAML and validates every key, value and the map as a whole.
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <set>
@@ -127,11 +128,51 @@ std::vector<Cell> readNoFly(const ConfigNode& root, const PlaceContext& places) 
   return cells;
 }
 
+// flight: one altitude_m, or altitudes_m (ascending layers) with start_altitude_m.
+void readFlight(const ConfigNode& flight, Scenario& s) {
+  flight.allowOnlyKeys({"altitude_m", "altitudes_m", "start_altitude_m", "speed_mps"});
+  s.speed_mps = flight.number("speed_mps", s.speed_mps, 0.0, 500.0, true);
+  if (!flight.has("altitudes_m")) {
+    if (flight.has("start_altitude_m")) {
+      flight.child("start_altitude_m").fail("needs flight.altitudes_m (the layers to start in)");
+    }
+    s.altitude_m = flight.number("altitude_m", s.altitude_m, 0.0, 10000.0, true);
+    return;
+  }
+  if (flight.has("altitude_m")) {
+    flight.child("altitude_m").fail("give altitude_m (one altitude) or altitudes_m, not both");
+  }
+  const ConfigNode layers = flight.child("altitudes_m");
+  layers.requireSequence();
+  s.altitudes_m.clear();
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const double h = layers.at(i).asNumber();
+    if (!(h > 0.0 && h <= 10000.0)) layers.at(i).fail("an altitude must be in (0, 10000] m");
+    if (!s.altitudes_m.empty() && !(h > s.altitudes_m.back())) {
+      layers.at(i).fail("altitudes must ascend, each above the one before");
+    }
+    s.altitudes_m.push_back(h);
+  }
+  if (s.altitudes_m.size() < 2) layers.fail("two or more layers (one altitude: altitude_m)");
+  if (s.altitudes_m.size() > static_cast<std::size_t>(kMaxLayers)) {
+    layers.fail("at most " + std::to_string(kMaxLayers) + " layers");
+  }
+  const double start = flight.number("start_altitude_m", s.altitudes_m.front(), 0.0, 10000.0);
+  const auto it = std::find(s.altitudes_m.begin(), s.altitudes_m.end(), start);
+  if (it == s.altitudes_m.end()) {
+    flight.child("start_altitude_m").fail("must be one of flight.altitudes_m");
+  }
+  s.start_layer = static_cast<int>(it - s.altitudes_m.begin());
+  s.altitude_m = start;
+}
+
 RewardTable readRewards(const ConfigNode& root) {
   RewardTable r;
   const auto node = root.optionalChild("rewards");
   if (!node) return r;
-  node->allowOnlyKeys({"goal", "move", "invalid", "reliable_move"});
+  node->allowOnlyKeys({"goal", "move", "invalid", "reliable_move", "climb_per_m", "descend_per_m"});
+  r.climb_per_m = node->number("climb_per_m", r.climb_per_m, -1e6, 1e6);
+  r.descend_per_m = node->number("descend_per_m", r.descend_per_m, -1e6, 1e6);
   r.goal = node->number("goal", r.goal, -1e6, 1e6);
   r.move = node->number("move", r.move, -1e6, 1e6);
   r.invalid = node->number("invalid", r.invalid, -1e6, 1e6);
@@ -231,7 +272,7 @@ bool goalReachable(const Scenario& s) {
   std::vector<char> seen(blocked.size(), 0);
   std::deque<Cell> frontier = {s.start};
   seen[static_cast<std::size_t>(grid.index(s.start))] = 1;
-  const int moves = actionCount(s.actions);
+  const int moves = planarMoveCount(s.actions);  // layers share the no-fly cells
   while (!frontier.empty()) {
     const Cell c = frontier.front();
     frontier.pop_front();
@@ -268,11 +309,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
     s.geo_origin = GeoPoint{origin->number("latitude_deg", 0.0, -85.0, 85.0),
                             origin->number("longitude_deg", 0.0, -180.0, 180.0)};
   }
-  if (const auto flight = root.optionalChild("flight")) {
-    flight->allowOnlyKeys({"altitude_m", "speed_mps"});
-    s.altitude_m = flight->number("altitude_m", s.altitude_m, 0.0, 10000.0, true);
-    s.speed_mps = flight->number("speed_mps", s.speed_mps, 0.0, 500.0, true);
-  }
+  if (const auto flight = root.optionalChild("flight")) readFlight(*flight, s);
+  s.altitudes_m = s.altitudes_m.size() > 1 ? s.altitudes_m : std::vector<double>{s.altitude_m};
   std::optional<MapProjection> projection;
   if (s.geo_origin) projection.emplace(mapProjection(s, "area.origin"));
   const PlaceContext places{s.grid, projection ? &*projection : nullptr, s.placement_notes};
@@ -280,6 +318,15 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
   s.no_fly = readNoFly(root, places);
 
   s.actions = root.choice("actions", ActionSet::kStandard, kActionSetNames);
+  if (changesAltitude(s.actions) != (s.altitudes_m.size() > 1)) {
+    (root.has("actions") ? root.child("actions") : root.child("flight"))
+        .fail(
+            s.altitudes_m.size() > 1
+                ? "flight.altitudes_m gives layers: the UAV needs a way between them (standard_3d "
+                  "or kings_3d)"
+                : std::string(actionSetName(s.actions)) +
+                      " climbs and descends between layers: give flight.altitudes_m (two or more)");
+  }
   s.rewards = readRewards(root);
   if (const auto episode = root.optionalChild("episode")) {
     episode->allowOnlyKeys({"max_steps"});

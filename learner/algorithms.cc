@@ -72,7 +72,7 @@ std::unique_ptr<Learner> makeLearner(const std::string& name, const LearningSpec
                                      const GridWorld& world, std::uint64_t seed, int envs) {
   const Algorithm* a = findAlgorithm(name);
   if (!a || !a->td_target) throw UsageError("unknown learner '" + name + "'");
-  const StateEncoder encoder(spec.state, world.cellCount(), world.actionCount());
+  const StateEncoder encoder(spec.state, world.stateCount(), world.actionCount());
   return std::make_unique<TdLearner>(*a->td_target, spec, encoder, world.actionCount(), seed, envs);
 }
 

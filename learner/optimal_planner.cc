@@ -16,7 +16,7 @@ double actionValue(const GridWorld& world, const std::vector<double>& v, int cel
 }  // namespace
 
 OptimalPlan solveOptimal(const GridWorld& world, double gamma) {
-  const int cells = world.cellCount();
+  const int cells = world.stateCount();
   const int actions = world.actionCount();
   OptimalPlan plan;
   plan.values.assign(static_cast<std::size_t>(cells), 0.0);
@@ -26,7 +26,7 @@ OptimalPlan solveOptimal(const GridWorld& world, double gamma) {
     double change = 0.0;
     for (int cell = 0; cell < cells; ++cell) {
       double best = -std::numeric_limits<double>::infinity();
-      if (cell != world.goalCell() && !world.isNoFly(cell)) {
+      if (!world.isGoal(cell) && !world.isNoFly(cell)) {
         for (int a = 0; a < actions; ++a)
           best = std::max(best, actionValue(world, plan.values, cell, a, gamma));
       } else {

@@ -19,10 +19,10 @@ struct Reversed {
 };
 
 Reversed reverse(const GridWorld& world) {
-  const int cells = world.cellCount(), actions = world.actionCount();
+  const int cells = world.stateCount(), actions = world.actionCount();
   Reversed r;
   r.index.assign(static_cast<std::size_t>(cells) + 1, 0);
-  const auto usable = [&](int cell) { return cell != world.goalCell() && !world.isNoFly(cell); };
+  const auto usable = [&](int cell) { return !world.isGoal(cell) && !world.isNoFly(cell); };
   for (int c = 0; c < cells; ++c) {
     if (!usable(c)) continue;
     for (int a = 0; a < actions; ++a) {
@@ -47,8 +47,8 @@ Reversed reverse(const GridWorld& world) {
 
 // True when every move but those into the destination costs (reward <= 0).
 bool isShortestPathProblem(const GridWorld& world) {
-  for (int c = 0; c < world.cellCount(); ++c) {
-    if (c == world.goalCell() || world.isNoFly(c)) continue;
+  for (int c = 0; c < world.stateCount(); ++c) {
+    if (world.isGoal(c) || world.isNoFly(c)) continue;
     for (int a = 0; a < world.actionCount(); ++a) {
       const Transition& t = world.transition(c, a);
       if (!t.reaches_goal && t.reward > 0.0) return false;
@@ -59,7 +59,7 @@ bool isShortestPathProblem(const GridWorld& world) {
 
 int stepsFromStart(const GridWorld& world, const OptimalPlan& plan) {
   int cell = world.startCell(), steps = 0;
-  while (cell != world.goalCell() && steps <= world.maxSteps()) {
+  while (!world.isGoal(cell) && steps <= world.maxSteps()) {
     cell = world.transition(cell, plan.policy[static_cast<std::size_t>(cell)]).next;
     ++steps;
   }
@@ -70,15 +70,17 @@ int stepsFromStart(const GridWorld& world, const OptimalPlan& plan) {
 
 std::optional<OptimalPlan> solveShortestPath(const GridWorld& world, double gamma) {
   if (gamma != 1.0 || !isShortestPathProblem(world)) return std::nullopt;
-  const int cells = world.cellCount(), actions = world.actionCount();
+  const int cells = world.stateCount(), actions = world.actionCount();
   OptimalPlan plan;
   plan.values.assign(static_cast<std::size_t>(cells), kUnreached);
-  plan.values[static_cast<std::size_t>(world.goalCell())] = 0.0;
+  for (int c = 0; c < cells; ++c) {
+    if (world.isGoal(c)) plan.values[static_cast<std::size_t>(c)] = 0.0;
+  }
   // Max-heap on the value (min on the cost), ties by cell for a fixed order.
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry> frontier;
   for (int c = 0; c < cells; ++c) {
-    if (c == world.goalCell()) continue;
+    if (world.isGoal(c)) continue;
     if (world.isNoFly(c)) {
       plan.values[static_cast<std::size_t>(c)] = 0.0;  // never entered, as value iteration has it
       continue;

@@ -41,12 +41,15 @@ RunResult trainLearner(const std::string& algorithm, const Scenario& scenario, G
 
 std::uint64_t trainingBytes(const Scenario& scenario, std::size_t learner_runs) {
   const auto actions = static_cast<std::uint64_t>(actionCount(scenario.actions));
-  const StateEncoder encoder(scenario.learning.state, scenario.grid.cellCount(),
-                             static_cast<int>(actions));
+  const StateEncoder encoder(
+      scenario.learning.state,
+      scenario.grid.cellCount() * static_cast<int>(scenario.altitudes_m.size()),
+      static_cast<int>(actions));
   const std::uint64_t per_run =
       static_cast<std::uint64_t>(scenario.learning.episodes) * sizeof(EpisodeRecord) +
       static_cast<std::uint64_t>(encoder.stateCount()) * actions * sizeof(double);
-  const std::uint64_t cells = static_cast<std::uint64_t>(scenario.grid.cellCount());
+  const std::uint64_t cells = static_cast<std::uint64_t>(scenario.grid.cellCount()) *
+                              static_cast<std::uint64_t>(scenario.altitudes_m.size());
   const int neighbours =
       std::min(scenario.channel.neighbours, static_cast<int>(scenario.sites.size()));
   return 2 * per_run * learner_runs + RadioMap::bytesFor(cells, neighbours) +

@@ -11,6 +11,9 @@
 namespace skyroute {
 namespace {
 
+// paths.csv's columns; `layer` is the altitude layer (0 the lowest of flight.altitudes_m).
+constexpr const char* kPathsHeader = "algorithm,seed,step,cell_x,cell_y,layer";
+
 namespace fs = std::filesystem;
 
 nlohmann::json interval(const MeanInterval& m) {
@@ -77,12 +80,13 @@ std::string curvesCsv(const Experiment& experiment) {
 }
 
 std::string pathsCsv(const Experiment& experiment) {
-  std::string paths = "algorithm,seed,step,cell_x,cell_y\n";
+  std::string paths = std::string(kPathsHeader) + "\n";
   for (const RunResult& run : experiment.runs) {
     const std::string prefix = run.algorithm + "," + std::to_string(run.seed) + ",";
     for (std::size_t step = 0; step < run.greedy.path.size(); ++step) {
-      paths += prefix + std::to_string(step) + "," + std::to_string(run.greedy.path[step].x) + "," +
-               std::to_string(run.greedy.path[step].y) + "\n";
+      const Cell c = run.greedy.path[step];
+      paths += prefix + std::to_string(step) + "," + std::to_string(c.x) + "," +
+               std::to_string(c.y) + "," + std::to_string(c.z) + "\n";
     }
   }
   return paths;
@@ -139,27 +143,29 @@ nlohmann::json readJsonFile(const fs::path& path) {
   return json;
 }
 
-// paths.csv rows: algorithm,seed,step,cell_x,cell_y.
+// paths.csv rows: kPathsHeader; folders written before altitude layers have no `layer`.
 void readPaths(const fs::path& path, PolicyMap& policies, std::vector<std::string>& algorithms) {
   const std::optional<std::string> text = readFile(path.string());
   if (!text) throw InputError(path.string() + ": cannot read it");
   std::istringstream in(*text);
   std::string line;
   std::getline(in, line);
+  const bool layered = line == kPathsHeader;
   for (int number = 2; std::getline(in, line); ++number) {
     std::istringstream fields(line);
-    std::string algorithm, seed, step, x, y;
+    std::string algorithm, seed, step, x, y, layer = "0";
     if (!std::getline(fields, algorithm, ',') || !std::getline(fields, seed, ',') ||
         !std::getline(fields, step, ',') || !std::getline(fields, x, ',') ||
-        !std::getline(fields, y)) {
-      throw InputError(path.string() + ":" + std::to_string(number) +
-                       ": expected algorithm,seed,step,cell_x,cell_y");
+        !std::getline(fields, y, layered ? ',' : '\n') ||
+        (layered && !std::getline(fields, layer))) {
+      throw InputError(path.string() + ":" + std::to_string(number) + ": expected " +
+                       (layered ? kPathsHeader : "algorithm,seed,step,cell_x,cell_y"));
     }
     try {
       RunResult& run = policies[{algorithm, std::stoull(seed)}];
       run.algorithm = algorithm;
       run.seed = std::stoull(seed);
-      run.greedy.path.push_back({std::stoi(x), std::stoi(y)});
+      run.greedy.path.push_back({std::stoi(x), std::stoi(y), std::stoi(layer)});
     } catch (const std::exception&) {
       throw InputError(path.string() + ":" + std::to_string(number) + ": not a number");
     }

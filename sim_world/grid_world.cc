@@ -9,51 +9,102 @@ namespace skyroute {
 GridWorld::GridWorld(const Scenario& scenario, const RadioMap& radio)
     : radio_(radio),
       grid_(scenario.grid),
+      actions_(scenario.actions),
       action_count_(skyroute::actionCount(scenario.actions)),
-      start_(scenario.grid.index(scenario.start)),
+      layers_(static_cast<int>(scenario.altitudes_m.size())),
+      start_(scenario.start_layer * scenario.grid.cellCount() +
+             scenario.grid.index(scenario.start)),
       goal_(scenario.grid.index(scenario.goal)),
       max_steps_(scenario.max_steps),
       speed_mps_(scenario.speed_mps),
       rewards_(scenario.rewards),
       model_(nullptr) {
-  if (radio.grid.cellCount() != grid_.cellCount()) {
+  if (radio.grid.cellCount() != grid_.cellCount() || radio.layers != layers_) {
     throw std::invalid_argument("GridWorld: the radio map is for another grid");
   }
   auto model = std::make_shared<Model>();
-  model->no_fly.assign(static_cast<std::size_t>(grid_.cellCount()), 0);
-  for (Cell c : scenario.no_fly) model->no_fly[static_cast<std::size_t>(grid_.index(c))] = 1;
-  const auto blocked = [&](int cell) { return model->no_fly[static_cast<std::size_t>(cell)] != 0; };
-
-  model->table.resize(static_cast<std::size_t>(grid_.cellCount() * action_count_));
-  const DiscIndex zone(radio.reliable_zone, grid_.cellSize(), {0.0, 0.0},
-                       {grid_.cols() * grid_.cellSize(), grid_.rows() * grid_.cellSize()});
-  for (int cell = 0; cell < grid_.cellCount(); ++cell) {
-    const Cell from = grid_.cellAt(cell);
-    for (int a = 0; a < action_count_; ++a) {
-      const Move& move = kMoves[static_cast<std::size_t>(a)];
-      const Cell to{from.x + move.dx, from.y + move.dy};
-      Transition& t = model->table[static_cast<std::size_t>(cell * action_count_ + a)];
-      if (!grid_.contains(to) || blocked(grid_.index(to))) {
-        t = {cell, 0.0, 0.0, 0.0, 0.0, false, true};
-        t.reward = reward(t, false);
-        continue;
+  // No-fly cells are no-fly in every layer.
+  model->no_fly.assign(static_cast<std::size_t>(stateCount()), 0);
+  for (int layer = 0; layer < layers_; ++layer) {
+    for (Cell c : scenario.no_fly) {
+      model->no_fly[static_cast<std::size_t>(layer * grid_.cellCount() + grid_.index(c))] = 1;
+    }
+  }
+  model->table.resize(static_cast<std::size_t>(stateCount()) *
+                      static_cast<std::size_t>(action_count_));
+  for (int layer = 0; layer < layers_; ++layer) {
+    const DiscIndex zone(radio.zoneOf(layer), grid_.cellSize(), {0.0, 0.0},
+                         {grid_.cols() * grid_.cellSize(), grid_.rows() * grid_.cellSize()});
+    const double climb_m =
+        layer + 1 < layers_ ? scenario.altitudes_m[layer + 1] - scenario.altitudes_m[layer] : 0.0;
+    const double descent_m =
+        layer > 0 ? scenario.altitudes_m[layer] - scenario.altitudes_m[layer - 1] : 0.0;
+    for (int cell = 0; cell < grid_.cellCount(); ++cell) {
+      const int state = layer * grid_.cellCount() + cell;
+      for (int a = 0; a < action_count_; ++a) {
+        Transition& t = model->table[static_cast<std::size_t>(state) * action_count_ + a];
+        const Vertical vertical = verticalMove(actions_, a);
+        if (vertical != Vertical::kNone) {
+          const bool up = vertical == Vertical::kClimb;
+          const double height_m = up ? climb_m : descent_m;
+          t = verticalTransition(state, up, height_m, *model);
+          continue;
+        }
+        t = planarTransition(state, kMoves[static_cast<std::size_t>(a)], zone, *model);
       }
-      t.next = grid_.index(to);
-      t.length_cells = move.length_cells;
-      t.length_m = move.length_cells * grid_.cellSize();
-      t.reliable_length_m = zone.lengthInside(grid_.center(from), grid_.center(to));
-      t.reaches_goal = t.next == goal_;
-      t.reward = reward(t, radio.isReliable(t.next));
     }
   }
   model_ = std::move(model);
+}
+
+Transition GridWorld::planarTransition(int state, const Move& move, const DiscIndex& zone,
+                                       const Model& model) const {
+  const int cells = grid_.cellCount(), layer_start = state - state % cells;
+  const Cell from = grid_.cellAt(state % cells);
+  const Cell to{from.x + move.dx, from.y + move.dy};
+  Transition t;
+  if (!grid_.contains(to) ||
+      model.no_fly[static_cast<std::size_t>(layer_start + grid_.index(to))]) {
+    t = {state, 0.0, 0.0, 0.0, 0.0, false, true};
+    t.reward = reward(t, false);
+    return t;
+  }
+  t.next = layer_start + grid_.index(to);
+  t.length_cells = move.length_cells;
+  t.length_m = move.length_cells * grid_.cellSize();
+  t.reliable_length_m = zone.lengthInside(grid_.center(from), grid_.center(to));
+  t.reaches_goal = grid_.index(to) == goal_;
+  t.reward = reward(t, radio_.isReliable(t.next));
+  return t;
+}
+
+Transition GridWorld::verticalTransition(int state, bool up, double height_m,
+                                         const Model& model) const {
+  Transition t;
+  const int next = state + (up ? 1 : -1) * grid_.cellCount();
+  if (height_m <= 0.0 || model.no_fly[static_cast<std::size_t>(next)]) {
+    t = {state, 0.0, 0.0, 0.0, 0.0, false, true};
+    t.reward = reward(t, false);
+    return t;
+  }
+  t.next = next;
+  t.length_m = height_m;
+  t.climb = up ? 1 : -1;
+  // The share of the climb in the reliable zone: the mean of the two layers' flags at
+  // the cell's centre (the trapezoid rule; the zone is known at the layers only).
+  t.reliable_length_m =
+      height_m * 0.5 *
+      ((radio_.isReliable(state) ? 1.0 : 0.0) + (radio_.isReliable(next) ? 1.0 : 0.0));
+  t.reward = reward(t, radio_.isReliable(next));
+  return t;
 }
 
 Observation GridWorld::observe(int cell, int heading, double speed_mps,
                                const CellLink& link) const {
   Observation o;
   o.cell = cell;
-  o.position = grid_.cellAt(cell);
+  o.position = grid_.cellAt(cell % grid_.cellCount());
+  o.position.z = cell / grid_.cellCount();
   o.heading = heading;
   o.speed_mps = speed_mps;
   o.reliable = link.reliable;

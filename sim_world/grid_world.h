@@ -23,11 +23,14 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/actions.h"
 #include "common/radio_map.h"
 #include "common/run_result.h"
 #include "common/scenario.h"
 
 namespace skyroute {
+
+class DiscIndex;
 
 struct Observation {
   int cell = 0;            // grid index of the UAV's cell
@@ -42,13 +45,14 @@ struct Observation {
 
 // What one (cell, action) does, precomputed.
 struct Transition {
-  int next = 0;                    // next cell (the same cell for an invalid move)
+  int next = 0;                    // next state (the same one for an invalid move)
   double reward = 0.0;             // with the radio map's reliable flag of `next`
   double length_cells = 0.0;       // 1 or sqrt(2); 0 for an invalid move
   double length_m = 0.0;           // distance flown
   double reliable_length_m = 0.0;  // of which inside the reliable zone (eq. 4)
   bool reaches_goal = false;
   bool invalid = false;
+  signed char climb = 0;  // +1 a climb to the next layer, -1 a descent (length_m the height)
 };
 
 struct StepResult {
@@ -86,6 +90,8 @@ class GridWorld {
   double reward(const Transition& t, bool next_reliable) const {
     if (t.invalid) return rewards_.invalid;
     if (t.reaches_goal) return rewards_.goal;
+    if (t.climb != 0)
+      return (t.climb > 0 ? rewards_.climb_per_m : rewards_.descend_per_m) * t.length_m;
     return (next_reliable ? rewards_.reliable_move : rewards_.move) * t.length_cells;
   }
 
@@ -94,22 +100,28 @@ class GridWorld {
   const Transition& lastTransition() const { return *last_; }
   bool done() const { return done_; }
 
-  int cellCount() const { return grid_.cellCount(); }
+  // States: the grid's cells in every altitude layer (layer * cells + cell).
+  int stateCount() const { return grid_.cellCount() * layers_; }
+  int layerCount() const { return layers_; }
+  // Over the destination, in any layer.
+  bool isGoal(int state) const { return state % grid_.cellCount() == goal_; }
   int actionCount() const { return action_count_; }
   int startCell() const { return start_; }
-  int goalCell() const { return goal_; }
   int maxSteps() const { return max_steps_; }
   const Grid& grid() const { return grid_; }
   bool isNoFly(int cell) const { return model_->no_fly[static_cast<std::size_t>(cell)] != 0; }
   const Transition& transition(int cell, int action) const {
-    return model_->table[static_cast<std::size_t>(cell * action_count_ + action)];
+    return model_->table[static_cast<std::size_t>(cell) * static_cast<std::size_t>(action_count_) +
+                         static_cast<std::size_t>(action)];
   }
   Observation observe(int cell, int heading, double speed_mps, const CellLink& link) const;
 
  private:
   const RadioMap& radio_;
   Grid grid_;
+  ActionSet actions_;
   int action_count_;
+  int layers_;
   int start_;
   int goal_;
   int max_steps_;
@@ -122,6 +134,9 @@ class GridWorld {
     std::vector<Transition> table;
   };
   std::shared_ptr<const Model> model_;
+  Transition planarTransition(int state, const Move& move, const DiscIndex& zone,
+                              const Model& model) const;
+  Transition verticalTransition(int state, bool up, double height_m, const Model& model) const;
 
   int cell_ = 0;
   int heading_ = -1;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "common/scenario.h"
+
 namespace skyroute {
 namespace {
 
@@ -156,10 +158,14 @@ msg::RadioMap toMsg(const std::string& run_id, const std::string& model, const R
   m.rows(radio.grid.rows());
   m.cell_size_m(radio.grid.cellSize());
   m.neighbours(radio.neighbours);
-  for (const Disc& d : radio.reliable_zone) {
-    m.zone_x().push_back(d.center.x);
-    m.zone_y().push_back(d.center.y);
-    m.zone_radius().push_back(d.radius_m);
+  m.layers(radio.layers);
+  for (int layer = 0; layer < radio.layers; ++layer) {
+    for (const Disc& d : radio.zoneOf(layer)) {
+      m.zone_x().push_back(d.center.x);
+      m.zone_y().push_back(d.center.y);
+      m.zone_radius().push_back(d.radius_m);
+      m.zone_layer().push_back(layer);
+    }
   }
   m.serving_site(radio.serving_site);
   m.reliable(std::vector<std::uint8_t>(radio.reliable.begin(), radio.reliable.end()));
@@ -173,22 +179,36 @@ RadioMap fromMsg(const msg::RadioMap& m, const Grid& grid) {
                      std::to_string(m.rows()) + " grid, expected " + std::to_string(grid.cols()) +
                      "x" + std::to_string(grid.rows()));
   }
-  const auto cells = static_cast<std::size_t>(grid.cellCount());
+  if (m.layers() < 1 || m.layers() > kMaxLayers) {
+    throw BadMessage("radio map of " + std::to_string(m.layers()) + " altitude layers (1 to " +
+                     std::to_string(kMaxLayers) + ")");
+  }
+  const auto cells =
+      static_cast<std::size_t>(grid.cellCount()) * static_cast<std::size_t>(m.layers());
   requireSize(m.serving_site().size(), cells, "serving_site");
   requireSize(m.reliable().size(), cells, "reliable");
   requireSize(m.zone_y().size(), m.zone_x().size(), "zone_y");
   requireSize(m.zone_radius().size(), m.zone_x().size(), "zone_radius");
+  requireSize(m.zone_layer().size(), m.zone_x().size(), "zone_layer");
   requireFinite(m.zone_x(), "zone_x");
   requireFinite(m.zone_y(), "zone_y");
   requireFinite(m.zone_radius(), "zone_radius");
   RadioMap radio;
   radio.grid = grid;
   radio.neighbours = m.neighbours();
+  radio.layers = m.layers();
+  radio.higher_zones.resize(static_cast<std::size_t>(m.layers() - 1));
   radio.links = unpackLinks(m, cells * neighboursOf(m.neighbours()));
   radio.serving_site = m.serving_site();
   radio.reliable.assign(m.reliable().begin(), m.reliable().end());
   for (std::size_t i = 0; i < m.zone_x().size(); ++i) {
-    radio.reliable_zone.push_back({{m.zone_x()[i], m.zone_y()[i]}, m.zone_radius()[i]});
+    const int layer = m.zone_layer()[i];
+    if (layer < 0 || layer >= m.layers()) {
+      throw BadMessage("zone_layer " + std::to_string(layer) + " outside the map's layers");
+    }
+    auto& zone =
+        layer == 0 ? radio.reliable_zone : radio.higher_zones[static_cast<std::size_t>(layer - 1)];
+    zone.push_back({{m.zone_x()[i], m.zone_y()[i]}, m.zone_radius()[i]});
   }
   return radio;
 }
@@ -214,6 +234,7 @@ msg::Policy toPolicyMsg(const std::string& run_id, const RunResult& run) {
   for (Cell c : run.greedy.path) {
     m.path_x().push_back(c.x);
     m.path_y().push_back(c.y);
+    m.path_layer().push_back(c.z);
   }
   const EpisodeStats& s = run.greedy.stats;
   m.path_steps(s.steps);
@@ -232,6 +253,7 @@ RunResult fromPolicyMsg(const msg::Policy& m) {
   requireSize(m.curve_epsilon().size(), episodes, "curve_epsilon");
   requireSize(m.curve_reached().size(), episodes, "curve_reached");
   requireSize(m.path_y().size(), m.path_x().size(), "path_y");
+  requireSize(m.path_layer().size(), m.path_x().size(), "path_layer");
   RunResult run;
   run.algorithm = m.algorithm();
   run.seed = m.seed();
@@ -250,7 +272,7 @@ RunResult fromPolicyMsg(const msg::Policy& m) {
                          m.curve_coverage()[e], m.curve_epsilon()[e], m.curve_reached()[e] != 0});
   }
   for (std::size_t i = 0; i < m.path_x().size(); ++i)
-    run.greedy.path.push_back({m.path_x()[i], m.path_y()[i]});
+    run.greedy.path.push_back({m.path_x()[i], m.path_y()[i], m.path_layer()[i]});
   run.greedy.stats.steps = m.path_steps();
   run.greedy.stats.episode_return = m.path_return();
   run.greedy.stats.length_m = m.path_length_m();

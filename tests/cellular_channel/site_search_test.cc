@@ -21,8 +21,30 @@
 namespace skyroute {
 namespace {
 
-// Every site from every cell, nearest-first neighbours by a stable sort over all.
+RadioMap everySiteLayer(const Scenario& scenario, const ChannelModel& model);
+
+// Every site from every cell, nearest-first neighbours by a stable sort over all; one
+// layer after the other.
 RadioMap everySiteRadioMap(const Scenario& scenario, const ChannelModel& model) {
+  RadioMap map;
+  for (std::size_t layer = 0; layer < scenario.altitudes_m.size(); ++layer) {
+    Scenario at = scenario;
+    at.altitude_m = scenario.altitudes_m[layer];
+    RadioMap one = everySiteLayer(at, model);
+    if (layer == 0) {
+      map = one;
+      continue;
+    }
+    ++map.layers;
+    map.links.insert(map.links.end(), one.links.begin(), one.links.end());
+    map.serving_site.insert(map.serving_site.end(), one.serving_site.begin(),
+                            one.serving_site.end());
+    map.reliable.insert(map.reliable.end(), one.reliable.begin(), one.reliable.end());
+  }
+  return map;
+}
+
+RadioMap everySiteLayer(const Scenario& scenario, const ChannelModel& model) {
   RadioMap map;
   map.grid = scenario.grid;
   map.neighbours = std::min(scenario.channel.neighbours, static_cast<int>(scenario.sites.size()));

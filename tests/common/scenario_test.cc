@@ -101,7 +101,7 @@ TEST(ScenarioErrors, UnknownTopLevelKey) {
 TEST(ScenarioErrors, UnknownNestedKeyNamesItsPath) {
   EXPECT_EQ(errorOf(tinyWith("rewards:\n  gaol: 1\n")),
             "bad.yaml:11:3: rewards.gaol: unknown key (expected one of: goal, move, invalid, "
-            "reliable_move)");
+            "reliable_move, climb_per_m, descend_per_m)");
 }
 
 TEST(ScenarioErrors, WrongType) {
@@ -129,7 +129,8 @@ TEST(ScenarioErrors, OutOfRange) {
 
 TEST(ScenarioErrors, UnknownEnumValues) {
   EXPECT_EQ(errorOf(tinyWith("actions: queens\n")),
-            "bad.yaml:10:10: actions: unknown value 'queens' (expected one of: standard, kings)");
+            "bad.yaml:10:10: actions: unknown value 'queens' (expected one of: standard, kings, "
+            "standard_3d, kings_3d)");
   EXPECT_EQ(errorOf(tinyWith("learning:\n  epsilon: {schedule: cosine}\n")),
             "bad.yaml:11:23: learning.epsilon.schedule: unknown value 'cosine' (expected one of: "
             "constant, linear, exponential)");
@@ -253,6 +254,52 @@ TEST(ScenarioErrors, MissingFile) {
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(), "/nonexistent/scenario.yaml: the scenario file does not exist");
   }
+}
+
+}  // namespace
+}  // namespace skyroute
+
+namespace skyroute {
+namespace {
+
+TEST(ScenarioLayers, AltitudesGiveLayersAndTheTakeOffLayer) {
+  const Scenario s = parseScenario(
+      std::string(test::kTinyYaml) +
+          "flight: {altitudes_m: [40, 80, 120], start_altitude_m: 120}\nactions: kings_3d\n"
+          "rewards: {climb_per_m: -0.02}\n",
+      "layers.yaml");
+  EXPECT_EQ(s.altitudes_m, (std::vector<double>{40.0, 80.0, 120.0}));
+  EXPECT_EQ(s.start_layer, 2);
+  EXPECT_EQ(s.altitude_m, 120.0);
+  EXPECT_EQ(s.rewards.climb_per_m, -0.02);
+  EXPECT_EQ(s.rewards.descend_per_m, -0.004);
+  EXPECT_EQ(actionCount(s.actions), 10);
+  EXPECT_EQ(verticalMove(s.actions, 8), Vertical::kClimb);
+  EXPECT_EQ(verticalMove(s.actions, 9), Vertical::kDescend);
+  EXPECT_EQ(verticalMove(s.actions, 7), Vertical::kNone);
+  EXPECT_STREQ(actionName(s.actions, 9), "DOWN");
+  // One altitude: one layer, as before.
+  const Scenario flat = parseScenario(std::string(test::kTinyYaml), "flat.yaml");
+  EXPECT_EQ(flat.altitudes_m, std::vector<double>{flat.altitude_m});
+  EXPECT_EQ(flat.start_layer, 0);
+}
+
+TEST(ScenarioLayers, BadLayersAreClearErrors) {
+  const auto with = [](const std::string& extra) {
+    return errorOf(std::string(test::kTinyYaml) + extra);
+  };
+  EXPECT_THAT(with("flight: {altitudes_m: [80, 40]}\nactions: kings_3d\n"),
+              HasSubstr("flight.altitudes_m[1]: altitudes must ascend"));
+  EXPECT_THAT(with("flight: {altitudes_m: [80]}\nactions: kings_3d\n"),
+              HasSubstr("flight.altitudes_m: two or more layers"));
+  EXPECT_THAT(with("flight: {altitudes_m: [40, 80], altitude_m: 80}\nactions: kings_3d\n"),
+              HasSubstr("flight.altitude_m: give altitude_m (one altitude) or altitudes_m"));
+  EXPECT_THAT(with("flight: {altitudes_m: [40, 80], start_altitude_m: 60}\nactions: kings_3d\n"),
+              HasSubstr("flight.start_altitude_m: must be one of flight.altitudes_m"));
+  EXPECT_THAT(with("flight: {altitudes_m: [40, 80]}\nactions: kings\n"),
+              HasSubstr("actions: flight.altitudes_m gives layers"));
+  EXPECT_THAT(with("actions: standard_3d\n"),
+              HasSubstr("actions: standard_3d climbs and descends between layers"));
 }
 
 }  // namespace

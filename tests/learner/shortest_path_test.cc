@@ -18,7 +18,7 @@ namespace {
 // The route from the take-off under `plan`, at most max_steps moves.
 std::vector<int> route(const GridWorld& world, const OptimalPlan& plan) {
   std::vector<int> cells = {world.startCell()};
-  while (cells.back() != world.goalCell() && static_cast<int>(cells.size()) <= world.maxSteps()) {
+  while (!world.isGoal(cells.back()) && static_cast<int>(cells.size()) <= world.maxSteps()) {
     cells.push_back(
         world.transition(cells.back(), plan.policy[static_cast<std::size_t>(cells.back())]).next);
   }

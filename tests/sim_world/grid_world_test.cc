@@ -125,3 +125,64 @@ TEST(GridWorld, ActionsOutsideTheSetAreRefused) {
 
 }  // namespace
 }  // namespace skyroute
+
+namespace skyroute {
+namespace {
+
+// Two layers over the hand-built grid: 50 m (in the site's 100 m zone, below the 85 m
+// limit) and 100 m (above it: no reliable zone). standard_3d: E N W S, then UP, DOWN.
+constexpr int kUp = 4, kDown = 5;
+
+TEST(GridWorldLayers, ClimbsAndDescentsCostTheirMetresAndCountTheirCoverage) {
+  HandWorld h("flight: {altitudes_m: [50, 100]}\nactions: standard_3d\n");
+  GridWorld& w = h.world;
+  EXPECT_EQ(w.stateCount(), 18);
+  EXPECT_EQ(w.layerCount(), 2);
+  EXPECT_EQ(w.actionCount(), 6);
+  w.reset(1);
+
+  StepResult r = w.step(kUp);  // 50 m up at -0.01 a metre
+  EXPECT_EQ(r.reward, -0.01 * 50.0);
+  EXPECT_EQ(r.observation.cell, 9);
+  EXPECT_EQ(r.observation.position, (Cell{0, 0, 1}));
+  EXPECT_EQ(r.observation.heading, kUp);
+  EXPECT_FALSE(r.observation.reliable);  // 100 m is above the zone's 85 m
+  // Half the climb in the zone: the mean of the two layers' flags (1 and 0).
+  EXPECT_EQ(w.lastTransition().reliable_length_m, 25.0);
+  EXPECT_EQ(w.lastTransition().length_m, 50.0);
+
+  r = w.step(kUp);  // no layer above: refused, stays
+  EXPECT_TRUE(r.invalid);
+  EXPECT_EQ(r.reward, -10.0);
+  EXPECT_EQ(r.observation.cell, 9);
+
+  r = w.step(kDown);  // 50 m down at -0.004 a metre
+  EXPECT_EQ(r.reward, -0.004 * 50.0);
+  EXPECT_EQ(r.observation.position, (Cell{0, 0, 0}));
+  EXPECT_TRUE(r.observation.reliable);
+  EXPECT_EQ(w.stats().length_m, 100.0);
+  EXPECT_EQ(w.stats().reliable_length_m, 50.0);
+}
+
+TEST(GridWorldLayers, TheDestinationIsReachedInAnyLayer) {
+  HandWorld h("flight: {altitudes_m: [50, 100], start_altitude_m: 100}\nactions: standard_3d\n");
+  GridWorld& w = h.world;
+  EXPECT_EQ(w.reset(1).position, (Cell{0, 0, 1}));
+  constexpr int kE = 0, kN = 1;
+  for (const int a : {kE, kE, kN}) EXPECT_FALSE(w.step(a).terminated);
+  const StepResult last = w.step(kN);  // into (2, 2) at 100 m
+  EXPECT_TRUE(last.terminated);
+  EXPECT_EQ(last.reward, 10.0);
+  EXPECT_EQ(last.observation.position, (Cell{2, 2, 1}));
+  EXPECT_TRUE(w.isGoal(8) && w.isGoal(17) && !w.isGoal(7));
+}
+
+TEST(GridWorldLayers, NoFlyCellsAreNoFlyInEveryLayer) {
+  HandWorld h("flight: {altitudes_m: [50, 100]}\nactions: standard_3d\nno_fly: [[1, 0]]\n");
+  EXPECT_TRUE(h.world.isNoFly(1));
+  EXPECT_TRUE(h.world.isNoFly(10));
+  EXPECT_TRUE(h.world.transition(9, 0).invalid);  // east from (0, 0) at 100 m
+}
+
+}  // namespace
+}  // namespace skyroute
