@@ -253,6 +253,18 @@ TEST_F(Launch, EveryChannelModelRunsDistributedWithTheInProcessBits) {
   runModel("measured_map", measured + " --algo qlearning,optimal --seeds 1-2");
 }
 
+// Three altitude layers: the radio map, the link queries and the paths carry layers.
+TEST_F(Launch, AltitudeLayersRunDistributedWithTheInProcessBits) {
+  std::string yaml = readFile(fs::path(SKYROUTE_SOURCE_DIR) / "scenarios" / "altitude_layers.yaml");
+  yaml.replace(yaml.find("episodes: 3000"), 14, "episodes: 300");
+  const std::string scenario = (dir_ / "altitude_layers.yaml").string();
+  std::ofstream(scenario) << yaml;
+  runModel("tr36777_uma_av",
+           scenario + " --algo qlearning,sarsa,optimal --seeds 1-2 --parallel-envs 16");
+  // The optimum climbs from the take-off layer: some path row is in layer 1.
+  EXPECT_THAT(readFile(dir_ / "tr36777_uma_av_dist" / "paths.csv"), HasSubstr(",1\n"));
+}
+
 void Launch::runModel(const std::string& model, const std::string& common) {
   {
     const fs::path dist = dir_ / (std::string(model) + "_dist");
