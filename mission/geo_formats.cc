@@ -53,12 +53,15 @@ std::string xmlEscaped(const std::string& text) {
   return out;
 }
 
-std::string kmlCoordinates(const std::vector<GeoPoint>& points, double altitude) {
+// "lon,lat,alt" tuples; `altitudes` one per point, or empty for `altitude` everywhere.
+std::string kmlCoordinates(const std::vector<GeoPoint>& points, double altitude,
+                           const std::vector<double>& altitudes = {}) {
   std::string text;
   char tuple[96];
-  for (const GeoPoint& p : points) {
-    std::snprintf(tuple, sizeof tuple, "%s%.9f,%.9f,%.3f", text.empty() ? "" : " ", p.longitude_deg,
-                  p.latitude_deg, altitude);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    std::snprintf(tuple, sizeof tuple, "%s%.9f,%.9f,%.3f", text.empty() ? "" : " ",
+                  points[i].longitude_deg, points[i].latitude_deg,
+                  altitudes.empty() ? altitude : altitudes[i]);
     text += tuple;
   }
   return text;
@@ -79,10 +82,14 @@ std::string kmlData(const Json& metadata) {
 std::string writeGeoJson(const MissionDocument& m) {
   // RFC 7946 heights are above the ellipsoid; skyroute knows the flight altitude above
   // the take-off, so it writes that plus the take-off's height given by --home-amsl.
-  const double height = m.altitude_m + m.options.home_amsl_m;
+  const auto height = [&](std::size_t vertex) {
+    return m.vertex_altitudes_m[vertex] + m.options.home_amsl_m;
+  };
   Json features = Json::array();
   Json route = Json::array();
-  for (const GeoPoint& p : m.waypoints) route.push_back(position(p, height));
+  for (std::size_t i = 0; i < m.waypoints.size(); ++i) {
+    route.push_back(position(m.waypoints[i], height(i)));
+  }
   Json route_properties = missionMetadata(m);
   route_properties["kind"] = "route";
   char reference[96];
@@ -95,7 +102,8 @@ std::string writeGeoJson(const MissionDocument& m) {
     const LegMetrics& leg = m.metrics.legs[i];
     features.push_back(feature(
         {{"type", "LineString"},
-         {"coordinates", {position(m.waypoints[i], height), position(m.waypoints[i + 1], height)}}},
+         {"coordinates",
+          {position(m.waypoints[i], height(i)), position(m.waypoints[i + 1], height(i + 1))}}},
         {{"kind", "leg"},
          {"leg", i + 1},
          {"length_m", leg.length_m},
@@ -142,17 +150,19 @@ std::string writeKml(const MissionDocument& m) {
       "<Style id=\"no_fly\"><LineStyle><color>ff0000c0</color></LineStyle>"
       "<PolyStyle><color>600000c0</color></PolyStyle></Style>\n";
   const auto line = [&](const std::string& name, const std::string& style,
-                        const std::vector<GeoPoint>& points, const std::string& data) {
+                        const std::vector<GeoPoint>& points, const std::vector<double>& altitudes,
+                        const std::string& data) {
     k += "<Placemark><name>" + xmlEscaped(name) + "</name><styleUrl>#" + style + "</styleUrl>" +
          data + "<LineString><altitudeMode>relativeToGround</altitudeMode><coordinates>" +
-         kmlCoordinates(points, m.altitude_m) + "</coordinates></LineString></Placemark>\n";
+         kmlCoordinates(points, m.altitude_m, altitudes) +
+         "</coordinates></LineString></Placemark>\n";
   };
   k += "<Folder><name>Route</name>\n";
-  line("route", "route", m.waypoints, kmlData(metadata));
+  line("route", "route", m.waypoints, m.vertex_altitudes_m, kmlData(metadata));
   k += "</Folder>\n<Folder><name>Coverage along the route</name>\n";
   for (const CoveragePiece& piece : m.coverage) {
     line(piece.reliable ? "reliable coverage" : "outside reliable coverage",
-         piece.reliable ? "reliable" : "unreliable", piece.line, "");
+         piece.reliable ? "reliable" : "unreliable", piece.line, piece.altitudes_m, "");
   }
   k += "</Folder>\n<Folder><name>Sites</name>\n";
   for (const MissionSite& site : m.sites) {

@@ -1,6 +1,9 @@
 #include "mission/mission_document.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <map>
 
 namespace skyroute {
@@ -14,30 +17,41 @@ std::vector<GeoPoint> ringOnEarth(const MapProjection& projection, const std::ve
   return geo;
 }
 
-// The route cut where it enters or leaves the reliable zone.
+// The route cut where it enters or leaves the reliable zone; each leg at the altitude of
+// its first vertex, `zoneAt` giving the zone there.
 std::vector<CoveragePiece> coveragePieces(const MapProjection& projection,
                                           const std::vector<Point>& vertices,
-                                          const std::vector<Disc>& zone) {
+                                          const std::vector<double>& altitudes_m,
+                                          const std::function<std::vector<Disc>(double)>& zoneAt) {
   std::vector<CoveragePiece> pieces;
-  // The route reaches p; the stretch before it is `reliable` or not.
-  const auto reach = [&](Point p, bool reliable) {
+  // The route reaches p at `altitude`; the stretch before it is `reliable` or not.
+  const auto reach = [&](Point p, bool reliable, double altitude) {
     if (pieces.empty() || pieces.back().reliable != reliable) {
-      const GeoPoint from =
-          pieces.empty() ? projection.toGeo(vertices.front()) : pieces.back().line.back();
-      pieces.push_back({{from}, reliable});
+      CoveragePiece next{{}, reliable, {}};
+      next.line.push_back(pieces.empty() ? projection.toGeo(vertices.front())
+                                         : pieces.back().line.back());
+      next.altitudes_m.push_back(pieces.empty() ? altitudes_m.front()
+                                                : pieces.back().altitudes_m.back());
+      pieces.push_back(next);
     }
     pieces.back().line.push_back(projection.toGeo(p));
+    pieces.back().altitudes_m.push_back(altitude);
   };
+  std::vector<Disc> zone;
+  double zone_altitude = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t i = 1; i < vertices.size(); ++i) {
     const Point a = vertices[i - 1], b = vertices[i];
+    const double altitude = altitudes_m[i - 1];
+    if (a.x == b.x && a.y == b.y) continue;  // a climb or a descent: no ground covered
+    if (altitude != zone_altitude) zone = zoneAt(altitude), zone_altitude = altitude;
     const auto at = [&](double t) { return Point{a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t}; };
     double t = 0.0;
     for (const Interval& inside : intervalsInsideDiscs(a, b, zone)) {
-      if (inside.begin > t) reach(at(inside.begin), false);
-      reach(at(inside.end), true);
+      if (inside.begin > t) reach(at(inside.begin), false, altitude);
+      reach(at(inside.end), true, altitude);
       t = inside.end;
     }
-    if (t < 1.0) reach(b, false);
+    if (t < 1.0) reach(b, false, altitude);
   }
   return pieces;
 }
@@ -88,9 +102,15 @@ MissionDocument missionDocument(const Scenario& scenario, const ChannelModel& mo
   doc.altitude_m = scenario.altitude_m;
   doc.speed_mps = scenario.speed_mps;
   doc.projection = projection.definition();
-  doc.vertices = turnPoints(scenario.grid, path);
+  std::vector<std::size_t> kept;
+  doc.vertices = turnPoints(scenario.grid, path, &kept);
   for (const Point p : doc.vertices) doc.waypoints.push_back(projection.toGeo(p));
-  doc.metrics = measureRoute(scenario, model, doc.vertices);
+  for (const std::size_t i : kept) {
+    const auto layer = static_cast<std::size_t>(
+        std::clamp(path[i].z, 0, static_cast<int>(scenario.altitudes_m.size()) - 1));
+    doc.vertex_altitudes_m.push_back(scenario.altitudes_m[layer]);
+  }
+  doc.metrics = measureRoute(scenario, model, doc.vertices, doc.vertex_altitudes_m);
   for (const LegMetrics& leg : doc.metrics.legs) {
     doc.leg_serving_site.push_back(
         leg.serving_site >= 0 ? scenario.sites[static_cast<std::size_t>(leg.serving_site)].name
@@ -98,7 +118,10 @@ MissionDocument missionDocument(const Scenario& scenario, const ChannelModel& mo
   }
   const std::vector<Disc> zone =
       model.reliableZone(scenario.sites, scenario.altitude_m, scenario.channel.reliable_zone);
-  doc.coverage = coveragePieces(projection, doc.vertices, zone);
+  doc.coverage =
+      coveragePieces(projection, doc.vertices, doc.vertex_altitudes_m, [&](double altitude) {
+        return model.reliableZone(scenario.sites, altitude, scenario.channel.reliable_zone);
+      });
   for (const Site& site : scenario.sites) {
     doc.sites.push_back({site.name, projection.toGeo(site.position), site.pcis,
                          site.antenna_height_m, site.frequency_mhz});

@@ -50,6 +50,7 @@ struct MissionSite {
 struct CoveragePiece {
   std::vector<GeoPoint> line;
   bool reliable = false;
+  std::vector<double> altitudes_m;  // above the take-off, one per point of `line`
 };
 
 struct MissionDocument {
@@ -59,8 +60,9 @@ struct MissionDocument {
   MissionOptions options;
   double altitude_m = 0.0;  // above the take-off
   double speed_mps = 0.0;
-  std::vector<Point> vertices;      // on the map: take-off, each turn, destination
-  std::vector<GeoPoint> waypoints;  // the same on the earth
+  std::vector<Point> vertices;             // on the map: take-off, each turn, destination
+  std::vector<GeoPoint> waypoints;         // the same on the earth
+  std::vector<double> vertex_altitudes_m;  // above the take-off, one per vertex (its layer)
   RouteMetrics metrics;
   std::vector<std::string> leg_serving_site;  // the name of each leg's serving site
   std::vector<CoveragePiece> coverage;

@@ -28,9 +28,10 @@ std::vector<MissionItem> missionItems(const MissionDocument& m) {
     std::copy(std::begin(params), std::end(params), item.params);
     items.push_back(item);
   };
-  at(mavlink::kCmdNavTakeoff, m.waypoints.front(), m.altitude_m);
+  // Each waypoint at its layer's altitude; a climb is two waypoints over one place.
+  at(mavlink::kCmdNavTakeoff, m.waypoints.front(), m.vertex_altitudes_m.front());
   for (std::size_t i = 1; i < m.waypoints.size(); ++i) {
-    at(mavlink::kCmdNavWaypoint, m.waypoints[i], m.altitude_m);
+    at(mavlink::kCmdNavWaypoint, m.waypoints[i], m.vertex_altitudes_m[i]);
   }
   if (m.options.end == MissionEnd::kLand) {
     at(mavlink::kCmdNavLand, m.waypoints.back(), 0.0);

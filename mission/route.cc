@@ -57,16 +57,21 @@ LegMetrics measureLeg(const Scenario& scenario, const ChannelModel& model, Point
 
 }  // namespace
 
-std::vector<Point> turnPoints(const Grid& grid, const std::vector<Cell>& path) {
+std::vector<Point> turnPoints(const Grid& grid, const std::vector<Cell>& path,
+                              std::vector<std::size_t>* kept) {
   std::vector<Point> points;
+  const auto keep = [&](std::size_t i) {
+    points.push_back(grid.center(path[i]));
+    if (kept) kept->push_back(i);
+  };
   for (std::size_t i = 0; i < path.size(); ++i) {
     if (i == 0 || i + 1 == path.size()) {
-      points.push_back(grid.center(path[i]));
+      keep(i);
       continue;
     }
-    const Cell in{path[i].x - path[i - 1].x, path[i].y - path[i - 1].y};
-    const Cell out{path[i + 1].x - path[i].x, path[i + 1].y - path[i].y};
-    if (in != out) points.push_back(grid.center(path[i]));
+    const Cell in{path[i].x - path[i - 1].x, path[i].y - path[i - 1].y, path[i].z - path[i - 1].z};
+    const Cell out{path[i + 1].x - path[i].x, path[i + 1].y - path[i].y, path[i + 1].z - path[i].z};
+    if (in != out) keep(i);
   }
   return points;
 }
@@ -101,15 +106,21 @@ bool crossesNoFly(const Scenario& scenario, const std::vector<char>& no_fly, Poi
 }
 
 RouteMetrics measureRoute(const Scenario& scenario, const ChannelModel& model,
-                          const std::vector<Point>& vertices) {
+                          const std::vector<Point>& vertices,
+                          const std::vector<double>& altitudes_m) {
   RouteMetrics route;
-  const std::vector<Disc> zone =
-      model.reliableZone(scenario.sites, scenario.altitude_m, scenario.channel.reliable_zone);
   const std::vector<char> no_fly = noFlyFlags(scenario);
+  Scenario at_leg = scenario;  // the leg's altitude for its links and zone
+  std::vector<Disc> zone =
+      model.reliableZone(scenario.sites, scenario.altitude_m, scenario.channel.reliable_zone);
   double outside_run_m = 0.0;
   for (std::size_t i = 1; i < vertices.size(); ++i) {
     const Point a = vertices[i - 1], b = vertices[i];
-    route.legs.push_back(measureLeg(scenario, model, a, b, zone, no_fly));
+    if (!altitudes_m.empty() && altitudes_m[i - 1] != at_leg.altitude_m) {
+      at_leg.altitude_m = altitudes_m[i - 1];
+      zone = model.reliableZone(scenario.sites, at_leg.altitude_m, scenario.channel.reliable_zone);
+    }
+    route.legs.push_back(measureLeg(at_leg, model, a, b, zone, no_fly));
     route.length_m += route.legs.back().length_m;
     route.reliable_length_m += route.legs.back().reliable_m;
     // The stretch outside the zone runs on across legs until the route enters it.

@@ -36,12 +36,19 @@ struct RouteMetrics {
 };
 
 // The cell centres of `path` (take-off first) where the heading changes, with the
-// first and the last: straight runs become one leg.
-std::vector<Point> turnPoints(const Grid& grid, const std::vector<Cell>& path);
+// first and the last: straight runs become one leg. A climb or descent between layers
+// is a change of heading: its cell appears twice, once per layer. `kept` receives the
+// index into `path` of each point.
+std::vector<Point> turnPoints(const Grid& grid, const std::vector<Cell>& path,
+                              std::vector<std::size_t>* kept = nullptr);
 
-// The metrics of flying straight between `vertices` at the scenario's altitude.
+// The metrics of flying straight between `vertices` at the scenario's altitude, or at
+// `altitudes_m[i - 1]` for the leg from vertex i - 1 to i when given (one per vertex; a
+// leg between two altitudes is a climb, of no horizontal length). The handover count is
+// taken at the scenario's altitude.
 RouteMetrics measureRoute(const Scenario& scenario, const ChannelModel& model,
-                          const std::vector<Point>& vertices);
+                          const std::vector<Point>& vertices,
+                          const std::vector<double>& altitudes_m = {});
 
 // True when the segment a-b passes through the inside of a no-fly cell (touching its
 // edge or corner is not crossing, as a diagonal move past a corner is not).

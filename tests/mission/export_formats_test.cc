@@ -18,6 +18,7 @@ namespace {
 
 using Json = nlohmann::json;
 using ::testing::ElementsAre;
+using ::testing::HasSubstr;
 using ::testing::IsEmpty;
 
 // Every rule those importers apply, as the list of the ones the plan breaks.
@@ -110,6 +111,33 @@ TEST(QgcPlan, FliesTakeOffTheTurnsAndReturnsOrLands) {
   EXPECT_EQ(landing["mission"]["items"][5]["params"][6], 0.0);
   EXPECT_EQ(landing["mission"]["firmwareType"], mavlink::kAutopilotArduPilot);
   EXPECT_EQ(landing["mission"]["plannedHomePosition"][2], 42.0);
+}
+
+// A route in two layers of the tower-list map (given 80 and 120 m): 3 east at 80 m, a climb,
+// 2 east at 120 m. The climb is two waypoints over one place, each at its layer's altitude,
+// in the plan, the WPL file, GeoJSON heights and KML.
+TEST(QgcPlan, ARouteThroughLayersFliesEachWaypointAtItsLayersAltitude) {
+  Scenario s = test::towerListScenario();
+  s.altitudes_m = {80.0, 120.0};
+  const auto model = makeChannelModel(s);
+  std::vector<Cell> path = {{0, 1, 0}, {1, 1, 0}, {2, 1, 0}, {3, 1, 0},
+                            {3, 1, 1}, {4, 1, 1}, {5, 1, 1}};
+  MissionOptions options;
+  options.home_amsl_m = 10.0;
+  const MissionDocument m =
+      missionDocument(s, *model, path, {"optimal", "all", "the optimum", "empirical"}, options);
+  EXPECT_EQ(m.vertex_altitudes_m, (std::vector<double>{80.0, 80.0, 120.0, 120.0}));
+  EXPECT_EQ(m.waypoints[1].latitude_deg, m.waypoints[2].latitude_deg);
+  EXPECT_EQ(m.waypoints[1].longitude_deg, m.waypoints[2].longitude_deg);
+  const Json items = Json::parse(writeQgcPlan(m))["mission"]["items"];
+  ASSERT_EQ(items.size(), 5u);  // take-off, under the climb, over it, destination, RTL
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(items[i]["params"][6], m.vertex_altitudes_m[i]);
+  EXPECT_THAT(writeQgcWpl(m), HasSubstr("\t120.000\t1\n"));
+  const Json route = Json::parse(writeGeoJson(m))["features"][0]["geometry"]["coordinates"];
+  EXPECT_EQ(route[1][2], 90.0);
+  EXPECT_EQ(route[2][2], 130.0);
+  EXPECT_THAT(writeKml(m), HasSubstr(",120.000"));
+  EXPECT_EQ(m.metrics.legs[1].length_m, 0.0);  // the climb covers no ground
 }
 
 TEST(QgcPlan, CarriesTheNoFlyAreaAsAnExclusionPolygonAndTheRunInItsMetadata) {
