@@ -11,6 +11,7 @@
 
 #include "viz_render/curve_figure.h"
 #include "viz_render/map_figure.h"
+#include "viz_render/profile_figure.h"
 
 namespace skyroute {
 
@@ -49,7 +50,13 @@ RenderReport renderFigures(const RenderInput& input, const RenderOptions& option
   if (input.paths.empty()) {
     report.missing.push_back("paths.png: the run has no greedy paths yet");
   } else {
-    figures.emplace_back("paths.png", [&] { return drawPathsMap(input, options); });
+    figures.emplace_back("paths.png", [&] {
+      cv::Mat map = drawPathsMap(input, options);
+      if (input.scenario.altitudes_m.size() <= 1) return map;
+      cv::Mat with_profile;  // the map, and under it the altitude along each path
+      cv::vconcat(map, drawAltitudeProfile(input, options), with_profile);
+      return with_profile;
+    });
   }
   bool any_curve = false;
   for (const CurvesToDraw& c : input.curves) any_curve = any_curve || !c.returns_by_seed.empty();

@@ -14,6 +14,7 @@
 #include "viz_render/canvas.h"
 #include "viz_render/curve_figure.h"
 #include "viz_render/map_figure.h"
+#include "viz_render/profile_figure.h"
 #include "viz_render/render.h"
 
 namespace skyroute {
@@ -208,6 +209,43 @@ TEST(RenderFigures, WritesEveryImageAndSaysWhatIsMissing) {
   ASSERT_EQ(report.missing.size(), 2u);
   EXPECT_EQ(report.missing[0], "paths.png: the run has no greedy paths yet");
   EXPECT_FALSE(std::filesystem::exists(dir / "paths.png"));
+  std::filesystem::remove_all(dir);
+}
+
+// Over altitude layers the paths figure gains the altitude profile: the same map, and
+// under it each path's height against the distance flown, climbs as vertical steps.
+TEST(AltitudeProfile, IsDrawnUnderThePathsMapAlongEachPath) {
+  RenderInput input = smallInput();
+  input.scenario.altitudes_m = {20.0, 50.0, 80.0};
+  std::vector<Cell>& cells = input.paths[0].cells;
+  for (std::size_t i = 4; i < cells.size(); ++i) cells[i].z = 1;  // climbs after 4 cells
+  cells.insert(cells.begin() + 4, Cell{cells[3].x, cells[3].y, 1});
+  const auto profile = altitudeProfile(input.scenario, cells);
+  const double cell = input.scenario.grid.cellSize();
+  ASSERT_EQ(profile.size(), cells.size());
+  EXPECT_EQ(profile[0], (std::pair<double, double>{0.0, 20.0}));
+  EXPECT_EQ(profile[3], (std::pair<double, double>{3 * cell, 20.0}));
+  EXPECT_EQ(profile[4], (std::pair<double, double>{3 * cell, 50.0}));  // the climb: no ground
+  EXPECT_NEAR(profile[5].first, 3 * cell + std::sqrt(2.0) * cell, 1e-9);
+
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("skyroute_profile_" + std::to_string(::getpid()));
+  renderFigures(input, {640, 1.0}, dir.string());
+  const cv::Mat with_profile = cv::imread((dir / "paths.png").string());
+  const cv::Mat map = drawPathsMap(input, {640, 1.0});
+  ASSERT_GT(with_profile.rows, map.rows);
+  const cv::Mat panel = with_profile.rowRange(map.rows, with_profile.rows);
+  // The path's colour on the panel: at 20 m near its start, at 50 m near its end.
+  const cv::Vec3b orange = bgr(seriesColour(0));
+  int at20 = 0, at50 = 0;
+  for (int y = 0; y < panel.rows; ++y) {
+    for (int x = 0; x < panel.cols; ++x) {
+      if (!near(panel.at<cv::Vec3b>(y, x), orange, 30)) continue;
+      (y > panel.rows / 2 ? at20 : at50) += 1;
+    }
+  }
+  EXPECT_GT(at20, 0);
+  EXPECT_GT(at50, at20);  // most of the route flies at 50 m
   std::filesystem::remove_all(dir);
 }
 
