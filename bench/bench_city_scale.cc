@@ -1,7 +1,8 @@
 // City scale (issue 13): on the generated maps of city_scale_maps.h, the time of each part
 // of a run, medians of --repetitions, and the whole `skyroute train --algo optimal`
 // (with and without --figures) as a child process, with its peak memory from wait4.
-// The last rows give each part's growth exponent: the slope of log time over log cells.
+// The last rows give each part's growth exponent: the slope of log time over log cells
+// (over the one-layer maps). The "cells" column counts states: cells times layers.
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -83,6 +84,21 @@ ChildRun medianChild(int repetitions, const std::vector<std::string>& argv) {
   return runs[runs.size() / 2];
 }
 
+struct MapSpec {
+  double side_m = 0.0, cell_m = 0.0;
+  int layers = 1;
+};
+
+// SIDE_M:CELL_M[:LAYERS]
+MapSpec parseMap(const std::string& text) {
+  MapSpec spec;
+  const std::size_t first = text.find(':'), second = text.find(':', first + 1);
+  spec.side_m = std::stod(text.substr(0, first));
+  spec.cell_m = std::stod(text.substr(first + 1, second - first - 1));
+  if (second != std::string::npos) spec.layers = std::stoi(text.substr(second + 1));
+  return spec;
+}
+
 // Slope of log(y) over log(x) by least squares.
 double growthExponent(const std::vector<double>& x, const std::vector<double>& y) {
   double mx = 0, my = 0;
@@ -101,11 +117,12 @@ double growthExponent(const std::vector<double>& x, const std::vector<double>& y
 int main(int argc, char** argv) {
   CLI::App app{"Each part of a run, and the whole run, on generated city-scale maps"};
   int repetitions = 3;
-  std::vector<std::string> maps = {"10000:250", "20000:100", "40000:100", "40000:50"};
+  std::vector<std::string> maps = {"10000:250", "20000:100", "40000:100", "40000:50",
+                                   "40000:100:3"};
   double exact_within_m = 3000.0;
   std::string skyroute = (fs::path(argv[0]).parent_path() / "skyroute").string();
   app.add_option("--repetitions", repetitions, "Runs per measurement")->capture_default_str();
-  app.add_option("--maps", maps, "Maps as SIDE_M:CELL_M")->capture_default_str();
+  app.add_option("--maps", maps, "Maps as SIDE_M:CELL_M[:LAYERS]")->capture_default_str();
   app.add_option("--exact-within", exact_within_m,
                  "channel.interference.exact_within_m of the maps (0: every site one by one)")
       ->capture_default_str();
@@ -126,10 +143,10 @@ int main(int argc, char** argv) {
   std::vector<std::pair<ChildRun, ChildRun>> children;
   for (const std::string& m : maps) {
     int sites = 0;
+    const MapSpec spec = parseMap(m);
     const fs::path file = work / ("hex_" + std::to_string(children.size()) + ".yaml");
-    std::ofstream(file) << skyroute::bench::hexagonalScenario(std::stod(m.substr(0, m.find(':'))),
-                                                              std::stod(m.substr(m.find(':') + 1)),
-                                                              exact_within_m, sites);
+    std::ofstream(file) << skyroute::bench::hexagonalScenario(spec.side_m, spec.cell_m,
+                                                              exact_within_m, sites, spec.layers);
     children.emplace_back(
         medianChild(repetitions, {skyroute, "train", file.string(), "--algo", "optimal", "--inproc",
                                   "--quiet", "--out", (work / "out").string()}),
@@ -140,11 +157,11 @@ int main(int argc, char** argv) {
     fs::remove_all(work / "figures_f");
   }
   for (std::size_t map_index = 0; map_index < maps.size(); ++map_index) {
-    const std::string& m = maps[map_index];
-    const double side = std::stod(m.substr(0, m.find(':'))),
-                 cell = std::stod(m.substr(m.find(':') + 1));
+    const MapSpec spec = parseMap(maps[map_index]);
+    const double side = spec.side_m, cell = spec.cell_m;
     int sites = 0;
-    const std::string yaml = skyroute::bench::hexagonalScenario(side, cell, exact_within_m, sites);
+    const std::string yaml =
+        skyroute::bench::hexagonalScenario(side, cell, exact_within_m, sites, spec.layers);
     const fs::path file = work / ("hex_" + std::to_string(map_index) + ".yaml");
     skyroute::Scenario scenario = skyroute::parseScenario(yaml, file.string());
     const auto model = skyroute::makeChannelModel(scenario);
@@ -180,12 +197,16 @@ int main(int argc, char** argv) {
     });
     const auto& [whole, drawn] = children[map_index];
     std::printf(
-        "| %.0f km, %.0f m cells | %d | %d | %.3f s | %.3f s | %.3f s | %.3f s | %.3f s | %.3f s | "
+        "| %.0f km, %.0f m cells%s | %d | %d | %.3f s | %.3f s | %.3f s | %.3f s | %.3f s | %.3f s "
+        "| "
         "%.2f s%s | %.0f MB | %.2f s | %.0f MB | %.2f dB |\n",
-        side / 1000.0, cell, scenario.grid.cellCount(), sites, radio_s, world_s, optimum_s,
-        episode_s, coverage_s, drawing_s, whole.seconds, whole.status == 0 ? "" : " (failed)",
-        whole.peak_mb, drawn.seconds, drawn.peak_mb, input.coverage.interference_error_db);
+        side / 1000.0, cell,
+        spec.layers > 1 ? (", " + std::to_string(spec.layers) + " layers").c_str() : "",
+        scenario.grid.cellCount() * spec.layers, sites, radio_s, world_s, optimum_s, episode_s,
+        coverage_s, drawing_s, whole.seconds, whole.status == 0 ? "" : " (failed)", whole.peak_mb,
+        drawn.seconds, drawn.peak_mb, input.coverage.interference_error_db);
     std::fflush(stdout);
+    if (spec.layers > 1) continue;  // the growth exponents are over the one-layer maps
     cell_counts.push_back(scenario.grid.cellCount());
     for (const auto& [name, value] : {std::pair{"radio map", radio_s},
                                       {"transitions", world_s},

@@ -1,6 +1,8 @@
 // The maps of issue 13's table: square maps with a hexagonal layout of sites 1.2 km
 // apart, kings moves, the empirical model, start and goal in opposite corners. Far
-// sites are summed in aggregate beyond `exact_within_m` (0: every site one by one).
+// sites are summed in aggregate beyond `exact_within_m` (0: every site one by one). With
+// `layers` > 1 the UAV flies in that many altitude layers 40 m apart from 40 m, taking
+// off in the lowest, with kings_3d moves.
 #pragma once
 
 #include <cmath>
@@ -9,7 +11,7 @@
 namespace skyroute::bench {
 
 inline std::string hexagonalScenario(double side_m, double cell_m, double exact_within_m,
-                                     int& sites) {
+                                     int& sites, int layers = 1) {
   std::string yaml = "name: hex\narea: {width_m: " + std::to_string(side_m) +
                      ", height_m: " + std::to_string(side_m) +
                      ", cell_size_m: " + std::to_string(cell_m) + "}\nsites:\n";
@@ -23,7 +25,15 @@ inline std::string hexagonalScenario(double side_m, double cell_m, double exact_
   }
   const int cells = static_cast<int>(std::lround(side_m / cell_m));
   yaml += "start: [0, 0]\ngoal: [" + std::to_string(cells - 1) + ", " + std::to_string(cells - 1) +
-          "]\nactions: kings\nepisode: {max_steps: " + std::to_string(8 * cells) + "}\n";
+          "]\nactions: " + (layers > 1 ? "kings_3d" : "kings") +
+          "\nepisode: {max_steps: " + std::to_string(8 * cells) + "}\n";
+  if (layers > 1) {
+    yaml += "flight: {altitudes_m: [";
+    for (int layer = 0; layer < layers; ++layer) {
+      yaml += (layer ? ", " : "") + std::to_string(40 * (layer + 1));
+    }
+    yaml += "]}\n";
+  }
   if (exact_within_m > 0.0) {
     yaml += "channel: {interference: {exact_within_m: " + std::to_string(exact_within_m) + "}}\n";
   }
