@@ -32,20 +32,9 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using skyroute::bench::Clock;
+using skyroute::bench::medianSeconds;
 namespace fs = std::filesystem;
-
-template <class Body>
-double medianSeconds(int repetitions, Body body) {
-  std::vector<double> seconds;
-  for (int r = 0; r < repetitions; ++r) {
-    const auto start = Clock::now();
-    body();
-    seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
-  }
-  std::sort(seconds.begin(), seconds.end());
-  return seconds[seconds.size() / 2];
-}
 
 struct ChildRun {
   double seconds = 0.0;

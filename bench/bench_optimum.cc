@@ -19,19 +19,8 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-template <class Body>
-double medianSeconds(int repetitions, Body body) {
-  std::vector<double> seconds;
-  for (int r = 0; r < repetitions; ++r) {
-    const auto start = Clock::now();
-    body();
-    seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
-  }
-  std::sort(seconds.begin(), seconds.end());
-  return seconds[seconds.size() / 2];
-}
+using skyroute::bench::Clock;
+using skyroute::bench::medianSeconds;
 
 }  // namespace
 

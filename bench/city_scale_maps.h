@@ -1,14 +1,33 @@
-// The maps of issue 13's table: square maps with a hexagonal layout of sites 1.2 km
+// What the city-scale benchmarks share: the median of repeated timings, and the maps of
+// issue 13's table: square maps with a hexagonal layout of sites 1.2 km
 // apart, kings moves, the empirical model, start and goal in opposite corners. Far
 // sites are summed in aggregate beyond `exact_within_m` (0: every site one by one). With
 // `layers` > 1 the UAV flies in that many altitude layers 40 m apart from 40 m, taking
 // off in the lowest, with kings_3d moves.
 #pragma once
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace skyroute::bench {
+
+using Clock = std::chrono::steady_clock;
+
+// The median wall time of `repetitions` runs of body().
+template <class Body>
+double medianSeconds(int repetitions, Body body) {
+  std::vector<double> seconds;
+  for (int r = 0; r < repetitions; ++r) {
+    const auto start = Clock::now();
+    body();
+    seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+  }
+  std::sort(seconds.begin(), seconds.end());
+  return seconds[seconds.size() / 2];
+}
 
 inline std::string hexagonalScenario(double side_m, double cell_m, double exact_within_m,
                                      int& sites, int layers = 1) {

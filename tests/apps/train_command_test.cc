@@ -82,8 +82,9 @@ TEST_F(TrainCommand, WritesTheTableAndTheThreeFiles) {
   EXPECT_THAT(curves, ::testing::StartsWith(
                           "algorithm,seed,episode,return,steps,coverage_reliability,epsilon\n"));
   const std::string paths = readFile(out / "paths.csv");
-  EXPECT_THAT(paths, HasSubstr("optimal,1,0,0,0\n"));
-  EXPECT_THAT(paths, HasSubstr("optimal,1,5,3,2\n"));
+  EXPECT_THAT(paths, ::testing::StartsWith("algorithm,seed,step,cell_x,cell_y,layer\n"));
+  EXPECT_THAT(paths, HasSubstr("optimal,1,0,0,0,0\n"));
+  EXPECT_THAT(paths, HasSubstr("optimal,1,5,3,2,0\n"));
 }
 
 // --jobs spreads the in-process runs (12 here) over threads; one UAV per learner or
