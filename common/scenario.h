@@ -101,8 +101,9 @@ inline constexpr Named<StateEncoding> kStateEncodingNames[] = {
     {"cell", StateEncoding::kCell}, {"cell_heading", StateEncoding::kCellHeading}};
 
 struct LearningSpec {
-  double alpha = 0.1;  // step size of eq. 1 and 2
-  double gamma = 1.0;  // discount factor
+  double alpha = 0.1;   // step size of eq. 1 and 2
+  double gamma = 1.0;   // discount factor
+  double lambda = 0.9;  // trace decay of Q(lambda) and SARSA(lambda)
   int episodes = 2000;
   double q_init = 0.0;
   StateEncoding state = StateEncoding::kCell;

@@ -12,6 +12,8 @@ const std::vector<Algorithm>& algorithms() {
       {"qlearning", "Q-learning", 0, TdTarget::kQLearning},
       {"sarsa", "SARSA", 1, TdTarget::kSarsa},
       {"expected_sarsa", "Expected SARSA", 2, TdTarget::kExpectedSarsa},
+      {"qlambda", "Watkins Q(lambda)", 3, TdTarget::kWatkinsQLambda},
+      {"sarsa_lambda", "SARSA(lambda)", 4, TdTarget::kSarsaLambda},
       {kOptimalName, "exact optimum", -1, std::nullopt},
   };
   return registry;

@@ -1,5 +1,7 @@
 #include "learner/td_learner.h"
 
+#include <algorithm>
+
 #include "learner/algorithms.h"
 
 namespace skyroute {
@@ -22,6 +24,7 @@ int TdLearner::beginEpisode(int env, int episode, const Observation& first) {
   EnvContext& c = context_[static_cast<std::size_t>(env)];
   c.epsilon = epsilonAt(spec_.epsilon, episode);
   c.state = encoder_.encode(first);
+  c.traces.clear();
   policy_.setEpsilon(c.epsilon);
   c.action = policy_.choose(q_.row(c.state), actions_);
   return c.action;
@@ -32,6 +35,7 @@ int TdLearner::observe(int env, double reward, const Observation& next, bool ter
   EnvContext& c = context_[static_cast<std::size_t>(env)];
   policy_.setEpsilon(c.epsilon);
   const int next_state = encoder_.encode(next);
+  if (tracesEligibility()) return observeWithTraces(c, reward, next_state, terminated, truncated);
   int next_action = -1;
   double target = reward;
   if (!terminated) {
@@ -44,6 +48,9 @@ int TdLearner::observe(int env, double reward, const Observation& next, bool ter
         next_action = policy_.choose(q_next, actions_);
         target += spec_.gamma * q_next[next_action];
         break;
+      case TdTarget::kWatkinsQLambda:
+      case TdTarget::kSarsaLambda:
+        break;  // observeWithTraces
       case TdTarget::kExpectedSarsa: {
         double mean = 0.0;
         for (int a = 0; a < actions_; ++a) mean += q_next[a];
@@ -60,6 +67,43 @@ int TdLearner::observe(int env, double reward, const Observation& next, bool ter
   if (terminated || truncated) return -1;
   // Q-learning and Expected SARSA choose after the update, from the updated table.
   if (next_action < 0) next_action = policy_.choose(q_.row(next_state), actions_);
+  c.state = next_state;
+  c.action = next_action;
+  return next_action;
+}
+
+int TdLearner::observeWithTraces(EnvContext& c, double reward, int next_state, bool terminated,
+                                 bool truncated) {
+  int next_action = -1;
+  bool greedy = true;
+  double target = reward;
+  if (!terminated) {
+    const double* q_next = q_.row(next_state);
+    next_action = policy_.choose(q_next, actions_);
+    const double best = q_.maxValue(next_state);
+    greedy = q_next[next_action] == best;
+    target += spec_.gamma * (target_ == TdTarget::kWatkinsQLambda ? best : q_next[next_action]);
+  }
+  const double delta = target - q_.at(c.state, c.action);
+  const auto it = std::find_if(c.traces.begin(), c.traces.end(), [&](const Trace& t) {
+    return t.state == c.state && t.action == c.action;
+  });
+  if (it != c.traces.end()) {
+    it->eligibility = 1.0;  // replacing
+  } else {
+    c.traces.push_back({c.state, c.action, 1.0});
+  }
+  for (const Trace& t : c.traces) q_.at(t.state, t.action) += spec_.alpha * delta * t.eligibility;
+  if (terminated || truncated) {
+    c.traces.clear();
+    return -1;
+  }
+  const bool cut = target_ == TdTarget::kWatkinsQLambda && !greedy;
+  const double decay = cut ? 0.0 : spec_.gamma * spec_.lambda;
+  for (Trace& t : c.traces) t.eligibility *= decay;
+  c.traces.erase(std::remove_if(c.traces.begin(), c.traces.end(),
+                                [](const Trace& t) { return t.eligibility < kTraceFloor; }),
+                 c.traces.end());
   c.state = next_state;
   c.action = next_action;
   return next_action;

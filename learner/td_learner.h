@@ -6,6 +6,15 @@
 //   Expected SARSA  r + gamma * E_pi[Q(s', .)] under the epsilon-greedy policy
 // The target is r alone when s' is terminal. A truncated episode still bootstraps:
 // hitting the step limit is not a property of the state.
+//
+// With eligibility traces (Sutton & Barto 2018, ch. 12; replacing traces, Singh & Sutton
+// 1996) the TD error delta of a step updates every pair on the episode's trace:
+//   e(s, a) = 1;  Q(x, b) += alpha delta e(x, b) for every traced (x, b);  e *= gamma lambda
+//   SARSA(lambda)      delta = r + gamma Q(s', a') - Q(s, a)
+//   Watkins Q(lambda)  delta = r + gamma max_b Q(s', b) - Q(s, a), and the trace is cut
+//                      (e = 0) when a' is exploratory (not greedy in Q(s', .))
+// a' is chosen before the update, as SARSA does. Traces below kTraceFloor are dropped,
+// so a step costs at most about log(kTraceFloor) / log(gamma lambda) updates.
 #pragma once
 
 #include "learner/exploration.h"
@@ -13,7 +22,9 @@
 
 namespace skyroute {
 
-enum class TdTarget { kQLearning, kSarsa, kExpectedSarsa };
+enum class TdTarget { kQLearning, kSarsa, kExpectedSarsa, kWatkinsQLambda, kSarsaLambda };
+
+inline constexpr double kTraceFloor = 1e-8;
 
 class TdLearner final : public Learner {
  public:
@@ -40,12 +51,24 @@ class TdLearner final : public Learner {
   // One exploration stream for the learner: with several environments their draws
   // interleave in the fixed order the environments are stepped.
   EpsilonGreedy policy_;
+  struct Trace {
+    int state = 0;
+    int action = 0;
+    double eligibility = 0.0;
+  };
   struct EnvContext {
     int state = 0;
     int action = 0;
     double epsilon = 0.0;
+    std::vector<Trace> traces;  // the traced pairs of this environment's episode
   };
   std::vector<EnvContext> context_;
+
+  bool tracesEligibility() const {
+    return target_ == TdTarget::kWatkinsQLambda || target_ == TdTarget::kSarsaLambda;
+  }
+  int observeWithTraces(EnvContext& c, double reward, int next_state, bool terminated,
+                        bool truncated);
 };
 
 }  // namespace skyroute

@@ -253,6 +253,19 @@ TEST_F(Launch, EveryChannelModelRunsDistributedWithTheInProcessBits) {
   runModel("measured_map", measured + " --algo qlearning,optimal --seeds 1-2");
 }
 
+// The learners with eligibility traces keep a trace per environment: the same bits.
+TEST_F(Launch, TracedLearnersRunDistributedWithTheInProcessBits) {
+  const std::string scenario = small(100);
+  const fs::path dist = dir_ / "traces_dist", inproc = dir_ / "traces_inproc";
+  const std::string common =
+      scenario + " --algo qlambda,sarsa_lambda --seeds 1-2 --parallel-envs 4";
+  const auto d = runCommand(skyroute("launch " + common + " --out " + dist.string()));
+  ASSERT_EQ(d.status, 0) << d.output;
+  ASSERT_EQ(runCommand(skyroute("train " + common + " --inproc --out " + inproc.string())).status,
+            0);
+  expectSameFiles(dist, inproc);
+}
+
 // Three altitude layers: the radio map, the link queries and the paths carry layers.
 TEST_F(Launch, AltitudeLayersRunDistributedWithTheInProcessBits) {
   std::string yaml = readFile(fs::path(SKYROUTE_SOURCE_DIR) / "scenarios" / "altitude_layers.yaml");

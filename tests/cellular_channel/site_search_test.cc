@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <numeric>
 #include <string>
 
@@ -16,6 +17,7 @@
 #include "cellular_channel/handover.h"
 #include "cellular_channel/interference.h"
 #include "common/disc_index.h"
+#include "common/error.h"
 #include "common/rng.h"
 
 namespace skyroute {
@@ -84,13 +86,22 @@ void expectSameMap(const RadioMap& expected, const RadioMap& actual, const std::
 }
 
 TEST(SiteSearch, EveryShippedScenarioGivesTheRadioMapOfEverySite) {
+  int compared = 0;
   for (const auto& entry :
        std::filesystem::directory_iterator(std::string(SKYROUTE_SOURCE_DIR) + "/scenarios")) {
     if (entry.path().extension() != ".yaml") continue;
-    const Scenario s = loadScenario(entry.path().string());
-    const auto model = makeChannelModel(s);
+    Scenario s;
+    std::unique_ptr<ChannelModel> model;
+    try {
+      s = loadScenario(entry.path().string());
+      model = makeChannelModel(s);
+    } catch (const InputError&) {
+      continue;  // a model whose data this machine lacks (measured_map)
+    }
     expectSameMap(everySiteRadioMap(s, *model), buildRadioMap(s, *model), entry.path().string());
+    ++compared;
   }
+  EXPECT_GE(compared, 9);
 }
 
 // A random map: sites anywhere on it and up to a kilometre beyond, of mixed power,

@@ -199,3 +199,99 @@ TEST(StateEncoder, CellTimesHeading) {
 
 }  // namespace
 }  // namespace skyroute
+
+namespace skyroute {
+namespace {
+
+// Eligibility traces by hand on a chain 0 -> 1 -> 2 -> goal with one action, rewards -1,
+// -1, +10, alpha 0.5, gamma 1, lambda 0.5, Q = 0 at first. Step by step:
+//   0 -> 1: delta = -1 + 0 - 0 = -1;  Q0 = -0.5;                     e0 = 0.5
+//   1 -> 2: delta = -1;                Q0 = -0.75, Q1 = -0.5;        e0 = 0.25, e1 = 0.5
+//   2 -> G: delta = 10 - 0 = 10;       Q0 = -0.75 + 0.5 x 10 x 0.25 = 0.5,
+//                                      Q1 = -0.5 + 0.5 x 10 x 0.5 = 2, Q2 = 5
+// (one-step SARSA would leave Q0 = Q1 = -0.5). With one action every choice is greedy,
+// so Watkins' Q(lambda) is never cut and gives the same.
+TEST(EligibilityTraces, OneEpisodeOnAChainByHand) {
+  for (const TdTarget target : {TdTarget::kSarsaLambda, TdTarget::kWatkinsQLambda}) {
+    LearningSpec spec;
+    spec.alpha = 0.5;
+    spec.lambda = 0.5;
+    TdLearner learner(target, spec, StateEncoder(StateEncoding::kCell, 4, 1), 1, 1);
+    Observation o;
+    o.cell = 0;
+    EXPECT_EQ(learner.beginEpisode(0, 0, o), 0);
+    o.cell = 1;
+    EXPECT_EQ(learner.observe(0, -1.0, o, false, false), 0);
+    EXPECT_EQ(learner.qTable().at(0, 0), -0.5);
+    o.cell = 2;
+    learner.observe(0, -1.0, o, false, false);
+    EXPECT_EQ(learner.qTable().at(0, 0), -0.75);
+    EXPECT_EQ(learner.qTable().at(1, 0), -0.5);
+    o.cell = 3;
+    EXPECT_EQ(learner.observe(0, 10.0, o, true, false), -1);
+    EXPECT_EQ(learner.qTable().at(0, 0), 0.5);
+    EXPECT_EQ(learner.qTable().at(1, 0), 2.0);
+    EXPECT_EQ(learner.qTable().at(2, 0), 5.0);
+    EXPECT_EQ(learner.qTable().at(3, 0), 0.0);  // the goal is never updated
+  }
+}
+
+// Watkins' cut: two actions, epsilon 1 (every choice a coin), alpha 0.5, gamma 1,
+// lambda 1. Seed 9's coin takes action 0 every time: (0, 0) -> 1, then (1, 0) three times,
+// -1 a step, +10 into the goal (state 2). By hand:
+//   step 1: Q(1, .) = (0, 0), a' = 0 greedy.  delta = -1.   Q(0,0) = -0.5
+//   step 2: a' = 0 greedy (a tie).             delta = -1.   Q(0,0) = -1,    Q(1,0) = -0.5
+//   step 3: Q(1, .) = (-0.5, 0): a' = 0 is exploratory.
+//           Watkins: delta = -1 + max(-0.5, 0) + 0.5 = -0.5: Q(0,0) = -1.25, Q(1,0) = -0.75,
+//           then the trace is cut.  SARSA: delta = -1 - 0.5 + 0.5 = -1: Q(0,0) = -1.5, Q(1,0) = -1.
+//   step 4: Watkins: delta = 10 + 0.75 on (1,0) alone: Q(1,0) = 4.625, Q(0,0) stays -1.25.
+//           SARSA: delta = 10 + 1 on both: Q(0,0) = 4, Q(1,0) = 4.5.
+TEST(EligibilityTraces, WatkinsCutsTheTraceAfterAnExploratoryAction) {
+  LearningSpec spec;
+  spec.alpha = 0.5;
+  spec.lambda = 1.0;
+  spec.epsilon.start = spec.epsilon.end = 1.0;
+  spec.epsilon.schedule = EpsilonSchedule::kConstant;
+  TdLearner q(TdTarget::kWatkinsQLambda, spec, StateEncoder(StateEncoding::kCell, 3, 2), 2, 9);
+  TdLearner sarsa(TdTarget::kSarsaLambda, spec, StateEncoder(StateEncoding::kCell, 3, 2), 2, 9);
+  Observation o;
+  o.cell = 0;
+  ASSERT_EQ(q.beginEpisode(0, 0, o), 0);
+  ASSERT_EQ(sarsa.beginEpisode(0, 0, o), 0);
+  o.cell = 1;
+  for (int step = 0; step < 3; ++step) {
+    ASSERT_EQ(q.observe(0, -1.0, o, false, false), 0);  // the seeded coin, as above
+    ASSERT_EQ(sarsa.observe(0, -1.0, o, false, false), 0);
+  }
+  o.cell = 2;
+  q.observe(0, 10.0, o, true, false);
+  sarsa.observe(0, 10.0, o, true, false);
+  EXPECT_EQ(q.qTable().at(0, 0), -1.25);
+  EXPECT_EQ(q.qTable().at(1, 0), 4.625);
+  EXPECT_EQ(sarsa.qTable().at(0, 0), 4.0);
+  EXPECT_EQ(sarsa.qTable().at(1, 0), 4.5);
+  EXPECT_EQ(q.qTable().at(1, 1), 0.0);
+}
+
+// With lambda = 0 the traces hold only the current pair: SARSA(0) is SARSA, bit for bit.
+TEST(EligibilityTraces, SarsaLambdaZeroIsSarsa) {
+  Scenario corridor = parseScenario(kCorridor, "corridor.yaml");
+  corridor.learning.lambda = 0.0;
+  test::TestWorld s(kCorridor);
+  const RunResult traced = trainLearner("sarsa_lambda", corridor, s.world, 3);
+  const RunResult plain = trainLearner("sarsa", corridor, s.world, 3);
+  ASSERT_TRUE(traced.q_table && plain.q_table);
+  EXPECT_EQ(traced.q_table->values(), plain.q_table->values());
+  EXPECT_EQ(traced.greedy.path, plain.greedy.path);
+}
+
+TEST(EligibilityTraces, BothFindTheCorridorsKnownOptimalPath) {
+  test::TestWorld s(kCorridor);
+  for (const char* algorithm : {"qlambda", "sarsa_lambda"}) {
+    const RunResult run = trainLearner(algorithm, s.scenario, s.world, 1);
+    EXPECT_EQ(run.greedy.path, straightPath()) << algorithm;
+  }
+}
+
+}  // namespace
+}  // namespace skyroute

@@ -168,7 +168,6 @@ TEST(GridWorldLayers, TheDestinationIsReachedInAnyLayer) {
   HandWorld h("flight: {altitudes_m: [50, 100], start_altitude_m: 100}\nactions: standard_3d\n");
   GridWorld& w = h.world;
   EXPECT_EQ(w.reset(1).position, (Cell{0, 0, 1}));
-  constexpr int kE = 0, kN = 1;
   for (const int a : {kE, kE, kN}) EXPECT_FALSE(w.step(a).terminated);
   const StepResult last = w.step(kN);  // into (2, 2) at 100 m
   EXPECT_TRUE(last.terminated);
