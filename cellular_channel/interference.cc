@@ -4,11 +4,9 @@
 
 namespace skyroute {
 
-namespace {
 double milliwatts(double dbm) {
   return std::pow(10.0, dbm / 10.0);
 }
-}  // namespace
 
 double sinrDb(const std::vector<double>& rsrp_dbm, int serving, const InterferenceSpec& spec) {
   double interference_mw = milliwatts(spec.noisePerResourceElementDbm());

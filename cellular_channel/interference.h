@@ -17,6 +17,9 @@
 
 namespace skyroute {
 
+// Linear power of a level in dBm (-inf gives 0).
+double milliwatts(double dbm);
+
 double sinrDb(const std::vector<double>& rsrp_dbm, int serving, const InterferenceSpec& spec);
 double rsrqDb(const std::vector<double>& rsrp_dbm, int serving, const InterferenceSpec& spec);
 // RSRQ's denominator in dB, the same for every site at a point: RSRQ_s = RSRP_s - it.

@@ -15,9 +15,9 @@ constexpr double kPowerSlackDb = 1e-9;
 // At most this many buckets, so the per-bucket far sums stay cheap.
 constexpr double kMaxBuckets = 4096.0;
 
-double milliwatts(double dbm) {
-  return std::pow(10.0, dbm / 10.0);
-}
+// Per-thread scratch of the search, so a cell of the radio map allocates nothing.
+thread_local std::vector<int> ring_sites;
+thread_local std::vector<double> distances;
 
 std::vector<Point> positions(const std::vector<Site>& sites) {
   std::vector<Point> points;
@@ -99,8 +99,7 @@ bool SiteSearch::enough(Point p, int ring, int nearest, int min_ring, const Near
   if (ring < min_ring) return false;
   const double next = index_.ringMinDistance(p, ring + 1) - kDistanceSlackM;
   if (static_cast<int>(out.links.size()) < nearest) return false;
-  std::vector<double> distances;
-  distances.reserve(out.links.size());
+  distances.clear();
   for (const LinkMeasurement& l : out.links) distances.push_back(l.distance_m);
   std::nth_element(distances.begin(), distances.begin() + (nearest - 1), distances.end());
   if (!(distances[static_cast<std::size_t>(nearest - 1)] < next)) return false;
@@ -111,10 +110,8 @@ void SiteSearch::linksAt(Point p, int nearest, bool need_power, NearbyLinks& out
   out.links.clear();
   out.far_mid_mw = out.far_low_mw = 0.0;
   const bool aggregate = need_power && exact_rings_ && index_.covers(p);
-  std::vector<int> ring_sites;
   double strongest = -std::numeric_limits<double>::infinity();
   const int last = index_.lastRing(p);
-  out.complete = false;
   // Rings that must be asked whatever the ceilings say: all for an exact sum.
   const int min_ring = !need_power ? 0 : aggregate ? *exact_rings_ : last;
   for (int ring = 0; ring <= last; ++ring) {
@@ -124,7 +121,6 @@ void SiteSearch::linksAt(Point p, int nearest, bool need_power, NearbyLinks& out
       out.links.push_back(model_.link(scenario_.sites, s, p, scenario_.altitude_m));
       strongest = std::max(strongest, out.links.back().rsrp_dbm);
     }
-    if (ring == last) out.complete = true;
     if (ring == last || enough(p, ring, nearest, min_ring, out, strongest)) break;
   }
   std::sort(out.links.begin(), out.links.end(),

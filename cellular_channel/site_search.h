@@ -31,7 +31,6 @@ struct NearbyLinks {
   std::vector<char> summed;            // 1: this site's power is in the exact sum
   double far_mid_mw = 0.0;             // the aggregate of the sites not summed exactly
   double far_low_mw = 0.0;             // the lower end of its bracket
-  bool complete = true;                // every site was asked
 };
 
 class SiteSearch {

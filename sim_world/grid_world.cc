@@ -57,6 +57,12 @@ GridWorld::GridWorld(const Scenario& scenario, const RadioMap& radio)
   model_ = std::move(model);
 }
 
+Transition GridWorld::invalidTransition(int state) const {
+  Transition t{state, 0.0, 0.0, 0.0, 0.0, false, true};
+  t.reward = reward(t, false);
+  return t;
+}
+
 Transition GridWorld::planarTransition(int state, const Move& move, const DiscIndex& zone,
                                        const Model& model) const {
   const int cells = grid_.cellCount(), layer_start = state - state % cells;
@@ -65,9 +71,7 @@ Transition GridWorld::planarTransition(int state, const Move& move, const DiscIn
   Transition t;
   if (!grid_.contains(to) ||
       model.no_fly[static_cast<std::size_t>(layer_start + grid_.index(to))]) {
-    t = {state, 0.0, 0.0, 0.0, 0.0, false, true};
-    t.reward = reward(t, false);
-    return t;
+    return invalidTransition(state);
   }
   t.next = layer_start + grid_.index(to);
   t.length_cells = move.length_cells;
@@ -83,9 +87,7 @@ Transition GridWorld::verticalTransition(int state, bool up, double height_m,
   Transition t;
   const int next = state + (up ? 1 : -1) * grid_.cellCount();
   if (height_m <= 0.0 || model.no_fly[static_cast<std::size_t>(next)]) {
-    t = {state, 0.0, 0.0, 0.0, 0.0, false, true};
-    t.reward = reward(t, false);
-    return t;
+    return invalidTransition(state);
   }
   t.next = next;
   t.length_m = height_m;

@@ -134,6 +134,8 @@ class GridWorld {
     std::vector<Transition> table;
   };
   std::shared_ptr<const Model> model_;
+  // A refused move: the UAV stays in `state` and pays `invalid`.
+  Transition invalidTransition(int state) const;
   Transition planarTransition(int state, const Move& move, const DiscIndex& zone,
                               const Model& model) const;
   Transition verticalTransition(int state, bool up, double height_m, const Model& model) const;
