@@ -100,10 +100,20 @@ enum class StateEncoding { kCell, kCellHeading };
 inline constexpr Named<StateEncoding> kStateEncodingNames[] = {
     {"cell", StateEncoding::kCell}, {"cell_heading", StateEncoding::kCellHeading}};
 
+// Potential-based reward shaping (learner/shaping.h); off in the paper.
+enum class Shaping { kNone, kDistance };
+inline constexpr Named<Shaping> kShapingNames[] = {{"none", Shaping::kNone},
+                                                   {"distance", Shaping::kDistance}};
+
 struct LearningSpec {
   double alpha = 0.1;   // step size of eq. 1 and 2
   double gamma = 1.0;   // discount factor
   double lambda = 0.9;  // trace decay of Q(lambda) and SARSA(lambda)
+  // Model-based learners (learner/model_based_learner.h): backups from the learned
+  // model after every real step, and the smallest priority prioritised sweeping queues.
+  int planning_steps = 10;
+  double priority_threshold = 1e-4;
+  Shaping shaping = Shaping::kNone;
   int episodes = 2000;
   double q_init = 0.0;
   StateEncoding state = StateEncoding::kCell;

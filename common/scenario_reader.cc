@@ -236,10 +236,15 @@ LearningSpec readLearning(const ConfigNode& root) {
   LearningSpec l;
   const auto node = root.optionalChild("learning");
   if (!node) return l;
-  node->allowOnlyKeys({"alpha", "gamma", "lambda", "episodes", "q_init", "state", "epsilon"});
+  node->allowOnlyKeys({"alpha", "gamma", "lambda", "episodes", "q_init", "state", "epsilon",
+                       "planning_steps", "priority_threshold", "shaping"});
   l.alpha = node->number("alpha", l.alpha, 0.0, 1.0, true);
   l.gamma = node->number("gamma", l.gamma, 0.0, 1.0);
   l.lambda = node->number("lambda", l.lambda, 0.0, 1.0);
+  l.planning_steps =
+      static_cast<int>(node->integer("planning_steps", l.planning_steps, 0, 1'000'000));
+  l.priority_threshold = node->number("priority_threshold", l.priority_threshold, 0.0, 1e6);
+  l.shaping = node->choice("shaping", Shaping::kNone, kShapingNames);
   l.episodes = static_cast<int>(node->integer("episodes", l.episodes, 1, 100'000'000));
   l.q_init = node->number("q_init", l.q_init, -1e6, 1e6);
   l.state = node->choice("state", StateEncoding::kCell, kStateEncodingNames);

@@ -1,10 +1,13 @@
 add_library(skyroute_learner
   algorithms.cc
   exploration.cc
+  learned_model.cc
   learner_batch.cc
   optimal_planner.cc
   shortest_path.cc
   rollout.cc
+  model_based_learner.cc
+  shaping.cc
   td_learner.cc
   training.cc
 )

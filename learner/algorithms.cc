@@ -4,17 +4,43 @@
 
 #include "common/error.h"
 #include "common/run_result.h"
+#include "learner/model_based_learner.h"
+#include "learner/td_learner.h"
 
 namespace skyroute {
+namespace {
+
+StateEncoder encoderFor(const LearnerSetup& s) {
+  return StateEncoder(s.scenario.learning.state, s.world.stateCount(), s.world.actionCount());
+}
+
+template <TdTarget target>
+std::unique_ptr<Learner> makeTd(const LearnerSetup& s) {
+  return std::make_unique<TdLearner>(target, s.scenario.learning, encoderFor(s),
+                                     s.world.actionCount(), s.seed, s.envs,
+                                     ShapingPotential(s.scenario));
+}
+
+template <Planning planning>
+std::unique_ptr<Learner> makeModelBased(const LearnerSetup& s) {
+  return std::make_unique<ModelBasedLearner>(planning, s.scenario.learning, encoderFor(s),
+                                             s.world.actionCount(), s.seed, s.envs,
+                                             ShapingPotential(s.scenario));
+}
+
+}  // namespace
 
 const std::vector<Algorithm>& algorithms() {
   static const std::vector<Algorithm> registry = {
-      {"qlearning", "Q-learning", 0, TdTarget::kQLearning},
-      {"sarsa", "SARSA", 1, TdTarget::kSarsa},
-      {"expected_sarsa", "Expected SARSA", 2, TdTarget::kExpectedSarsa},
-      {"qlambda", "Watkins Q(lambda)", 3, TdTarget::kWatkinsQLambda},
-      {"sarsa_lambda", "SARSA(lambda)", 4, TdTarget::kSarsaLambda},
-      {kOptimalName, "exact optimum", -1, std::nullopt},
+      {"qlearning", "Q-learning", 0, makeTd<TdTarget::kQLearning>},
+      {"sarsa", "SARSA", 1, makeTd<TdTarget::kSarsa>},
+      {"expected_sarsa", "Expected SARSA", 2, makeTd<TdTarget::kExpectedSarsa>},
+      {"qlambda", "Watkins Q(lambda)", 3, makeTd<TdTarget::kWatkinsQLambda>},
+      {"sarsa_lambda", "SARSA(lambda)", 4, makeTd<TdTarget::kSarsaLambda>},
+      {"dyna_q", "Dyna-Q", 5, makeModelBased<Planning::kDynaQ>},
+      {"prioritized_sweeping", "prioritised sweeping", 6,
+       makeModelBased<Planning::kPrioritizedSweeping>},
+      {kOptimalName, "exact optimum", -1, nullptr},
   };
   return registry;
 }
@@ -23,12 +49,6 @@ const Algorithm* findAlgorithm(const std::string& name) {
   for (const Algorithm& a : algorithms())
     if (name == a.name) return &a;
   return nullptr;
-}
-
-const Algorithm& algorithmOf(TdTarget target) {
-  for (const Algorithm& a : algorithms())
-    if (a.td_target == target) return a;
-  throw std::logic_error("a TD target without a registry entry");
 }
 
 std::vector<std::string> algorithmNames() {
@@ -40,7 +60,7 @@ std::vector<std::string> algorithmNames() {
 std::vector<std::string> learnerNames() {
   std::vector<std::string> names;
   for (const Algorithm& a : algorithms())
-    if (a.td_target) names.push_back(a.name);
+    if (a.make) names.push_back(a.name);
   return names;
 }
 
@@ -70,12 +90,11 @@ int colourOf(const std::string& name) {
   return a ? a->colour : -1;
 }
 
-std::unique_ptr<Learner> makeLearner(const std::string& name, const LearningSpec& spec,
+std::unique_ptr<Learner> makeLearner(const std::string& name, const Scenario& scenario,
                                      const GridWorld& world, std::uint64_t seed, int envs) {
   const Algorithm* a = findAlgorithm(name);
-  if (!a || !a->td_target) throw UsageError("unknown learner '" + name + "'");
-  const StateEncoder encoder(spec.state, world.stateCount(), world.actionCount());
-  return std::make_unique<TdLearner>(*a->td_target, spec, encoder, world.actionCount(), seed, envs);
+  if (!a || !a->make) throw UsageError("unknown learner '" + name + "'");
+  return a->make(LearnerSetup{scenario, world, seed, envs});
 }
 
 }  // namespace skyroute

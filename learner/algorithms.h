@@ -9,22 +9,29 @@
 #include <vector>
 
 #include "learner/learner.h"
-#include "learner/td_learner.h"
 
 namespace skyroute {
 
+// What building a learner may read.
+struct LearnerSetup {
+  const Scenario& scenario;
+  const GridWorld& world;
+  std::uint64_t seed;
+  int envs;
+};
+using LearnerFactory = std::unique_ptr<Learner> (*)(const LearnerSetup&);
+
 struct Algorithm {
-  const char* name;                   // in --algo, result files and messages
-  const char* display_name;           // in figures and tables
-  int colour;                         // slot of the line palette; -1 for black (the exact optimum)
-  std::optional<TdTarget> td_target;  // a TD learner's target; none for the exact planner
+  const char* name;          // in --algo, result files and messages
+  const char* display_name;  // in figures and tables
+  int colour;                // slot of the line palette; -1 for black (the exact optimum)
+  LearnerFactory make;       // nullptr for the exact planner
 };
 
 // Every algorithm, learners first, the exact planner ("optimal") last.
 const std::vector<Algorithm>& algorithms();
 // nullptr for an unknown name.
 const Algorithm* findAlgorithm(const std::string& name);
-const Algorithm& algorithmOf(TdTarget target);
 
 std::vector<std::string> algorithmNames();  // all, as --algo accepts them
 std::vector<std::string> learnerNames();    // those makeLearner builds
@@ -37,7 +44,7 @@ std::string displayName(const std::string& name);
 int colourOf(const std::string& name);
 
 // Throws UsageError for a name that is not a learner.
-std::unique_ptr<Learner> makeLearner(const std::string& name, const LearningSpec& spec,
+std::unique_ptr<Learner> makeLearner(const std::string& name, const Scenario& scenario,
                                      const GridWorld& world, std::uint64_t seed, int envs = 1);
 
 }  // namespace skyroute

@@ -18,8 +18,6 @@ class Learner {
  public:
   virtual ~Learner() = default;
 
-  virtual std::string name() const = 0;
-
   // A learner may drive several environments at once (`parallel_envs`), all sharing
   // its table; `env` (0-based, below envs()) says which one a call is about.
   virtual int envs() const = 0;

@@ -14,7 +14,7 @@ LearnerBatch::LearnerBatch(const Scenario& scenario, const GridWorld& world_mode
   if (envs_ < 1) throw std::invalid_argument("parallel_envs must be at least 1");
   for (LearnerSlot& spec : learners) {
     Run run;
-    run.learner = makeLearner(spec.algorithm, scenario.learning, world_model, spec.seed, envs_);
+    run.learner = makeLearner(spec.algorithm, scenario, world_model, spec.seed, envs_);
     run.spec = std::move(spec);
     run.curve.reserve(static_cast<std::size_t>(scenario.learning.episodes));
     runs_.push_back(std::move(run));

@@ -2,28 +2,24 @@
 
 #include <algorithm>
 
-#include "learner/algorithms.h"
-
 namespace skyroute {
 
 TdLearner::TdLearner(TdTarget target, const LearningSpec& spec, StateEncoder encoder, int actions,
-                     std::uint64_t seed, int envs)
+                     std::uint64_t seed, int envs, ShapingPotential shaping)
     : target_(target),
       spec_(spec),
       encoder_(encoder),
       actions_(actions),
+      shaping_(shaping),
       q_(encoder.stateCount(), actions, spec.q_init),
       policy_(seed, "learner.exploration"),
       context_(static_cast<std::size_t>(envs)) {}
-
-std::string TdLearner::name() const {
-  return algorithmOf(target_).name;
-}
 
 int TdLearner::beginEpisode(int env, int episode, const Observation& first) {
   EnvContext& c = context_[static_cast<std::size_t>(env)];
   c.epsilon = epsilonAt(spec_.epsilon, episode);
   c.state = encoder_.encode(first);
+  c.potential = shaping_.at(first);
   c.traces.clear();
   policy_.setEpsilon(c.epsilon);
   c.action = policy_.choose(q_.row(c.state), actions_);
@@ -35,6 +31,8 @@ int TdLearner::observe(int env, double reward, const Observation& next, bool ter
   EnvContext& c = context_[static_cast<std::size_t>(env)];
   policy_.setEpsilon(c.epsilon);
   const int next_state = encoder_.encode(next);
+  reward = shaping_.shape(reward, c.potential, next, terminated, spec_.gamma);
+  c.potential = shaping_.at(next);
   if (tracesEligibility()) return observeWithTraces(c, reward, next_state, terminated, truncated);
   int next_action = -1;
   double target = reward;

@@ -19,6 +19,7 @@
 
 #include "learner/exploration.h"
 #include "learner/learner.h"
+#include "learner/shaping.h"
 
 namespace skyroute {
 
@@ -29,9 +30,8 @@ inline constexpr double kTraceFloor = 1e-8;
 class TdLearner final : public Learner {
  public:
   TdLearner(TdTarget target, const LearningSpec& spec, StateEncoder encoder, int actions,
-            std::uint64_t seed, int envs = 1);
+            std::uint64_t seed, int envs = 1, ShapingPotential shaping = {});
 
-  std::string name() const override;
   int envs() const override { return static_cast<int>(context_.size()); }
   int beginEpisode(int env, int episode, const Observation& first) override;
   int observe(int env, double reward, const Observation& next, bool terminated,
@@ -47,6 +47,7 @@ class TdLearner final : public Learner {
   LearningSpec spec_;
   StateEncoder encoder_;
   int actions_;
+  ShapingPotential shaping_;
   QTable q_;
   // One exploration stream for the learner: with several environments their draws
   // interleave in the fixed order the environments are stepped.
@@ -60,6 +61,7 @@ class TdLearner final : public Learner {
     int state = 0;
     int action = 0;
     double epsilon = 0.0;
+    double potential = 0.0;     // Phi of `state`
     std::vector<Trace> traces;  // the traced pairs of this environment's episode
   };
   std::vector<EnvContext> context_;

@@ -14,7 +14,7 @@ namespace skyroute {
 
 RunResult trainLearner(const std::string& algorithm, const Scenario& scenario, GridWorld world,
                        std::uint64_t seed, std::atomic<long long>* episodes_done) {
-  std::unique_ptr<Learner> learner = makeLearner(algorithm, scenario.learning, world, seed);
+  std::unique_ptr<Learner> learner = makeLearner(algorithm, scenario, world, seed);
   RunResult result;
   result.algorithm = algorithm;
   result.seed = seed;

@@ -36,6 +36,7 @@ skyroute_test(sim_world_test
 skyroute_test(learner_test
   SOURCES learner/td_learner_test.cc learner/optimal_planner_test.cc
           learner/paper_scenario_test.cc learner/shortest_path_test.cc learner/altitude_test.cc
+          learner/model_based_learner_test.cc
   LIBS skyroute_learner skyroute_channel)
 
 skyroute_test(experiment_test

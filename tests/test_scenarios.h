@@ -8,6 +8,22 @@
 
 namespace skyroute::test {
 
+// 5 x 3 cells of 100 m; the site's 100 m zone covers (2, 2), (1, 2), (3, 2), (2, 1).
+// From (0, 1) to (4, 1) the only 4-step path is straight, through reliable (2, 1):
+// -1 - 0.3 - 1 + 10 = 7.7, better than any longer path.
+inline const char* const kCorridorYaml = R"(name: corridor
+area: {width_m: 500, height_m: 300, cell_size_m: 100}
+sites: [{name: A, x_m: 250, y_m: 250}]
+start: [0, 1]
+goal: [4, 1]
+channel: {reliable_zone: {max_distance_m: 100}}
+episode: {max_steps: 200}
+learning:
+  alpha: 0.5
+  episodes: 400
+  epsilon: {start: 1.0, end: 0.01, schedule: exponential, decay_episodes: 300}
+)";
+
 // 4 x 3 cells of 250 m, one site in cell (0, 0); start (0, 0), goal (3, 2).
 inline const char* const kTinyYaml = R"(name: tiny
 area:

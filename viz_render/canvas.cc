@@ -33,9 +33,9 @@ const cv::Mat& viridisTable() {
 
 cv::Scalar seriesColour(int index) {
   if (index < 0) return colour::kBlack;
-  static const cv::Scalar palette[] = {colour::kOrange,        colour::kSkyBlue,
-                                       colour::kReddishPurple, colour::kBluishGreen,
-                                       colour::kVermillion,    colour::kBlue};
+  static const cv::Scalar palette[] = {
+      colour::kOrange,     colour::kSkyBlue, colour::kReddishPurple, colour::kBluishGreen,
+      colour::kVermillion, colour::kBlue,    colour::kYellow,        colour::kGrey};
   return palette[static_cast<std::size_t>(index) % (sizeof palette / sizeof palette[0])];
 }
 

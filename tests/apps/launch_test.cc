@@ -266,6 +266,23 @@ TEST_F(Launch, TracedLearnersRunDistributedWithTheInProcessBits) {
   expectSameFiles(dist, inproc);
 }
 
+// The model-based learners keep one model and one queue for all their environments, with
+// shaping on: the same bits.
+TEST_F(Launch, ModelBasedLearnersRunDistributedWithTheInProcessBits) {
+  std::string yaml = readFile(small(100));
+  yaml.replace(yaml.find("learning:"), 9, "learning:\n  shaping: distance\n  planning_steps: 20");
+  const std::string scenario = (dir_ / "small_shaped.yaml").string();
+  std::ofstream(scenario) << yaml;
+  const fs::path dist = dir_ / "model_dist", inproc = dir_ / "model_inproc";
+  const std::string common =
+      scenario + " --algo dyna_q,prioritized_sweeping,qlearning --seeds 1-2 --parallel-envs 4";
+  const auto d = runCommand(skyroute("launch " + common + " --out " + dist.string()));
+  ASSERT_EQ(d.status, 0) << d.output;
+  ASSERT_EQ(runCommand(skyroute("train " + common + " --inproc --out " + inproc.string())).status,
+            0);
+  expectSameFiles(dist, inproc);
+}
+
 // Three altitude layers: the radio map, the link queries and the paths carry layers.
 TEST_F(Launch, AltitudeLayersRunDistributedWithTheInProcessBits) {
   std::string yaml = readFile(fs::path(SKYROUTE_SOURCE_DIR) / "scenarios" / "altitude_layers.yaml");

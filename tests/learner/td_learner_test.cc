@@ -14,49 +14,33 @@
 namespace skyroute {
 namespace {
 
-// 5 x 3 cells of 100 m; the site's 100 m zone covers (2, 2), (1, 2), (3, 2), (2, 1).
-// From (0, 1) to (4, 1) the only 4-step path is straight, through reliable (2, 1):
-// -1 - 0.3 - 1 + 10 = 7.7, better than any longer path.
-const char* const kCorridor = R"(name: corridor
-area: {width_m: 500, height_m: 300, cell_size_m: 100}
-sites: [{name: A, x_m: 250, y_m: 250}]
-start: [0, 1]
-goal: [4, 1]
-channel: {reliable_zone: {max_distance_m: 100}}
-episode: {max_steps: 200}
-learning:
-  alpha: 0.5
-  episodes: 400
-  epsilon: {start: 1.0, end: 0.01, schedule: exponential, decay_episodes: 300}
-)";
-
 std::vector<Cell> straightPath() {
   return {{0, 1}, {1, 1}, {2, 1}, {3, 1}, {4, 1}};
 }
 
 TEST(TdLearner, QLearningFindsTheKnownOptimalPath) {
-  test::TestWorld s(kCorridor);
+  test::TestWorld s(test::kCorridorYaml);
   const RunResult run = trainLearner("qlearning", s.scenario, s.world, 1);
   EXPECT_EQ(run.greedy.path, straightPath());
   EXPECT_NEAR(run.greedy.stats.episode_return, 7.7, 1e-12);
 }
 
 TEST(TdLearner, SarsaFindsTheKnownOptimalPath) {
-  test::TestWorld s(kCorridor);
+  test::TestWorld s(test::kCorridorYaml);
   const RunResult run = trainLearner("sarsa", s.scenario, s.world, 1);
   EXPECT_EQ(run.greedy.path, straightPath());
   EXPECT_NEAR(run.greedy.stats.episode_return, 7.7, 1e-12);
 }
 
 TEST(TdLearner, ExpectedSarsaFindsTheKnownOptimalPath) {
-  test::TestWorld s(kCorridor);
+  test::TestWorld s(test::kCorridorYaml);
   const RunResult run = trainLearner("expected_sarsa", s.scenario, s.world, 1);
   EXPECT_EQ(run.greedy.path, straightPath());
   EXPECT_NEAR(run.greedy.stats.episode_return, 7.7, 1e-12);
 }
 
 TEST(TdLearner, SameSeedGivesBitIdenticalTablesAndCurves) {
-  test::TestWorld s(kCorridor);
+  test::TestWorld s(test::kCorridorYaml);
   for (const char* algorithm : {"qlearning", "sarsa", "expected_sarsa"}) {
     const RunResult a = trainLearner(algorithm, s.scenario, s.world, 7);
     const RunResult b = trainLearner(algorithm, s.scenario, s.world, 7);
@@ -173,7 +157,7 @@ TEST(Exploration, GreedyWithoutEpsilonAndTiesSpreadOverTheBest) {
 TEST(TrainingMemory, IsCountedAndStatedBeforeTheRun) {
   static_assert(sizeof(EpisodeRecord) == 48);
   static_assert(sizeof(LinkMeasurement) == 40 && sizeof(Transition) == 48);
-  const Scenario corridor = parseScenario(kCorridor, "corridor.yaml");
+  const Scenario corridor = parseScenario(test::kCorridorYaml, "corridor.yaml");
   EXPECT_EQ(trainingBytes(corridor, 3), 121650u);
   EXPECT_EQ(trainingMemoryNote(121650, 3, 400),
             "about 121.7 kB for 3 learner runs of 400 episodes (learning curves, Q-tables, radio "
@@ -275,9 +259,9 @@ TEST(EligibilityTraces, WatkinsCutsTheTraceAfterAnExploratoryAction) {
 
 // With lambda = 0 the traces hold only the current pair: SARSA(0) is SARSA, bit for bit.
 TEST(EligibilityTraces, SarsaLambdaZeroIsSarsa) {
-  Scenario corridor = parseScenario(kCorridor, "corridor.yaml");
+  Scenario corridor = parseScenario(test::kCorridorYaml, "corridor.yaml");
   corridor.learning.lambda = 0.0;
-  test::TestWorld s(kCorridor);
+  test::TestWorld s(test::kCorridorYaml);
   const RunResult traced = trainLearner("sarsa_lambda", corridor, s.world, 3);
   const RunResult plain = trainLearner("sarsa", corridor, s.world, 3);
   ASSERT_TRUE(traced.q_table && plain.q_table);
@@ -286,7 +270,7 @@ TEST(EligibilityTraces, SarsaLambdaZeroIsSarsa) {
 }
 
 TEST(EligibilityTraces, BothFindTheCorridorsKnownOptimalPath) {
-  test::TestWorld s(kCorridor);
+  test::TestWorld s(test::kCorridorYaml);
   for (const char* algorithm : {"qlambda", "sarsa_lambda"}) {
     const RunResult run = trainLearner(algorithm, s.scenario, s.world, 1);
     EXPECT_EQ(run.greedy.path, straightPath()) << algorithm;

@@ -1,0 +1,78 @@
+// Model-based tabular control: the learner records what its moves did (LearnedModel) and
+// replays that model between real steps, so every flown step is used many times.
+//   Dyna-Q (Sutton 1990; Sutton & Barto 2018, fig. 8.3): a Q-learning update from the
+//     real step, then learning.planning_steps Q-learning backups of pairs drawn
+//     uniformly from those tried.
+//   Prioritised sweeping (Moore & Atkeson 1993; Sutton & Barto, fig. 8.4): the real step
+//     only enters the model and queues its pair by the size of its TD error
+//     |r + gamma max_b Q(s', b) - Q(s, a)|; then up to planning_steps pairs are backed
+//     up, largest error first, each queueing the pairs that lead into its state when
+//     their error exceeds learning.priority_threshold. A change of value thus flows
+//     backwards along the flown paths, as far as it matters.
+// A backup is Q(s, a) += alpha (r + gamma max_b Q(s', b) - Q(s, a)), r alone when s' is
+// terminal. Exploration is the shared epsilon-greedy policy (eq. 3); with shaping
+// (learner/shaping.h) the model holds shaped rewards.
+#pragma once
+
+#include <queue>
+#include <utility>
+
+#include "common/rng.h"
+#include "learner/exploration.h"
+#include "learner/learned_model.h"
+#include "learner/learner.h"
+#include "learner/shaping.h"
+
+namespace skyroute {
+
+enum class Planning { kDynaQ, kPrioritizedSweeping };
+
+class ModelBasedLearner final : public Learner {
+ public:
+  ModelBasedLearner(Planning planning, const LearningSpec& spec, StateEncoder encoder, int actions,
+                    std::uint64_t seed, int envs = 1, ShapingPotential shaping = {});
+
+  int envs() const override { return static_cast<int>(context_.size()); }
+  int beginEpisode(int env, int episode, const Observation& first) override;
+  int observe(int env, double reward, const Observation& next, bool terminated,
+              bool truncated) override;
+  int greedyAction(const Observation& observation) const override {
+    return q_.greedyAction(encoder_.encode(observation));
+  }
+  double epsilon(int env) const override { return context_[static_cast<std::size_t>(env)].epsilon; }
+  const QTable& qTable() const override { return q_; }
+  const LearnedModel& model() const { return model_; }
+  long long backups() const { return backups_; }
+
+ private:
+  // The TD error of a pair under the model.
+  double tdError(int pair) const;
+  void backup(int pair);
+  void planDyna();
+  void queue(int pair);
+  void sweep();
+
+  Planning planning_;
+  LearningSpec spec_;
+  StateEncoder encoder_;
+  int actions_;
+  ShapingPotential shaping_;
+  QTable q_;
+  EpsilonGreedy policy_;
+  Rng planning_rng_;  // Dyna-Q's draws of pairs to replay
+  LearnedModel model_;
+  // Prioritised sweeping's queue: (priority, pair), with the priority each pair is
+  // queued at (0 when it is not); an entry whose priority no longer matches is stale.
+  std::priority_queue<std::pair<double, int>> queue_;
+  std::vector<double> queued_priority_;
+  long long backups_ = 0;
+  struct EnvContext {
+    int state = 0;
+    int action = 0;
+    double epsilon = 0.0;
+    double potential = 0.0;  // Phi of `state`
+  };
+  std::vector<EnvContext> context_;
+};
+
+}  // namespace skyroute
