@@ -35,6 +35,7 @@ class QTable {
   }
 
   const std::vector<double>& values() const { return values_; }
+  std::size_t bytes() const { return values_.size() * sizeof(double); }
   friend bool operator==(const QTable& a, const QTable& b) {
     return a.states_ == b.states_ && a.actions_ == b.actions_ && a.values_ == b.values_;
   }

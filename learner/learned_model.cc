@@ -19,4 +19,11 @@ void LearnedModel::record(int state, int action, double reward, int next, bool t
   o = {reward, next, terminal};
 }
 
+std::uint64_t LearnedModel::memoryBytes() const {
+  std::uint64_t bytes = outcomes_.capacity() * sizeof(Outcome) + tried_.capacity() * sizeof(int) +
+                        predecessors_.capacity() * sizeof(std::vector<int>);
+  for (const auto& p : predecessors_) bytes += p.capacity() * sizeof(int);
+  return bytes;
+}
+
 }  // namespace skyroute

@@ -39,6 +39,8 @@ class LearnedModel {
     return predecessors_[static_cast<std::size_t>(state)];
   }
 
+  // What the model holds now.
+  std::uint64_t memoryBytes() const;
   // The model of `states` x `actions` holds at least this much (before it learns).
   static std::uint64_t bytesFor(std::uint64_t states, int actions) {
     return states *

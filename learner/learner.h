@@ -35,6 +35,8 @@ class Learner {
   virtual int greedyAction(const Observation& observation) const = 0;
 
   virtual double epsilon(int env) const = 0;
+  // What the learner holds now: its table, model, queues and traces.
+  virtual std::uint64_t memoryBytes() const = 0;
   virtual const QTable& qTable() const = 0;
 };
 

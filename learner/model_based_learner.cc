@@ -23,6 +23,11 @@ ModelBasedLearner::ModelBasedLearner(Planning planning, const LearningSpec& spec
           0.0),
       context_(static_cast<std::size_t>(envs)) {}
 
+std::uint64_t ModelBasedLearner::memoryBytes() const {
+  return q_.bytes() + model_.memoryBytes() + queued_priority_.capacity() * sizeof(double) +
+         queue_.size() * sizeof(std::pair<double, int>) + context_.size() * sizeof(EnvContext);
+}
+
 int ModelBasedLearner::beginEpisode(int env, int episode, const Observation& first) {
   EnvContext& c = context_[static_cast<std::size_t>(env)];
   c.epsilon = epsilonAt(spec_.epsilon, episode);

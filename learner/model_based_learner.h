@@ -41,6 +41,7 @@ class ModelBasedLearner final : public Learner {
   }
   double epsilon(int env) const override { return context_[static_cast<std::size_t>(env)].epsilon; }
   const QTable& qTable() const override { return q_; }
+  std::uint64_t memoryBytes() const override;
   const LearnedModel& model() const { return model_; }
   long long backups() const { return backups_; }
 

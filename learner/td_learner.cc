@@ -15,6 +15,12 @@ TdLearner::TdLearner(TdTarget target, const LearningSpec& spec, StateEncoder enc
       policy_(seed, "learner.exploration"),
       context_(static_cast<std::size_t>(envs)) {}
 
+std::uint64_t TdLearner::memoryBytes() const {
+  std::uint64_t bytes = q_.bytes();
+  for (const EnvContext& c : context_) bytes += sizeof c + c.traces.capacity() * sizeof(Trace);
+  return bytes;
+}
+
 int TdLearner::beginEpisode(int env, int episode, const Observation& first) {
   EnvContext& c = context_[static_cast<std::size_t>(env)];
   c.epsilon = epsilonAt(spec_.epsilon, episode);

@@ -41,6 +41,7 @@ class TdLearner final : public Learner {
   }
   double epsilon(int env) const override { return context_[static_cast<std::size_t>(env)].epsilon; }
   const QTable& qTable() const override { return q_; }
+  std::uint64_t memoryBytes() const override;
 
  private:
   TdTarget target_;

@@ -13,7 +13,8 @@
 namespace skyroute {
 
 RunResult trainLearner(const std::string& algorithm, const Scenario& scenario, GridWorld world,
-                       std::uint64_t seed, std::atomic<long long>* episodes_done) {
+                       std::uint64_t seed, std::atomic<long long>* episodes_done,
+                       const EpisodeObserver& on_episode) {
   std::unique_ptr<Learner> learner = makeLearner(algorithm, scenario, world, seed);
   RunResult result;
   result.algorithm = algorithm;
@@ -31,6 +32,7 @@ RunResult trainLearner(const std::string& algorithm, const Scenario& scenario, G
     result.curve.push_back({episode, stats.episode_return, stats.steps, stats.coverageReliability(),
                             learner->epsilon(0), stats.reached_goal});
     if (episodes_done) episodes_done->fetch_add(1, std::memory_order_relaxed);
+    if (on_episode) on_episode(result.curve.back(), *learner);
   }
 
   result.greedy = rollout(

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,10 +16,15 @@
 
 namespace skyroute {
 
+class Learner;
+// Called after every episode with its record and the learner (for benchmarks).
+using EpisodeObserver = std::function<void(const EpisodeRecord&, const Learner&)>;
+
 // Trains learner `algorithm` for scenario.learning.episodes episodes. Adds one to
 // `episodes_done` after every episode when given (for progress displays).
 RunResult trainLearner(const std::string& algorithm, const Scenario& scenario, GridWorld world,
-                       std::uint64_t seed, std::atomic<long long>* episodes_done = nullptr);
+                       std::uint64_t seed, std::atomic<long long>* episodes_done = nullptr,
+                       const EpisodeObserver& on_episode = {});
 
 // The memory `learner_runs` training runs of `scenario` hold at their end: the radio map
 // and the world's transition table once, and each run's learning curve (one
