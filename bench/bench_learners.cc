@@ -132,6 +132,7 @@ int main(int argc, char** argv) {
       "epsilon: {start: 0.1, end: 0.001, schedule: exponential, decay_episodes: 200}}";
   std::string out;
   app.add_option("--maps", maps, "paper, or generated maps as SIDE_M:CELL_M")
+      ->delimiter(',')
       ->capture_default_str();
   app.add_option("--learners", learners, "Learners to run")->delimiter(',')->capture_default_str();
   app.add_option("--seeds", seeds, "Seeds 1..N per learner")->capture_default_str();

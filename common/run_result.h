@@ -1,5 +1,5 @@
 // What one run of an algorithm gives, as plain data: the learning curve, the greedy path
-// flown after training with its metrics, and the learned Q-table. Learners, the exact
+// flown after training with its metrics, and the learned state values. Learners, the exact
 // planner, the messages and the result files all share this shape.
 #pragma once
 
@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "common/geometry.h"
-#include "common/q_table.h"
 
 namespace skyroute {
 
@@ -50,7 +49,9 @@ struct RunResult {
   std::uint64_t seed = 0;
   std::vector<EpisodeRecord> curve;  // empty for the exact optimum
   Rollout greedy;                    // the learned (or optimal) policy flown once
-  std::optional<QTable> q_table;     // learners only
+  // A learner's estimate of V(s) for every state (layer * cells + cell); empty for the
+  // exact optimum.
+  std::vector<double> state_values;
 };
 
 }  // namespace skyroute

@@ -8,6 +8,7 @@ add_library(skyroute_learner
   rollout.cc
   model_based_learner.cc
   shaping.cc
+  state_values.cc
   td_learner.cc
   training.cc
 )

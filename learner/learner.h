@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "common/q_table.h"
 #include "common/scenario.h"
 #include "sim_world/grid_world.h"
 
@@ -34,10 +33,14 @@ class Learner {
   // The action of the learned greedy policy (no exploration, no learning).
   virtual int greedyAction(const Observation& observation) const = 0;
 
-  virtual double epsilon(int env) const = 0;
+  // The exploration rate the learning curve records for env's episode: epsilon of
+  // epsilon-greedy; a learner that explores otherwise gives its own measure, or 0.
+  virtual double explorationRate(int env) const = 0;
+  // The learner's estimate of the optimal value of every world state (layer * cells +
+  // cell), on the unshaped rewards, for figures and comparisons.
+  virtual std::vector<double> stateValues() const = 0;
   // What the learner holds now: its table, model, queues and traces.
   virtual std::uint64_t memoryBytes() const = 0;
-  virtual const QTable& qTable() const = 0;
 };
 
 // Dense state index of an observation for a tabular learner.
@@ -48,6 +51,9 @@ class StateEncoder {
   int stateCount() const {
     return encoding_ == StateEncoding::kCell ? cells_ : cells_ * (actions_ + 1);
   }
+  int worldStates() const { return cells_; }
+  // The encoded states of world state `state`: one, or one per heading.
+  int statesPerWorldState() const { return encoding_ == StateEncoding::kCell ? 1 : actions_ + 1; }
   // With headings, "no heading yet" is the extra value `actions`.
   int encode(const Observation& o) const {
     if (encoding_ == StateEncoding::kCell) return o.cell;

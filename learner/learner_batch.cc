@@ -105,7 +105,7 @@ ActionBatch LearnerBatch::step(const ObservationBatch& batch) {
       continue;
     }
     run.curve.push_back({state.episode, state.stats.episode_return, state.stats.steps,
-                         state.stats.coverageReliability(), run.learner->epsilon(env),
+                         state.stats.coverageReliability(), run.learner->explorationRate(env),
                          state.stats.reached_goal});
     finished_.push_back({run.spec, run.curve.back()});
     ++episodes_done_;
@@ -133,7 +133,7 @@ std::vector<RunResult> LearnerBatch::results(GridWorld world) const {
     const Learner& learner = *run.learner;
     result.greedy = rollout(
         world, [&](const Observation& o) { return learner.greedyAction(o); }, run.spec.seed);
-    result.q_table = learner.qTable();
+    result.state_values = learner.stateValues();
     results.push_back(std::move(result));
   }
   return results;

@@ -22,6 +22,7 @@
 #include "learner/learned_model.h"
 #include "learner/learner.h"
 #include "learner/shaping.h"
+#include "learner/state_values.h"
 
 namespace skyroute {
 
@@ -39,8 +40,13 @@ class ModelBasedLearner final : public Learner {
   int greedyAction(const Observation& observation) const override {
     return q_.greedyAction(encoder_.encode(observation));
   }
-  double epsilon(int env) const override { return context_[static_cast<std::size_t>(env)].epsilon; }
-  const QTable& qTable() const override { return q_; }
+  double explorationRate(int env) const override {
+    return context_[static_cast<std::size_t>(env)].epsilon;
+  }
+  std::vector<double> stateValues() const override {
+    return greedyStateValues(q_, encoder_, shaping_);
+  }
+  const QTable& qTable() const { return q_; }
   std::uint64_t memoryBytes() const override;
   const LearnedModel& model() const { return model_; }
   long long backups() const { return backups_; }

@@ -14,12 +14,17 @@ ShapingPotential::ShapingPotential(const Scenario& scenario)
           std::max(0.0, -std::max(scenario.rewards.move, scenario.rewards.reliable_move))),
       last_move_cells_(diagonal_ ? kSqrt2 : 1.0),
       goal_reward_(scenario.rewards.goal),
-      goal_(scenario.goal) {}
+      goal_(scenario.goal),
+      grid_(scenario.grid) {}
 
-double ShapingPotential::at(const Observation& o) const {
+double ShapingPotential::atState(int state) const {
+  return enabled_ ? atCell(grid_.cellAt(state % grid_.cellCount())) : 0.0;
+}
+
+double ShapingPotential::atCell(Cell c) const {
   if (!enabled_) return 0.0;
-  const int dx = std::abs(o.position.x - goal_.x);
-  const int dy = std::abs(o.position.y - goal_.y);
+  const int dx = std::abs(c.x - goal_.x);
+  const int dy = std::abs(c.y - goal_.y);
   const double cells = diagonal_ ? std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy) : dx + dy;
   if (dx == 0 && dy == 0) return 0.0;
   return goal_reward_ - cost_per_cell_ * (cells - last_move_cells_);

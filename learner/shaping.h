@@ -30,7 +30,9 @@ class ShapingPotential {
   explicit ShapingPotential(const Scenario& scenario);
 
   bool enabled() const { return enabled_; }
-  double at(const Observation& o) const;
+  double at(const Observation& o) const { return atCell(o.position); }
+  // Of world state `state` (layer * cells + cell).
+  double atState(int state) const;
   // The shaped reward of a move from a state of potential `from` to `to`.
   double shape(double reward, double from, const Observation& to, bool terminated,
                double gamma) const {
@@ -45,6 +47,8 @@ class ShapingPotential {
   double last_move_cells_ = 1.0;
   double goal_reward_ = 0.0;
   Cell goal_;
+  Grid grid_;
+  double atCell(Cell c) const;
 };
 
 }  // namespace skyroute

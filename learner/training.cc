@@ -30,14 +30,14 @@ RunResult trainLearner(const std::string& algorithm, const Scenario& scenario, G
     }
     const EpisodeStats& stats = world.stats();
     result.curve.push_back({episode, stats.episode_return, stats.steps, stats.coverageReliability(),
-                            learner->epsilon(0), stats.reached_goal});
+                            learner->explorationRate(0), stats.reached_goal});
     if (episodes_done) episodes_done->fetch_add(1, std::memory_order_relaxed);
     if (on_episode) on_episode(result.curve.back(), *learner);
   }
 
   result.greedy = rollout(
       world, [&](const Observation& o) { return learner->greedyAction(o); }, seed);
-  result.q_table = learner->qTable();
+  result.state_values = learner->stateValues();
   return result;
 }
 

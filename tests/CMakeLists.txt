@@ -133,5 +133,5 @@ skyroute_test(launcher_test
   LIBS skyroute_launcher)
 
 skyroute_test(transport_test
-  SOURCES transport/run_filter_test.cc
+  SOURCES transport/run_filter_test.cc transport/policy_message_test.cc
   LIBS skyroute_transport)

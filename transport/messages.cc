@@ -1,5 +1,6 @@
 #include "transport/messages.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/scenario.h"
@@ -218,10 +219,10 @@ msg::Policy toPolicyMsg(const std::string& run_id, const RunResult& run) {
   m.run_id(run_id);
   m.algorithm(run.algorithm);
   m.seed(run.seed);
-  if (run.q_table) {
-    m.states(run.q_table->states());
-    m.actions(run.q_table->actions());
-    m.q_values(run.q_table->values());
+  if (!run.state_values.empty()) {
+    m.states(static_cast<std::int32_t>(run.state_values.size()));
+    m.actions(1);
+    m.q_values(run.state_values);
   }
   for (const EpisodeRecord& e : run.curve) {
     m.curve_episode().push_back(e.episode);
@@ -261,11 +262,13 @@ RunResult fromPolicyMsg(const msg::Policy& m) {
     requireSize(m.q_values().size(),
                 static_cast<std::size_t>(m.states()) * static_cast<std::size_t>(m.actions()),
                 "q_values");
-    QTable table(m.states(), m.actions(), 0.0);
-    for (int s = 0; s < m.states(); ++s)
-      for (int a = 0; a < m.actions(); ++a)
-        table.at(s, a) = m.q_values()[static_cast<std::size_t>(s * m.actions() + a)];
-    run.q_table = std::move(table);
+    // One value per state; files recorded before state values hold whole Q-tables,
+    // whose rows give V(s) = max_a Q(s, a).
+    const auto actions = static_cast<std::size_t>(m.actions());
+    for (std::size_t s = 0; s < static_cast<std::size_t>(m.states()); ++s) {
+      const auto row = m.q_values().begin() + static_cast<long>(s * actions);
+      run.state_values.push_back(*std::max_element(row, row + static_cast<long>(actions)));
+    }
   }
   for (std::size_t e = 0; e < episodes; ++e) {
     run.curve.push_back({m.curve_episode()[e], m.curve_return()[e], m.curve_steps()[e],

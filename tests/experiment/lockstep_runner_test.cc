@@ -14,8 +14,8 @@ namespace {
 const std::string kPaper = std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/paper.yaml";
 
 void expectSameRun(const RunResult& a, const RunResult& b) {
-  ASSERT_TRUE(a.q_table && b.q_table);
-  EXPECT_TRUE(*a.q_table == *b.q_table) << a.algorithm << " seed " << a.seed;
+  ASSERT_FALSE(a.state_values.empty());
+  EXPECT_EQ(a.state_values, b.state_values) << a.algorithm << " seed " << a.seed;
   ASSERT_EQ(a.curve.size(), b.curve.size());
   for (std::size_t e = 0; e < a.curve.size(); ++e) {
     ASSERT_EQ(a.curve[e].episode, b.curve[e].episode);
@@ -52,7 +52,7 @@ TEST(LockstepRunner, ParallelEnvironmentsShareATableAndAreReproducible) {
   for (int e = 0; e < 400; ++e) EXPECT_EQ(a[0].curve[static_cast<std::size_t>(e)].episode, e);
   const GridWorld world(scenario, radio);
   const RunResult single = trainLearner("qlearning", scenario, world, 3);
-  EXPECT_FALSE(*a[0].q_table == *single.q_table);  // interleaved updates differ from N = 1
+  EXPECT_NE(a[0].state_values, single.state_values);  // interleaved updates differ from N = 1
 }
 
 TEST(WorldBatch, RefusesActionsOutsideTheSetAndBatchesOfTheWrongSize) {

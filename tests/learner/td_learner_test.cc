@@ -45,9 +45,9 @@ TEST(TdLearner, SameSeedGivesBitIdenticalTablesAndCurves) {
     const RunResult a = trainLearner(algorithm, s.scenario, s.world, 7);
     const RunResult b = trainLearner(algorithm, s.scenario, s.world, 7);
     const RunResult c = trainLearner(algorithm, s.scenario, s.world, 8);
-    ASSERT_TRUE(a.q_table && b.q_table && c.q_table);
-    EXPECT_TRUE(*a.q_table == *b.q_table) << algorithm;
-    EXPECT_FALSE(*a.q_table == *c.q_table) << algorithm;
+    ASSERT_FALSE(a.state_values.empty());
+    EXPECT_EQ(a.state_values, b.state_values) << algorithm;
+    EXPECT_NE(a.state_values, c.state_values) << algorithm;
     ASSERT_EQ(a.curve.size(), b.curve.size());
     for (std::size_t i = 0; i < a.curve.size(); ++i) {
       ASSERT_EQ(a.curve[i].episode_return, b.curve[i].episode_return);
@@ -264,8 +264,8 @@ TEST(EligibilityTraces, SarsaLambdaZeroIsSarsa) {
   test::TestWorld s(test::kCorridorYaml);
   const RunResult traced = trainLearner("sarsa_lambda", corridor, s.world, 3);
   const RunResult plain = trainLearner("sarsa", corridor, s.world, 3);
-  ASSERT_TRUE(traced.q_table && plain.q_table);
-  EXPECT_EQ(traced.q_table->values(), plain.q_table->values());
+  ASSERT_FALSE(traced.state_values.empty());
+  EXPECT_EQ(traced.state_values, plain.state_values);
   EXPECT_EQ(traced.greedy.path, plain.greedy.path);
 }
 
