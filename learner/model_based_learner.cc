@@ -16,16 +16,15 @@ ModelBasedLearner::ModelBasedLearner(Planning planning, const LearningSpec& spec
       policy_(seed, "learner.exploration"),
       planning_rng_(seed, "learner.planning"),
       model_(encoder.stateCount(), actions),
-      queued_priority_(
-          planning == Planning::kPrioritizedSweeping
-              ? static_cast<std::size_t>(encoder.stateCount()) * static_cast<std::size_t>(actions)
-              : 0,
-          0.0),
+      queue_(planning == Planning::kPrioritizedSweeping
+                 ? static_cast<std::size_t>(encoder.stateCount()) *
+                       static_cast<std::size_t>(actions)
+                 : 0),
       context_(static_cast<std::size_t>(envs)) {}
 
 std::uint64_t ModelBasedLearner::memoryBytes() const {
-  return q_.bytes() + model_.memoryBytes() + queued_priority_.capacity() * sizeof(double) +
-         queue_.size() * sizeof(std::pair<double, int>) + context_.size() * sizeof(EnvContext);
+  return q_.bytes() + model_.memoryBytes() + queue_.memoryBytes() +
+         context_.size() * sizeof(EnvContext);
 }
 
 int ModelBasedLearner::beginEpisode(int env, int episode, const Observation& first) {
@@ -58,21 +57,13 @@ void ModelBasedLearner::planDyna() {
 
 void ModelBasedLearner::queue(int pair) {
   const double priority = std::fabs(tdError(pair));
-  double& queued = queued_priority_[static_cast<std::size_t>(pair)];
-  if (priority <= spec_.priority_threshold || priority <= queued) return;
-  queued = priority;
-  queue_.push({priority, pair});
+  if (priority > spec_.priority_threshold) queue_.raise(pair, priority);
 }
 
 void ModelBasedLearner::sweep() {
-  for (int i = 0; i < spec_.planning_steps && !queue_.empty();) {
-    const auto [priority, pair] = queue_.top();
-    queue_.pop();
-    double& queued = queued_priority_[static_cast<std::size_t>(pair)];
-    if (priority != queued) continue;  // stale: queued again higher, or already backed up
-    queued = 0.0;
+  for (int i = 0; i < spec_.planning_steps && !queue_.empty(); ++i) {
+    const int pair = queue_.pop();
     backup(pair);
-    ++i;
     for (int before : model_.predecessors(model_.stateOf(pair))) queue(before);
   }
 }

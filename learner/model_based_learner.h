@@ -14,13 +14,11 @@
 // (learner/shaping.h) the model holds shaped rewards.
 #pragma once
 
-#include <queue>
-#include <utility>
-
 #include "common/rng.h"
 #include "learner/exploration.h"
 #include "learner/learned_model.h"
 #include "learner/learner.h"
+#include "learner/pair_queue.h"
 #include "learner/shaping.h"
 #include "learner/state_values.h"
 
@@ -68,10 +66,7 @@ class ModelBasedLearner final : public Learner {
   EpsilonGreedy policy_;
   Rng planning_rng_;  // Dyna-Q's draws of pairs to replay
   LearnedModel model_;
-  // Prioritised sweeping's queue: (priority, pair), with the priority each pair is
-  // queued at (0 when it is not); an entry whose priority no longer matches is stale.
-  std::priority_queue<std::pair<double, int>> queue_;
-  std::vector<double> queued_priority_;
+  PairQueue queue_;  // prioritised sweeping's; empty for Dyna-Q
   long long backups_ = 0;
   struct EnvContext {
     int state = 0;

@@ -113,6 +113,25 @@ TEST(PrioritizedSweeping, TheLargestErrorIsBackedUpFirst) {
   EXPECT_EQ(chain.q(0), 8.0);
 }
 
+// Largest first, each pair once at its highest priority, ties to the higher pair index.
+TEST(PairQueue, PopsLargestFirstAndHoldsEachPairOnce) {
+  PairQueue queue(6);
+  queue.raise(1, 0.5);
+  queue.raise(4, 2.0);
+  queue.raise(2, 0.5);
+  queue.raise(1, 3.0);  // raised in place
+  queue.raise(4, 1.0);  // lower: ignored
+  queue.raise(5, 0.5);
+  EXPECT_EQ(queue.size(), 4u);
+  EXPECT_EQ(queue.priorityOf(4), 2.0);
+  std::vector<int> order;
+  while (!queue.empty()) order.push_back(queue.pop());
+  EXPECT_EQ(order, (std::vector<int>{1, 4, 5, 2}));
+  EXPECT_EQ(queue.priorityOf(1), 0.0);
+  queue.raise(1, 0.25);  // queued again after its pop
+  EXPECT_EQ(queue.pop(), 1);
+}
+
 // The model holds what was tried, nothing else: an untried pair is unknown.
 TEST(LearnedModel, HoldsOnlyTriedPairsAndTheirPredecessors) {
   LearnedModel model(4, 2);
