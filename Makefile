@@ -67,6 +67,7 @@ bench: build
 	$(BUILD)/bin/bench_tower_list --rows 2000000 --repetitions 5
 	$(BUILD)/bin/bench_optimum
 	$(BUILD)/bin/bench_city_scale
+	$(BUILD)/bin/bench_learners
 
 sanitize-unit: deps
 	cmake -S . -B build-sanitize-unit -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \

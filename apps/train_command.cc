@@ -90,9 +90,10 @@ int runInProcess(const TrainOptions& options, std::ostream& out, std::ostream& e
   experiment_options.seeds =
       options.run.seeds.empty() ? scenario.seeds : parseSeedList(options.run.seeds);
   checkOutputs(options);
-  const std::size_t runs =
-      learnerSlots(experiment_options.algorithms, experiment_options.seeds).size();
-  const std::uint64_t needed = checkTrainingFits(scenario, runs);
+  const std::vector<LearnerSlot> slots =
+      learnerSlots(experiment_options.algorithms, experiment_options.seeds);
+  const std::size_t runs = slots.size();
+  const std::uint64_t needed = checkTrainingFits(scenario, slots);
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   experiment_options.jobs = options.jobs > 0 ? options.jobs : static_cast<int>(cores);
   experiment_options.progress = !options.quiet && isatty(STDERR_FILENO);

@@ -100,6 +100,12 @@ enum class StateEncoding { kCell, kCellHeading };
 inline constexpr Named<StateEncoding> kStateEncodingNames[] = {
     {"cell", StateEncoding::kCell}, {"cell_heading", StateEncoding::kCellHeading}};
 
+// What a model-based learner's model says of a move it has not tried
+// (learner/predicted_model.h): nothing, or a prediction from its radio estimate.
+enum class ModelKind { kTried, kPredicted };
+inline constexpr Named<ModelKind> kModelKindNames[] = {{"tried", ModelKind::kTried},
+                                                       {"predicted", ModelKind::kPredicted}};
+
 // Potential-based reward shaping (learner/shaping.h); off in the paper.
 enum class Shaping { kNone, kDistance };
 inline constexpr Named<Shaping> kShapingNames[] = {{"none", Shaping::kNone},
@@ -114,6 +120,7 @@ struct LearningSpec {
   int planning_steps = 10;
   double priority_threshold = 1e-4;
   Shaping shaping = Shaping::kNone;
+  ModelKind model = ModelKind::kTried;
   int episodes = 2000;
   double q_init = 0.0;
   StateEncoding state = StateEncoding::kCell;

@@ -237,7 +237,7 @@ LearningSpec readLearning(const ConfigNode& root) {
   const auto node = root.optionalChild("learning");
   if (!node) return l;
   node->allowOnlyKeys({"alpha", "gamma", "lambda", "episodes", "q_init", "state", "epsilon",
-                       "planning_steps", "priority_threshold", "shaping"});
+                       "planning_steps", "priority_threshold", "shaping", "model"});
   l.alpha = node->number("alpha", l.alpha, 0.0, 1.0, true);
   l.gamma = node->number("gamma", l.gamma, 0.0, 1.0);
   l.lambda = node->number("lambda", l.lambda, 0.0, 1.0);
@@ -245,6 +245,10 @@ LearningSpec readLearning(const ConfigNode& root) {
       static_cast<int>(node->integer("planning_steps", l.planning_steps, 0, 1'000'000));
   l.priority_threshold = node->number("priority_threshold", l.priority_threshold, 0.0, 1e6);
   l.shaping = node->choice("shaping", Shaping::kNone, kShapingNames);
+  l.model = node->choice("model", ModelKind::kTried, kModelKindNames);
+  if (l.model == ModelKind::kPredicted && l.state != StateEncoding::kCell) {
+    node->child("model").fail("'predicted' needs learning.state: cell");
+  }
   l.episodes = static_cast<int>(node->integer("episodes", l.episodes, 1, 100'000'000));
   l.q_init = node->number("q_init", l.q_init, -1e6, 1e6);
   l.state = node->choice("state", StateEncoding::kCell, kStateEncodingNames);

@@ -75,7 +75,7 @@ Launch::Launch(const LaunchOptions& options) : options_(options) {
   algorithms_ = parseNameList(options.algorithms);
   checkAlgorithmNames(algorithms_);
   seeds_ = options.seeds.empty() ? scenario_.seeds : parseSeedList(options.seeds);
-  training_bytes_ = checkTrainingFits(scenario_, learnerSlots(algorithms_, seeds_).size());
+  training_bytes_ = checkTrainingFits(scenario_, learnerSlots(algorithms_, seeds_));
   const long pid = static_cast<long>(getpid());
   run_id_ = options.run_id.empty()
                 ? "run-" + std::to_string(pid) + "-" + std::to_string(std::time(nullptr))

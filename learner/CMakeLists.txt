@@ -7,6 +7,7 @@ add_library(skyroute_learner
   shortest_path.cc
   rollout.cc
   model_based_learner.cc
+  predicted_model.cc
   shaping.cc
   state_values.cc
   td_learner.cc

@@ -23,9 +23,11 @@ std::unique_ptr<Learner> makeTd(const LearnerSetup& s) {
 
 template <Planning planning>
 std::unique_ptr<Learner> makeModelBased(const LearnerSetup& s) {
+  std::optional<PredictedModel> predicted;
+  if (s.scenario.learning.model == ModelKind::kPredicted) predicted.emplace(s.scenario);
   return std::make_unique<ModelBasedLearner>(planning, s.scenario.learning, encoderFor(s),
                                              s.world.actionCount(), s.seed, s.envs,
-                                             ShapingPotential(s.scenario));
+                                             ShapingPotential(s.scenario), std::move(predicted));
 }
 
 }  // namespace
@@ -37,9 +39,11 @@ const std::vector<Algorithm>& algorithms() {
       {"expected_sarsa", "Expected SARSA", 2, makeTd<TdTarget::kExpectedSarsa>},
       {"qlambda", "Watkins Q(lambda)", 3, makeTd<TdTarget::kWatkinsQLambda>},
       {"sarsa_lambda", "SARSA(lambda)", 4, makeTd<TdTarget::kSarsaLambda>},
-      {"dyna_q", "Dyna-Q", 5, makeModelBased<Planning::kDynaQ>},
+      {"dyna_q", "Dyna-Q", 5, makeModelBased<Planning::kDynaQ>,
+       ModelBasedLearner::bytesFor<Planning::kDynaQ>},
       {"prioritized_sweeping", "prioritised sweeping", 6,
-       makeModelBased<Planning::kPrioritizedSweeping>},
+       makeModelBased<Planning::kPrioritizedSweeping>,
+       ModelBasedLearner::bytesFor<Planning::kPrioritizedSweeping>},
       {kOptimalName, "exact optimum", -1, nullptr},
   };
   return registry;

@@ -26,6 +26,8 @@ struct Algorithm {
   const char* display_name;  // in figures and tables
   int colour;                // slot of the line palette; -1 for black (the exact optimum)
   LearnerFactory make;       // nullptr for the exact planner
+  // What a run holds beyond its Q-table (a learned model); nullptr for none.
+  std::uint64_t (*model_bytes)(std::uint64_t states, int actions) = nullptr;
 };
 
 // Every algorithm, learners first, the exact planner ("optimal") last.

@@ -12,13 +12,20 @@
 // A backup is Q(s, a) += alpha (r + gamma max_b Q(s', b) - Q(s, a)), r alone when s' is
 // terminal. Exploration is the shared epsilon-greedy policy (eq. 3); with shaping
 // (learner/shaping.h) the model holds shaped rewards.
+// With learning.model: predicted (learner/predicted_model.h) a pair not yet tried is
+// backed up from its predicted outcome: Dyna-Q draws from every pair, and prioritised
+// sweeping also queues the predicted moves into a backed-up state, and those into every
+// state whose predicted reliability a new measurement changed.
 #pragma once
+
+#include <optional>
 
 #include "common/rng.h"
 #include "learner/exploration.h"
 #include "learner/learned_model.h"
 #include "learner/learner.h"
 #include "learner/pair_queue.h"
+#include "learner/predicted_model.h"
 #include "learner/shaping.h"
 #include "learner/state_values.h"
 
@@ -29,7 +36,8 @@ enum class Planning { kDynaQ, kPrioritizedSweeping };
 class ModelBasedLearner final : public Learner {
  public:
   ModelBasedLearner(Planning planning, const LearningSpec& spec, StateEncoder encoder, int actions,
-                    std::uint64_t seed, int envs = 1, ShapingPotential shaping = {});
+                    std::uint64_t seed, int envs = 1, ShapingPotential shaping = {},
+                    std::optional<PredictedModel> predicted = std::nullopt);
 
   int envs() const override { return static_cast<int>(context_.size()); }
   int beginEpisode(int env, int episode, const Observation& first) override;
@@ -46,12 +54,25 @@ class ModelBasedLearner final : public Learner {
   }
   const QTable& qTable() const { return q_; }
   std::uint64_t memoryBytes() const override;
+  // What the model (and the queue) of `states` x `actions` hold at least.
+  template <Planning planning>
+  static std::uint64_t bytesFor(std::uint64_t states, int actions) {
+    return LearnedModel::bytesFor(states, actions) +
+           (planning == Planning::kPrioritizedSweeping
+                ? PairQueue::bytesFor(states * static_cast<std::uint64_t>(actions))
+                : 0);
+  }
   const LearnedModel& model() const { return model_; }
   long long backups() const { return backups_; }
 
  private:
+  // A pair's outcome: what it did, or (learning.model: predicted) what it is predicted
+  // to do, with shaping.
+  LearnedModel::Outcome outcomeOf(int pair) const;
   // The TD error of a pair under the model.
   double tdError(int pair) const;
+  void queuePredecessors(int state);
+  void measure(int state, const Observation& o);
   void backup(int pair);
   void planDyna();
   void queue(int pair);
@@ -67,6 +88,8 @@ class ModelBasedLearner final : public Learner {
   Rng planning_rng_;  // Dyna-Q's draws of pairs to replay
   LearnedModel model_;
   PairQueue queue_;  // prioritised sweeping's; empty for Dyna-Q
+  std::optional<PredictedModel> predicted_;
+  std::vector<int> flipped_, predicted_pairs_;  // scratch
   long long backups_ = 0;
   struct EnvContext {
     int state = 0;

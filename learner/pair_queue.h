@@ -41,6 +41,10 @@ class PairQueue {
     return top;
   }
 
+  // The queue of `pairs` pairs, all of them queued.
+  static std::uint64_t bytesFor(std::uint64_t pairs) {
+    return pairs * (sizeof(std::int64_t) + sizeof(double) + sizeof(int));
+  }
   std::uint64_t memoryBytes() const {
     return position_.capacity() * sizeof(std::int64_t) + priority_.capacity() * sizeof(double) +
            heap_.capacity() * sizeof(int);

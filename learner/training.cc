@@ -41,33 +41,37 @@ RunResult trainLearner(const std::string& algorithm, const Scenario& scenario, G
   return result;
 }
 
-std::uint64_t trainingBytes(const Scenario& scenario, std::size_t learner_runs) {
-  const auto actions = static_cast<std::uint64_t>(actionCount(scenario.actions));
-  const StateEncoder encoder(
-      scenario.learning.state,
-      scenario.grid.cellCount() * static_cast<int>(scenario.altitudes_m.size()),
-      static_cast<int>(actions));
-  const std::uint64_t per_run =
-      static_cast<std::uint64_t>(scenario.learning.episodes) * sizeof(EpisodeRecord) +
-      static_cast<std::uint64_t>(encoder.stateCount()) * actions * sizeof(double);
+std::uint64_t trainingBytes(const Scenario& scenario, const std::vector<LearnerSlot>& runs) {
+  const int actions = actionCount(scenario.actions);
   const std::uint64_t cells = static_cast<std::uint64_t>(scenario.grid.cellCount()) *
                               static_cast<std::uint64_t>(scenario.altitudes_m.size());
+  const StateEncoder encoder(scenario.learning.state, static_cast<int>(cells), actions);
+  const auto states = static_cast<std::uint64_t>(encoder.stateCount());
+  const std::uint64_t per_run =
+      2 * static_cast<std::uint64_t>(scenario.learning.episodes) * sizeof(EpisodeRecord) +
+      states * static_cast<std::uint64_t>(actions) * sizeof(double) + cells * sizeof(double);
+  std::uint64_t bytes = 0;
+  for (const LearnerSlot& run : runs) {
+    bytes += per_run;
+    const Algorithm* algorithm = findAlgorithm(run.algorithm);
+    if (algorithm && algorithm->model_bytes) bytes += algorithm->model_bytes(states, actions);
+  }
   const int neighbours =
       std::min(scenario.channel.neighbours, static_cast<int>(scenario.sites.size()));
-  return 2 * per_run * learner_runs + RadioMap::bytesFor(cells, neighbours) +
-         GridWorld::bytesFor(cells, static_cast<int>(actions));
+  return bytes + RadioMap::bytesFor(cells, neighbours) + GridWorld::bytesFor(cells, actions);
 }
 
-std::uint64_t checkTrainingFits(const Scenario& scenario, std::size_t learner_runs) {
-  const std::uint64_t needed = trainingBytes(scenario, learner_runs);
+std::uint64_t checkTrainingFits(const Scenario& scenario, const std::vector<LearnerSlot>& runs) {
+  const std::uint64_t needed = trainingBytes(scenario, runs);
   const auto pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
   const std::uint64_t machine =
       pages > 0 && page > 0 ? std::uint64_t(pages) * std::uint64_t(page) : 0;
   if (machine > 0 && needed > machine) {
     throw UsageError("the run needs at least " + std::to_string(needed / 1000000000) + " GB (" +
-                     std::to_string(learner_runs) + " learner runs of " +
+                     std::to_string(runs.size()) + " learner runs of " +
                      std::to_string(scenario.learning.episodes) +
-                     " episodes with their Q-tables, and the map), more than this machine's " +
+                     " episodes with their tables and models, and the map), more than this "
+                     "machine's " +
                      std::to_string(machine / 1000000000) + " GB: fewer episodes or seeds");
   }
   return needed;
@@ -85,7 +89,7 @@ std::string trainingMemoryNote(std::uint64_t bytes, std::size_t learner_runs, in
   }
   return std::string("about ") + amount + " for " + std::to_string(learner_runs) +
          " learner runs of " + std::to_string(episodes) +
-         " episodes (learning curves, Q-tables, radio map and transitions)";
+         " episodes (learning curves, tables and models, radio map and transitions)";
 }
 
 RunResult planOptimal(const Scenario& scenario, GridWorld world, std::uint64_t seed) {

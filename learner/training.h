@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/lockstep.h"
 #include "common/run_result.h"
 #include "learner/rollout.h"
 #include "sim_world/grid_world.h"
@@ -26,13 +27,14 @@ RunResult trainLearner(const std::string& algorithm, const Scenario& scenario, G
                        std::uint64_t seed, std::atomic<long long>* episodes_done = nullptr,
                        const EpisodeObserver& on_episode = {});
 
-// The memory `learner_runs` training runs of `scenario` hold at their end: the radio map
-// and the world's transition table once, and each run's learning curve (one
-// EpisodeRecord per episode) and Q-table twice (the runs and the results built from
-// them). A lower bound, for refusing a run that cannot fit before it starts.
-std::uint64_t trainingBytes(const Scenario& scenario, std::size_t learner_runs);
+// The memory the training runs `runs` of `scenario` hold at their end: the radio map
+// and the world's transition table once; for each run its learning curve (one
+// EpisodeRecord per episode) twice (the run's and its result's), its Q-table, its result's
+// state values and its learned model if it has one. A lower bound, for refusing a run
+// that cannot fit before it starts.
+std::uint64_t trainingBytes(const Scenario& scenario, const std::vector<LearnerSlot>& runs);
 // Throws UsageError when trainingBytes exceeds this machine's memory; returns the bytes.
-std::uint64_t checkTrainingFits(const Scenario& scenario, std::size_t learner_runs);
+std::uint64_t checkTrainingFits(const Scenario& scenario, const std::vector<LearnerSlot>& runs);
 // What a run will hold, stated before it starts: "about 1.9 MB for 4 learner runs of 200
 // episodes (learning curves, Q-tables, radio map and transitions)".
 std::string trainingMemoryNote(std::uint64_t bytes, std::size_t learner_runs, int episodes);

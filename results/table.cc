@@ -1,5 +1,6 @@
 #include "results/table.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ostream>
@@ -106,12 +107,15 @@ void printTable(std::ostream& out, const Scenario& scenario, const Experiment& e
       << (seeds == 1 ? "" : "s") << ", " << scenario.learning.episodes
       << " episodes; greedy path, mean ± 95% CI\n";
   const auto& columns = pathMetrics();
-  out << pad("algorithm", 16);
+  std::size_t name_width = 16;  // the longest name and a space ("prioritized_sweeping")
+  for (const AlgorithmSummary& row : table.rows)
+    name_width = std::max(name_width, row.algorithm.size() + 1);
+  out << pad("algorithm", name_width);
   for (int m = 0; m < kPathMetricCount; ++m)
     if (table.shows(PathMetric(m))) out << pad(columns[m].short_heading, columns[m].terminal_width);
   out << "reached\n";
   for (const AlgorithmSummary& row : table.rows) {
-    out << pad(row.algorithm, 16);
+    out << pad(row.algorithm, name_width);
     for (int m = 0; m < kPathMetricCount; ++m) {
       if (!table.shows(PathMetric(m))) continue;
       std::string text = cell(columns[m], row.metric[m]);

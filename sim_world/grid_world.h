@@ -63,6 +63,15 @@ struct StepResult {
   bool invalid = false;     // the move was refused
 };
 
+// The reward (Table I and the climb costs) of transition t when the channel says the
+// next cell is (not) reliable.
+inline double moveReward(const RewardTable& rewards, const Transition& t, bool next_reliable) {
+  if (t.invalid) return rewards.invalid;
+  if (t.reaches_goal) return rewards.goal;
+  if (t.climb != 0) return (t.climb > 0 ? rewards.climb_per_m : rewards.descend_per_m) * t.length_m;
+  return (next_reliable ? rewards.reliable_move : rewards.move) * t.length_cells;
+}
+
 // Totals of the episode so far; coverage reliability is eq. 4.
 class GridWorld {
  public:
@@ -86,13 +95,8 @@ class GridWorld {
   int beginReset(std::uint64_t seed);
   Observation observeReset(const CellLink& link);
 
-  // The reward of transition t when the channel says the next cell is (not) reliable.
   double reward(const Transition& t, bool next_reliable) const {
-    if (t.invalid) return rewards_.invalid;
-    if (t.reaches_goal) return rewards_.goal;
-    if (t.climb != 0)
-      return (t.climb > 0 ? rewards_.climb_per_m : rewards_.descend_per_m) * t.length_m;
-    return (next_reliable ? rewards_.reliable_move : rewards_.move) * t.length_cells;
+    return moveReward(rewards_, t, next_reliable);
   }
 
   const EpisodeStats& stats() const { return stats_; }

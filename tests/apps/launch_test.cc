@@ -266,11 +266,12 @@ TEST_F(Launch, TracedLearnersRunDistributedWithTheInProcessBits) {
   expectSameFiles(dist, inproc);
 }
 
-// The model-based learners keep one model and one queue for all their environments, with
-// shaping on: the same bits.
+// The model-based learners keep one model, one radio estimate and one queue for all
+// their environments, with shaping and predictions on: the same bits.
 TEST_F(Launch, ModelBasedLearnersRunDistributedWithTheInProcessBits) {
   std::string yaml = readFile(small(100));
-  yaml.replace(yaml.find("learning:"), 9, "learning:\n  shaping: distance\n  planning_steps: 20");
+  yaml.replace(yaml.find("learning:"), 9,
+               "learning:\n  shaping: distance\n  model: predicted\n  planning_steps: 20");
   const std::string scenario = (dir_ / "small_shaped.yaml").string();
   std::ofstream(scenario) << yaml;
   const fs::path dist = dir_ / "model_dist", inproc = dir_ / "model_inproc";

@@ -206,10 +206,11 @@ TEST_F(TrainCommand, ARunThatCannotFitInMemoryIsRefusedBeforeItStarts) {
   for (const char* mode : {" --inproc", ""}) {
     const Outcome o = run("train " + scenario_ + " --seeds 1-30" + mode);
     EXPECT_EQ(o.status, 2) << o.output;
-    EXPECT_THAT(o.output,
-                HasSubstr("error: the run needs at least 576 GB (60 learner runs of "
-                          "100000000 episodes with their Q-tables, and the map), more than "
-                          "this machine's"));
+    EXPECT_THAT(
+        o.output,
+        HasSubstr("error: the run needs at least 576 GB (60 learner runs of "
+                  "100000000 episodes with their tables and models, and the map), more than "
+                  "this machine's"));
   }
 }
 

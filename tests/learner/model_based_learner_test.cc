@@ -2,6 +2,8 @@
 // the model holding only what was tried, and known optimal paths on grids.
 #include "learner/model_based_learner.h"
 
+#include <tuple>
+
 #include <gtest/gtest.h>
 
 #include "learner/shortest_path.h"
@@ -130,6 +132,83 @@ TEST(PairQueue, PopsLargestFirstAndHoldsEachPairOnce) {
   EXPECT_EQ(queue.priorityOf(1), 0.0);
   queue.raise(1, 0.25);  // queued again after its pop
   EXPECT_EQ(queue.pop(), 1);
+}
+
+// A row of 5 cells: the first measurement predicts every cell; the second takes the
+// cells strictly nearer to it (cell 2 is as near to both and keeps the first's).
+TEST(RadioEstimate, NearestMeasuredCellByHand) {
+  RadioEstimate radio(Grid(5, 1, 100.0), 1);
+  std::vector<int> flipped;
+  radio.measure(0, true, flipped);
+  EXPECT_EQ(flipped, (std::vector<int>{0, 1, 2, 3, 4}));
+  flipped.clear();
+  radio.measure(4, false, flipped);
+  EXPECT_EQ(flipped, (std::vector<int>{4, 3}));
+  for (int s = 0; s < 5; ++s) EXPECT_EQ(radio.predictedReliable(s), s <= 2) << s;
+  flipped.clear();
+  radio.measure(4, true, flipped);  // measured once
+  EXPECT_TRUE(flipped.empty());
+  EXPECT_TRUE(radio.measured(4));
+  EXPECT_FALSE(radio.measured(3));
+}
+
+// A row of 4 cells of 100 m, the destination at (3, 0), no site within reach (every
+// cell unreliable): moves pay -1, the destination 10, a refused move -10.
+const char* const kRow = R"(name: row
+area: {width_m: 400, height_m: 100, cell_size_m: 100}
+sites: [{name: far, x_m: 5000, y_m: 50}]
+start: [0, 0]
+goal: [3, 0]
+channel: {reliable_zone: {max_distance_m: 100}}
+learning: {model: predicted, alpha: 1.0, planning_steps: 1000}
+)";
+
+TEST(PredictedModel, MovesAndPredecessorsByHand) {
+  const Scenario row = parseScenario(kRow, "row.yaml");
+  const PredictedModel model(row);
+  const auto outcome = [&](int state, int action) {
+    const LearnedModel::Outcome o = model.predict(state, action);
+    return std::make_tuple(o.reward, o.next, o.terminal);
+  };
+  EXPECT_EQ(outcome(0, 0), std::make_tuple(-1.0, 1, false));   // E
+  EXPECT_EQ(outcome(2, 0), std::make_tuple(10.0, 3, true));    // E into the destination
+  EXPECT_EQ(outcome(0, 2), std::make_tuple(-10.0, 0, false));  // W off the grid
+  EXPECT_EQ(outcome(1, 1), std::make_tuple(-10.0, 1, false));  // N off the grid
+  std::vector<int> pairs;
+  model.predecessors(1, pairs);  // E from 0, N and S refused at 1, W from 2
+  EXPECT_EQ(pairs, (std::vector<int>{0 * 4 + 0, 1 * 4 + 1, 2 * 4 + 2, 1 * 4 + 3}));
+  pairs.clear();
+  model.predecessors(2, pairs);  // W from the destination (3) is not a move
+  EXPECT_EQ(pairs, (std::vector<int>{1 * 4 + 0, 2 * 4 + 1, 2 * 4 + 3}));
+}
+
+// One real step (0 -> 1) is enough with predictions: the sweep runs over the predicted
+// moves to the destination. Q(2, E) = 10, Q(1, E) = -1 + 10 = 9, Q(0, E) = -1 + 9 = 8,
+// and refused Q(0, W) = -10 + 8 = -2. From what was tried alone Q(0, E) would be -1.
+TEST(PrioritizedSweeping, PlansThroughPredictedMovesByHand) {
+  const Scenario row = parseScenario(kRow, "row.yaml");
+  Observation o;
+  o.cell = 0;
+  // The first seed whose tie-break flies east first (all Q are 0).
+  std::uint64_t seed = 1;
+  while (ModelBasedLearner(Planning::kPrioritizedSweeping, row.learning,
+                           StateEncoder(StateEncoding::kCell, 4, 4), 4, seed, 1, {},
+                           PredictedModel(row))
+             .beginEpisode(0, 0, o) != 0)
+    ++seed;
+  ModelBasedLearner learner(Planning::kPrioritizedSweeping, row.learning,
+                            StateEncoder(StateEncoding::kCell, 4, 4), 4, seed, 1, {},
+                            PredictedModel(row));
+  ASSERT_EQ(learner.beginEpisode(0, 0, o), 0);
+  o.cell = 1;
+  o.position = {1, 0};
+  learner.observe(0, -1.0, o, false, false);
+  EXPECT_EQ(learner.qTable().at(2, 0), 10.0);
+  EXPECT_EQ(learner.qTable().at(1, 0), 9.0);
+  EXPECT_EQ(learner.qTable().at(0, 0), 8.0);
+  EXPECT_EQ(learner.qTable().at(0, 2), -2.0);
+  EXPECT_EQ(learner.model().tried(), (std::vector<int>{0}));
+  EXPECT_EQ(learner.stateValues()[3], 0.0);  // nothing is backed up from the destination
 }
 
 // The model holds what was tried, nothing else: an untried pair is unknown.

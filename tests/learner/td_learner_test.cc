@@ -7,6 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "learner/learned_model.h"
 #include "learner/training.h"
 #include "tests/test_scenarios.h"
 #include "tests/test_world.h"
@@ -148,20 +149,29 @@ TEST(Exploration, GreedyWithoutEpsilonAndTiesSpreadOverTheBest) {
   for (int i = 0; i < 100; ++i) ASSERT_EQ(policy.choose(strict, 4), 2);
 }
 
-// What a run holds, stated before it starts. The corridor: 15 cells x 4 actions of
-// doubles, 400 episode records of 48 bytes (x86-64: two ints padded, three doubles, a
-// padded bool), twice (the runs and their results), for 3 runs:
-// 2 x 3 x (400 x 48 + 15 x 4 x 8) = 118 080 bytes; and once the radio map, 15 cells x
-// (one link of 40 bytes + a serving site of 4 + a reliable flag of 1) = 675, and the
-// transitions, 15 x (4 x 48 + a no-fly flag of 1) = 2 895: 121 650 bytes.
+// What a run holds, stated before it starts. The corridor: 400 episode records of 48
+// bytes (x86-64: two ints padded, three doubles, a padded bool) twice (the run's and its
+// result's), 15 cells x 4 actions of doubles and 15 state values:
+// 2 x 400 x 48 + 15 x 4 x 8 + 15 x 8 = 39 000 bytes a run, 117 000 for 3; and once the
+// radio map, 15 cells x (one link of 40 bytes + a serving site of 4 + a reliable flag
+// of 1) = 675, and the transitions, 15 x (4 x 48 + a no-fly flag of 1) = 2 895:
+// 120 570 bytes. A learned model adds 15 x (4 outcomes of 16 + a predecessor list of
+// 24) = 1 320, and prioritised sweeping's queue 15 x 4 x (8 + 8 + 4) = 1 200.
 TEST(TrainingMemory, IsCountedAndStatedBeforeTheRun) {
   static_assert(sizeof(EpisodeRecord) == 48);
   static_assert(sizeof(LinkMeasurement) == 40 && sizeof(Transition) == 48);
   const Scenario corridor = parseScenario(test::kCorridorYaml, "corridor.yaml");
-  EXPECT_EQ(trainingBytes(corridor, 3), 121650u);
-  EXPECT_EQ(trainingMemoryNote(121650, 3, 400),
-            "about 121.7 kB for 3 learner runs of 400 episodes (learning curves, Q-tables, radio "
-            "map and transitions)");
+  static_assert(sizeof(LearnedModel::Outcome) == 16 && sizeof(std::vector<int>) == 24);
+  const auto runs = [](const char* algorithm, int n) {
+    return std::vector<LearnerSlot>(static_cast<std::size_t>(n), LearnerSlot{algorithm, 1});
+  };
+  EXPECT_EQ(trainingBytes(corridor, runs("qlearning", 3)), 120570u);
+  EXPECT_EQ(trainingBytes(corridor, runs("dyna_q", 1)), 39000u + 1320u + 3570u);
+  EXPECT_EQ(trainingBytes(corridor, runs("prioritized_sweeping", 1)),
+            39000u + 1320u + 1200u + 3570u);
+  EXPECT_EQ(trainingMemoryNote(120570, 3, 400),
+            "about 120.6 kB for 3 learner runs of 400 episodes (learning curves, tables and "
+            "models, radio map and transitions)");
   EXPECT_EQ(trainingMemoryNote(2'345'678'901, 60, 100000000).substr(0, 12), "about 2.3 GB");
   EXPECT_EQ(trainingMemoryNote(999'999, 1, 1).substr(0, 15), "about 1000.0 kB");
   EXPECT_EQ(trainingMemoryNote(1'000'000, 1, 1).substr(0, 12), "about 1.0 MB");
