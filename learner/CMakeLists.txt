@@ -9,7 +9,7 @@ add_library(skyroute_learner
   model_based_learner.cc
   predicted_model.cc
   shaping.cc
-  state_values.cc
+  tabular_learner.cc
   td_learner.cc
   training.cc
 )

@@ -8,13 +8,8 @@ ModelBasedLearner::ModelBasedLearner(Planning planning, const LearningSpec& spec
                                      StateEncoder encoder, int actions, std::uint64_t seed,
                                      int envs, ShapingPotential shaping,
                                      std::optional<PredictedModel> predicted)
-    : planning_(planning),
-      spec_(spec),
-      encoder_(encoder),
-      actions_(actions),
-      shaping_(shaping),
-      q_(encoder.stateCount(), actions, spec.q_init),
-      policy_(seed, "learner.exploration"),
+    : TabularLearner(spec, encoder, actions, seed, shaping),
+      planning_(planning),
       planning_rng_(seed, "learner.planning"),
       model_(encoder.stateCount(), actions),
       queue_(planning == Planning::kPrioritizedSweeping

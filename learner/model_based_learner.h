@@ -27,13 +27,13 @@
 #include "learner/pair_queue.h"
 #include "learner/predicted_model.h"
 #include "learner/shaping.h"
-#include "learner/state_values.h"
+#include "learner/tabular_learner.h"
 
 namespace skyroute {
 
 enum class Planning { kDynaQ, kPrioritizedSweeping };
 
-class ModelBasedLearner final : public Learner {
+class ModelBasedLearner final : public TabularLearner {
  public:
   ModelBasedLearner(Planning planning, const LearningSpec& spec, StateEncoder encoder, int actions,
                     std::uint64_t seed, int envs = 1, ShapingPotential shaping = {},
@@ -43,16 +43,9 @@ class ModelBasedLearner final : public Learner {
   int beginEpisode(int env, int episode, const Observation& first) override;
   int observe(int env, double reward, const Observation& next, bool terminated,
               bool truncated) override;
-  int greedyAction(const Observation& observation) const override {
-    return q_.greedyAction(encoder_.encode(observation));
-  }
   double explorationRate(int env) const override {
     return context_[static_cast<std::size_t>(env)].epsilon;
   }
-  std::vector<double> stateValues() const override {
-    return greedyStateValues(q_, encoder_, shaping_);
-  }
-  const QTable& qTable() const { return q_; }
   std::uint64_t memoryBytes() const override;
   // What the model (and the queue) of `states` x `actions` hold at least.
   template <Planning planning>
@@ -79,12 +72,6 @@ class ModelBasedLearner final : public Learner {
   void sweep();
 
   Planning planning_;
-  LearningSpec spec_;
-  StateEncoder encoder_;
-  int actions_;
-  ShapingPotential shaping_;
-  QTable q_;
-  EpsilonGreedy policy_;
   Rng planning_rng_;  // Dyna-Q's draws of pairs to replay
   LearnedModel model_;
   PairQueue queue_;  // prioritised sweeping's; empty for Dyna-Q

@@ -6,13 +6,8 @@ namespace skyroute {
 
 TdLearner::TdLearner(TdTarget target, const LearningSpec& spec, StateEncoder encoder, int actions,
                      std::uint64_t seed, int envs, ShapingPotential shaping)
-    : target_(target),
-      spec_(spec),
-      encoder_(encoder),
-      actions_(actions),
-      shaping_(shaping),
-      q_(encoder.stateCount(), actions, spec.q_init),
-      policy_(seed, "learner.exploration"),
+    : TabularLearner(spec, encoder, actions, seed, shaping),
+      target_(target),
       context_(static_cast<std::size_t>(envs)) {}
 
 std::uint64_t TdLearner::memoryBytes() const {

@@ -20,7 +20,7 @@
 #include "learner/exploration.h"
 #include "learner/learner.h"
 #include "learner/shaping.h"
-#include "learner/state_values.h"
+#include "learner/tabular_learner.h"
 
 namespace skyroute {
 
@@ -28,7 +28,7 @@ enum class TdTarget { kQLearning, kSarsa, kExpectedSarsa, kWatkinsQLambda, kSars
 
 inline constexpr double kTraceFloor = 1e-8;
 
-class TdLearner final : public Learner {
+class TdLearner final : public TabularLearner {
  public:
   TdLearner(TdTarget target, const LearningSpec& spec, StateEncoder encoder, int actions,
             std::uint64_t seed, int envs = 1, ShapingPotential shaping = {});
@@ -37,28 +37,13 @@ class TdLearner final : public Learner {
   int beginEpisode(int env, int episode, const Observation& first) override;
   int observe(int env, double reward, const Observation& next, bool terminated,
               bool truncated) override;
-  int greedyAction(const Observation& observation) const override {
-    return q_.greedyAction(encoder_.encode(observation));
-  }
   double explorationRate(int env) const override {
     return context_[static_cast<std::size_t>(env)].epsilon;
   }
-  std::vector<double> stateValues() const override {
-    return greedyStateValues(q_, encoder_, shaping_);
-  }
-  const QTable& qTable() const { return q_; }
   std::uint64_t memoryBytes() const override;
 
  private:
   TdTarget target_;
-  LearningSpec spec_;
-  StateEncoder encoder_;
-  int actions_;
-  ShapingPotential shaping_;
-  QTable q_;
-  // One exploration stream for the learner: with several environments their draws
-  // interleave in the fixed order the environments are stepped.
-  EpsilonGreedy policy_;
   struct Trace {
     int state = 0;
     int action = 0;
