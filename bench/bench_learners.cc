@@ -22,6 +22,7 @@
 
 #include "bench/city_scale_maps.h"
 #include "cellular_channel/channel_model.h"
+#include "common/error.h"
 #include "common/stats.h"
 #include "learner/algorithms.h"
 #include "learner/learner.h"
@@ -115,33 +116,21 @@ skyroute::Scenario mapScenario(const std::string& map, const std::string& learni
     return s;
   }
   const std::size_t colon = map.find(':');
-  const std::string yaml = skyroute::bench::hexagonalScenario(
-      std::stod(map.substr(0, colon)), std::stod(map.substr(colon + 1)), 0.0, sites);
+  double side_m = 0.0, cell_m = 0.0;
+  try {
+    if (colon == std::string::npos) throw std::invalid_argument(map);
+    side_m = std::stod(map.substr(0, colon));
+    cell_m = std::stod(map.substr(colon + 1));
+  } catch (const std::logic_error&) {
+    throw skyroute::UsageError("map '" + map + "': expected paper or SIDE_M:CELL_M");
+  }
+  const std::string yaml = skyroute::bench::hexagonalScenario(side_m, cell_m, 0.0, sites);
   return skyroute::parseScenario(yaml + "learning: " + learning + "\n", "hex.yaml");
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"Every learner against the exact optimum on the paper's map and city-scale maps"};
-  std::vector<std::string> maps = {"paper", "20000:100", "40000:100"};
-  std::vector<std::string> learners = skyroute::learnerNames();
-  int seeds = 10;
-  std::string learning =
-      "{shaping: distance, planning_steps: 50, episodes: 1000, alpha: 1.0, "
-      "epsilon: {start: 0.1, end: 0.001, schedule: exponential, decay_episodes: 200}}";
-  std::string out;
-  app.add_option("--maps", maps, "paper, or generated maps as SIDE_M:CELL_M")
-      ->delimiter(',')
-      ->capture_default_str();
-  app.add_option("--learners", learners, "Learners to run")->delimiter(',')->capture_default_str();
-  app.add_option("--seeds", seeds, "Seeds 1..N per learner")->capture_default_str();
-  app.add_option("--learning", learning, "The generated maps' learning block (YAML)")
-      ->capture_default_str();
-  app.add_option("--out", out, "Also write the table to this Markdown file");
-  CLI11_PARSE(app, argc, argv);
+int run(const std::vector<std::string>& maps, const std::vector<std::string>& learners, int seeds,
+        const std::string& learning, const std::string& out) {
   const bool progress = isatty(STDERR_FILENO) != 0;
-
   std::string table =
       "| map | cells | learner | reached | gap to optimum | steps to 5 % | time to 5 % | "
       "steps to 10 % | time to 10 % | training | memory |\n"
@@ -188,4 +177,37 @@ int main(int argc, char** argv) {
       seeds);
   if (!out.empty()) std::ofstream(out) << table;
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Every learner against the exact optimum on the paper's map and city-scale maps"};
+  std::vector<std::string> maps = {"paper", "20000:100", "40000:100"};
+  std::vector<std::string> learners = skyroute::learnerNames();
+  int seeds = 10;
+  std::string learning =
+      "{shaping: distance, planning_steps: 50, episodes: 1000, alpha: 1.0, "
+      "epsilon: {start: 0.1, end: 0.001, schedule: exponential, decay_episodes: 200}}";
+  std::string out;
+  app.add_option("--maps", maps, "paper, or generated maps as SIDE_M:CELL_M")
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_option("--learners", learners, "Learners to run")->delimiter(',')->capture_default_str();
+  app.add_option("--seeds", seeds, "Seeds 1..N per learner")->capture_default_str();
+  app.add_option("--learning", learning, "The generated maps' learning block (YAML)")
+      ->capture_default_str();
+  app.add_option("--out", out, "Also write the table to this Markdown file");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    skyroute::checkAlgorithmNames(learners);
+    for (const std::string& name : learners) {
+      if (!skyroute::findAlgorithm(name)->make)
+        throw skyroute::UsageError("'" + name + "' is not a learner");
+    }
+    return run(maps, learners, seeds, learning, out);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_learners: %s\n", e.what());
+    return 2;
+  }
 }
