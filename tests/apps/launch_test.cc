@@ -30,8 +30,12 @@ class Launch : public test::TempDirTest {
   // The small test map with `episodes` episodes per learner.
   std::string small(int episodes) { return test::smallScenario(dir_, episodes); }
 
-  // `launch` and `train --inproc` of `common` (scenario and options) give the same files.
+  // expectSameBitsBothWays for `common`, and the launch names channel model `model`.
   void runModel(const std::string& model, const std::string& common);
+  // `launch` and `train --inproc` of `common` into `tag`_dist and `tag`_inproc give the
+  // same files; the launch's output into `launch_output` when given.
+  void expectSameBitsBothWays(const std::string& tag, const std::string& common,
+                              std::string* launch_output = nullptr);
 
   void expectSameFiles(const fs::path& a, const fs::path& b) {
     for (const char* file : {"curves.csv", "paths.csv", "summary.json"}) {
@@ -255,15 +259,8 @@ TEST_F(Launch, EveryChannelModelRunsDistributedWithTheInProcessBits) {
 
 // The learners with eligibility traces keep a trace per environment: the same bits.
 TEST_F(Launch, TracedLearnersRunDistributedWithTheInProcessBits) {
-  const std::string scenario = small(100);
-  const fs::path dist = dir_ / "traces_dist", inproc = dir_ / "traces_inproc";
-  const std::string common =
-      scenario + " --algo qlambda,sarsa_lambda --seeds 1-2 --parallel-envs 4";
-  const auto d = runCommand(skyroute("launch " + common + " --out " + dist.string()));
-  ASSERT_EQ(d.status, 0) << d.output;
-  ASSERT_EQ(runCommand(skyroute("train " + common + " --inproc --out " + inproc.string())).status,
-            0);
-  expectSameFiles(dist, inproc);
+  expectSameBitsBothWays("traces",
+                         small(100) + " --algo qlambda,sarsa_lambda --seeds 1-2 --parallel-envs 4");
 }
 
 // The model-based learners keep one model, one radio estimate and one queue for all
@@ -274,14 +271,9 @@ TEST_F(Launch, ModelBasedLearnersRunDistributedWithTheInProcessBits) {
                "learning:\n  shaping: distance\n  model: predicted\n  planning_steps: 20");
   const std::string scenario = (dir_ / "small_shaped.yaml").string();
   std::ofstream(scenario) << yaml;
-  const fs::path dist = dir_ / "model_dist", inproc = dir_ / "model_inproc";
-  const std::string common =
-      scenario + " --algo dyna_q,prioritized_sweeping,qlearning --seeds 1-2 --parallel-envs 4";
-  const auto d = runCommand(skyroute("launch " + common + " --out " + dist.string()));
-  ASSERT_EQ(d.status, 0) << d.output;
-  ASSERT_EQ(runCommand(skyroute("train " + common + " --inproc --out " + inproc.string())).status,
-            0);
-  expectSameFiles(dist, inproc);
+  expectSameBitsBothWays(
+      "model",
+      scenario + " --algo dyna_q,prioritized_sweeping,qlearning --seeds 1-2 --parallel-envs 4");
 }
 
 // Three altitude layers: the radio map, the link queries and the paths carry layers.
@@ -296,17 +288,21 @@ TEST_F(Launch, AltitudeLayersRunDistributedWithTheInProcessBits) {
   EXPECT_THAT(readFile(dir_ / "tr36777_uma_av_dist" / "paths.csv"), HasSubstr(",1\n"));
 }
 
+void Launch::expectSameBitsBothWays(const std::string& tag, const std::string& common,
+                                    std::string* launch_output) {
+  const fs::path dist = dir_ / (tag + "_dist"), inproc = dir_ / (tag + "_inproc");
+  const auto d = runCommand(skyroute("launch " + common + " --out " + dist.string()));
+  ASSERT_EQ(d.status, 0) << d.output;
+  if (launch_output) *launch_output = d.output;
+  ASSERT_EQ(runCommand(skyroute("train " + common + " --inproc --out " + inproc.string())).status,
+            0);
+  expectSameFiles(dist, inproc);
+}
+
 void Launch::runModel(const std::string& model, const std::string& common) {
-  {
-    const fs::path dist = dir_ / (std::string(model) + "_dist");
-    const fs::path inproc = dir_ / (std::string(model) + "_inproc");
-    const auto d = runCommand(skyroute("launch " + common + " --out " + dist.string()));
-    ASSERT_EQ(d.status, 0) << d.output;
-    EXPECT_THAT(d.output, HasSubstr(std::string("channel ") + model));
-    ASSERT_EQ(runCommand(skyroute("train " + common + " --inproc --out " + inproc.string())).status,
-              0);
-    expectSameFiles(dist, inproc);
-  }
+  std::string output;
+  expectSameBitsBothWays(model, common, &output);
+  EXPECT_THAT(output, HasSubstr(std::string("channel ") + model));
 }
 
 TEST_F(Launch, BadScenarioExitsTwoBeforeStartingAnything) {
