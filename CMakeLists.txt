@@ -49,6 +49,19 @@ find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
+# The deep learners (learner/dqn_learner.h, learner/ppo_learner.h) on Debian's libtorch.
+# Off by default in the sanitizer and fuzz trees: libtorch is not built with the
+# sanitizers, and those trees check the project's own code.
+if(SKYROUTE_SANITIZE OR SKYROUTE_FUZZ)
+  set(SKYROUTE_TORCH_DEFAULT OFF)
+else()
+  set(SKYROUTE_TORCH_DEFAULT ON)
+endif()
+option(SKYROUTE_TORCH "Build the deep learners (DQN, PPO) with libtorch" ${SKYROUTE_TORCH_DEFAULT})
+if(SKYROUTE_TORCH)
+  find_package(Torch REQUIRED CONFIG)
+endif()
+
 # The version of the binaries, stored in every run file.
 execute_process(COMMAND git describe --always --dirty --tags
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE SKYROUTE_GIT_DESCRIBE

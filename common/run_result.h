@@ -52,6 +52,9 @@ struct RunResult {
   // A learner's estimate of V(s) for every state (layer * cells + cell); empty for the
   // exact optimum.
   std::vector<double> state_values;
+  // A deep learner's network parameters, a state dict in torch.save's format (Learner::
+  // weights); empty for the tabular learners and the optimum.
+  std::string weights;
 };
 
 }  // namespace skyroute

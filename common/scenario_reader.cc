@@ -232,12 +232,38 @@ EpsilonSpec readEpsilon(const ConfigNode& learning) {
   return e;
 }
 
+DeepSpec readDeep(const ConfigNode& learning) {
+  DeepSpec d;
+  const auto node = learning.optionalChild("deep");
+  if (!node) return d;
+  node->allowOnlyKeys({"hidden", "learning_rate", "batch_size", "replay_size", "n_step",
+                       "target_update", "train_every", "warmup", "horizon", "epochs", "clip",
+                       "gae_lambda", "entropy"});
+  const auto count = [&](const char* key, int value, int most) {
+    return static_cast<int>(node->integer(key, value, 1, most));
+  };
+  d.hidden = count("hidden", d.hidden, 4096);
+  d.learning_rate = node->number("learning_rate", d.learning_rate, 0.0, 1.0, true);
+  d.batch_size = count("batch_size", d.batch_size, 65536);
+  d.replay_size = count("replay_size", d.replay_size, 100'000'000);
+  d.n_step = count("n_step", d.n_step, 1000);
+  d.target_update = count("target_update", d.target_update, 100'000'000);
+  d.train_every = count("train_every", d.train_every, 100'000);
+  d.warmup = static_cast<int>(node->integer("warmup", d.warmup, 0, 100'000'000));
+  d.horizon = count("horizon", d.horizon, 1'000'000);
+  d.epochs = count("epochs", d.epochs, 1000);
+  d.clip = node->number("clip", d.clip, 0.0, 1.0, true);
+  d.gae_lambda = node->number("gae_lambda", d.gae_lambda, 0.0, 1.0);
+  d.entropy = node->number("entropy", d.entropy, 0.0, 10.0);
+  return d;
+}
+
 LearningSpec readLearning(const ConfigNode& root) {
   LearningSpec l;
   const auto node = root.optionalChild("learning");
   if (!node) return l;
   node->allowOnlyKeys({"alpha", "gamma", "lambda", "episodes", "q_init", "state", "epsilon",
-                       "planning_steps", "priority_threshold", "shaping", "model"});
+                       "planning_steps", "priority_threshold", "shaping", "model", "deep"});
   l.alpha = node->number("alpha", l.alpha, 0.0, 1.0, true);
   l.gamma = node->number("gamma", l.gamma, 0.0, 1.0);
   l.lambda = node->number("lambda", l.lambda, 0.0, 1.0);
@@ -246,13 +272,15 @@ LearningSpec readLearning(const ConfigNode& root) {
   l.priority_threshold = node->number("priority_threshold", l.priority_threshold, 0.0, 1e6);
   l.shaping = node->choice("shaping", Shaping::kNone, kShapingNames);
   l.model = node->choice("model", ModelKind::kTried, kModelKindNames);
-  if (l.model == ModelKind::kPredicted && l.state != StateEncoding::kCell) {
-    node->child("model").fail("'predicted' needs learning.state: cell");
-  }
   l.episodes = static_cast<int>(node->integer("episodes", l.episodes, 1, 100'000'000));
   l.q_init = node->number("q_init", l.q_init, -1e6, 1e6);
   l.state = node->choice("state", StateEncoding::kCell, kStateEncodingNames);
+  // After `state` is read: checked before it, the default always passed.
+  if (l.model == ModelKind::kPredicted && l.state != StateEncoding::kCell) {
+    node->child("model").fail("'predicted' needs learning.state: cell");
+  }
   l.epsilon = readEpsilon(*node);
+  l.deep = readDeep(*node);
   return l;
 }
 

@@ -6,6 +6,10 @@
 #include "common/run_result.h"
 #include "learner/model_based_learner.h"
 #include "learner/td_learner.h"
+#ifdef SKYROUTE_HAVE_TORCH
+#include "learner/dqn_learner.h"
+#include "learner/ppo_learner.h"
+#endif
 
 namespace skyroute {
 namespace {
@@ -30,6 +34,12 @@ std::unique_ptr<Learner> makeModelBased(const LearnerSetup& s) {
                                              ShapingPotential(s.scenario), std::move(predicted));
 }
 
+template <typename DeepLearner>
+std::unique_ptr<Learner> makeDeep(const LearnerSetup& s) {
+  return std::make_unique<DeepLearner>(s.scenario, s.world.stateCount(), s.world.actionCount(),
+                                       s.seed, s.envs);
+}
+
 }  // namespace
 
 const std::vector<Algorithm>& algorithms() {
@@ -44,6 +54,10 @@ const std::vector<Algorithm>& algorithms() {
       {"prioritized_sweeping", "prioritised sweeping", 6,
        makeModelBased<Planning::kPrioritizedSweeping>,
        ModelBasedLearner::bytesFor<Planning::kPrioritizedSweeping>},
+#ifdef SKYROUTE_HAVE_TORCH
+      {"dqn", "DQN", 8, makeDeep<DqnLearner>},
+      {"ppo", "PPO", 9, makeDeep<PpoLearner>},
+#endif
       {kOptimalName, "exact optimum", -1, nullptr},
   };
   return registry;

@@ -41,6 +41,9 @@ class Learner {
   virtual std::vector<double> stateValues() const = 0;
   // What the learner holds now: its table, model, queues and traces.
   virtual std::uint64_t memoryBytes() const = 0;
+  // A deep learner's network parameters as a state dict in torch.save's format
+  // (learner/deep_network.h); empty for the tabular learners.
+  virtual std::string weights() const { return {}; }
 };
 
 // Dense state index of an observation for a tabular learner.

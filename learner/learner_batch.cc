@@ -134,11 +134,10 @@ std::vector<RunResult> LearnerBatch::results(GridWorld world) const {
     result.greedy = rollout(
         world, [&](const Observation& o) { return learner.greedyAction(o); }, run.spec.seed);
     result.state_values = learner.stateValues();
+    result.weights = learner.weights();
     results.push_back(std::move(result));
   }
   return results;
 }
 
 }  // namespace skyroute
-
-namespace skyroute {}  // namespace skyroute

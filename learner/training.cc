@@ -38,6 +38,7 @@ RunResult trainLearner(const std::string& algorithm, const Scenario& scenario, G
   result.greedy = rollout(
       world, [&](const Observation& o) { return learner->greedyAction(o); }, seed);
   result.state_values = learner->stateValues();
+  result.weights = learner->weights();
   return result;
 }
 

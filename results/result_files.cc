@@ -118,10 +118,22 @@ void writeOutputs(const std::string& directory, const Scenario& scenario,
                   const Experiment& experiment, const ResultsTable& table) {
   const fs::path dir(directory);
   fs::create_directories(dir);
-  writeFilesAtomically(
-      {{(dir / "summary.json").string(), jsonText(summaryJson(scenario, experiment, table))},
-       {(dir / "curves.csv").string(), curvesCsv(experiment)},
-       {(dir / "paths.csv").string(), pathsCsv(experiment)}});
+  std::vector<std::pair<std::string, std::string>> files = {
+      {(dir / "summary.json").string(), jsonText(summaryJson(scenario, experiment, table))},
+      {(dir / "curves.csv").string(), curvesCsv(experiment)},
+      {(dir / "paths.csv").string(), pathsCsv(experiment)}};
+  for (const RunResult& run : experiment.runs) {
+    if (run.weights.empty()) continue;
+    fs::create_directories(dir / "weights");
+    files.push_back({weightsPath(directory, run.algorithm, run.seed), run.weights});
+  }
+  writeFilesAtomically(files);
+}
+
+std::string weightsPath(const std::string& directory, const std::string& algorithm,
+                        std::uint64_t seed) {
+  return (fs::path(directory) / "weights" / (algorithm + "-seed" + std::to_string(seed) + ".pt"))
+      .string();
 }
 
 std::vector<std::string> writeTables(const std::string& directory, const Scenario& scenario,

@@ -1,8 +1,8 @@
 // The files a run leaves for scripts and plots: summary.json (Table II with every seed's
-// values), curves.csv (the learning curves), paths.csv (every greedy path), and Table II
-// as table.md / table.csv. Each set is written to temporary names and renamed once all
-// are written (common/file_io.h), so a reader never sees half a file, nor a new file
-// beside an old one after a full disk or a Ctrl-C.
+// values), curves.csv (the learning curves), paths.csv (every greedy path), the deep
+// learners' networks (weights/), and Table II as table.md / table.csv. Each set is written to
+// temporary names and renamed once all are written (common/file_io.h), so a reader never sees half
+// a file, nor a new file beside an old one after a full disk or a Ctrl-C.
 #pragma once
 
 #include <string>
@@ -18,9 +18,15 @@ namespace skyroute {
 nlohmann::json summaryJson(const Scenario& scenario, const Experiment& experiment,
                            const ResultsTable& table);
 
-// Writes summary.json, curves.csv and paths.csv into `directory` (created if needed).
+// Writes summary.json, curves.csv and paths.csv into `directory` (created if needed),
+// and each deep learner's network as weights/<algorithm>-seed<seed>.pt (a state dict in
+// torch.save's format: torch.load in Python).
 void writeOutputs(const std::string& directory, const Scenario& scenario,
                   const Experiment& experiment, const ResultsTable& table);
+
+// Where writeOutputs puts the network of `algorithm`'s run with `seed`.
+std::string weightsPath(const std::string& directory, const std::string& algorithm,
+                        std::uint64_t seed);
 
 // Writes table.md and table.csv into `directory`; returns their paths.
 std::vector<std::string> writeTables(const std::string& directory, const Scenario& scenario,

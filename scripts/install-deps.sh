@@ -19,6 +19,9 @@ packages=(
   libproj-dev proj-bin gdal-bin
   # the fuzz targets (make fuzz): clang with its libFuzzer and sanitizer runtimes
   clang libclang-rt-14-dev
+  # the deep learners (issue 14): PyTorch's C++ API, CPU only; Python's torch reads the
+  # saved weights back in the tests, as a Python user would
+  libtorch-dev python3-torch
   # command line, tests, benchmarks
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
 )

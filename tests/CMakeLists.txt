@@ -14,7 +14,8 @@ function(skyroute_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    SKYROUTE_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+    SKYROUTE_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+    $<$<BOOL:${SKYROUTE_TORCH}>:SKYROUTE_HAVE_TORCH=1>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -37,6 +38,7 @@ skyroute_test(learner_test
   SOURCES learner/td_learner_test.cc learner/optimal_planner_test.cc
           learner/paper_scenario_test.cc learner/shortest_path_test.cc learner/altitude_test.cc
           learner/model_based_learner_test.cc
+          $<$<BOOL:${SKYROUTE_TORCH}>:learner/deep_learner_test.cc>
   LIBS skyroute_learner skyroute_channel)
 
 skyroute_test(experiment_test

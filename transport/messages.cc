@@ -243,6 +243,7 @@ msg::Policy toPolicyMsg(const std::string& run_id, const RunResult& run) {
   m.path_length_m(s.length_m);
   m.path_reliable_length_m(s.reliable_length_m);
   m.path_reached_goal(s.reached_goal);
+  m.weights(std::vector<std::uint8_t>(run.weights.begin(), run.weights.end()));
   return m;
 }
 
@@ -281,6 +282,7 @@ RunResult fromPolicyMsg(const msg::Policy& m) {
   run.greedy.stats.length_m = m.path_length_m();
   run.greedy.stats.reliable_length_m = m.path_reliable_length_m();
   run.greedy.stats.reached_goal = m.path_reached_goal();
+  run.weights.assign(m.weights().begin(), m.weights().end());
   return run;
 }
 

@@ -35,7 +35,8 @@ cv::Scalar seriesColour(int index) {
   if (index < 0) return colour::kBlack;
   static const cv::Scalar palette[] = {
       colour::kOrange,     colour::kSkyBlue, colour::kReddishPurple, colour::kBluishGreen,
-      colour::kVermillion, colour::kBlue,    colour::kYellow,        colour::kGrey};
+      colour::kVermillion, colour::kBlue,    colour::kYellow,        colour::kGrey,
+      colour::kWine,       colour::kTeal};
   return palette[static_cast<std::size_t>(index) % (sizeof palette / sizeof palette[0])];
 }
 

@@ -25,6 +25,9 @@ inline const cv::Scalar kVermillion{0, 94, 213};
 inline const cv::Scalar kBlue{178, 114, 0};
 inline const cv::Scalar kReddishPurple{167, 121, 204};
 inline const cv::Scalar kYellow{66, 228, 240};
+// Beyond Okabe & Ito's eight: Paul Tol's wine and teal (his muted scheme).
+inline const cv::Scalar kWine{85, 34, 136};
+inline const cv::Scalar kTeal{153, 170, 68};
 }  // namespace colour
 
 // The colour of series `index`: the exact optimum black, learners from the palette.

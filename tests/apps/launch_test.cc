@@ -276,6 +276,19 @@ TEST_F(Launch, ModelBasedLearnersRunDistributedWithTheInProcessBits) {
       scenario + " --algo dyna_q,prioritized_sweeping,qlearning --seeds 1-2 --parallel-envs 4");
 }
 
+#ifdef SKYROUTE_HAVE_TORCH
+// The deep learners over DDS, two environments each: the same curves, paths, values and
+// networks, byte for byte.
+TEST_F(Launch, DeepLearnersRunDistributedWithTheInProcessBits) {
+  expectSameBitsBothWays("deep", small(40) + " --algo dqn,ppo --seeds 1-2 --parallel-envs 2");
+  for (const char* file : {"dqn-seed1.pt", "dqn-seed2.pt", "ppo-seed1.pt", "ppo-seed2.pt"}) {
+    const std::string weights = readFile(dir_ / "deep_dist" / "weights" / file);
+    EXPECT_FALSE(weights.empty()) << file;
+    EXPECT_TRUE(weights == readFile(dir_ / "deep_inproc" / "weights" / file)) << file;
+  }
+}
+#endif
+
 // Three altitude layers: the radio map, the link queries and the paths carry layers.
 TEST_F(Launch, AltitudeLayersRunDistributedWithTheInProcessBits) {
   std::string yaml = readFile(fs::path(SKYROUTE_SOURCE_DIR) / "scenarios" / "altitude_layers.yaml");

@@ -1,0 +1,101 @@
+#include "learner/deep_network.h"
+
+#include <cmath>
+#include <mutex>
+
+#include <torch/csrc/jit/serialization/pickle.h>
+
+namespace skyroute {
+
+void useOneTorchThread() {
+  static std::once_flag once;
+  std::call_once(once, [] { torch::set_num_threads(1); });
+}
+
+torch::nn::Linear seededLinear(int in, int out, Rng& init) {
+  torch::nn::Linear layer(in, out);
+  const double bound = 1.0 / std::sqrt(static_cast<double>(in));
+  const auto draw = [&](torch::Tensor& t) {
+    std::vector<float> values(static_cast<std::size_t>(t.numel()));
+    for (float& v : values) v = static_cast<float>((2.0 * init.uniform01() - 1.0) * bound);
+    const torch::NoGradGuard no_grad;
+    t.copy_(torch::from_blob(values.data(), t.sizes(), torch::kFloat32));
+  };
+  draw(layer->weight);
+  draw(layer->bias);
+  return layer;
+}
+
+MlpImpl::MlpImpl(int inputs, int hidden, int outputs, Rng& init)
+    : hidden1(register_module("hidden1", seededLinear(inputs, hidden, init))),
+      hidden2(register_module("hidden2", seededLinear(hidden, hidden, init))),
+      output(register_module("output", seededLinear(hidden, outputs, init))) {}
+
+torch::Tensor MlpImpl::forward(const torch::Tensor& x) {
+  return output(torch::relu(hidden2(torch::relu(hidden1(x)))));
+}
+
+DuelingQImpl::DuelingQImpl(int inputs, int hidden, int actions, Rng& init)
+    : hidden1(register_module("hidden1", seededLinear(inputs, hidden, init))),
+      hidden2(register_module("hidden2", seededLinear(hidden, hidden, init))),
+      value(register_module("value", seededLinear(hidden, 1, init))),
+      advantage(register_module("advantage", seededLinear(hidden, actions, init))) {}
+
+torch::Tensor DuelingQImpl::forward(const torch::Tensor& x) {
+  const torch::Tensor h = torch::relu(hidden2(torch::relu(hidden1(x))));
+  const torch::Tensor a = advantage(h);
+  return value(h) + a - a.mean(1, /*keepdim=*/true);
+}
+
+torch::Tensor floatRows(const float* data, int rows, int cols) {
+  return torch::from_blob(const_cast<float*>(data), {rows, cols}, torch::kFloat32).clone();
+}
+
+std::string stateDictBytes(const torch::nn::Module& module) {
+  c10::Dict<std::string, torch::Tensor> dict;
+  for (const auto& p : module.named_parameters()) dict.insert(p.key(), p.value().detach());
+  const std::vector<char> bytes = torch::jit::pickle_save(c10::IValue(dict));
+  return std::string(bytes.begin(), bytes.end());
+}
+
+std::uint64_t parameterBytes(const torch::nn::Module& module, int copies) {
+  std::uint64_t bytes = 0;
+  for (const auto& p : module.parameters())
+    bytes += static_cast<std::uint64_t>(p.numel()) * sizeof(float);
+  return bytes * static_cast<std::uint64_t>(copies);
+}
+
+void copyParameters(const torch::nn::Module& from, torch::nn::Module& to) {
+  const torch::NoGradGuard no_grad;
+  const auto source = from.parameters();
+  auto target = to.parameters();
+  for (std::size_t i = 0; i < source.size(); ++i) target[i].copy_(source[i]);
+}
+
+}  // namespace skyroute
+
+namespace skyroute {
+
+std::vector<double> valuesOfStates(
+    const DeepInputs& inputs, const ShapingPotential& shaping, double reward_scale,
+    const std::function<torch::Tensor(const torch::Tensor&)>& value) {
+  const int states = inputs.worldStates(), width = inputs.size();
+  std::vector<double> values(static_cast<std::size_t>(states));
+  constexpr int kChunk = 4096;
+  std::vector<float> rows(static_cast<std::size_t>(kChunk) * width);
+  const torch::NoGradGuard no_grad;
+  for (int first = 0; first < states; first += kChunk) {
+    const int count = std::min(kChunk, states - first);
+    for (int i = 0; i < count; ++i)
+      inputs.encodeState(first + i, &rows[static_cast<std::size_t>(i) * width]);
+    const torch::Tensor v = value(floatRows(rows.data(), count, width)).contiguous();
+    const float* row_value = v.data_ptr<float>();
+    for (int i = 0; i < count; ++i) {
+      values[static_cast<std::size_t>(first + i)] =
+          row_value[i] * reward_scale + shaping.atState(first + i);
+    }
+  }
+  return values;
+}
+
+}  // namespace skyroute

@@ -1,0 +1,236 @@
+#include "learner/dqn_learner.h"
+
+#include <deque>
+
+#include "learner/deep_inputs.h"
+#include "learner/deep_network.h"
+#include "learner/exploration.h"
+#include "learner/shaping.h"
+
+namespace skyroute {
+namespace {
+
+// The replay memory: a ring of transitions with their n-step returns, in tensors so a
+// minibatch is one index_select.
+struct Replay {
+  Replay(int slots, int width)
+      : inputs(torch::zeros({slots, width})),
+        next_inputs(torch::zeros({slots, width})),
+        actions(torch::zeros({slots}, torch::kLong)),
+        returns(torch::zeros({slots})),
+        discounts(torch::zeros({slots})),
+        capacity(slots) {}
+  torch::Tensor inputs, next_inputs, actions, returns, discounts;
+  int capacity;
+  int size = 0;
+  int next = 0;  // the slot written next
+};
+
+}  // namespace
+
+struct DqnLearner::Impl {
+  struct Step {
+    std::vector<float> inputs;
+    int action = 0;
+    double reward = 0.0;  // shaped and scaled
+  };
+  struct EnvContext {
+    std::vector<float> inputs;  // of the current observation
+    int action = 0;
+    double potential = 0.0;
+    double epsilon = 0.0;
+    std::deque<Step> pending;  // the last steps, not yet n long
+  };
+
+  Impl(const Scenario& scenario, int world_states, int action_count, std::uint64_t seed, int envs)
+      : spec(scenario.learning.deep),
+        gamma(scenario.learning.gamma),
+        epsilon_spec(scenario.learning.epsilon),
+        actions(action_count),
+        inputs(scenario, world_states, action_count),
+        shaping(scenario),
+        reward_scale(deepRewardScale(scenario.rewards)),
+        init(seed, "learner.init"),
+        online(inputs.size(), spec.hidden, actions, init),
+        target(inputs.size(), spec.hidden, actions, init),
+        optimizer(online->parameters(), torch::optim::AdamOptions(spec.learning_rate)),
+        replay(spec.replay_size, inputs.size()),
+        exploration(seed, "learner.exploration"),
+        sampling(seed, "learner.replay"),
+        context(static_cast<std::size_t>(envs)) {
+    copyParameters(*online, *target);
+  }
+
+  DeepSpec spec;
+  double gamma;
+  EpsilonSpec epsilon_spec;
+  int actions;
+  DeepInputs inputs;
+  ShapingPotential shaping;
+  double reward_scale;
+  Rng init;
+  // Evaluating a network (greedyAction, stateValues) does not change the learner.
+  mutable DuelingQ online, target;
+  torch::optim::Adam optimizer;
+  Replay replay;
+  EpsilonGreedy exploration;
+  Rng sampling;
+  std::vector<EnvContext> context;
+  long long steps = 0, updates = 0;
+
+  std::vector<float> encode(const Observation& o) const {
+    std::vector<float> x(static_cast<std::size_t>(inputs.size()));
+    inputs.encode(o, x.data());
+    return x;
+  }
+  // The inputs of an observation flown while learning, whose links are remembered.
+  std::vector<float> measure(const Observation& o) {
+    inputs.remember(o);
+    return encode(o);
+  }
+  std::vector<double> qValues(const std::vector<float>& x) {
+    const torch::NoGradGuard no_grad;
+    const torch::Tensor q = online->forward(floatRows(x.data(), 1, inputs.size()));
+    const float* row = q.data_ptr<float>();
+    return std::vector<double>(row, row + actions);
+  }
+  int act(EnvContext& c) {
+    exploration.setEpsilon(c.epsilon);
+    return exploration.choose(qValues(c.inputs).data(), actions);
+  }
+  void store(const std::vector<float>& from, int action, double n_step_return,
+             const std::vector<float>& to, double discount);
+  // The oldest pending step's n-step transition to `to`; `terminal` ends the return.
+  void storeOldest(EnvContext& c, const std::vector<float>& to, bool terminal);
+  void learnFromReplay();
+};
+
+void DqnLearner::Impl::store(const std::vector<float>& from, int action, double n_step_return,
+                             const std::vector<float>& to, double discount) {
+  const torch::NoGradGuard no_grad;
+  const long slot = replay.next;
+  replay.inputs[slot].copy_(torch::from_blob(const_cast<float*>(from.data()), {inputs.size()}));
+  replay.next_inputs[slot].copy_(torch::from_blob(const_cast<float*>(to.data()), {inputs.size()}));
+  replay.actions[slot] = action;
+  replay.returns[slot] = n_step_return;
+  replay.discounts[slot] = discount;
+  replay.next = (replay.next + 1) % replay.capacity;
+  replay.size = std::min(replay.size + 1, replay.capacity);
+}
+
+void DqnLearner::Impl::storeOldest(EnvContext& c, const std::vector<float>& to, bool terminal) {
+  double n_step_return = 0.0, discount = 1.0;
+  for (const Step& s : c.pending) {
+    n_step_return += discount * s.reward;
+    discount *= gamma;
+  }
+  store(c.pending.front().inputs, c.pending.front().action, n_step_return, to,
+        terminal ? 0.0 : discount);
+  c.pending.pop_front();
+}
+
+void DqnLearner::Impl::learnFromReplay() {
+  std::vector<long> picks(static_cast<std::size_t>(spec.batch_size));
+  for (long& p : picks) p = sampling.below(static_cast<std::uint32_t>(replay.size));
+  const torch::Tensor index = torch::tensor(picks, torch::kLong);
+  const torch::Tensor x = replay.inputs.index_select(0, index);
+  const torch::Tensor a = replay.actions.index_select(0, index).unsqueeze(1);
+  torch::Tensor y;
+  {
+    const torch::NoGradGuard no_grad;
+    const torch::Tensor next = replay.next_inputs.index_select(0, index);
+    // Double DQN: the online network picks the next action, the target network values it.
+    const torch::Tensor best = online->forward(next).argmax(1, /*keepdim=*/true);
+    const torch::Tensor next_q = target->forward(next).gather(1, best).squeeze(1);
+    y = replay.returns.index_select(0, index) + replay.discounts.index_select(0, index) * next_q;
+  }
+  const torch::Tensor q = online->forward(x).gather(1, a).squeeze(1);
+  const torch::Tensor loss = torch::smooth_l1_loss(q, y);
+  optimizer.zero_grad();
+  loss.backward();
+  torch::nn::utils::clip_grad_norm_(online->parameters(), 10.0);
+  optimizer.step();
+  ++updates;
+}
+
+DqnLearner::DqnLearner(const Scenario& scenario, int world_states, int actions, std::uint64_t seed,
+                       int envs) {
+  useOneTorchThread();
+  impl_ = std::make_unique<Impl>(scenario, world_states, actions, seed, envs);
+}
+
+DqnLearner::~DqnLearner() = default;
+
+int DqnLearner::envs() const {
+  return static_cast<int>(impl_->context.size());
+}
+
+int DqnLearner::beginEpisode(int env, int episode, const Observation& first) {
+  Impl::EnvContext& c = impl_->context[static_cast<std::size_t>(env)];
+  c.epsilon = epsilonAt(impl_->epsilon_spec, episode);
+  c.pending.clear();
+  c.inputs = impl_->measure(first);
+  c.potential = impl_->shaping.at(first);
+  c.action = impl_->act(c);
+  return c.action;
+}
+
+int DqnLearner::observe(int env, double reward, const Observation& next, bool terminated,
+                        bool truncated) {
+  Impl& m = *impl_;
+  Impl::EnvContext& c = m.context[static_cast<std::size_t>(env)];
+  const double shaped = m.shaping.shape(reward, c.potential, next, terminated, m.gamma);
+  c.pending.push_back({c.inputs, c.action, shaped / m.reward_scale});
+  std::vector<float> next_inputs = m.measure(next);
+  if (static_cast<int>(c.pending.size()) == m.spec.n_step)
+    m.storeOldest(c, next_inputs, terminated);
+  if (terminated || truncated) {
+    while (!c.pending.empty()) m.storeOldest(c, next_inputs, terminated);
+  }
+  ++m.steps;
+  if (m.steps >= m.spec.warmup && m.replay.size >= m.spec.batch_size &&
+      m.steps % m.spec.train_every == 0) {
+    m.learnFromReplay();
+  }
+  if (m.steps % m.spec.target_update == 0) copyParameters(*m.online, *m.target);
+  if (terminated || truncated) return -1;
+  c.inputs = std::move(next_inputs);
+  c.potential = m.shaping.at(next);
+  c.action = m.act(c);
+  return c.action;
+}
+
+int DqnLearner::greedyAction(const Observation& observation) const {
+  const std::vector<double> q = impl_->qValues(impl_->encode(observation));
+  return static_cast<int>(std::max_element(q.begin(), q.end()) - q.begin());
+}
+
+double DqnLearner::explorationRate(int env) const {
+  return impl_->context[static_cast<std::size_t>(env)].epsilon;
+}
+
+std::vector<double> DqnLearner::stateValues() const {
+  const Impl& m = *impl_;
+  return valuesOfStates(m.inputs, m.shaping, m.reward_scale, [&](const torch::Tensor& x) {
+    return std::get<0>(m.online->forward(x).max(1));
+  });
+}
+
+std::uint64_t DqnLearner::memoryBytes() const {
+  const Impl& m = *impl_;
+  // Online and target parameters, the online gradients and Adam's two moments.
+  const std::uint64_t networks = parameterBytes(*m.online, 5);
+  const std::uint64_t replay =
+      static_cast<std::uint64_t>(m.replay.capacity) * (2 * m.inputs.size() + 4) * sizeof(float);
+  return networks + replay + m.inputs.memoryBytes();
+}
+
+std::string DqnLearner::weights() const {
+  return stateDictBytes(*impl_->online);
+}
+
+long long DqnLearner::updates() const {
+  return impl_->updates;
+}
+
+}  // namespace skyroute

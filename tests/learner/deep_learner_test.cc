@@ -1,0 +1,173 @@
+// The deep learners (DQN, PPO): their inputs and their update counts by hand, the known
+// optimal paths of small maps for fixed seeds, the same bits twice, and their weights
+// read back by Python's torch as a Python user would.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "learner/algorithms.h"
+#include "learner/deep_inputs.h"
+#include "learner/dqn_learner.h"
+#include "learner/ppo_learner.h"
+#include "learner/training.h"
+#include "tests/apps/process_test_util.h"
+#include "tests/test_scenarios.h"
+#include "tests/test_world.h"
+
+namespace skyroute {
+namespace {
+
+const std::vector<Cell> kCorridorPath = {{0, 1}, {1, 1}, {2, 1}, {3, 1}, {4, 1}};
+
+// The corridor (5 x 3 cells, one site at (250, 250) m): the take-off cell (0, 1).
+TEST(DeepInputs, TheTakeOffCellByHand) {
+  test::TestWorld t(test::kCorridorYaml);
+  const Observation o = t.world.reset(1);
+  const DeepInputs inputs(t.scenario, t.world.stateCount(), t.world.actionCount());
+  // 3 + 16 position codes + 2 offsets, reliable, one site's RSRP and RSRQ.
+  ASSERT_EQ(inputs.size(), 24);
+  std::vector<float> x(24);
+  inputs.encode(o, x.data());
+  EXPECT_FLOAT_EQ(x[0], -0.8f);  // 2 (0 + 0.5) / 5 - 1
+  EXPECT_FLOAT_EQ(x[1], 0.0f);   // 2 (1 + 0.5) / 3 - 1
+  EXPECT_FLOAT_EQ(x[2], 0.0f);   // one layer
+  // x at u = 0.1 of the map's width: sin, cos of pi u, 2 pi u, 4 pi u, 8 pi u.
+  const double pi = std::acos(-1.0);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NEAR(x[3 + 2 * k], std::sin(0.1 * pi * (1 << k)), 1e-6) << k;
+    EXPECT_NEAR(x[4 + 2 * k], std::cos(0.1 * pi * (1 << k)), 1e-6) << k;
+  }
+  // y at u = 0.5: sin(pi / 2) = 1, cos = 0; sin(pi) = 0, cos = -1; sin(2 pi) = 0, cos = 1.
+  EXPECT_NEAR(x[11], 1.0, 1e-6);
+  EXPECT_NEAR(x[12], 0.0, 1e-6);
+  EXPECT_NEAR(x[14], -1.0, 1e-6);
+  EXPECT_NEAR(x[16], 1.0, 1e-6);
+  EXPECT_FLOAT_EQ(x[19], 0.8f);  // the goal 4 cells east, over the longer side of 5
+  EXPECT_FLOAT_EQ(x[20], 0.0f);
+  EXPECT_FLOAT_EQ(x[21], -1.0f);  // (0, 1) is 224 m from the site: outside its 100 m zone
+  ASSERT_EQ(o.link_count, 1);
+  EXPECT_FLOAT_EQ(x[22], static_cast<float>((o.links[0].rsrp_dbm + 100.0) / 40.0));
+  EXPECT_FLOAT_EQ(x[23], static_cast<float>((o.links[0].rsrq_db + 12.0) / 7.5));
+  // A state never flown has the reporting floors: (-140 + 100) / 40, (-19.5 + 12) / 7.5.
+  inputs.encodeState(0, x.data());
+  EXPECT_FLOAT_EQ(x[22], -1.0f);
+  EXPECT_FLOAT_EQ(x[23], -1.0f);
+  EXPECT_FLOAT_EQ(x[0], -0.8f);
+  EXPECT_FLOAT_EQ(x[1], -2.0f / 3.0f);  // (0, 0): 2 (0.5) / 3 - 1
+  EXPECT_DOUBLE_EQ(deepRewardScale(t.scenario.rewards), 10.0);
+}
+
+// DQN's gradient steps: every train_every learner steps from warmup on (the replay then
+// holds more than batch_size transitions): floor(S / 4) - floor(99 / 4) for S steps.
+// PPO's updates: one per horizon steps, floor(S / 32).
+TEST(DeepLearners, UpdateCountsByHand) {
+  test::TestWorld t(std::string(test::kCorridorYaml) +
+                    "  deep: {warmup: 100, train_every: 4, batch_size: 16, horizon: 32}\n");
+  t.scenario.learning.episodes = 30;
+  for (const char* algorithm : {"dqn", "ppo"}) {
+    long long updates = 0;
+    const RunResult run =
+        trainLearner(algorithm, t.scenario, t.world, 1, nullptr,
+                     [&](const EpisodeRecord&, const Learner& learner) {
+                       if (const auto* dqn = dynamic_cast<const DqnLearner*>(&learner))
+                         updates = dqn->updates();
+                       if (const auto* ppo = dynamic_cast<const PpoLearner*>(&learner))
+                         updates = ppo->updates();
+                     });
+    long long steps = 0;
+    for (const EpisodeRecord& e : run.curve) steps += e.steps;
+    ASSERT_GT(steps, 100) << algorithm;
+    EXPECT_EQ(updates, algorithm == std::string("dqn") ? steps / 4 - 99 / 4 : steps / 32)
+        << algorithm << " after " << steps << " steps";
+  }
+}
+
+// The corridor's only 4-step path, straight through the reliable cell (2, 1), returns
+// 7.7; both learners fly it after 400 episodes, for each of three seeds.
+TEST(DeepLearners, FlyTheCorridorsKnownOptimalPath) {
+  test::TestWorld t(test::kCorridorYaml);
+  for (const char* algorithm : {"dqn", "ppo"}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const RunResult run = trainLearner(algorithm, t.scenario, t.world, seed);
+      EXPECT_EQ(run.greedy.path, kCorridorPath) << algorithm << " seed " << seed;
+      EXPECT_NEAR(run.greedy.stats.episode_return, 7.7, 1e-12) << algorithm << " seed " << seed;
+    }
+  }
+}
+
+// A seed gives the same bits: the curve, the values and the network; another seed a
+// different network.
+TEST(DeepLearners, TheSameSeedGivesTheSameBits) {
+  test::TestWorld t(test::kCorridorYaml);
+  t.scenario.learning.episodes = 60;
+  for (const char* algorithm : {"dqn", "ppo"}) {
+    const RunResult a = trainLearner(algorithm, t.scenario, t.world, 7);
+    const RunResult b = trainLearner(algorithm, t.scenario, t.world, 7);
+    const RunResult c = trainLearner(algorithm, t.scenario, t.world, 8);
+    ASSERT_EQ(a.curve.size(), b.curve.size());
+    for (std::size_t i = 0; i < a.curve.size(); ++i) {
+      EXPECT_EQ(a.curve[i].steps, b.curve[i].steps) << algorithm << " episode " << i;
+      EXPECT_EQ(a.curve[i].episode_return, b.curve[i].episode_return) << algorithm;
+      EXPECT_EQ(a.curve[i].epsilon, b.curve[i].epsilon) << algorithm;
+    }
+    EXPECT_EQ(a.state_values, b.state_values) << algorithm;
+    EXPECT_FALSE(a.weights.empty()) << algorithm;
+    EXPECT_TRUE(a.weights == b.weights) << algorithm;
+    EXPECT_FALSE(a.weights == c.weights) << algorithm;
+  }
+}
+
+class DeepWeights : public test::TempDirTest {};
+
+// Trains `learner` for the scenario's episodes, as trainLearner does.
+void train(Learner& learner, GridWorld& world, const Scenario& scenario, std::uint64_t seed) {
+  for (int episode = 0; episode < scenario.learning.episodes; ++episode) {
+    int action = learner.beginEpisode(0, episode, world.reset(seed));
+    while (action >= 0) {
+      const StepResult step = world.step(action);
+      action = learner.observe(0, step.reward, step.observation, step.terminated, step.truncated);
+    }
+  }
+}
+
+// Python's torch loads the state dict into the modules of docs/deep_learners.md and
+// gives the learner's greedy action and state value on every cell of its greedy path.
+TEST_F(DeepWeights, PythonTorchReadsThemBack) {
+  test::TestWorld t(test::kCorridorYaml);
+  t.scenario.learning.episodes = 100;
+  const DeepInputs inputs(t.scenario, t.world.stateCount(), t.world.actionCount());
+  for (const char* algorithm : {"dqn", "ppo"}) {
+    const auto learner = makeLearner(algorithm, t.scenario, t.world, 1);
+    train(*learner, t.world, t.scenario, 1);
+    const std::string weights = (dir_ / (std::string(algorithm) + ".pt")).string();
+    std::ofstream(weights, std::ios::binary) << learner->weights();
+    // Per cell of the greedy path: the greedy action, V, then the inputs.
+    const std::string rows = (dir_ / (std::string(algorithm) + ".csv")).string();
+    const std::vector<double> values = learner->stateValues();
+    {
+      std::ofstream out(rows);
+      out.precision(9);
+      Observation o = t.world.reset(1);
+      for (int step = 0; step < 20; ++step) {
+        std::vector<float> x(static_cast<std::size_t>(inputs.size()));
+        inputs.encode(o, x.data());
+        const int action = learner->greedyAction(o);
+        out << action << ',' << values[static_cast<std::size_t>(o.cell)];
+        for (float v : x) out << ',' << v;
+        out << '\n';
+        const StepResult next = t.world.step(action);
+        if (next.terminated) break;
+        o = next.observation;
+      }
+    }
+    const auto r = test::runCommand("/usr/bin/python3 " + std::string(SKYROUTE_SOURCE_DIR) +
+                                    "/tests/learner/read_weights.py " + algorithm + " " + weights +
+                                    " " + rows);
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("rows agree"), std::string::npos) << r.output;
+  }
+}
+
+}  // namespace
+}  // namespace skyroute
