@@ -1,5 +1,6 @@
 #include "results/run_report.h"
 
+#include <algorithm>
 #include <ostream>
 
 #include "results/result_files.h"
@@ -18,7 +19,11 @@ int reportExperiment(const Scenario& scenario, const ChannelModel& model,
   for (const std::string& note : options.notes) out << note << "\n";
   if (!options.out.empty()) {
     writeOutputs(options.out, scenario, experiment, table);
-    out << "wrote " << options.out << "/summary.json, curves.csv, paths.csv\n";
+    const bool networks = std::any_of(experiment.runs.begin(), experiment.runs.end(),
+                                      [](const RunResult& r) { return !r.weights.empty(); });
+    out << "wrote " << options.out << "/summary.json, curves.csv, paths.csv"
+        << (networks ? ", weights/ (the deep learners' networks, torch.load in Python)" : "")
+        << "\n";
   }
   if (options.figures.empty()) return 0;
   RunFigureOptions figures;
