@@ -56,6 +56,44 @@ torch::Tensor floatRows(const float* data, int rows, int cols);
 std::string stateDictBytes(const torch::nn::Module& module);
 // Bytes of the parameters of `module`, times `copies` (gradients, Adam's two moments).
 std::uint64_t parameterBytes(const torch::nn::Module& module, int copies = 1);
+// What both deep learners hold besides their networks: the scenario's parameters, the
+// inputs, the shaping potential, the reward scale and the stream the networks start
+// from (which each learner's networks draw from in their construction order).
+struct DeepBasis {
+  DeepBasis(const Scenario& scenario, int world_states, int action_count, std::uint64_t seed)
+      : spec(scenario.learning.deep),
+        gamma(scenario.learning.gamma),
+        actions(action_count),
+        inputs(scenario, world_states, action_count),
+        shaping(scenario),
+        reward_scale(deepRewardScale(scenario.rewards)),
+        init(seed, "learner.init") {}
+
+  std::vector<float> encode(const Observation& o) const {
+    std::vector<float> x(static_cast<std::size_t>(inputs.size()));
+    inputs.encode(o, x.data());
+    return x;
+  }
+  // The inputs of an observation flown while learning, whose links are remembered.
+  std::vector<float> measure(const Observation& o) {
+    inputs.remember(o);
+    return encode(o);
+  }
+  // The reward the networks learn from: shaped, then scaled.
+  double learnedReward(double reward, double from_potential, const Observation& to,
+                       bool terminated) const {
+    return shaping.shape(reward, from_potential, to, terminated, gamma) / reward_scale;
+  }
+
+  DeepSpec spec;
+  double gamma;
+  int actions;
+  DeepInputs inputs;
+  ShapingPotential shaping;
+  double reward_scale;
+  Rng init;
+};
+
 // V of every world state for stateValues(): `value` maps a batch of inputs (rows of
 // encodeState) to one value each, on scaled shaped rewards; the result is on the
 // scenario's own rewards (times `reward_scale`, the potential added back).

@@ -28,7 +28,7 @@ struct Replay {
 
 }  // namespace
 
-struct DqnLearner::Impl {
+struct DqnLearner::Impl : DeepBasis {
   struct Step {
     std::vector<float> inputs;
     int action = 0;
@@ -43,14 +43,8 @@ struct DqnLearner::Impl {
   };
 
   Impl(const Scenario& scenario, int world_states, int action_count, std::uint64_t seed, int envs)
-      : spec(scenario.learning.deep),
-        gamma(scenario.learning.gamma),
+      : DeepBasis(scenario, world_states, action_count, seed),
         epsilon_spec(scenario.learning.epsilon),
-        actions(action_count),
-        inputs(scenario, world_states, action_count),
-        shaping(scenario),
-        reward_scale(deepRewardScale(scenario.rewards)),
-        init(seed, "learner.init"),
         online(inputs.size(), spec.hidden, actions, init),
         target(inputs.size(), spec.hidden, actions, init),
         optimizer(online->parameters(), torch::optim::AdamOptions(spec.learning_rate)),
@@ -61,14 +55,7 @@ struct DqnLearner::Impl {
     copyParameters(*online, *target);
   }
 
-  DeepSpec spec;
-  double gamma;
   EpsilonSpec epsilon_spec;
-  int actions;
-  DeepInputs inputs;
-  ShapingPotential shaping;
-  double reward_scale;
-  Rng init;
   // Evaluating a network (greedyAction, stateValues) does not change the learner.
   mutable DuelingQ online, target;
   torch::optim::Adam optimizer;
@@ -78,16 +65,6 @@ struct DqnLearner::Impl {
   std::vector<EnvContext> context;
   long long steps = 0, updates = 0;
 
-  std::vector<float> encode(const Observation& o) const {
-    std::vector<float> x(static_cast<std::size_t>(inputs.size()));
-    inputs.encode(o, x.data());
-    return x;
-  }
-  // The inputs of an observation flown while learning, whose links are remembered.
-  std::vector<float> measure(const Observation& o) {
-    inputs.remember(o);
-    return encode(o);
-  }
   std::vector<double> qValues(const std::vector<float>& x) {
     const torch::NoGradGuard no_grad;
     const torch::Tensor q = online->forward(floatRows(x.data(), 1, inputs.size()));
@@ -179,8 +156,7 @@ int DqnLearner::observe(int env, double reward, const Observation& next, bool te
                         bool truncated) {
   Impl& m = *impl_;
   Impl::EnvContext& c = m.context[static_cast<std::size_t>(env)];
-  const double shaped = m.shaping.shape(reward, c.potential, next, terminated, m.gamma);
-  c.pending.push_back({c.inputs, c.action, shaped / m.reward_scale});
+  c.pending.push_back({c.inputs, c.action, m.learnedReward(reward, c.potential, next, terminated)});
   std::vector<float> next_inputs = m.measure(next);
   if (static_cast<int>(c.pending.size()) == m.spec.n_step)
     m.storeOldest(c, next_inputs, terminated);

@@ -30,7 +30,7 @@ struct PpoStep {
 
 }  // namespace
 
-struct PpoLearner::Impl {
+struct PpoLearner::Impl : DeepBasis {
   struct EnvContext {
     std::vector<float> inputs;  // of the current observation
     int action = 0;
@@ -42,42 +42,19 @@ struct PpoLearner::Impl {
   };
 
   Impl(const Scenario& scenario, int world_states, int action_count, std::uint64_t seed, int envs)
-      : spec(scenario.learning.deep),
-        gamma(scenario.learning.gamma),
-        actions(action_count),
-        inputs(scenario, world_states, action_count),
-        shaping(scenario),
-        reward_scale(deepRewardScale(scenario.rewards)),
-        init(seed, "learner.init"),
+      : DeepBasis(scenario, world_states, action_count, seed),
         net(inputs.size(), spec.hidden, actions, init),
         optimizer(net->parameters(), torch::optim::AdamOptions(spec.learning_rate)),
         exploration(seed, "learner.exploration"),
         minibatches(seed, "learner.minibatch"),
         context(static_cast<std::size_t>(envs)) {}
 
-  DeepSpec spec;
-  double gamma;
-  int actions;
-  DeepInputs inputs;
-  ShapingPotential shaping;
-  double reward_scale;
-  Rng init;
   mutable ActorCritic net;  // evaluating it does not change the learner
   torch::optim::Adam optimizer;
   Rng exploration, minibatches;
   std::vector<EnvContext> context;
   long long collected = 0, updates = 0;
 
-  std::vector<float> encode(const Observation& o) const {
-    std::vector<float> x(static_cast<std::size_t>(inputs.size()));
-    inputs.encode(o, x.data());
-    return x;
-  }
-  // The inputs of an observation flown while learning, whose links are remembered.
-  std::vector<float> measure(const Observation& o) {
-    inputs.remember(o);
-    return encode(o);
-  }
   torch::Tensor row(const std::vector<float>& x) const {
     return floatRows(x.data(), 1, inputs.size());
   }
@@ -225,10 +202,15 @@ int PpoLearner::observe(int env, double reward, const Observation& next, bool te
                         bool truncated) {
   Impl& m = *impl_;
   Impl::EnvContext& c = m.context[static_cast<std::size_t>(env)];
-  const double shaped = m.shaping.shape(reward, c.potential, next, terminated, m.gamma);
   std::vector<float> next_inputs = m.measure(next);
   const bool ended = terminated || truncated;
-  PpoStep step{c.inputs, c.action, c.log_prob, c.value, shaped / m.reward_scale, ended, 0.0};
+  PpoStep step{c.inputs,
+               c.action,
+               c.log_prob,
+               c.value,
+               m.learnedReward(reward, c.potential, next, terminated),
+               ended,
+               0.0};
   if (truncated && !terminated) step.end_value = m.value(next_inputs);
   c.steps.push_back(std::move(step));
   if (!ended) {
