@@ -20,8 +20,11 @@ packages=(
   # the fuzz targets (make fuzz): clang with its libFuzzer and sanitizer runtimes
   clang libclang-rt-14-dev
   # the deep learners (issue 14): PyTorch's C++ API, CPU only; Python's torch reads the
-  # saved weights back in the tests, as a Python user would
-  libtorch-dev python3-torch
+  # saved weights back in the tests, as a Python user would. libtorch calls the BLAS
+  # libblas.so.3 points to: the single-threaded OpenBLAS takes that alternative over
+  # the reference BLAS (about 9x faster DQN steps here), and one thread keeps its sums
+  # in a fixed order
+  libtorch-dev python3-torch libopenblas0-serial
   # command line, tests, benchmarks
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
 )
