@@ -96,6 +96,23 @@ TEST(DeepLearners, FlyTheCorridorsKnownOptimalPath) {
   }
 }
 
+// The 3 x 3 hand map: around the no-fly centre, either way, through one reliable cell:
+// -0.3 - 1 - 1 + 10 = 7.7 in 4 steps, the optimum; both learners fly it for three seeds.
+TEST(DeepLearners, FlyAroundTheHandMapsNoFlyCellOnTheOptimum) {
+  const Scenario hand = test::handScenario(
+      "episode: {max_steps: 100}\n"
+      "learning: {episodes: 300, epsilon: {start: 1.0, end: 0.01, decay_episodes: 200}}\n");
+  const RadioMap radio = buildRadioMap(hand, *makeChannelModel(hand));
+  const GridWorld world(hand, radio);
+  for (const char* algorithm : {"dqn", "ppo"}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const RunResult run = trainLearner(algorithm, hand, world, seed);
+      EXPECT_EQ(run.greedy.stats.steps, 4) << algorithm << " seed " << seed;
+      EXPECT_NEAR(run.greedy.stats.episode_return, 7.7, 1e-12) << algorithm << " seed " << seed;
+    }
+  }
+}
+
 // A seed gives the same bits: the curve, the values and the network; another seed a
 // different network.
 TEST(DeepLearners, TheSameSeedGivesTheSameBits) {

@@ -1,6 +1,6 @@
 // The Policy message carries a learner's state values, one per state (actions = 1), and
 // still reads the whole Q-tables that run files recorded before hold, taking V(s) as the
-// best of each row.
+// best of each row; and a deep learner's network.
 #include <gtest/gtest.h>
 
 #include "transport/messages.h"
@@ -17,6 +17,17 @@ TEST(PolicyMessage, CarriesStateValuesBothWays) {
   EXPECT_EQ(m.states(), 3);
   EXPECT_EQ(m.actions(), 1);
   EXPECT_EQ(fromPolicyMsg(m).state_values, run.state_values);
+}
+
+// A deep learner's network travels as its bytes, zeros included; a table's as none.
+TEST(PolicyMessage, CarriesANetworksBytes) {
+  RunResult run;
+  run.algorithm = "dqn";
+  run.weights = std::string("PK\x03\x04\0\xff", 6);
+  const msg::Policy m = toPolicyMsg("r", run);
+  EXPECT_EQ(m.weights().size(), 6u);
+  EXPECT_EQ(fromPolicyMsg(m).weights, run.weights);
+  EXPECT_TRUE(toPolicyMsg("r", RunResult{}).weights().empty());
 }
 
 TEST(PolicyMessage, AnOlderQTableGivesTheBestOfEachRow) {
