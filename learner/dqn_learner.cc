@@ -10,21 +10,47 @@
 namespace skyroute {
 namespace {
 
-// The replay memory: a ring of transitions with their n-step returns, in tensors so a
-// minibatch is one index_select.
+// The replay memory: a ring of transitions with their n-step returns, in plain arrays
+// (a torch op per field and step cost more than the copies); a minibatch is gathered
+// into tensors.
 struct Replay {
-  Replay(int slots, int width)
-      : inputs(torch::zeros({slots, width})),
-        next_inputs(torch::zeros({slots, width})),
-        actions(torch::zeros({slots}, torch::kLong)),
-        returns(torch::zeros({slots})),
-        discounts(torch::zeros({slots})),
-        capacity(slots) {}
-  torch::Tensor inputs, next_inputs, actions, returns, discounts;
-  int capacity;
+  Replay(int slots, int width_)
+      : width(width_),
+        capacity(slots),
+        inputs(static_cast<std::size_t>(slots) * width_),
+        next_inputs(static_cast<std::size_t>(slots) * width_),
+        actions(static_cast<std::size_t>(slots)),
+        returns(static_cast<std::size_t>(slots)),
+        discounts(static_cast<std::size_t>(slots)) {}
+  static constexpr std::uint64_t bytesPerSlot(int width) {
+    return 2 * static_cast<std::uint64_t>(width) * sizeof(float) + sizeof(long) + 2 * sizeof(float);
+  }
+  int width, capacity;
+  std::vector<float> inputs, next_inputs;
+  std::vector<long> actions;
+  std::vector<float> returns, discounts;
   int size = 0;
   int next = 0;  // the slot written next
 };
+
+// Rows `picks` of `rows` (each `width` long) as a tensor.
+torch::Tensor gatherRows(const std::vector<float>& rows, int width,
+                         const std::vector<long>& picks) {
+  std::vector<float> batch(picks.size() * static_cast<std::size_t>(width));
+  for (std::size_t i = 0; i < picks.size(); ++i) {
+    const auto from = rows.begin() + picks[i] * width;
+    std::copy(from, from + width, batch.begin() + static_cast<long>(i) * width);
+  }
+  return floatRows(batch.data(), static_cast<int>(picks.size()), width);
+}
+
+template <typename T>
+torch::Tensor gather(const std::vector<T>& values, const std::vector<long>& picks) {
+  std::vector<T> batch;
+  batch.reserve(picks.size());
+  for (const long p : picks) batch.push_back(values[static_cast<std::size_t>(p)]);
+  return torch::tensor(batch);
+}
 
 }  // namespace
 
@@ -84,13 +110,14 @@ struct DqnLearner::Impl : DeepBasis {
 
 void DqnLearner::Impl::store(const std::vector<float>& from, int action, double n_step_return,
                              const std::vector<float>& to, double discount) {
-  const torch::NoGradGuard no_grad;
-  const long slot = replay.next;
-  replay.inputs[slot].copy_(torch::from_blob(const_cast<float*>(from.data()), {inputs.size()}));
-  replay.next_inputs[slot].copy_(torch::from_blob(const_cast<float*>(to.data()), {inputs.size()}));
+  const auto slot = static_cast<std::size_t>(replay.next);
+  std::copy(from.begin(), from.end(),
+            replay.inputs.begin() + static_cast<long>(slot) * replay.width);
+  std::copy(to.begin(), to.end(),
+            replay.next_inputs.begin() + static_cast<long>(slot) * replay.width);
   replay.actions[slot] = action;
-  replay.returns[slot] = n_step_return;
-  replay.discounts[slot] = discount;
+  replay.returns[slot] = static_cast<float>(n_step_return);
+  replay.discounts[slot] = static_cast<float>(discount);
   replay.next = (replay.next + 1) % replay.capacity;
   replay.size = std::min(replay.size + 1, replay.capacity);
 }
@@ -109,17 +136,16 @@ void DqnLearner::Impl::storeOldest(EnvContext& c, const std::vector<float>& to, 
 void DqnLearner::Impl::learnFromReplay() {
   std::vector<long> picks(static_cast<std::size_t>(spec.batch_size));
   for (long& p : picks) p = sampling.below(static_cast<std::uint32_t>(replay.size));
-  const torch::Tensor index = torch::tensor(picks, torch::kLong);
-  const torch::Tensor x = replay.inputs.index_select(0, index);
-  const torch::Tensor a = replay.actions.index_select(0, index).unsqueeze(1);
+  const torch::Tensor x = gatherRows(replay.inputs, replay.width, picks);
+  const torch::Tensor a = gather(replay.actions, picks).unsqueeze(1);
   torch::Tensor y;
   {
     const torch::NoGradGuard no_grad;
-    const torch::Tensor next = replay.next_inputs.index_select(0, index);
+    const torch::Tensor next = gatherRows(replay.next_inputs, replay.width, picks);
     // Double DQN: the online network picks the next action, the target network values it.
     const torch::Tensor best = online->forward(next).argmax(1, /*keepdim=*/true);
     const torch::Tensor next_q = target->forward(next).gather(1, best).squeeze(1);
-    y = replay.returns.index_select(0, index) + replay.discounts.index_select(0, index) * next_q;
+    y = gather(replay.returns, picks) + gather(replay.discounts, picks) * next_q;
   }
   const torch::Tensor q = online->forward(x).gather(1, a).squeeze(1);
   const torch::Tensor loss = torch::smooth_l1_loss(q, y);
@@ -197,7 +223,7 @@ std::uint64_t DqnLearner::memoryBytes() const {
   // Online and target parameters, the online gradients and Adam's two moments.
   const std::uint64_t networks = parameterBytes(*m.online, 5);
   const std::uint64_t replay =
-      static_cast<std::uint64_t>(m.replay.capacity) * (2 * m.inputs.size() + 4) * sizeof(float);
+      static_cast<std::uint64_t>(m.replay.capacity) * Replay::bytesPerSlot(m.inputs.size());
   return networks + replay + m.inputs.memoryBytes();
 }
 
