@@ -3,13 +3,23 @@
 #include <cmath>
 #include <mutex>
 
+#include <dlfcn.h>
+
 #include <torch/csrc/jit/serialization/pickle.h>
 
 namespace skyroute {
 
 void useOneTorchThread() {
   static std::once_flag once;
-  std::call_once(once, [] { torch::set_num_threads(1); });
+  std::call_once(once, [] {
+    torch::set_num_threads(1);
+    // OpenBLAS (libblas.so.3 when installed) would split a product over its own
+    // threads: one thread keeps each sum in one order, and learners on several of the
+    // process's threads each run their own products.
+    using SetThreads = void (*)(int);
+    if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
+      set(1);
+  });
 }
 
 torch::nn::Linear seededLinear(int in, int out, Rng& init) {

@@ -21,10 +21,11 @@ packages=(
   clang libclang-rt-14-dev
   # the deep learners (issue 14): PyTorch's C++ API, CPU only; Python's torch reads the
   # saved weights back in the tests, as a Python user would. libtorch calls the BLAS
-  # libblas.so.3 points to: the single-threaded OpenBLAS takes that alternative over
-  # the reference BLAS (about 9x faster DQN steps here), and one thread keeps its sums
-  # in a fixed order
-  libtorch-dev python3-torch libopenblas0-serial
+  # libblas.so.3 points to: OpenBLAS takes that alternative over the reference BLAS
+  # (DQN's steps about 4.6x faster here). The pthread build, set to one thread by the
+  # learners, and not the serial one: the serial build gave other bits when two
+  # learners multiplied on two threads at once
+  libtorch-dev python3-torch libopenblas0-pthread
   # command line, tests, benchmarks
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
 )

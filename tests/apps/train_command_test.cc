@@ -117,7 +117,7 @@ TEST_F(TrainCommand, BadScenarioExitsTwoNamingTheKeyAndWritesNothing) {
 
 TEST_F(TrainCommand, BadArgumentsExitTwo) {
   const fs::path out = dir_ / "out";
-  EXPECT_EQ(run("train " + scenario_ + " --algo dqn --out " + out.string()).status, 2);
+  EXPECT_EQ(run("train " + scenario_ + " --algo a2c --out " + out.string()).status, 2);
   EXPECT_EQ(run("train " + scenario_ + " --seeds 9-1 --out " + out.string()).status, 2);
   EXPECT_EQ(run("train").status, 2);
   EXPECT_EQ(run("fly").status, 2);
