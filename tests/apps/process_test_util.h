@@ -110,9 +110,12 @@ inline std::string smallScenario(const std::filesystem::path& dir, int episodes)
   return path;
 }
 
-// Polls (up to 15 s) until the file at `log` holds `line`; false if it never does.
+// Polls (up to 60 s) until the file at `log` holds `line`; false if it never does. A
+// minute: a run of the small map takes seconds alone, and several times that
+// when the suite's other runs share the cores (15 s was too little under `ctest -j2`
+// once every `skyroute` process loads libtorch, about 0.7 s and 170 MB at start).
 inline bool waitForLogLine(const std::filesystem::path& log, const std::string& line) {
-  for (int i = 0; i < 300; ++i) {
+  for (int i = 0; i < 1200; ++i) {
     if (readFile(log).find(line) != std::string::npos) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
