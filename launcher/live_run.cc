@@ -120,6 +120,8 @@ class LiveRun {
 
 RunContents collectLiveRun(const LiveRunOptions& options, std::ostream& progress_out) {
   LiveRun live(options);
+  // Said once the readers exist, so a user (or a test) knows a run started now is seen.
+  progress_out << "listening for a run on DDS domain " << options.domain << std::endl;
   const auto started = SteadyClock::now();
   const auto deadline =
       started + std::chrono::milliseconds(static_cast<long long>(options.timeout_s * 1000.0));

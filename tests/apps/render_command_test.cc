@@ -81,17 +81,22 @@ TEST_F(Render, ARecordedRunGivesEveryFigureAndTheTable) {
 TEST_F(Render, ALiveRunIsDrawnWhenItEndsLikeItsRunFile) {
   const int domain = 160 + static_cast<int>(getpid() % 20);
   const fs::path live = dir_ / "live";
+  // The renderer's messages go to a file, so the replay starts once it listens: a replay
+  // that ends before the renderer's readers exist is seen by nobody.
+  const fs::path log = dir_ / "render.log";
   auto rendered = std::async(std::launch::async, [&] {
-    return runCommand(std::string(SKYROUTE_BIN_DIR) + "/skyroute-render --live --domain " +
-                      std::to_string(domain) + " --timeout 60 --out " + live.string());
+    return runCommand("{ " + std::string(SKYROUTE_BIN_DIR) + "/skyroute-render --live --domain " +
+                      std::to_string(domain) + " --timeout 60 --out " + live.string() + " 2>" +
+                      log.string() + "; }");
   });
+  ASSERT_TRUE(test::waitForLogLine(log, "listening for a run on DDS domain"));
   const auto replayed = runCommand(skyroute("replay --fast --domain " + std::to_string(domain) +
                                             " --topics skyroute_scenario,skyroute_radio_map,"
                                             "skyroute_policy " +
                                             db_));
   ASSERT_EQ(replayed.status, 0) << replayed.output;
   const auto o = rendered.get();
-  ASSERT_EQ(o.status, 0) << o.output;
+  ASSERT_EQ(o.status, 0) << o.output << readFile(log);
   const fs::path from_file = dir_ / "from_file";
   ASSERT_EQ(runCommand(skyroute("render " + db_ + " --out " + from_file.string())).status, 0);
   for (const char* name : {"table.md", "table.csv"}) {
