@@ -92,7 +92,8 @@ std::vector<std::string> channelModelNames();
 void linksAt(const Scenario& scenario, const ChannelModel& model, Point p,
              std::vector<LinkMeasurement>& links, std::vector<double>& rsrp_dbm);
 
-// Evaluates `model` over every cell centre of the scenario's grid at its altitude.
+// Evaluates `model` over every cell centre of the scenario's grid at its altitude
+// (and, with rewards.outage_per_s, the outage probability there).
 RadioMap buildRadioMap(const Scenario& scenario, const ChannelModel& model);
 
 }  // namespace skyroute

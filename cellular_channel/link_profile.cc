@@ -97,6 +97,11 @@ double LinkProfile::longestOutageM() const {
   return longest;
 }
 
+double outageProbabilityAt(const Scenario& scenario, const ChannelModel& model, Point p) {
+  LinkProbe probe(scenario, model);
+  return probe.at(p, 0.0).outage_probability;
+}
+
 LinkProfile linkProfile(const Scenario& scenario, const ChannelModel& model,
                         const std::vector<Point>& vertices) {
   LinkProfile profile;

@@ -60,6 +60,11 @@ struct LinkProfile {
 LinkProfile linkProfile(const Scenario& scenario, const ChannelModel& model,
                         const std::vector<Point>& vertices);
 
+// A sample's outage_probability at p, at the scenario's altitude: what the radio map
+// holds per cell centre for rewards.outage_per_s. Where the model has neither shadowing
+// nor channel.fading it is 1 where the link is out and 0 where it is not.
+double outageProbabilityAt(const Scenario& scenario, const ChannelModel& model, Point p);
+
 // The same for a path of the grid (its cells' centres, take-off first).
 LinkProfile linkProfile(const Scenario& scenario, const ChannelModel& model,
                         const std::vector<Cell>& path);

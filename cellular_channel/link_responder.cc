@@ -14,6 +14,7 @@ LinkReport answerLinkQuery(const LinkQuery& query, const RadioMap& radio) {
   report.serving_site.assign(slots, -1);
   report.reliable.assign(slots, 0);
   report.links.assign(slots * k, LinkMeasurement{});
+  if (!radio.outage_probability.empty()) report.outage_probability.assign(slots, 0.0);
   for (std::size_t i = 0; i < slots; ++i) {
     const std::int32_t cell = query.cells[i];
     if (cell == -1) continue;  // an idle slot
@@ -25,6 +26,7 @@ LinkReport answerLinkQuery(const LinkQuery& query, const RadioMap& radio) {
     report.serving_site[i] = link.serving_site;
     report.reliable[i] = link.reliable ? 1 : 0;
     for (std::size_t j = 0; j < k; ++j) report.links[i * k + j] = link.links[j];
+    if (!report.outage_probability.empty()) report.outage_probability[i] = link.outage_probability;
   }
   return report;
 }

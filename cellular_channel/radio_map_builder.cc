@@ -3,6 +3,7 @@
 
 #include "cellular_channel/channel_model.h"
 #include "cellular_channel/interference.h"
+#include "cellular_channel/link_profile.h"
 #include "cellular_channel/site_search.h"
 #include "common/disc_index.h"
 #include "common/parallel.h"
@@ -46,6 +47,8 @@ RadioMap buildRadioMap(const Scenario& scenario, const ChannelModel& model) {
     map.serving_site.insert(map.serving_site.end(), one.serving_site.begin(),
                             one.serving_site.end());
     map.reliable.insert(map.reliable.end(), one.reliable.begin(), one.reliable.end());
+    map.outage_probability.insert(map.outage_probability.end(), one.outage_probability.begin(),
+                                  one.outage_probability.end());
     map.higher_zones.push_back(std::move(one.reliable_zone));
     map.interference_error_db = std::max(map.interference_error_db, one.interference_error_db);
   }
@@ -66,6 +69,8 @@ RadioMap buildLayer(const Scenario& scenario, const ChannelModel& model) {
   map.links.resize(cells * static_cast<std::size_t>(map.neighbours));
   map.serving_site.resize(cells);
   map.reliable.resize(cells);
+  const bool need_outage = scenario.rewards.outage_per_s != 0.0;
+  if (need_outage) map.outage_probability.resize(cells);
 
   const SiteSearch search(scenario, model);
   const DiscIndex zone(map.reliable_zone, grid.cellSize(), {0.0, 0.0},
@@ -94,6 +99,7 @@ RadioMap buildLayer(const Scenario& scenario, const ChannelModel& model) {
       }
       map.reliable[c] = zone.inside(centre) ? 1 : 0;
       if (need_power) error_db[c] = errorBoundDb(near, scenario.channel.interference);
+      if (need_outage) map.outage_probability[c] = outageProbabilityAt(scenario, model, centre);
     }
   });
   map.interference_error_db = *std::max_element(error_db.begin(), error_db.end());

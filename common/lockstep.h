@@ -49,10 +49,14 @@ struct LinkReport {
   std::vector<std::int32_t> serving_site;  // per slot
   std::vector<std::uint8_t> reliable;      // per slot, 0 or 1
   std::vector<LinkMeasurement> links;      // slots * neighbours
+  // Per slot, P(the C2 link is out) (RadioMap::outage_probability); empty without
+  // rewards.outage_per_s.
+  std::vector<double> outage_probability;
 
   CellLink cellLink(std::size_t slot) const {
     return {serving_site[slot], reliable[slot] != 0,
-            links.data() + slot * static_cast<std::size_t>(neighbours), neighbours};
+            links.data() + slot * static_cast<std::size_t>(neighbours), neighbours,
+            outage_probability.empty() ? 0.0 : outage_probability[slot]};
   }
 };
 

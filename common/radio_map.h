@@ -28,6 +28,8 @@ struct CellLink {
   bool reliable = false;
   const LinkMeasurement* links = nullptr;  // nearest sites first
   int link_count = 0;
+  // P(the C2 link is out) at the cell's centre, for rewards.outage_per_s; 0 without it.
+  double outage_probability = 0.0;
 };
 
 // With altitude layers (flight.altitudes_m) a "cell" below is a state: layer * the
@@ -39,6 +41,9 @@ struct RadioMap {
   std::vector<LinkMeasurement> links;  // cells * layers * neighbours
   std::vector<int> serving_site;       // per cell: the strongest RSRP over all sites
   std::vector<char> reliable;          // per cell: its centre lies in the reliable zone
+  // Per cell: P(the C2 link is out) at its centre (cellular_channel/outage_probability.h);
+  // only with rewards.outage_per_s, empty otherwise.
+  std::vector<double> outage_probability;
   // The reliable zone at the flight altitude (layer 0's) as a union of discs, so
   // coverage along a segment (eq. 4) is measured exactly rather than only at cell centres.
   std::vector<Disc> reliable_zone;
@@ -62,9 +67,12 @@ struct RadioMap {
     return links.data() + static_cast<std::size_t>(cell) * static_cast<std::size_t>(neighbours);
   }
   bool isReliable(int cell) const { return reliable[static_cast<std::size_t>(cell)] != 0; }
+  double outageProbability(int cell) const {
+    return outage_probability.empty() ? 0.0 : outage_probability[static_cast<std::size_t>(cell)];
+  }
   CellLink cellLink(int cell) const {
     return {serving_site[static_cast<std::size_t>(cell)], isReliable(cell), linksOf(cell),
-            neighbours};
+            neighbours, outageProbability(cell)};
   }
 };
 

@@ -44,6 +44,10 @@ struct RewardTable {
   // Reward per kJ of propulsion energy a move takes (sim_world/flight_energy.h), added to
   // every flown move, the last one too; <= 0. Off (0) in the paper.
   double energy_per_kj = 0.0;
+  // Reward per expected second in outage (the form SNARM uses, -1 - w P_out per step):
+  // a move adds outage_per_s x P_out of its destination cell's centre x the move's
+  // flight time; <= 0. Off (0) in the paper. P_out: cellular_channel/outage_probability.h.
+  double outage_per_s = 0.0;
 };
 
 // A point is in the reliable zone when some site is within max_distance_m horizontally,

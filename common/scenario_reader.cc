@@ -171,8 +171,9 @@ RewardTable readRewards(const ConfigNode& root) {
   const auto node = root.optionalChild("rewards");
   if (!node) return r;
   node->allowOnlyKeys({"goal", "move", "invalid", "reliable_move", "climb_per_m", "descend_per_m",
-                       "energy_per_kj"});
+                       "energy_per_kj", "outage_per_s"});
   r.energy_per_kj = node->number("energy_per_kj", r.energy_per_kj, -1e6, 0.0);
+  r.outage_per_s = node->number("outage_per_s", r.outage_per_s, -1e6, 0.0);
   r.climb_per_m = node->number("climb_per_m", r.climb_per_m, -1e6, 1e6);
   r.descend_per_m = node->number("descend_per_m", r.descend_per_m, -1e6, 1e6);
   r.goal = node->number("goal", r.goal, -1e6, 1e6);

@@ -18,6 +18,8 @@ GridWorld::GridWorld(const Scenario& scenario, const RadioMap& radio)
       goal_(scenario.grid.index(scenario.goal)),
       max_steps_(scenario.max_steps),
       speed_mps_(scenario.speed_mps),
+      climb_mps_(scenario.vehicle.climb_mps),
+      descent_mps_(scenario.vehicle.descent_mps),
       rewards_(scenario.rewards),
       model_(nullptr) {
   if (radio.grid.cellCount() != grid_.cellCount() || radio.layers != layers_) {
@@ -61,7 +63,7 @@ GridWorld::GridWorld(const Scenario& scenario, const RadioMap& radio)
 
 Transition GridWorld::invalidTransition(int state) const {
   Transition t{state, 0.0, 0.0, 0.0, 0.0, false, true};
-  t.reward = reward(t, false);
+  t.reward = reward(t, CellLink{});
   return t;
 }
 
@@ -81,7 +83,7 @@ Transition GridWorld::planarTransition(int state, const Move& move, const DiscIn
   t.reliable_length_m = zone.lengthInside(grid_.center(from), grid_.center(to));
   t.reaches_goal = grid_.index(to) == goal_;
   t.energy_j = static_cast<float>(energy.levelJoules(t.length_m));
-  t.reward = reward(t, radio_.isReliable(t.next));
+  t.reward = reward(t, radio_.cellLink(t.next));
   return t;
 }
 
@@ -102,7 +104,7 @@ Transition GridWorld::verticalTransition(int state, bool up, double height_m,
   t.reliable_length_m =
       height_m * 0.5 *
       ((radio_.isReliable(state) ? 1.0 : 0.0) + (radio_.isReliable(next) ? 1.0 : 0.0));
-  t.reward = reward(t, radio_.isReliable(next));
+  t.reward = reward(t, radio_.cellLink(next));
   return t;
 }
 
@@ -156,7 +158,7 @@ StepResult GridWorld::complete(const CellLink& link) {
   last_ = pending_;
   pending_ = nullptr;
   StepResult result;
-  result.reward = reward(t, link.reliable);
+  result.reward = reward(t, link);
   ++stats_.steps;
   stats_.episode_return += result.reward;
   stats_.length_m += t.length_m;

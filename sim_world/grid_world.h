@@ -76,11 +76,20 @@ inline double tableReward(const RewardTable& rewards, const Transition& t, bool 
   if (t.climb != 0) return (t.climb > 0 ? rewards.climb_per_m : rewards.descend_per_m) * t.length_m;
   return (next_reliable ? rewards.reliable_move : rewards.move) * t.length_cells;
 }
-inline double moveReward(const RewardTable& rewards, const Transition& t, bool next_reliable) {
-  const double reward = tableReward(rewards, t, next_reliable);
-  // Without energy_per_kj the sum is not formed, so the paper's rewards keep their bits.
-  if (rewards.energy_per_kj == 0.0 || t.invalid) return reward;
-  return reward + rewards.energy_per_kj * (static_cast<double>(t.energy_j) / 1000.0);
+// The whole reward of transition t: Table I's, plus energy_per_kj x the move's kJ, plus
+// outage_per_s x `next_outage_s`, the expected seconds in outage of the move (the
+// destination's outage probability x the move's flight time).
+inline double moveReward(const RewardTable& rewards, const Transition& t, bool next_reliable,
+                         double next_outage_s = 0.0) {
+  double reward = tableReward(rewards, t, next_reliable);
+  if (t.invalid) return reward;
+  // Without energy_per_kj or outage_per_s no sum is formed, so the paper's rewards keep
+  // their bits.
+  if (rewards.energy_per_kj != 0.0) {
+    reward += rewards.energy_per_kj * (static_cast<double>(t.energy_j) / 1000.0);
+  }
+  if (rewards.outage_per_s != 0.0) reward += rewards.outage_per_s * next_outage_s;
+  return reward;
 }
 
 // Totals of the episode so far; coverage reliability is eq. 4.
@@ -106,8 +115,16 @@ class GridWorld {
   int beginReset(std::uint64_t seed);
   Observation observeReset(const CellLink& link);
 
-  double reward(const Transition& t, bool next_reliable) const {
-    return moveReward(rewards_, t, next_reliable);
+  // The reward of t into a cell the channel reports on as `next`.
+  double reward(const Transition& t, const CellLink& next) const {
+    return moveReward(rewards_, t, next.reliable, next.outage_probability * flightSeconds(t));
+  }
+  // How long the move takes: level at the flight speed, climbs and descents at the
+  // vehicle's vertical speeds (sim_world/flight_energy.h); 0 for a refused move.
+  double flightSeconds(const Transition& t) const {
+    if (t.invalid) return 0.0;
+    if (t.climb != 0) return t.length_m / (t.climb > 0 ? climb_mps_ : descent_mps_);
+    return t.length_m / speed_mps_;
   }
 
   const EpisodeStats& stats() const { return stats_; }
@@ -141,6 +158,7 @@ class GridWorld {
   int goal_;
   int max_steps_;
   double speed_mps_;
+  double climb_mps_, descent_mps_;
   RewardTable rewards_;
   // The immutable part, shared by copies: a batch of 1024 worlds must not hold 1024
   // transition tables (that thrashed the caches and made a tick 80x slower).

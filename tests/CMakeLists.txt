@@ -33,7 +33,7 @@ skyroute_test(cellular_channel_test
 
 skyroute_test(sim_world_test
   SOURCES sim_world/grid_world_test.cc sim_world/propulsion_test.cc
-          sim_world/flight_energy_test.cc
+          sim_world/flight_energy_test.cc sim_world/outage_reward_test.cc
   LIBS skyroute_world skyroute_channel)
 
 skyroute_test(learner_test
@@ -138,4 +138,5 @@ skyroute_test(launcher_test
 
 skyroute_test(transport_test
   SOURCES transport/run_filter_test.cc transport/policy_message_test.cc
+          transport/outage_message_test.cc
   LIBS skyroute_transport)

@@ -21,6 +21,18 @@ void requireFinite(const std::vector<double>& values, const char* field) {
   }
 }
 
+// An optional per-slot or per-cell probability: empty, or `expected` values in [0, 1].
+std::vector<double> requireProbabilities(const std::vector<double>& values, std::size_t expected,
+                                         const char* field) {
+  if (values.empty()) return values;
+  requireSize(values.size(), expected, field);
+  for (double v : values) {
+    if (!(v >= 0.0 && v <= 1.0))
+      throw BadMessage(std::string(field) + " holds a value outside [0, 1]");
+  }
+  return values;
+}
+
 template <class M>
 void packLinks(const std::vector<LinkMeasurement>& links, M& m) {
   m.link_site().resize(links.size());
@@ -91,6 +103,7 @@ msg::LinkReport toMsg(const std::string& run_id, const LinkReport& report) {
   m.serving_site(report.serving_site);
   m.reliable(report.reliable);
   packLinks(report.links, m);
+  m.outage_probability(report.outage_probability);
   return m;
 }
 
@@ -103,6 +116,8 @@ LinkReport fromMsg(const msg::LinkReport& m) {
   report.serving_site = m.serving_site();
   report.reliable = m.reliable();
   report.links = unpackLinks(m, slots * neighboursOf(m.neighbours()));
+  report.outage_probability =
+      requireProbabilities(m.outage_probability(), slots, "outage_probability");
   return report;
 }
 
@@ -171,6 +186,7 @@ msg::RadioMap toMsg(const std::string& run_id, const std::string& model, const R
   m.serving_site(radio.serving_site);
   m.reliable(std::vector<std::uint8_t>(radio.reliable.begin(), radio.reliable.end()));
   packLinks(radio.links, m);
+  m.outage_probability(radio.outage_probability);
   return m;
 }
 
@@ -202,6 +218,8 @@ RadioMap fromMsg(const msg::RadioMap& m, const Grid& grid) {
   radio.links = unpackLinks(m, cells * neighboursOf(m.neighbours()));
   radio.serving_site = m.serving_site();
   radio.reliable.assign(m.reliable().begin(), m.reliable().end());
+  radio.outage_probability =
+      requireProbabilities(m.outage_probability(), cells, "outage_probability");
   for (std::size_t i = 0; i < m.zone_x().size(); ++i) {
     const int layer = m.zone_layer()[i];
     if (layer < 0 || layer >= m.layers()) {

@@ -24,6 +24,17 @@ bool decodePayload(const std::vector<std::uint8_t>& bytes, Message& message) {
   }
 }
 
+// decodePayload for a payload recorded before `added_sequences` sequences were appended
+// to its type's IDL (RadioMap's outage_probability): it reads as one with them empty.
+// An empty sequence is its 4-byte zero length, and the older payloads end 4-aligned
+// (their last member is a sequence of 4- or 8-byte numbers), so nothing pads before it.
+template <class PubSubType, class Message>
+bool decodeGrownPayload(std::vector<std::uint8_t> bytes, Message& message, int added_sequences) {
+  if (decodePayload<PubSubType>(bytes, message)) return true;
+  bytes.insert(bytes.end(), static_cast<std::size_t>(4 * added_sequences), std::uint8_t{0});
+  return decodePayload<PubSubType>(bytes, message);
+}
+
 template <class PubSubType, class Message>
 std::vector<std::uint8_t> encodePayload(const Message& message) {
   PubSubType type;

@@ -59,7 +59,8 @@ RunFileContents readRunFile(const RunReader& reader, const std::string& path,
                      run.parallel_envs = m.parallel_envs();
                    } else if (s.topic == topic::kRadioMap) {
                      msg::RadioMap m;
-                     if (!decodePayload<msg::RadioMapPubSubType>(s.payload, m))
+                     // Run files recorded before outage_probability was added read too.
+                     if (!decodeGrownPayload<msg::RadioMapPubSubType>(s.payload, m, 1))
                        return ++run.undecodable, true;
                      if (!ours(m.run_id())) return true;
                      run.channel_model = m.model();

@@ -301,6 +301,21 @@ TEST_F(Launch, AltitudeLayersRunDistributedWithTheInProcessBits) {
   EXPECT_THAT(readFile(dir_ / "tr36777_uma_av_dist" / "paths.csv"), HasSubstr(",1\n"));
 }
 
+// rewards.outage_per_s over DDS: the outage probabilities travel in the radio map and in
+// every link report (TR 36.777 shadowing with Rician fading, so they are fractions).
+TEST_F(Launch, OutageRewardRunsDistributedWithTheInProcessBits) {
+  std::string yaml = readFile(fs::path(SKYROUTE_SOURCE_DIR) / "scenarios" / "outage.yaml");
+  yaml.replace(yaml.find("episodes: 3000"), 14, "episodes: 300");
+  // Unfinished flights stop at 200 steps: each one's expected outage is measured.
+  yaml.replace(yaml.find("max_steps: 1000"), 15, "max_steps: 200");
+  yaml.replace(yaml.find("model: empirical"), 16,
+               "model: tr36777_uma_av\n  fading: {rician_k_db: 9}\n"
+               "  parameters: {shadowing: {enabled: true, seed: 1}}");
+  const std::string scenario = (dir_ / "outage.yaml").string();
+  std::ofstream(scenario) << yaml;
+  runModel("tr36777_uma_av", scenario + " --algo qlearning,optimal --seeds 1-2 --parallel-envs 16");
+}
+
 void Launch::expectSameBitsBothWays(const std::string& tag, const std::string& common,
                                     std::string* launch_output) {
   const fs::path dist = dir_ / (tag + "_dist"), inproc = dir_ / (tag + "_inproc");

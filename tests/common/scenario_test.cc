@@ -101,18 +101,19 @@ TEST(ScenarioErrors, UnknownTopLevelKey) {
 TEST(ScenarioErrors, UnknownNestedKeyNamesItsPath) {
   EXPECT_EQ(errorOf(tinyWith("rewards:\n  gaol: 1\n")),
             "bad.yaml:11:3: rewards.gaol: unknown key (expected one of: goal, move, invalid, "
-            "reliable_move, climb_per_m, descend_per_m, energy_per_kj)");
+            "reliable_move, climb_per_m, descend_per_m, energy_per_kj, outage_per_s)");
 }
 
 // The energy keys: read, and refused with their line where they make no sense (a
 // reward for spending energy, a reserve of the whole battery, an unknown policy).
 TEST(ScenarioErrors, EnergyAndBatteryKeys) {
   const Scenario s = parseScenario(std::string(test::kTinyYaml) +
-                                       "rewards: {energy_per_kj: -0.25}\n"
+                                       "rewards: {energy_per_kj: -0.25, outage_per_s: -2}\n"
                                        "vehicle: {battery_wh: 50, battery_reserve: 0.3, "
                                        "over_battery: fail, turn_hover_s: 1.5, climb_mps: 2}\n",
                                    "ok.yaml");
   EXPECT_EQ(s.rewards.energy_per_kj, -0.25);
+  EXPECT_EQ(s.rewards.outage_per_s, -2.0);
   EXPECT_EQ(*s.vehicle.battery_wh, 50.0);
   EXPECT_EQ(s.vehicle.battery_reserve, 0.3);
   EXPECT_EQ(s.vehicle.over_battery, OverBattery::kFail);
@@ -121,6 +122,8 @@ TEST(ScenarioErrors, EnergyAndBatteryKeys) {
   EXPECT_FALSE(test::tinyScenario().vehicle.battery_wh);
   EXPECT_EQ(errorOf(tinyWith("rewards: {energy_per_kj: 0.5}\n")),
             "bad.yaml:10:26: rewards.energy_per_kj: must be in [-1e+06, 0], got 0.5");
+  EXPECT_EQ(errorOf(tinyWith("rewards: {outage_per_s: 1}\n")),
+            "bad.yaml:10:25: rewards.outage_per_s: must be in [-1e+06, 0], got 1");
   EXPECT_EQ(errorOf(tinyWith("vehicle: {battery_reserve: 1}\n")),
             "bad.yaml:10:28: vehicle.battery_reserve: must be in [0, 0.99], got 1");
   EXPECT_THAT(errorOf(tinyWith("vehicle: {over_battery: land}\n")),

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "cellular_channel/channel_model.h"
+#include "cellular_channel/link_profile.h"
 #include "common/seeds.h"
 #include "learner/training.h"
 #include "sim_world/flight_energy.h"
@@ -58,6 +59,31 @@ TEST(PaperScenario, EnergyInTheRewardGivesAnOptimumOfLessEnergy) {
   EXPECT_EQ(energy.size(), 49u);
   EXPECT_TRUE(flight.overBattery(paper_j));
   EXPECT_FALSE(flight.overBattery(energy_j));
+}
+
+// scenarios/outage.yaml trains on the C2 link instead of the disc (rewards.outage_per_s,
+// reliable_move = move): its exact optimum is another route, out of coverage for a
+// smaller share of its flight and in fewer stretches than the paper's optimum, as the
+// exact link profile measures it along the segments (its longest stretch is longer:
+// the reward counts seconds at cell centres, docs/metrics.md).
+TEST(PaperScenario, OutageInTheRewardGivesAnOptimumOfLessOutage) {
+  const auto outageOf = [](const std::string& file, std::vector<Cell>& path) {
+    const Scenario scenario = loadScenario(std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/" + file);
+    const auto model = makeChannelModel(scenario);
+    const RadioMap radio = buildRadioMap(scenario, *model);
+    const GridWorld world(scenario, radio);
+    path = planOptimal(scenario, world, 0).greedy.path;
+    return outageMetrics(scenario, linkProfile(scenario, *model, path));
+  };
+  std::vector<Cell> paper_path, outage_path;
+  const OutageMetrics paper = outageOf("paper.yaml", paper_path);
+  const OutageMetrics outage = outageOf("outage.yaml", outage_path);
+  EXPECT_NE(paper_path, outage_path);
+  EXPECT_LT(outage.share, paper.share);
+  EXPECT_LT(outage.count, paper.count);
+  EXPECT_NEAR(paper.share, 0.348, 5e-4);
+  EXPECT_NEAR(outage.share, 0.337, 5e-4);
+  EXPECT_EQ(outage_path.size(), 53u);  // 52 steps
 }
 
 }  // namespace

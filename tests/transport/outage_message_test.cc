@@ -1,0 +1,69 @@
+// The outage probabilities of rewards.outage_per_s travel in the radio map (per cell) and
+// the link report (per slot): both ways, empty without the key, refused when out of
+// [0, 1] or of the wrong length; and a radio map recorded before the field existed still
+// decodes.
+#include <gtest/gtest.h>
+
+#include "idl/skyroute_stepPubSubTypes.h"
+#include "transport/messages.h"
+#include "transport/payload_codec.h"
+
+namespace skyroute {
+namespace {
+
+RadioMap twoCellMap() {
+  RadioMap radio;
+  radio.grid = Grid(2, 1, 100.0);
+  radio.serving_site = {0, 0};
+  radio.reliable = {1, 0};
+  radio.reliable_zone = {{{50.0, 50.0}, 60.0}};
+  return radio;
+}
+
+TEST(OutageMessages, TheRadioMapCarriesItsProbabilities) {
+  RadioMap radio = twoCellMap();
+  EXPECT_TRUE(fromMsg(toMsg("r", "ideal_disc", radio), radio.grid).outage_probability.empty());
+  radio.outage_probability = {0.25, 1.0};
+  EXPECT_EQ(fromMsg(toMsg("r", "ideal_disc", radio), radio.grid).outage_probability,
+            radio.outage_probability);
+  msg::RadioMap m = toMsg("r", "ideal_disc", radio);
+  m.outage_probability({0.25, 1.5});
+  EXPECT_THROW(fromMsg(m, radio.grid), BadMessage);
+  m.outage_probability({0.25});
+  EXPECT_THROW(fromMsg(m, radio.grid), BadMessage);
+}
+
+TEST(OutageMessages, TheLinkReportCarriesItsProbabilities) {
+  LinkReport report;
+  report.tick = 3;
+  report.serving_site = {1, -1};
+  report.reliable = {1, 0};
+  EXPECT_TRUE(fromMsg(toMsg("r", report)).outage_probability.empty());
+  report.outage_probability = {0.125, 0.0};
+  EXPECT_EQ(fromMsg(toMsg("r", report)).outage_probability, report.outage_probability);
+  msg::LinkReport m = toMsg("r", report);
+  m.outage_probability({-0.1, 0.0});
+  EXPECT_THROW(fromMsg(m), BadMessage);
+}
+
+// The older payload is today's without its last 4 bytes (the empty sequence's length):
+// it no longer decodes as it is, and decodes whole, the same map, as a grown payload.
+TEST(OutageMessages, ARadioMapRecordedBeforeTheFieldStillDecodes) {
+  const RadioMap radio = twoCellMap();
+  std::vector<std::uint8_t> bytes =
+      encodePayload<msg::RadioMapPubSubType>(toMsg("run-1", "ideal_disc", radio));
+  bytes.resize(bytes.size() - 4);
+  msg::RadioMap m;
+  EXPECT_FALSE(decodePayload<msg::RadioMapPubSubType>(bytes, m));
+  ASSERT_TRUE(decodeGrownPayload<msg::RadioMapPubSubType>(bytes, m, 1));
+  EXPECT_EQ(m.run_id(), "run-1");
+  EXPECT_EQ(m.model(), "ideal_disc");
+  EXPECT_EQ(m.reliable(), (std::vector<std::uint8_t>{1, 0}));
+  EXPECT_TRUE(m.outage_probability().empty());
+  // A payload cut anywhere else stays refused.
+  bytes.resize(bytes.size() - 3);
+  EXPECT_FALSE(decodeGrownPayload<msg::RadioMapPubSubType>(bytes, m, 1));
+}
+
+}  // namespace
+}  // namespace skyroute
