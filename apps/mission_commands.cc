@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/cli_checks.h"
+#include "apps/run_export_command.h"
 #include "cellular_channel/channel_model.h"
 #include "common/error.h"
 #include "common/file_io.h"
@@ -38,8 +39,8 @@ CLI::App* addExportCommand(CLI::App& app, ExportOptions& options) {
   CLI::App* cmd = app.add_subcommand(
       "export",
       "Write a route of a run as a flight plan a ground station flies (QGroundControl .plan, "
-      "QGC WPL waypoints) or as a map (GeoJSON, KML); the scenario must be placed on the "
-      "earth (area.origin)");
+      "QGC WPL waypoints) or as a map (GeoJSON, KML; the scenario must be placed on the "
+      "earth, area.origin), or a whole run file as MCAP for Foxglove (--format mcap)");
   cmd->add_option("source", options.source, "Run file (--record) or a train/launch --out folder")
       ->required();
   cmd->add_option("--algo", options.algorithm,
@@ -51,7 +52,10 @@ CLI::App* addExportCommand(CLI::App& app, ExportOptions& options) {
   std::string formats;
   for (const ExportFormat& f : exportFormats())
     formats += std::string(formats.empty() ? "" : ", ") + f.name;
-  cmd->add_option("--format", options.format, "One of: " + formats);
+  cmd->add_option("--format", options.format,
+                  "One of: " + formats + "; of a run file: " + runExportFormatNames());
+  cmd->add_option("--topics", options.topics,
+                  "mcap: the topics to write, comma-separated (default: every recorded one)");
   cmd->add_flag("--all", options.all, "Write every format into --out DIR as route.<format>");
   cmd->add_option("--out", options.out, "File to write (with --all: a folder)")->required();
   cmd->add_option("--scenario", options.scenario_file,
@@ -74,6 +78,7 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
     err << "error: give either --format NAME or --all\n";
     return kExitBadInput;
   }
+  if (isRunExportFormat(options.format)) return runRunExport(options, out, err);
   std::vector<std::pair<std::string, std::string>> files;
   const int status = reportingBadInput(err, [&] {
     const RunContents run = readSource(options);

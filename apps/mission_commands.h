@@ -28,6 +28,7 @@ struct ExportOptions {
   std::string end = "rtl";        // kMissionEndNames
   std::string autopilot = "px4";  // kAutopilotNames
   MissionOptions mission;         // end and autopilot set from the names above
+  std::string topics;             // mcap / csv: comma-separated topics ("" = every one)
 };
 
 struct EvaluateOptions {

@@ -82,6 +82,25 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
   writeFilesAtomically({{path, content}});
 }
 
+void writeStreamAtomically(const std::string& path,
+                           const std::function<void(std::ostream&)>& write) {
+  const std::string temporary = temporaryOf(path);
+  try {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot create " + temporary);
+    write(out);
+    out.close();
+    if (!out) throw std::runtime_error(std::string("write failed (") + std::strerror(errno) + ")");
+  } catch (const std::exception& e) {
+    std::remove(temporary.c_str());
+    throw std::runtime_error("cannot write " + path + ": " + e.what());
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    throw std::runtime_error("cannot rename " + temporary + " to " + path);
+  }
+}
+
 void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files) {
   const SignalsDeferred deferred;
   for (std::size_t i = 0; i < files.size(); ++i) {

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,6 +28,12 @@ std::string readDataFile(const std::string& path, std::uintmax_t max_bytes);
 // Writes `content` to `path` + ".tmp" and renames it to `path`; the temporary is removed
 // when the write fails. Throws std::runtime_error naming the file.
 void writeFileAtomically(const std::string& path, const std::string& content);
+
+// The same for a file too large to hold in memory: `write` streams it into the
+// temporary, which is renamed to `path` only when `write` returned and every byte was
+// written; on any failure (an exception from `write` too) the temporary is removed.
+void writeStreamAtomically(const std::string& path,
+                           const std::function<void(std::ostream&)>& write);
 
 // Writes a set of files that belong together (path, content): every one to a temporary
 // name first, and only when all are written are they renamed into place, so a full disk

@@ -7,3 +7,4 @@ target_link_libraries(skyroute_run_storage PRIVATE SQLite::SQLite3 ZLIB::ZLIB)
 
 add_subdirectory(node)
 add_subdirectory(playback)
+add_subdirectory(export)

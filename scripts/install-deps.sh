@@ -14,6 +14,8 @@ packages=(
   libeigen3-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libyaml-cpp-dev libsqlite3-dev sqlite3 zlib1g-dev nlohmann-json3-dev
+  # zstd for the MCAP export's chunks (issue 16)
+  libzstd-dev
   # geography: PROJ for every WGS84 <-> map conversion (issue 12); GDAL's ogrinfo and
   # PROJ's cs2cs read the exports and check the coordinates in the tests
   libproj-dev proj-bin gdal-bin
@@ -30,6 +32,24 @@ packages=(
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
 )
 
+# Node.js with npm, for the readers the export tests use (tests/node/package.json):
+# Debian's, unless a node with its npm is already installed (NodeSource's bundles npm,
+# and Debian's npm would conflict with it).
+if ! command -v npm >/dev/null 2>&1; then packages+=(nodejs npm); fi
+
+# Foxglove's MCAP and OMG IDL readers from the npm registry, at the versions
+# tests/node/package-lock.json pins, into tests/node/node_modules (not in git).
+install_test_readers() {
+  local dir
+  dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests/node"
+  if [ -f "$dir/node_modules/.package-lock.json" ] &&
+     [ "$dir/node_modules/.package-lock.json" -nt "$dir/package-lock.json" ]; then
+    return 0
+  fi
+  echo "install-deps: npm ci in tests/node"
+  (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+}
+
 missing=()
 for p in "${packages[@]}"; do
   status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
@@ -38,6 +58,7 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
+  install_test_readers
   exit 0
 fi
 
@@ -47,3 +68,4 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -q
 $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+install_test_readers

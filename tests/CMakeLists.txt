@@ -88,8 +88,8 @@ set_tests_properties(netns.ThreeHostsOverTheDiscoveryServerEqualOneHost PROPERTI
 
 find_package(SQLite3 REQUIRED)
 skyroute_test(recorder_test
-  SOURCES recorder/sqlite_run_storage_test.cc
-  LIBS skyroute_run_storage SQLite::SQLite3)
+  SOURCES recorder/sqlite_run_storage_test.cc recorder/mcap_writer_test.cc
+  LIBS skyroute_run_storage skyroute_run_export SQLite::SQLite3 ZLIB::ZLIB)
 skyroute_test(run_file_test
   SOURCES recorder/run_file_test.cc
   LIBS skyroute_playback skyroute_run_storage)
@@ -121,6 +121,11 @@ skyroute_test(mission_commands_test
   SOURCES apps/mission_commands_test.cc
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(mission_commands_test skyroute)
+
+skyroute_test(run_export_test
+  SOURCES apps/run_export_test.cc
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(run_export_test skyroute)
 
 # The fit against the real measurements, when this machine has them (skips otherwise).
 add_test(NAME validation.EmpiricalFitMeetsTheRmseBoundOnTheSuburbanData
