@@ -55,7 +55,11 @@ CLI::App* addExportCommand(CLI::App& app, ExportOptions& options) {
   cmd->add_option("--format", options.format,
                   "One of: " + formats + "; of a run file: " + runExportFormatNames());
   cmd->add_option("--topics", options.topics,
-                  "mcap: the topics to write, comma-separated (default: every recorded one)");
+                  "mcap: the topics to write, comma-separated (default: every recorded one); "
+                  "csv: the one topic to write");
+  cmd->add_option("--rows", options.rows,
+                  "csv: the sequence field whose elements are the rows (default: the type's "
+                  "first sequence, a row per slot for the lockstep topics)");
   cmd->add_flag("--all", options.all, "Write every format into --out DIR as route.<format>");
   cmd->add_option("--out", options.out, "File to write (with --all: a folder)")->required();
   cmd->add_option("--scenario", options.scenario_file,

@@ -29,6 +29,7 @@ struct ExportOptions {
   std::string autopilot = "px4";  // kAutopilotNames
   MissionOptions mission;         // end and autopilot set from the names above
   std::string topics;             // mcap / csv: comma-separated topics ("" = every one)
+  std::string rows;               // csv: the sequence field that gives the rows
 };
 
 struct EvaluateOptions {

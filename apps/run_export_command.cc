@@ -8,6 +8,7 @@
 #include "common/error.h"
 #include "common/file_io.h"
 #include "common/seeds.h"
+#include "recorder/export/csv_export.h"
 #include "recorder/export/mcap_export.h"
 #include "recorder/sqlite_run_storage.h"
 
@@ -30,35 +31,61 @@ std::vector<std::string> chosenTopics(const RunReader& run, const std::string& l
   return wanted;
 }
 
+std::string mcapSummary(const McapExportSummary& s) {
+  return std::to_string(s.messages) + " messages on " + std::to_string(s.channels) +
+         " channels in " + std::to_string(s.chunks) + " zstd chunks";
+}
+
+std::string csvSummary(const CsvExportSummary& s) {
+  std::string text = std::to_string(s.rows) + " rows from " + std::to_string(s.samples) +
+                     " samples" + (s.row_field.empty() ? "" : ", a row per " + s.row_field);
+  if (s.undecodable > 0) text += "; " + std::to_string(s.undecodable) + " undecodable, left out";
+  if (!s.left_out.empty()) {
+    text += "; not per row, left out:";
+    for (const std::string& f : s.left_out) text += " " + f;
+    text += " (choose another --rows)";
+  }
+  return text;
+}
+
 }  // namespace
 
 bool isRunExportFormat(const std::string& format) {
-  return format == "mcap";
+  return format == "mcap" || format == "csv";
 }
 
 std::string runExportFormatNames() {
-  return "mcap";
+  return "mcap, csv";
 }
 
 int runRunExport(const ExportOptions& options, std::ostream& out, std::ostream& err) {
   std::unique_ptr<SqliteRunReader> run;
   std::vector<std::string> topics;
+  const bool csv = options.format == "csv";
   int status = reportingBadInput(err, [&] {
     run = std::make_unique<SqliteRunReader>(options.source);
     topics = chosenTopics(*run, options.topics);
+    if (csv && topics.size() != 1)
+      throw UsageError("csv writes one topic: give --topics NAME (skyroute info lists them)");
+    if (!csv && !options.rows.empty()) throw UsageError("--rows is for --format csv");
     return 0;
   });
   if (status != 0) return status;
-  McapExportSummary summary;
+  std::string summary;
   try {
-    writeStreamAtomically(options.out,
-                          [&](std::ostream& file) { summary = exportMcap(*run, file, topics); });
-  } catch (const std::exception& e) {
+    status = reportingBadInput(err, [&] {
+      writeStreamAtomically(options.out, [&](std::ostream& file) {
+        summary = csv ? csvSummary(exportCsv(*run, topics.front(), options.rows, file))
+                      : mcapSummary(exportMcap(*run, file, topics));
+      });
+      return 0;
+    });
+  } catch (const std::runtime_error& e) {  // the disk, not the input
     err << "error: " << e.what() << "\n";
     return kExitFailed;
   }
-  out << "wrote " << options.out << ": " << summary.messages << " messages on " << summary.channels
-      << " channels in " << summary.chunks << " zstd chunks\n";
+  if (status != 0) return status;
+  out << "wrote " << options.out << ": " << summary << "\n";
   return 0;
 }
 

@@ -87,13 +87,14 @@ void writeStreamAtomically(const std::string& path,
   const std::string temporary = temporaryOf(path);
   try {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot create " + temporary);
+    if (!out)
+      throw std::runtime_error("cannot create " + temporary + " (" + std::strerror(errno) + ")");
     write(out);
     out.close();
-    if (!out) throw std::runtime_error(std::string("write failed (") + std::strerror(errno) + ")");
-  } catch (const std::exception& e) {
+    if (!out) throw std::runtime_error("cannot write " + path + " (" + std::strerror(errno) + ")");
+  } catch (...) {
     std::remove(temporary.c_str());
-    throw std::runtime_error("cannot write " + path + ": " + e.what());
+    throw;
   }
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
     std::remove(temporary.c_str());

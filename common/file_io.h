@@ -31,7 +31,8 @@ void writeFileAtomically(const std::string& path, const std::string& content);
 
 // The same for a file too large to hold in memory: `write` streams it into the
 // temporary, which is renamed to `path` only when `write` returned and every byte was
-// written; on any failure (an exception from `write` too) the temporary is removed.
+// written; on any failure the temporary is removed and the exception passes on (an
+// exception of `write` as it was; std::runtime_error naming the file for the write).
 void writeStreamAtomically(const std::string& path,
                            const std::function<void(std::ostream&)>& write);
 

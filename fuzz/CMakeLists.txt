@@ -16,7 +16,7 @@ skyroute_fuzz_target(fuzz_scenario skyroute_common)
 skyroute_fuzz_target(fuzz_fit_csv skyroute_channel)
 skyroute_fuzz_target(fuzz_drive_test_log skyroute_channel)
 skyroute_fuzz_target(fuzz_run_file skyroute_playback skyroute_run_storage)
-skyroute_fuzz_target(fuzz_messages skyroute_transport)
+skyroute_fuzz_target(fuzz_messages skyroute_transport skyroute_run_export)
 skyroute_fuzz_target(fuzz_tower_list skyroute_common)
 skyroute_fuzz_target(fuzz_flight_plan skyroute_mission)
 add_custom_target(fuzz_targets DEPENDS fuzz_scenario fuzz_fit_csv fuzz_drive_test_log

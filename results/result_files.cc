@@ -1,7 +1,6 @@
 #include "results/result_files.h"
 
 #include <algorithm>
-#include <charconv>
 #include <filesystem>
 #include <sstream>
 
@@ -95,12 +94,6 @@ std::string pathsCsv(const Experiment& experiment) {
 
 std::string jsonText(const nlohmann::json& json) {
   return json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
-}
-
-std::string exactNumber(double value) {
-  char text[32];
-  const auto result = std::to_chars(text, text + sizeof text, value);
-  return std::string(text, result.ptr);
 }
 
 nlohmann::json summaryJson(const Scenario& scenario, const Experiment& experiment,

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/number_text.h"
 #include "results/run_contents.h"
 #include "results/table.h"
 
@@ -42,8 +43,5 @@ RunContents readOutputDirectory(const std::string& directory,
 // JSON text, indented by two; text that is not UTF-8 (a Latin-1 scenario name, a file
 // name with any bytes) is written with U+FFFD in place of each bad byte, never refused.
 std::string jsonText(const nlohmann::json& json);
-
-// Shortest decimal text that reads back as the same double.
-std::string exactNumber(double value);
 
 }  // namespace skyroute

@@ -2,7 +2,7 @@
 # specification, chunks compressed with zstd) and CSV for pandas and spreadsheets.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
-add_library(skyroute_run_export mcap_writer.cc mcap_export.cc)
+add_library(skyroute_run_export mcap_writer.cc mcap_export.cc idl_types.cc cdr_decode.cc csv_export.cc)
 target_link_libraries(skyroute_run_export
   PUBLIC skyroute_run_storage
   PRIVATE skyroute_idl PkgConfig::ZSTD ZLIB::ZLIB)

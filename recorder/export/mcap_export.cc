@@ -3,20 +3,9 @@
 #include <algorithm>
 #include <map>
 
-#include "common/error.h"
-#include "idl/idl_text.h"
+#include "recorder/export/idl_types.h"
 
 namespace skyroute {
-
-const std::string& idlTextOf(const std::string& type) {
-  // "skyroute::msg::RadioMap" is defined where a file says "struct RadioMap {".
-  const std::string name =
-      type.substr(type.rfind(':') == std::string::npos ? 0 : type.rfind(':') + 1);
-  for (const IdlFile& file : idlFiles()) {
-    if (file.text.find("struct " + name + " {") != std::string::npos) return file.text;
-  }
-  throw InputError("no IDL of this build defines the type " + type);
-}
 
 McapExportSummary exportMcap(const RunReader& run, std::ostream& out,
                              const std::vector<std::string>& topics, const McapOptions& options) {
@@ -27,10 +16,10 @@ McapExportSummary exportMcap(const RunReader& run, std::ostream& out,
       continue;
     auto schema = schema_of_type.find(topic.type);
     if (schema == schema_of_type.end()) {
-      schema =
-          schema_of_type
-              .emplace(topic.type, writer.addSchema(topic.type, "omgidl", idlTextOf(topic.type)))
-              .first;
+      schema = schema_of_type
+                   .emplace(topic.type, writer.addSchema(topic.type, "omgidl",
+                                                         *idlStructOf(topic.type).idl_text))
+                   .first;
     }
     channel_of_topic[topic.name] = writer.addChannel(schema->second, topic.name, "cdr");
   }

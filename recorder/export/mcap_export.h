@@ -18,10 +18,6 @@
 
 namespace skyroute {
 
-// The IDL text that defines `type` ("skyroute::msg::RadioMap"); throws InputError for a
-// type no IDL file of this build defines.
-const std::string& idlTextOf(const std::string& type);
-
 struct McapExportSummary {
   std::uint64_t messages = 0;
   std::uint32_t chunks = 0;

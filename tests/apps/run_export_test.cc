@@ -3,9 +3,12 @@
 // counts) and @foxglove/omgidl-serialization (one message of every channel decoded
 // against the IDL schema in the file), compared with `skyroute info --json`; the CSV of
 // episode_stats against the run's curves.csv.
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <tuple>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -124,6 +127,52 @@ TEST_F(RunExport, FoxgloveReadsTheMcapAndDecodesEveryChannel) {
   EXPECT_EQ(first["skyroute_link_report"]["neighbours"], first["skyroute_radio_map"]["neighbours"]);
 }
 
+// Lines of a CSV without quoted newlines, split at commas.
+std::vector<std::vector<std::string>> csvRows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    std::vector<std::string> cells;
+    std::istringstream in(line);
+    for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+// The CSV of episode_stats holds curves.csv: the same episodes with the same values,
+// character for character, in reception order instead of by learner.
+TEST_F(RunExport, TheEpisodeStatsCsvEqualsCurvesCsv) {
+  const fs::path csv = dir_ / "episode_stats.csv";
+  const auto exported =
+      runCommand(skyroute("export " + run().string() +
+                          " --format csv --topics skyroute_episode_stats --out " + csv.string()));
+  ASSERT_EQ(exported.status, 0) << exported.output;
+  EXPECT_THAT(exported.output, HasSubstr("100 rows from "));
+  const auto stats = csvRows(readFile(csv)), curves = csvRows(readFile(out() / "curves.csv"));
+  ASSERT_EQ(stats.front(), (std::vector<std::string>{
+                               "run_id", "tick", "algorithm", "seed", "episode", "episode_return",
+                               "steps", "coverage_reliability", "epsilon", "reached_goal"}));
+  ASSERT_EQ(curves.front(), (std::vector<std::string>{"algorithm", "seed", "episode", "return",
+                                                      "steps", "coverage_reliability", "epsilon"}));
+  ASSERT_EQ(stats.size(), curves.size());
+  std::vector<std::vector<std::string>> projected;
+  for (std::size_t r = 1; r < stats.size(); ++r) {
+    const auto& row = stats[r];
+    ASSERT_EQ(row.size(), 10u);
+    EXPECT_EQ(row[0], info_["metadata"]["run_id"]);
+    projected.push_back({row[2], row[3], row[4], row[5], row[6], row[7], row[8]});
+  }
+  std::vector<std::vector<std::string>> expected(curves.begin() + 1, curves.end());
+  const auto byLearnerAndEpisode = [](const auto& a, const auto& b) {
+    return std::make_tuple(a[0], std::stoull(a[1]), std::stol(a[2])) <
+           std::make_tuple(b[0], std::stoull(b[1]), std::stol(b[2]));
+  };
+  std::sort(projected.begin(), projected.end(), byLearnerAndEpisode);
+  std::sort(expected.begin(), expected.end(), byLearnerAndEpisode);
+  EXPECT_EQ(projected, expected);
+}
+
 TEST_F(RunExport, BadTopicsAndBadRunFilesExitTwo) {
   const auto topic = runCommand(skyroute("export " + run().string() +
                                          " --format mcap --topics skyroute_nothing --out " +
@@ -135,6 +184,17 @@ TEST_F(RunExport, BadTopicsAndBadRunFilesExitTwo) {
   const auto bad = runCommand(skyroute("export " + not_run.string() + " --format mcap --out " +
                                        (dir_ / "y.mcap").string()));
   EXPECT_EQ(bad.status, 2);
+  const auto two = runCommand(
+      skyroute("export " + run().string() + " --format csv --out " + (dir_ / "z.csv").string()));
+  EXPECT_EQ(two.status, 2);
+  EXPECT_THAT(two.output, HasSubstr("csv writes one topic: give --topics NAME"));
+  const auto rows = runCommand(skyroute(
+      "export " + run().string() + " --format csv --topics skyroute_policy --rows nope --out " +
+      (dir_ / "z.csv").string()));
+  EXPECT_EQ(rows.status, 2);
+  EXPECT_THAT(rows.output, HasSubstr("--rows: skyroute::msg::Policy has no sequence nope (it has: "
+                                     "q_values, curve_episode"));
+  EXPECT_FALSE(fs::exists(dir_ / "z.csv"));
   EXPECT_FALSE(fs::exists(dir_ / "x.mcap"));
   EXPECT_FALSE(fs::exists(dir_ / "y.mcap"));
 }
