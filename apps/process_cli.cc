@@ -26,6 +26,11 @@ void addProcessOptions(CLI::App& app, ProcessOptions& options, bool with_learner
       ->capture_default_str();
   app.add_flag("--expect-recorder", options.expect_recorder,
                "Start stepping only once skyroute-recorder also reads the lockstep topics");
+  app.add_option("--record-topics", options.record_topics,
+                 "With --expect-recorder: the topics it records, comma-separated (default: all)")
+      ->delimiter(',');
+  app.add_option("--record-exclude", options.record_exclude,
+                 "With --expect-recorder: the topics it leaves out, as a regular expression");
   if (with_learners) {
     app.add_option("--algo", options.algorithms, "Comma-separated algorithms")
         ->capture_default_str();

@@ -7,16 +7,20 @@
 
 #include "apps/process_cli.h"
 #include "common/allocator.h"
+#include "common/error.h"
 #include "common/exit_status.h"
+#include "common/seeds.h"
 #include "recorder/node/recorder_node.h"
 #include "recorder/sqlite_run_storage.h"
 #include "transport/process_support.h"
+#include "transport/topic_selection.h"
 
 int main(int argc, char** argv) {
   using namespace skyroute;
   CLI::App app{
-      "skyroute-recorder: records every topic of a run (discovered, no per-type code) "
-      "into a SQLite run file until the run shuts down"};
+      "skyroute-recorder: records the topics of a run (discovered, no per-type code; every "
+      "one but the heartbeat unless --topics / --exclude choose) into a SQLite run file "
+      "until the run shuts down"};
   RecorderOptions options;
   app.add_option("--out", options.out, "Run file to create (must not exist)")->required();
   app.add_option("--run-id", options.run_id, "Id of the run")->capture_default_str();
@@ -26,7 +30,19 @@ int main(int argc, char** argv) {
   app.add_option("--timeout", options.timeout_s, "Seconds without any sample before giving up")
       ->check(finiteRange(0.1, 86400.0))
       ->capture_default_str();
+  std::string topics;
+  app.add_option("--topics", topics,
+                 "Record only these topics, comma-separated (default: every topic of the run)");
+  app.add_option("--exclude", options.exclude,
+                 "Do not record the topics this regular expression finds in their names");
   if (const int status = parseCommandLine(app, argc, argv); status >= 0) return status;
+  try {
+    if (!topics.empty()) options.topics = parseNameList(topics);
+    checkTopicSelection(options.topics, options.exclude);
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
   installStopSignals();
   dieWithParent();
   keepFreedMemoryForReuse();

@@ -55,7 +55,16 @@ void addDistributedOptions(CLI::App& command, TrainOptions& options) {
       ->check(finiteRange(0.1, 86400.0))
       ->capture_default_str();
   command.add_option("--record", run.record,
-                     "Record every topic of the distributed run into this SQLite run file");
+                     "Record the distributed run into this SQLite run file (every topic but "
+                     "the heartbeat, unless --record-topics / --record-exclude choose)");
+  command
+      .add_option("--record-topics", run.record_topics,
+                  "With --record: only these topics, comma-separated (control is always "
+                  "recorded)")
+      ->delimiter(',');
+  command.add_option("--record-exclude", run.record_exclude,
+                     "With --record: not the topics this regular expression finds in their "
+                     "names, e.g. 'link_report|observation'");
   command.add_option("--via", run.via,
                      "PROCESS=COMMAND: start world, channel or learner through COMMAND, e.g. "
                      "'world=ssh host2' or 'channel=ip netns exec ns1' (repeatable)");

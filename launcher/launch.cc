@@ -22,6 +22,7 @@
 #include "learner/algorithms.h"
 #include "learner/training.h"
 #include "transport/process_support.h"
+#include "transport/topic_selection.h"
 
 namespace skyroute {
 namespace {
@@ -96,6 +97,9 @@ Launch::Launch(const LaunchOptions& options) : options_(options) {
     if (via_[process].empty()) throw UsageError("--via '" + item + "': no command");
   }
   if (!options.record.empty()) checkRecordPath();
+  if (options.record.empty() && (!options.record_topics.empty() || !options.record_exclude.empty()))
+    throw UsageError("--record-topics and --record-exclude choose what --record records");
+  checkTopicSelection(options.record_topics, options.record_exclude, "--record-");
   log_dir_ = options.out.empty() ? fs::temp_directory_path() / ("skyroute-" + run_id_)
                                  : fs::path(options.out) / "logs";
 }
@@ -120,12 +124,26 @@ void Launch::checkRecordPath() {
   record_dir_ = parent;
 }
 
+std::vector<std::string> Launch::recorderSelection() const {
+  std::vector<std::string> args;
+  std::string topics;
+  for (const std::string& t : options_.record_topics) topics += (topics.empty() ? "" : ",") + t;
+  if (!topics.empty()) args.insert(args.end(), {"--record-topics", topics});
+  if (!options_.record_exclude.empty())
+    args.insert(args.end(), {"--record-exclude", options_.record_exclude});
+  return args;
+}
+
 std::vector<std::string> Launch::processArguments(const std::string& exe,
                                                   bool with_learners) const {
   std::vector<std::string> args = {
       exe,        options_.scenario,       "--run-id",  run_id_,
       "--domain", std::to_string(domain_), "--timeout", std::to_string(options_.timeout_s)};
-  if (!options_.record.empty()) args.push_back("--expect-recorder");
+  if (!options_.record.empty()) {
+    args.push_back("--expect-recorder");
+    const std::vector<std::string> selection = recorderSelection();
+    args.insert(args.end(), selection.begin(), selection.end());
+  }
   if (with_learners) {
     std::string seeds;
     for (std::uint64_t s : seeds_) seeds += (seeds.empty() ? "" : ",") + std::to_string(s);
@@ -147,9 +165,23 @@ void Launch::startProcesses(std::vector<std::unique_ptr<ChildProcess>>& children
         std::make_unique<ChildProcess>(name, argv, (log_dir_ / (name + ".log")).string()));
   };
   if (!options_.record.empty()) {
-    start("recorder", {bin + "/skyroute-recorder", "--out", options_.record, "--run-id", run_id_,
-                       "--domain", std::to_string(domain_), "--scenario", options_.scenario,
-                       "--timeout", std::to_string(options_.timeout_s)});
+    std::vector<std::string> argv = {bin + "/skyroute-recorder",
+                                     "--out",
+                                     options_.record,
+                                     "--run-id",
+                                     run_id_,
+                                     "--domain",
+                                     std::to_string(domain_),
+                                     "--scenario",
+                                     options_.scenario,
+                                     "--timeout",
+                                     std::to_string(options_.timeout_s)};
+    // The recorder takes the selection as --topics / --exclude.
+    for (std::string arg : recorderSelection()) {
+      if (arg.rfind("--record-", 0) == 0) arg = "--" + arg.substr(9);
+      argv.push_back(arg);
+    }
+    start("recorder", argv);
   }
   start("channel", processArguments(options_.channel_exe.empty() ? bin + "/skyroute-channel"
                                                                  : options_.channel_exe,

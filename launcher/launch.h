@@ -35,7 +35,10 @@ struct LaunchOptions {
   // "world=ssh host2" / "channel=ip netns exec ns1": run that process through the
   // command (on another host, in another namespace); the binary path stays the same.
   std::vector<std::string> via;
-  std::string record;  // run file to record every topic into (empty: no recording)
+  std::string record;  // run file to record into (empty: no recording)
+  // What the recorder records (transport/topic_selection.h); empty: every topic.
+  std::vector<std::string> record_topics;
+  std::string record_exclude;
   bool progress = false;
 };
 
@@ -74,6 +77,8 @@ class Launch {
 
  private:
   void checkRecordPath();
+  // --record-topics / --record-exclude as the processes take them (none for all).
+  std::vector<std::string> recorderSelection() const;
   std::vector<std::string> processArguments(const std::string& exe, bool with_learners) const;
   // The recorder first (with --record), then the channel, the world and the learner.
   void startProcesses(std::vector<std::unique_ptr<ChildProcess>>& children) const;

@@ -10,6 +10,7 @@ add_library(skyroute_transport
   process_options.cc
   process_support.cc
   run_filter.cc
+  topic_selection.cc
 )
 target_link_libraries(skyroute_transport PUBLIC skyroute_idl skyroute_common)
 target_compile_definitions(skyroute_transport PRIVATE

@@ -43,6 +43,10 @@ inline constexpr const char* kEpisodeStats = "skyroute_episode_stats";
 inline constexpr const char* kPolicy = "skyroute_policy";
 inline constexpr const char* kControl = "skyroute_control";
 inline constexpr const char* kHeartbeat = "skyroute_heartbeat";  // to the launcher, not recorded
+// Every topic a recorder can record (all but the heartbeat).
+inline constexpr const char* kRecordable[] = {kScenario,     kRadioMap,   kAction,
+                                              kLinkQuery,    kLinkReport, kObservation,
+                                              kEpisodeStats, kPolicy,     kControl};
 }  // namespace topic
 
 // QoS profile names in skyroute_qos.xml.

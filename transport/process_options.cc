@@ -1,6 +1,7 @@
 #include "transport/process_options.h"
 
 #include "common/seeds.h"
+#include "transport/topic_selection.h"
 
 namespace skyroute {
 
@@ -11,6 +12,10 @@ RunSpec resolveRun(const ProcessOptions& options) {
   spec.seeds = options.seeds.empty() ? spec.scenario.seeds : parseSeedList(options.seeds);
   if (options.parallel_envs > 0) spec.scenario.parallel_envs = options.parallel_envs;
   return spec;
+}
+
+int ProcessOptions::lockstepReaders(const char* topic) const {
+  return expect_recorder && recordsTopic(record_topics, record_exclude, topic) ? 2 : 1;
 }
 
 }  // namespace skyroute

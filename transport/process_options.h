@@ -22,8 +22,13 @@ struct ProcessOptions {
   double timeout_s = 30.0;       // longest wait for a peer before giving up
   int parallel_envs = 0;         // 0: the scenario's
   bool expect_recorder = false;  // lockstep writers wait for the recorder's readers too
+  // What that recorder records (transport/topic_selection.h): its topics only wait.
+  std::vector<std::string> record_topics;
+  std::string record_exclude;
 
-  int lockstepReaders() const { return expect_recorder ? 2 : 1; }
+  // The readers a lockstep writer of `topic` waits for: the peer, and the recorder when
+  // it records the topic.
+  int lockstepReaders(const char* topic) const;
 
   std::chrono::milliseconds timeout() const {
     return std::chrono::milliseconds(static_cast<long long>(timeout_s * 1000.0));

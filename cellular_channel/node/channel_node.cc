@@ -28,7 +28,8 @@ int ChannelNode::serve() {
   send(radio_writer_, radio_message);
   log("model " + model_->name() + ", radio map of " + std::to_string(radio_map_.grid.cellCount()) +
       " cells published on domain " + std::to_string(options_.domain));
-  if (const Wait w = matched(report_writer_, options_.lockstepReaders()); w != Wait::kDone)
+  if (const Wait w = matched(report_writer_, options_.lockstepReaders(topic::kLinkReport));
+      w != Wait::kDone)
     return notDone(w, "skyroute-world: no world subscribed to link reports within the timeout");
   sendControl(command::kReady);
 

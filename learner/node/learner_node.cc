@@ -44,7 +44,8 @@ int LearnerNode::waitForPeers() {
   if (!radio_) return lostPeer("skyroute-channel: no radio map within the timeout");
   if (!readyPeers().count("skyroute-world"))
     return lostPeer("skyroute-world: not ready within the timeout");
-  if (const Wait w = matched(action_writer_, options_.lockstepReaders()); w != Wait::kDone)
+  if (const Wait w = matched(action_writer_, options_.lockstepReaders(topic::kAction));
+      w != Wait::kDone)
     return notDone(w, "skyroute-world: not matched within the timeout");
   if (const Wait w = matched(observation_reader_, 1); w != Wait::kDone)
     return notDone(w, "skyroute-world: not matched within the timeout");

@@ -12,6 +12,7 @@
 #include "transport/payload_codec.h"
 #include "transport/process_support.h"
 #include "transport/raw_type.h"
+#include "transport/topic_selection.h"
 
 namespace skyroute {
 
@@ -71,6 +72,10 @@ void storeRunMetadata(RunWriter& storage, const RecorderOptions& options, const 
     storage.setMetadata("scenario_file", options.scenario_file);
     storage.setMetadata("scenario_yaml", readFile(options.scenario_file).value_or(""));
   }
+  std::string topics;
+  for (const std::string& t : options.topics) topics += (topics.empty() ? "" : ",") + t;
+  if (!topics.empty()) storage.setMetadata("record_topics", topics);
+  if (!options.exclude.empty()) storage.setMetadata("record_exclude", options.exclude);
 }
 
 RecorderNode::RecorderNode(const RecorderOptions& options, RunWriter& storage)
@@ -94,7 +99,11 @@ void RecorderNode::stop() {
 
 void RecorderNode::subscribeDiscovered() {
   for (const DiscoveredTopic& t : discovery_->take()) {
-    if (t.name == topic::kHeartbeat || !subscribed_.insert(t.name).second) continue;
+    if (!subscribed_.insert(t.name).second) continue;
+    if (!recordsTopic(options_.topics, options_.exclude, t.name)) {
+      logLine(kName, "not recording " + t.name + " (--topics / --exclude)");
+      continue;
+    }
     dds::TypeSupport type(new RawType(t.type));
     // Only the run's samples: a foreign writer on the domain neither floods the file nor
     // holds the run's keep-all writers back through a recorder busy with its samples.

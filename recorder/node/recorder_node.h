@@ -30,6 +30,10 @@ struct RecorderOptions {
   std::string qos_file;       // empty: qosFilePath()
   std::string scenario_file;  // stored in the run file when given
   double timeout_s = 30.0;    // longest silence before giving up
+  // What to record (transport/topic_selection.h): only `topics` when given, less those
+  // `exclude` finds; empty: every topic but the heartbeat.
+  std::vector<std::string> topics;
+  std::string exclude;
 };
 
 class TopicDiscovery;

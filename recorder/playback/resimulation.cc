@@ -134,6 +134,12 @@ int resimulate(const RunFileContents& run, const RunReader& reader, std::ostream
     recorded[m.tick()] = canonicalHash(m);
     return true;
   });
+  if (recorded.empty() && run.complete) {
+    err << "error: " << run.path << ": holds no " << topic::kObservation
+        << " samples to compare with (recorded with --record-topics / --record-exclude "
+           "leaving it out?): resimulating needs them\n";
+    return kExitBadInput;
+  }
   reader.forEach({topic::kAction}, 0, INT64_MAX, [&](const StoredSample& s) {
     msg::ActionBatch m;
     if (!decodePayload<msg::ActionBatchPubSubType>(s.payload, m)) {

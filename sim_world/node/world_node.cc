@@ -47,8 +47,9 @@ int WorldNode::serve() {
         GridWorld(run_.scenario, *radio_),
         slotSeeds(learnerSlots(run_.algorithms, run_.seeds), run_.scenario.parallel_envs));
   }
-  for (auto* writer : {query_writer_, observation_writer_}) {
-    if (const Wait w = matched(writer, options_.lockstepReaders()); w != Wait::kDone)
+  for (const auto& [writer, topic] :
+       {std::pair{query_writer_, topic::kLinkQuery}, {observation_writer_, topic::kObservation}}) {
+    if (const Wait w = matched(writer, options_.lockstepReaders(topic)); w != Wait::kDone)
       return notDone(w, "the channel or the learner: did not subscribe within " + timeout);
   }
   sendControl(command::kReady);

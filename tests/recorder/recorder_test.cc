@@ -7,6 +7,7 @@
 #include <fstream>
 #include <future>
 #include <regex>
+#include <set>
 #include <thread>
 
 #include <gmock/gmock.h>
@@ -77,6 +78,48 @@ TEST_F(Recording, NothingIsLostAtBatch1AndBatch1024) {
       EXPECT_TRUE(j["algorithms"]["qlearning"].contains(column)) << column;
     }
   }
+}
+
+// --record-exclude and --record-topics choose what the file holds, as `ros2 bag record`'s
+// --exclude and topic list do; control is always recorded; the run is the same run, and
+// the processes wait only for the recorder's readers of what it records.
+TEST_F(Recording, RecordTopicsAndRecordExcludeChooseWhatIsRecorded) {
+  const std::string scenario = test::smallScenario(dir_, 50);
+  const auto topicsOf = [&](const std::string& db) {
+    const auto info = runCommand(skyroute("info --json " + db));
+    EXPECT_EQ(info.status, 0) << info.output;
+    const auto j = nlohmann::json::parse(info.output);
+    EXPECT_TRUE(j["complete"].get<bool>());
+    std::set<std::string> names;
+    for (const auto& t : j["topics"]) names.insert(t["name"].get<std::string>());
+    return names;
+  };
+  const std::string excluded = (dir_ / "excluded.db").string();
+  const auto a = runCommand(
+      skyroute("launch " + scenario + " --algo qlearning --seeds 1 --record " + excluded +
+               " --record-exclude 'link_report|observation' --out " + (dir_ / "a").string()));
+  ASSERT_EQ(a.status, 0) << a.output;
+  EXPECT_EQ(topicsOf(excluded),
+            (std::set<std::string>{"skyroute_action", "skyroute_control", "skyroute_episode_stats",
+                                   "skyroute_link_query", "skyroute_policy", "skyroute_radio_map",
+                                   "skyroute_scenario"}));
+  const std::string policies = (dir_ / "policies.db").string();
+  const auto b = runCommand(
+      skyroute("launch " + scenario + " --algo qlearning --seeds 1 --record " + policies +
+               " --record-topics skyroute_policy --out " + (dir_ / "b").string()));
+  ASSERT_EQ(b.status, 0) << b.output;
+  EXPECT_EQ(topicsOf(policies), (std::set<std::string>{"skyroute_control", "skyroute_policy"}));
+  EXPECT_EQ(readFile(dir_ / "a" / "curves.csv"), readFile(dir_ / "b" / "curves.csv"));
+  const auto resimulate = runCommand(skyroute("replay --resimulate " + excluded));
+  EXPECT_EQ(resimulate.status, 2);
+  EXPECT_THAT(resimulate.output, HasSubstr("holds no skyroute_observation samples"));
+
+  const auto bad =
+      runCommand(skyroute("launch " + scenario + " --record " + (dir_ / "c.db").string() +
+                          " --record-topics skyroute_heartbeat --out " + (dir_ / "c").string()));
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_THAT(bad.output, HasSubstr("--record-topics: no topic skyroute_heartbeat to record"));
+  EXPECT_FALSE(fs::exists(dir_ / "c"));
 }
 
 TEST_F(Recording, AKilledRecorderLeavesASoundFileMarkedIncomplete) {

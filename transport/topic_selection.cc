@@ -1,0 +1,42 @@
+#include "transport/topic_selection.h"
+
+#include <algorithm>
+#include <iterator>
+#include <regex>
+
+#include "common/error.h"
+#include "transport/dds_node.h"
+
+namespace skyroute {
+
+void checkTopicSelection(const std::vector<std::string>& topics, const std::string& exclude,
+                         const std::string& option_prefix) {
+  const auto known = [](const std::string& t) {
+    return std::find_if(std::begin(topic::kRecordable), std::end(topic::kRecordable),
+                        [&](const char* k) { return t == k; }) != std::end(topic::kRecordable);
+  };
+  for (const std::string& t : topics) {
+    if (known(t)) continue;
+    std::string names;
+    for (const char* k : topic::kRecordable) names += std::string(names.empty() ? "" : ", ") + k;
+    throw UsageError(option_prefix + "topics: no topic " + t + " to record (the topics: " + names +
+                     ")");
+  }
+  try {
+    std::regex{exclude};
+  } catch (const std::regex_error& e) {
+    throw UsageError(option_prefix + "exclude " + exclude + ": not a regular expression (" +
+                     e.what() + ")");
+  }
+}
+
+bool recordsTopic(const std::vector<std::string>& topics, const std::string& exclude,
+                  const std::string& topic) {
+  if (topic == topic::kHeartbeat) return false;
+  if (topic == topic::kControl) return true;
+  if (!topics.empty() && std::find(topics.begin(), topics.end(), topic) == topics.end())
+    return false;
+  return exclude.empty() || !std::regex_search(topic, std::regex(exclude));
+}
+
+}  // namespace skyroute
