@@ -18,8 +18,9 @@ UNIT_TESTS = common_test cellular_channel_test sim_world_test learner_test exper
              recorder_test viz_render_test architecture_test
 
 # The threaded parts under ThreadSanitizer: the experiment runner's worker threads, the
-# recorder's DDS threads and main loop, the launcher's watch fed by DDS threads (CI).
-THREAD_TESTS = experiment_test recorder_node_test launcher_test
+# recorder's DDS threads and main loop and its storing thread, the launcher's watch fed by
+# DDS threads (CI).
+THREAD_TESTS = experiment_test recorder_node_test launcher_test recorder_test
 
 # The libFuzzer targets (fuzz/), built with clang in a tree of their own.
 FUZZ_BUILD = build-fuzz

@@ -12,6 +12,7 @@
 #include "common/seeds.h"
 #include "recorder/node/recorder_node.h"
 #include "recorder/sqlite_run_storage.h"
+#include "recorder/threaded_run_writer.h"
 #include "transport/process_support.h"
 #include "transport/topic_selection.h"
 
@@ -49,7 +50,15 @@ int main(int argc, char** argv) {
   try {
     SqliteRunWriter storage(options.out);  // fails now for an unwritable path
     storeRunMetadata(storage, options, SKYROUTE_VERSION);
-    const int status = RecorderNode(options, storage).run();
+    int status;
+    {
+      // Storing (deflating, SQLite) on a thread of its own, off the one that takes the
+      // samples from DDS.
+      ThreadedRunWriter threaded(storage);
+      status = RecorderNode(options, threaded).run();
+      logLine("skyroute-recorder", "at most " + std::to_string(threaded.peakQueuedBytes() >> 20) +
+                                       " MB of samples waited to be stored");
+    }
     if (storage.stayedInWal()) {
       logLine("skyroute-recorder", "a reader held " + options.out +
                                        " at the end: it stays in WAL mode (complete, "

@@ -1,8 +1,8 @@
 # Run files: their storage (SQLite, no DDS) here; the recorder process around it (DDS, no
 # SQL) in node/; reading runs back, playing and resimulating them in playback/.
 find_package(SQLite3 REQUIRED)
-add_library(skyroute_run_storage sqlite_run_storage.cc sqlite_statement.cc)
-target_link_libraries(skyroute_run_storage PUBLIC skyroute_common)
+add_library(skyroute_run_storage sqlite_run_storage.cc sqlite_statement.cc threaded_run_writer.cc)
+target_link_libraries(skyroute_run_storage PUBLIC skyroute_common Threads::Threads)
 target_link_libraries(skyroute_run_storage PRIVATE SQLite::SQLite3 ZLIB::ZLIB)
 
 add_subdirectory(node)

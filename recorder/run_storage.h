@@ -53,6 +53,8 @@ class RunWriter {
   virtual ~RunWriter() = default;
   virtual void setMetadata(const std::string& key, const std::string& value) = 0;
   virtual void write(const StoredSample& sample) = 0;
+  // The same, for a caller done with the sample: a writer that keeps it may move it.
+  virtual void write(StoredSample&& sample) { write(static_cast<const StoredSample&>(sample)); }
   // Makes everything written so far durable.
   virtual void commit() = 0;
   // Commits, stores the per-topic counts and marks the run complete.

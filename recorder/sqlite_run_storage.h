@@ -29,6 +29,7 @@ class SqliteRunWriter final : public RunWriter {
   ~SqliteRunWriter() override;
 
   void setMetadata(const std::string& key, const std::string& value) override;
+  using RunWriter::write;  // the moving overload forwards here
   void write(const StoredSample& sample) override;
   void commit() override;
   void finish() override;

@@ -89,7 +89,7 @@ set_tests_properties(netns.ThreeHostsOverTheDiscoveryServerEqualOneHost PROPERTI
 find_package(SQLite3 REQUIRED)
 skyroute_test(recorder_test
   SOURCES recorder/sqlite_run_storage_test.cc recorder/mcap_writer_test.cc
-          recorder/idl_types_test.cc
+          recorder/idl_types_test.cc recorder/threaded_run_writer_test.cc
   LIBS skyroute_run_storage skyroute_run_export skyroute_transport SQLite::SQLite3 ZLIB::ZLIB)
 skyroute_test(run_file_test
   SOURCES recorder/run_file_test.cc

@@ -146,13 +146,13 @@ void RecorderNode::storeWaiting() {
           static_cast<std::int64_t>(info.sample_identity.sequence_number().to64long());
       sample.source_time_ns = nanoseconds(info.source_timestamp);
       sample.receive_time_ns = nanoseconds(info.reception_timestamp);
-      storage_.write(sample);
+      if (s.topic == topic::kControl) noteEndOfRun(sample);
+      storage_.write(std::move(sample));
       ++stored_;
       // A lagging recorder may find thousands waiting: each one stored is progress.
       heartbeat_.touch();
       heartbeat_.tick(static_cast<std::uint64_t>(stored_));
       last_sample_ = std::chrono::steady_clock::now();
-      if (s.topic == topic::kControl) noteEndOfRun(sample);
     }
   }
 }

@@ -30,6 +30,7 @@ class FakeRunWriter : public RunWriter {
   void setMetadata(const std::string& key, const std::string& value) override {
     metadata[key] = value;
   }
+  using RunWriter::write;  // the moving overload forwards here
   void write(const StoredSample& sample) override {
     if (static_cast<int>(samples.size()) == fail_at_) throw RunStorageError("disk full (fake)");
     samples.push_back(sample);
