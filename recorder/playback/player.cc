@@ -45,7 +45,20 @@ int republish(const PlayOptions& options, const RunFileContents& run, const RunR
     writers[t.name] = node.makeWriter(
         t.name, eprosima::fastdds::dds::TypeSupport(new RawType(t.type)), profileFor(t.name));
   }
-  // Give subscribers a moment to match before the first sample.
+  // Give subscribers a moment to match before the first sample: until some writer has a
+  // reader (discovery of a busy machine's participants can take seconds; up to 5 s, then
+  // nobody listens), and half a second more for the subscriber's other readers.
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  const auto anyMatched = [&] {
+    for (const auto& [name, writer] : writers) {
+      eprosima::fastdds::dds::PublicationMatchedStatus status;
+      writer->get_publication_matched_status(status);
+      if (status.current_count > 0) return true;
+    }
+    return false;
+  };
+  while (!anyMatched() && !stopRequested() && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   const auto started = std::chrono::steady_clock::now();
   long long sent = 0;
