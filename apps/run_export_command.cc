@@ -23,9 +23,8 @@ std::vector<std::string> chosenTopics(const RunReader& run, const std::string& l
   for (const TopicSummary& t : run.topics()) known.push_back(t.name);
   for (const std::string& topic : wanted) {
     if (std::find(known.begin(), known.end(), topic) == known.end()) {
-      std::string names;
-      for (const std::string& k : known) names += (names.empty() ? "" : ", ") + k;
-      throw InputError("--topics: the run has no topic " + topic + " (it has: " + names + ")");
+      throw InputError("--topics: the run has no topic " + topic +
+                       " (it has: " + joinNames(known, ", ") + ")");
     }
   }
   return wanted;

@@ -67,4 +67,10 @@ std::vector<std::string> parseNameList(const std::string& text) {
   return names;
 }
 
+std::string joinNames(const std::vector<std::string>& names, const char* separator) {
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : separator) + name;
+  return text;
+}
+
 }  // namespace skyroute

@@ -16,4 +16,7 @@ inline constexpr std::size_t kMaxSeeds = 100000;
 // Comma-separated names ("qlearning,sarsa"); throws UsageError on an empty item.
 std::vector<std::string> parseNameList(const std::string& text);
 
+// The inverse for messages and arguments: the names joined by `separator`.
+std::string joinNames(const std::vector<std::string>& names, const char* separator = ",");
+
 }  // namespace skyroute

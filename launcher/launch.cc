@@ -126,8 +126,7 @@ void Launch::checkRecordPath() {
 
 std::vector<std::string> Launch::recorderSelection() const {
   std::vector<std::string> args;
-  std::string topics;
-  for (const std::string& t : options_.record_topics) topics += (topics.empty() ? "" : ",") + t;
+  const std::string topics = joinNames(options_.record_topics);
   if (!topics.empty()) args.insert(args.end(), {"--record-topics", topics});
   if (!options_.record_exclude.empty())
     args.insert(args.end(), {"--record-exclude", options_.record_exclude});

@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "common/error.h"
+#include "common/seeds.h"
 #include "transport/dds_node.h"
 
 namespace skyroute {
@@ -17,8 +18,9 @@ void checkTopicSelection(const std::vector<std::string>& topics, const std::stri
   };
   for (const std::string& t : topics) {
     if (known(t)) continue;
-    std::string names;
-    for (const char* k : topic::kRecordable) names += std::string(names.empty() ? "" : ", ") + k;
+    const std::string names = joinNames(
+        std::vector<std::string>(std::begin(topic::kRecordable), std::end(topic::kRecordable)),
+        ", ");
     throw UsageError(option_prefix + "topics: no topic " + t + " to record (the topics: " + names +
                      ")");
   }

@@ -7,6 +7,7 @@
 
 #include "common/exit_status.h"
 #include "common/file_io.h"
+#include "common/seeds.h"
 #include "idl/skyroute_runPubSubTypes.h"
 #include "transport/control.h"
 #include "transport/payload_codec.h"
@@ -72,8 +73,7 @@ void storeRunMetadata(RunWriter& storage, const RecorderOptions& options, const 
     storage.setMetadata("scenario_file", options.scenario_file);
     storage.setMetadata("scenario_yaml", readFile(options.scenario_file).value_or(""));
   }
-  std::string topics;
-  for (const std::string& t : options.topics) topics += (topics.empty() ? "" : ",") + t;
+  const std::string topics = joinNames(options.topics);
   if (!topics.empty()) storage.setMetadata("record_topics", topics);
   if (!options.exclude.empty()) storage.setMetadata("record_exclude", options.exclude);
 }
