@@ -1,8 +1,11 @@
 #include "learner/shortest_path.h"
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <queue>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -66,6 +69,54 @@ int stepsFromStart(const GridWorld& world, const std::vector<int>& policy) {
   return steps;
 }
 
+// What is still to fly from a cell along the chosen route: the tie-break's keys.
+struct ToGo {
+  double unreliable_m = 0.0;  // metres outside the reliable zone (eq. 4's complement)
+  double length_m = 0.0;
+};
+
+// Two returns that differ by rounding only: the same moves summed in another order.
+bool tiedReturns(double a, double b) {
+  return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b));
+}
+
+// The policy: for every cell, among the moves of the best return (up to rounding), the
+// one whose route flies the fewest metres outside the reliable zone, then the fewest
+// metres, then the lowest action. Cells are taken in Dijkstra's settling order and a
+// move counts only towards a cell settled before, so the policy never cycles, and the
+// move that set the cell's value (Dijkstra's tree) is always among the candidates.
+std::vector<int> tiedCoveredPolicy(const GridWorld& world, const std::vector<double>& values,
+                                   const std::vector<int>& settled_order) {
+  const std::size_t cells = values.size();
+  std::vector<int> policy(cells, 0);
+  std::vector<ToGo> to_go(cells);
+  std::vector<char> done(cells, 0);
+  for (int cell : settled_order) {
+    const std::size_t c = static_cast<std::size_t>(cell);
+    bool found = false;
+    for (int a = 0; a < world.actionCount(); ++a) {
+      const Transition& t = world.transition(cell, a);
+      if (t.invalid || (!t.reaches_goal && !done[static_cast<std::size_t>(t.next)])) continue;
+      const double value =
+          t.reaches_goal ? t.reward : t.reward + values[static_cast<std::size_t>(t.next)];
+      if (!tiedReturns(value, values[c])) continue;
+      ToGo route{t.length_m - t.reliable_length_m, t.length_m};
+      if (!t.reaches_goal) {
+        route.unreliable_m += to_go[static_cast<std::size_t>(t.next)].unreliable_m;
+        route.length_m += to_go[static_cast<std::size_t>(t.next)].length_m;
+      }
+      if (!found || std::tie(route.unreliable_m, route.length_m) <
+                        std::tie(to_go[c].unreliable_m, to_go[c].length_m)) {
+        policy[c] = a;
+        to_go[c] = route;
+        found = true;
+      }
+    }
+    done[c] = 1;
+  }
+  return policy;
+}
+
 }  // namespace
 
 std::optional<OptimalPlan> solveShortestPath(const GridWorld& world, double gamma) {
@@ -73,8 +124,6 @@ std::optional<OptimalPlan> solveShortestPath(const GridWorld& world, double gamm
   const int cells = world.stateCount(), actions = world.actionCount();
   OptimalPlan plan;
   plan.values.assign(static_cast<std::size_t>(cells), kUnreached);
-  // The move that gave each cell its value: Dijkstra's tree, which never cycles.
-  std::vector<int> tree(static_cast<std::size_t>(cells), 0);
   for (int c = 0; c < cells; ++c) {
     if (world.isGoal(c)) plan.values[static_cast<std::size_t>(c)] = 0.0;
   }
@@ -89,16 +138,15 @@ std::optional<OptimalPlan> solveShortestPath(const GridWorld& world, double gamm
     }
     for (int a = 0; a < actions; ++a) {
       const Transition& t = world.transition(c, a);
-      if (t.reaches_goal && t.reward > plan.values[static_cast<std::size_t>(c)]) {
+      if (t.reaches_goal && t.reward > plan.values[static_cast<std::size_t>(c)])
         plan.values[static_cast<std::size_t>(c)] = t.reward;
-        tree[static_cast<std::size_t>(c)] = a;
-      }
     }
     if (plan.values[static_cast<std::size_t>(c)] != kUnreached)
       frontier.push({plan.values[static_cast<std::size_t>(c)], c});
   }
   const Reversed reversed = reverse(world);
   std::vector<char> settled(static_cast<std::size_t>(cells), 0);
+  std::vector<int> settled_order;
   while (!frontier.empty()) {
     const auto [value, cell] = frontier.top();
     frontier.pop();
@@ -106,6 +154,7 @@ std::optional<OptimalPlan> solveShortestPath(const GridWorld& world, double gamm
         value != plan.values[static_cast<std::size_t>(cell)])
       continue;
     settled[static_cast<std::size_t>(cell)] = 1;
+    settled_order.push_back(cell);
     for (int k = reversed.index[static_cast<std::size_t>(cell)];
          k < reversed.index[static_cast<std::size_t>(cell) + 1]; ++k) {
       const auto [from, action] = reversed.from[static_cast<std::size_t>(k)];
@@ -113,34 +162,14 @@ std::optional<OptimalPlan> solveShortestPath(const GridWorld& world, double gamm
       const double candidate = world.transition(from, action).reward + value;
       if (candidate > plan.values[static_cast<std::size_t>(from)]) {
         plan.values[static_cast<std::size_t>(from)] = candidate;
-        tree[static_cast<std::size_t>(from)] = action;
         frontier.push({candidate, from});
       }
     }
   }
-  // The greedy policy exactly as value iteration extracts it (lowest action on a tie).
-  plan.policy.assign(static_cast<std::size_t>(cells), 0);
-  for (int c = 0; c < cells; ++c) {
-    if (plan.values[static_cast<std::size_t>(c)] == kUnreached) continue;
-    int best = 0;
-    double best_value = kUnreached;
-    for (int a = 0; a < actions; ++a) {
-      const Transition& t = world.transition(c, a);
-      const double v =
-          t.reaches_goal ? t.reward : t.reward + plan.values[static_cast<std::size_t>(t.next)];
-      if (v > best_value) best_value = v, best = a;
-    }
-    plan.policy[static_cast<std::size_t>(c)] = best;
-  }
+  plan.policy = tiedCoveredPolicy(world, plan.values, settled_order);
   plan.converged = true;
   if (plan.values[static_cast<std::size_t>(world.startCell())] == kUnreached) return std::nullopt;
   if (stepsFromStart(world, plan.policy) <= world.maxSteps()) return plan;
-  // Moves of no cost (rewards.reliable_move: 0) tie whole regions, and the lowest action
-  // on a tie can circle among them forever; the tree's moves are as good and arrive.
-  if (stepsFromStart(world, tree) <= world.maxSteps()) {
-    plan.policy = std::move(tree);
-    return plan;
-  }
   return std::nullopt;  // the step limit binds: value iteration's optimum differs
 }
 

@@ -10,9 +10,16 @@
 // r(s, a) + V(s') for the best move, summed in the same order (tests/learner compare the
 // two on every scenario and on random maps). Value iteration stays for gamma < 1, for
 // positive move rewards, and when the cheapest route needs more than episode.max_steps
-// moves (the step-limited optimum differs there). Where moves cost nothing
-// (rewards.reliable_move: 0) the lowest-action greedy policy can circle among cells of
-// equal value; the policy is then Dijkstra's tree of moves, as good and acyclic.
+// moves (the step-limited optimum differs there).
+//
+// Many routes often share the best return (Table I pays per move, and judges coverage at
+// the cell's centre). Among them the policy takes the route that flies the fewest metres
+// outside the reliable zone (so the most of eq. 4's coverage), then the shortest, so that
+// no route of the same return is both shorter and better covered: the optimum's points
+// are on the length-coverage front. Value iteration's greedy policy takes the lowest
+// action on a tie instead; its return is the same (up to rounding in the last bits).
+// Taken in Dijkstra's settling order, the policy never circles, also where moves cost
+// nothing (rewards.reliable_move: 0) and whole regions tie.
 #pragma once
 
 #include <optional>

@@ -8,7 +8,7 @@
 # move's flight time: 16.7 s per 250 m cell at 15 m/s). The empirical channel has no
 # shadowing, so a cell is in outage or not, and a cell flown out of coverage costs
 # about 4.3 instead of 1 (docs/metrics.md, "Outage in the reward"). The exact optimum
-# flies 52 steps, out for 33.7 % of its flight against the paper optimum's 34.8 %.
+# flies 52 steps, out for 33.7 % of its flight against the paper optimum's 33.9 %.
 name: paper-outage
 description: the paper corridor trained on the C2 link's outage instead of the reliable disc, 14 LTE sites, two no-fly areas
 seeds: 1-30

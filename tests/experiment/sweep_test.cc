@@ -1,6 +1,6 @@
-// The sweep: its value grids, the scenario overrides, and a sweep of the paper's
-// reliable-move weight whose exact optimum is on the length-coverage front at every
-// weight; the dominated flags and the Welch tests of a small learner sweep.
+// The sweep: its value grids, the scenario overrides, and the sweep of the
+// paper's reliable-move weight, whose exact optimum is on the length-coverage front at
+// every weight; the dominated flags and the Welch tests of a small learner sweep.
 #include "experiment/sweep.h"
 
 #include <sstream>
@@ -48,16 +48,19 @@ TEST(Sweep, OverridesSetKeysOfTheScenarioFile) {
   }
 }
 
-// The exact optimum at every weight of rewards.reliable_move minimises L - (1 - |w|) L_rel
-// (move = -1), so no path is shorter and better covered: its points are on the
-// length-coverage front for every w in (-1, 0]. At w = -1 every move costs the same and
-// any shortest route is optimal: the one chosen may be dominated, but only by a route of
-// the same length (a tie of the objective). At w = 0 reliable moves are free, and the
-// optimum still arrives (Dijkstra's tree, not a circling greedy policy).
+// The sweep: rewards.reliable_move from -1 to 0 on the paper's map, the optimum
+// and both learners over five seeds. The optimum maximises the return; among the routes
+// of its return it flies the fewest metres outside the reliable zone, then the fewest
+// metres (learner/shortest_path.h). So no route of the sweep is as short and as well
+// covered (eq. 4) and better in one: its points are on the length-coverage front at
+// every weight, -1 included (where every shortest route ties on the reward), also
+// against the learners' routes that tie with it. At 0 reliable moves are free, and the
+// optimum still arrives (a policy that never circles).
 TEST(Sweep, TheOptimumIsOnTheLengthCoverageFrontAtEveryWeight) {
   ExperimentOptions options;
-  options.algorithms = {"optimal"};
-  options.seeds = {1};
+  options.algorithms = {"optimal", "qlearning", "sarsa"};
+  options.seeds = {1, 2, 3, 4, 5};
+  options.jobs = 2;
   std::ostringstream progress;
   const std::vector<SweepPoint> points =
       runSweep(kPaper, {parseSweepAxis("rewards.reliable_move=-1:0:0.1")}, options, progress);
@@ -66,27 +69,28 @@ TEST(Sweep, TheOptimumIsOnTheLengthCoverageFrontAtEveryWeight) {
   std::vector<SweepPointTable> tables;
   for (const SweepPoint& p : points) tables.push_back({p.values, &p.table});
   const SweepTable table = sweepTable({"rewards.reliable_move"}, tables);
-  ASSERT_EQ(table.rows.size(), 11u);
+  ASSERT_EQ(table.rows.size(), 33u);
   const auto length = [](const SweepRow& r) { return r.summary->metric[kLengthKm].mean; };
   const auto coverage = [](const SweepRow& r) { return r.summary->metric[kCoverage].mean; };
+  std::vector<const SweepRow*> optimum;
+  int learner_rows_dominated = 0;
   for (const SweepRow& r : table.rows) {
+    if (r.summary->algorithm != "optimal") {
+      learner_rows_dominated += r.dominated_length_coverage ? 1 : 0;
+      continue;
+    }
+    optimum.push_back(&r);
     EXPECT_TRUE(r.complete) << "weight " << r.values[0];
-    if (r.values[0] > -1.0) {
-      EXPECT_FALSE(r.dominated_length_coverage) << "weight " << r.values[0];
-    }
+    EXPECT_FALSE(r.dominated_length_coverage) << "weight " << r.values[0];
   }
-  const SweepRow& flat = table.rows.front();
-  for (const SweepRow& r : table.rows)
-    EXPECT_GE(length(r), length(flat)) << "weight " << r.values[0];  // the shortest route
-  for (const SweepRow& r : table.rows) {
-    if (length(r) <= length(flat) && coverage(r) > coverage(flat)) {
-      EXPECT_EQ(length(r), length(flat));  // a dominating route ties on length
-    }
+  ASSERT_EQ(optimum.size(), 11u);
+  EXPECT_GT(learner_rows_dominated, 0);  // the flag is not always off
+  for (const SweepRow* r : optimum) {
+    EXPECT_GE(length(*r), length(*optimum.front())) << "weight " << r->values[0];  // shortest
+    EXPECT_LE(coverage(*r), coverage(*optimum.back())) << "weight " << r->values[0];
   }
-  for (const SweepRow& r : table.rows)
-    EXPECT_LE(coverage(r), coverage(table.rows.back())) << "weight " << r.values[0];
-  EXPECT_LT(length(flat), length(table.rows.back()));  // a real trade-off
-  EXPECT_TRUE(table.comparisons.empty());              // no two learners
+  EXPECT_LT(length(*optimum.front()), length(*optimum.back()));  // a real trade-off
+  ASSERT_EQ(table.comparisons.size(), 11u);                      // Q-learning and SARSA
 }
 
 // Learners on the small map: every pair of learners is tested at every point, and a

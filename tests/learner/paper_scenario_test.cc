@@ -81,7 +81,7 @@ TEST(PaperScenario, OutageInTheRewardGivesAnOptimumOfLessOutage) {
   EXPECT_NE(paper_path, outage_path);
   EXPECT_LT(outage.share, paper.share);
   EXPECT_LT(outage.count, paper.count);
-  EXPECT_NEAR(paper.share, 0.348, 5e-4);
+  EXPECT_NEAR(paper.share, 0.339, 5e-4);
   EXPECT_NEAR(outage.share, 0.337, 5e-4);
   EXPECT_EQ(outage_path.size(), 53u);  // 52 steps
 }

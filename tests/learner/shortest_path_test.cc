@@ -1,9 +1,11 @@
 // The shortest-path optimum (Dijkstra) against value iteration, its oracle: the same
-// values bit for bit along the optimal route, the same policy and the same route, on
-// every scenario of scenarios/ and on random maps; and value iteration wherever the
+// values bit for bit along the optimal route and a route of the same return that flies
+// no more outside the reliable zone, on every scenario of scenarios/ and on random maps;
+// the tie-break by coverage on a map built by hand; and value iteration wherever the
 // shortest path is not the optimum.
 #include "learner/shortest_path.h"
 
+#include <cmath>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -25,16 +27,41 @@ std::vector<int> route(const GridWorld& world, const OptimalPlan& plan) {
   return cells;
 }
 
+// What a route from the take-off under `plan` earns and flies.
+struct Flown {
+  double return_ = 0.0, unreliable_m = 0.0, length_m = 0.0;
+  bool arrived = false;
+};
+
+Flown fly(const GridWorld& world, const OptimalPlan& plan) {
+  Flown f;
+  const std::vector<int> cells = route(world, plan);
+  for (std::size_t i = 0; i + 1 < cells.size(); ++i) {
+    const Transition& t =
+        world.transition(cells[i], plan.policy[static_cast<std::size_t>(cells[i])]);
+    f.return_ += t.reward;
+    f.unreliable_m += t.length_m - t.reliable_length_m;
+    f.length_m += t.length_m;
+  }
+  f.arrived = world.isGoal(cells.back());
+  return f;
+}
+
 void expectTheSameOptimum(const GridWorld& world, const std::string& what) {
   const OptimalPlan iterated = solveOptimal(world, 1.0);
   const std::optional<OptimalPlan> shortest = solveShortestPath(world, 1.0);
   ASSERT_TRUE(shortest.has_value()) << what;
-  const std::vector<int> cells = route(world, iterated);
-  EXPECT_EQ(route(world, *shortest), cells) << what;
-  for (int c : cells) {
+  for (int c : route(world, iterated)) {
     EXPECT_EQ(shortest->values[static_cast<std::size_t>(c)],
               iterated.values[static_cast<std::size_t>(c)])
         << what << ", cell " << c;
+  }
+  const Flown a = fly(world, *shortest), b = fly(world, iterated);
+  ASSERT_TRUE(a.arrived && b.arrived) << what;
+  EXPECT_NEAR(a.return_, b.return_, 1e-9 * std::max(1.0, std::fabs(b.return_))) << what;
+  EXPECT_LE(a.unreliable_m, b.unreliable_m + 1e-9) << what;
+  if (a.unreliable_m >= b.unreliable_m - 1e-9) {
+    EXPECT_LE(a.length_m, b.length_m + 1e-9) << what;
   }
 }
 
@@ -119,6 +146,35 @@ TEST(ShortestPath, ValueIterationStaysWhereTheShortestPathIsNotTheOptimum) {
   const OptimalPlan exact = solveExactOptimum(short_episodes.world, 1.0);
   EXPECT_EQ(exact.values, solveOptimal(short_episodes.world, 1.0).values);
   EXPECT_EQ(exact.sweeps, 3);
+}
+
+// A 3 x 3 map of 100 m cells, from (0, 0) to (2, 2), one site over the corner (0, 2)
+// with a 150 m zone, and every move costing -1: all six routes of four moves tie on the
+// reward. Value iteration's lowest action (E before N) flies east then north, all 400 m
+// at least 200 m from the site. N E N E and N N E E both fly 300 m within 150 m of it
+// (50 + 100 + 100 + 50 by hand: every point of the middle two moves is within 112 m), so
+// only 100 m outside, and are as long: the lowest action decides between them (E).
+const char* const kTied = R"(name: tied
+area: {width_m: 300, height_m: 300, cell_size_m: 100}
+sites: [{name: A, x_m: 50, y_m: 250}]
+start: [0, 0]
+goal: [2, 2]
+rewards: {goal: 10, move: -1, reliable_move: -1}
+channel: {reliable_zone: {max_distance_m: 150}}
+)";
+
+TEST(ShortestPath, BreaksTiesByTheMetresFlownOutsideTheReliableZone) {
+  const test::TestWorld tied(kTied);
+  const std::optional<OptimalPlan> plan = solveShortestPath(tied.world, 1.0);
+  ASSERT_TRUE(plan.has_value());
+  EXPECT_EQ(route(tied.world, *plan), (std::vector<int>{0, 3, 4, 7, 8}));
+  const Flown f = fly(tied.world, *plan);
+  EXPECT_EQ(f.return_, 7.0);  // three moves at -1, then the goal
+  EXPECT_EQ(f.length_m, 400.0);
+  EXPECT_NEAR(f.unreliable_m, 100.0, 1e-9);
+  const OptimalPlan iterated = solveOptimal(tied.world, 1.0);
+  EXPECT_EQ(route(tied.world, iterated), (std::vector<int>{0, 1, 2, 5, 8}));
+  EXPECT_NEAR(fly(tied.world, iterated).unreliable_m, 400.0, 1e-9);
 }
 
 TEST(ShortestPath, GivesTheOptimalRunAsValueIterationDid) {
