@@ -1,22 +1,28 @@
 // Run files as one SQLite database: WAL journal, samples committed in batches, so a
 // recorder killed at any moment leaves a file that opens and holds every batch committed
-// before. The schema (docs/run_file.md) is plain enough for `sqlite3` or pandas.
+// before. Schema 2 stores each topic's samples in zstd chunks of about 1 MiB
+// (recorder/sample_chunk.h), one row per chunk; schema 1 files (a row per sample,
+// deflated one by one) are still read. The schema is in docs/run_file.md.
 #pragma once
 
 #include <chrono>
+#include <deque>
+#include <future>
 #include <memory>
 #include <string>
 
 #include "recorder/run_storage.h"
 #include "recorder/sqlite_statement.h"
 
+#include "recorder/sample_chunk.h"
+
 struct sqlite3;
-struct z_stream_s;
 
 namespace skyroute {
 
-// The schema version this build writes and reads (PRAGMA user_version).
-inline constexpr int kRunFileSchemaVersion = 1;
+// The schema version this build writes (PRAGMA user_version); it reads this one and 1.
+inline constexpr int kRunFileSchemaVersion = 2;
+inline constexpr int kOldestRunFileSchemaVersion = 1;
 // PRAGMA application_id of skyroute run files: "SKYR".
 inline constexpr int kRunFileApplicationId = 0x534B5952;
 
@@ -40,19 +46,38 @@ class SqliteRunWriter final : public RunWriter {
  private:
   void exec(const char* sql);
   void begin();
+  std::int64_t insertName(SqliteStatement& insert, const std::string& name,
+                          const std::string* type);
   std::int64_t topicId(const std::string& name, const std::string& type);
+  std::uint32_t writerId(const std::string& guid);
+  // Hands a topic's open chunk to a compressing thread and empties it; stores the
+  // oldest compressed chunk when more than kCompressingAtMost are on their way.
+  void seal(std::int64_t topic_id, ChunkBuilder& chunk);
+  void sealAll();
+  // Waits for the oldest chunk's compression and stores it.
+  void storeOldest();
+
+  // A sealed chunk: what its row says, and its zstd frame on its way.
+  struct SealedChunk {
+    std::int64_t topic_id, first_sample, last_sample, first_receive_ns, last_receive_ns;
+    std::int64_t count, raw_size;
+    std::future<std::vector<std::uint8_t>> stored;
+  };
+  // Two chunks compress while this thread gathers and stores: three threads (receiving,
+  // compressing, writing) on the recorder's side, at most 2 MiB more held.
+  static constexpr std::size_t kCompressingAtMost = 2;
+  std::deque<SealedChunk> compressing_;
 
   std::string path_;
   sqlite3* db_ = nullptr;
-  SqliteStatement insert_sample_;
+  SqliteStatement insert_chunk_;
   SqliteStatement insert_topic_;
+  SqliteStatement insert_writer_;
   SqliteStatement set_metadata_;
   std::map<std::string, std::int64_t> topic_ids_;
-  std::vector<std::uint8_t> compressed_;  // reused buffer
-  // One deflate state for the whole file: setting one up per sample (what compress2()
-  // does) costs more than deflating a small payload.
-  std::unique_ptr<z_stream_s> deflater_;
-  bool deflate(const std::vector<std::uint8_t>& payload);
+  std::map<std::string, std::uint32_t> writer_ids_;
+  std::map<std::int64_t, ChunkBuilder> open_chunks_;  // by topic id
+  std::int64_t next_sample_ = 1;                      // the file-wide reception index
   int batch_samples_;
   std::chrono::milliseconds batch_interval_;
   int pending_ = 0;
@@ -72,10 +97,20 @@ class SqliteRunReader final : public RunReader {
   std::vector<TopicSummary> topics() const override;
   void forEach(const std::vector<std::string>& topics, std::int64_t from_ns, std::int64_t to_ns,
                const std::function<bool(const StoredSample&)>& visit) const override;
+  int schemaVersion() const { return version_; }
 
  private:
+  // Schema 1: a row per sample.
+  void forEachRow(const std::vector<std::string>& topics, std::int64_t from_ns, std::int64_t to_ns,
+                  const std::function<bool(const StoredSample&)>& visit) const;
+  // Schema 2: the chunks of the topics asked for, merged back into reception order.
+  void forEachInChunks(const std::vector<std::string>& topics, std::int64_t from_ns,
+                       std::int64_t to_ns,
+                       const std::function<bool(const StoredSample&)>& visit) const;
+
   std::string path_;
   sqlite3* db_ = nullptr;
+  int version_ = 0;
 };
 
 }  // namespace skyroute

@@ -106,7 +106,7 @@ add_dependencies(recording_test skyroute)
 find_package(ZLIB REQUIRED)
 skyroute_test(replay_test
   SOURCES recorder/replay_test.cc
-  LIBS skyroute_transport SQLite::SQLite3 ZLIB::ZLIB Threads::Threads)
+  LIBS skyroute_run_storage skyroute_transport SQLite::SQLite3 Threads::Threads)
 add_dependencies(replay_test skyroute)
 
 skyroute_test(viz_render_test

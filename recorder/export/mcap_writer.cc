@@ -6,6 +6,8 @@
 #include <zlib.h>
 #include <zstd.h>
 
+#include "common/little_endian.h"
+
 namespace skyroute {
 namespace {
 
@@ -32,9 +34,8 @@ constexpr std::size_t kMagicSize = 8;
 // Little-endian fields of a record's content.
 class Fields {
  public:
-  template <class T>
-  Fields& le(T value, int bytes) {
-    for (int i = 0; i < bytes; ++i) text_.push_back(static_cast<char>((value >> (8 * i)) & 0xff));
+  Fields& le(std::uint64_t value, int bytes) {
+    appendLittleEndian(text_, value, bytes);
     return *this;
   }
   Fields& u8(std::uint8_t v) { return le(v, 1); }

@@ -146,7 +146,7 @@ TEST_F(Render, AnIncompleteRunFileIsDrawnAndSaidToBeIncomplete) {
 TEST_F(Render, ARunWithoutPoliciesDrawsTheMapsAndSaysWhatIsMissing) {
   const std::string copy = alteredCopy(
       "no_policies.db",
-      "DELETE FROM samples WHERE topic_id = (SELECT id FROM topics WHERE name='skyroute_policy')");
+      "DELETE FROM chunks WHERE topic_id = (SELECT id FROM topics WHERE name='skyroute_policy')");
   const fs::path out = dir_ / "maps_only";
   const auto o = runCommand(skyroute("render " + copy + " --out " + out.string()));
   EXPECT_EQ(o.status, 0) << o.output;

@@ -178,7 +178,7 @@ TEST_F(Recording, AReaderHoldingTheFileNeverStopsTheRun) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     if (!fs::exists(db)) continue;
     sqlite3_open_v2(db.c_str(), &reader, SQLITE_OPEN_READONLY, nullptr);
-    if (sqlite3_exec(reader, "BEGIN; SELECT COUNT(*) FROM samples;", nullptr, nullptr, nullptr) !=
+    if (sqlite3_exec(reader, "BEGIN; SELECT COUNT(*) FROM chunks;", nullptr, nullptr, nullptr) !=
         SQLITE_OK) {
       sqlite3_close(reader);
       reader = nullptr;

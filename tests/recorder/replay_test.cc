@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <sqlite3.h>
-#include <zlib.h>
 
 #include <filesystem>
 #include <future>
@@ -14,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "idl/skyroute_runPubSubTypes.h"
+#include "recorder/sample_chunk.h"
 #include "tests/apps/process_test_util.h"
 #include "transport/dds_node.h"
 
@@ -57,32 +57,42 @@ TEST_F(Replay, ResimulatingATamperedRecordingNamesTheFirstDifference) {
   const std::string copy = (dir_ / "tampered.db").string();
   fs::copy_file(db_, copy, fs::copy_options::overwrite_existing);
   // The last byte of an observation is the top byte of its last link distance. The
-  // stored payload is deflated: inflate, change that byte, deflate again.
+  // observations are stored in zstd chunks: decode the chunk that holds the eleventh,
+  // change that byte, encode and compress the chunk again.
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(copy.c_str(), &db), SQLITE_OK);
   sqlite3_stmt* q = nullptr;
-  sqlite3_prepare_v2(
-      db,
-      "SELECT s.id, s.payload, s.size, s.encoding FROM samples s JOIN topics t ON "
-      "t.id = s.topic_id WHERE t.name = 'skyroute_observation' ORDER BY s.id LIMIT 1 OFFSET 10",
-      -1, &q, nullptr);
-  ASSERT_EQ(sqlite3_step(q), SQLITE_ROW);
+  sqlite3_prepare_v2(db,
+                     "SELECT c.id, c.count, c.size, c.data FROM chunks c JOIN topics t ON t.id = "
+                     "c.topic_id WHERE t.name = 'skyroute_observation' ORDER BY c.first_sample",
+                     -1, &q, nullptr);
+  std::int64_t skip = 10;
+  while (true) {
+    ASSERT_EQ(sqlite3_step(q), SQLITE_ROW);
+    if (skip < sqlite3_column_int64(q, 1)) break;
+    skip -= sqlite3_column_int64(q, 1);
+  }
   const std::int64_t id = sqlite3_column_int64(q, 0);
-  const auto* blob = static_cast<const Bytef*>(sqlite3_column_blob(q, 1));
-  std::vector<std::uint8_t> payload(static_cast<std::size_t>(sqlite3_column_int64(q, 2)));
-  ASSERT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(q, 3)), "cdr+zlib");
-  uLongf size = payload.size();
-  ASSERT_EQ(uncompress(payload.data(), &size, blob, static_cast<uLong>(sqlite3_column_bytes(q, 1))),
-            Z_OK);
+  const DecodedChunk chunk =
+      decodeChunk(static_cast<const std::uint8_t*>(sqlite3_column_blob(q, 3)),
+                  static_cast<std::size_t>(sqlite3_column_bytes(q, 3)), sqlite3_column_int64(q, 2),
+                  sqlite3_column_int64(q, 1), "tampered");
   sqlite3_finalize(q);
-  payload.back() ^= 0x01;
-  std::vector<std::uint8_t> deflated(compressBound(static_cast<uLong>(payload.size())));
-  uLongf deflated_size = deflated.size();
-  ASSERT_EQ(
-      compress(deflated.data(), &deflated_size, payload.data(), static_cast<uLong>(payload.size())),
-      Z_OK);
-  sqlite3_prepare_v2(db, "UPDATE samples SET payload = ? WHERE id = ?", -1, &q, nullptr);
-  sqlite3_bind_blob(q, 1, deflated.data(), static_cast<int>(deflated_size), SQLITE_STATIC);
+  ChunkBuilder tampered;
+  for (std::size_t i = 0; i < chunk.entries.size(); ++i) {
+    const ChunkEntry& e = chunk.entries[i];
+    StoredSample sample;
+    sample.sequence = e.sequence;
+    sample.source_time_ns = e.source_ns;
+    sample.receive_time_ns = e.receive_ns;
+    const std::uint8_t* payload = chunk.bytes.data() + e.payload_offset;
+    sample.payload.assign(payload, payload + e.payload_size);
+    if (static_cast<std::int64_t>(i) == skip) sample.payload.back() ^= 0x01;
+    tampered.add(e.index, e.writer, sample);
+  }
+  const std::vector<std::uint8_t> stored = compressChunk(tampered.encode(), 1);
+  sqlite3_prepare_v2(db, "UPDATE chunks SET data = ? WHERE id = ?", -1, &q, nullptr);
+  sqlite3_bind_blob(q, 1, stored.data(), static_cast<int>(stored.size()), SQLITE_STATIC);
   sqlite3_bind_int64(q, 2, id);
   ASSERT_EQ(sqlite3_step(q), SQLITE_DONE);
   sqlite3_finalize(q);

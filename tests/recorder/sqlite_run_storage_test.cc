@@ -1,10 +1,12 @@
-// Run files: what goes in comes out, a writer killed mid-run leaves a sound file with
-// every committed batch, and anything that is not a current run file is refused clearly.
+// Run files: what goes in comes out, in zstd chunks sealed at 1 MiB and at every commit;
+// a writer killed mid-run leaves a sound file with every committed batch; files of schema
+// 1 still read; and anything that is not a run file, or is damaged, is refused clearly.
 #include "recorder/sqlite_run_storage.h"
 
 #include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <filesystem>
 #include <fstream>
@@ -40,6 +42,58 @@ class RunStorage : public ::testing::Test {
     s.source_time_ns = 1000 + i;
     s.receive_time_ns = 2000 + i;
     return s;
+  }
+
+  // The rows a query of path_ gives, a line each, columns separated by spaces.
+  std::string rowsOf(const char* sql, const std::string& path = "") {
+    sqlite3* db = nullptr;
+    EXPECT_EQ(sqlite3_open((path.empty() ? path_ : path).c_str(), &db), SQLITE_OK);
+    std::string rows;
+    sqlite3_exec(
+        db, sql,
+        [](void* out, int n, char** values, char**) {
+          auto& text = *static_cast<std::string*>(out);
+          for (int i = 0; i < n; ++i)
+            text += std::string(i ? " " : "") + (values[i] ? values[i] : "NULL");
+          text += "\n";
+          return 0;
+        },
+        &rows, nullptr);
+    sqlite3_close(db);
+    return rows;
+  }
+
+  // Schema 1 as the recorder wrote it: one sample stored as it is, one deflated.
+  static void writeSchemaOneFile(const std::string& path) {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+    const std::string schema =
+        "PRAGMA application_id=" + std::to_string(kRunFileApplicationId) +
+        "; PRAGMA user_version=1;"
+        "CREATE TABLE run (key TEXT PRIMARY KEY, value TEXT NOT NULL);"
+        "CREATE TABLE topics (id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE, type TEXT NOT "
+        "NULL, count INTEGER);"
+        "CREATE TABLE samples (id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL REFERENCES "
+        "topics(id), writer_guid TEXT NOT NULL, sequence INTEGER NOT NULL, source_ns INTEGER NOT "
+        "NULL, receive_ns INTEGER NOT NULL, encoding TEXT NOT NULL, size INTEGER NOT NULL, "
+        "payload BLOB NOT NULL);"
+        "INSERT INTO run VALUES ('run_id', 'r'), ('complete', '1');"
+        "INSERT INTO topics VALUES (1, 'plain', 'skyroute::msg::plain', 1),"
+        " (2, 'deflated', 'skyroute::msg::deflated', 1);"
+        "INSERT INTO samples VALUES (1, 1, '01.0f.aa', 2, 1001, 2001, 'cdr', 4, x'00010100');";
+    ASSERT_EQ(sqlite3_exec(db, schema.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+    std::vector<std::uint8_t> payload(4000, 7), deflated(compressBound(4000));
+    uLongf size = deflated.size();
+    ASSERT_EQ(compress2(deflated.data(), &size, payload.data(), payload.size(), 1), Z_OK);
+    sqlite3_stmt* insert = nullptr;
+    sqlite3_prepare_v2(db,
+                       "INSERT INTO samples VALUES (2, 2, '01.0f.aa', 3, 1002, 2002, 'cdr+zlib', "
+                       "4000, ?)",
+                       -1, &insert, nullptr);
+    sqlite3_bind_blob(insert, 1, deflated.data(), static_cast<int>(size), SQLITE_STATIC);
+    EXPECT_EQ(sqlite3_step(insert), SQLITE_DONE);
+    sqlite3_finalize(insert);
+    sqlite3_close(db);
   }
 
   std::string errorOpening(const std::string& path) {
@@ -84,7 +138,7 @@ TEST_F(RunStorage, WhatIsWrittenIsReadBackInOrder) {
   EXPECT_EQ(actions, 3);  // actions are the odd i: received at 2003, 2005 and 2007
 }
 
-TEST_F(RunStorage, LargePayloadsAreDeflatedAndComeBackExactly) {
+TEST_F(RunStorage, SamplesAreStoredInZstdChunksAndComeBackExactly) {
   StoredSample big = sample("observation", 0);
   big.payload.resize(100000);
   for (std::size_t i = 0; i < big.payload.size(); ++i)
@@ -97,34 +151,60 @@ TEST_F(RunStorage, LargePayloadsAreDeflatedAndComeBackExactly) {
   {
     SqliteRunWriter writer(path_);
     writer.write(big);
-    writer.write(noise);  // incompressible: stored as it is
+    writer.write(sample("action", 2));
+    writer.write(noise);  // incompressible: the chunk still holds it exactly
     writer.finish();
   }
   EXPECT_LT(fs::file_size(path_), 60000u);
   SqliteRunReader reader(path_);
+  EXPECT_EQ(reader.schemaVersion(), 2);
   std::vector<std::vector<std::uint8_t>> back;
   reader.forEach({}, 0, INT64_MAX,
                  [&](const StoredSample& s) { return back.push_back(s.payload), true; });
-  ASSERT_EQ(back.size(), 2u);
+  ASSERT_EQ(back.size(), 3u);
   EXPECT_TRUE(back[0] == big.payload);
-  EXPECT_TRUE(back[1] == noise.payload);
-  sqlite3* db = nullptr;
-  sqlite3_open(path_.c_str(), &db);
-  sqlite3_stmt* q = nullptr;
-  sqlite3_prepare_v2(db, "SELECT encoding, size FROM samples ORDER BY id", -1, &q, nullptr);
-  ASSERT_EQ(sqlite3_step(q), SQLITE_ROW);
-  EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(q, 0)), "cdr+zlib");
-  EXPECT_EQ(sqlite3_column_int64(q, 1), 100000);
-  ASSERT_EQ(sqlite3_step(q), SQLITE_ROW);
-  EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(q, 0)), "cdr");
-  sqlite3_finalize(q);
-  // A damaged deflated payload is reported, not returned.
-  sqlite3_exec(db, "UPDATE samples SET payload = substr(payload, 1, 10) WHERE id = 1", nullptr,
-               nullptr, nullptr);
-  sqlite3_close(db);
-  SqliteRunReader damaged(path_);
-  EXPECT_THROW(damaged.forEach({}, 0, INT64_MAX, [](const StoredSample&) { return true; }),
-               RunStorageError);
+  EXPECT_TRUE(back[1] == sample("action", 2).payload);  // reception order across topics
+  EXPECT_TRUE(back[2] == noise.payload);
+  // One chunk per topic, committed together: the observations' holds both, in 4 + 40 x 2
+  // bytes of columns and the two payloads.
+  EXPECT_EQ(rowsOf("SELECT t.name, c.first_sample, c.last_sample, c.count, c.compression, c.size "
+                   "FROM chunks c JOIN topics t ON t.id = c.topic_id ORDER BY c.id"),
+            "observation 1 3 2 zstd 104180\naction 2 2 1 zstd 48\n");
+}
+
+// A chunk is sealed when it reaches 1 MiB before compression, and at every commit.
+TEST_F(RunStorage, ChunksAreSealedAtAMebibyteAndAtEveryCommit) {
+  {
+    SqliteRunWriter writer(path_, 1000000, std::chrono::hours(1));
+    StoredSample s = sample("observation", 0);
+    s.payload.assign(300000, 1);
+    for (int i = 0; i < 7; ++i) writer.write(s);  // 4 x 300,040 bytes pass 1 MiB
+    writer.commit();                              // seals the other 3
+    writer.write(sample("action", 1));
+    writer.finish();
+  }
+  EXPECT_EQ(rowsOf("SELECT topic_id, count FROM chunks ORDER BY id"), "1 4\n1 3\n2 1\n");
+  EXPECT_EQ(rowsOf("SELECT name, count FROM topics ORDER BY id"), "observation 7\naction 1\n");
+  EXPECT_EQ(rowsOf("SELECT guid FROM writers"), "01.0f.aa\n");
+}
+
+// A run file of schema 1 (a row per sample, deflated one by one) made as the recorder
+// made it before chunks, by SQL: it still reads, every sample exactly and in order.
+TEST_F(RunStorage, ARunFileOfSchemaOneStillReads) {
+  writeSchemaOneFile(path_);
+  SqliteRunReader reader(path_);
+  EXPECT_EQ(reader.schemaVersion(), 1);
+  EXPECT_TRUE(reader.metadata().complete);
+  const auto topics = reader.topics();
+  ASSERT_EQ(topics.size(), 2u);
+  EXPECT_EQ(topics[0].name, "deflated");
+  EXPECT_EQ(topics[0].count, 1);
+  std::vector<std::string> seen;
+  reader.forEach({}, 0, INT64_MAX, [&](const StoredSample& s) {
+    seen.push_back(s.topic + " " + std::to_string(s.payload.size()) + " " + s.writer_guid);
+    return true;
+  });
+  EXPECT_EQ(seen, (std::vector<std::string>{"plain 4 01.0f.aa", "deflated 4000 01.0f.aa"}));
 }
 
 TEST_F(RunStorage, AKilledWriterLeavesASoundFileWithEveryCommittedBatch) {
@@ -148,6 +228,42 @@ TEST_F(RunStorage, AKilledWriterLeavesASoundFileWithEveryCommittedBatch) {
   EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(check, 0)), "ok");
   sqlite3_finalize(check);
   sqlite3_close(db);
+}
+
+// Killed with chunks open: observations of 50 kB seal a chunk every 21 (1 MiB), and every
+// commit of 100 samples seals what is open. In the third batch a sealed chunk of 21
+// observations is stored but not committed and 4 observations and 25 actions are still
+// gathering when the writer dies: the file holds exactly the first two batches' chunks,
+// every sample whole and in order.
+TEST_F(RunStorage, AWriterKilledInTheMiddleOfAChunkKeepsEveryCommittedChunk) {
+  const auto written = [](int i) {
+    StoredSample s = sample(i % 2 ? "action" : "observation", i);
+    if (i % 2 == 0) s.payload.assign(50000, static_cast<std::uint8_t>(i));
+    return s;
+  };
+  const pid_t child = fork();
+  if (child == 0) {
+    SqliteRunWriter writer(path_, 100, std::chrono::hours(1));
+    for (int i = 0; i < 250; ++i) writer.write(written(i));
+    _exit(0);  // as abrupt as SIGKILL for the file: no finish, no destructor
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(rowsOf("PRAGMA integrity_check"), "ok\n");
+  EXPECT_EQ(rowsOf("SELECT count FROM chunks ORDER BY id"), "21\n21\n8\n50\n21\n21\n8\n50\n");
+  SqliteRunReader reader(path_);
+  EXPECT_FALSE(reader.metadata().complete);
+  int i = 0;
+  reader.forEach({}, 0, INT64_MAX, [&](const StoredSample& s) {
+    const StoredSample expected = written(i++);
+    EXPECT_EQ(s.topic, expected.topic);
+    EXPECT_EQ(s.sequence, expected.sequence);
+    EXPECT_EQ(s.receive_time_ns, expected.receive_time_ns);
+    EXPECT_TRUE(s.payload == expected.payload) << "sample " << i - 1;
+    return true;
+  });
+  EXPECT_EQ(i, 200);
 }
 
 TEST_F(RunStorage, RefusesToOverwriteAndToWriteWhereItCannot) {
@@ -182,7 +298,13 @@ TEST_F(RunStorage, RefusesWhatIsNotACurrentRunFile) {
   sqlite3_open(path_.c_str(), &db);
   sqlite3_exec(db, "PRAGMA user_version=0", nullptr, nullptr, nullptr);
   sqlite3_close(db);
-  EXPECT_EQ(errorOpening(path_), path_ + ": run file schema version 0, this build reads version 1");
+  EXPECT_EQ(errorOpening(path_),
+            path_ + ": run file schema version 0, this build reads versions 1 to 2");
+  sqlite3_open(path_.c_str(), &db);
+  sqlite3_exec(db, "PRAGMA user_version=3", nullptr, nullptr, nullptr);
+  sqlite3_close(db);
+  EXPECT_EQ(errorOpening(path_),
+            path_ + ": run file schema version 3, this build reads versions 1 to 2");
 
   const std::string truncated = (dir_ / "truncated.db").string();
   {
@@ -217,22 +339,15 @@ TEST_F(RunStorage, ACopyOfALiveFileWithoutItsWalIsNamed) {
 // Every field of a run file is untrusted: a NULL where text belongs, a size that does not
 // fit the payload, or a deflated size no zlib stream can reach is named as damage; nothing
 // crashes and nothing is allocated for a size the payload cannot have.
-TEST_F(RunStorage, DamagedFieldsAreRefusedNotTrusted) {
-  {
-    SqliteRunWriter writer(path_);
-    writer.setMetadata("run_id", "r");
-    writer.write(sample("plain", 1));
-    StoredSample big = sample("deflated", 2);
-    big.payload.assign(4000, 7);  // stored deflated
-    writer.write(big);
-    writer.finish();
-  }
-  const auto damagedBy = [&](const char* sql) {
+class DamagedRunFile : public RunStorage {
+ protected:
+  // The error reading a copy of `base` changed by `sql` gives, or "no error".
+  std::string damagedBy(const std::string& base, const std::string& sql) {
     const std::string copy = (dir_ / "damaged.db").string();
-    fs::copy_file(path_, copy, fs::copy_options::overwrite_existing);
+    fs::copy_file(base, copy, fs::copy_options::overwrite_existing);
     sqlite3* db = nullptr;
     EXPECT_EQ(sqlite3_open(copy.c_str(), &db), SQLITE_OK);
-    EXPECT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sql;
+    EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sql;
     sqlite3_close(db);
     try {
       const SqliteRunReader reader(copy);
@@ -243,33 +358,73 @@ TEST_F(RunStorage, DamagedFieldsAreRefusedNotTrusted) {
       return std::string(e.what());
     }
     return std::string("no error");
-  };
+  }
   // The schema says NOT NULL; a file made by another tool (or damaged) need not.
-  const std::string unconstrained_run =
+  const std::string unconstrained_run_ =
       "CREATE TABLE r2 (key, value); INSERT INTO r2 SELECT * FROM run; DROP TABLE run; "
       "ALTER TABLE r2 RENAME TO run; ";
+};
+
+TEST_F(DamagedRunFile, ChunksAreCheckedNotTrusted) {
+  {
+    SqliteRunWriter writer(path_);
+    writer.setMetadata("run_id", "r");
+    writer.write(sample("plain", 1));
+    writer.finish();
+  }
+  EXPECT_THAT(
+      damagedBy(path_, unconstrained_run_ + "UPDATE run SET value = NULL WHERE key = 'run_id'"),
+      HasSubstr("damaged.db: damaged run file: the run table's run_id is NULL"));
+  const auto chunkDamagedBy = [&](const std::string& sql) { return damagedBy(path_, sql); };
+  EXPECT_THAT(chunkDamagedBy("UPDATE chunks SET compression = 'lz4'"),
+              HasSubstr("damaged.db: a chunk of plain: unknown compression"));
+  EXPECT_THAT(chunkDamagedBy("UPDATE chunks SET data = 'text'"),
+              HasSubstr("a chunk of plain: its data is not a blob"));
+  EXPECT_THAT(chunkDamagedBy("UPDATE chunks SET size = size + 1"),
+              HasSubstr("a chunk of plain: damaged chunk: it holds 48 bytes, not 49"));
+  // A size no chunk can reach is refused once the frame runs out, having allocated only
+  // what it decompressed to.
+  EXPECT_THAT(chunkDamagedBy("UPDATE chunks SET size = 20000000000"),
+              HasSubstr("it holds 48 bytes, not 20000000000"));
+  EXPECT_THAT(chunkDamagedBy("UPDATE chunks SET size = 47"),
+              HasSubstr("it holds more than the 47 bytes it claims"));
+  EXPECT_THAT(chunkDamagedBy("UPDATE chunks SET count = 2"),
+              HasSubstr("damaged chunk: 2 samples in 48 bytes"));
+  EXPECT_THAT(chunkDamagedBy("UPDATE chunks SET count = 0"),
+              HasSubstr("damaged chunk: 0 samples in 48 bytes"));
+  EXPECT_THAT(chunkDamagedBy("UPDATE chunks SET data = substr(data, 1, 10)"),
+              HasSubstr("a chunk of plain: damaged chunk:"));
+  EXPECT_THAT(chunkDamagedBy("UPDATE chunks SET data = CAST(data || x'00' AS BLOB)"),
+              HasSubstr("a chunk of plain: damaged chunk:"));
+  EXPECT_THAT(chunkDamagedBy("DELETE FROM writers"),
+              HasSubstr("a sample of plain names writer 1, not in writers"));
+  EXPECT_EQ(chunkDamagedBy("UPDATE run SET value = 'x' WHERE key = 'run_id'"), "no error");
+}
+
+TEST_F(DamagedRunFile, RowsOfSchemaOneAreCheckedNotTrusted) {
+  const std::string old = (dir_ / "old.db").string();
+  writeSchemaOneFile(old);
   const std::string unconstrained_samples =
       "CREATE TABLE s2 (id INTEGER PRIMARY KEY, topic_id, writer_guid, sequence, source_ns, "
       "receive_ns, encoding, size, payload); INSERT INTO s2 SELECT * FROM samples; "
       "DROP TABLE samples; ALTER TABLE s2 RENAME TO samples; ";
-  EXPECT_THAT(
-      damagedBy((unconstrained_run + "UPDATE run SET value = NULL WHERE key = 'run_id'").c_str()),
-      HasSubstr("damaged.db: damaged run file: the run table's run_id is NULL"));
-  EXPECT_THAT(damagedBy((unconstrained_samples + "UPDATE samples SET encoding = NULL").c_str()),
+  EXPECT_THAT(damagedBy(old, unconstrained_samples + "UPDATE samples SET encoding = NULL"),
               HasSubstr("damaged run file: a sample's encoding is NULL"));
-  EXPECT_THAT(damagedBy((unconstrained_samples + "UPDATE samples SET writer_guid = NULL").c_str()),
+  EXPECT_THAT(damagedBy(old, unconstrained_samples + "UPDATE samples SET writer_guid = NULL"),
               HasSubstr("damaged run file: a sample's writer is NULL"));
-  EXPECT_THAT(damagedBy("UPDATE samples SET size = -1 WHERE encoding = 'cdr'"),
+  EXPECT_THAT(damagedBy(old, "UPDATE samples SET size = -1 WHERE encoding = 'cdr'"),
               HasSubstr("a payload of plain has 4 bytes, its size says -1"));
-  EXPECT_THAT(damagedBy("UPDATE samples SET size = -1 WHERE encoding = 'cdr+zlib'"),
+  EXPECT_THAT(damagedBy(old, "UPDATE samples SET size = -1 WHERE encoding = 'cdr+zlib'"),
               HasSubstr("a deflated payload of deflated claims -1 bytes"));
-  EXPECT_THAT(damagedBy("UPDATE samples SET size = 20000000000 WHERE encoding = 'cdr+zlib'"),
+  EXPECT_THAT(damagedBy(old, "UPDATE samples SET size = 20000000000 WHERE encoding = 'cdr+zlib'"),
               HasSubstr("a deflated payload of deflated claims 20000000000 bytes"));
-  EXPECT_THAT(damagedBy("UPDATE samples SET size = 3000000000 WHERE encoding = 'cdr+zlib'"),
+  EXPECT_THAT(damagedBy(old, "UPDATE samples SET size = 3000000000 WHERE encoding = 'cdr+zlib'"),
               HasSubstr("claims 3000000000 bytes"));
-  EXPECT_THAT(damagedBy("UPDATE samples SET payload = 'text' WHERE encoding = 'cdr'"),
+  EXPECT_THAT(damagedBy(old, "UPDATE samples SET payload = 'text' WHERE encoding = 'cdr'"),
               HasSubstr("a payload of plain is not a blob"));
-  EXPECT_EQ(damagedBy("UPDATE run SET value = 'x' WHERE key = 'run_id'"), "no error");
+  EXPECT_THAT(damagedBy(old, "UPDATE samples SET payload = substr(payload, 1, 10) WHERE id = 2"),
+              HasSubstr("a stored payload is damaged (it does not inflate)"));
+  EXPECT_EQ(damagedBy(old, "UPDATE run SET value = 'x' WHERE key = 'run_id'"), "no error");
 }
 
 }  // namespace
