@@ -2,7 +2,8 @@
 // recorder/playback/run_file.h), as `skyroute info` uses it: open, metadata, topics,
 // every sample decoded into the run's contents. Every input is read or refused with an
 // InputError (not a run file, damaged, truncated, ...); anything else is a finding. The
-// seed corpus holds a real, small run file for the fuzzer to damage.
+// seed corpus holds a real, small run file of each schema (1: a row per sample; 2: zstd
+// chunks) for the fuzzer to damage.
 #include <cstddef>
 #include <cstdint>
 

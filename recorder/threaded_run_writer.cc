@@ -3,6 +3,13 @@
 #include <algorithm>
 
 namespace skyroute {
+namespace {
+
+constexpr std::size_t kWakeAtSamples = 256;
+constexpr std::size_t kWakeAtBytes = std::size_t{4} << 20;
+constexpr std::chrono::milliseconds kLookEvery(10);
+
+}  // namespace
 
 ThreadedRunWriter::ThreadedRunWriter(RunWriter& storage, std::size_t max_queued_bytes)
     : storage_(storage),
@@ -29,11 +36,13 @@ void ThreadedRunWriter::push(Job job, std::size_t bytes) {
     return failure_ || queue_.empty() || queued_bytes_ + bytes <= max_queued_bytes_;
   });
   rethrowFailure();
+  urgent_ = urgent_ || job.kind != Job::kSample;
   queue_.push_back(std::move(job));
   queued_bytes_ += bytes;
   peak_queued_bytes_ = std::max(peak_queued_bytes_, queued_bytes_);
+  const bool wake = urgent_ || queue_.size() >= kWakeAtSamples || queued_bytes_ >= kWakeAtBytes;
   lock.unlock();
-  changed_.notify_all();
+  if (wake) changed_.notify_all();
 }
 
 void ThreadedRunWriter::waitUntilDone() {
@@ -80,19 +89,28 @@ std::size_t ThreadedRunWriter::peakQueuedBytes() const {
 void ThreadedRunWriter::work() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
-    changed_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
-    if (queue_.empty()) return;  // stopping, everything stored
-    Job job = std::move(queue_.front());
-    queue_.pop_front();
-    const std::size_t bytes = job.kind == Job::kSample ? job.sample.payload.size() : 0;
+    changed_.wait_for(lock, kLookEvery, [&] {
+      return stopping_ || urgent_ || queue_.size() >= kWakeAtSamples ||
+             queued_bytes_ >= kWakeAtBytes;
+    });
+    if (queue_.empty()) {
+      if (stopping_) return;  // everything stored
+      continue;
+    }
+    std::deque<Job> jobs;
+    jobs.swap(queue_);
+    urgent_ = false;
     busy_ = true;
+    std::exception_ptr failed = failure_;
     lock.unlock();
-    std::exception_ptr failed;
-    if (!failure_) {  // after a failure nothing more is stored
+    std::size_t bytes = 0;
+    for (Job& job : jobs) {
+      bytes += job.kind == Job::kSample ? job.sample.payload.size() : 0;
+      if (failed) continue;  // after a failure nothing more is stored
       try {
         switch (job.kind) {
           case Job::kSample:
-            storage_.write(job.sample);
+            storage_.write(std::move(job.sample));
             break;
           case Job::kMetadata:
             storage_.setMetadata(job.key, job.value);
@@ -110,8 +128,8 @@ void ThreadedRunWriter::work() {
     }
     lock.lock();
     busy_ = false;
-    queued_bytes_ -= bytes;
-    if (failed) failure_ = failed;
+    queued_bytes_ -= bytes;  // the batch's payload stays counted until it is stored
+    failure_ = failed;
     changed_.notify_all();
   }
 }

@@ -11,7 +11,14 @@
 // (RunStorageError: a full disk) is thrown from the next call on the caller's thread,
 // and nothing more is stored after it. What is still queued when the process is
 // killed is lost, like an uncommitted batch: the file holds every commit before it.
+//
+// The worker is woken for batches, not for every sample: when 256 samples or 4 MiB are
+// waiting, for a commit, metadata or finish, and otherwise looks every 10 ms. At batch 1
+// (7,000 small samples a second) waking it per sample cost a futex wake and a context
+// switch each, on cores the run itself needs.
 #pragma once
+
+#include <chrono>
 
 #include <condition_variable>
 #include <cstdint>
@@ -58,6 +65,7 @@ class ThreadedRunWriter final : public RunWriter {
   std::deque<Job> queue_;
   std::size_t queued_bytes_ = 0, peak_queued_bytes_ = 0;
   bool busy_ = false, stopping_ = false;
+  bool urgent_ = false;  // a job other than a sample waits: the worker takes it now
   std::exception_ptr failure_;
   std::thread worker_;  // last: starts once everything above exists
 };
