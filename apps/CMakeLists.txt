@@ -10,12 +10,14 @@ add_library(skyroute_app
   sweep_command.cc
   replay_command.cc
   run_export_command.cc
+  security_command.cc
   train_command.cc
 )
 # PUBLIC: what the commands' headers show (their options); the rest is private.
 target_link_libraries(skyroute_app
   PUBLIC skyroute_launcher skyroute_playback skyroute_results skyroute_transport skyroute_common
-  PRIVATE skyroute_mission skyroute_run_export skyroute_experiment skyroute_learner skyroute_channel skyroute_run_storage CLI11::CLI11
+  PRIVATE skyroute_mission skyroute_run_export skyroute_experiment skyroute_learner skyroute_channel skyroute_run_storage
+          skyroute_security CLI11::CLI11
           Threads::Threads)
 
 add_executable(skyroute main.cc)

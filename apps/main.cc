@@ -9,6 +9,7 @@
 #include "apps/process_cli.h"
 #include "apps/render_command.h"
 #include "apps/replay_command.h"
+#include "apps/security_command.h"
 #include "apps/sweep_command.h"
 #include "apps/train_command.h"
 #include "common/allocator.h"
@@ -39,6 +40,8 @@ int main(int argc, char** argv) {
   CLI::App* sweep = skyroute::addSweepCommand(app, sweep_options);
   skyroute::EvaluateOptions evaluate_options;
   CLI::App* evaluate = skyroute::addEvaluateCommand(app, evaluate_options);
+  skyroute::SecurityCommandOptions security_options;
+  const skyroute::SecurityCommands security = skyroute::addSecurityCommand(app, security_options);
   if (const int status = skyroute::parseCommandLine(app, argc, argv); status >= 0) return status;
   if (train->parsed()) return skyroute::runTrain(train_options, std::cout, std::cerr);
   if (launch->parsed()) return skyroute::runLaunch(launch_options, std::cout, std::cerr);
@@ -51,6 +54,9 @@ int main(int argc, char** argv) {
   if (render->parsed()) return skyroute::runRender(render_options, std::cout, std::cerr);
   if (export_command->parsed()) return skyroute::runExport(export_options, std::cout, std::cerr);
   if (sweep->parsed()) return skyroute::runSweepCommand(sweep_options, std::cout, std::cerr);
+  if (security.init->parsed()) {
+    return skyroute::runSecurityInit(security_options, std::cout, std::cerr);
+  }
   if (evaluate->parsed()) return skyroute::runEvaluate(evaluate_options, std::cout, std::cerr);
   return skyroute::kExitBadInput;
 }

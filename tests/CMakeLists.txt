@@ -95,6 +95,10 @@ skyroute_test(run_file_test
   SOURCES recorder/run_file_test.cc
   LIBS skyroute_playback skyroute_run_storage)
 
+skyroute_test(security_test
+  SOURCES security/security_init_test.cc security/secured_participant_test.cc
+  LIBS skyroute_security)
+
 skyroute_test(recorder_node_test
   SOURCES recorder/recorder_node_test.cc
   LIBS skyroute_recorder_node)

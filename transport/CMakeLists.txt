@@ -8,6 +8,7 @@ add_library(skyroute_transport
   messages.cc
   process_node.cc
   process_options.cc
+  process_roles.cc
   process_support.cc
   run_filter.cc
   topic_selection.cc

@@ -1,0 +1,46 @@
+// `skyroute security init DIR`: everything one secured deployment needs, made with
+// OpenSSL (security/pki.h) and written so that each role's folder is all its host needs:
+//
+//   DIR/ca/identity_ca.pem, identity_ca_key.pem       the identity CA (its key stays here)
+//   DIR/ca/permissions_ca.pem, permissions_ca_key.pem the permissions CA (likewise)
+//   DIR/governance.xml                                 the governance document, readable
+//   DIR/<role>/identity_ca.pem, permissions_ca.pem     the two CA certificates
+//   DIR/<role>/governance.p7s                          the governance, signed (S/MIME)
+//   DIR/<role>/cert.pem, key.pem                       the role's identity
+//   DIR/<role>/permissions.xml, permissions.p7s        its permissions, readable and signed
+//
+// for every role of transport/process_roles.h. Private keys are created owner-only
+// (0600) from the start, in folders that are owner-only (0700); nothing secret is
+// printed.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "security/dds_documents.h"
+
+namespace skyroute {
+
+struct SecurityInitOptions {
+  std::string directory;
+  DomainRange domains;
+  int days = 365;  // validity of every certificate and permission
+};
+
+// Throws UsageError when DIR exists and is not empty (nothing is overwritten), and
+// std::runtime_error when a file cannot be written or OpenSSL fails.
+void initSecurity(const SecurityInitOptions& options, std::ostream& progress);
+
+// The files of one role's folder, as the participant properties name them.
+struct RoleFiles {
+  std::string identity_ca, permissions_ca, governance, certificate, private_key, permissions;
+};
+RoleFiles roleFiles(const std::string& directory, const std::string& role);
+
+// The participant properties that turn Fast DDS's builtin plugins on with a role's files
+// (PKI-DH authentication, Access-Permissions, AES-GCM-GMAC), as (name, value) pairs.
+std::vector<std::pair<std::string, std::string>> securityProperties(const RoleFiles& files);
+
+}  // namespace skyroute

@@ -1,0 +1,41 @@
+#include "transport/process_roles.h"
+
+#include "common/error.h"
+#include "common/seeds.h"
+#include "transport/dds_node.h"
+
+namespace skyroute {
+
+const std::vector<ProcessRole>& processRoles() {
+  using namespace topic;
+  static const std::vector<ProcessRole> roles = [] {
+    std::vector<std::string> recordable(std::begin(kRecordable), std::end(kRecordable));
+    return std::vector<ProcessRole>{
+        {"channel", {kLinkQuery, kControl}, {kRadioMap, kLinkReport, kControl, kHeartbeat}},
+        {"world",
+         {kRadioMap, kAction, kLinkReport, kControl},
+         {kLinkQuery, kObservation, kControl, kHeartbeat}},
+        {"learner",
+         {kRadioMap, kObservation, kControl},
+         {kScenario, kAction, kEpisodeStats, kPolicy, kControl, kHeartbeat}},
+        // The recorder reads every topic but the heartbeat, and aborts through control.
+        {"recorder", recordable, {kControl, kHeartbeat}},
+        {"launcher", {kPolicy, kEpisodeStats, kRadioMap, kControl, kHeartbeat}, {}},
+        {"renderer", {kScenario, kRadioMap, kPolicy, kControl}, {}},
+        // Replay writes back whatever the file recorded.
+        {"replay", {}, recordable},
+    };
+  }();
+  return roles;
+}
+
+const ProcessRole& processRole(const std::string& name) {
+  std::vector<std::string> names;
+  for (const ProcessRole& role : processRoles()) {
+    if (role.name == name) return role;
+    names.push_back(role.name);
+  }
+  throw UsageError("no process role '" + name + "' (roles: " + joinNames(names) + ")");
+}
+
+}  // namespace skyroute
