@@ -14,8 +14,11 @@ packages=(
   libeigen3-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libyaml-cpp-dev libsqlite3-dev sqlite3 zlib1g-dev nlohmann-json3-dev
-  # zstd for the MCAP export's chunks (issue 16)
+  # zstd for the run files' and the MCAP export's chunks (issue 16)
   libzstd-dev
+  # DDS Security (issue 17): libcrypto makes the deployment's keys, certificates and
+  # signed documents; the openssl tool checks them in the tests
+  libssl-dev openssl
   # geography: PROJ for every WGS84 <-> map conversion (issue 12); GDAL's ogrinfo and
   # PROJ's cs2cs read the exports and check the coordinates in the tests
   libproj-dev proj-bin gdal-bin

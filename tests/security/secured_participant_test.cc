@@ -76,19 +76,20 @@ class Participant {
   dds::Subscriber* subscriber_ = nullptr;
 };
 
-// The run id of the first link query `reader` takes within `seconds`, or "".
-std::string firstRunId(dds::DataReader* reader, double seconds) {
+// Whether `reader` takes a link query of `run_id` within `seconds` (other tests' runs
+// may share the domain: their samples are skipped).
+bool receives(dds::DataReader* reader, const std::string& run_id, double seconds) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   msg::LinkQuery query;
   dds::SampleInfo info;
   while (std::chrono::steady_clock::now() < deadline) {
-    if (reader->take_next_sample(&query, &info) ==
-            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK &&
-        info.valid_data)
-      return query.run_id();
+    while (reader->take_next_sample(&query, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data && query.run_id() == run_id) return true;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  return "";
+  return false;
 }
 
 class SecuredParticipant : public test::TempDirTest {
@@ -117,11 +118,12 @@ TEST_F(SecuredParticipant, TheRolesAuthenticateAndTalkAndAStrangerHearsNothing) 
   dds::DataReader* overheard = stranger.reader(topic::kLinkQuery);
   ASSERT_NE(overheard, nullptr);
   msg::LinkQuery query;
-  query.run_id("secured-run");
+  const std::string run_id = "secured-run-" + std::to_string(::getpid());
+  query.run_id(run_id);
   query.tick(1);
   ASSERT_TRUE(queries->write(&query));
-  EXPECT_EQ(firstRunId(answered, 15.0), "secured-run");
-  EXPECT_EQ(firstRunId(overheard, 2.0), "");
+  EXPECT_TRUE(receives(answered, run_id, 15.0));
+  EXPECT_FALSE(receives(overheard, run_id, 2.0));
 }
 
 // Access-Permissions at the source: the world's permissions do not grant

@@ -141,5 +141,26 @@ TEST_F(SecurityInit, AnExistingFolderIsNeverOverwritten) {
   EXPECT_EQ(file("world/key.pem"), before);
 }
 
+// The command: bad input exits 2 with the reason and writes nothing; --help documents it.
+TEST_F(SecurityInit, TheCommandRefusesBadInputWithStatusTwo) {
+  const auto again = test::runCommand(test::skyroute("security init " + deployment_));
+  EXPECT_EQ(again.status, 2) << again.output;
+  EXPECT_THAT(again.output, HasSubstr("exists and is not an empty folder; nothing written"));
+  const std::string fresh = (dir_ / "fresh").string();
+  for (const char* domains : {"5-2", "0-300", "x", "1-2-3"}) {
+    const auto bad = test::runCommand(
+        test::skyroute("security init " + fresh + " --domains " + std::string(domains)));
+    EXPECT_EQ(bad.status, 2) << domains << ": " << bad.output;
+    EXPECT_THAT(bad.output, HasSubstr("--domains " + std::string(domains))) << domains;
+    EXPECT_FALSE(fs::exists(fresh)) << domains;
+  }
+  const auto help = test::runCommand(test::skyroute("security init --help"));
+  EXPECT_EQ(help.status, 0);
+  EXPECT_THAT(help.output, HasSubstr("--domains"));
+  const auto made = test::runCommand(test::skyroute("security init " + fresh + " --days 30"));
+  EXPECT_EQ(made.status, 0) << made.output;
+  EXPECT_TRUE(fs::exists(fresh + "/recorder/permissions.p7s"));
+}
+
 }  // namespace
 }  // namespace skyroute
