@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "common/error.h"
+#include "common/utc_time.h"
 #include "security/pki.h"
 
 namespace skyroute {
@@ -53,12 +54,7 @@ void makeOwnerOnlyFolder(const fs::path& path) {
 
 // xs:dateTime in UTC, `days` from now.
 std::string utcInDays(int days) {
-  const std::time_t t = std::time(nullptr) + static_cast<std::time_t>(days) * 86400;
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &tm);
-  return text;
+  return utcText(std::time(nullptr) + static_cast<std::time_t>(days) * 86400, "%Y-%m-%dT%H:%M:%S");
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "common/exit_status.h"
 #include "common/file_io.h"
 #include "common/seeds.h"
+#include "common/utc_time.h"
 #include "idl/skyroute_runPubSubTypes.h"
 #include "transport/control.h"
 #include "transport/payload_codec.h"
@@ -28,12 +29,7 @@ std::int64_t nanoseconds(const eprosima::fastrtps::rtps::Time_t& t) {
 }
 
 std::string isoNow() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return text;
+  return utcText(std::time(nullptr));
 }
 
 }  // namespace

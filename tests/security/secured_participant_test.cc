@@ -23,7 +23,7 @@
 
 #include "idl/skyroute_stepPubSubTypes.h"
 #include "security/deployment.h"
-#include "tests/apps/process_test_util.h"
+#include "tests/security/test_deployment.h"
 #include "transport/dds_node.h"
 
 namespace skyroute {
@@ -92,18 +92,13 @@ bool receives(dds::DataReader* reader, const std::string& run_id, double seconds
   return false;
 }
 
-class SecuredParticipant : public test::TempDirTest {
+class SecuredParticipant : public test::DeploymentTest {
  protected:
   void SetUp() override {
-    test::TempDirTest::SetUp();
-    deployment_ = (dir_ / "deployment").string();
-    SecurityInitOptions options;
-    options.directory = deployment_;
-    std::ostringstream progress;
-    initSecurity(options, progress);
+    test::DeploymentTest::SetUp();
+    makeDeployment();
   }
   const int domain_ = 180 + static_cast<int>(::getpid() % 40);
-  std::string deployment_;
 };
 
 TEST_F(SecuredParticipant, TheRolesAuthenticateAndTalkAndAStrangerHearsNothing) {

@@ -20,6 +20,7 @@
 #include "common/error.h"
 #include "common/file_io.h"
 #include "tests/apps/process_test_util.h"
+#include "tests/security/test_deployment.h"
 
 namespace skyroute {
 namespace {
@@ -27,17 +28,11 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-class SecurityInit : public test::TempDirTest {
+class SecurityInit : public test::DeploymentTest {
  protected:
   void SetUp() override {
-    test::TempDirTest::SetUp();
-    deployment_ = (dir_ / "deployment").string();
-    SecurityInitOptions options;
-    options.directory = deployment_;
-    options.domains = {180, 230};
-    std::ostringstream progress;
-    initSecurity(options, progress);
-    progress_ = progress.str();
+    test::DeploymentTest::SetUp();
+    makeDeployment({180, 230});
   }
   std::string file(const std::string& relative) {
     return readFile((fs::path(deployment_) / relative).string()).value_or("");
@@ -47,7 +42,6 @@ class SecurityInit : public test::TempDirTest {
     EXPECT_EQ(::stat(path.c_str(), &s), 0) << path;
     return s.st_mode & 0777;
   }
-  std::string deployment_, progress_;
 };
 
 TEST_F(SecurityInit, TheOpensslToolVerifiesEveryCertificateAndSignedDocument) {
