@@ -47,10 +47,10 @@ class SecurityInit : public test::DeploymentTest {
 TEST_F(SecurityInit, TheOpensslToolVerifiesEveryCertificateAndSignedDocument) {
   for (const ProcessRole& role : processRoles()) {
     const RoleFiles f = roleFiles(deployment_, role.name);
-    const auto verified =
+    const auto chain =
         test::runCommand("openssl verify -CAfile " + f.identity_ca + " " + f.certificate);
-    EXPECT_EQ(verified.status, 0) << verified.output;
-    EXPECT_THAT(verified.output, HasSubstr(f.certificate + ": OK"));
+    EXPECT_EQ(chain.status, 0) << chain.output;
+    EXPECT_THAT(chain.output, HasSubstr(f.certificate + ": OK"));
     const auto subject = test::runCommand("openssl x509 -noout -subject -in " + f.certificate);
     EXPECT_THAT(subject.output, HasSubstr("subject=CN = " + role.name + ", O = skyroute"));
     for (const auto& [signed_file, readable] :
