@@ -97,6 +97,12 @@ TEST(BadMessages, AreCountedAndDroppedWithoutDesynchronisingTheLockstep) {
   auto bad4 = actions(run_id, 0, {99});
   foreign.writer()->write(&bad1);
   for (msg::ActionBatch* m : {&bad1, &bad2, &bad3, &bad4}) action_writer->write(m);
+  // Discovery is not symmetric: the foreign writer may know the world's reader before the
+  // reader knows the writer, and then drops the first sending; the writer's heartbeat (every
+  // 3 s by default) would resend it after the world has shut down. Its acknowledgement says
+  // the world has it.
+  ASSERT_EQ(foreign.writer()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(20, 0)),
+            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
 
   auto reset = actions(run_id, 0, {kActionReset});
   action_writer->write(&reset);
