@@ -21,6 +21,7 @@ void addProcessOptions(CLI::App& app, ProcessOptions& options, bool with_learner
       ->capture_default_str();
   app.add_option("--qos", options.qos_file,
                  "Fast DDS XML profile file (default: skyroute_qos.xml)");
+  addSecurityOption(app, options.security_dir);
   app.add_option("--timeout", options.timeout_s, "Seconds to wait for a peer before giving up")
       ->check(finiteRange(0.1, 86400.0))
       ->capture_default_str();
@@ -39,6 +40,12 @@ void addProcessOptions(CLI::App& app, ProcessOptions& options, bool with_learner
                    "Environments per learner (default: the scenario's parallel_envs)")
         ->check(CLI::Range(1, 4096));
   }
+}
+
+void addSecurityOption(CLI::App& app, std::string& directory) {
+  app.add_option("--security", directory,
+                 "Secure the run with DDS Security: a folder made by `skyroute security init`, "
+                 "holding this process's role folder");
 }
 
 int parseCommandLine(CLI::App& app, int argc, char** argv) {

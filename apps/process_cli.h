@@ -16,6 +16,10 @@ namespace skyroute {
 // Adds the shared options; `with_learners` adds --algo, --seeds and --parallel-envs.
 void addProcessOptions(CLI::App& app, ProcessOptions& options, bool with_learners);
 
+// --security DIR: the deployment of `skyroute security init` whose role folder the
+// process presents (DDS Security on); every DDS command takes it.
+void addSecurityOption(CLI::App& app, std::string& directory);
+
 // Parses the command line, then runs `body` with signals handled and the process tied
 // to its parent; bad input becomes exit status 2 with one line, any other failure 1.
 int runProcessMain(const std::string& process, int argc, char** argv, CLI::App& app,

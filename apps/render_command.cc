@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/cli_checks.h"
+#include "apps/process_cli.h"
 
 #include "common/error.h"
 #include "launcher/live_run.h"
@@ -37,6 +38,7 @@ void addRenderOptions(CLI::App& app, RenderCommandOptions& options, bool with_li
       ->check(CLI::Range(0, 232))
       ->capture_default_str();
   app.add_option("--run-id", options.run_id, "Live run to wait for (default: the first seen)");
+  addSecurityOption(app, options.security_dir);
   app.add_option("--timeout", options.timeout_s,
                  "Seconds to wait for a live run to appear and to end")
       ->check(finiteRange(0.1, 604800.0))
@@ -60,11 +62,15 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
   if (options.live) {
     RunContents run;
     try {
-      run = collectLiveRun({options.domain, options.run_id, options.timeout_s,
-                            !options.figures.quiet && isatty(STDERR_FILENO) != 0},
-                           err);
+      run = collectLiveRun(
+          {options.domain, options.run_id, options.timeout_s,
+           !options.figures.quiet && isatty(STDERR_FILENO) != 0, options.security_dir},
+          err);
     } catch (const ConfigError& e) {
       err << "error: the live run's scenario: " << e.what() << "\n";
+      return kExitBadInput;
+    } catch (const InputError& e) {
+      err << "error: " << e.what() << "\n";
       return kExitBadInput;
     } catch (const std::runtime_error& e) {
       err << "error: " << e.what() << "\n";

@@ -21,6 +21,7 @@ struct RenderCommandOptions {
   int domain = 0;
   std::string run_id;  // live: the run to wait for; empty: the first that appears
   double timeout_s = 600.0;
+  std::string security_dir;  // live: DDS Security as the renderer role
 };
 
 // Adds the options to `app` (the subcommand or the skyroute-render program).

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/cli_checks.h"
+#include "apps/process_cli.h"
 
 #include "common/error.h"
 #include "recorder/playback/resimulation.h"
@@ -28,6 +29,7 @@ CLI::App* addReplayCommand(CLI::App& app, ReplayOptions& options) {
       ->check(finiteRange(0.0, 1e7));
   replay->add_option("--domain", options.play.domain, "DDS domain to publish on")
       ->check(CLI::Range(0, 232));
+  addSecurityOption(*replay, options.play.security_dir);
   replay->add_flag("--resimulate", options.resimulate,
                    "Feed the recorded actions into a fresh world and channel and check every "
                    "observation bit for bit (no DDS)");

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/cli_checks.h"
+#include "apps/process_cli.h"
 
 #include "cellular_channel/channel_model.h"
 #include "common/error.h"
@@ -65,6 +66,7 @@ void addDistributedOptions(CLI::App& command, TrainOptions& options) {
   command.add_option("--record-exclude", run.record_exclude,
                      "With --record: not the topics this regular expression finds in their "
                      "names, e.g. 'link_report|observation'");
+  addSecurityOption(command, run.security);
   command.add_option("--via", run.via,
                      "PROCESS=COMMAND: start world, channel or learner through COMMAND, e.g. "
                      "'world=ssh host2' or 'channel=ip netns exec ns1' (repeatable)");

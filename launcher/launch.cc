@@ -21,6 +21,7 @@
 #include "launcher/supervisor.h"
 #include "learner/algorithms.h"
 #include "learner/training.h"
+#include "transport/participant_security.h"
 #include "transport/process_support.h"
 #include "transport/topic_selection.h"
 
@@ -100,8 +101,20 @@ Launch::Launch(const LaunchOptions& options) : options_(options) {
   if (options.record.empty() && (!options.record_topics.empty() || !options.record_exclude.empty()))
     throw UsageError("--record-topics and --record-exclude choose what --record records");
   checkTopicSelection(options.record_topics, options.record_exclude, "--record-");
+  if (!options.security.empty()) checkSecurity();
   log_dir_ = options.out.empty() ? fs::temp_directory_path() / ("skyroute-" + run_id_)
                                  : fs::path(options.out) / "logs";
+}
+
+void Launch::checkSecurity() {
+  // Absolute, as the binaries' paths: a process started --via another host finds its
+  // role's folder at the same path there.
+  options_.security = fs::absolute(options_.security).lexically_normal().string();
+  std::vector<std::string> roles = {"launcher", "channel", "world", "learner"};
+  if (!options_.record.empty()) roles.push_back("recorder");
+  for (const std::string& role : roles) {
+    if (via_.count(role) == 0) checkedRoleFiles({options_.security, role});
+  }
 }
 
 void Launch::checkRecordPath() {
@@ -138,6 +151,7 @@ std::vector<std::string> Launch::processArguments(const std::string& exe,
   std::vector<std::string> args = {
       exe,        options_.scenario,       "--run-id",  run_id_,
       "--domain", std::to_string(domain_), "--timeout", std::to_string(options_.timeout_s)};
+  if (!options_.security.empty()) args.insert(args.end(), {"--security", options_.security});
   if (!options_.record.empty()) {
     args.push_back("--expect-recorder");
     const std::vector<std::string> selection = recorderSelection();
@@ -175,6 +189,7 @@ void Launch::startProcesses(std::vector<std::unique_ptr<ChildProcess>>& children
                                      options_.scenario,
                                      "--timeout",
                                      std::to_string(options_.timeout_s)};
+    if (!options_.security.empty()) argv.insert(argv.end(), {"--security", options_.security});
     // The recorder takes the selection as --topics / --exclude.
     for (std::string arg : recorderSelection()) {
       if (arg.rfind("--record-", 0) == 0) arg = "--" + arg.substr(9);
@@ -208,7 +223,7 @@ Experiment Launch::run(std::ostream& progress_out) {
   };
   RunWatch watch(domain_, run_id_, children,
                  std::chrono::milliseconds(static_cast<long long>(options_.timeout_s * 1000.0)),
-                 complete);
+                 complete, options_.security);
   watch.run().algorithms = algorithms_;
   watch.run().seeds = seeds_;
 

@@ -36,6 +36,9 @@ struct LaunchOptions {
   // command (on another host, in another namespace); the binary path stays the same.
   std::vector<std::string> via;
   std::string record;  // run file to record into (empty: no recording)
+  // A deployment of `skyroute security init`: every process (and the launcher itself)
+  // joins the run with DDS Security as its role; empty: off.
+  std::string security;
   // What the recorder records (transport/topic_selection.h); empty: every topic.
   std::vector<std::string> record_topics;
   std::string record_exclude;
@@ -77,6 +80,8 @@ class Launch {
 
  private:
   void checkRecordPath();
+  // --security: the launcher's and every local process's role folder is there.
+  void checkSecurity();
   // --record-topics / --record-exclude as the processes take them (none for all).
   std::vector<std::string> recorderSelection() const;
   std::vector<std::string> processArguments(const std::string& exe, bool with_learners) const;

@@ -29,7 +29,8 @@ constexpr auto kShutdownGrace = std::chrono::seconds(3);
 class LiveRun {
  public:
   explicit LiveRun(const LiveRunOptions& options)
-      : node_("skyroute-render", options.domain, qosFilePath()) {
+      : node_("skyroute-render", options.domain, qosFilePath(), nullptr, "",
+              {options.security_dir, "renderer"}) {
     scenario_reader_ =
         node_.makeReader<msg::ScenarioTextPubSubType>(topic::kScenario, profile::kLatched);
     radio_reader_ = node_.makeReader<msg::RadioMapPubSubType>(topic::kRadioMap, profile::kLatched);

@@ -15,6 +15,7 @@ struct LiveRunOptions {
   std::string run_id;        // empty: the first run whose scenario appears
   double timeout_s = 600.0;  // longest wait for the run to appear and to end
   bool progress = false;     // a status line on `progress_out`
+  std::string security_dir;  // DDS Security as the renderer role; empty: off
 };
 
 // Throws std::runtime_error when no run appears in time or the wait is interrupted.

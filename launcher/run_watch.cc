@@ -34,7 +34,7 @@ std::string lastLines(const ChildProcess& child) {
 // name, or another run's on the same domain, is not ours. Called on a DDS thread.
 class PeerWatch : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
-  explicit PeerWatch(std::string run_id) : run_id_(std::move(run_id)) {}
+  PeerWatch(const std::string& run_id, bool secured) : run_tag_(announcedRunTag(run_id, secured)) {}
 
   void on_participant_discovery(
       eprosima::fastdds::dds::DomainParticipant*,
@@ -42,7 +42,7 @@ class PeerWatch : public eprosima::fastdds::dds::DomainParticipantListener {
     using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
     std::lock_guard<std::mutex> lock(mutex_);
     if (info.status == Status::DISCOVERED_PARTICIPANT) {
-      if (runIdOf(info.info.m_userData) == run_id_) ours_.insert(info.info.m_guid);
+      if (runIdOf(info.info.m_userData) == run_tag_) ours_.insert(info.info.m_guid);
     } else if (info.status == Status::DROPPED_PARTICIPANT && ours_.erase(info.info.m_guid) > 0) {
       dropped_.push_back(info.info.m_participantName.to_string());
     }
@@ -53,7 +53,7 @@ class PeerWatch : public eprosima::fastdds::dds::DomainParticipantListener {
   }
 
  private:
-  const std::string run_id_;
+  const std::string run_tag_;
   std::mutex mutex_;
   std::set<eprosima::fastrtps::rtps::GUID_t> ours_;
   std::vector<std::string> dropped_;
@@ -62,10 +62,10 @@ class PeerWatch : public eprosima::fastdds::dds::DomainParticipantListener {
 RunWatch::RunWatch(int domain, std::string run_id,
                    std::vector<std::unique_ptr<ChildProcess>>& children,
                    std::chrono::milliseconds step_limit,
-                   std::function<bool(const RunContents&)> complete)
+                   std::function<bool(const RunContents&)> complete, const std::string& security)
     : complete_(std::move(complete)),
-      peers_(std::make_unique<PeerWatch>(run_id)),
-      node_("skyroute-launch", domain, qosFilePath(), peers_.get(), run_id),
+      peers_(std::make_unique<PeerWatch>(run_id, !security.empty())),
+      node_("skyroute-launch", domain, qosFilePath(), peers_.get(), run_id, {security, "launcher"}),
       run_id_(std::move(run_id)),
       children_(children),
       beats_(step_limit) {

@@ -27,8 +27,10 @@ class RunWatch {
  public:
   // `step_limit`: the longest a process may take to start or to do one long step;
   // `complete`: whether the run's contents hold every result it is to give.
+  // `security`: the deployment the launcher role joins with; empty: off.
   RunWatch(int domain, std::string run_id, std::vector<std::unique_ptr<ChildProcess>>& children,
-           std::chrono::milliseconds step_limit, std::function<bool(const RunContents&)> complete);
+           std::chrono::milliseconds step_limit, std::function<bool(const RunContents&)> complete,
+           const std::string& security = "");
   ~RunWatch();
 
   // Every child started so far is watched from now on.

@@ -17,8 +17,9 @@ packages=(
   # zstd for the run files' and the MCAP export's chunks (issue 16)
   libzstd-dev
   # DDS Security (issue 17): libcrypto makes the deployment's keys, certificates and
-  # signed documents; the openssl tool checks them in the tests
-  libssl-dev openssl
+  # signed documents; the openssl tool checks them in the tests, and tcpdump captures
+  # the secured run between namespaces to show nothing crosses in clear
+  libssl-dev openssl tcpdump
   # geography: PROJ for every WGS84 <-> map conversion (issue 12); GDAL's ogrinfo and
   # PROJ's cs2cs read the exports and check the coordinates in the tests
   libproj-dev proj-bin gdal-bin

@@ -59,27 +59,6 @@ std::string utcInDays(int days) {
 
 }  // namespace
 
-RoleFiles roleFiles(const std::string& directory, const std::string& role) {
-  const fs::path folder = fs::path(directory) / role;
-  return {(folder / "identity_ca.pem").string(), (folder / "permissions_ca.pem").string(),
-          (folder / "governance.p7s").string(),  (folder / "cert.pem").string(),
-          (folder / "key.pem").string(),         (folder / "permissions.p7s").string()};
-}
-
-std::vector<std::pair<std::string, std::string>> securityProperties(const RoleFiles& files) {
-  const std::string pki = "dds.sec.auth.builtin.PKI-DH.";
-  const std::string access = "dds.sec.access.builtin.Access-Permissions.";
-  return {{"dds.sec.auth.plugin", "builtin.PKI-DH"},
-          {pki + "identity_ca", "file://" + files.identity_ca},
-          {pki + "identity_certificate", "file://" + files.certificate},
-          {pki + "private_key", "file://" + files.private_key},
-          {"dds.sec.access.plugin", "builtin.Access-Permissions"},
-          {access + "permissions_ca", "file://" + files.permissions_ca},
-          {access + "governance", "file://" + files.governance},
-          {access + "permissions", "file://" + files.permissions},
-          {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"}};
-}
-
 void initSecurity(const SecurityInitOptions& options, std::ostream& progress) {
   const fs::path dir(options.directory);
   if (fs::exists(dir) && !(fs::is_directory(dir) && fs::is_empty(dir)))

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "security/dds_documents.h"
+#include "transport/participant_security.h"
 
 namespace skyroute {
 
@@ -32,15 +33,5 @@ struct SecurityInitOptions {
 // Throws UsageError when DIR exists and is not empty (nothing is overwritten), and
 // std::runtime_error when a file cannot be written or OpenSSL fails.
 void initSecurity(const SecurityInitOptions& options, std::ostream& progress);
-
-// The files of one role's folder, as the participant properties name them.
-struct RoleFiles {
-  std::string identity_ca, permissions_ca, governance, certificate, private_key, permissions;
-};
-RoleFiles roleFiles(const std::string& directory, const std::string& role);
-
-// The participant properties that turn Fast DDS's builtin plugins on with a role's files
-// (PKI-DH authentication, Access-Permissions, AES-GCM-GMAC), as (name, value) pairs.
-std::vector<std::pair<std::string, std::string>> securityProperties(const RoleFiles& files);
 
 }  // namespace skyroute

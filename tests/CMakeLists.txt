@@ -86,6 +86,15 @@ add_test(NAME netns.ThreeHostsOverTheDiscoveryServerEqualOneHost
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns/netns_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
 set_tests_properties(netns.ThreeHostsOverTheDiscoveryServerEqualOneHost PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# DDS Security across namespaces: a stranger, an unpermitted writer, a traffic capture.
+add_executable(netns_probe security/netns_probe.cc)
+target_link_libraries(netns_probe PRIVATE skyroute_transport)
+target_include_directories(netns_probe PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME netns.ASecuredRunAcrossHostsLetsNoStrangerInAndNothingInClear
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns/netns_secure_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
+set_tests_properties(netns.ASecuredRunAcrossHostsLetsNoStrangerInAndNothingInClear PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+add_dependencies(netns_probe skyroute)
+
 find_package(SQLite3 REQUIRED)
 skyroute_test(recorder_test
   SOURCES recorder/sqlite_run_storage_test.cc recorder/mcap_writer_test.cc

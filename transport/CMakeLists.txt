@@ -6,6 +6,7 @@ add_library(skyroute_transport
   dds_node.cc
   heartbeat.cc
   messages.cc
+  participant_security.cc
   process_node.cc
   process_options.cc
   process_roles.cc

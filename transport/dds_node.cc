@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -11,6 +12,9 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+
+#include "common/error.h"
+#include "common/rng.h"
 
 namespace skyroute {
 
@@ -30,7 +34,9 @@ std::string qosFilePath(const std::string& override_path) {
 }
 
 DdsNode::DdsNode(const std::string& participant_name, int domain, const std::string& qos_file,
-                 dds::DomainParticipantListener* listener, const std::string& run_id) {
+                 dds::DomainParticipantListener* listener, const std::string& run_id,
+                 const ParticipantSecurity& security)
+    : security_(security) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   if (factory->load_XML_profiles_file(qos_file) != ReturnCode::RETCODE_OK) {
     throw DdsError("cannot load the QoS profiles from " + qos_file);
@@ -42,10 +48,21 @@ DdsNode::DdsNode(const std::string& participant_name, int domain, const std::str
   }
   qos.name(participant_name);
   // Peers tell the processes of one run from any other participant on the domain by it.
-  qos.user_data().data_vec(
-      std::vector<eprosima::fastrtps::rtps::octet>(run_id.begin(), run_id.end()));
+  const std::string tag = announcedRunTag(run_id, security_.enabled());
+  qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(tag.begin(), tag.end()));
+  if (security_.enabled()) {
+    for (const auto& [name, value] : securityProperties(checkedRoleFiles(security_)))
+      qos.properties().properties().emplace_back(name, value);
+  }
   // A listener given here hears every discovery, also those during the creation.
   participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain), qos, listener);
+  if (!participant_ && security_.enabled()) {
+    throw DdsError("cannot create a secured DDS participant as " + security_.role + " on domain " +
+                   std::to_string(domain) + " from " + security_.directory +
+                   ": the plugins refused its files (an expired certificate, a domain its "
+                   "permissions do not grant, or files of two deployments; Fast DDS's log above "
+                   "says which)");
+  }
   if (!participant_)
     throw DdsError("cannot create a DDS participant on domain " + std::to_string(domain));
   if (participant_->register_content_filter_factory(kRunIdFilterClass, &run_filter_) !=
@@ -73,7 +90,7 @@ dds::Topic* DdsNode::topicFor(const std::string& name, dds::TypeSupport type) {
   type.register_type(participant_);
   dds::Topic* topic =
       participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
-  if (!topic) throw DdsError("cannot create topic " + name);
+  if (!topic) throwEndpointRefused("use", name);
   topics_[name] = topic;
   return topic;
 }
@@ -90,15 +107,27 @@ dds::DataWriter* DdsNode::makeWriter(const std::string& topic_name, dds::TypeSup
   qos.writer_resource_limits().reader_filters_allocation =
       eprosima::fastrtps::ResourceLimitedContainerConfig::fixed_size_configuration(0);
   auto* writer = publisher_->create_datawriter(topicFor(topic_name, type), qos);
-  if (!writer) throw DdsError("cannot create a writer for " + topic_name);
+  if (!writer) throwEndpointRefused("write", topic_name);
   return writer;
+}
+
+void DdsNode::throwEndpointRefused(const char* verb, const std::string& topic_name) const {
+  if (security_.enabled()) {
+    throw UsageError("the " + security_.role + " role may not " + verb + " " + topic_name +
+                     ": its permissions (" + security_.directory + "/" + security_.role +
+                     "/permissions.xml) do not grant it");
+  }
+  throw DdsError(std::string("cannot ") + verb + " " + topic_name + ": Fast DDS refused the " +
+                 (verb[0] == 'w'   ? "writer"
+                  : verb[0] == 'r' ? "reader"
+                                   : "topic"));
 }
 
 dds::DataReader* DdsNode::makeReader(const std::string& topic_name, dds::TypeSupport type,
                                      const char* profile_name) {
   auto* reader =
       subscriber_->create_datareader_with_profile(topicFor(topic_name, type), profile_name);
-  if (!reader) throw DdsError("cannot create a reader for " + topic_name);
+  if (!reader) throwEndpointRefused("read", topic_name);
   return reader;
 }
 
@@ -113,7 +142,7 @@ dds::DataReader* DdsNode::makeRunReader(const std::string& topic_name, dds::Type
   }
   if (filtered == nullptr) throw DdsError("cannot filter " + topic_name + " on run id " + run_id);
   auto* reader = subscriber_->create_datareader_with_profile(filtered, profile_name);
-  if (!reader) throw DdsError("cannot create a reader for " + topic_name);
+  if (!reader) throwEndpointRefused("read", topic_name);
   return reader;
 }
 
@@ -191,6 +220,14 @@ std::string guidText(const dds::SampleInfo& info) {
   std::ostringstream out;
   out << eprosima::fastrtps::rtps::iHandle2GUID(info.publication_handle);
   return out.str();
+}
+
+std::string announcedRunTag(const std::string& run_id, bool secured) {
+  if (!secured || run_id.empty()) return run_id;
+  char digest[24];
+  std::snprintf(digest, sizeof digest, "run#%016llx",
+                static_cast<unsigned long long>(hashName(run_id)));
+  return digest;
 }
 
 std::string runIdOf(const dds::UserDataQosPolicy& user_data) {

@@ -22,6 +22,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "transport/participant_security.h"
 #include "transport/run_filter.h"
 
 namespace skyroute {
@@ -66,9 +67,11 @@ class DdsNode {
   // `listener` (optional, not owned, must outlive the node) hears the participant's
   // discovery from its first moment. `run_id` goes into the participant's user data, so
   // the launcher watches the processes of its run and no stranger of the same name.
+  // With `security` enabled the participant authenticates as its role, and an endpoint
+  // the role's permissions do not grant is refused with a UsageError naming the topic.
   DdsNode(const std::string& participant_name, int domain, const std::string& qos_file,
           eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr,
-          const std::string& run_id = "");
+          const std::string& run_id = "", const ParticipantSecurity& security = {});
   ~DdsNode();
   DdsNode(const DdsNode&) = delete;
   DdsNode& operator=(const DdsNode&) = delete;
@@ -85,7 +88,7 @@ class DdsNode {
                                                  const char* profile_name) {
     auto* topic = topicFor(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
     auto* reader = subscriber_->create_datareader_with_profile(topic, profile_name);
-    if (!reader) throw DdsError("cannot create a reader for " + topic_name);
+    if (!reader) throwEndpointRefused("read", topic_name);
     return reader;
   }
 
@@ -118,6 +121,10 @@ class DdsNode {
  private:
   eprosima::fastdds::dds::Topic* topicFor(const std::string& name,
                                           eprosima::fastdds::dds::TypeSupport type);
+  // Why an endpoint could not be made: the permissions when secured, else Fast DDS.
+  [[noreturn]] void throwEndpointRefused(const char* verb, const std::string& topic_name) const;
+
+  ParticipantSecurity security_;
 
   RunIdFilterFactory run_filter_;  // outlives the participant, which uses it
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
@@ -147,7 +154,11 @@ bool waitForReaders(eprosima::fastdds::dds::DataWriter* writer, int count,
 bool waitForWriters(eprosima::fastdds::dds::DataReader* reader, int count,
                     std::chrono::milliseconds timeout, const std::atomic<bool>& stop);
 
-// The run id a discovered participant announces in its user data (see DdsNode).
+// What a participant of `run_id` announces in its user data (see DdsNode): the id, or
+// when secured a digest of it, as participant announcements (SPDP) are never encrypted
+// (DDS Security 1.1, 7.4.1.3) and the run's id is not to cross the network in clear.
+std::string announcedRunTag(const std::string& run_id, bool secured);
+// What a discovered participant announced in its user data.
 std::string runIdOf(const eprosima::fastdds::dds::UserDataQosPolicy& user_data);
 
 // The writer's GUID as text, to say where a bad message came from.

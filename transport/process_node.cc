@@ -2,10 +2,11 @@
 
 namespace skyroute {
 
-ProcessNode::ProcessNode(const char* name, const ProcessOptions& options)
+ProcessNode::ProcessNode(const char* name, const char* role, const ProcessOptions& options)
     : name_(name),
       options_(options),
-      dds_(name, options.domain, qosFilePath(options.qos_file), nullptr, options.run_id),
+      dds_(name, options.domain, qosFilePath(options.qos_file), nullptr, options.run_id,
+           {options.security_dir, role}),
       heartbeat_(dds_, options.run_id, name),
       bad_(name) {
   control_writer_ = publish<msg::ControlPubSubType>(topic::kControl, profile::kRecords);

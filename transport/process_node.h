@@ -42,7 +42,9 @@ class ProcessNode {
   void stop() { stopRequested().store(true); }
 
  protected:
-  ProcessNode(const char* name, const ProcessOptions& options);
+  // `role` is the process role (transport/process_roles.h) it authenticates as with
+  // --security.
+  ProcessNode(const char* name, const char* role, const ProcessOptions& options);
 
   // The process's own run, from waiting for its peers to its last acknowledgement.
   virtual int serve() = 0;

@@ -17,6 +17,9 @@ struct ProcessOptions {
   std::string run_id = "run";
   int domain = 0;
   std::string qos_file;  // empty: qosFilePath()
+  // A deployment of `skyroute security init` (transport/participant_security.h); empty:
+  // DDS Security off.
+  std::string security_dir;
   std::string algorithms = kDefaultAlgorithms;
   std::string seeds;             // empty: the scenario's
   double timeout_s = 30.0;       // longest wait for a peer before giving up

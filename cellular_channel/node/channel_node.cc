@@ -6,7 +6,7 @@
 namespace skyroute {
 
 ChannelNode::ChannelNode(const ProcessOptions& options)
-    : ProcessNode("skyroute-channel", options),
+    : ProcessNode("skyroute-channel", "channel", options),
       scenario_(loadScenario(options.scenario_file)),
       model_(makeChannelModel(scenario_)),
       radio_map_(buildRadioMap(scenario_, *model_)) {

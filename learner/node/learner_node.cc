@@ -12,7 +12,7 @@ constexpr auto kStatsInterval = std::chrono::milliseconds(200);
 }  // namespace
 
 LearnerNode::LearnerNode(const ProcessOptions& options)
-    : ProcessNode("skyroute-learner", options), run_(resolveRun(options)) {
+    : ProcessNode("skyroute-learner", "learner", options), run_(resolveRun(options)) {
   scenario_writer_ = publish<msg::ScenarioTextPubSubType>(topic::kScenario, profile::kLatched);
   subscribeRadioMap(run_.scenario.grid);
   action_writer_ = publish<msg::ActionBatchPubSubType>(topic::kAction, profile::kLockstep);

@@ -78,9 +78,10 @@ RecorderNode::RecorderNode(const RecorderOptions& options, RunWriter& storage)
     : options_(options),
       storage_(storage),
       discovery_(std::make_unique<TopicDiscovery>()),
-      node_(kName, options.domain, qosFilePath(options.qos_file), discovery_.get(), options.run_id),
+      node_(kName, options.domain, qosFilePath(options.qos_file), discovery_.get(), options.run_id,
+            {options.security_dir, "recorder"}),
       control_node_(std::string(kName) + "-control", options.domain, qosFilePath(options.qos_file),
-                    nullptr, options.run_id),
+                    nullptr, options.run_id, {options.security_dir, "recorder"}),
       heartbeat_(control_node_, options.run_id, kName) {
   control_writer_ =
       control_node_.makeWriter<msg::ControlPubSubType>(topic::kControl, profile::kRecords);

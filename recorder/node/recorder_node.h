@@ -28,6 +28,7 @@ struct RecorderOptions {
   std::string run_id = "run";
   int domain = 0;
   std::string qos_file;       // empty: qosFilePath()
+  std::string security_dir;   // DDS Security as the recorder role; empty: off
   std::string scenario_file;  // stored in the run file when given
   double timeout_s = 30.0;    // longest silence before giving up
   // What to record (transport/topic_selection.h): only `topics` when given, less those

@@ -37,7 +37,8 @@ int republish(const PlayOptions& options, const RunFileContents& run, const RunR
       options.end_s < 0 ? INT64_MAX : first + static_cast<std::int64_t>(options.end_s * 1e9);
 
   installStopSignals();
-  DdsNode node("skyroute-replay", options.domain, qosFilePath());
+  DdsNode node("skyroute-replay", options.domain, qosFilePath(), nullptr, "",
+               {options.security_dir, "replay"});
   std::map<std::string, eprosima::fastdds::dds::DataWriter*> writers;
   for (const TopicSummary& t : run.topics) {
     if (!topics.empty() && std::find(topics.begin(), topics.end(), t.name) == topics.end())

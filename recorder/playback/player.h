@@ -17,6 +17,7 @@ struct PlayOptions {
   double start_s = 0.0;  // seconds from the first sample
   double end_s = -1.0;   // -1: to the end
   int domain = 0;
+  std::string security_dir;  // DDS Security as the replay role; empty: off
 };
 
 // 0, or kExitInterrupted when stopped by a signal.

@@ -5,7 +5,7 @@
 namespace skyroute {
 
 WorldNode::WorldNode(const ProcessOptions& options)
-    : ProcessNode("skyroute-world", options), run_(resolveRun(options)) {
+    : ProcessNode("skyroute-world", "world", options), run_(resolveRun(options)) {
   subscribeRadioMap(run_.scenario.grid);
   subscribe<msg::ActionBatchPubSubType>(topic::kAction, profile::kLockstep,
                                         [this](const auto& m) { onAction(m); });

@@ -1,0 +1,70 @@
+# Sourced by the network-namespace tests: hosts on one machine, each a network namespace
+# on a subnet of its own behind a router namespace (the hub), which forwards unicast but
+# no multicast, so discovery across hosts can only work by unicast. Exits 77 (skipped)
+# where namespaces cannot be created.
+#   netns_hosts NAME...        host NAME at 10.77.<i>.2 (i = 1, 2, ...): ${ns[NAME]}, ${ip[NAME]}
+#   netns_udp_qos IN OUT [PEER...]   the QoS profile IN for UDP only (nothing passes through
+#                              shared memory behind the network's back), with the PEER
+#                              addresses as initial peers when given
+#   background PID             a process that the cleanup stops
+# Work files go to $work, removed at exit with the namespaces.
+tag="sr$$"
+work=$(mktemp -d)
+namespaces=()
+background_pids=()
+declare -A ns ip
+
+netns_cleanup() {
+  for pid in "${background_pids[@]}"; do kill "$pid" 2>/dev/null || true; done
+  for n in "${namespaces[@]}"; do ip netns pids "$n" 2>/dev/null | xargs -r kill 2>/dev/null || true; done
+  for n in "${namespaces[@]}"; do ip netns del "$n" 2>/dev/null || true; done
+  rm -rf "$work"
+}
+trap netns_cleanup EXIT
+
+background() { background_pids+=("$1"); }
+
+netns_hosts() {
+  if [ "$(id -u)" -ne 0 ] || ! ip netns add "${tag}hub" 2>/dev/null; then
+    echo "SKIP: cannot create network namespaces here (needs root and ip netns)"
+    exit 77
+  fi
+  namespaces+=("${tag}hub")
+  ns[hub]="${tag}hub"
+  ip netns exec "${tag}hub" sysctl -q -w net.ipv4.ip_forward=1
+  ip netns exec "${tag}hub" ip link set lo up
+  local i=1 host n
+  for host in "$@"; do
+    n="${tag}${host}"
+    ip netns add "$n"
+    namespaces+=("$n")
+    ip link add "v${n}" type veth peer name "p${n}"
+    ip link set "v${n}" netns "$n"
+    ip link set "p${n}" netns "${tag}hub"
+    ip netns exec "${tag}hub" ip addr add "10.77.${i}.1/24" dev "p${n}"
+    ip netns exec "${tag}hub" ip link set "p${n}" up
+    ip netns exec "$n" ip addr add "10.77.${i}.2/24" dev "v${n}"
+    ip netns exec "$n" ip link set "v${n}" up
+    ip netns exec "$n" ip link set lo up
+    ip netns exec "$n" ip route add default via "10.77.${i}.1"
+    ns[$host]="$n"
+    ip[$host]="10.77.${i}.2"
+    i=$((i + 1))
+  done
+}
+
+netns_udp_qos() {
+  local in=$1 out=$2 peers="" address
+  shift 2
+  for address in "$@"; do peers+="<locator><udpv4><address>${address}</address></udpv4></locator>"; done
+  # Initial peers are tried at the ports of participant ids 0..maxInitialPeersRange-1: a
+  # host runs up to five participants (launcher, learner, recorder's two, renderer).
+  sed -e 's|<name>skyroute</name>|<name>skyroute</name><userTransports><transport_id>udp_only</transport_id></userTransports><useBuiltinTransports>false</useBuiltinTransports>|' \
+      -e 's|<profiles>|<profiles><transport_descriptors><transport_descriptor><transport_id>udp_only</transport_id><type>UDPv4</type><maxInitialPeersRange>8</maxInitialPeersRange></transport_descriptor></transport_descriptors>|' \
+      "$in" > "$out"
+  if [ -n "$peers" ]; then
+    sed -i -e "s|<builtin>|<builtin><initialPeersList>${peers}</initialPeersList>|" "$out"
+    grep -q initialPeersList "$out"
+  fi
+  grep -q udp_only "$out"
+}

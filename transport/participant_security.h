@@ -1,0 +1,34 @@
+// DDS Security for one participant: which role's files of a deployment made by
+// `skyroute security init DIR` it presents, and the participant properties that turn
+// Fast DDS's builtin plugins on with them (DDS Security 1.1, sec. 9: PKI-DH
+// authentication, Access-Permissions, AES-GCM-GMAC cryptography). Without a folder the
+// participant is unsecured, as every run was before.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace skyroute {
+
+struct ParticipantSecurity {
+  std::string directory;  // the deployment (DIR); empty: security off
+  std::string role;       // a role of transport/process_roles.h
+
+  bool enabled() const { return !directory.empty(); }
+};
+
+// The files of one role's folder, DIR/<role>/, as the participant properties name them.
+struct RoleFiles {
+  std::string identity_ca, permissions_ca, governance, certificate, private_key, permissions;
+};
+RoleFiles roleFiles(const std::string& directory, const std::string& role);
+
+// The files of `security`'s role, with absolute paths; throws UsageError naming the
+// first one missing (the deployment or the role's folder not copied to this host).
+RoleFiles checkedRoleFiles(const ParticipantSecurity& security);
+
+// The participant properties, as (name, value) pairs, with file:// URIs.
+std::vector<std::pair<std::string, std::string>> securityProperties(const RoleFiles& files);
+
+}  // namespace skyroute
