@@ -106,6 +106,7 @@ skyroute_test(run_file_test
 
 skyroute_test(security_test
   SOURCES security/security_init_test.cc security/secured_participant_test.cc
+          security/secured_process_test.cc
   LIBS skyroute_security)
 add_dependencies(security_test skyroute)
 

@@ -1,0 +1,108 @@
+// --security on skyroute's own processes: a role's participant gets exactly the
+// endpoints its permissions grant, and one it may not have is refused at start with
+// the topic named; a deployment missing on this host, or a role folder not copied to
+// it, is bad input (exit 2) named before anything joins the domain.
+#include <unistd.h>
+
+#include <filesystem>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+#include "idl/skyroute_runPubSubTypes.h"
+#include "idl/skyroute_stepPubSubTypes.h"
+#include "tests/security/test_deployment.h"
+#include "transport/dds_node.h"
+
+namespace skyroute {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+class SecuredProcess : public test::DeploymentTest {
+ protected:
+  void SetUp() override {
+    test::DeploymentTest::SetUp();
+    makeDeployment();
+  }
+  const int domain_ = 140 + static_cast<int>(::getpid() % 40);
+};
+
+std::string refusal(const std::function<void()>& make) {
+  try {
+    make();
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "not refused";
+}
+
+TEST_F(SecuredProcess, ANodeGetsItsRolesEndpointsAndTheOthersAreRefusedByName) {
+  DdsNode world("test-world", domain_, qosFilePath(), nullptr, "run", {deployment_, "world"});
+  EXPECT_NE(world.makeWriter<msg::LinkQueryPubSubType>(topic::kLinkQuery, profile::kLockstep),
+            nullptr);
+  EXPECT_NE(
+      world.makeRunReader<msg::ActionBatchPubSubType>(topic::kAction, profile::kLockstep, "run"),
+      nullptr);
+  EXPECT_EQ(refusal([&] {
+              world.makeWriter<msg::ActionBatchPubSubType>(topic::kAction, profile::kLockstep);
+            }),
+            "the world role may not write skyroute_action: its permissions (" + deployment_ +
+                "/world/permissions.xml) do not grant it");
+  EXPECT_THAT(
+      refusal([&] { world.makeReader<msg::PolicyPubSubType>(topic::kPolicy, profile::kRecords); }),
+      HasSubstr("the world role may not read skyroute_policy"));
+}
+
+TEST_F(SecuredProcess, AMissingDeploymentOrRoleFolderIsNamed) {
+  const std::string nowhere = (dir_ / "nowhere").string();
+  EXPECT_THAT(refusal([&] {
+                DdsNode node("test", domain_, qosFilePath(), nullptr, "", {nowhere, "world"});
+              }),
+              HasSubstr("--security " + nowhere + ": no such folder"));
+  fs::remove_all(fs::path(deployment_) / "channel");
+  EXPECT_THAT(refusal([&] {
+                DdsNode node("test", domain_, qosFilePath(), nullptr, "", {deployment_, "channel"});
+              }),
+              HasSubstr("no " + deployment_ + "/channel/identity_ca.pem"));
+  EXPECT_THAT(refusal([&] {
+                DdsNode node("test", domain_, qosFilePath(), nullptr, "", {deployment_, "pilot"});
+              }),
+              HasSubstr("no process role 'pilot'"));
+}
+
+// The operator copied the channel's folder where the world's belongs: the world's first
+// endpoint the channel may not have (it subscribes to the radio map first) is named,
+// with exit status 2.
+TEST_F(SecuredProcess, AProcessWithAnotherRolesFilesStopsAtStartNamingTheTopic) {
+  const fs::path world = fs::path(deployment_) / "world";
+  fs::remove_all(world);
+  fs::copy(fs::path(deployment_) / "channel", world);
+  const std::string scenario = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml";
+  const auto run = test::runCommand(std::string(SKYROUTE_BIN_DIR) + "/skyroute-world " + scenario +
+                                    " --domain " + std::to_string(domain_) +
+                                    " --timeout 5 --security " + deployment_);
+  EXPECT_EQ(run.status, 2) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("error: the world role may not read skyroute_radio_map"));
+}
+
+TEST_F(SecuredProcess, LaunchChecksEveryLocalRoleFolderBeforeStartingAnything) {
+  fs::remove_all(fs::path(deployment_) / "learner");
+  const std::string scenario = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml";
+  const auto run = test::runCommand(test::skyroute(
+      "launch " + scenario + " --security " + deployment_ + " --out " + (dir_ / "out").string()));
+  EXPECT_EQ(run.status, 2) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("no " + deployment_ + "/learner/"));
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "logs"));
+  // --via: that process's folder is on its host, not checked here.
+  const auto via = test::runCommand(test::skyroute(
+      "launch " + scenario + " --security " + deployment_ +
+      " --via 'learner=env' --algo optimal --seeds 1 --quiet --out " + (dir_ / "via").string()));
+  EXPECT_EQ(via.status, 1) << via.output;  // the learner finds no folder of its own
+  EXPECT_THAT(via.output, HasSubstr("learner"));
+}
+
+}  // namespace
+}  // namespace skyroute
