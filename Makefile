@@ -63,7 +63,7 @@ demo: build
 bench: build
 	$(BUILD)/bin/bench_training --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 	$(BUILD)/bin/bench_codec
-	$(BUILD)/bin/bench_lockstep --steps 5000
+	$(BUILD)/bin/bench_lockstep --steps 5000 --secure
 	$(BUILD)/bin/bench_render --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 	$(BUILD)/bin/bench_tower_list --rows 2000000 --repetitions 5
 	$(BUILD)/bin/bench_optimum

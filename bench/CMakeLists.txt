@@ -3,7 +3,7 @@ target_link_libraries(bench_training PRIVATE skyroute_learner skyroute_channel b
 target_compile_definitions(bench_training PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_lockstep bench_lockstep.cc)
-target_link_libraries(bench_lockstep PRIVATE skyroute_launcher skyroute_transport)
+target_link_libraries(bench_lockstep PRIVATE skyroute_launcher skyroute_security skyroute_transport)
 target_compile_definitions(bench_lockstep PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(bench_lockstep skyroute-world skyroute-channel)
 

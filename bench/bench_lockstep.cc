@@ -4,8 +4,11 @@
 //   2. the lockstep step (action -> world -> link_query -> channel -> link_report ->
 //      world -> observation) with real skyroute-world and skyroute-channel processes,
 //      at batch 1, 64 and 1024: time per step (median, p99) and environment steps/s.
+//   3. with --secure, the lockstep step at batch 1 and 1024 with DDS Security on (a
+//      fresh deployment of `security init`, every process as its role) against off,
+//      alternately in the same run.
 // This program plays the learner (uniformly random moves) so that only transport and
-// the world/channel work are measured. Usage: bench_lockstep [--steps N]
+// the world/channel work are measured. Usage: bench_lockstep [--steps N] [--secure]
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,6 +16,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -23,6 +27,7 @@
 #include "idl/skyroute_runPubSubTypes.h"
 #include "idl/skyroute_stepPubSubTypes.h"
 #include "launcher/supervisor.h"
+#include "security/deployment.h"
 #include "transport/control.h"
 #include "transport/dds_node.h"
 #include "transport/process_support.h"
@@ -93,11 +98,14 @@ struct StepFigures {
   double env_steps_per_s;
 };
 
-StepFigures lockstep(int domain, int batch, int steps, const std::string& scenario) {
+// `security`: a deployment the three processes join as their roles; empty: off.
+StepFigures lockstep(int domain, int batch, int steps, const std::string& scenario,
+                     const std::string& security = "") {
   const std::string bin = executableDirectory();
   const std::string run_id = "bench" + std::to_string(batch);
-  const std::vector<std::string> common = {scenario, "--run-id", run_id, "--domain",
-                                           std::to_string(domain)};
+  std::vector<std::string> common = {scenario, "--run-id", run_id, "--domain",
+                                     std::to_string(domain)};
+  if (!security.empty()) common.insert(common.end(), {"--security", security});
   std::vector<std::string> channel_args = {bin + "/skyroute-channel"};
   channel_args.insert(channel_args.end(), common.begin(), common.end());
   std::vector<std::string> world_args = {bin + "/skyroute-world"};
@@ -105,7 +113,7 @@ StepFigures lockstep(int domain, int batch, int steps, const std::string& scenar
   world_args.insert(world_args.end(), {"--algo", "qlearning", "--seeds", "1", "--parallel-envs",
                                        std::to_string(batch)});
 
-  DdsNode node("bench-learner", domain, qosFilePath());
+  DdsNode node("bench-learner", domain, qosFilePath(), nullptr, run_id, {security, "learner"});
   auto* action_writer =
       node.makeWriter<msg::ActionBatchPubSubType>(topic::kAction, profile::kLockstep);
   auto* observation_reader =
@@ -116,8 +124,8 @@ StepFigures lockstep(int domain, int batch, int steps, const std::string& scenar
       node.makeReader<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
   ChildProcess channel("skyroute-channel", channel_args, "/tmp/bench_channel.log");
   ChildProcess world("skyroute-world", world_args, "/tmp/bench_world.log");
-  waitForReaders(action_writer, 1, std::chrono::seconds(20), kNever);
-  waitForWriters(observation_reader, 1, std::chrono::seconds(20), kNever);
+  waitForReaders(action_writer, 1, std::chrono::seconds(30), kNever);
+  waitForWriters(observation_reader, 1, std::chrono::seconds(30), kNever);
   {
     DataWaiter ready;
     ready.attach(control_reader);
@@ -172,6 +180,22 @@ StepFigures lockstep(int domain, int batch, int steps, const std::string& scenar
   return {percentiles(us), static_cast<double>(env_steps) / seconds};
 }
 
+// Security on against off at `batch`, alternately (off, on, on, off) so that a drift of
+// the machine weighs on both; the figures are the means of the two runs' medians.
+void securityFigures(int domain, int batch, int steps, const std::string& scenario,
+                     const std::string& deployment) {
+  double off_us = 0, on_us = 0, off_rate = 0, on_rate = 0;
+  for (const bool secured : {false, true, true, false}) {
+    const StepFigures f = lockstep(domain, batch, steps, scenario, secured ? deployment : "");
+    (secured ? on_us : off_us) += f.step.median_us / 2;
+    (secured ? on_rate : off_rate) += f.env_steps_per_s / 2;
+  }
+  std::printf(
+      "security, batch %4d: step median %.1f us off, %.1f us on (%.2f x); %.3g vs %.3g "
+      "environment steps/s (%.2f x)\n",
+      batch, off_us, on_us, on_us / off_us, off_rate, on_rate, on_rate / off_rate);
+}
+
 }  // namespace
 }  // namespace skyroute
 
@@ -180,11 +204,22 @@ int main(int argc, char** argv) {
   if (argc == 3 && std::strcmp(argv[1], "--echo") == 0) return skyroute::echo(std::atoi(argv[2]));
   if (argc >= 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
     std::printf(
-        "bench_lockstep [--steps N]: DDS round trip and lockstep step figures of this machine\n");
+        "bench_lockstep [--steps N] [--secure]: DDS round trip and lockstep step figures of "
+        "this machine; --secure adds batch 1 and 1024 with DDS Security on against off\n");
     return 0;
   }
   int steps = 3000;
-  if (argc == 3 && std::strcmp(argv[1], "--steps") == 0) steps = std::atoi(argv[2]);
+  bool secure = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--steps") == 0 && i + 1 < argc) {
+      steps = std::atoi(argv[++i]);
+    } else if (std::strcmp(argv[i], "--secure") == 0) {
+      secure = true;
+    } else {
+      std::fprintf(stderr, "bench_lockstep: unknown argument %s (see --help)\n", argv[i]);
+      return 2;
+    }
+  }
   const std::string scenario = std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/paper.yaml";
   const int domain = 150 + static_cast<int>(getpid() % 50);
   const auto raw = skyroute::rawRoundTrip(domain, steps);
@@ -196,6 +231,18 @@ int main(int argc, char** argv) {
                 batch, f.step.median_us, f.step.p99_us, f.env_steps_per_s);
     if (batch == 1) std::printf("  (%.2f x the raw round trip)", f.step.median_us / raw.median_us);
     std::printf("\n");
+  }
+  if (secure) {
+    const auto deployment =
+        std::filesystem::temp_directory_path() / ("bench-security-" + std::to_string(getpid()));
+    skyroute::SecurityInitOptions init;
+    init.directory = deployment.string();
+    std::ostringstream progress;
+    skyroute::initSecurity(init, progress);
+    for (int batch : {1, 1024})
+      skyroute::securityFigures(domain, batch, batch == 1 ? steps : steps / 3, scenario,
+                                deployment.string());
+    std::filesystem::remove_all(deployment);
   }
   return 0;
 }
