@@ -89,7 +89,21 @@ ReportOptions reportOptions(const TrainOptions& options) {
   return report;
 }
 
+// Options of the DDS processes mean nothing in one process: refused, not ignored.
+void refuseDistributedOnlyOptions(const LaunchOptions& run) {
+  const std::pair<const char*, bool> given[] = {{"--security", !run.security.empty()},
+                                                {"--record", !run.record.empty()},
+                                                {"--via", !run.via.empty()},
+                                                {"--channel-exe", !run.channel_exe.empty()}};
+  for (const auto& [name, set] : given) {
+    if (set)
+      throw UsageError(std::string(name) + " is for the DDS processes of a distributed run; " +
+                       "--inproc has none");
+  }
+}
+
 int runInProcess(const TrainOptions& options, std::ostream& out, std::ostream& err) {
+  refuseDistributedOnlyOptions(options.run);
   Scenario scenario = loadScenario(options.run.scenario);
   if (!options.quiet)
     for (const std::string& note : scenario.placement_notes) err << "placed: " << note << "\n";

@@ -125,6 +125,21 @@ TEST_F(TrainCommand, BadArgumentsExitTwo) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// --security, --record, --via and --channel-exe are about DDS processes: in process they
+// are refused by name, not silently ignored.
+TEST_F(TrainCommand, DistributedOnlyOptionsAreRefusedInProcess) {
+  const fs::path out = dir_ / "out";
+  for (const std::string& option : std::vector<std::string>{
+           "--security " + dir_.string(), "--record " + (dir_ / "r.db").string(), "--via world=env",
+           "--channel-exe /bin/true"}) {
+    const Outcome o = run("train " + scenario_ + " --inproc --out " + out.string() + " " + option);
+    EXPECT_EQ(o.status, 2) << option << ": " << o.output;
+    EXPECT_THAT(o.output, HasSubstr("error: " + option.substr(0, option.find(' ')) +
+                                    " is for the DDS processes of a distributed run"));
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
 // Found before any work, in process and distributed: two runs under one name would
 // share their results.
 TEST_F(TrainCommand, AnAlgorithmGivenTwiceIsRefused) {
