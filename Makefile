@@ -10,7 +10,8 @@ DEMO_SEEDS ?= 1-30
 # Sixteen UAVs per learner fly side by side (one Q-table each), so the 60 learners of the
 # demo need 16 times fewer lockstep ticks; the single-UAV run is --parallel-envs 1.
 DEMO_PARALLEL_ENVS ?= 16
-# The demo records every topic into this run file (about 0.95 GB); RECORD= skips it.
+# The demo records into this run file (the default selection, about 51 MB; add
+# --record-topics all to the launch for every topic, about 0.95 GB); RECORD= skips it.
 RECORD ?= $(DEMO_OUT)/run.db
 
 # The in-process unit tests under AddressSanitizer and UndefinedBehaviorSanitizer (CI).

@@ -28,7 +28,8 @@ void addProcessOptions(CLI::App& app, ProcessOptions& options, bool with_learner
   app.add_flag("--expect-recorder", options.expect_recorder,
                "Start stepping only once skyroute-recorder also reads the lockstep topics");
   app.add_option("--record-topics", options.record_topics,
-                 "With --expect-recorder: the topics it records, comma-separated (default: all)")
+                 "With --expect-recorder: the topics it records, comma-separated or 'all' "
+                 "(default: all but link_report and observation)")
       ->delimiter(',');
   app.add_option("--record-exclude", options.record_exclude,
                  "With --expect-recorder: the topics it leaves out, as a regular expression");

@@ -20,8 +20,8 @@ int main(int argc, char** argv) {
   using namespace skyroute;
   CLI::App app{
       "skyroute-recorder: records the topics of a run (discovered, no per-type code; every "
-      "one but the heartbeat unless --topics / --exclude choose) into a SQLite run file "
-      "until the run shuts down"};
+      "one but the heartbeat and the derived link_report and observation unless --topics / "
+      "--exclude choose) into a SQLite run file until the run shuts down"};
   RecorderOptions options;
   app.add_option("--out", options.out, "Run file to create (must not exist)")->required();
   app.add_option("--run-id", options.run_id, "Id of the run")->capture_default_str();
@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   std::string topics;
   app.add_option("--topics", topics,
-                 "Record only these topics, comma-separated (default: every topic of the run)");
+                 "Record only these topics, comma-separated, or 'all' for every topic of the run "
+                 "(default: all but the derived link_report and observation)");
   app.add_option("--exclude", options.exclude,
                  "Do not record the topics this regular expression finds in their names");
   if (const int status = parseCommandLine(app, argc, argv); status >= 0) return status;

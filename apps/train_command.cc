@@ -56,12 +56,13 @@ void addDistributedOptions(CLI::App& command, TrainOptions& options) {
       ->check(finiteRange(0.1, 86400.0))
       ->capture_default_str();
   command.add_option("--record", run.record,
-                     "Record the distributed run into this SQLite run file (every topic but "
-                     "the heartbeat, unless --record-topics / --record-exclude choose)");
+                     "Record the distributed run into this SQLite run file (by default every "
+                     "topic but the heartbeat and the derived link_report and observation; "
+                     "--record-topics / --record-exclude choose)");
   command
       .add_option("--record-topics", run.record_topics,
-                  "With --record: only these topics, comma-separated (control is always "
-                  "recorded)")
+                  "With --record: only these topics, comma-separated, or 'all' for every one "
+                  "(control is always recorded)")
       ->delimiter(',');
   command.add_option("--record-exclude", run.record_exclude,
                      "With --record: not the topics this regular expression finds in their "

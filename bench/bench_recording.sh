@@ -7,9 +7,10 @@
 # Without launch arguments it runs `make demo`'s launch (paper map, 2 x 30 seeds, 16
 # envs). Example, the single-seed run of the issue:
 #   bench/bench_recording.sh build 1 scenarios/paper.yaml --algo qlearning --seeds 2
+# RECORD_ARGS adds options to the recorded runs only, e.g. RECORD_ARGS='--record-all'.
 set -euo pipefail
 if [[ "${1:-}" == "--help" || "${1:-}" == "-h" ]]; then
-  sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'
+  sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'
   exit 0
 fi
 build=${1:-build}
@@ -38,7 +39,8 @@ plain=() recorded=()
 for (( i = 1; i <= repeat; ++i )); do
   plain+=("$(run plain "$@")")
   echo "run $i/$repeat unrecorded: ${plain[-1]} s" >&2
-  recorded+=("$(run recorded "$@" --record "$work/run.db")")
+  # shellcheck disable=SC2086  # RECORD_ARGS is a list of words
+  recorded+=("$(run recorded "$@" --record "$work/run.db" ${RECORD_ARGS:-})")
   size=$(stat -c %s "$work/run.db")
   echo "run $i/$repeat recorded:   ${recorded[-1]} s, run file $size bytes" >&2
 done

@@ -159,5 +159,5 @@ skyroute_test(launcher_test
 
 skyroute_test(transport_test
   SOURCES transport/run_filter_test.cc transport/policy_message_test.cc
-          transport/outage_message_test.cc
+          transport/outage_message_test.cc transport/topic_selection_test.cc
   LIBS skyroute_transport)

@@ -16,8 +16,11 @@ void checkTopicSelection(const std::vector<std::string>& topics, const std::stri
     return std::find_if(std::begin(topic::kRecordable), std::end(topic::kRecordable),
                         [&](const char* k) { return t == k; }) != std::end(topic::kRecordable);
   };
+  const bool all = std::find(topics.begin(), topics.end(), kAllTopics) != topics.end();
+  if (all && topics.size() > 1)
+    throw UsageError(option_prefix + "topics: " + kAllTopics + " stands alone (every topic)");
   for (const std::string& t : topics) {
-    if (known(t)) continue;
+    if (known(t) || all) continue;
     const std::string names = joinNames(
         std::vector<std::string>(std::begin(topic::kRecordable), std::end(topic::kRecordable)),
         ", ");
@@ -32,13 +35,19 @@ void checkTopicSelection(const std::vector<std::string>& topics, const std::stri
   }
 }
 
+std::string effectiveExclude(const std::vector<std::string>& topics, const std::string& exclude) {
+  return topics.empty() && exclude.empty() ? kDefaultRecordExclude : exclude;
+}
+
 bool recordsTopic(const std::vector<std::string>& topics, const std::string& exclude,
                   const std::string& topic) {
   if (topic == topic::kHeartbeat) return false;
   if (topic == topic::kControl) return true;
-  if (!topics.empty() && std::find(topics.begin(), topics.end(), topic) == topics.end())
+  const bool all = topics.size() == 1 && topics[0] == kAllTopics;
+  if (!topics.empty() && !all && std::find(topics.begin(), topics.end(), topic) == topics.end())
     return false;
-  return exclude.empty() || !std::regex_search(topic, std::regex(exclude));
+  const std::string in_force = effectiveExclude(topics, exclude);
+  return in_force.empty() || !std::regex_search(topic, std::regex(in_force));
 }
 
 }  // namespace skyroute

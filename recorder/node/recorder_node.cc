@@ -71,7 +71,8 @@ void storeRunMetadata(RunWriter& storage, const RecorderOptions& options, const 
   }
   const std::string topics = joinNames(options.topics);
   if (!topics.empty()) storage.setMetadata("record_topics", topics);
-  if (!options.exclude.empty()) storage.setMetadata("record_exclude", options.exclude);
+  const std::string exclude = effectiveExclude(options.topics, options.exclude);
+  if (!exclude.empty()) storage.setMetadata("record_exclude", exclude);
 }
 
 RecorderNode::RecorderNode(const RecorderOptions& options, RunWriter& storage)

@@ -136,8 +136,8 @@ int resimulate(const RunFileContents& run, const RunReader& reader, std::ostream
   });
   if (recorded.empty() && run.complete) {
     err << "error: " << run.path << ": holds no " << topic::kObservation
-        << " samples to compare with (recorded with --record-topics / --record-exclude "
-           "leaving it out?): resimulating needs them\n";
+        << " samples to compare with: the default recording leaves them out (they are "
+           "derived); record with --record-topics all to resimulate\n";
     return kExitBadInput;
   }
   reader.forEach({topic::kAction}, 0, INT64_MAX, [&](const StoredSample& s) {

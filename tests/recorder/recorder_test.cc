@@ -47,7 +47,8 @@ TEST_F(Recording, NothingIsLostAtBatch1AndBatch1024) {
     const std::string db = (dir_ / (std::string("run") + envs + ".db")).string();
     const auto o = runCommand(skyroute("launch " + kSmall +
                                        " --algo qlearning,sarsa --seeds 1-2 --parallel-envs " +
-                                       envs + " --record " + db + " --out " + out.string()));
+                                       envs + " --record " + db +
+                                       " --record-topics all --out " + out.string()));
     ASSERT_EQ(o.status, 0) << o.output;
     const std::string learner_log = readFile(out / "logs" / "skyroute-learner.log");
     const long long actions = sentBy(learner_log, "skyroute_action");
@@ -97,7 +98,7 @@ TEST_F(Recording, RecordTopicsAndRecordExcludeChooseWhatIsRecorded) {
   const std::string excluded = (dir_ / "excluded.db").string();
   const auto a = runCommand(
       skyroute("launch " + scenario + " --algo qlearning --seeds 1 --record " + excluded +
-               " --record-exclude 'link_report|observation' --out " + (dir_ / "a").string()));
+               " --out " + (dir_ / "a").string()));  // the default leaves the derived two out
   ASSERT_EQ(a.status, 0) << a.output;
   EXPECT_EQ(topicsOf(excluded),
             (std::set<std::string>{"skyroute_action", "skyroute_control", "skyroute_episode_stats",
@@ -113,6 +114,7 @@ TEST_F(Recording, RecordTopicsAndRecordExcludeChooseWhatIsRecorded) {
   const auto resimulate = runCommand(skyroute("replay --resimulate " + excluded));
   EXPECT_EQ(resimulate.status, 2);
   EXPECT_THAT(resimulate.output, HasSubstr("holds no skyroute_observation samples"));
+  EXPECT_THAT(resimulate.output, HasSubstr("record with --record-topics all to resimulate"));
 
   const auto bad =
       runCommand(skyroute("launch " + scenario + " --record " + (dir_ / "c.db").string() +
@@ -120,6 +122,11 @@ TEST_F(Recording, RecordTopicsAndRecordExcludeChooseWhatIsRecorded) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_THAT(bad.output, HasSubstr("--record-topics: no topic skyroute_heartbeat to record"));
   EXPECT_FALSE(fs::exists(dir_ / "c"));
+  const auto mixed =
+      runCommand(skyroute("launch " + scenario + " --record " + (dir_ / "d.db").string() +
+                          " --record-topics all,skyroute_policy --out " + (dir_ / "d").string()));
+  EXPECT_EQ(mixed.status, 2);
+  EXPECT_THAT(mixed.output, HasSubstr("--record-topics: all stands alone (every topic)"));
 }
 
 TEST_F(Recording, AKilledRecorderLeavesASoundFileMarkedIncomplete) {

@@ -36,7 +36,8 @@ class Replay : public ::testing::Test {
     db_ = (dir_ / "run.db").string();
     const auto o = runCommand(skyroute("launch " + kSmall +
                                        " --algo qlearning,sarsa,optimal --seeds 1-2 "
-                                       "--parallel-envs 3 --quiet --record " +
+                                       "--parallel-envs 3 --quiet --record-topics all "
+                                       "--record " +
                                        db_));
     ASSERT_EQ(o.status, 0) << o.output;
   }
