@@ -35,10 +35,10 @@ class RunExport : public ::testing::Test {
     dir_ = fs::temp_directory_path() / ("skyroute_run_export_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    const auto launch = runCommand(skyroute("launch " + test::smallScenario(dir_, 100) +
-                                            " --algo qlearning,optimal --seeds 1 --record " +
-                                            run().string() + " --record-topics all --out " +
-                                            out().string()));
+    const auto launch =
+        runCommand(skyroute("launch " + test::smallScenario(dir_, 100) +
+                            " --algo qlearning,optimal --seeds 1 --record " + run().string() +
+                            " --record-topics all --out " + out().string()));
     ASSERT_EQ(launch.status, 0) << launch.output;
     const auto info = runCommand(skyroute("info " + run().string() + " --json"));
     ASSERT_EQ(info.status, 0) << info.output;

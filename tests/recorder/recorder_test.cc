@@ -45,10 +45,9 @@ TEST_F(Recording, NothingIsLostAtBatch1AndBatch1024) {
   for (const char* envs : {"1", "256"}) {
     const fs::path out = dir_ / (std::string("out") + envs);
     const std::string db = (dir_ / (std::string("run") + envs + ".db")).string();
-    const auto o = runCommand(skyroute("launch " + kSmall +
-                                       " --algo qlearning,sarsa --seeds 1-2 --parallel-envs " +
-                                       envs + " --record " + db +
-                                       " --record-topics all --out " + out.string()));
+    const auto o = runCommand(
+        skyroute("launch " + kSmall + " --algo qlearning,sarsa --seeds 1-2 --parallel-envs " +
+                 envs + " --record " + db + " --record-topics all --out " + out.string()));
     ASSERT_EQ(o.status, 0) << o.output;
     const std::string learner_log = readFile(out / "logs" / "skyroute-learner.log");
     const long long actions = sentBy(learner_log, "skyroute_action");

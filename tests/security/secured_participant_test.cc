@@ -92,12 +92,8 @@ bool receives(dds::DataReader* reader, const std::string& run_id, double seconds
   return false;
 }
 
-class SecuredParticipant : public test::DeploymentTest {
+class SecuredParticipant : public test::MadeDeploymentTest {
  protected:
-  void SetUp() override {
-    test::DeploymentTest::SetUp();
-    makeDeployment();
-  }
   const int domain_ = 180 + static_cast<int>(::getpid() % 40);
 };
 

@@ -21,12 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-class SecuredProcess : public test::DeploymentTest {
+class SecuredProcess : public test::MadeDeploymentTest {
  protected:
-  void SetUp() override {
-    test::DeploymentTest::SetUp();
-    makeDeployment();
-  }
   const int domain_ = 140 + static_cast<int>(::getpid() % 40);
 };
 

@@ -23,4 +23,13 @@ class DeploymentTest : public TempDirTest {
   std::string deployment_, progress_;
 };
 
+// A deployment for every domain, made before each test.
+class MadeDeploymentTest : public DeploymentTest {
+ protected:
+  void SetUp() override {
+    DeploymentTest::SetUp();
+    makeDeployment();
+  }
+};
+
 }  // namespace skyroute::test
