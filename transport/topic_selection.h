@@ -8,9 +8,10 @@
 // answers, kDefaultRecordExclude: the channel's link reports (the radio map's entries
 // for the queried cells; the radio map and the queries are recorded) and the world's
 // observations (what the recorded actions give again in a fresh world). They are 96 %
-// of the bytes the demo's run sends (uncompressed), and recording them doubles its time; everything
-// a run decided and learned (scenario, radio map, actions, queries, episodes, policies, control) is
-// kept. `replay --resimulate` compares observations, so it needs "all".
+// of the bytes the demo's run sends (uncompressed), and recording them doubles its
+// time; everything a run decided and learned (scenario, radio map, actions, queries,
+// episodes, policies, control) is kept. `replay --resimulate` compares observations,
+// so it needs "all".
 #pragma once
 
 #include <string>
