@@ -90,7 +90,7 @@ dds::Topic* DdsNode::topicFor(const std::string& name, dds::TypeSupport type) {
   type.register_type(participant_);
   dds::Topic* topic =
       participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
-  if (!topic) throwEndpointRefused("use", name);
+  if (!topic) throwEndpointRefused("use", "topic", name);
   topics_[name] = topic;
   return topic;
 }
@@ -107,27 +107,26 @@ dds::DataWriter* DdsNode::makeWriter(const std::string& topic_name, dds::TypeSup
   qos.writer_resource_limits().reader_filters_allocation =
       eprosima::fastrtps::ResourceLimitedContainerConfig::fixed_size_configuration(0);
   auto* writer = publisher_->create_datawriter(topicFor(topic_name, type), qos);
-  if (!writer) throwEndpointRefused("write", topic_name);
+  if (!writer) throwEndpointRefused("write", "writer", topic_name);
   return writer;
 }
 
-void DdsNode::throwEndpointRefused(const char* verb, const std::string& topic_name) const {
+void DdsNode::throwEndpointRefused(const char* verb, const char* entity,
+                                   const std::string& topic_name) const {
   if (security_.enabled()) {
     throw UsageError("the " + security_.role + " role may not " + verb + " " + topic_name +
                      ": its permissions (" + security_.directory + "/" + security_.role +
                      "/permissions.xml) do not grant it");
   }
   throw DdsError(std::string("cannot ") + verb + " " + topic_name + ": Fast DDS refused the " +
-                 (verb[0] == 'w'   ? "writer"
-                  : verb[0] == 'r' ? "reader"
-                                   : "topic"));
+                 entity);
 }
 
 dds::DataReader* DdsNode::makeReader(const std::string& topic_name, dds::TypeSupport type,
                                      const char* profile_name) {
   auto* reader =
       subscriber_->create_datareader_with_profile(topicFor(topic_name, type), profile_name);
-  if (!reader) throwEndpointRefused("read", topic_name);
+  if (!reader) throwEndpointRefused("read", "reader", topic_name);
   return reader;
 }
 
@@ -142,7 +141,7 @@ dds::DataReader* DdsNode::makeRunReader(const std::string& topic_name, dds::Type
   }
   if (filtered == nullptr) throw DdsError("cannot filter " + topic_name + " on run id " + run_id);
   auto* reader = subscriber_->create_datareader_with_profile(filtered, profile_name);
-  if (!reader) throwEndpointRefused("read", topic_name);
+  if (!reader) throwEndpointRefused("read", "reader", topic_name);
   return reader;
 }
 

@@ -88,7 +88,7 @@ class DdsNode {
                                                  const char* profile_name) {
     auto* topic = topicFor(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
     auto* reader = subscriber_->create_datareader_with_profile(topic, profile_name);
-    if (!reader) throwEndpointRefused("read", topic_name);
+    if (!reader) throwEndpointRefused("read", "reader", topic_name);
     return reader;
   }
 
@@ -122,7 +122,8 @@ class DdsNode {
   eprosima::fastdds::dds::Topic* topicFor(const std::string& name,
                                           eprosima::fastdds::dds::TypeSupport type);
   // Why an endpoint could not be made: the permissions when secured, else Fast DDS.
-  [[noreturn]] void throwEndpointRefused(const char* verb, const std::string& topic_name) const;
+  [[noreturn]] void throwEndpointRefused(const char* verb, const char* entity,
+                                         const std::string& topic_name) const;
 
   ParticipantSecurity security_;
 
