@@ -68,15 +68,17 @@ std::string tickLabel(double value, double step) {
   return text;
 }
 
-void drawTicks(Canvas& c, TickSide side, double lo, double hi, int target, double text_size,
-               const std::function<cv::Point(double)>& where,
-               const std::function<void(cv::Point)>& gridline) {
+int drawTicks(Canvas& c, TickSide side, double lo, double hi, int target, double text_size,
+              const std::function<cv::Point(double)>& where,
+              const std::function<void(cv::Point)>& gridline) {
   const std::vector<double> ticks = niceTicks(lo, hi, target);
   const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
+  int widest = 0;
   for (const double t : ticks) {
     const cv::Point p = where(t);
     if (gridline) gridline(p);
     const std::string label = tickLabel(t, step);
+    widest = std::max(widest, c.textSize(label, text_size).width);
     switch (side) {
       case TickSide::kBelow:
         c.line(p, {p.x, p.y + c.px(5)}, colour::kBlack, 1);
@@ -93,6 +95,16 @@ void drawTicks(Canvas& c, TickSide side, double lo, double hi, int target, doubl
         break;
     }
   }
+  return c.px(8) + widest;
+}
+
+void leftAxisTitle(Canvas& c, const std::string& title, const cv::Rect& panel, double offset,
+                   int ticks_reach, double text_size) {
+  // verticalText puts the baseline a third of the glyphs' height right of its centre, and
+  // descenders reach about as far again.
+  const int clear = ticks_reach + c.px(6) + 2 * c.textSize(title, text_size).height / 3;
+  c.verticalText(title, {panel.x - std::max(c.px(offset), clear), panel.y + panel.height / 2},
+                 text_size, colour::kBlack);
 }
 
 std::string formatted(const char* format, double value) {

@@ -83,8 +83,14 @@ enum class TickSide { kBelow, kLeft, kRight };
 
 // Draws the ticks of the nice values in [lo, hi] (about `target` of them): a 5-unit mark
 // on `side` of where(value) and the label with as many decimals as the step needs, in
-// black at `text_size`. With `gridline`, each tick first draws its gridline.
-void drawTicks(Canvas& c, TickSide side, double lo, double hi, int target, double text_size,
-               const std::function<cv::Point(double)>& where,
-               const std::function<void(cv::Point)>& gridline = nullptr);
+// black at `text_size`. With `gridline`, each tick first draws its gridline. Returns how
+// far the labels reach from the axis, in pixels (the widest label and its gap), so that
+// an axis title can be placed clear of them.
+int drawTicks(Canvas& c, TickSide side, double lo, double hi, int target, double text_size,
+              const std::function<cv::Point(double)>& where,
+              const std::function<void(cv::Point)>& gridline = nullptr);
+// A y axis title left of `panel`, centred on its height: `offset` units from the panel,
+// or further where the tick labels reach beyond that (`ticks_reach` px, drawTicks').
+void leftAxisTitle(Canvas& c, const std::string& title, const cv::Rect& panel, double offset,
+                   int ticks_reach, double text_size);
 }  // namespace skyroute

@@ -98,7 +98,7 @@ void drawPanel(Canvas& c, const CurveGeometry& g, const RenderInput& input,
       [&](cv::Point p) {
         c.line({p.x, g.plot.y}, p, colour::kLightGrey, 1);
       });
-  drawTicks(
+  const int ticks_reach = drawTicks(
       c, TickSide::kLeft, g.y_min, g.y_max, 6, kTextSize,
       [&](double t) { return g.toPixel(g.x_min, t); },
       [&](cv::Point p) {
@@ -137,8 +137,7 @@ void drawPanel(Canvas& c, const CurveGeometry& g, const RenderInput& input,
            kTextSize, colour::kBlack, Anchor::kRight, true);
   }
   c.rectangle(g.plot, colour::kBlack, 1.2);
-  c.verticalText("return", {g.plot.x - c.px(60), g.plot.y + g.plot.height / 2}, kTextSize,
-                 colour::kBlack);
+  leftAxisTitle(c, "return", g.plot, 60, ticks_reach, kTextSize);
 }
 
 void drawLegend(Canvas& c, const CurveGeometry& g, const RenderInput& input) {

@@ -91,7 +91,7 @@ cv::Mat drawFronts(const std::vector<FrontPlot>& plots, const std::string& title
         [&](cv::Point p) {
           c.line(p, {p.x, g.panel.y}, colour::kLightGrey, 1);
         });
-    drawTicks(
+    const int ticks_reach = drawTicks(
         c, TickSide::kLeft, g.y_lo, g.y_hi, 6, kTextSize,
         [&](double y) { return g.toPixel(g.x_lo, y); },
         [&](cv::Point p) {
@@ -102,8 +102,7 @@ cv::Mat drawFronts(const std::vector<FrontPlot>& plots, const std::string& title
     c.rectangle(g.panel, colour::kBlack, 1.2);
     c.text(plots[i].x_label, {g.panel.x + g.panel.width / 2, g.panel.br().y + c.px(40)}, kTextSize,
            colour::kBlack, Anchor::kCentre);
-    c.verticalText(plots[i].y_label, {g.panel.x - c.px(52), g.panel.y + g.panel.height / 2},
-                   kTextSize, colour::kBlack);
+    leftAxisTitle(c, plots[i].y_label, g.panel, 52, ticks_reach, kTextSize);
   }
   // One legend for every panel, above them on the right, clear of the data.
   if (!plots.empty()) {

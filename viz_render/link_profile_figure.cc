@@ -72,7 +72,7 @@ void drawPanel(Canvas& c, const LinkProfileGeometry& g, const cv::Rect& panel,
     const cv::Point a = at(from, hi), b = at(to, lo);
     c.fillTranslucent({a, {b.x, a.y}, b, {a.x, b.y}}, colour::kBluishGreen, 0.22);
   }
-  drawTicks(
+  const int ticks_reach = drawTicks(
       c, TickSide::kLeft, lo, hi, 4, kTextSize, [&](double v) { return at(0.0, v); },
       [&](cv::Point p) {
         c.line(p, {panel.br().x, p.y}, colour::kLightGrey, 1);
@@ -92,7 +92,7 @@ void drawPanel(Canvas& c, const LinkProfileGeometry& g, const cv::Rect& panel,
         colour::kBlack, 1.0);
   }
   c.rectangle(panel, colour::kBlack, 1.2);
-  c.verticalText(axis, {panel.x - c.px(48), panel.y + panel.height / 2}, kTextSize, colour::kBlack);
+  leftAxisTitle(c, axis, panel, 48, ticks_reach, kTextSize);
 }
 
 }  // namespace

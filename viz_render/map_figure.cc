@@ -210,13 +210,13 @@ void drawAxes(MapFigure& f, const Scenario& scenario) {
   drawTicks(c, TickSide::kBelow, 0.0, width_km, 10, kTextSize, [&](double t) {
     return g.toPixel({t * 1000.0, 0.0});
   });
-  drawTicks(c, TickSide::kLeft, 0.0, height_km, 6, kTextSize, [&](double t) {
-    return g.toPixel({0.0, t * 1000.0});
-  });
+  const int ticks_reach =
+      drawTicks(c, TickSide::kLeft, 0.0, height_km, 6, kTextSize, [&](double t) {
+        return g.toPixel({0.0, t * 1000.0});
+      });
   c.text("x (km east)", {g.plot.x + g.plot.width / 2, g.plot.br().y + c.px(40)}, kTextSize,
          colour::kBlack, Anchor::kCentre);
-  c.verticalText("y (km north)", {g.plot.x - c.px(44), g.plot.y + g.plot.height / 2}, kTextSize,
-                 colour::kBlack);
+  leftAxisTitle(c, "y (km north)", g.plot, 44, ticks_reach, kTextSize);
 }
 
 void drawScaleBar(MapFigure& f, const Scenario& scenario) {
