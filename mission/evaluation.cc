@@ -38,6 +38,10 @@ double flightAltitude(const FlightPlan& plan, double scenario_altitude,
   return scenario_altitude;
 }
 
+FlightCost flightCost(const Scenario& s, const PathEnergy& energy, const LinkProfile& link) {
+  return {energy, FlightEnergy(s).overBattery(energy), outageMetrics(s, link)};
+}
+
 Cell cellOf(const Grid& grid, Point p) {
   return {std::min(grid.cols() - 1, static_cast<int>(std::floor(p.x / grid.cellSize()))),
           std::min(grid.rows() - 1, static_cast<int>(std::floor(p.y / grid.cellSize())))};
@@ -64,6 +68,9 @@ void planOptimumBetweenEnds(Evaluation& e, const ChannelModel& model) {
         "the exact optimum does not reach the mission's last cell within episode.max_steps");
   }
   e.optimum_metrics = measureRoute(s, model, turnPoints(s.grid, e.optimum->greedy.path));
+  // As Table II measures a path of the grid (climbs included).
+  const std::vector<Cell>& path = e.optimum->greedy.path;
+  e.optimum_cost = flightCost(s, FlightEnergy(s).ofPath(path), linkProfile(s, model, path));
 }
 
 }  // namespace
@@ -97,9 +104,14 @@ Evaluation evaluateMission(const Scenario& scenario, const FlightPlan& plan,
   const auto model = makeChannelModel(e.scenario);
   e.channel_model = model->name();
   e.metrics = measureRoute(e.scenario, *model, e.vertices);
+  const FlightEnergy flight(e.scenario);
+  e.cost = flightCost(e.scenario, flight.ofPolyline(e.vertices),
+                      linkProfile(e.scenario, *model, e.vertices));
   if (plan.return_to) {
-    const Point home = projection.toMap(*plan.return_to);
-    e.way_back = measureRoute(e.scenario, *model, {e.vertices.back(), home});
+    const std::vector<Point> way_back{e.vertices.back(), projection.toMap(*plan.return_to)};
+    e.way_back = measureRoute(e.scenario, *model, way_back);
+    e.way_back_cost = flightCost(e.scenario, flight.ofPolyline(way_back),
+                                 linkProfile(e.scenario, *model, way_back));
     if (e.way_back->legs.front().crosses_no_fly) {
       e.notes.push_back("the return to launch crosses no-fly cells");
     }
@@ -112,13 +124,22 @@ Evaluation evaluateMission(const Scenario& scenario, const FlightPlan& plan,
 }
 
 nlohmann::ordered_json evaluationJson(const Evaluation& e) {
-  const auto metrics = [&](const RouteMetrics& r) {
-    return nlohmann::ordered_json{
-        {"length_m", r.length_m},
-        {"coverage_reliability", r.coverageReliability()},
-        {"handovers", r.handovers},
-        {"longest_outside_coverage_m", r.longest_outside_m},
-        {"longest_outside_coverage_s", r.longest_outside_m / e.speed_mps}};
+  const bool battery = FlightEnergy(e.scenario).usableJoules().has_value();
+  const auto metrics = [&](const RouteMetrics& r, const FlightCost& c) {
+    nlohmann::ordered_json json{{"length_m", r.length_m},
+                                {"coverage_reliability", r.coverageReliability()},
+                                {"handovers", r.handovers},
+                                {"longest_outside_coverage_m", r.longest_outside_m},
+                                {"longest_outside_coverage_s", r.longest_outside_m / e.speed_mps},
+                                {"energy_wh", c.energy.wattHours()},
+                                {"energy_j_per_km", c.energy.joulesPerKm()}};
+    if (battery) json["over_battery"] = c.over_battery;
+    json["outage_share"] = c.outage.share;
+    json["outages"] = c.outage.count;
+    json["longest_outage_m"] = c.outage.longest_m;
+    json["longest_outage_s"] = c.outage.longest_s;
+    if (c.outage.expected_share) json["expected_outage"] = *c.outage.expected_share;
+    return json;
   };
   nlohmann::ordered_json legs = nlohmann::ordered_json::array();
   for (const LegMetrics& leg : e.metrics.legs) {
@@ -138,31 +159,42 @@ nlohmann::ordered_json evaluationJson(const Evaluation& e) {
                                  {"channel_model", e.channel_model},
                                  {"altitude_m", e.scenario.altitude_m},
                                  {"speed_mps", e.speed_mps},
-                                 {"route", metrics(e.metrics)},
+                                 {"route", metrics(e.metrics, e.cost)},
                                  {"no_fly_legs", e.no_fly_legs},
                                  {"legs", legs},
                                  {"skipped_items", e.plan.skipped},
                                  {"notes", e.notes}};
-  if (e.way_back) json["return_to_launch"] = metrics(*e.way_back);
-  if (e.optimum) json["optimum"] = metrics(e.optimum_metrics);
+  if (e.way_back) json["return_to_launch"] = metrics(*e.way_back, e.way_back_cost);
+  if (e.optimum) json["optimum"] = metrics(e.optimum_metrics, e.optimum_cost);
   return json;
 }
 
 std::string evaluationText(const Evaluation& e) {
-  const auto line = [&](const std::string& what, const RouteMetrics& r) {
-    return what + ": " + formatted("%.3f km", r.length_m / 1000.0) + ", " +
-           formatted("%.1f %% in reliable coverage", 100.0 * r.coverageReliability()) + ", " +
-           std::to_string(r.handovers) + " handovers, longest stretch outside " +
-           formatted("%.0f m", r.longest_outside_m) + " (" +
-           formatted("%.1f s", r.longest_outside_m / e.speed_mps) +
-           formatted(" at %.1f m/s)", e.speed_mps) + "\n";
+  const auto line = [&](const std::string& what, const RouteMetrics& r, const FlightCost& c) {
+    std::string text = what + ": " + formatted("%.3f km", r.length_m / 1000.0) + ", " +
+                       formatted("%.1f %% in reliable coverage", 100.0 * r.coverageReliability()) +
+                       ", " + std::to_string(r.handovers) + " handovers, longest stretch outside " +
+                       formatted("%.0f m", r.longest_outside_m) + " (" +
+                       formatted("%.1f s", r.longest_outside_m / e.speed_mps) +
+                       formatted(" at %.1f m/s)", e.speed_mps) + "\n";
+    text +=
+        "  " + formatted("%.2f Wh", c.energy.wattHours()) +
+        formatted(" (%.0f J/km)", c.energy.joulesPerKm()) +
+        (c.over_battery ? ", over the battery's usable energy" : "") + "; C2 link out " +
+        formatted("%.1f %% of the flight", 100.0 * c.outage.share) + " in " +
+        std::to_string(c.outage.count) + " stretches, the longest " +
+        formatted("%.0f m", c.outage.longest_m) + formatted(" (%.1f s)", c.outage.longest_s) +
+        (c.outage.expected_share ? formatted("; expected %.1f %%", 100.0 * *c.outage.expected_share)
+                                 : "") +
+        "\n";
+    return text;
   };
   std::string text = e.plan.source + " (" + e.plan.format + ", " +
                      std::to_string(e.vertices.size()) + " positions) over " + e.scenario.name +
                      " (" + e.channel_model + formatted(", %.0f m)\n", e.scenario.altitude_m);
-  text += line("mission", e.metrics);
-  if (e.way_back) text += line("then the return to launch", *e.way_back);
-  if (e.optimum) text += line("exact optimum between its ends", e.optimum_metrics);
+  text += line("mission", e.metrics, e.cost);
+  if (e.way_back) text += line("then the return to launch", *e.way_back, e.way_back_cost);
+  if (e.optimum) text += line("exact optimum between its ends", e.optimum_metrics, e.optimum_cost);
   if (!e.no_fly_legs.empty()) {
     text += "legs crossing no-fly cells:";
     for (int leg : e.no_fly_legs) text += " " + std::to_string(leg);

@@ -2,7 +2,8 @@
 // model, with what Table II reports (length, coverage reliability by eq. 4 exact along
 // each leg, handovers), the legs that cross no-fly cells, and the longest stretch
 // outside reliable coverage in metres and in seconds at the mission's speed (what an
-// operator compares with the autopilot's lost-link timeout). Beside it, the exact
+// operator compares with the autopilot's lost-link timeout), the propulsion energy and
+// the C2 link's outages as Table II defines them (docs/metrics.md). Beside it, the exact
 // optimum between the cells of the mission's first and last positions.
 #pragma once
 
@@ -12,15 +13,25 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cellular_channel/link_profile.h"
 #include "common/run_result.h"
 #include "common/scenario.h"
 #include "mission/flight_plan.h"
 #include "mission/route.h"
+#include "sim_world/flight_energy.h"
 
 namespace skyroute {
 
 struct EvaluationOptions {
   std::optional<double> speed_mps;  // overrides the plan's cruise speed and the scenario's
+};
+
+// What flying a route needs and how its C2 link holds: the energy at the evaluation's
+// speed (level flight, a stop at every turn), and the outage columns of Table II.
+struct FlightCost {
+  PathEnergy energy;
+  bool over_battery = false;  // only with vehicle.battery_wh
+  OutageMetrics outage;
 };
 
 struct Evaluation {
@@ -29,12 +40,15 @@ struct Evaluation {
   std::string channel_model;
   std::vector<Point> vertices;  // the plan's positions on the map
   RouteMetrics metrics;
+  FlightCost cost;
   double speed_mps = 0.0;
   std::vector<int> no_fly_legs;          // 1-based
   std::vector<std::string> notes;        // what was assumed: altitude, speed, snaps
   std::optional<RouteMetrics> way_back;  // the return to launch, when the mission has one
+  FlightCost way_back_cost;
   std::optional<RunResult> optimum;
   RouteMetrics optimum_metrics;
+  FlightCost optimum_cost;
 };
 
 // Throws InputError for a position off the map (naming its item) or a scenario not

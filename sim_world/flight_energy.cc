@@ -1,5 +1,6 @@
 #include "sim_world/flight_energy.h"
 
+#include <cmath>
 #include <cstdlib>
 
 namespace skyroute {
@@ -46,6 +47,34 @@ PathEnergy FlightEnergy::ofPath(const std::vector<Cell>& path) const {
       e.joules += dz > 0 ? climbJoules(height_m) : descentJoules(height_m);
     }
     last_dx = dx, last_dy = dy, last_dz = dz;
+    flown = true;
+  }
+  return e;
+}
+
+PathEnergy FlightEnergy::ofPolyline(const std::vector<Point>& vertices) const {
+  PathEnergy e;
+  double last_ux = 0.0, last_uy = 0.0;  // the unit heading of the last flown leg
+  bool flown = false;
+  for (std::size_t i = 1; i < vertices.size(); ++i) {
+    const double dx = vertices[i].x - vertices[i - 1].x, dy = vertices[i].y - vertices[i - 1].y;
+    const double length_m = std::hypot(dx, dy);
+    if (length_m == 0.0) continue;
+    const double ux = dx / length_m, uy = dy / length_m;
+    // Within a millionth of a radian the heading is the same: waypoints projected to
+    // the earth and back keep a straight run straight.
+    const bool same_heading = flown && ux * last_ux + uy * last_uy > 1.0 - 5e-13;
+    if (flown && !same_heading) {
+      ++e.stops;
+      e.joules += stop_j_;
+    }
+    if (!same_heading) {
+      ++e.accelerations;
+      e.joules += acceleration_j_;
+    }
+    e.length_m += length_m;
+    e.joules += levelJoules(length_m);
+    last_ux = ux, last_uy = uy;
     flown = true;
   }
   return e;

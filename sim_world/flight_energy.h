@@ -49,6 +49,10 @@ class FlightEnergy {
   // `path` as Rollout::path: the take-off cell, then one cell per step (z the layer); a
   // step that stays in its cell (a refused move) flies nothing.
   PathEnergy ofPath(const std::vector<Cell>& path) const;
+  // Level flight along straight legs between `vertices` (a mission's waypoints): an
+  // acceleration before every straight run and a stop where the heading changes, as
+  // ofPath flies a grid path, so a route and its exported mission need the same energy.
+  PathEnergy ofPolyline(const std::vector<Point>& vertices) const;
 
   // The usable battery energy (1 - reserve) in J, when the scenario gives a battery.
   std::optional<double> usableJoules() const { return usable_j_; }

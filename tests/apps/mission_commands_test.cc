@@ -101,6 +101,14 @@ TEST_F(MissionCommands, EvaluateOfAnExportedRouteGivesBackItsSummaryWithinHalfAP
         << algo;
     EXPECT_TRUE(within(route["coverage_reliability"], expected["coverage_reliability"])) << algo;
     EXPECT_EQ(route["handovers"].get<double>(), expected["handovers"].get<double>()) << algo;
+    // Energy and outage as Table II measures them (the legs move by the projection's
+    // rounding only, so outage shares agree to a tenth of a point).
+    EXPECT_TRUE(within(route["energy_wh"], expected["energy_wh"])) << algo;
+    EXPECT_TRUE(within(route["energy_j_per_km"], expected["energy_j_per_km"])) << algo;
+    EXPECT_EQ(route["outages"].get<double>(), expected["outages"].get<double>()) << algo;
+    EXPECT_NEAR(route["outage_share"].get<double>(), expected["outage_share"].get<double>(), 1e-3)
+        << algo;
+    EXPECT_TRUE(within(route["longest_outage_m"], expected["longest_outage_m"])) << algo;
   }
 }
 
@@ -125,6 +133,13 @@ TEST_F(MissionCommands, EvaluateDrawsTheMissionBesideTheOptimumAndWritesItsJson)
               1000.0 * summary["algorithms"]["optimal"]["length_km"].get<double>(), 1e-6);
   EXPECT_NEAR(json["optimum"]["coverage_reliability"].get<double>(),
               summary["algorithms"]["optimal"]["coverage_reliability"].get<double>(), 1e-9);
+  // Its energy and outages are Table II's, measured on the same cells.
+  for (const char* key : {"energy_wh", "energy_j_per_km", "outage_share", "longest_outage_s"}) {
+    EXPECT_NEAR(json["optimum"][key].get<double>(),
+                summary["algorithms"]["optimal"][key].get<double>(), 1e-9)
+        << key;
+  }
+  EXPECT_THAT(o.output, ::testing::ContainsRegex("[0-9.]+ Wh \\([0-9]+ J/km\\); C2 link out "));
 }
 
 TEST_F(MissionCommands, BadInputIsAClearErrorWithStatus2) {

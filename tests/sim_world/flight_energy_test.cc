@@ -36,6 +36,25 @@ TEST(FlightEnergy, ALevelPathWithOneTurnByHand) {
   EXPECT_NEAR(diagonal.joules, 200.0 * kSqrt2 * kLevelJPerM + kKineticJ, 1e-3);
 }
 
+// A mission's waypoints: the same path as straight legs (a waypoint in the middle of a
+// straight run, one of no length, a turn), and a reversal, which is a turn too.
+TEST(FlightEnergy, APolylineIsFlownAsItsGridPath) {
+  Scenario s = test::handScenario("vehicle: {turn_hover_s: 2}\n");
+  const FlightEnergy energy(s);
+  const PathEnergy e = energy.ofPolyline({{50, 50}, {150, 50}, {150, 50}, {250, 50}, {250, 250}});
+  const PathEnergy grid = energy.ofPath({{0, 0}, {1, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 2}});
+  EXPECT_EQ(e.stops, 1);
+  EXPECT_EQ(e.accelerations, 2);
+  EXPECT_DOUBLE_EQ(e.length_m, 400.0);
+  EXPECT_NEAR(e.joules, 400.0 * kLevelJPerM + 2.0 * kKineticJ + 2.0 * kHoverW, 1e-3);
+  EXPECT_NEAR(e.joules, grid.joules, 1e-9);
+  const PathEnergy back = energy.ofPolyline({{50, 50}, {250, 50}, {150, 50}});
+  EXPECT_EQ(back.stops, 1);
+  EXPECT_EQ(back.accelerations, 2);
+  EXPECT_NEAR(back.joules, 300.0 * kLevelJPerM + 2.0 * kKineticJ + 2.0 * kHoverW, 1e-3);
+  EXPECT_EQ(energy.ofPolyline({{50, 50}}).joules, 0.0);
+}
+
 TEST(FlightEnergy, AClimbAndADescentByHand) {
   const Scenario s = test::handScenario("flight: {altitudes_m: [80, 100]}\nactions: standard_3d\n");
   const FlightEnergy energy(s);
