@@ -192,9 +192,17 @@ void Canvas::dashedPolyline(const std::vector<cv::Point>& points, const cv::Scal
 void Canvas::fillTranslucent(const std::vector<cv::Point>& polygon, const cv::Scalar& colour,
                              double alpha) {
   if (polygon.size() < 3) return;
-  cv::Mat overlay = image_.clone();
-  cv::fillPoly(overlay, std::vector<std::vector<cv::Point>>{polygon}, colour, cv::LINE_AA);
-  cv::addWeighted(overlay, alpha, image_, 1.0 - alpha, 0.0, image_);
+  // Blended within the polygon's bounds only (and the antialiased edge's pixel beyond):
+  // a whole-image copy per fill made a figure of many shaded stretches slow.
+  const cv::Rect bounds =
+      (cv::boundingRect(polygon) + cv::Size(4, 4) - cv::Point(2, 2)) & cv::Rect({}, image_.size());
+  if (bounds.empty()) return;
+  cv::Mat region = image_(bounds);
+  cv::Mat overlay = region.clone();
+  std::vector<cv::Point> shifted = polygon;
+  for (cv::Point& p : shifted) p -= bounds.tl();
+  cv::fillPoly(overlay, std::vector<std::vector<cv::Point>>{shifted}, colour, cv::LINE_AA);
+  cv::addWeighted(overlay, alpha, region, 1.0 - alpha, 0.0, region);
 }
 
 void Canvas::rectangle(cv::Rect r, const cv::Scalar& colour, double width) {
