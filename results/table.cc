@@ -159,38 +159,72 @@ void addOutages(ResultsTable& table, OutageCounter& counter) {
   }
 }
 
+namespace {
+
+// The terminal shows two blocks, each narrow enough for a wide terminal: the paper's
+// Table II (length, coverage, handovers, return, gap, reached), then the energy and
+// the C2 link's outages (docs/metrics.md), when the table has them.
+bool energyOrLink(int m) {
+  return m >= kEnergyWh && m <= kExpectedOutage;
+}
+
+void printBlock(std::ostream& out, const ResultsTable& table, std::size_t name_width,
+                bool energy_and_link) {
+  const auto& columns = pathMetrics();
+  const auto shown = [&](int m) {
+    return table.shows(PathMetric(m)) && energyOrLink(m) == energy_and_link;
+  };
+  const auto trimmed = [](std::string text) {
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    return text + "\n";
+  };
+  std::string heading = pad("algorithm", name_width);
+  for (int m = 0; m < kPathMetricCount; ++m)
+    if (shown(m)) heading += pad(columns[m].short_heading, columns[m].terminal_width);
+  out << trimmed(heading + (energy_and_link ? "" : "reached"));
+  char line[64];
+  for (const AlgorithmSummary& row : table.rows) {
+    std::string text = pad(row.algorithm, name_width);
+    for (int m = 0; m < kPathMetricCount; ++m) {
+      if (!shown(m)) continue;
+      std::string value = formatMetric(columns[m], row.metric[m]);
+      if (m == kGap) {
+        std::snprintf(line, sizeof line, " (%+.1f%%)", row.gapPercent());
+        value += line;
+      }
+      text += pad(value, columns[m].terminal_width);
+    }
+    if (!energy_and_link) {
+      std::snprintf(line, sizeof line, "%3.0f%%", 100.0 * row.reached_goal_fraction);
+      text += line;
+    }
+    out << trimmed(text);
+  }
+}
+
+}  // namespace
+
 void printTable(std::ostream& out, const Scenario& scenario, const Experiment& experiment,
                 const ResultsTable& table) {
   const int seeds = seedCount(table);
-  char line[512];
   out << "Table II: " << scenario.name << " (" << scenario.source_file << "), channel "
       << experiment.channel_model << ", " << scenario.grid.cols() << "x" << scenario.grid.rows()
       << " cells of " << scenario.grid.cellSize() << " m, " << seeds << " seed"
       << (seeds == 1 ? "" : "s") << ", " << scenario.learning.episodes
       << " episodes; greedy path, mean ± 95% CI\n";
-  const auto& columns = pathMetrics();
   std::size_t name_width = 16;  // the longest name and a space ("prioritized_sweeping")
   for (const AlgorithmSummary& row : table.rows)
     name_width = std::max(name_width, row.algorithm.size() + 1);
-  out << pad("algorithm", name_width);
+  printBlock(out, table, name_width, false);
+  bool any_energy_or_link = false;
   for (int m = 0; m < kPathMetricCount; ++m)
-    if (table.shows(PathMetric(m))) out << pad(columns[m].short_heading, columns[m].terminal_width);
-  out << "reached\n";
-  for (const AlgorithmSummary& row : table.rows) {
-    out << pad(row.algorithm, name_width);
-    for (int m = 0; m < kPathMetricCount; ++m) {
-      if (!table.shows(PathMetric(m))) continue;
-      std::string text = formatMetric(columns[m], row.metric[m]);
-      if (m == kGap) {
-        std::snprintf(line, sizeof line, " (%+.1f%%)", row.gapPercent());
-        text += line;
-      }
-      out << pad(text, columns[m].terminal_width);
-    }
-    std::snprintf(line, sizeof line, "%3.0f%%\n", 100.0 * row.reached_goal_fraction);
-    out << line;
+    any_energy_or_link = any_energy_or_link || (energyOrLink(m) && table.shows(PathMetric(m)));
+  if (any_energy_or_link) {
+    out << "energy and the C2 link along the same paths:\n";
+    printBlock(out, table, name_width, true);
   }
   const EpisodeStats& optimum = experiment.optimum.greedy.stats;
+  char line[512];
   std::snprintf(line, sizeof line,
                 "optimum: return %.2f, %d steps, %.2f km, coverage %.1f%%; %lld episodes, "
                 "%lld learner steps in %.2f s\n",
