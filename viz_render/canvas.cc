@@ -102,9 +102,12 @@ void leftAxisTitle(Canvas& c, const std::string& title, const cv::Rect& panel, d
                    int ticks_reach, double text_size) {
   // verticalText puts the baseline a third of the glyphs' height right of its centre, and
   // descenders reach about as far again.
-  const int clear = ticks_reach + c.px(6) + 2 * c.textSize(title, text_size).height / 3;
-  c.verticalText(title, {panel.x - std::max(c.px(offset), clear), panel.y + panel.height / 2},
-                 text_size, colour::kBlack);
+  const int height = c.textSize(title, text_size).height;
+  const int clear = ticks_reach + c.px(6) + 2 * height / 3;
+  // Never past the image's left edge (verticalText is about 2 heights wide): where the
+  // margin is too narrow for both, the title is kept whole.
+  const int x = std::max(panel.x - std::max(c.px(offset), clear), height + c.px(2));
+  c.verticalText(title, {x, panel.y + panel.height / 2}, text_size, colour::kBlack);
 }
 
 std::string formatted(const char* format, double value) {
@@ -149,10 +152,12 @@ void Canvas::verticalText(const std::string& s, cv::Point centre, double size,
   strip.text(s, {pad, pad + extent.height + extent.height / 3}, size, colour);
   cv::Mat rotated;
   cv::rotate(strip.image(), rotated, cv::ROTATE_90_COUNTERCLOCKWISE);
-  cv::Rect target(centre.x - rotated.cols / 2, centre.y - rotated.rows / 2, rotated.cols,
-                  rotated.rows);
-  target &= cv::Rect(0, 0, image_.cols, image_.rows);
-  rotated(cv::Rect(0, 0, target.width, target.height)).copyTo(image_(target));
+  const cv::Rect whole(centre.x - rotated.cols / 2, centre.y - rotated.rows / 2, rotated.cols,
+                       rotated.rows);
+  const cv::Rect target = whole & cv::Rect(0, 0, image_.cols, image_.rows);
+  if (target.empty()) return;
+  // Clipped at the image's edge, the part of the text that is inside is copied.
+  rotated(target - whole.tl()).copyTo(image_(target));
 }
 
 void Canvas::line(cv::Point a, cv::Point b, const cv::Scalar& colour, double width) {
