@@ -38,8 +38,9 @@ double flightAltitude(const FlightPlan& plan, double scenario_altitude,
   return scenario_altitude;
 }
 
-FlightCost flightCost(const Scenario& s, const PathEnergy& energy, const LinkProfile& link) {
-  return {energy, FlightEnergy(s).overBattery(energy), outageMetrics(s, link)};
+FlightCost flightCost(const Scenario& s, const FlightEnergy& flight, const PathEnergy& energy,
+                      const LinkProfile& link) {
+  return {energy, flight.overBattery(energy), outageMetrics(s, link)};
 }
 
 Cell cellOf(const Grid& grid, Point p) {
@@ -70,7 +71,8 @@ void planOptimumBetweenEnds(Evaluation& e, const ChannelModel& model) {
   e.optimum_metrics = measureRoute(s, model, turnPoints(s.grid, e.optimum->greedy.path));
   // As Table II measures a path of the grid (climbs included).
   const std::vector<Cell>& path = e.optimum->greedy.path;
-  e.optimum_cost = flightCost(s, FlightEnergy(s).ofPath(path), linkProfile(s, model, path));
+  const FlightEnergy flight(s);
+  e.optimum_cost = flightCost(s, flight, flight.ofPath(path), linkProfile(s, model, path));
 }
 
 }  // namespace
@@ -105,12 +107,12 @@ Evaluation evaluateMission(const Scenario& scenario, const FlightPlan& plan,
   e.channel_model = model->name();
   e.metrics = measureRoute(e.scenario, *model, e.vertices);
   const FlightEnergy flight(e.scenario);
-  e.cost = flightCost(e.scenario, flight.ofPolyline(e.vertices),
+  e.cost = flightCost(e.scenario, flight, flight.ofPolyline(e.vertices),
                       linkProfile(e.scenario, *model, e.vertices));
   if (plan.return_to) {
     const std::vector<Point> way_back{e.vertices.back(), projection.toMap(*plan.return_to)};
     e.way_back = measureRoute(e.scenario, *model, way_back);
-    e.way_back_cost = flightCost(e.scenario, flight.ofPolyline(way_back),
+    e.way_back_cost = flightCost(e.scenario, flight, flight.ofPolyline(way_back),
                                  linkProfile(e.scenario, *model, way_back));
     if (e.way_back->legs.front().crosses_no_fly) {
       e.notes.push_back("the return to launch crosses no-fly cells");
@@ -124,7 +126,7 @@ Evaluation evaluateMission(const Scenario& scenario, const FlightPlan& plan,
 }
 
 nlohmann::ordered_json evaluationJson(const Evaluation& e) {
-  const bool battery = FlightEnergy(e.scenario).usableJoules().has_value();
+  const bool battery = e.scenario.vehicle.battery_wh.has_value();
   const auto metrics = [&](const RouteMetrics& r, const FlightCost& c) {
     nlohmann::ordered_json json{{"length_m", r.length_m},
                                 {"coverage_reliability", r.coverageReliability()},

@@ -18,6 +18,18 @@ FlightEnergy::FlightEnergy(const Scenario& scenario)
   if (v.battery_wh) usable_j_ = *v.battery_wh * kJoulesPerWh * (1.0 - v.battery_reserve);
 }
 
+void FlightEnergy::startLeg(PathEnergy& e, bool flown, bool same_direction, bool level) const {
+  if (same_direction) return;
+  if (flown) {
+    ++e.stops;
+    e.joules += stop_j_;
+  }
+  if (level) {
+    ++e.accelerations;
+    e.joules += acceleration_j_;
+  }
+}
+
 PathEnergy FlightEnergy::ofPath(const std::vector<Cell>& path) const {
   PathEnergy e;
   // The direction of the last flown step: (dx, dy, dz), dz = 0 for level flight.
@@ -28,15 +40,8 @@ PathEnergy FlightEnergy::ofPath(const std::vector<Cell>& path) const {
     const int dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
     if (dx == 0 && dy == 0 && dz == 0) continue;
     const bool same_direction = flown && dx == last_dx && dy == last_dy && dz == last_dz;
-    if (flown && !same_direction) {
-      ++e.stops;
-      e.joules += stop_j_;
-    }
+    startLeg(e, flown, same_direction, dz == 0);
     if (dz == 0) {
-      if (!same_direction) {
-        ++e.accelerations;
-        e.joules += acceleration_j_;
-      }
       const double length_m = (dx != 0 && dy != 0 ? kSqrt2 : 1.0) * cell_size_m_;
       e.length_m += length_m;
       e.joules += levelJoules(length_m);
@@ -64,14 +69,7 @@ PathEnergy FlightEnergy::ofPolyline(const std::vector<Point>& vertices) const {
     // Within a millionth of a radian the heading is the same: waypoints projected to
     // the earth and back keep a straight run straight.
     const bool same_heading = flown && ux * last_ux + uy * last_uy > 1.0 - 5e-13;
-    if (flown && !same_heading) {
-      ++e.stops;
-      e.joules += stop_j_;
-    }
-    if (!same_heading) {
-      ++e.accelerations;
-      e.joules += acceleration_j_;
-    }
+    startLeg(e, flown, same_heading, true);
     e.length_m += length_m;
     e.joules += levelJoules(length_m);
     last_ux = ux, last_uy = uy;

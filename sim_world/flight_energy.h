@@ -59,6 +59,10 @@ class FlightEnergy {
   bool overBattery(const PathEnergy& e) const { return usable_j_ && e.joules > *usable_j_; }
 
  private:
+  // A step in a new direction: a stop, if the UAV was flying, then an acceleration to
+  // V if the step is level (the rule of the header's table, for cells and waypoints).
+  void startLeg(PathEnergy& e, bool flown, bool same_direction, bool level) const;
+
   double cell_size_m_;
   std::vector<double> altitudes_m_;
   double level_j_per_m_, climb_j_per_m_, descent_j_per_m_, stop_j_, acceleration_j_;
