@@ -49,7 +49,7 @@ find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-# The deep learners (learner/dqn_learner.h, learner/ppo_learner.h) on Debian's libtorch.
+# The deep learners (deep_learner/dqn_learner.h, deep_learner/ppo_learner.h) on Debian's libtorch.
 # Off by default in the sanitizer and fuzz trees: libtorch is not built with the
 # sanitizers, and those trees check the project's own code.
 if(SKYROUTE_SANITIZE OR SKYROUTE_FUZZ)
@@ -61,6 +61,19 @@ option(SKYROUTE_TORCH "Build the deep learners (DQN, PPO) with libtorch" ${SKYRO
 if(SKYROUTE_TORCH)
   find_package(Torch REQUIRED CONFIG)
 endif()
+
+# The static libraries that the deep learners' module links into a shared object are
+# compiled position-independent; -fno-semantic-interposition keeps their calls inlined
+# as in the programs (what is inlined never changes a result: no FMA contraction in
+# ISO C++ mode).
+function(skyroute_module_ready target)
+  if(SKYROUTE_TORCH)
+    set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -fno-semantic-interposition)
+    endif()
+  endif()
+endfunction()
 
 # The version of the binaries, stored in every run file.
 execute_process(COMMAND git describe --always --dirty --tags
@@ -75,7 +88,11 @@ add_subdirectory(common)
 add_subdirectory(idl)
 add_subdirectory(cellular_channel)
 add_subdirectory(sim_world)
+add_subdirectory(planner)
 add_subdirectory(learner)
+if(SKYROUTE_TORCH)
+  add_subdirectory(deep_learner)
+endif()
 add_subdirectory(transport)
 add_subdirectory(recorder)
 add_subdirectory(security)

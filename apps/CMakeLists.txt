@@ -38,3 +38,7 @@ add_dependencies(skyroute skyroute-recorder)
 add_executable(skyroute-render render_main.cc)
 target_link_libraries(skyroute-render PRIVATE skyroute_app CLI11::CLI11)
 add_dependencies(skyroute skyroute-render)
+# The deep learners' module, opened by the learners of a run that names DQN or PPO.
+if(TARGET skyroute_deep)
+  add_dependencies(skyroute skyroute_deep)
+endif()

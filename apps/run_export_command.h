@@ -5,7 +5,7 @@
 #include <iosfwd>
 #include <string>
 
-#include "apps/mission_commands.h"
+#include "apps/export_options.h"
 
 namespace skyroute {
 

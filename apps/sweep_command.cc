@@ -12,7 +12,7 @@
 #include "common/file_io.h"
 #include "common/seeds.h"
 #include "experiment/sweep.h"
-#include "learner/algorithms.h"
+#include "common/algorithm_table.h"
 #include "results/sweep_table.h"
 
 namespace skyroute {

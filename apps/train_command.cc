@@ -112,7 +112,7 @@ int runInProcess(const TrainOptions& options, std::ostream& out, std::ostream& e
   const auto model = makeChannelModel(scenario);
   ExperimentOptions experiment_options;
   experiment_options.algorithms = parseNameList(options.run.algorithms);
-  checkAlgorithmNames(experiment_options.algorithms);
+  checkLearners(experiment_options.algorithms, scenario);
   experiment_options.seeds =
       options.run.seeds.empty() ? scenario.seeds : parseSeedList(options.run.seeds);
   checkOutputs(options);

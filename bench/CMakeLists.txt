@@ -1,5 +1,5 @@
 add_executable(bench_training bench_training.cc)
-target_link_libraries(bench_training PRIVATE skyroute_learner skyroute_channel benchmark::benchmark)
+target_link_libraries(bench_training PRIVATE skyroute_planner skyroute_learner skyroute_channel benchmark::benchmark)
 target_compile_definitions(bench_training PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_lockstep bench_lockstep.cc)
@@ -15,19 +15,19 @@ add_executable(bench_storage bench_storage.cc)
 target_link_libraries(bench_storage PRIVATE skyroute_run_storage benchmark::benchmark)
 
 add_executable(bench_render bench_render.cc)
-target_link_libraries(bench_render PRIVATE skyroute_render skyroute_learner skyroute_channel benchmark::benchmark)
+target_link_libraries(bench_render PRIVATE skyroute_planner skyroute_render skyroute_learner skyroute_channel benchmark::benchmark)
 target_compile_definitions(bench_render PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_tower_list bench_tower_list.cc)
 target_link_libraries(bench_tower_list PRIVATE skyroute_common ZLIB::ZLIB CLI11::CLI11)
 
 add_executable(bench_optimum bench_optimum.cc)
-target_link_libraries(bench_optimum PRIVATE skyroute_learner skyroute_channel CLI11::CLI11)
+target_link_libraries(bench_optimum PRIVATE skyroute_planner skyroute_learner skyroute_channel CLI11::CLI11)
 
 add_executable(bench_city_scale bench_city_scale.cc)
-target_link_libraries(bench_city_scale PRIVATE skyroute_results skyroute_render skyroute_learner skyroute_channel CLI11::CLI11)
+target_link_libraries(bench_city_scale PRIVATE skyroute_planner skyroute_results skyroute_render skyroute_learner skyroute_channel CLI11::CLI11)
 add_dependencies(bench_city_scale skyroute)
 
 add_executable(bench_learners bench_learners.cc)
-target_link_libraries(bench_learners PRIVATE skyroute_learner skyroute_channel CLI11::CLI11)
+target_link_libraries(bench_learners PRIVATE skyroute_planner skyroute_learner skyroute_channel CLI11::CLI11)
 target_compile_definitions(bench_learners PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

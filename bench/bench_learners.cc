@@ -27,6 +27,7 @@
 #include "learner/algorithms.h"
 #include "learner/learner.h"
 #include "learner/training.h"
+#include "planner/exact_optimum.h"
 
 namespace {
 
@@ -172,7 +173,7 @@ int run(const std::vector<std::string>& maps, const std::vector<std::string>& le
     }
   }
   std::printf(
-      "\noptimum: Dijkstra or value iteration (learner/shortest_path.h); learners one "
+      "\noptimum: Dijkstra or value iteration (planner/shortest_path.h); learners one "
       "thread each, seeds 1-%d one after another\n",
       seeds);
   if (!out.empty()) std::ofstream(out) << table;
@@ -202,7 +203,7 @@ int main(int argc, char** argv) {
   try {
     skyroute::checkAlgorithmNames(learners);
     for (const std::string& name : learners) {
-      if (!skyroute::findAlgorithm(name)->make)
+      if (skyroute::findAlgorithm(name)->kind == skyroute::AlgorithmKind::kPlanner)
         throw skyroute::UsageError("'" + name + "' is not a learner");
     }
     return run(maps, learners, seeds, learning, out);

@@ -1,6 +1,6 @@
 // The exact optimum at city scale: square maps with a hexagonal layout of sites 1.2 km
 // apart (the maps of issue 13's table, generated here), kings moves, the empirical model.
-// For each map: the radio map, value iteration, and Dijkstra (learner/shortest_path.h),
+// For each map: the radio map, value iteration, and Dijkstra (planner/shortest_path.h),
 // medians of --repetitions runs, and whether the two agree on the route.
 #include <algorithm>
 #include <chrono>
@@ -14,8 +14,8 @@
 
 #include "bench/city_scale_maps.h"
 #include "cellular_channel/channel_model.h"
-#include "learner/optimal_planner.h"
-#include "learner/shortest_path.h"
+#include "planner/optimal_planner.h"
+#include "planner/shortest_path.h"
 
 namespace {
 

@@ -9,7 +9,7 @@
 
 #include "cellular_channel/channel_model.h"
 #include "cellular_channel/coverage_sampler.h"
-#include "learner/training.h"
+#include "planner/exact_optimum.h"
 #include "viz_render/curve_figure.h"
 #include "viz_render/map_figure.h"
 #include "viz_render/render.h"

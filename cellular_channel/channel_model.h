@@ -37,7 +37,7 @@ class ChannelModel {
   // An upper bound on the RSRP any of `sites` gives a UAV at `altitude_m` that is
   // `distance_2d_m` or farther from it, non-increasing in the distance: the radio map
   // asks sites nearest first and stops where no farther one can be the strongest
-  // (site_index.h). +inf, the default, means "no bound": every site is asked.
+  // (site_search.h). +inf, the default, means "no bound": every site is asked.
   virtual double rsrpCeilingDbm(const std::vector<Site>& sites, double distance_2d_m,
                                 double altitude_m) const {
     (void)sites, (void)distance_2d_m, (void)altitude_m;

@@ -1,4 +1,5 @@
 add_library(skyroute_common
+  algorithm_table.cc
   allocator.cc
   disc_index.cc
   error.cc
@@ -18,3 +19,4 @@ add_library(skyroute_common
 )
 target_include_directories(skyroute_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(skyroute_common PUBLIC yaml-cpp PRIVATE PROJ::proj ZLIB::ZLIB)
+skyroute_module_ready(skyroute_common)

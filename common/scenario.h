@@ -174,26 +174,6 @@ struct MetricsSpec {
   OutageSpec outage;
 };
 
-// The deep learners' networks and updates (learner/dqn_learner.h, learner/ppo_learner.h;
-// learning.deep). The defaults are the usual ones of DQN (Mnih et al. 2015, with
-// Hessel et al. 2018's n-step returns) and PPO (Schulman et al. 2017), scaled down to
-// small networks.
-struct DeepSpec {
-  int hidden = 128;             // units of each of the two hidden layers
-  double learning_rate = 5e-4;  // Adam's step size
-  int batch_size = 64;          // transitions per gradient step (PPO: per minibatch)
-  int replay_size = 50000;      // DQN: transitions the replay memory holds
-  int n_step = 3;               // DQN: rewards summed before bootstrapping
-  int target_update = 1000;     // DQN: learner steps between copies to the target network
-  int train_every = 4;          // DQN: learner steps per gradient step
-  int warmup = 1000;            // DQN: learner steps before the first gradient step
-  int horizon = 256;            // PPO: steps per environment between updates
-  int epochs = 4;               // PPO: passes over each batch of steps
-  double clip = 0.2;            // PPO: the ratio's clipping range
-  double gae_lambda = 0.95;     // PPO: lambda of the generalised advantage estimate
-  double entropy = 0.01;        // PPO: weight of the entropy bonus
-};
-
 struct LearningSpec {
   double alpha = 0.1;   // step size of eq. 1 and 2
   double gamma = 1.0;   // discount factor
@@ -208,7 +188,9 @@ struct LearningSpec {
   double q_init = 0.0;
   StateEncoding state = StateEncoding::kCell;
   EpsilonSpec epsilon;
-  DeepSpec deep;
+  // learning.deep, as written: the deep learners' module reads it (deep_learner/deep_spec.h),
+  // as a channel model reads channel.parameters; null when not given.
+  std::shared_ptr<const ConfigNode> deep;
 };
 
 // The most altitude layers a scenario may give (flight.altitudes_m).

@@ -287,32 +287,6 @@ EpsilonSpec readEpsilon(const ConfigNode& learning) {
   return e;
 }
 
-DeepSpec readDeep(const ConfigNode& learning) {
-  DeepSpec d;
-  const auto node = learning.optionalChild("deep");
-  if (!node) return d;
-  node->allowOnlyKeys({"hidden", "learning_rate", "batch_size", "replay_size", "n_step",
-                       "target_update", "train_every", "warmup", "horizon", "epochs", "clip",
-                       "gae_lambda", "entropy"});
-  const auto count = [&](const char* key, int value, int most) {
-    return static_cast<int>(node->integer(key, value, 1, most));
-  };
-  d.hidden = count("hidden", d.hidden, 4096);
-  d.learning_rate = node->number("learning_rate", d.learning_rate, 0.0, 1.0, true);
-  d.batch_size = count("batch_size", d.batch_size, 65536);
-  d.replay_size = count("replay_size", d.replay_size, 100'000'000);
-  d.n_step = count("n_step", d.n_step, 1000);
-  d.target_update = count("target_update", d.target_update, 100'000'000);
-  d.train_every = count("train_every", d.train_every, 100'000);
-  d.warmup = static_cast<int>(node->integer("warmup", d.warmup, 0, 100'000'000));
-  d.horizon = count("horizon", d.horizon, 1'000'000);
-  d.epochs = count("epochs", d.epochs, 1000);
-  d.clip = node->number("clip", d.clip, 0.0, 1.0, true);
-  d.gae_lambda = node->number("gae_lambda", d.gae_lambda, 0.0, 1.0);
-  d.entropy = node->number("entropy", d.entropy, 0.0, 10.0);
-  return d;
-}
-
 LearningSpec readLearning(const ConfigNode& root) {
   LearningSpec l;
   const auto node = root.optionalChild("learning");
@@ -335,7 +309,10 @@ LearningSpec readLearning(const ConfigNode& root) {
     node->child("model").fail("'predicted' needs learning.state: cell");
   }
   l.epsilon = readEpsilon(*node);
-  l.deep = readDeep(*node);
+  if (const auto deep = node->optionalChild("deep")) {
+    deep->requireMap();
+    l.deep = std::make_shared<const ConfigNode>(*deep);
+  }
   return l;
 }
 
@@ -383,6 +360,31 @@ bool goalReachable(const Scenario& s) {
   return false;
 }
 
+std::optional<GeoPoint> readOrigin(const ConfigNode& root) {
+  const auto origin = root.child("area").optionalChild("origin");
+  if (!origin) return std::nullopt;
+  origin->allowOnlyKeys({"latitude_deg", "longitude_deg"});
+  origin->child("latitude_deg");  // both are required: child() names a missing one
+  origin->child("longitude_deg");
+  return GeoPoint{origin->number("latitude_deg", 0.0, -85.0, 85.0),
+                  origin->number("longitude_deg", 0.0, -180.0, 180.0)};
+}
+
+// The move set, which must climb and descend exactly when there are layers.
+ActionSet readActions(const ConfigNode& root, std::size_t layers) {
+  const ActionSet actions = root.choice("actions", ActionSet::kStandard, kActionSetNames);
+  if (changesAltitude(actions) != (layers > 1)) {
+    (root.has("actions") ? root.child("actions") : root.child("flight"))
+        .fail(layers > 1
+                  ? "flight.altitudes_m gives layers: the UAV needs a way between them "
+                    "(standard_3d or kings_3d)"
+                  : std::string(actionSetName(actions)) +
+                        " climbs and descends between layers: give flight.altitudes_m (two or "
+                        "more)");
+  }
+  return actions;
+}
+
 }  // namespace
 
 Scenario parseScenario(const std::string& yaml_text, const std::string& source_name) {
@@ -395,13 +397,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
   s.name = root.string("name", "scenario");
   s.description = root.string("description", "");
   s.grid = readArea(root);
-  if (const auto origin = root.child("area").optionalChild("origin")) {
-    origin->allowOnlyKeys({"latitude_deg", "longitude_deg"});
-    origin->child("latitude_deg");  // both are required: child() names a missing one
-    origin->child("longitude_deg");
-    s.geo_origin = GeoPoint{origin->number("latitude_deg", 0.0, -85.0, 85.0),
-                            origin->number("longitude_deg", 0.0, -180.0, 180.0)};
-  }
+  s.geo_origin = readOrigin(root);
   if (const auto flight = root.optionalChild("flight")) readFlight(*flight, s);
   s.altitudes_m = s.altitudes_m.size() > 1 ? s.altitudes_m : std::vector<double>{s.altitude_m};
   std::optional<MapProjection> projection;
@@ -410,16 +406,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
   s.sites = readSites(root, places);
   s.no_fly = readNoFly(root, places);
 
-  s.actions = root.choice("actions", ActionSet::kStandard, kActionSetNames);
-  if (changesAltitude(s.actions) != (s.altitudes_m.size() > 1)) {
-    (root.has("actions") ? root.child("actions") : root.child("flight"))
-        .fail(
-            s.altitudes_m.size() > 1
-                ? "flight.altitudes_m gives layers: the UAV needs a way between them (standard_3d "
-                  "or kings_3d)"
-                : std::string(actionSetName(s.actions)) +
-                      " climbs and descends between layers: give flight.altitudes_m (two or more)");
-  }
+  s.actions = readActions(root, s.altitudes_m.size());
   s.rewards = readRewards(root);
   s.vehicle = readVehicle(root);
   s.metrics = readMetrics(root);

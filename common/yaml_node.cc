@@ -156,6 +156,10 @@ std::optional<ConfigNode> ConfigNode::optionalChild(const std::string& key) cons
 }
 
 void ConfigNode::allowOnlyKeys(std::initializer_list<const char*> allowed) const {
+  allowOnlyKeys(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void ConfigNode::allowOnlyKeys(const std::vector<std::string>& allowed) const {
   requireMap();
   std::set<std::string> seen;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
@@ -166,10 +170,10 @@ void ConfigNode::allowOnlyKeys(std::initializer_list<const char*> allowed) const
           .fail("duplicate key");
     }
     bool known = false;
-    for (const char* name : allowed) known = known || key == name;
+    for (const std::string& name : allowed) known = known || key == name;
     if (known) continue;
     std::string list;
-    for (const char* name : allowed) list += (list.empty() ? "" : ", ") + std::string(name);
+    for (const std::string& name : allowed) list += (list.empty() ? "" : ", ") + name;
     ConfigNode at_key(it->first, key_path_.empty() ? key : key_path_ + "." + key, file_);
     at_key.fail("unknown key (expected one of: " + list + ")");
   }

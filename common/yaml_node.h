@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -38,6 +39,7 @@ class ConfigNode {
   std::optional<ConfigNode> optionalChild(const std::string& key) const;
   // Fails on the first key not in `allowed` or given twice, at that key's position.
   void allowOnlyKeys(std::initializer_list<const char*> allowed) const;
+  void allowOnlyKeys(const std::vector<std::string>& allowed) const;
   void requireMap() const;
 
   // Sequence access.

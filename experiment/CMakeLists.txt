@@ -2,5 +2,5 @@
 # over worker threads, and the lockstep protocol passed by hand. No DDS.
 add_library(skyroute_experiment experiment.cc lockstep_runner.cc sweep.cc)
 target_link_libraries(skyroute_experiment
-  PUBLIC skyroute_results skyroute_learner skyroute_common
+  PUBLIC skyroute_results skyroute_learner skyroute_planner skyroute_common
   PRIVATE skyroute_channel skyroute_world Threads::Threads)

@@ -15,6 +15,7 @@
 #include "experiment/lockstep_runner.h"
 #include "learner/algorithms.h"
 #include "learner/training.h"
+#include "planner/exact_optimum.h"
 
 namespace skyroute {
 
@@ -49,7 +50,7 @@ void forEachOnThreads(std::size_t count, int threads,
 Experiment runExperiment(const Scenario& scenario, const RadioMap& radio,
                          const std::string& channel_model, const ExperimentOptions& options,
                          std::ostream& progress_out) {
-  checkAlgorithmNames(options.algorithms);
+  checkLearners(options.algorithms, scenario);
   const auto started = std::chrono::steady_clock::now();
   const GridWorld world(scenario, radio);
 

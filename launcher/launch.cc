@@ -37,6 +37,18 @@ constexpr auto kStopGrace = std::chrono::milliseconds(2000);
 // Reserves a DDS domain for this run on this machine: the first of 10..159, starting at
 // one chosen by the pid, whose lock file this process can hold. The lock goes with the
 // process, so a killed launcher frees its domain.
+// The lock file of the reserved domain, held open (and so flock'ed) for the run and
+// closed after it, the children stopped first (it is declared before them).
+struct DomainLock {
+  int fd = -1;
+  DomainLock() = default;
+  DomainLock(const DomainLock&) = delete;
+  DomainLock& operator=(const DomainLock&) = delete;
+  ~DomainLock() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
 int reserveDomain(int& lock_fd) {
   constexpr int kFirst = 10, kCount = 150;
   const int start = static_cast<int>(getpid() % kCount);
@@ -75,7 +87,7 @@ Launch::Launch(const LaunchOptions& options) : options_(options) {
   makeChannelModel(scenario_);  // checks the model's parameters
   if (options.parallel_envs > 0) scenario_.parallel_envs = options.parallel_envs;
   algorithms_ = parseNameList(options.algorithms);
-  checkAlgorithmNames(algorithms_);
+  checkLearners(algorithms_, scenario_);
   seeds_ = options.seeds.empty() ? scenario_.seeds : parseSeedList(options.seeds);
   training_bytes_ = checkTrainingFits(scenario_, learnerSlots(algorithms_, seeds_));
   const long pid = static_cast<long>(getpid());
@@ -204,10 +216,22 @@ void Launch::startProcesses(std::vector<std::unique_ptr<ChildProcess>>& children
   start("learner", processArguments(bin + "/skyroute-learner", true));
 }
 
+void Launch::announce(std::ostream& progress_out) const {
+  if (options_.progress)
+    for (const std::string& note : scenario_.placement_notes)
+      progress_out << "placed: " << note << "\n";
+  if (options_.progress || training_bytes_ >= kStatedTrainingBytes) {
+    progress_out << "memory: the learner holds "
+                 << trainingMemoryNote(training_bytes_, learnerSlots(algorithms_, seeds_).size(),
+                                       scenario_.learning.episodes)
+                 << "\n";
+  }
+}
+
 Experiment Launch::run(std::ostream& progress_out) {
   installStopSignals();
-  int domain_lock = -1;
-  if (domain_ < 0) domain_ = reserveDomain(domain_lock);
+  DomainLock domain_lock;
+  if (domain_ < 0) domain_ = reserveDomain(domain_lock.fd);
   std::vector<std::unique_ptr<ChildProcess>> children;
   struct StopAll {
     std::vector<std::unique_ptr<ChildProcess>>& children;
@@ -227,15 +251,7 @@ Experiment Launch::run(std::ostream& progress_out) {
   watch.run().algorithms = algorithms_;
   watch.run().seeds = seeds_;
 
-  if (options_.progress)
-    for (const std::string& note : scenario_.placement_notes)
-      progress_out << "placed: " << note << "\n";
-  if (options_.progress || training_bytes_ >= kStatedTrainingBytes) {
-    progress_out << "memory: the learner holds "
-                 << trainingMemoryNote(training_bytes_, learnerSlots(algorithms_, seeds_).size(),
-                                       scenario_.learning.episodes)
-                 << "\n";
-  }
+  announce(progress_out);
   startProcesses(children);
   watch.watchStarted();
 

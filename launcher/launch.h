@@ -16,6 +16,7 @@
 
 #include "common/run_result.h"
 #include "common/scenario.h"
+#include "launcher/run_failed.h"
 #include "results/run_contents.h"
 
 namespace skyroute {
@@ -43,20 +44,6 @@ struct LaunchOptions {
   std::vector<std::string> record_topics;
   std::string record_exclude;
   bool progress = false;
-};
-
-// A run that did not end well: what happened, and the exit status it asks for.
-class RunFailed : public std::runtime_error {
- public:
-  RunFailed(const std::string& what, int status, bool reported = false)
-      : std::runtime_error(what), status_(status), reported_(reported) {}
-  int status() const { return status_; }
-  // Already printed (as "error: ...") when it was found.
-  bool reported() const { return reported_; }
-
- private:
-  int status_;
-  bool reported_;
 };
 
 class Launch {
@@ -87,6 +74,8 @@ class Launch {
   std::vector<std::string> processArguments(const std::string& exe, bool with_learners) const;
   // The recorder first (with --record), then the channel, the world and the learner.
   void startProcesses(std::vector<std::unique_ptr<ChildProcess>>& children) const;
+  // The placement notes and the memory the run will hold, before anything starts.
+  void announce(std::ostream& progress_out) const;
 
   LaunchOptions options_;
   Scenario scenario_;

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "launcher/heartbeat_watch.h"
-#include "launcher/launch.h"
+#include "launcher/run_failed.h"
 #include "launcher/supervisor.h"
 #include "results/run_contents.h"
 #include "transport/dds_node.h"

@@ -1,18 +1,23 @@
 #include "learner/algorithms.h"
 
-#include <algorithm>
+#include <optional>
 
 #include "common/error.h"
-#include "common/run_result.h"
+#include "learner/deep_module.h"
 #include "learner/model_based_learner.h"
 #include "learner/td_learner.h"
-#ifdef SKYROUTE_HAVE_TORCH
-#include "learner/dqn_learner.h"
-#include "learner/ppo_learner.h"
-#endif
 
 namespace skyroute {
 namespace {
+
+using LearnerFactory = std::unique_ptr<Learner> (*)(const LearnerSetup&);
+
+struct TabularFactory {
+  const char* name;  // a row of common/algorithm_table.h
+  LearnerFactory make;
+  // What a run holds beyond its Q-table (a learned model); nullptr for none.
+  std::uint64_t (*model_bytes)(std::uint64_t states, int actions) = nullptr;
+};
 
 StateEncoder encoderFor(const LearnerSetup& s) {
   return StateEncoder(s.scenario.learning.state, s.world.stateCount(), s.world.actionCount());
@@ -34,85 +39,52 @@ std::unique_ptr<Learner> makeModelBased(const LearnerSetup& s) {
                                              ShapingPotential(s.scenario), std::move(predicted));
 }
 
-template <typename DeepLearner>
-std::unique_ptr<Learner> makeDeep(const LearnerSetup& s) {
-  return std::make_unique<DeepLearner>(s.scenario, s.world.stateCount(), s.world.actionCount(),
-                                       s.seed, s.envs);
-}
-
-}  // namespace
-
-const std::vector<Algorithm>& algorithms() {
-  static const std::vector<Algorithm> registry = {
-      {"qlearning", "Q-learning", 0, makeTd<TdTarget::kQLearning>},
-      {"sarsa", "SARSA", 1, makeTd<TdTarget::kSarsa>},
-      {"expected_sarsa", "Expected SARSA", 2, makeTd<TdTarget::kExpectedSarsa>},
-      {"qlambda", "Watkins Q(lambda)", 3, makeTd<TdTarget::kWatkinsQLambda>},
-      {"sarsa_lambda", "SARSA(lambda)", 4, makeTd<TdTarget::kSarsaLambda>},
-      {"dyna_q", "Dyna-Q", 5, makeModelBased<Planning::kDynaQ>,
-       ModelBasedLearner::bytesFor<Planning::kDynaQ>},
-      {"prioritized_sweeping", "prioritised sweeping", 6,
-       makeModelBased<Planning::kPrioritizedSweeping>,
+const TabularFactory* tabularFactory(const std::string& name) {
+  static const TabularFactory factories[] = {
+      {"qlearning", makeTd<TdTarget::kQLearning>},
+      {"sarsa", makeTd<TdTarget::kSarsa>},
+      {"expected_sarsa", makeTd<TdTarget::kExpectedSarsa>},
+      {"qlambda", makeTd<TdTarget::kWatkinsQLambda>},
+      {"sarsa_lambda", makeTd<TdTarget::kSarsaLambda>},
+      {"dyna_q", makeModelBased<Planning::kDynaQ>, ModelBasedLearner::bytesFor<Planning::kDynaQ>},
+      {"prioritized_sweeping", makeModelBased<Planning::kPrioritizedSweeping>,
        ModelBasedLearner::bytesFor<Planning::kPrioritizedSweeping>},
-#ifdef SKYROUTE_HAVE_TORCH
-      {"dqn", "DQN", 8, makeDeep<DqnLearner>},
-      {"ppo", "PPO", 9, makeDeep<PpoLearner>},
-#endif
-      {kOptimalName, "exact optimum", -1, nullptr},
   };
-  return registry;
-}
-
-const Algorithm* findAlgorithm(const std::string& name) {
-  for (const Algorithm& a : algorithms())
-    if (name == a.name) return &a;
+  for (const TabularFactory& f : factories)
+    if (name == f.name) return &f;
   return nullptr;
 }
 
-std::vector<std::string> algorithmNames() {
-  std::vector<std::string> names;
-  for (const Algorithm& a : algorithms()) names.push_back(a.name);
-  return names;
+AlgorithmKind kindOf(const std::string& name) {
+  const AlgorithmRow* row = findAlgorithm(name);
+  return row ? row->kind : AlgorithmKind::kPlanner;
 }
 
-std::vector<std::string> learnerNames() {
-  std::vector<std::string> names;
-  for (const Algorithm& a : algorithms())
-    if (a.make) names.push_back(a.name);
-  return names;
-}
+std::string neededBy(const std::string& name) { return "--algo " + name; }
 
-void checkAlgorithmNames(const std::vector<std::string>& names) {
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    // Two runs under one name would share their results' keys.
-    if (std::find(names.begin(), names.begin() + static_cast<long>(i), names[i]) !=
-        names.begin() + static_cast<long>(i)) {
-      throw UsageError("algorithm '" + names[i] + "' is given twice");
-    }
-  }
-  for (const auto& name : names) {
-    if (findAlgorithm(name)) continue;
-    std::string list;
-    for (const auto& known : algorithmNames()) list += (list.empty() ? "" : ", ") + known;
-    throw UsageError("unknown algorithm '" + name + "' (known: " + list + ")");
-  }
-}
-
-std::string displayName(const std::string& name) {
-  const Algorithm* a = findAlgorithm(name);
-  return a ? a->display_name : name;
-}
-
-int colourOf(const std::string& name) {
-  const Algorithm* a = findAlgorithm(name);
-  return a ? a->colour : -1;
-}
+}  // namespace
 
 std::unique_ptr<Learner> makeLearner(const std::string& name, const Scenario& scenario,
                                      const GridWorld& world, std::uint64_t seed, int envs) {
-  const Algorithm* a = findAlgorithm(name);
-  if (!a || !a->make) throw UsageError("unknown learner '" + name + "'");
-  return a->make(LearnerSetup{scenario, world, seed, envs});
+  const LearnerSetup setup{scenario, world, seed, envs};
+  if (kindOf(name) == AlgorithmKind::kDeep) {
+    if (std::unique_ptr<Learner> learner = deepModule(neededBy(name)).make(name, setup))
+      return learner;
+  } else if (const TabularFactory* f = tabularFactory(name)) {
+    return f->make(setup);
+  }
+  throw UsageError("unknown learner '" + name + "'");
+}
+
+std::uint64_t learnerModelBytes(const std::string& name, std::uint64_t states, int actions) {
+  const TabularFactory* f = tabularFactory(name);
+  return f && f->model_bytes ? f->model_bytes(states, actions) : 0;
+}
+
+void checkLearners(const std::vector<std::string>& names, const Scenario& scenario) {
+  checkAlgorithmNames(names);
+  for (const std::string& name : names)
+    if (kindOf(name) == AlgorithmKind::kDeep) deepModule(neededBy(name)).check(scenario);
 }
 
 }  // namespace skyroute

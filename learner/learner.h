@@ -42,8 +42,16 @@ class Learner {
   // What the learner holds now: its table, model, queues and traces.
   virtual std::uint64_t memoryBytes() const = 0;
   // A deep learner's network parameters as a state dict in torch.save's format
-  // (learner/deep_network.h); empty for the tabular learners.
+  // (deep_learner/deep_network.h); empty for the tabular learners.
   virtual std::string weights() const { return {}; }
+};
+
+// What building a learner may read.
+struct LearnerSetup {
+  const Scenario& scenario;
+  const GridWorld& world;
+  std::uint64_t seed;
+  int envs;
 };
 
 // Dense state index of an observation for a tabular learner.

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "learner/algorithms.h"
+#include "sim_world/rollout.h"
 
 namespace skyroute {
 

@@ -7,8 +7,7 @@
 #include "common/error.h"
 
 #include "learner/algorithms.h"
-#include "learner/optimal_planner.h"
-#include "learner/shortest_path.h"
+#include "sim_world/rollout.h"
 
 namespace skyroute {
 
@@ -54,8 +53,7 @@ std::uint64_t trainingBytes(const Scenario& scenario, const std::vector<LearnerS
   std::uint64_t bytes = 0;
   for (const LearnerSlot& run : runs) {
     bytes += per_run;
-    const Algorithm* algorithm = findAlgorithm(run.algorithm);
-    if (algorithm && algorithm->model_bytes) bytes += algorithm->model_bytes(states, actions);
+    bytes += learnerModelBytes(run.algorithm, states, actions);
   }
   const int neighbours =
       std::min(scenario.channel.neighbours, static_cast<int>(scenario.sites.size()));
@@ -91,17 +89,6 @@ std::string trainingMemoryNote(std::uint64_t bytes, std::size_t learner_runs, in
   return std::string("about ") + amount + " for " + std::to_string(learner_runs) +
          " learner runs of " + std::to_string(episodes) +
          " episodes (learning curves, tables and models, radio map and transitions)";
-}
-
-RunResult planOptimal(const Scenario& scenario, GridWorld world, std::uint64_t seed) {
-  const OptimalPlan plan = solveExactOptimum(world, scenario.learning.gamma);
-  RunResult result;
-  result.algorithm = kOptimalName;
-  result.seed = seed;
-  result.greedy = rollout(
-      world, [&](const Observation& o) { return plan.policy[static_cast<std::size_t>(o.cell)]; },
-      seed);
-  return result;
 }
 
 }  // namespace skyroute

@@ -1,6 +1,6 @@
 // One training run: a learner and a seed against the world, episode after episode,
-// giving the learning curve and the greedy path; and the same result shape for the
-// exact optimum, so reports treat every algorithm alike.
+// giving the learning curve and the greedy path in the result shape the exact optimum
+// has too (planner/exact_optimum.h), so reports treat every algorithm alike.
 #pragma once
 
 #include <atomic>
@@ -12,7 +12,6 @@
 
 #include "common/lockstep.h"
 #include "common/run_result.h"
-#include "learner/rollout.h"
 #include "sim_world/grid_world.h"
 
 namespace skyroute {
@@ -40,9 +39,5 @@ std::uint64_t checkTrainingFits(const Scenario& scenario, const std::vector<Lear
 std::string trainingMemoryNote(std::uint64_t bytes, std::size_t learner_runs, int episodes);
 // Runs that need this much say so even without a progress display.
 inline constexpr std::uint64_t kStatedTrainingBytes = 100'000'000;
-
-// The exact optimum (learner/shortest_path.h: Dijkstra where the optimum is a shortest
-// path, value iteration otherwise) as a run; the seed only labels it.
-RunResult planOptimal(const Scenario& scenario, GridWorld world, std::uint64_t seed);
 
 }  // namespace skyroute

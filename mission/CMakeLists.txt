@@ -13,4 +13,4 @@ add_library(skyroute_mission
 )
 target_link_libraries(skyroute_mission
   PUBLIC skyroute_results skyroute_channel skyroute_common nlohmann_json::nlohmann_json
-  PRIVATE skyroute_learner skyroute_world skyroute_render)
+  PRIVATE skyroute_planner skyroute_world skyroute_render)

@@ -5,7 +5,7 @@
 
 #include "cellular_channel/channel_model.h"
 #include "common/error.h"
-#include "learner/training.h"
+#include "planner/exact_optimum.h"
 
 namespace skyroute {
 namespace {

@@ -4,5 +4,5 @@
 add_library(skyroute_results run_contents.cc table.cc result_files.cc run_figures.cc run_report.cc
   sweep_table.cc)
 target_link_libraries(skyroute_results
-  PUBLIC skyroute_channel skyroute_render skyroute_common nlohmann_json::nlohmann_json
-  PRIVATE skyroute_learner)
+  PUBLIC skyroute_channel skyroute_world skyroute_render skyroute_common
+         nlohmann_json::nlohmann_json)

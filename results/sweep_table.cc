@@ -6,7 +6,7 @@
 
 #include "common/file_io.h"
 #include "common/run_result.h"
-#include "learner/algorithms.h"
+#include "common/algorithm_table.h"
 #include "results/result_files.h"
 #include "viz_render/render.h"
 

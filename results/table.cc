@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <ostream>
 
-#include "results/result_files.h"
+#include "common/number_text.h"
 #include "sim_world/flight_energy.h"
 
 namespace skyroute {

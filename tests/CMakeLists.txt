@@ -36,12 +36,22 @@ skyroute_test(sim_world_test
           sim_world/flight_energy_test.cc sim_world/outage_reward_test.cc
   LIBS skyroute_world skyroute_channel)
 
+skyroute_test(planner_test
+  SOURCES planner/optimal_planner_test.cc planner/shortest_path_test.cc
+  LIBS skyroute_planner skyroute_channel)
+
 skyroute_test(learner_test
-  SOURCES learner/td_learner_test.cc learner/optimal_planner_test.cc
-          learner/paper_scenario_test.cc learner/shortest_path_test.cc learner/altitude_test.cc
-          learner/model_based_learner_test.cc
-          $<$<BOOL:${SKYROUTE_TORCH}>:learner/deep_learner_test.cc>
-  LIBS skyroute_learner skyroute_channel)
+  SOURCES learner/td_learner_test.cc learner/paper_scenario_test.cc learner/altitude_test.cc
+          learner/model_based_learner_test.cc learner/deep_module_test.cc
+  LIBS skyroute_learner skyroute_planner skyroute_channel)
+
+# The deep learners' own code, linked in; and through the module (deep_module_test).
+if(SKYROUTE_TORCH)
+  skyroute_test(deep_learner_test
+    SOURCES deep_learner/deep_learner_test.cc deep_learner/deep_spec_test.cc
+    LIBS skyroute_deep_learners skyroute_planner skyroute_channel)
+  add_dependencies(learner_test skyroute_deep)
+endif()
 
 skyroute_test(experiment_test
   SOURCES experiment/lockstep_runner_test.cc experiment/sweep_test.cc
@@ -54,6 +64,7 @@ skyroute_test(mission_test
 
 skyroute_test(apps_test
   SOURCES apps/train_command_test.cc apps/channel_command_test.cc apps/sweep_command_test.cc
+          apps/linked_libraries_test.cc
   LIBS skyroute_app skyroute_render nlohmann_json::nlohmann_json)
 add_dependencies(apps_test skyroute)
 

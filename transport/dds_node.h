@@ -24,6 +24,7 @@
 
 #include "transport/participant_security.h"
 #include "transport/run_filter.h"
+#include "transport/topics.h"
 
 namespace skyroute {
 
@@ -31,32 +32,6 @@ class DdsError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
-
-// Topic names: the contract between processes (docs/architecture.md).
-namespace topic {
-inline constexpr const char* kScenario = "skyroute_scenario";
-inline constexpr const char* kRadioMap = "skyroute_radio_map";
-inline constexpr const char* kAction = "skyroute_action";
-inline constexpr const char* kLinkQuery = "skyroute_link_query";
-inline constexpr const char* kLinkReport = "skyroute_link_report";
-inline constexpr const char* kObservation = "skyroute_observation";
-inline constexpr const char* kEpisodeStats = "skyroute_episode_stats";
-inline constexpr const char* kPolicy = "skyroute_policy";
-inline constexpr const char* kControl = "skyroute_control";
-inline constexpr const char* kHeartbeat = "skyroute_heartbeat";  // to the launcher, not recorded
-// Every topic a recorder can record (all but the heartbeat).
-inline constexpr const char* kRecordable[] = {kScenario,     kRadioMap,   kAction,
-                                              kLinkQuery,    kLinkReport, kObservation,
-                                              kEpisodeStats, kPolicy,     kControl};
-}  // namespace topic
-
-// QoS profile names in skyroute_qos.xml.
-namespace profile {
-inline constexpr const char* kLockstep = "lockstep";
-inline constexpr const char* kLatched = "latched";
-inline constexpr const char* kRecords = "records";
-inline constexpr const char* kHeartbeat = "heartbeat";
-}  // namespace profile
 
 // The profile file: `override` if given, else $SKYROUTE_QOS, else the copy next to the
 // executable, else the one of the build tree.

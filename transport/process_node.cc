@@ -23,9 +23,22 @@ ProcessNode::ProcessNode(const char* name, const char* role, const ProcessOption
 }
 
 int ProcessNode::run() {
-  const int status = serve();
+  int status = serve();
+  // The last write of a run (a policy, the shutdown) may fail after serve's waits.
+  if (status == kExitOk && unsent_) status = writeFailed();
   heartbeat_.finishing();
   return status;
+}
+
+int ProcessNode::writeFailed() {
+  return notDone(unsent_.value_or(Wait::kTimedOut), "a sample was not written");
+}
+
+void ProcessNode::failedWrite(eprosima::fastdds::dds::DataWriter* writer, Wait why) {
+  log("could not write " + std::string(writer->get_topic()->get_name()) +
+      (why == Wait::kStopped ? ": stopped"
+                             : ": no room within --timeout (a reader stopped acknowledging)"));
+  if (!unsent_) unsent_ = why;
 }
 
 ProcessNode::Wait ProcessNode::inSlices(
@@ -35,6 +48,7 @@ ProcessNode::Wait ProcessNode::inSlices(
   const auto& stop = stopRequested();
   const auto deadline = Clock::now() + limit;
   while (!stop) {
+    if (unsent_) return *unsent_;
     heartbeat_.touch();
     const auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());

@@ -76,16 +76,22 @@ class ProcessNode {
     return reader;
   }
 
+  enum class Wait { kDone, kTimedOut, kStopped };
+
   // Writes `sample`, retrying while the writer's history is full: a reader that died
   // without leaving (a stray process, a killed recorder) holds a keep-all writer until
   // its lease expires (3 s), and a write that gave up would lose a lockstep step. False
-  // when stopped or after --timeout.
+  // when stopped or after --timeout: the failure is logged with the topic, every wait of
+  // the node then ends at once with it, and run() does not report success.
   template <class Message>
-  bool send(eprosima::fastdds::dds::DataWriter* writer, Message& sample) {
+  [[nodiscard]] bool send(eprosima::fastdds::dds::DataWriter* writer, Message& sample) {
     const auto deadline = std::chrono::steady_clock::now() + options_.timeout();
     while (!writer->write(&sample)) {
       heartbeat_.touch();
-      if (stopRequested() || std::chrono::steady_clock::now() > deadline) return false;
+      if (stopRequested() || std::chrono::steady_clock::now() > deadline) {
+        failedWrite(writer, stopRequested() ? Wait::kStopped : Wait::kTimedOut);
+        return false;
+      }
       // Leave the writer to the DDS threads meanwhile: they answer the peers' heartbeats
       // and keep this participant's lease alive.
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -93,7 +99,8 @@ class ProcessNode {
     return true;
   }
 
-  enum class Wait { kDone, kTimedOut, kStopped };
+  // The exit status after a failed send: interrupted, or the lost peer it implies.
+  int writeFailed();
   // Runs `attempt(slice)` in heartbeat-period slices until it succeeds, --timeout (or
   // `limit`) passes or the process is stopped; touches the heartbeat between slices.
   Wait inSlices(const std::function<bool(std::chrono::milliseconds)>& attempt,
@@ -137,6 +144,8 @@ class ProcessNode {
   BadMessages bad_;
 
  private:
+  void failedWrite(eprosima::fastdds::dds::DataWriter* writer, Wait why);
+  std::optional<Wait> unsent_;  // the first write that failed, and why
   // Counts what the run id filters dropped since the last call as bad messages.
   void countForeignSamples();
 

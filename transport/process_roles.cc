@@ -2,7 +2,7 @@
 
 #include "common/error.h"
 #include "common/seeds.h"
-#include "transport/dds_node.h"
+#include "transport/topics.h"
 
 namespace skyroute {
 

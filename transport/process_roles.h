@@ -2,7 +2,7 @@
 // docs/architecture.md ("Processes") as data, so that DDS Security's permissions
 // documents grant each role exactly these topics (security/) and nothing else.
 // Topic names are without the "skyroute_" prefix's spelling repeated: the constants of
-// transport/dds_node.h.
+// transport/topics.h.
 #pragma once
 
 #include <string>

@@ -290,6 +290,27 @@ cv::Mat drawCoverageMap(const RenderInput& input, const FieldLayer& layer,
   return f.canvas.image();
 }
 
+namespace {
+
+// A path's row of the legend: its length, coverage, handovers and how many seeds share it.
+std::string legendText(const PathToDraw& path) {
+  std::string text = path.label + ": " + formatted("%.2f km", path.length_km) + ", " +
+                     formatted("%.1f %% in reliable coverage", 100.0 * path.coverage_reliability);
+  if (path.handovers >= 0) {
+    text += ", " + std::to_string(path.handovers) +
+            (path.handovers == 1 ? " handover" : " handovers");
+  }
+  if (path.seeds_total > 1) {
+    text += "; path of " + std::to_string(path.seeds_sharing) + " of " +
+            std::to_string(path.seeds_total) + " seeds" +
+            (path.other_paths.empty() ? "" : ", the others faint");
+  }
+  if (!path.reached_goal) text += ", does NOT reach the destination";
+  return text;
+}
+
+}  // namespace
+
 cv::Mat drawPathsMap(const RenderInput& input, const RenderOptions& options,
                      MapGeometry* geometry) {
   const FieldLayer rsrp{"RSRP", "dBm", &input.coverage.rsrp};
@@ -330,18 +351,7 @@ cv::Mat drawPathsMap(const RenderInput& input, const RenderOptions& options,
       c.line({legend.x, y}, {legend.x + c.px(40), y}, colour::kBlack, width + 1.6);
     }
     c.line({legend.x, y}, {legend.x + c.px(40), y}, line_colour, width);
-    std::string text = path.label + ": " + formatted("%.2f km", path.length_km) + ", " +
-                       formatted("%.1f %% in reliable coverage", 100.0 * path.coverage_reliability);
-    if (path.handovers >= 0) {
-      text += ", " + std::to_string(path.handovers) +
-              (path.handovers == 1 ? " handover" : " handovers");
-    }
-    if (path.seeds_total > 1) {
-      text += "; path of " + std::to_string(path.seeds_sharing) + " of " +
-              std::to_string(path.seeds_total) + " seeds" +
-              (path.other_paths.empty() ? "" : ", the others faint");
-    }
-    if (!path.reached_goal) text += ", does NOT reach the destination";
+    const std::string text = legendText(path);
     // A long entry is set smaller rather than cut at the image's edge.
     const int room = c.width() - legend.x - c.px(52) - c.px(8);
     const int text_width = c.textSize(text, kTextSize).width;

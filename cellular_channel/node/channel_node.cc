@@ -18,14 +18,14 @@ ChannelNode::ChannelNode(const ProcessOptions& options)
 
 void ChannelNode::onLinkQuery(const msg::LinkQuery& m) {
   msg::LinkReport reply = toMsg(options_.run_id, answerLinkQuery(fromMsg(m), radio_map_));
-  send(report_writer_, reply);
+  if (!send(report_writer_, reply)) return;  // every wait now ends (ProcessNode::send)
   ++answered_;
   heartbeat_.tick(m.tick());
 }
 
 int ChannelNode::serve() {
   msg::RadioMap radio_message = toMsg(options_.run_id, model_->name(), radio_map_);
-  send(radio_writer_, radio_message);
+  if (!send(radio_writer_, radio_message)) return writeFailed();
   log("model " + model_->name() + ", radio map of " + std::to_string(radio_map_.grid.cellCount()) +
       " cells published on domain " + std::to_string(options_.domain));
   if (const Wait w = matched(report_writer_, options_.lockstepReaders(topic::kLinkReport));

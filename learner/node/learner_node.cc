@@ -2,7 +2,7 @@
 
 #include "common/file_io.h"
 #include "idl/skyroute_stepPubSubTypes.h"
-#include "learner/training.h"
+#include "planner/exact_optimum.h"
 
 namespace skyroute {
 
@@ -37,7 +37,7 @@ int LearnerNode::waitForPeers() {
   scenario.algorithms(options_.algorithms);
   scenario.seeds(run_.seeds);
   scenario.parallel_envs(run_.scenario.parallel_envs);
-  send(scenario_writer_, scenario);
+  if (!send(scenario_writer_, scenario)) return writeFailed();
 
   const auto peersReady = [&] { return radio_ && readyPeers().size() >= 2; };
   if (serveUntil(peersReady) == Wait::kStopped) return kExitInterrupted;
@@ -61,8 +61,7 @@ void LearnerNode::onObservation(const msg::ObservationBatch& m) {
   heartbeat_.tick(actions_.tick);
   if (batch_->finished()) return;
   msg::ActionBatch out = toMsg(options_.run_id, actions_);
-  send(action_writer_, out);
-  ++actions_sent_;
+  if (send(action_writer_, out)) ++actions_sent_;
 }
 
 void LearnerNode::publishEpisodeStats(bool now) {
@@ -84,15 +83,13 @@ void LearnerNode::publishEpisodeStats(bool now) {
     m.epsilon().push_back(f.record.epsilon);
     m.reached_goal().push_back(f.record.reached_goal ? 1 : 0);
   }
-  send(stats_writer_, m);
-  ++stats_sent_;
+  if (send(stats_writer_, m)) ++stats_sent_;
 }
 
 int LearnerNode::learn() {
   actions_ = batch_->start();
   msg::ActionBatch first = toMsg(options_.run_id, actions_);
-  send(action_writer_, first);
-  actions_sent_ = 1;
+  actions_sent_ = send(action_writer_, first) ? 1 : 0;
   last_stats_ = std::chrono::steady_clock::now();
   while (!batch_->finished()) {
     const Wait w = serveOnce();
@@ -115,7 +112,7 @@ void LearnerNode::publishResults(const GridWorld& world_model) {
   }
   for (const RunResult& result : results) {
     msg::Policy m = toPolicyMsg(options_.run_id, result);
-    send(policy_writer_, m);
+    if (!send(policy_writer_, m)) return;  // run() reports it; no shutdown of a run unfinished
     ++policies_sent_;
   }
   awaitAcknowledgments({stats_writer_, policy_writer_, action_writer_});

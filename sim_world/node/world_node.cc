@@ -20,7 +20,7 @@ void WorldNode::onAction(const msg::ActionBatch& m) {
   if (!worlds_ || query_pending_ || m.tick() != next_action_tick_)
     throw BadMessage("step number out of order");
   msg::LinkQuery query = toMsg(options_.run_id, worlds_->begin(fromMsg(m)));
-  send(query_writer_, query);
+  if (!send(query_writer_, query)) return;  // every wait now ends (ProcessNode::send)
   query_pending_ = true;
   pending_tick_ = m.tick();
 }
@@ -30,7 +30,7 @@ void WorldNode::onLinkReport(const msg::LinkReport& m) {
   const LinkReport report = fromMsg(m);
   if (report.serving_site.size() != worlds_->slots()) throw BadMessage("wrong batch size");
   msg::ObservationBatch out = toMsg(options_.run_id, worlds_->finish(report));
-  send(observation_writer_, out);
+  if (!send(observation_writer_, out)) return;
   query_pending_ = false;
   next_action_tick_ = pending_tick_ + 1;
   heartbeat_.tick(next_action_tick_);

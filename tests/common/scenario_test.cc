@@ -1,6 +1,7 @@
 // Scenario loading: the defaults of the paper, and one located message per kind of
 // bad input (file, line, column, key path).
 #include "common/scenario.h"
+#include "common/yaml_node.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -153,23 +154,15 @@ TEST(ScenarioErrors, OutOfRange) {
             "bad.yaml:10:22: episode.max_steps: must be in [1, 100000000], got 0");
 }
 
-// learning.deep: every key read, and a bad one named with its line; a predicted model
-// with headings refused whichever order the keys come in.
-TEST(ScenarioErrors, DeepKeysAndThePredictedModelWithHeadings) {
-  const Scenario s = test::tinyScenario(
-      "learning:\n  deep: {hidden: 32, n_step: 5, horizon: 64, clip: 0.1, warmup: 0}\n");
-  EXPECT_EQ(s.learning.deep.hidden, 32);
-  EXPECT_EQ(s.learning.deep.n_step, 5);
-  EXPECT_EQ(s.learning.deep.horizon, 64);
-  EXPECT_EQ(s.learning.deep.clip, 0.1);
-  EXPECT_EQ(s.learning.deep.warmup, 0);
-  EXPECT_EQ(s.learning.deep.batch_size, 64);  // the default
-  EXPECT_EQ(errorOf(tinyWith("learning:\n  deep: {n_step: 0}\n")),
-            "bad.yaml:11:18: learning.deep.n_step: must be in [1, 1000], got 0");
-  EXPECT_EQ(errorOf(tinyWith("learning:\n  deep: {layers: 3}\n")),
-            "bad.yaml:11:10: learning.deep.layers: unknown key (expected one of: hidden, "
-            "learning_rate, batch_size, replay_size, n_step, target_update, train_every, warmup, "
-            "horizon, epochs, clip, gae_lambda, entropy)");
+// learning.deep is kept as written for the deep learners' module, which reads its keys
+// (tests/deep_learner/deep_spec_test.cc); here it must be a map. A predicted model with
+// headings is refused whichever order the keys come in.
+TEST(ScenarioErrors, TheDeepBlockIsKeptAndThePredictedModelWithHeadingsRefused) {
+  const Scenario s = test::tinyScenario("learning:\n  deep: {hidden: 32, layers: 3}\n");
+  ASSERT_TRUE(s.learning.deep);
+  EXPECT_EQ(s.learning.deep->keyPath(), "learning.deep");
+  EXPECT_FALSE(test::tinyScenario().learning.deep);
+  EXPECT_THAT(errorOf(tinyWith("learning:\n  deep: 3\n")), StartsWith("bad.yaml:11:9: learning.deep: "));
   EXPECT_THAT(errorOf(tinyWith("learning: {model: predicted, state: cell_heading}\n")),
               HasSubstr("learning.model: 'predicted' needs learning.state: cell"));
   EXPECT_THAT(errorOf(tinyWith("learning: {state: cell_heading, model: predicted}\n")),

@@ -51,7 +51,7 @@ TEST(Sweep, OverridesSetKeysOfTheScenarioFile) {
 // The sweep: rewards.reliable_move from -1 to 0 on the paper's map, the optimum
 // and both learners over five seeds. The optimum maximises the return; among the routes
 // of its return it flies the fewest metres outside the reliable zone, then the fewest
-// metres (learner/shortest_path.h). So no route of the sweep is as short and as well
+// metres (planner/shortest_path.h). So no route of the sweep is as short and as well
 // covered (eq. 4) and better in one: its points are on the length-coverage front at
 // every weight, -1 included (where every shortest route ties on the reward), also
 // against the learners' routes that tie with it. At 0 reliable moves are free, and the

@@ -5,9 +5,10 @@
 #include <gtest/gtest.h>
 
 #include "cellular_channel/channel_model.h"
-#include "learner/optimal_planner.h"
-#include "learner/shortest_path.h"
+#include "planner/optimal_planner.h"
+#include "planner/shortest_path.h"
 #include "learner/training.h"
+#include "planner/exact_optimum.h"
 
 namespace skyroute {
 namespace {

@@ -6,8 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "learner/shortest_path.h"
+#include "planner/shortest_path.h"
 #include "learner/training.h"
+#include "planner/exact_optimum.h"
 #include "tests/test_scenarios.h"
 #include "tests/test_world.h"
 

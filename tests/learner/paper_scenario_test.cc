@@ -8,6 +8,7 @@
 #include "cellular_channel/link_profile.h"
 #include "common/seeds.h"
 #include "learner/training.h"
+#include "planner/exact_optimum.h"
 #include "sim_world/flight_energy.h"
 
 namespace skyroute {

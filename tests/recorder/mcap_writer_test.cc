@@ -1,7 +1,7 @@
 // The MCAP writer against its specification (https://mcap.dev/spec), byte by byte where
 // the bytes follow by hand: the magic, the Header record, the Footer pointing at the
 // summary, and the two CRCs recomputed here with zlib. Foxglove's own reader checks the
-// whole file in tests/apps/mcap_export_test.cc.
+// whole file in tests/apps/run_export_test.cc (tests/node/read_mcap.js).
 #include "recorder/export/mcap_writer.h"
 
 #include <sstream>

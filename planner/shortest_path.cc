@@ -1,4 +1,4 @@
-#include "learner/shortest_path.h"
+#include "planner/shortest_path.h"
 
 #include <algorithm>
 #include <cmath>

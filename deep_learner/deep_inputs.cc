@@ -1,4 +1,4 @@
-#include "learner/deep_inputs.h"
+#include "deep_learner/deep_inputs.h"
 
 #include <algorithm>
 #include <cmath>

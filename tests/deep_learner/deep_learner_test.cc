@@ -6,10 +6,10 @@
 #include <cmath>
 #include <fstream>
 
+#include "deep_learner/deep_inputs.h"
+#include "deep_learner/dqn_learner.h"
+#include "deep_learner/ppo_learner.h"
 #include "learner/algorithms.h"
-#include "learner/deep_inputs.h"
-#include "learner/dqn_learner.h"
-#include "learner/ppo_learner.h"
 #include "learner/training.h"
 #include "tests/apps/process_test_util.h"
 #include "tests/test_scenarios.h"
@@ -58,29 +58,37 @@ TEST(DeepInputs, TheTakeOffCellByHand) {
   EXPECT_DOUBLE_EQ(deepRewardScale(t.scenario.rewards), 10.0);
 }
 
+// Trains `learner` for the scenario's episodes, as trainLearner does; the steps flown.
+long long train(Learner& learner, GridWorld& world, const Scenario& scenario, std::uint64_t seed) {
+  long long steps = 0;
+  for (int episode = 0; episode < scenario.learning.episodes; ++episode) {
+    int action = learner.beginEpisode(0, episode, world.reset(seed));
+    while (action >= 0) {
+      const StepResult step = world.step(action);
+      action = learner.observe(0, step.reward, step.observation, step.terminated, step.truncated);
+      ++steps;
+    }
+  }
+  return steps;
+}
+
 // DQN's gradient steps: every train_every learner steps from warmup on (the replay then
 // holds more than batch_size transitions): floor(S / 4) - floor(99 / 4) for S steps.
-// PPO's updates: one per horizon steps, floor(S / 32).
+// PPO's updates: one per horizon steps, floor(S / 32). The classes are linked in here;
+// the other tests build them by name, through the deep learners' module.
 TEST(DeepLearners, UpdateCountsByHand) {
   test::TestWorld t(std::string(test::kCorridorYaml) +
                     "  deep: {warmup: 100, train_every: 4, batch_size: 16, horizon: 32}\n");
   t.scenario.learning.episodes = 30;
-  for (const char* algorithm : {"dqn", "ppo"}) {
-    long long updates = 0;
-    const RunResult run =
-        trainLearner(algorithm, t.scenario, t.world, 1, nullptr,
-                     [&](const EpisodeRecord&, const Learner& learner) {
-                       if (const auto* dqn = dynamic_cast<const DqnLearner*>(&learner))
-                         updates = dqn->updates();
-                       if (const auto* ppo = dynamic_cast<const PpoLearner*>(&learner))
-                         updates = ppo->updates();
-                     });
-    long long steps = 0;
-    for (const EpisodeRecord& e : run.curve) steps += e.steps;
-    ASSERT_GT(steps, 100) << algorithm;
-    EXPECT_EQ(updates, algorithm == std::string("dqn") ? steps / 4 - 99 / 4 : steps / 32)
-        << algorithm << " after " << steps << " steps";
-  }
+  const int states = t.world.stateCount(), actions = t.world.actionCount();
+  DqnLearner dqn(t.scenario, states, actions, 1);
+  const long long dqn_steps = train(dqn, t.world, t.scenario, 1);
+  ASSERT_GT(dqn_steps, 100);
+  EXPECT_EQ(dqn.updates(), dqn_steps / 4 - 99 / 4) << "after " << dqn_steps << " steps";
+  PpoLearner ppo(t.scenario, states, actions, 1);
+  const long long ppo_steps = train(ppo, t.world, t.scenario, 1);
+  ASSERT_GT(ppo_steps, 100);
+  EXPECT_EQ(ppo.updates(), ppo_steps / 32) << "after " << ppo_steps << " steps";
 }
 
 // The corridor's only 4-step path, straight through the reliable cell (2, 1), returns
@@ -137,17 +145,6 @@ TEST(DeepLearners, TheSameSeedGivesTheSameBits) {
 
 class DeepWeights : public test::TempDirTest {};
 
-// Trains `learner` for the scenario's episodes, as trainLearner does.
-void train(Learner& learner, GridWorld& world, const Scenario& scenario, std::uint64_t seed) {
-  for (int episode = 0; episode < scenario.learning.episodes; ++episode) {
-    int action = learner.beginEpisode(0, episode, world.reset(seed));
-    while (action >= 0) {
-      const StepResult step = world.step(action);
-      action = learner.observe(0, step.reward, step.observation, step.terminated, step.truncated);
-    }
-  }
-}
-
 // Python's torch loads the state dict into the modules of docs/deep_learners.md and
 // gives the learner's greedy action and state value on every cell of its greedy path.
 TEST_F(DeepWeights, PythonTorchReadsThemBack) {
@@ -179,7 +176,7 @@ TEST_F(DeepWeights, PythonTorchReadsThemBack) {
       }
     }
     const auto r = test::runCommand("/usr/bin/python3 " + std::string(SKYROUTE_SOURCE_DIR) +
-                                    "/tests/learner/read_weights.py " + algorithm + " " + weights +
+                                    "/tests/deep_learner/read_weights.py " + algorithm + " " + weights +
                                     " " + rows);
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("rows agree"), std::string::npos) << r.output;

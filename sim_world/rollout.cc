@@ -1,4 +1,4 @@
-#include "learner/rollout.h"
+#include "sim_world/rollout.h"
 
 namespace skyroute {
 

@@ -3,7 +3,7 @@
 // no more outside the reliable zone, on every scenario of scenarios/ and on random maps;
 // the tie-break by coverage on a map built by hand; and value iteration wherever the
 // shortest path is not the optimum.
-#include "learner/shortest_path.h"
+#include "planner/shortest_path.h"
 
 #include <cmath>
 #include <filesystem>
@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "common/rng.h"
-#include "learner/training.h"
+#include "planner/exact_optimum.h"
 #include "tests/test_world.h"
 
 namespace skyroute {

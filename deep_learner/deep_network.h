@@ -22,13 +22,17 @@
 #include <vector>
 
 #include "common/rng.h"
-#include "learner/deep_inputs.h"
+#include "deep_learner/deep_inputs.h"
+#include "deep_learner/deep_spec.h"
 #include "learner/shaping.h"
 
 namespace skyroute {
 
-// One intra-op thread for the whole process (a process-wide torch setting), set once.
+// One intra-op thread for the whole process (a process-wide torch setting), and one
+// OpenBLAS thread, set once.
 void useOneTorchThread();
+// The threads OpenBLAS splits a product over now; -1 when no OpenBLAS is loaded.
+int openBlasThreads();
 
 // nn.Linear(in, out) with PyTorch's default bounds, drawn from `init`.
 torch::nn::Linear seededLinear(int in, int out, Rng& init);
@@ -61,7 +65,7 @@ std::uint64_t parameterBytes(const torch::nn::Module& module, int copies = 1);
 // from (which each learner's networks draw from in their construction order).
 struct DeepBasis {
   DeepBasis(const Scenario& scenario, int world_states, int action_count, std::uint64_t seed)
-      : spec(scenario.learning.deep),
+      : spec(readDeepSpec(scenario)),
         gamma(scenario.learning.gamma),
         actions(action_count),
         inputs(scenario, world_states, action_count),

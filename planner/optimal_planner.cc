@@ -1,4 +1,4 @@
-#include "learner/optimal_planner.h"
+#include "planner/optimal_planner.h"
 
 #include <algorithm>
 #include <cmath>

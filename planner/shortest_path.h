@@ -24,7 +24,7 @@
 
 #include <optional>
 
-#include "learner/optimal_planner.h"
+#include "planner/optimal_planner.h"
 
 namespace skyroute {
 

@@ -1,9 +1,9 @@
-#include "learner/ppo_learner.h"
+#include "deep_learner/ppo_learner.h"
 
 #include <cmath>
 
-#include "learner/deep_inputs.h"
-#include "learner/deep_network.h"
+#include "deep_learner/deep_inputs.h"
+#include "deep_learner/deep_network.h"
 #include "learner/shaping.h"
 
 namespace skyroute {

@@ -1,9 +1,9 @@
-#include "learner/dqn_learner.h"
+#include "deep_learner/dqn_learner.h"
 
 #include <deque>
 
-#include "learner/deep_inputs.h"
-#include "learner/deep_network.h"
+#include "deep_learner/deep_inputs.h"
+#include "deep_learner/deep_network.h"
 #include "learner/exploration.h"
 #include "learner/shaping.h"
 

@@ -7,7 +7,7 @@
 // rho = pi(a|s) / pi_old(a|s). Every deep.horizon steps of each environment the batch of
 // steps is passed over deep.epochs times in shuffled minibatches of deep.batch_size
 // (advantages normalised per batch), with Adam and gradients clipped to norm 0.5. The
-// actor and the critic are separate two-layer networks (learner/deep_network.h). The
+// actor and the critic are separate two-layer networks (deep_learner/deep_network.h). The
 // action is drawn from pi(.|s) with the learner's own stream; the greedy action is the
 // most probable one. The learning curve's exploration rate is the mean probability the
 // policy gives to actions other than its most probable one, over the episode's steps.

@@ -1,4 +1,4 @@
-#include "learner/deep_network.h"
+#include "deep_learner/deep_network.h"
 
 #include <cmath>
 #include <mutex>
@@ -9,6 +9,26 @@
 
 namespace skyroute {
 
+namespace {
+
+// OpenBLAS's `name`, wherever it was loaded from. Where this code is linked into the
+// program, the global scope has it. Where it is the deep learners' module, opened with
+// RTLD_LOCAL, libtorch and the BLAS it loaded are in the module's own scope, which
+// RTLD_DEFAULT never searches: a look-up through the module's handle searches the module
+// and its dependencies.
+void* openBlasSymbol(const char* name) {
+  if (void* symbol = dlsym(RTLD_DEFAULT, name)) return symbol;
+  Dl_info self{};
+  if (!dladdr(reinterpret_cast<void*>(&openBlasSymbol), &self) || !self.dli_fname) return nullptr;
+  void* handle = dlopen(self.dli_fname, RTLD_LAZY | RTLD_NOLOAD);
+  if (!handle) return nullptr;
+  void* symbol = dlsym(handle, name);
+  dlclose(handle);  // RTLD_NOLOAD took a reference; the module stays open
+  return symbol;
+}
+
+}  // namespace
+
 void useOneTorchThread() {
   static std::once_flag once;
   std::call_once(once, [] {
@@ -17,9 +37,15 @@ void useOneTorchThread() {
     // threads: one thread keeps each sum in one order, and learners on several of the
     // process's threads each run their own products.
     using SetThreads = void (*)(int);
-    if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
+    if (auto set = reinterpret_cast<SetThreads>(openBlasSymbol("openblas_set_num_threads")))
       set(1);
   });
+}
+
+int openBlasThreads() {
+  using GetThreads = int (*)();
+  const auto get = reinterpret_cast<GetThreads>(openBlasSymbol("openblas_get_num_threads"));
+  return get ? get() : -1;
 }
 
 torch::nn::Linear seededLinear(int in, int out, Rng& init) {

@@ -1,9 +1,9 @@
 // The exact planner against optima worked out by hand.
-#include "learner/optimal_planner.h"
+#include "planner/optimal_planner.h"
 
 #include <gtest/gtest.h>
 
-#include "learner/training.h"
+#include "planner/exact_optimum.h"
 #include "tests/test_world.h"
 
 namespace skyroute {

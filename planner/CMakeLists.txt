@@ -1,0 +1,8 @@
+# The exact planner: the optimum every learned route is measured against, apart from the
+# learners so that what reports, exports and the launcher need never links a learner.
+add_library(skyroute_planner
+  exact_optimum.cc
+  optimal_planner.cc
+  shortest_path.cc
+)
+target_link_libraries(skyroute_planner PUBLIC skyroute_world skyroute_common)

@@ -1,0 +1,34 @@
+// The names processes agree on: the DDS topics of a run (docs/architecture.md,
+// "Processes") and the QoS profiles of skyroute_qos.xml. Plain constants, so that what
+// only names topics (the process roles, the recorder's selection) needs no DDS header.
+#pragma once
+
+namespace skyroute {
+
+// Topic names: the contract between processes (docs/architecture.md).
+namespace topic {
+inline constexpr const char* kScenario = "skyroute_scenario";
+inline constexpr const char* kRadioMap = "skyroute_radio_map";
+inline constexpr const char* kAction = "skyroute_action";
+inline constexpr const char* kLinkQuery = "skyroute_link_query";
+inline constexpr const char* kLinkReport = "skyroute_link_report";
+inline constexpr const char* kObservation = "skyroute_observation";
+inline constexpr const char* kEpisodeStats = "skyroute_episode_stats";
+inline constexpr const char* kPolicy = "skyroute_policy";
+inline constexpr const char* kControl = "skyroute_control";
+inline constexpr const char* kHeartbeat = "skyroute_heartbeat";  // to the launcher, not recorded
+// Every topic a recorder can record (all but the heartbeat).
+inline constexpr const char* kRecordable[] = {kScenario,     kRadioMap,   kAction,
+                                              kLinkQuery,    kLinkReport, kObservation,
+                                              kEpisodeStats, kPolicy,     kControl};
+}  // namespace topic
+
+// QoS profile names in skyroute_qos.xml.
+namespace profile {
+inline constexpr const char* kLockstep = "lockstep";
+inline constexpr const char* kLatched = "latched";
+inline constexpr const char* kRecords = "records";
+inline constexpr const char* kHeartbeat = "heartbeat";
+}  // namespace profile
+
+}  // namespace skyroute
