@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "common/lockstep.h"
+#include "common/run_result.h"
 #include "learner/learner.h"
-#include "learner/training.h"
 
 namespace skyroute {
 

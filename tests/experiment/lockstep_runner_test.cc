@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "cellular_channel/link_responder.h"
+#include "learner/training.h"
 #include "sim_world/world_batch.h"
 #include "tests/test_world.h"
 
