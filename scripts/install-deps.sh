@@ -12,7 +12,9 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   # maths, images, config, storage, JSON
   libeigen3-dev
-  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+  libopencv-core-dev libopencv-imgproc-dev libpng-dev
+  # imgcodecs only for the tests, which read the figures back with a reader not ours
+  libopencv-imgcodecs-dev
   libyaml-cpp-dev libsqlite3-dev sqlite3 zlib1g-dev nlohmann-json3-dev
   # zstd for the run files' and the MCAP export's chunks (issue 16)
   libzstd-dev

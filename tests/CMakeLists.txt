@@ -65,7 +65,7 @@ skyroute_test(mission_test
 skyroute_test(apps_test
   SOURCES apps/train_command_test.cc apps/channel_command_test.cc apps/sweep_command_test.cc
           apps/linked_libraries_test.cc
-  LIBS skyroute_app skyroute_render nlohmann_json::nlohmann_json)
+  LIBS skyroute_app skyroute_render nlohmann_json::nlohmann_json ${OPENCV_IMGCODECS_LIBRARY})
 add_dependencies(apps_test skyroute)
 
 skyroute_test(launch_test
@@ -135,13 +135,14 @@ skyroute_test(replay_test
   LIBS skyroute_run_storage skyroute_transport SQLite::SQLite3 Threads::Threads)
 add_dependencies(replay_test skyroute)
 
+# The figures are read back with OpenCV's imgcodecs, a PNG reader not ours.
 skyroute_test(viz_render_test
-  SOURCES viz_render/render_test.cc
-  LIBS skyroute_render skyroute_channel)
+  SOURCES viz_render/render_test.cc viz_render/png_writer_test.cc
+  LIBS skyroute_render skyroute_channel ${OPENCV_IMGCODECS_LIBRARY})
 
 skyroute_test(render_command_test
   SOURCES apps/render_command_test.cc
-  LIBS skyroute_render)
+  LIBS skyroute_render ${OPENCV_IMGCODECS_LIBRARY})
 add_dependencies(render_command_test skyroute)
 
 skyroute_test(mission_commands_test

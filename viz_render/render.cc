@@ -7,28 +7,17 @@
 #include <future>
 #include <stdexcept>
 
-#include <opencv2/imgcodecs.hpp>
-
+#include "common/file_io.h"
 #include "viz_render/curve_figure.h"
 #include "viz_render/link_profile_figure.h"
 #include "viz_render/map_figure.h"
+#include "viz_render/png_writer.h"
 #include "viz_render/profile_figure.h"
 
 namespace skyroute {
 
 void writePng(const cv::Mat& image, const std::string& path) {
-  // The temporary name keeps the .png ending: imwrite picks the format from it.
-  const std::string partial = path + ".partial.png";
-  bool ok = false;
-  try {
-    ok = cv::imwrite(partial, image);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error("cannot write " + path + ": " + e.what());
-  }
-  if (!ok) throw std::runtime_error("cannot write " + path);
-  std::error_code error;
-  std::filesystem::rename(partial, path, error);
-  if (error) throw std::runtime_error("cannot write " + path + ": " + error.message());
+  writeFileAtomically(path, encodePng(image));
 }
 
 RenderReport renderFigures(const RenderInput& input, const RenderOptions& options,
