@@ -10,10 +10,9 @@
 
 #include "common/error.h"
 #include "common/file_io.h"
-#include "common/seeds.h"
 #include "experiment/sweep.h"
-#include "common/algorithm_table.h"
 #include "results/sweep_table.h"
+#include "run_request/run_request.h"
 
 namespace skyroute {
 
@@ -48,20 +47,18 @@ int sweep(const SweepOptions& options, std::ostream& out, std::ostream& err) {
     axes.push_back(parseSweepAxis(setting));
     keys.push_back(axes.back().key);
   }
-  ExperimentOptions experiment;
-  experiment.algorithms = parseNameList(options.algorithms);
-  checkAlgorithmNames(experiment.algorithms);
-  // The scenario as first swept gives the seeds when --seeds is not given.
-  experiment.seeds =
-      options.seeds.empty() ? loadScenario(options.scenario).seeds : parseSeedList(options.seeds);
+  // The scenario as the file gives it: the names, the seeds (when --seeds is not given)
+  // and the learners' needs are checked before the first point runs.
+  const RunRequest base = requestRun(RunAsked{options.scenario, options.algorithms, options.seeds});
   checkOutputDirectory(options.out, "--out");
-  experiment.jobs = options.jobs > 0
-                        ? options.jobs
-                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  experiment.progress = !options.quiet && isatty(STDERR_FILENO);
+  InProcessSettings settings;
+  settings.jobs = options.jobs > 0
+                      ? options.jobs
+                      : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  settings.progress = !options.quiet && isatty(STDERR_FILENO);
   std::ostream null_stream(nullptr);
   const std::vector<SweepPoint> points =
-      runSweep(options.scenario, axes, experiment, options.quiet ? null_stream : err);
+      runSweep(base, axes, settings, options.quiet ? null_stream : err);
   std::vector<SweepPointTable> tables;
   for (const SweepPoint& p : points) tables.push_back({p.values, &p.table});
   const SweepTable table = sweepTable(keys, tables);

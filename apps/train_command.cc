@@ -11,15 +11,12 @@
 #include "apps/cli_checks.h"
 #include "apps/process_cli.h"
 
-#include "cellular_channel/channel_model.h"
+#include "common/algorithm_table.h"
 #include "common/error.h"
 #include "common/file_io.h"
-#include "common/lockstep.h"
-#include "common/seeds.h"
-#include "experiment/experiment.h"
-#include "learner/algorithms.h"
-#include "learner/training.h"
+#include "experiment/in_process_run.h"
 #include "results/run_report.h"
+#include "run_request/run_request.h"
 
 namespace skyroute {
 namespace {
@@ -103,33 +100,23 @@ void refuseDistributedOnlyOptions(const LaunchOptions& run) {
   }
 }
 
+RunAsked runAsked(const LaunchOptions& run) {
+  return {run.scenario, run.algorithms, run.seeds, run.parallel_envs};
+}
+
 int runInProcess(const TrainOptions& options, std::ostream& out, std::ostream& err) {
   refuseDistributedOnlyOptions(options.run);
-  Scenario scenario = loadScenario(options.run.scenario);
-  if (!options.quiet)
-    for (const std::string& note : scenario.placement_notes) err << "placed: " << note << "\n";
-  if (options.run.parallel_envs > 0) scenario.parallel_envs = options.run.parallel_envs;
-  const auto model = makeChannelModel(scenario);
-  ExperimentOptions experiment_options;
-  experiment_options.algorithms = parseNameList(options.run.algorithms);
-  checkLearners(experiment_options.algorithms, scenario);
-  experiment_options.seeds =
-      options.run.seeds.empty() ? scenario.seeds : parseSeedList(options.run.seeds);
-  checkOutputs(options);
-  const std::vector<LearnerSlot> slots =
-      learnerSlots(experiment_options.algorithms, experiment_options.seeds);
-  const std::size_t runs = slots.size();
-  const std::uint64_t needed = checkTrainingFits(scenario, slots);
+  InProcessSettings settings;
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  experiment_options.jobs = options.jobs > 0 ? options.jobs : static_cast<int>(cores);
-  experiment_options.progress = !options.quiet && isatty(STDERR_FILENO);
-  if (experiment_options.progress || needed >= kStatedTrainingBytes)
-    err << "memory: " << trainingMemoryNote(needed, runs, scenario.learning.episodes) << "\n";
-  const RadioMap radio = buildRadioMap(scenario, *model);
-  const Experiment experiment =
-      runExperiment(scenario, radio, model->name(), experiment_options, err);
-  return reportExperiment(scenario, *model, experiment, experiment_options.algorithms,
-                          experiment_options.seeds, reportOptions(options), out, err);
+  settings.jobs = options.jobs > 0 ? options.jobs : static_cast<int>(cores);
+  settings.progress = !options.quiet && isatty(STDERR_FILENO);
+  const InProcessRun run(requestRun(runAsked(options.run)), settings);
+  checkOutputs(options);
+  run.announce(err, !options.quiet);
+  const Experiment experiment = run.run(err);
+  const RunRequest& request = run.request();
+  return reportExperiment(request.scenario, *request.model, experiment, request.algorithms,
+                          request.seeds, reportOptions(options), out, err);
 }
 
 int runDistributed(const TrainOptions& options, std::ostream& out, std::ostream& err) {
@@ -137,7 +124,7 @@ int runDistributed(const TrainOptions& options, std::ostream& out, std::ostream&
   launch_options.progress = !options.quiet && isatty(STDERR_FILENO);
   std::optional<Launch> launch;
   if (const int status = reportingBadInput(err, [&] {
-        launch.emplace(launch_options);
+        launch.emplace(requestRun(runAsked(launch_options)), launch_options);
         checkOutputs(options);
         return 0;
       }))
@@ -150,9 +137,9 @@ int runDistributed(const TrainOptions& options, std::ostream& out, std::ostream&
                            launch->logDirectory().string());
     if (!options.run.record.empty())
       report.notes.push_back("recorded the run in " + options.run.record);
-    const auto model = makeChannelModel(launch->scenario());
-    const int status = reportExperiment(launch->scenario(), *model, experiment,
-                                        launch->algorithms(), launch->seeds(), report, out, err);
+    const RunRequest& request = launch->request();
+    const int status = reportExperiment(request.scenario, *request.model, experiment,
+                                        request.algorithms, request.seeds, report, out, err);
     if (const auto& failure = launch->recordingFailure()) {
       err << "error: the run ended and its results are written, but its recording failed: "
           << *failure << "\n"

@@ -13,7 +13,6 @@
 #include "common/lockstep.h"
 #include "common/progress_line.h"
 #include "experiment/lockstep_runner.h"
-#include "learner/algorithms.h"
 #include "learner/training.h"
 #include "planner/exact_optimum.h"
 
@@ -50,7 +49,6 @@ void forEachOnThreads(std::size_t count, int threads,
 Experiment runExperiment(const Scenario& scenario, const RadioMap& radio,
                          const std::string& channel_model, const ExperimentOptions& options,
                          std::ostream& progress_out) {
-  checkLearners(options.algorithms, scenario);
   const auto started = std::chrono::steady_clock::now();
   const GridWorld world(scenario, radio);
 

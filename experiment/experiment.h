@@ -20,7 +20,8 @@ struct ExperimentOptions {
   bool progress = false;  // live progress line (for a terminal)
 };
 
-// Throws UsageError for an unknown algorithm.
+// The engine of InProcessRun (experiment/in_process_run.h), whose RunRequest has checked
+// the algorithms, seeds and memory; throws what a learner throws.
 Experiment runExperiment(const Scenario& scenario, const RadioMap& radio,
                          const std::string& channel_model, const ExperimentOptions& options,
                          std::ostream& progress_out);

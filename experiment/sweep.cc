@@ -61,9 +61,8 @@ SweepAxis parseSweepAxis(const std::string& text) {
   return axis;
 }
 
-std::vector<SweepPoint> runSweep(const std::string& scenario_file,
-                                 const std::vector<SweepAxis>& axes,
-                                 const ExperimentOptions& options, std::ostream& progress) {
+std::vector<SweepPoint> runSweep(const RunRequest& base, const std::vector<SweepAxis>& axes,
+                                 const InProcessSettings& settings, std::ostream& progress) {
   std::size_t total = 1;
   for (const SweepAxis& axis : axes) total *= axis.values.size();
   if (total > kMaxSweepPoints)
@@ -83,14 +82,17 @@ std::vector<SweepPoint> runSweep(const std::string& scenario_file,
     for (const auto& [key, value] : overrides)
       label += (label.empty() ? "" : ", ") + key + "=" + value;
     progress << "sweep point " << index + 1 << "/" << total << ": " << label << "\n" << std::flush;
-    point.scenario = loadScenarioWith(scenario_file, overrides);
-    const auto model = makeChannelModel(point.scenario);
-    const RadioMap radio = buildRadioMap(point.scenario, *model);
-    point.experiment = runExperiment(point.scenario, radio, model->name(), options, progress);
-    point.table = summarise(point.scenario, point.experiment, options.algorithms);
-    HandoverCounter handovers(point.scenario, *model);
+    const InProcessRun run(
+        requestRun(loadScenarioWith(base.scenario.source_file, overrides), base.algorithms,
+                   base.seeds),
+        settings);
+    const RunRequest& request = run.request();
+    point.scenario = request.scenario;
+    point.experiment = run.run(progress);
+    point.table = summarise(point.scenario, point.experiment, request.algorithms);
+    HandoverCounter handovers(point.scenario, *request.model);
     addHandovers(point.table, handovers);
-    OutageCounter outages(point.scenario, *model);
+    OutageCounter outages(point.scenario, *request.model);
     addOutages(point.table, outages);
     points.push_back(std::move(point));
   }

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "experiment/experiment.h"
+#include "experiment/in_process_run.h"
 #include "results/table.h"
 
 namespace skyroute {
@@ -30,11 +30,12 @@ struct SweepPoint {
   ResultsTable table;
 };
 
-// Every combination of the axes' values (the last axis varying fastest), run in order.
-// Prints one line per point on `progress`.
-std::vector<SweepPoint> runSweep(const std::string& scenario_file,
-                                 const std::vector<SweepAxis>& axes,
-                                 const ExperimentOptions& options, std::ostream& progress);
+// Every combination of the axes' values (the last axis varying fastest), run in order:
+// each point is `base`'s scenario file with the point's values set, asked for with
+// `base`'s algorithms and seeds (its own RunRequest, checked as any run's), run in
+// process. Prints one line per point on `progress`.
+std::vector<SweepPoint> runSweep(const RunRequest& base, const std::vector<SweepAxis>& axes,
+                                 const InProcessSettings& settings, std::ostream& progress);
 
 // The most points a sweep runs: a typo in a step must not start a week of training.
 inline constexpr std::size_t kMaxSweepPoints = 10000;

@@ -2,5 +2,5 @@
 # and gathers a live run's results (for skyroute launch and skyroute-render --live).
 add_library(skyroute_launcher heartbeat_watch.cc launch.cc live_run.cc run_watch.cc supervisor.cc)
 target_link_libraries(skyroute_launcher
-  PUBLIC skyroute_results skyroute_transport skyroute_common
-  PRIVATE skyroute_learner skyroute_channel)
+  PUBLIC skyroute_results skyroute_run_request skyroute_transport skyroute_common
+  PRIVATE skyroute_channel)

@@ -19,8 +19,6 @@
 #include "common/seeds.h"
 #include "launcher/run_watch.h"
 #include "launcher/supervisor.h"
-#include "learner/algorithms.h"
-#include "learner/training.h"
 #include "transport/participant_security.h"
 #include "transport/process_support.h"
 #include "transport/topic_selection.h"
@@ -82,14 +80,13 @@ std::string findProgram(const std::string& program) {
 
 }  // namespace
 
-Launch::Launch(const LaunchOptions& options) : options_(options) {
-  scenario_ = loadScenario(options.scenario);
-  makeChannelModel(scenario_);  // checks the model's parameters
-  if (options.parallel_envs > 0) scenario_.parallel_envs = options.parallel_envs;
-  algorithms_ = parseNameList(options.algorithms);
-  checkLearners(algorithms_, scenario_);
-  seeds_ = options.seeds.empty() ? scenario_.seeds : parseSeedList(options.seeds);
-  training_bytes_ = checkTrainingFits(scenario_, learnerSlots(algorithms_, seeds_));
+Launch::Launch(const LaunchOptions& options)
+    : Launch(requestRun(RunAsked{options.scenario, options.algorithms, options.seeds,
+                                 options.parallel_envs}),
+             options) {}
+
+Launch::Launch(RunRequest request, const LaunchOptions& options)
+    : options_(options), request_(std::move(request)) {
   const long pid = static_cast<long>(getpid());
   run_id_ = options.run_id.empty()
                 ? "run-" + std::to_string(pid) + "-" + std::to_string(std::time(nullptr))
@@ -171,9 +168,9 @@ std::vector<std::string> Launch::processArguments(const std::string& exe,
   }
   if (with_learners) {
     std::string seeds;
-    for (std::uint64_t s : seeds_) seeds += (seeds.empty() ? "" : ",") + std::to_string(s);
+    for (std::uint64_t s : request_.seeds) seeds += (seeds.empty() ? "" : ",") + std::to_string(s);
     args.insert(args.end(), {"--algo", options_.algorithms, "--seeds", seeds, "--parallel-envs",
-                             std::to_string(scenario_.parallel_envs)});
+                             std::to_string(request_.scenario.parallel_envs)});
   }
   return args;
 }
@@ -218,14 +215,10 @@ void Launch::startProcesses(std::vector<std::unique_ptr<ChildProcess>>& children
 
 void Launch::announce(std::ostream& progress_out) const {
   if (options_.progress)
-    for (const std::string& note : scenario_.placement_notes)
+    for (const std::string& note : request_.scenario.placement_notes)
       progress_out << "placed: " << note << "\n";
-  if (options_.progress || training_bytes_ >= kStatedTrainingBytes) {
-    progress_out << "memory: the learner holds "
-                 << trainingMemoryNote(training_bytes_, learnerSlots(algorithms_, seeds_).size(),
-                                       scenario_.learning.episodes)
-                 << "\n";
-  }
+  if (options_.progress || request_.memoryWorthStating())
+    progress_out << "memory: the learner holds " << request_.memoryNote() << "\n";
 }
 
 Experiment Launch::run(std::ostream& progress_out) {
@@ -243,21 +236,21 @@ Experiment Launch::run(std::ostream& progress_out) {
   if (!record_dir_.empty()) fs::create_directories(record_dir_);
   const auto started = SteadyClock::now();
   const auto complete = [&](const RunContents& run) {
-    return run.optimum && run.policies.size() == learnerSlots(algorithms_, seeds_).size();
+    return run.optimum && run.policies.size() == request_.learners().size();
   };
   RunWatch watch(domain_, run_id_, children,
                  std::chrono::milliseconds(static_cast<long long>(options_.timeout_s * 1000.0)),
                  complete, options_.security);
-  watch.run().algorithms = algorithms_;
-  watch.run().seeds = seeds_;
+  watch.run().algorithms = request_.algorithms;
+  watch.run().seeds = request_.seeds;
 
   announce(progress_out);
   startProcesses(children);
   watch.watchStarted();
 
   const long long total_episodes =
-      static_cast<long long>(learnerSlots(algorithms_, seeds_).size()) *
-      scenario_.learning.episodes;
+      static_cast<long long>(request_.learners().size()) *
+      request_.scenario.learning.episodes;
   std::atomic<long long> episodes_done{0};
   std::optional<ProgressLine> progress;
   if (options_.progress && total_episodes > 0)
@@ -279,7 +272,7 @@ Experiment Launch::run(std::ostream& progress_out) {
   recording_failure_ = watch.recordingFailure();
   const RunContents& run = watch.run();
   Experiment experiment =
-      experimentFromPolicies(algorithms_, seeds_, run.policies, *run.optimum,
+      experimentFromPolicies(request_.algorithms, request_.seeds, run.policies, *run.optimum,
                              run.channel_model.empty() ? "?" : run.channel_model);
   experiment.seconds = std::chrono::duration<double>(SteadyClock::now() - started).count();
   return experiment;

@@ -18,17 +18,19 @@
 #include "common/scenario.h"
 #include "launcher/run_failed.h"
 #include "results/run_contents.h"
+#include "run_request/run_request.h"
 
 namespace skyroute {
 
 class ChildProcess;
 
 struct LaunchOptions {
+  // The run, as requestRun reads it (run_request/run_request.h).
   std::string scenario;  // path of the scenario YAML
   std::string algorithms = kDefaultAlgorithms;
   std::string seeds;        // empty: the scenario's
-  std::string out;          // where the logs go (out/logs); empty: a temporary folder
   int parallel_envs = 0;    // 0: the scenario's
+  std::string out;          // where the logs go (out/logs); empty: a temporary folder
   int domain = -1;          // -1: reserved per run on this machine
   std::string run_id;       // empty: chosen per run
   double timeout_s = 30.0;  // longest wait for a peer
@@ -49,15 +51,19 @@ struct LaunchOptions {
 class Launch {
  public:
   // Checks everything before any process starts; throws InputError for bad input.
+  // `request` is the run (its scenario, algorithms and seeds; the options' own are not
+  // read again); the first form asks for the run the options name.
   explicit Launch(const LaunchOptions& options);
+  Launch(RunRequest request, const LaunchOptions& options);
 
   // Starts and supervises the processes until the run ends; throws RunFailed, printed
   // on `progress_out` the moment the failure is found (before the others are stopped).
   Experiment run(std::ostream& progress_out);
 
-  const Scenario& scenario() const { return scenario_; }
-  const std::vector<std::string>& algorithms() const { return algorithms_; }
-  const std::vector<std::uint64_t>& seeds() const { return seeds_; }
+  const RunRequest& request() const { return request_; }
+  const Scenario& scenario() const { return request_.scenario; }
+  const std::vector<std::string>& algorithms() const { return request_.algorithms; }
+  const std::vector<std::uint64_t>& seeds() const { return request_.seeds; }
   const std::string& runId() const { return run_id_; }
   int domain() const { return domain_; }
   const std::filesystem::path& logDirectory() const { return log_dir_; }
@@ -78,12 +84,9 @@ class Launch {
   void announce(std::ostream& progress_out) const;
 
   LaunchOptions options_;
-  Scenario scenario_;
-  std::vector<std::string> algorithms_;
-  std::vector<std::uint64_t> seeds_;
+  RunRequest request_;
   std::string run_id_;
   int domain_ = -1;
-  std::uint64_t training_bytes_ = 0;  // what the learner process will hold
   std::optional<std::string> recording_failure_;
   std::filesystem::path log_dir_;
   std::filesystem::path record_dir_;  // where the run file goes (created when inside --out)

@@ -57,13 +57,12 @@ TEST(Sweep, OverridesSetKeysOfTheScenarioFile) {
 // against the learners' routes that tie with it. At 0 reliable moves are free, and the
 // optimum still arrives (a policy that never circles).
 TEST(Sweep, TheOptimumIsOnTheLengthCoverageFrontAtEveryWeight) {
-  ExperimentOptions options;
-  options.algorithms = {"optimal", "qlearning", "sarsa"};
-  options.seeds = {1, 2, 3, 4, 5};
-  options.jobs = 2;
+  InProcessSettings settings;
+  settings.jobs = 2;
+  const RunRequest base = requestRun(loadScenario(kPaper), {"optimal", "qlearning", "sarsa"}, {1, 2, 3, 4, 5});
   std::ostringstream progress;
   const std::vector<SweepPoint> points =
-      runSweep(kPaper, {parseSweepAxis("rewards.reliable_move=-1:0:0.1")}, options, progress);
+      runSweep(base, {parseSweepAxis("rewards.reliable_move=-1:0:0.1")}, settings, progress);
   ASSERT_EQ(points.size(), 11u);
   EXPECT_THAT(progress.str(), ::testing::HasSubstr("sweep point 11/11: rewards.reliable_move=0"));
   std::vector<SweepPointTable> tables;
@@ -96,13 +95,12 @@ TEST(Sweep, TheOptimumIsOnTheLengthCoverageFrontAtEveryWeight) {
 // Learners on the small map: every pair of learners is tested at every point, and a
 // learner's row is dominated exactly when some row is no worse on both axes.
 TEST(Sweep, ComparesTheLearnersAtEveryPointAndMarksDominatedRows) {
-  ExperimentOptions options;
-  options.algorithms = {"optimal", "qlearning", "sarsa"};
-  options.seeds = {1, 2, 3};
-  options.jobs = 2;
+  InProcessSettings settings;
+  settings.jobs = 2;
+  const RunRequest base = requestRun(loadScenario(kSmall), {"optimal", "qlearning", "sarsa"}, {1, 2, 3});
   std::ostringstream progress;
   const std::vector<SweepPoint> points =
-      runSweep(kSmall, {parseSweepAxis("rewards.reliable_move=-0.6:-0.3:0.3")}, options, progress);
+      runSweep(base, {parseSweepAxis("rewards.reliable_move=-0.6:-0.3:0.3")}, settings, progress);
   std::vector<SweepPointTable> tables;
   for (const SweepPoint& p : points) tables.push_back({p.values, &p.table});
   const SweepTable table = sweepTable({"rewards.reliable_move"}, tables);

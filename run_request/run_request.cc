@@ -1,0 +1,51 @@
+#include "run_request/run_request.h"
+
+#include <functional>
+
+#include "common/seeds.h"
+#include "learner/algorithms.h"
+#include "learner/training.h"
+
+namespace skyroute {
+namespace {
+
+using NamesOf = std::function<std::vector<std::string>()>;
+using SeedsOf = std::function<std::vector<std::uint64_t>(const Scenario&)>;
+
+// The checks in the order a user meets them: the scenario's channel model, the
+// algorithms and what they need, the seeds, then the memory of them all.
+RunRequest checked(Scenario scenario, const NamesOf& names_of, const SeedsOf& seeds_of) {
+  RunRequest request;
+  request.model = makeChannelModel(scenario);  // checks the model's parameters
+  request.scenario = std::move(scenario);
+  request.algorithms = names_of();
+  checkLearners(request.algorithms, request.scenario);
+  request.seeds = seeds_of(request.scenario);
+  request.training_bytes = checkTrainingFits(request.scenario, request.learners());
+  return request;
+}
+
+}  // namespace
+
+std::string RunRequest::memoryNote() const {
+  return trainingMemoryNote(training_bytes, learners().size(), scenario.learning.episodes);
+}
+
+bool RunRequest::memoryWorthStating() const { return training_bytes >= kStatedTrainingBytes; }
+
+RunRequest requestRun(const RunAsked& asked) {
+  Scenario scenario = loadScenario(asked.scenario);
+  if (asked.parallel_envs > 0) scenario.parallel_envs = asked.parallel_envs;
+  return checked(
+      std::move(scenario), [&] { return parseNameList(asked.algorithms); },
+      [&](const Scenario& s) { return asked.seeds.empty() ? s.seeds : parseSeedList(asked.seeds); });
+}
+
+RunRequest requestRun(Scenario scenario, std::vector<std::string> algorithms,
+                      std::vector<std::uint64_t> seeds) {
+  return checked(
+      std::move(scenario), [&] { return std::move(algorithms); },
+      [&](const Scenario&) { return std::move(seeds); });
+}
+
+}  // namespace skyroute
