@@ -15,8 +15,8 @@ DEMO_PARALLEL_ENVS ?= 16
 RECORD ?= $(DEMO_OUT)/run.db
 
 # The in-process unit tests under AddressSanitizer and UndefinedBehaviorSanitizer (CI).
-UNIT_TESTS = common_test cellular_channel_test sim_world_test planner_test learner_test experiment_test \
-             mission_test \
+UNIT_TESTS = common_test cellular_channel_test sim_world_test planner_test learner_test results_test \
+             experiment_test mission_test \
              recorder_test viz_render_test architecture_test
 
 # The threaded parts under ThreadSanitizer: the experiment runner's worker threads, the

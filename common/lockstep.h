@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "common/radio_map.h"
+#include "common/run_result.h"
 
 namespace skyroute {
 
@@ -23,6 +24,11 @@ namespace skyroute {
 struct LearnerSlot {
   std::string algorithm;
   std::uint64_t seed = 0;
+};
+// An episode a learner finished, as the learner process reports it on episode_stats.
+struct FinishedEpisode {
+  LearnerSlot learner;
+  EpisodeRecord record;
 };
 std::vector<LearnerSlot> learnerSlots(const std::vector<std::string>& algorithms,
                                       const std::vector<std::uint64_t>& seeds);

@@ -44,6 +44,17 @@ struct EpisodeRecord {
   bool reached_goal = false;
 };
 
+// What the learner announces of a run on the scenario topic, for whatever joins later
+// (the recorder, the live renderer): the scenario as read and the run as asked for.
+struct RunAnnouncement {
+  std::string run_id;
+  std::string source_file;
+  std::string yaml;        // the scenario file as read
+  std::string algorithms;  // comma-separated, as given
+  std::vector<std::uint64_t> seeds;
+  int parallel_envs = 0;  // as run (the command line may override the file)
+};
+
 struct RunResult {
   std::string algorithm;
   std::uint64_t seed = 0;

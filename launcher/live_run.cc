@@ -7,9 +7,9 @@
 #include <thread>
 
 #include "common/progress_line.h"
-#include "common/seeds.h"
 #include "idl/skyroute_runPubSubTypes.h"
 #include "idl/skyroute_stepPubSubTypes.h"
+#include "results/run_accumulator.h"
 #include "transport/control.h"
 #include "transport/dds_node.h"
 #include "transport/messages.h"
@@ -24,37 +24,39 @@ constexpr auto kPoll = std::chrono::milliseconds(100);
 // After the learner's shutdown, the last policies may still be in flight.
 constexpr auto kShutdownGrace = std::chrono::seconds(3);
 
-// The run as its records arrive: the first scenario (or the one of --run-id) names it;
-// policies seen before that wait in `early_`.
+// The run as its records arrive (results/run_accumulator.h): the first scenario (or the
+// one of --run-id) names it; policies seen before that wait.
 class LiveRun {
  public:
   explicit LiveRun(const LiveRunOptions& options)
       : node_("skyroute-render", options.domain, qosFilePath(), nullptr, "",
-              {options.security_dir, "renderer"}) {
+              {options.security_dir, "renderer"}),
+        records_({options.run_id}) {
     scenario_reader_ =
         node_.makeReader<msg::ScenarioTextPubSubType>(topic::kScenario, profile::kLatched);
     radio_reader_ = node_.makeReader<msg::RadioMapPubSubType>(topic::kRadioMap, profile::kLatched);
     policy_reader_ = node_.makeReader<msg::PolicyPubSubType>(topic::kPolicy, profile::kRecords);
     control_reader_ = node_.makeReader<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
-    run_.path = "live run on DDS domain " + std::to_string(options.domain);
-    run_id_ = options.run_id;
+    records_.contents().path = "live run on DDS domain " + std::to_string(options.domain);
   }
 
   void take() {
-    takeAll<msg::ScenarioText>(scenario_reader_,
-                               [&](const msg::ScenarioText& m, const auto&) { onScenario(m); });
+    takeAll<msg::ScenarioText>(scenario_reader_, [&](const msg::ScenarioText& m, const auto&) {
+      records_.announce(fromMsg(m));
+    });
     takeAll<msg::RadioMap>(radio_reader_, [&](const msg::RadioMap& m, const auto&) {
-      if (m.run_id() == run_id_) run_.channel_model = m.model();
+      records_.radioMap(m.run_id(), m.model());
     });
     takeAll<msg::Policy>(policy_reader_, [&](const msg::Policy& m, const auto&) {
-      if (!have_scenario_) {
-        early_.push_back(m);
-      } else if (m.run_id() == run_id_) {
-        keep(m);
+      if (!records_.wants(m.run_id())) return;
+      try {
+        records_.policy(m.run_id(), fromPolicyMsg(m));
+      } catch (const BadMessage&) {
+        // A malformed policy is left out; the figures say it is missing.
       }
     });
     takeAll<msg::Control>(control_reader_, [&](const msg::Control& m, const auto&) {
-      if (have_scenario_ && m.run_id() == run_id_ && !shutdown_at_ &&
+      if (records_.announced() && m.run_id() == records_.runId() && !shutdown_at_ &&
           (m.command() == command::kShutdown || m.command() == command::kAbort)) {
         shutdown_at_ = SteadyClock::now();
       }
@@ -62,59 +64,38 @@ class LiveRun {
   }
 
   bool complete() const {
-    return have_scenario_ && run_.policies.size() >= run_.expectedLearnerPolicies() &&
-           (run_.optimum || !run_.wantsOptimum());
+    const RunContents& run = records_.contents();
+    return records_.announced() && run.policies.size() >= run.expectedLearnerPolicies() &&
+           (run.optimum || !run.wantsOptimum());
   }
-  bool haveScenario() const { return have_scenario_; }
+  bool haveScenario() const { return records_.announced(); }
   bool shutDownLongAgo(SteadyClock::time_point now) const {
     return shutdown_at_ && now - *shutdown_at_ > kShutdownGrace;
   }
 
   std::string state() const {
-    if (!have_scenario_) return "waiting for a run";
-    return "run " + run_id_ + ": " + std::to_string(run_.policies.size()) + " of " +
-           std::to_string(run_.expectedLearnerPolicies()) + " learner policies" +
-           (run_.wantsOptimum() ? (run_.optimum ? ", optimum" : ", no optimum yet") : "");
+    if (!records_.announced()) return "waiting for a run";
+    const RunContents& run = records_.contents();
+    return "run " + records_.runId() + ": " + std::to_string(run.policies.size()) + " of " +
+           std::to_string(run.expectedLearnerPolicies()) + " learner policies" +
+           (run.wantsOptimum() ? (run.optimum ? ", optimum" : ", no optimum yet") : "");
   }
 
   RunContents finish() {
-    run_.complete = complete();
-    return std::move(run_);
+    const bool whole = complete();
+    RunContents run = records_.finish();
+    run.complete = whole;
+    return run;
   }
 
  private:
-  void onScenario(const msg::ScenarioText& m) {
-    if (have_scenario_ || (!run_id_.empty() && m.run_id() != run_id_)) return;
-    run_id_ = m.run_id();
-    have_scenario_ = true;
-    run_.scenario = parseScenario(m.yaml(), m.source_file());
-    run_.algorithms = parseNameList(m.algorithms());
-    run_.seeds = m.seeds();
-    run_.parallel_envs = m.parallel_envs();
-    if (m.parallel_envs() > 0) run_.scenario->parallel_envs = m.parallel_envs();
-    for (const msg::Policy& p : early_)
-      if (p.run_id() == run_id_) keep(p);
-    early_.clear();
-  }
-
-  void keep(const msg::Policy& m) {
-    try {
-      run_.addPolicy(fromPolicyMsg(m));
-    } catch (const BadMessage&) {
-      // A malformed policy is left out; the figures say it is missing.
-    }
-  }
-
   DdsNode node_;
   eprosima::fastdds::dds::DataReader* scenario_reader_;
   eprosima::fastdds::dds::DataReader* radio_reader_;
   eprosima::fastdds::dds::DataReader* policy_reader_;
   eprosima::fastdds::dds::DataReader* control_reader_;
-  RunContents run_;
-  std::string run_id_;
-  bool have_scenario_ = false;
+  RunAccumulator records_;
   std::optional<SteadyClock::time_point> shutdown_at_;
-  std::vector<msg::Policy> early_;  // policies seen before the scenario named the run
 };
 
 }  // namespace

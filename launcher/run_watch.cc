@@ -68,7 +68,8 @@ RunWatch::RunWatch(int domain, std::string run_id,
       node_("skyroute-launch", domain, qosFilePath(), peers_.get(), run_id, {security, "launcher"}),
       run_id_(std::move(run_id)),
       children_(children),
-      beats_(step_limit) {
+      beats_(step_limit),
+      records_({run_id_, false, /*scenario_from_announcement=*/false}) {
   // Only the run's samples reach these readers (transport/run_filter.h): a foreign writer
   // on the domain cannot flood them.
   policy_reader_ =
@@ -105,18 +106,18 @@ bool RunWatch::poll(std::atomic<long long>& episodes_done) {
 
 void RunWatch::awaitEveryPolicy() {
   const auto deadline = SteadyClock::now() + kRecordsGrace;
-  while (!complete_(run_) && SteadyClock::now() < deadline) {
+  while (!complete_(records_.contents()) && SteadyClock::now() < deadline) {
     std::this_thread::sleep_for(kPoll);
     takePolicies();
   }
-  if (!complete_(run_)) throw RunFailed("the processes ended without every policy arriving", 1);
+  if (!complete_(records_.contents())) throw RunFailed("the processes ended without every policy arriving", 1);
 }
 
 void RunWatch::takePolicies() {
   takeAll<msg::Policy>(policy_reader_, [&](const msg::Policy& m, const auto&) {
-    if (m.run_id() != run_id_) return;
+    if (!records_.wants(m.run_id())) return;
     try {
-      run_.addPolicy(fromPolicyMsg(m));
+      records_.policy(m.run_id(), fromPolicyMsg(m));
     } catch (const BadMessage&) {
       // Dropped: a missing policy is named when the run ends.
     }
@@ -129,7 +130,7 @@ void RunWatch::takeRecords(std::atomic<long long>& episodes_done) {
     if (m.run_id() == run_id_) episodes_done += static_cast<long long>(m.episode().size());
   });
   takeAll<msg::RadioMap>(radio_reader_, [&](const msg::RadioMap& m, const auto&) {
-    if (m.run_id() == run_id_) run_.channel_model = m.model();
+    records_.radioMap(m.run_id(), m.model());
   });
   takeAll<msg::Control>(control_reader_, [&](const msg::Control& m, const auto&) {
     if (m.run_id() != run_id_) return;
@@ -169,11 +170,11 @@ void RunWatch::recorderFailed(const std::string& what) {
   // The learner has ended the run; its last records may still be in flight.
   const auto deadline = SteadyClock::now() + kRecordsGrace;
   std::atomic<long long> ignored{0};
-  while (!(shutdown_seen_ && complete_(run_)) && SteadyClock::now() < deadline) {
+  while (!(shutdown_seen_ && complete_(records_.contents())) && SteadyClock::now() < deadline) {
     std::this_thread::sleep_for(kPoll);
     takeRecords(ignored);
   }
-  if (!(shutdown_seen_ && complete_(run_))) throw RunFailed(what + "; stopped every process", 1);
+  if (!(shutdown_seen_ && complete_(records_.contents()))) throw RunFailed(what + "; stopped every process", 1);
   // The learner had ended the run: its results stand, only the recording is lost.
   recording_failure_ = what;
 }

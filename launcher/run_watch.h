@@ -16,6 +16,7 @@
 #include "launcher/heartbeat_watch.h"
 #include "launcher/run_failed.h"
 #include "launcher/supervisor.h"
+#include "results/run_accumulator.h"
 #include "results/run_contents.h"
 #include "transport/dds_node.h"
 
@@ -40,7 +41,7 @@ class RunWatch {
   // Waits a moment for records still in flight; throws when a policy stays missing.
   void awaitEveryPolicy();
 
-  RunContents& run() { return run_; }
+  RunContents& run() { return records_.contents(); }
   bool shutdownSeen() const { return shutdown_seen_; }
   // Why the recorder failed after the learner had ended the run (the results stand, the
   // run file is incomplete); nothing when it did not.
@@ -68,7 +69,7 @@ class RunWatch {
   eprosima::fastdds::dds::DataReader* control_reader_;
   eprosima::fastdds::dds::DataReader* radio_reader_;
   eprosima::fastdds::dds::DataReader* heartbeat_reader_;
-  RunContents run_;
+  RunAccumulator records_;  // the run's policies and channel model as they arrive
   bool shutdown_seen_ = false;
   std::optional<std::string> abort_reason_;  // the first process to give up, and why
   std::string abort_sender_;

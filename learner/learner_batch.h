@@ -15,11 +15,6 @@
 
 namespace skyroute {
 
-struct FinishedEpisode {
-  LearnerSlot learner;
-  EpisodeRecord record;
-};
-
 class LearnerBatch {
  public:
   LearnerBatch(const Scenario& scenario, const GridWorld& world_model,

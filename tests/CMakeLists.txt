@@ -53,6 +53,10 @@ if(SKYROUTE_TORCH)
   add_dependencies(learner_test skyroute_deep)
 endif()
 
+skyroute_test(results_test
+  SOURCES results/run_accumulator_test.cc
+  LIBS skyroute_results)
+
 skyroute_test(experiment_test
   SOURCES experiment/lockstep_runner_test.cc experiment/sweep_test.cc
   LIBS skyroute_experiment skyroute_channel)
@@ -170,6 +174,6 @@ skyroute_test(launcher_test
   LIBS skyroute_launcher)
 
 skyroute_test(transport_test
-  SOURCES transport/run_filter_test.cc transport/policy_message_test.cc
+  SOURCES transport/run_filter_test.cc transport/policy_message_test.cc transport/run_message_test.cc
           transport/outage_message_test.cc transport/topic_selection_test.cc
   LIBS skyroute_transport)

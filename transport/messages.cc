@@ -232,6 +232,39 @@ RadioMap fromMsg(const msg::RadioMap& m, const Grid& grid) {
   return radio;
 }
 
+msg::ScenarioText toMsg(const RunAnnouncement& a) {
+  msg::ScenarioText m;
+  m.run_id(a.run_id);
+  m.source_file(a.source_file);
+  m.yaml(a.yaml);
+  m.algorithms(a.algorithms);
+  m.seeds(a.seeds);
+  m.parallel_envs(a.parallel_envs);
+  return m;
+}
+
+RunAnnouncement fromMsg(const msg::ScenarioText& m) {
+  return {m.run_id(), m.source_file(), m.yaml(), m.algorithms(), m.seeds(), m.parallel_envs()};
+}
+
+msg::EpisodeStats toMsg(const std::string& run_id, std::uint32_t tick,
+                        const std::vector<FinishedEpisode>& finished) {
+  msg::EpisodeStats m;
+  m.run_id(run_id);
+  m.tick(tick);
+  for (const FinishedEpisode& f : finished) {
+    m.algorithm().push_back(f.learner.algorithm);
+    m.seed().push_back(f.learner.seed);
+    m.episode().push_back(f.record.episode);
+    m.episode_return().push_back(f.record.episode_return);
+    m.steps().push_back(f.record.steps);
+    m.coverage_reliability().push_back(f.record.coverage_reliability);
+    m.epsilon().push_back(f.record.epsilon);
+    m.reached_goal().push_back(f.record.reached_goal ? 1 : 0);
+  }
+  return m;
+}
+
 msg::Policy toPolicyMsg(const std::string& run_id, const RunResult& run) {
   msg::Policy m;
   m.run_id(run_id);

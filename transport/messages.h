@@ -35,6 +35,12 @@ msg::RadioMap toMsg(const std::string& run_id, const std::string& model, const R
 // Checks the map against the grid it must cover.
 RadioMap fromMsg(const msg::RadioMap& m, const Grid& expected_grid);
 
+msg::ScenarioText toMsg(const RunAnnouncement& announcement);
+RunAnnouncement fromMsg(const msg::ScenarioText& m);
+
+msg::EpisodeStats toMsg(const std::string& run_id, std::uint32_t tick,
+                        const std::vector<FinishedEpisode>& finished);
+
 msg::Policy toPolicyMsg(const std::string& run_id, const RunResult& run);
 RunResult fromPolicyMsg(const msg::Policy& m);
 

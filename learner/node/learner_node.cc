@@ -30,13 +30,10 @@ int LearnerNode::lostPeer(const std::string& why) {
 }
 
 int LearnerNode::waitForPeers() {
-  msg::ScenarioText scenario;
-  scenario.run_id(options_.run_id);
-  scenario.source_file(options_.scenario_file);
-  scenario.yaml(readFile(options_.scenario_file).value_or(""));
-  scenario.algorithms(options_.algorithms);
-  scenario.seeds(run_.seeds);
-  scenario.parallel_envs(run_.scenario.parallel_envs);
+  msg::ScenarioText scenario =
+      toMsg(RunAnnouncement{options_.run_id, options_.scenario_file,
+                            readFile(options_.scenario_file).value_or(""), options_.algorithms,
+                            run_.seeds, run_.scenario.parallel_envs});
   if (!send(scenario_writer_, scenario)) return writeFailed();
 
   const auto peersReady = [&] { return radio_ && readyPeers().size() >= 2; };
@@ -70,19 +67,7 @@ void LearnerNode::publishEpisodeStats(bool now) {
   last_stats_ = time;
   const std::vector<FinishedEpisode> finished = batch_->takeFinished();
   if (finished.empty()) return;
-  msg::EpisodeStats m;
-  m.run_id(options_.run_id);
-  m.tick(actions_.tick);
-  for (const FinishedEpisode& f : finished) {
-    m.algorithm().push_back(f.learner.algorithm);
-    m.seed().push_back(f.learner.seed);
-    m.episode().push_back(f.record.episode);
-    m.episode_return().push_back(f.record.episode_return);
-    m.steps().push_back(f.record.steps);
-    m.coverage_reliability().push_back(f.record.coverage_reliability);
-    m.epsilon().push_back(f.record.epsilon);
-    m.reached_goal().push_back(f.record.reached_goal ? 1 : 0);
-  }
+  msg::EpisodeStats m = toMsg(options_.run_id, actions_.tick, finished);
   if (send(stats_writer_, m)) ++stats_sent_;
 }
 

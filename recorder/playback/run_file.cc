@@ -2,14 +2,42 @@
 
 #include <algorithm>
 
-#include "common/seeds.h"
 #include "idl/skyroute_runPubSubTypes.h"
 #include "idl/skyroute_stepPubSubTypes.h"
-#include "transport/dds_node.h"
+#include "results/run_accumulator.h"
+#include "transport/topics.h"
 #include "transport/messages.h"
 #include "transport/payload_codec.h"
 
 namespace skyroute {
+namespace {
+
+// One stored record into the run; false when it does not decode, or decodes as CDR but
+// its lengths disagree.
+bool accumulate(const StoredSample& s, RunAccumulator& records) {
+  if (s.topic == topic::kScenario) {
+    msg::ScenarioText m;
+    if (!decodePayload<msg::ScenarioTextPubSubType>(s.payload, m)) return false;
+    records.announce(fromMsg(m));
+  } else if (s.topic == topic::kRadioMap) {
+    msg::RadioMap m;
+    // Run files recorded before outage_probability was added read too.
+    if (!decodeGrownPayload<msg::RadioMapPubSubType>(s.payload, m, 1)) return false;
+    records.radioMap(m.run_id(), m.model());
+  } else {
+    msg::Policy m;
+    if (!decodePayload<msg::PolicyPubSubType>(s.payload, m)) return false;
+    if (!records.wants(m.run_id())) return true;
+    try {
+      records.policy(m.run_id(), fromPolicyMsg(m));
+    } catch (const BadMessage&) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
 
 double RunFileContents::durationSeconds() const {
   std::int64_t first = INT64_MAX, last = 0;
@@ -29,55 +57,31 @@ std::string RunFileContents::runId() const {
 RunFileContents readRunFile(const RunReader& reader, const std::string& path,
                             bool with_topic_summaries) {
   RunFileContents run;
-  run.path = path;
   run.metadata = reader.metadata();
-  run.complete = run.metadata.complete;
   if (with_topic_summaries) run.topics = reader.topics();
   const auto& values = run.metadata.values;
+  const auto run_id = values.find("run_id");
+  // Only this run's records count (another run on the same domain would be recorded
+  // too); the scenario is the one the metadata stores.
+  RunAccumulator records({run_id == values.end() ? "" : run_id->second, run_id == values.end(),
+                          /*scenario_from_announcement=*/false});
+  records.contents().path = path;
+  records.contents().complete = run.metadata.complete;
   if (const auto yaml = values.find("scenario_yaml"); yaml != values.end()) {
     const auto file = values.find("scenario_file");
     try {
-      run.scenario = parseScenario(yaml->second, file != values.end() ? file->second : path);
+      records.contents().scenario =
+          parseScenario(yaml->second, file != values.end() ? file->second : path);
     } catch (const ConfigError&) {
-      run.scenario.reset();  // stored as run; the tools say it is missing
+      // stored as run; the tools say it is missing
     }
   }
-  const auto run_id = values.find("run_id");
-  // Only this run's messages count (another run on the same domain would be recorded too).
-  const auto ours = [&](const std::string& id) {
-    return run_id == values.end() || id == run_id->second;
-  };
   reader.forEach({topic::kScenario, topic::kRadioMap, topic::kPolicy}, 0, INT64_MAX,
                  [&](const StoredSample& s) {
-                   if (s.topic == topic::kScenario) {
-                     msg::ScenarioText m;
-                     if (!decodePayload<msg::ScenarioTextPubSubType>(s.payload, m))
-                       return ++run.undecodable, true;
-                     if (!ours(m.run_id())) return true;
-                     run.algorithms = parseNameList(m.algorithms());
-                     run.seeds = m.seeds();
-                     run.parallel_envs = m.parallel_envs();
-                   } else if (s.topic == topic::kRadioMap) {
-                     msg::RadioMap m;
-                     // Run files recorded before outage_probability was added read too.
-                     if (!decodeGrownPayload<msg::RadioMapPubSubType>(s.payload, m, 1))
-                       return ++run.undecodable, true;
-                     if (!ours(m.run_id())) return true;
-                     run.channel_model = m.model();
-                   } else {
-                     msg::Policy m;
-                     if (!decodePayload<msg::PolicyPubSubType>(s.payload, m))
-                       return ++run.undecodable, true;
-                     if (!ours(m.run_id())) return true;
-                     try {
-                       run.addPolicy(fromPolicyMsg(m));
-                     } catch (const BadMessage&) {
-                       ++run.undecodable;  // decodes as CDR, but its lengths disagree
-                     }
-                   }
+                   if (!accumulate(s, records)) ++run.undecodable;
                    return true;
                  });
-  if (run.scenario && run.parallel_envs > 0) run.scenario->parallel_envs = run.parallel_envs;
+  static_cast<RunContents&>(run) = records.finish();
   return run;
 }
 
