@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/q_table.h"
+#include "learner/q_table.h"
 #include "learner/exploration.h"
 #include "learner/learner.h"
 #include "learner/shaping.h"
