@@ -25,9 +25,9 @@
 #include "bench/city_scale_maps.h"
 #include "cellular_channel/channel_model.h"
 #include "cellular_channel/coverage_sampler.h"
-#include "planner/shortest_path.h"
 #include "learner/training.h"
 #include "planner/exact_optimum.h"
+#include "planner/shortest_path.h"
 #include "results/run_figures.h"
 #include "viz_render/render.h"
 

@@ -11,6 +11,7 @@ add_library(skyroute_common
   rng.cc
   scenario.cc
   scenario_places.cc
+  scenario_blocks.cc
   scenario_reader.cc
   seeds.cc
   stats.cc

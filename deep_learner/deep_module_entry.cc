@@ -11,12 +11,16 @@ namespace {
 
 std::unique_ptr<Learner> makeDeepLearner(const std::string& name, const LearnerSetup& s) {
   const int states = s.world.stateCount(), actions = s.world.actionCount();
-  if (name == "dqn") return std::make_unique<DqnLearner>(s.scenario, states, actions, s.seed, s.envs);
-  if (name == "ppo") return std::make_unique<PpoLearner>(s.scenario, states, actions, s.seed, s.envs);
+  if (name == "dqn")
+    return std::make_unique<DqnLearner>(s.scenario, states, actions, s.seed, s.envs);
+  if (name == "ppo")
+    return std::make_unique<PpoLearner>(s.scenario, states, actions, s.seed, s.envs);
   return nullptr;
 }
 
-void checkDeepSpec(const Scenario& scenario) { readDeepSpec(scenario); }
+void checkDeepSpec(const Scenario& scenario) {
+  readDeepSpec(scenario);
+}
 
 int blasThreads() {
   useOneTorchThread();

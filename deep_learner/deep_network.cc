@@ -37,8 +37,7 @@ void useOneTorchThread() {
     // threads: one thread keeps each sum in one order, and learners on several of the
     // process's threads each run their own products.
     using SetThreads = void (*)(int);
-    if (auto set = reinterpret_cast<SetThreads>(openBlasSymbol("openblas_set_num_threads")))
-      set(1);
+    if (auto set = reinterpret_cast<SetThreads>(openBlasSymbol("openblas_set_num_threads"))) set(1);
   });
 }
 

@@ -2,7 +2,8 @@
 // by this module (the scenario keeps the block as written). The defaults are the usual
 // ones of DQN (Mnih et al. 2015, with Hessel et al. 2018's n-step returns) and PPO
 // (Schulman et al. 2017), scaled down to small networks; every key, its range and its
-// member are one row of deep_spec.cc, which both the allowed keys and the read come from.
+// member are one row of deep_spec.cc (common/config_block.h), which both the allowed keys
+// and the read come from.
 #pragma once
 
 #include "common/scenario.h"

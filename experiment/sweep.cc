@@ -82,10 +82,9 @@ std::vector<SweepPoint> runSweep(const RunRequest& base, const std::vector<Sweep
     for (const auto& [key, value] : overrides)
       label += (label.empty() ? "" : ", ") + key + "=" + value;
     progress << "sweep point " << index + 1 << "/" << total << ": " << label << "\n" << std::flush;
-    const InProcessRun run(
-        requestRun(loadScenarioWith(base.scenario.source_file, overrides), base.algorithms,
-                   base.seeds),
-        settings);
+    const InProcessRun run(requestRun(loadScenarioWith(base.scenario.source_file, overrides),
+                                      base.algorithms, base.seeds),
+                           settings);
     const RunRequest& request = run.request();
     point.scenario = request.scenario;
     point.experiment = run.run(progress);

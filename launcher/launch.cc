@@ -249,8 +249,7 @@ Experiment Launch::run(std::ostream& progress_out) {
   watch.watchStarted();
 
   const long long total_episodes =
-      static_cast<long long>(request_.learners().size()) *
-      request_.scenario.learning.episodes;
+      static_cast<long long>(request_.learners().size()) * request_.scenario.learning.episodes;
   std::atomic<long long> episodes_done{0};
   std::optional<ProgressLine> progress;
   if (options_.progress && total_episodes > 0)

@@ -110,7 +110,8 @@ void RunWatch::awaitEveryPolicy() {
     std::this_thread::sleep_for(kPoll);
     takePolicies();
   }
-  if (!complete_(records_.contents())) throw RunFailed("the processes ended without every policy arriving", 1);
+  if (!complete_(records_.contents()))
+    throw RunFailed("the processes ended without every policy arriving", 1);
 }
 
 void RunWatch::takePolicies() {
@@ -174,7 +175,8 @@ void RunWatch::recorderFailed(const std::string& what) {
     std::this_thread::sleep_for(kPoll);
     takeRecords(ignored);
   }
-  if (!(shutdown_seen_ && complete_(records_.contents()))) throw RunFailed(what + "; stopped every process", 1);
+  if (!(shutdown_seen_ && complete_(records_.contents())))
+    throw RunFailed(what + "; stopped every process", 1);
   // The learner had ended the run: its results stand, only the recording is lost.
   recording_failure_ = what;
 }

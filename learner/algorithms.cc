@@ -60,7 +60,9 @@ AlgorithmKind kindOf(const std::string& name) {
   return row ? row->kind : AlgorithmKind::kPlanner;
 }
 
-std::string neededBy(const std::string& name) { return "--algo " + name; }
+std::string neededBy(const std::string& name) {
+  return "--algo " + name;
+}
 
 }  // namespace
 

@@ -9,9 +9,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "learner/q_table.h"
 #include "learner/exploration.h"
 #include "learner/learner.h"
+#include "learner/q_table.h"
 #include "learner/shaping.h"
 
 namespace skyroute {

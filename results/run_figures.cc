@@ -7,8 +7,8 @@
 
 #include "cellular_channel/coverage_sampler.h"
 #include "cellular_channel/link_profile.h"
-#include "common/error.h"
 #include "common/algorithm_table.h"
+#include "common/error.h"
 #include "results/result_files.h"
 #include "viz_render/render.h"
 

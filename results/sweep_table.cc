@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "common/algorithm_table.h"
 #include "common/file_io.h"
 #include "common/run_result.h"
-#include "common/algorithm_table.h"
 #include "results/result_files.h"
 #include "viz_render/render.h"
 

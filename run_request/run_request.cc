@@ -31,14 +31,18 @@ std::string RunRequest::memoryNote() const {
   return trainingMemoryNote(training_bytes, learners().size(), scenario.learning.episodes);
 }
 
-bool RunRequest::memoryWorthStating() const { return training_bytes >= kStatedTrainingBytes; }
+bool RunRequest::memoryWorthStating() const {
+  return training_bytes >= kStatedTrainingBytes;
+}
 
 RunRequest requestRun(const RunAsked& asked) {
   Scenario scenario = loadScenario(asked.scenario);
   if (asked.parallel_envs > 0) scenario.parallel_envs = asked.parallel_envs;
   return checked(
       std::move(scenario), [&] { return parseNameList(asked.algorithms); },
-      [&](const Scenario& s) { return asked.seeds.empty() ? s.seeds : parseSeedList(asked.seeds); });
+      [&](const Scenario& s) {
+        return asked.seeds.empty() ? s.seeds : parseSeedList(asked.seeds);
+      });
 }
 
 RunRequest requestRun(Scenario scenario, std::vector<std::string> algorithms,

@@ -297,8 +297,8 @@ std::string legendText(const PathToDraw& path) {
   std::string text = path.label + ": " + formatted("%.2f km", path.length_km) + ", " +
                      formatted("%.1f %% in reliable coverage", 100.0 * path.coverage_reliability);
   if (path.handovers >= 0) {
-    text += ", " + std::to_string(path.handovers) +
-            (path.handovers == 1 ? " handover" : " handovers");
+    text +=
+        ", " + std::to_string(path.handovers) + (path.handovers == 1 ? " handover" : " handovers");
   }
   if (path.seeds_total > 1) {
     text += "; path of " + std::to_string(path.seeds_sharing) + " of " +

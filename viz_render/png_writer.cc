@@ -11,8 +11,8 @@ namespace skyroute {
 namespace {
 
 void appendBytes(png_structp png, png_bytep data, png_size_t length) {
-  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data),
-                                                        length);
+  static_cast<std::string*>(png_get_io_ptr(png))
+      ->append(reinterpret_cast<const char*>(data), length);
 }
 
 void noFlush(png_structp) {}
@@ -53,7 +53,8 @@ bool writeRows(png_structp png, png_infop info, const cv::Mat& image, png_bytep*
 
 std::string encodePng(const cv::Mat& image) {
   if (image.depth() != CV_8U || colourType(image.channels()) < 0 || image.empty())
-    throw std::invalid_argument("a PNG figure must be a non-empty 8-bit image of 1, 3 or 4 channels");
+    throw std::invalid_argument(
+        "a PNG figure must be a non-empty 8-bit image of 1, 3 or 4 channels");
   std::vector<png_bytep> rows(static_cast<std::size_t>(image.rows));
   for (int y = 0; y < image.rows; ++y)
     rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.ptr<unsigned char>(y));

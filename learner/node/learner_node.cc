@@ -30,10 +30,9 @@ int LearnerNode::lostPeer(const std::string& why) {
 }
 
 int LearnerNode::waitForPeers() {
-  msg::ScenarioText scenario =
-      toMsg(RunAnnouncement{options_.run_id, options_.scenario_file,
-                            readFile(options_.scenario_file).value_or(""), options_.algorithms,
-                            run_.seeds, run_.scenario.parallel_envs});
+  msg::ScenarioText scenario = toMsg(RunAnnouncement{
+      options_.run_id, options_.scenario_file, readFile(options_.scenario_file).value_or(""),
+      options_.algorithms, run_.seeds, run_.scenario.parallel_envs});
   if (!send(scenario_writer_, scenario)) return writeFailed();
 
   const auto peersReady = [&] { return radio_ && readyPeers().size() >= 2; };

@@ -5,9 +5,9 @@
 #include "idl/skyroute_runPubSubTypes.h"
 #include "idl/skyroute_stepPubSubTypes.h"
 #include "results/run_accumulator.h"
-#include "transport/topics.h"
 #include "transport/messages.h"
 #include "transport/payload_codec.h"
+#include "transport/topics.h"
 
 namespace skyroute {
 namespace {

@@ -162,7 +162,8 @@ TEST(ScenarioErrors, TheDeepBlockIsKeptAndThePredictedModelWithHeadingsRefused) 
   ASSERT_TRUE(s.learning.deep);
   EXPECT_EQ(s.learning.deep->keyPath(), "learning.deep");
   EXPECT_FALSE(test::tinyScenario().learning.deep);
-  EXPECT_THAT(errorOf(tinyWith("learning:\n  deep: 3\n")), StartsWith("bad.yaml:11:9: learning.deep: "));
+  EXPECT_THAT(errorOf(tinyWith("learning:\n  deep: 3\n")),
+              StartsWith("bad.yaml:11:9: learning.deep: "));
   EXPECT_THAT(errorOf(tinyWith("learning: {model: predicted, state: cell_heading}\n")),
               HasSubstr("learning.model: 'predicted' needs learning.state: cell"));
   EXPECT_THAT(errorOf(tinyWith("learning: {state: cell_heading, model: predicted}\n")),

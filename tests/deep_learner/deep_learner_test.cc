@@ -176,8 +176,8 @@ TEST_F(DeepWeights, PythonTorchReadsThemBack) {
       }
     }
     const auto r = test::runCommand("/usr/bin/python3 " + std::string(SKYROUTE_SOURCE_DIR) +
-                                    "/tests/deep_learner/read_weights.py " + algorithm + " " + weights +
-                                    " " + rows);
+                                    "/tests/deep_learner/read_weights.py " + algorithm + " " +
+                                    weights + " " + rows);
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("rows agree"), std::string::npos) << r.output;
   }

@@ -59,7 +59,8 @@ TEST(Sweep, OverridesSetKeysOfTheScenarioFile) {
 TEST(Sweep, TheOptimumIsOnTheLengthCoverageFrontAtEveryWeight) {
   InProcessSettings settings;
   settings.jobs = 2;
-  const RunRequest base = requestRun(loadScenario(kPaper), {"optimal", "qlearning", "sarsa"}, {1, 2, 3, 4, 5});
+  const RunRequest base =
+      requestRun(loadScenario(kPaper), {"optimal", "qlearning", "sarsa"}, {1, 2, 3, 4, 5});
   std::ostringstream progress;
   const std::vector<SweepPoint> points =
       runSweep(base, {parseSweepAxis("rewards.reliable_move=-1:0:0.1")}, settings, progress);
@@ -97,7 +98,8 @@ TEST(Sweep, TheOptimumIsOnTheLengthCoverageFrontAtEveryWeight) {
 TEST(Sweep, ComparesTheLearnersAtEveryPointAndMarksDominatedRows) {
   InProcessSettings settings;
   settings.jobs = 2;
-  const RunRequest base = requestRun(loadScenario(kSmall), {"optimal", "qlearning", "sarsa"}, {1, 2, 3});
+  const RunRequest base =
+      requestRun(loadScenario(kSmall), {"optimal", "qlearning", "sarsa"}, {1, 2, 3});
   std::ostringstream progress;
   const std::vector<SweepPoint> points =
       runSweep(base, {parseSweepAxis("rewards.reliable_move=-0.6:-0.3:0.3")}, settings, progress);

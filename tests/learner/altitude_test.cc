@@ -5,10 +5,10 @@
 #include <gtest/gtest.h>
 
 #include "cellular_channel/channel_model.h"
-#include "planner/optimal_planner.h"
-#include "planner/shortest_path.h"
 #include "learner/training.h"
 #include "planner/exact_optimum.h"
+#include "planner/optimal_planner.h"
+#include "planner/shortest_path.h"
 
 namespace skyroute {
 namespace {

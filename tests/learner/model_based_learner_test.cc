@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "planner/shortest_path.h"
 #include "learner/training.h"
 #include "planner/exact_optimum.h"
+#include "planner/shortest_path.h"
 #include "tests/test_scenarios.h"
 #include "tests/test_world.h"
 

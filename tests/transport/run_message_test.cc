@@ -21,9 +21,8 @@ TEST(RunMessages, TheAnnouncementBothWays) {
 }
 
 TEST(RunMessages, EpisodeStatsOneColumnEntryPerFinishedEpisode) {
-  const std::vector<FinishedEpisode> finished = {
-      {{"sarsa", 2}, {41, -3.5, 17, 0.25, 0.1, false}},
-      {{"qlearning", 1}, {40, 7.7, 4, 1.0, 0.05, true}}};
+  const std::vector<FinishedEpisode> finished = {{{"sarsa", 2}, {41, -3.5, 17, 0.25, 0.1, false}},
+                                                 {{"qlearning", 1}, {40, 7.7, 4, 1.0, 0.05, true}}};
   const msg::EpisodeStats m = toMsg("run-7", 123, finished);
   EXPECT_EQ(m.run_id(), "run-7");
   EXPECT_EQ(m.tick(), 123u);
