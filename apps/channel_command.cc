@@ -32,6 +32,7 @@ ChannelCommands addChannelCommand(CLI::App& app, ChannelCommandOptions& options)
       ->check(CLI::Range(2, 100))
       ->capture_default_str();
   commands.fit->add_option("--seed", options.seed, "Seed of the fold assignment")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
 
   commands.probe = channel->add_subcommand(

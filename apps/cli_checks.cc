@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/error.h"
+
 namespace skyroute {
 
 CLI::Validator finiteRange(double lo, double hi) {
@@ -14,7 +16,7 @@ CLI::Validator finiteRange(double lo, double hi) {
         char* end = nullptr;
         const double v = std::strtod(input.c_str(), &end);
         if (end == input.c_str() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi)
-          return "must be a number in " + text + ", got '" + input + "'";
+          return "must be a number in " + text + ", got " + quotedExcerpt(input);
         return "";
       },
       "NUMBER in " + text);

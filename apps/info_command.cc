@@ -115,6 +115,10 @@ void printText(const RunFileContents& run, const RunResults& results, std::ostre
   }
   if (results.experiment) {
     printTable(out, *run.scenario, *results.experiment, results.table);
+  } else if (run.undecodable > 0) {
+    out << "results: none: " << run.undecodable
+        << " samples of the scenario, radio map and policy topics do not decode (a damaged "
+           "run file, or one of another skyroute's messages)\n";
   } else {
     out << "results: not in the run file (the run did not get as far as publishing every policy)\n";
   }

@@ -48,7 +48,8 @@ CLI::App* addExportCommand(CLI::App& app, ExportOptions& options) {
                   "whose shared greedy path has the highest return)")
       ->capture_default_str();
   cmd->add_option("--seed", options.seed,
-                  "The seed whose greedy path to export (default: the path most seeds share)");
+                  "The seed whose greedy path to export (default: the path most seeds share)")
+      ->check(CLI::NonNegativeNumber);  // CLI11 would read -1 as 2^64 - 1
   std::string formats;
   for (const ExportFormat& f : exportFormats())
     formats += std::string(formats.empty() ? "" : ", ") + f.name;
@@ -85,6 +86,7 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
   if (isRunExportFormat(options.format)) return runRunExport(options, out, err);
   std::vector<std::pair<std::string, std::string>> files;
   const int status = reportingBadInput(err, [&] {
+    const std::vector<std::string> outputs = checkedExportOutputs(options);
     const RunContents run = readSource(options);
     const ChosenRoute route = chooseRoute(run, options.algorithm, options.seed);
     const auto model = makeChannelModel(*run.scenario);
@@ -96,10 +98,8 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
     const MissionDocument mission =
         missionDocument(*run.scenario, *model, route.path, labels, mission_options);
     if (options.all) {
-      for (const ExportFormat& f : exportFormats()) {
-        files.emplace_back((fs::path(options.out) / (std::string("route.") + f.extension)).string(),
-                           f.write(mission));
-      }
+      for (std::size_t i = 0; i < exportFormats().size(); ++i)
+        files.emplace_back(outputs[i], exportFormats()[i].write(mission));
     } else {
       files.emplace_back(options.out, exportFormat(options.format).write(mission));
     }
@@ -114,7 +114,10 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
   });
   if (status != 0) return status;
   try {
-    if (options.all) fs::create_directories(options.out);
+    // A folder that does not exist yet is made (checkedExportOutputs found it can be).
+    const fs::path folder =
+        options.all ? fs::path(options.out) : fs::path(options.out).parent_path();
+    if (!folder.empty()) fs::create_directories(folder);
     writeFilesAtomically(files);
   } catch (const std::exception& e) {
     err << "error: " << e.what() << "\n";

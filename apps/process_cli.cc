@@ -50,6 +50,11 @@ void addSecurityOption(CLI::App& app, std::string& directory) {
 }
 
 int parseCommandLine(CLI::App& app, int argc, char** argv) {
+  // Every bad command line says "error:" as every other bad input does (CLI11's own
+  // line has no prefix: "--days: Value 0 not in range [1 - 36500]").
+  app.failure_message([](const CLI::App* command, const CLI::Error& e) {
+    return "error: " + CLI::FailureMessage::simple(command, e);
+  });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,7 @@
 #include "apps/run_export_command.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <memory>
 #include <ostream>
 
@@ -8,9 +9,12 @@
 #include "common/error.h"
 #include "common/file_io.h"
 #include "common/seeds.h"
+#include "mission/export_formats.h"
 #include "recorder/export/csv_export.h"
 #include "recorder/export/mcap_export.h"
 #include "recorder/sqlite_run_storage.h"
+
+namespace fs = std::filesystem;
 
 namespace skyroute {
 namespace {
@@ -47,7 +51,40 @@ std::string csvSummary(const CsvExportSummary& s) {
   return text;
 }
 
+// The files an export reads: the run file (and its journal), or a results folder's
+// summary and paths; the scenario given or named. None of them may be the output.
+std::vector<std::string> exportInputs(const ExportOptions& options) {
+  std::vector<std::string> inputs{options.scenario_file};
+  if (fs::is_directory(options.source)) {
+    for (const char* file : {"summary.json", "paths.csv", "curves.csv", "table.md", "table.csv"})
+      inputs.push_back((fs::path(options.source) / file).string());
+  } else {
+    for (const char* suffix : {"", "-wal", "-journal", "-shm"})
+      inputs.push_back(options.source + suffix);
+  }
+  return inputs;
+}
+
+// Every output checked before any work: a folder for --all (each route.<format> in it),
+// a file otherwise; none of them an input or something other than a regular file.
 }  // namespace
+
+std::vector<std::string> checkedExportOutputs(const ExportOptions& options) {
+  std::vector<std::string> outputs;
+  if (options.all) {
+    checkOutputDirectory(options.out, "--out");
+    for (const ExportFormat& f : exportFormats())
+      outputs.push_back((fs::path(options.out) / (std::string("route.") + f.extension)).string());
+  } else {
+    outputs.push_back(options.out);
+  }
+  const std::vector<std::string> inputs = exportInputs(options);
+  for (const std::string& output : outputs) {
+    checkOutputFile(output, "--out");
+    checkOutputIsNoInput(output, inputs, "--out");
+  }
+  return outputs;
+}
 
 bool isRunExportFormat(const std::string& format) {
   return format == "mcap" || format == "csv";
@@ -62,6 +99,7 @@ int runRunExport(const ExportOptions& options, std::ostream& out, std::ostream& 
   std::vector<std::string> topics;
   const bool csv = options.format == "csv";
   int status = reportingBadInput(err, [&] {
+    checkedExportOutputs(options);
     run = std::make_unique<SqliteRunReader>(options.source);
     topics = chosenTopics(*run, options.topics);
     if (csv && topics.size() != 1)
@@ -73,6 +111,8 @@ int runRunExport(const ExportOptions& options, std::ostream& out, std::ostream& 
   std::string summary;
   try {
     status = reportingBadInput(err, [&] {
+      if (const fs::path folder = fs::path(options.out).parent_path(); !folder.empty())
+        fs::create_directories(folder);
       writeStreamAtomically(options.out, [&](std::ostream& file) {
         summary = csv ? csvSummary(exportCsv(*run, topics.front(), options.rows, file))
                       : mcapSummary(exportMcap(*run, file, topics));

@@ -1,7 +1,9 @@
 #include "apps/security_command.h"
 
-#include <CLI/CLI.hpp>
+#include <filesystem>
 #include <ostream>
+
+#include <CLI/CLI.hpp>
 
 #include "apps/cli_checks.h"
 #include "common/error.h"
@@ -61,6 +63,10 @@ int runSecurityInit(const SecurityCommandOptions& options, std::ostream& out, st
       initSecurity(init, out);
     } catch (const UsageError&) {
       throw;
+    } catch (const std::filesystem::filesystem_error& e) {  // a read-only or full disk
+      err << "error: " << options.directory << ": cannot write the deployment ("
+          << e.code().message() << ")\n";
+      return kExitFailed;
     } catch (const std::exception& e) {
       err << "error: " << e.what() << "\n";
       return kExitFailed;

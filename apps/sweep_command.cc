@@ -41,12 +41,9 @@ CLI::App* addSweepCommand(CLI::App& app, SweepOptions& options) {
 namespace {
 
 int sweep(const SweepOptions& options, std::ostream& out, std::ostream& err) {
-  std::vector<SweepAxis> axes;
+  const std::vector<SweepAxis> axes = parseSweepAxes(options.settings);
   std::vector<std::string> keys;
-  for (const std::string& setting : options.settings) {
-    axes.push_back(parseSweepAxis(setting));
-    keys.push_back(axes.back().key);
-  }
+  for (const SweepAxis& axis : axes) keys.push_back(axis.key);
   // The scenario as the file gives it: the names, the seeds (when --seeds is not given)
   // and the learners' needs are checked before the first point runs.
   const RunRequest base = requestRun(RunAsked{options.scenario, options.algorithms, options.seeds});
@@ -57,20 +54,31 @@ int sweep(const SweepOptions& options, std::ostream& out, std::ostream& err) {
                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   settings.progress = !options.quiet && isatty(STDERR_FILENO);
   std::ostream null_stream(nullptr);
-  const std::vector<SweepPoint> points =
-      runSweep(base, axes, settings, options.quiet ? null_stream : err);
-  std::vector<SweepPointTable> tables;
-  for (const SweepPoint& p : points) tables.push_back({p.values, &p.table});
-  const SweepTable table = sweepTable(keys, tables);
-  const std::string name = points.empty() ? options.scenario : points.front().scenario.name;
-  out << sweepMarkdown(table, name);
+  const auto tableOf = [&](const std::vector<SweepPoint>& points, std::size_t planned) {
+    std::vector<SweepPointTable> tables;
+    for (const SweepPoint& p : points) tables.push_back({p.values, &p.table});
+    SweepTable table = sweepTable(keys, tables);
+    table.planned_points = planned;
+    return table;
+  };
+  const std::string name = base.scenario.name;
+  std::vector<std::string> written;
   try {
-    for (const std::string& file : writeSweepFiles(options.out, table, name))
-      out << "wrote " << file << "\n";
+    // Each finished point rewrites the files, so Ctrl-C, SIGTERM or a crash keeps every
+    // point before it (sweep.md says how many of how many).
+    runSweep(base, axes, settings, options.quiet ? null_stream : err,
+             [&](const std::vector<SweepPoint>& points, std::size_t planned) {
+               const SweepTable table = tableOf(points, planned);
+               written = writeSweepFiles(options.out, table, name);
+               if (points.size() == planned) out << sweepMarkdown(table, name);
+             });
+  } catch (const InputError&) {
+    throw;
   } catch (const std::exception& e) {
     err << "error: " << e.what() << "\n";
     return kExitFailed;
   }
+  for (const std::string& file : written) out << "wrote " << file << "\n";
   return kExitOk;
 }
 

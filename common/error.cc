@@ -18,6 +18,13 @@ std::string formatConfigError(const SourceLocation& where, const std::string& ke
 
 }  // namespace
 
+std::string quotedExcerpt(const std::string& text, std::size_t max_bytes) {
+  if (text.size() <= max_bytes) return "'" + text + "'";
+  std::size_t cut = max_bytes;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // UTF-8
+  return "'" + text.substr(0, cut) + "...' (" + std::to_string(text.size()) + " bytes)";
+}
+
 ConfigError::ConfigError(SourceLocation where, std::string key_path, std::string message)
     : InputError(formatConfigError(where, key_path, message)),
       where_(std::move(where)),

@@ -3,6 +3,7 @@
 // exit with status 2 before writing anything.
 #pragma once
 
+#include <cstddef>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -20,9 +21,14 @@ class InputError : public std::runtime_error {
 
 struct SourceLocation {
   std::string file;
-  int line = 0;    // 1-based; 0 when unknown
-  int column = 0;  // 1-based; 0 when unknown
+  long long line = 0;  // 1-based; 0 when unknown (a tower list may have billions of lines)
+  int column = 0;      // 1-based; 0 when unknown
 };
+
+// `text` in single quotes for an error line, cut to its first `max_bytes` bytes with the
+// whole length said ("'AAAA...' (5000000 bytes)"), so that a bad field of megabytes
+// gives a line a terminal can show.
+std::string quotedExcerpt(const std::string& text, std::size_t max_bytes = 80);
 
 class ConfigError : public InputError {
  public:

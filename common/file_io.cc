@@ -78,12 +78,44 @@ class SignalsDeferred {
 
 }  // namespace
 
+std::string writeTarget(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status link = fs::symlink_status(path, ec);
+  if (ec || !fs::exists(link)) return path;
+  if (fs::is_regular_file(link)) return path;
+  if (fs::is_symlink(link)) {
+    const fs::path target = fs::canonical(path, ec);
+    if (!ec && fs::is_regular_file(target, ec)) return target.string();
+    if (ec || !fs::exists(target, ec))
+      throw std::runtime_error(path +
+                               ": a symbolic link to nothing; skyroute writes regular files");
+  }
+  throw std::runtime_error(path + ": " +
+                           (fs::is_directory(path, ec)
+                                ? std::string("is a folder, not a file")
+                                : "is not a regular file (a device, a pipe or a socket)") +
+                           "; skyroute writes only regular files and never replaces another kind");
+}
+
+void checkOutputIsNoInput(const std::string& output, const std::vector<std::string>& inputs,
+                          const std::string& option) {
+  namespace fs = std::filesystem;
+  for (const std::string& input : inputs) {
+    std::error_code ec;
+    if (input.empty() || !fs::equivalent(output, input, ec) || ec) continue;
+    throw UsageError(option + " " + output + ": is also an input (" + input +
+                     "); writing it would destroy what is read: choose another path");
+  }
+}
+
 void writeFileAtomically(const std::string& path, const std::string& content) {
   writeFilesAtomically({{path, content}});
 }
 
-void writeStreamAtomically(const std::string& path,
+void writeStreamAtomically(const std::string& requested,
                            const std::function<void(std::ostream&)>& write) {
+  const std::string path = writeTarget(requested);
   const std::string temporary = temporaryOf(path);
   try {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
@@ -102,7 +134,9 @@ void writeStreamAtomically(const std::string& path,
   }
 }
 
-void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files) {
+void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>& requested) {
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const auto& [path, content] : requested) files.emplace_back(writeTarget(path), content);
   const SignalsDeferred deferred;
   for (std::size_t i = 0; i < files.size(); ++i) {
     if (writeWhole(temporaryOf(files[i].first), files[i].second)) continue;
@@ -135,6 +169,11 @@ void checkOutputDirectory(const std::string& directory, const std::string& optio
 void checkOutputFile(const std::string& path, const std::string& option) {
   namespace fs = std::filesystem;
   if (fs::is_directory(path)) throw UsageError(option + " " + path + ": is a folder, not a file");
+  try {
+    writeTarget(path);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(option + " " + e.what());
+  }
   const fs::path parent = fs::absolute(path).parent_path();
   checkOutputDirectory(parent.string(), option);
 }

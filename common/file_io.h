@@ -42,11 +42,25 @@ void writeStreamAtomically(const std::string& path,
 // SIGINT, SIGTERM and SIGHUP wait until the set is complete. Throws std::runtime_error.
 void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files);
 
+// Where a write to `path` lands: `path` itself when nothing is there or a regular file
+// is, the regular file a symlink points to (written through, the link kept). Anything
+// else that exists there (a folder, a pipe, a device such as /dev/full, a dangling
+// link) is refused with std::runtime_error: a temporary renamed over it would replace
+// it with a regular file.
+std::string writeTarget(const std::string& path);
+
+// Throws UsageError ("OPTION PATH: is also an input (INPUT): ...") when `output` names
+// the same file as one of `inputs` that exists (through links too), so that no command
+// overwrites what it reads before it has read it.
+void checkOutputIsNoInput(const std::string& output, const std::vector<std::string>& inputs,
+                          const std::string& option);
+
 // Throws UsageError ("OPTION PATH: why") unless `directory` is, or can be made as, a
 // folder this process can write in: every part of it that exists is a folder, and the
 // deepest existing one is writable. For checking outputs before any work is done.
 void checkOutputDirectory(const std::string& directory, const std::string& option);
-// The same for the folder that will hold the file `path`.
+// The same for the folder that will hold the file `path`, and `path` itself must be
+// something writeTarget accepts.
 void checkOutputFile(const std::string& path, const std::string& option);
 
 }  // namespace skyroute

@@ -97,7 +97,7 @@ Cell readPlaceCell(const ConfigNode& node, const PlaceContext& places, const std
   }
   char note[200];
   std::snprintf(note, sizeof note,
-                "%s: snapped to cell [%d, %d], %.1f m from the place given (%s:%d)", what.c_str(),
+                "%s: snapped to cell [%d, %d], %.1f m from the place given (%s:%lld)", what.c_str(),
                 cell.x, cell.y, distance(p, places.grid.center(cell)), node.file().c_str(),
                 node.location().line);
   places.notes.emplace_back(note);

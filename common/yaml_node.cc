@@ -12,7 +12,7 @@ namespace skyroute {
 namespace {
 
 std::string describe(const YAML::Node& node) {
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsScalar()) return quotedExcerpt(node.Scalar());
   if (node.IsMap()) return "a map";
   if (node.IsSequence()) return "a list";
   return "nothing";

@@ -22,12 +22,20 @@ void checkDeepSpec(const Scenario& scenario) {
   readDeepSpec(scenario);
 }
 
+std::uint64_t plannedDeepBytes(const std::string& name, const Scenario& scenario, int world_states,
+                               int actions) {
+  if (name == "dqn") return DqnLearner::plannedMemoryBytes(scenario, world_states, actions);
+  if (name == "ppo") return PpoLearner::plannedMemoryBytes(scenario, world_states, actions);
+  return 0;
+}
+
 int blasThreads() {
   useOneTorchThread();
   return openBlasThreads();
 }
 
-constexpr DeepModule kModule{kDeepModuleVersion, makeDeepLearner, checkDeepSpec, blasThreads};
+constexpr DeepModule kModule{kDeepModuleVersion, makeDeepLearner, checkDeepSpec, blasThreads,
+                             plannedDeepBytes};
 
 }  // namespace
 }  // namespace skyroute

@@ -227,6 +227,17 @@ std::uint64_t DqnLearner::memoryBytes() const {
   return networks + replay + m.inputs.memoryBytes();
 }
 
+std::uint64_t DqnLearner::plannedMemoryBytes(const Scenario& scenario, int world_states,
+                                             int actions) {
+  const DeepSpec spec = readDeepSpec(scenario);
+  const DeepInputs inputs(scenario, world_states, actions);
+  Rng init(0, "learner.init");
+  const DuelingQ network(inputs.size(), spec.hidden, actions, init);
+  return parameterBytes(*network, 5) +
+         static_cast<std::uint64_t>(spec.replay_size) * Replay::bytesPerSlot(inputs.size()) +
+         inputs.memoryBytes();
+}
+
 std::string DqnLearner::weights() const {
   return stateDictBytes(*impl_->online);
 }

@@ -36,6 +36,11 @@ class DqnLearner final : public Learner {
   // Gradient steps taken so far.
   long long updates() const;
 
+  // What memoryBytes() will be for these arguments, before anything is allocated: the
+  // replay memory (learning.deep.replay_size transitions), the networks with their
+  // gradients and Adam's moments, and the inputs' radio map.
+  static std::uint64_t plannedMemoryBytes(const Scenario& scenario, int world_states, int actions);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

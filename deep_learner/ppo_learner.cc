@@ -250,6 +250,15 @@ std::uint64_t PpoLearner::memoryBytes() const {
   return parameterBytes(*m.net, 4) + steps * step_bytes + m.inputs.memoryBytes();
 }
 
+std::uint64_t PpoLearner::plannedMemoryBytes(const Scenario& scenario, int world_states,
+                                             int actions) {
+  const DeepSpec spec = readDeepSpec(scenario);
+  const DeepInputs inputs(scenario, world_states, actions);
+  Rng init(0, "learner.init");
+  const ActorCritic network(inputs.size(), spec.hidden, actions, init);
+  return parameterBytes(*network, 4) + inputs.memoryBytes();
+}
+
 std::string PpoLearner::weights() const {
   return stateDictBytes(*impl_->net);
 }

@@ -33,6 +33,9 @@ class PpoLearner final : public Learner {
   double explorationRate(int env) const override;
   std::vector<double> stateValues() const override;
   std::uint64_t memoryBytes() const override;
+  // The network with its gradients and Adam's moments and the inputs' radio map, before
+  // anything is allocated (the rollout of the current update comes on top).
+  static std::uint64_t plannedMemoryBytes(const Scenario& scenario, int world_states, int actions);
   std::string weights() const override;
 
   // Policy updates (batches of steps learned from) so far.

@@ -8,6 +8,7 @@
 #include "cellular_channel/handover.h"
 #include "cellular_channel/link_profile.h"
 #include "common/error.h"
+#include "common/number_text.h"
 #include "results/result_files.h"
 
 namespace skyroute {
@@ -61,8 +62,22 @@ SweepAxis parseSweepAxis(const std::string& text) {
   return axis;
 }
 
+std::vector<SweepAxis> parseSweepAxes(const std::vector<std::string>& settings) {
+  std::vector<SweepAxis> axes;
+  for (const std::string& setting : settings) {
+    axes.push_back(parseSweepAxis(setting));
+    for (std::size_t i = 0; i + 1 < axes.size(); ++i) {
+      if (axes[i].key == axes.back().key)
+        throw UsageError("--set " + setting + ": " + axes[i].key +
+                         " is set twice (give each key once, with all its values)");
+    }
+  }
+  return axes;
+}
+
 std::vector<SweepPoint> runSweep(const RunRequest& base, const std::vector<SweepAxis>& axes,
-                                 const InProcessSettings& settings, std::ostream& progress) {
+                                 const InProcessSettings& settings, std::ostream& progress,
+                                 const SweepPointsFinished& finished) {
   std::size_t total = 1;
   for (const SweepAxis& axis : axes) total *= axis.values.size();
   if (total > kMaxSweepPoints)
@@ -77,7 +92,7 @@ std::vector<SweepPoint> runSweep(const RunRequest& base, const std::vector<Sweep
       const std::size_t k = rest % axes[a].values.size();
       rest /= axes[a].values.size();
       point.values.insert(point.values.begin(), axes[a].values[k]);
-      overrides.insert(overrides.begin(), {axes[a].key, exactNumber(axes[a].values[k])});
+      overrides.insert(overrides.begin(), {axes[a].key, plainNumber(axes[a].values[k])});
     }
     for (const auto& [key, value] : overrides)
       label += (label.empty() ? "" : ", ") + key + "=" + value;
@@ -94,6 +109,7 @@ std::vector<SweepPoint> runSweep(const RunRequest& base, const std::vector<Sweep
     OutageCounter outages(point.scenario, *request.model);
     addOutages(point.table, outages);
     points.push_back(std::move(point));
+    if (finished) finished(points, total);
   }
   return points;
 }

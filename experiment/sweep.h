@@ -4,6 +4,7 @@
 // same algorithms and seeds, with its Table II (energy and outage included).
 #pragma once
 
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -22,6 +23,8 @@ struct SweepAxis {
 };
 // Throws UsageError naming `text` when it is not KEY=A:B:STEP or KEY=V.
 SweepAxis parseSweepAxis(const std::string& text);
+// The axes of every --set; UsageError when a key is given twice (one would silently win).
+std::vector<SweepAxis> parseSweepAxes(const std::vector<std::string>& settings);
 
 struct SweepPoint {
   std::vector<double> values;  // one per axis
@@ -33,9 +36,13 @@ struct SweepPoint {
 // Every combination of the axes' values (the last axis varying fastest), run in order:
 // each point is `base`'s scenario file with the point's values set, asked for with
 // `base`'s algorithms and seeds (its own RunRequest, checked as any run's), run in
-// process. Prints one line per point on `progress`.
+// process. Prints one line per point on `progress`; `finished` (when set) is called with
+// the points so far and their number in all after each point, so that what finished is
+// kept when the sweep is stopped.
+using SweepPointsFinished = std::function<void(const std::vector<SweepPoint>&, std::size_t)>;
 std::vector<SweepPoint> runSweep(const RunRequest& base, const std::vector<SweepAxis>& axes,
-                                 const InProcessSettings& settings, std::ostream& progress);
+                                 const InProcessSettings& settings, std::ostream& progress,
+                                 const SweepPointsFinished& finished = {});
 
 // The most points a sweep runs: a typo in a step must not start a week of training.
 inline constexpr std::size_t kMaxSweepPoints = 10000;

@@ -83,11 +83,33 @@ bool exitedCleanly(int status) {
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
+namespace {
+
+// A log line as an error line shows it: terminal control sequences (Fast DDS colours its
+// log with ESC [ ... m) left out, and at most 300 bytes of it.
+std::string shownLine(const std::string& line) {
+  std::string shown;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    if (line[i] == '\x1b' && i + 1 < line.size() && line[i + 1] == '[') {
+      i += 2;
+      while (i < line.size() && !(line[i] >= 0x40 && line[i] <= 0x7e)) ++i;  // to the final
+      continue;
+    }
+    if (line[i] == '\x1b') continue;
+    shown += line[i];
+  }
+  if (shown.size() > 300)
+    shown = shown.substr(0, 300) + "... (" + std::to_string(shown.size()) + " bytes)";
+  return shown;
+}
+
+}  // namespace
+
 std::string tailOfFile(const std::string& path, int lines) {
   std::ifstream in(path);
   std::deque<std::string> last;
   for (std::string line; std::getline(in, line);) {
-    last.push_back(line);
+    last.push_back(shownLine(line));
     if (static_cast<int>(last.size()) > lines) last.pop_front();
   }
   std::string text;

@@ -41,7 +41,8 @@ class ChildProcess {
 std::string describeWaitStatus(int status);
 bool exitedCleanly(int status);
 
-// The last `lines` lines of a text file.
+// The last `lines` lines of a text file as an error line shows them: terminal control
+// codes (Fast DDS colours its log) left out, each line cut to 300 bytes.
 std::string tailOfFile(const std::string& path, int lines);
 
 // The directory of the running executable (to find the sibling process binaries).

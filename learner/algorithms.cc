@@ -78,7 +78,10 @@ std::unique_ptr<Learner> makeLearner(const std::string& name, const Scenario& sc
   throw UsageError("unknown learner '" + name + "'");
 }
 
-std::uint64_t learnerModelBytes(const std::string& name, std::uint64_t states, int actions) {
+std::uint64_t learnerModelBytes(const std::string& name, const Scenario& scenario,
+                                std::uint64_t states, int world_states, int actions) {
+  if (kindOf(name) == AlgorithmKind::kDeep)
+    return deepModule(neededBy(name)).planned_bytes(name, scenario, world_states, actions);
   const TabularFactory* f = tabularFactory(name);
   return f && f->model_bytes ? f->model_bytes(states, actions) : 0;
 }

@@ -18,8 +18,11 @@ namespace skyroute {
 std::unique_ptr<Learner> makeLearner(const std::string& name, const Scenario& scenario,
                                      const GridWorld& world, std::uint64_t seed, int envs = 1);
 
-// What a run of learner `name` holds beyond its Q-table (a learned model); 0 for none.
-std::uint64_t learnerModelBytes(const std::string& name, std::uint64_t states, int actions);
+// What a run of learner `name` holds beyond its Q-table: a learned model of `states`
+// encoded states, or a deep learner's networks and replay memory over `world_states`
+// (asked of the deep module, which this opens); 0 for none.
+std::uint64_t learnerModelBytes(const std::string& name, const Scenario& scenario,
+                                std::uint64_t states, int world_states, int actions);
 
 // checkAlgorithmNames, then what every named learner needs before a run starts: the deep
 // learners' module opened and the scenario's learning.deep block read by it. Throws

@@ -14,7 +14,7 @@
 
 namespace skyroute {
 
-inline constexpr int kDeepModuleVersion = 1;
+inline constexpr int kDeepModuleVersion = 2;  // 2: planned_bytes
 inline constexpr const char* kDeepModuleEntry = "skyroute_deep_module_v1";
 inline constexpr const char* kDeepModuleFile = "libskyroute_deep.so";
 
@@ -28,6 +28,11 @@ struct DeepModule {
   // The threads OpenBLAS runs products on once the module has pinned it to one (the
   // same-bits promise, docs/architecture.md "Randomness"); -1 without OpenBLAS.
   int (*blas_threads)();
+  // What learner `name` will hold for the scenario (learner.h's memoryBytes), before it
+  // is built: the run's memory estimate counts it, so a replay memory that does not fit
+  // the machine is refused before anything is allocated.
+  std::uint64_t (*planned_bytes)(const std::string& name, const Scenario& scenario,
+                                 int world_states, int actions);
 };
 
 // The module, opened on first use (once per process; safe from any thread) from

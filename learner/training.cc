@@ -53,7 +53,7 @@ std::uint64_t trainingBytes(const Scenario& scenario, const std::vector<LearnerS
   std::uint64_t bytes = 0;
   for (const LearnerSlot& run : runs) {
     bytes += per_run;
-    bytes += learnerModelBytes(run.algorithm, states, actions);
+    bytes += learnerModelBytes(run.algorithm, scenario, states, static_cast<int>(cells), actions);
   }
   const int neighbours =
       std::min(scenario.channel.neighbours, static_cast<int>(scenario.sites.size()));
@@ -66,12 +66,14 @@ std::uint64_t checkTrainingFits(const Scenario& scenario, const std::vector<Lear
   const std::uint64_t machine =
       pages > 0 && page > 0 ? std::uint64_t(pages) * std::uint64_t(page) : 0;
   if (machine > 0 && needed > machine) {
-    throw UsageError("the run needs at least " + std::to_string(needed / 1000000000) + " GB (" +
-                     std::to_string(runs.size()) + " learner runs of " +
-                     std::to_string(scenario.learning.episodes) +
-                     " episodes with their tables and models, and the map), more than this "
-                     "machine's " +
-                     std::to_string(machine / 1000000000) + " GB: fewer episodes or seeds");
+    throw UsageError(
+        "the run needs at least " + std::to_string(needed / 1000000000) + " GB (" +
+        std::to_string(runs.size()) + " learner runs of " +
+        std::to_string(scenario.learning.episodes) +
+        " episodes with their tables and models, and the map), more than this "
+        "machine's " +
+        std::to_string(machine / 1000000000) +
+        " GB: fewer episodes or seeds (a deep learner: a smaller learning.deep.replay_size)");
   }
   return needed;
 }

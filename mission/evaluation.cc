@@ -75,6 +75,22 @@ void planOptimumBetweenEnds(Evaluation& e, const ChannelModel& model) {
   e.optimum_cost = flightCost(s, flight, flight.ofPath(path), linkProfile(s, model, path));
 }
 
+// The position on the scenario's map; InputError naming the item when it is off the map
+// (or not a place at all: PROJ gives no number for what it cannot project).
+Point onMap(const Scenario& scenario, const MapProjection& projection, const FlightPlan& plan,
+            GeoPoint position, const std::string& item) {
+  const double width = scenario.grid.cols() * scenario.grid.cellSize();
+  const double height = scenario.grid.rows() * scenario.grid.cellSize();
+  const Point p = projection.toMap(position);
+  if (!(p.x >= 0.0 && p.y >= 0.0 && p.x <= width && p.y <= height)) {
+    throw InputError(plan.source + ": " + item +
+                     " is off the map: " + formatted("%.0f m east", p.x) + ", " +
+                     formatted("%.0f m north", p.y) + " of the south-west corner of a " +
+                     formatted("%.0f m", width) + " x " + formatted("%.0f m", height) + " map");
+  }
+  return p;
+}
+
 }  // namespace
 
 Evaluation evaluateMission(const Scenario& scenario, const FlightPlan& plan,
@@ -83,18 +99,8 @@ Evaluation evaluateMission(const Scenario& scenario, const FlightPlan& plan,
   e.plan = plan;
   e.scenario = scenario;
   const MapProjection projection = mapProjection(scenario, "evaluate");
-  const double width = scenario.grid.cols() * scenario.grid.cellSize();
-  const double height = scenario.grid.rows() * scenario.grid.cellSize();
-  for (std::size_t i = 0; i < plan.points.size(); ++i) {
-    const Point p = projection.toMap(plan.points[i]);
-    if (!(p.x >= 0.0 && p.y >= 0.0 && p.x <= width && p.y <= height)) {
-      throw InputError(plan.source + ": " + plan.point_items[i] +
-                       " is off the map: " + formatted("%.0f m east", p.x) + ", " +
-                       formatted("%.0f m north", p.y) + " of the south-west corner of a " +
-                       formatted("%.0f m", width) + " x " + formatted("%.0f m", height) + " map");
-    }
-    e.vertices.push_back(p);
-  }
+  for (std::size_t i = 0; i < plan.points.size(); ++i)
+    e.vertices.push_back(onMap(scenario, projection, plan, plan.points[i], plan.point_items[i]));
   e.scenario.altitude_m = flightAltitude(plan, scenario.altitude_m, e.notes);
   e.speed_mps =
       options.speed_mps ? *options.speed_mps : plan.cruise_speed_mps.value_or(scenario.speed_mps);
@@ -110,7 +116,9 @@ Evaluation evaluateMission(const Scenario& scenario, const FlightPlan& plan,
   e.cost = flightCost(e.scenario, flight, flight.ofPolyline(e.vertices),
                       linkProfile(e.scenario, *model, e.vertices));
   if (plan.return_to) {
-    const std::vector<Point> way_back{e.vertices.back(), projection.toMap(*plan.return_to)};
+    const std::vector<Point> way_back{
+        e.vertices.back(),
+        onMap(scenario, projection, plan, *plan.return_to, "the return to launch")};
     e.way_back = measureRoute(e.scenario, *model, way_back);
     e.way_back_cost = flightCost(e.scenario, flight, flight.ofPolyline(way_back),
                                  linkProfile(e.scenario, *model, way_back));

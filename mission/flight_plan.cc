@@ -10,6 +10,7 @@
 #include "common/error.h"
 #include "common/file_io.h"
 #include "mission/export_formats.h"
+#include "results/json_input.h"
 
 namespace skyroute {
 namespace {
@@ -56,12 +57,22 @@ struct Flyer {
   }
   void fly(GeoPoint p, double altitude, const std::string& item) {
     if (plan.return_to) fail(item, "an item after the return to launch is never flown");
-    if (!(std::fabs(p.latitude_deg) <= 90.0 && std::fabs(p.longitude_deg) <= 180.0)) {
-      fail(item, "latitude / longitude out of range");
-    }
+    checkPosition(p, item);
+    // NaN: not given. Above home, as far as a UAV of the cellular network flies (-500 m:
+    // a take-off on a hill above the valley it surveys).
+    if (!std::isnan(altitude) && !(altitude >= -500.0 && altitude <= 9000.0))
+      fail(item, "altitude must be in -500..9000 m above home");
     plan.points.push_back(p);
     plan.altitudes_m.push_back(altitude);
     plan.point_items.push_back(item);
+  }
+  void checkPosition(GeoPoint p, const std::string& item) const {
+    if (!(std::fabs(p.latitude_deg) <= 90.0 && std::fabs(p.longitude_deg) <= 180.0))
+      fail(item, "latitude / longitude out of range (-90..90, -180..180)");
+  }
+  void setHome(GeoPoint p, const std::string& item) {
+    checkPosition(p, item);
+    home = p;
   }
   // One MAVLink mission item.
   void item(int command, int frame, const double params[7], const std::string& name) {
@@ -125,11 +136,15 @@ FlightPlan parseQgcPlan(const Json& root, Flyer flyer) {
   const Json& mission = field(root, "mission");
   if (!mission.is_object()) flyer.fail("mission", "a plan needs a mission object");
   if (field(mission, "version") != 2) flyer.fail("mission", "version must be 2");
-  if (field(mission, "cruiseSpeed").is_number())
-    flyer.plan.cruise_speed_mps = field(mission, "cruiseSpeed").get<double>();
+  if (const Json& speed = field(mission, "cruiseSpeed"); speed.is_number()) {
+    // The range of evaluate --speed: a multicopter's to a fixed wing's.
+    if (!(speed.get<double>() >= 0.1 && speed.get<double>() <= 500.0))
+      flyer.fail("mission", "cruiseSpeed must be in 0.1..500 m/s, got " + describeJson(speed));
+    flyer.plan.cruise_speed_mps = speed.get<double>();
+  }
   const Json& home = field(mission, "plannedHomePosition");
   if (home.is_array() && home.size() >= 2 && home[0].is_number() && home[1].is_number()) {
-    flyer.home = GeoPoint{home[0].get<double>(), home[1].get<double>()};
+    flyer.setHome({home[0].get<double>(), home[1].get<double>()}, "mission: plannedHomePosition");
   }
   if (!field(mission, "items").is_array()) flyer.fail("mission", "no items");
   int index = 0;
@@ -138,8 +153,9 @@ FlightPlan parseQgcPlan(const Json& root, Flyer flyer) {
     const std::string type = textOf(field(item, "type"));
     if (type != "SimpleItem") {
       const Json& complex = field(item, "complexItemType");
-      flyer.fail(name, (type.empty() ? std::string("an item without a type") : "a " + type) +
-                           (complex.is_null() ? "" : " (" + complex.dump() + ")") +
+      const std::string shown = type.size() > 80 ? quotedExcerpt(type) : type;
+      flyer.fail(name, (type.empty() ? std::string("an item without a type") : "a " + shown) +
+                           (complex.is_null() ? "" : " (" + describeJson(complex) + ")") +
                            " cannot be flown by skyroute: draw it as waypoints");
     }
     if (field(item, "command").is_null() || !field(item, "params").is_array()) {
@@ -187,7 +203,7 @@ FlightPlan parseQgcWpl(const std::string& text, Flyer flyer) {
     const int index = static_cast<int>(f[0]);
     const double params[7] = {f[4], f[5], f[6], f[7], f[8], f[9], f[10]};
     if (index == 0 && flyer.plan.points.empty() && !flyer.home) {
-      flyer.home = GeoPoint{f[8], f[9]};  // row 0: home
+      flyer.setHome({f[8], f[9]}, "line " + std::to_string(number) + " (home)");  // row 0
       continue;
     }
     flyer.item(static_cast<int>(f[3]), static_cast<int>(f[2]), params,
@@ -230,7 +246,7 @@ FlightPlan parseFlightPlan(const std::string& text, const std::string& source) {
   Flyer flyer;
   flyer.plan.source = source;
   FlightPlan plan;
-  const Json root = text.rfind("QGC WPL", 0) == 0 ? Json() : Json::parse(text, nullptr, false);
+  const Json root = text.rfind("QGC WPL", 0) == 0 ? Json() : parseBoundedJson(text, source);
   if (text.rfind("QGC WPL", 0) == 0) {
     flyer.plan.format = "waypoints";
     plan = parseQgcWpl(text, flyer);

@@ -106,15 +106,25 @@ void ChunkBuilder::clear() {
 }
 
 std::vector<std::uint8_t> compressChunk(const std::vector<std::uint8_t>& raw, int level) {
+  const std::unique_ptr<ZSTD_CCtx, decltype(&ZSTD_freeCCtx)> context(ZSTD_createCCtx(),
+                                                                     ZSTD_freeCCtx);
+  ZSTD_CCtx_setParameter(context.get(), ZSTD_c_compressionLevel, level);
+  ZSTD_CCtx_setParameter(context.get(), ZSTD_c_checksumFlag, 1);
   std::vector<std::uint8_t> stored(ZSTD_compressBound(raw.size()));
-  const std::size_t n = ZSTD_compress(stored.data(), stored.size(), raw.data(), raw.size(), level);
+  const std::size_t n =
+      ZSTD_compress2(context.get(), stored.data(), stored.size(), raw.data(), raw.size());
   if (ZSTD_isError(n)) throw RunStorageError(std::string("zstd: ") + ZSTD_getErrorName(n));
   stored.resize(n);
   return stored;
 }
 
 DecodedChunk decodeChunk(const std::uint8_t* stored, std::size_t stored_size, std::int64_t raw_size,
-                         std::int64_t count, const std::string& what) {
+                         std::int64_t count, const std::string& what, bool checksummed) {
+  // RFC 8878 3.1.1.1.1: after the 4-byte magic number, bit 2 of the frame header
+  // descriptor is the Content_Checksum_flag.
+  if (checksummed && (stored_size < 5 || readLittleEndian(stored, 4) != ZSTD_MAGICNUMBER ||
+                      (stored[4] & 0x04) == 0))
+    damaged(what, "its zstd frame carries no content checksum, which every chunk of it has");
   if (raw_size < 4 || count <= 0 ||
       static_cast<std::uint64_t>(count) > (static_cast<std::uint64_t>(raw_size) - 4) / kEntryBytes)
     damaged(what, std::to_string(count) + " samples in " + std::to_string(raw_size) + " bytes");

@@ -56,7 +56,8 @@ class ChunkBuilder {
   std::vector<std::uint8_t> payloads_;
 };
 
-// zstd at `level` (1: the recorder's, about 450 MB/s on one core here).
+// zstd at `level` (1: the recorder's, about 450 MB/s on one core here), with zstd's
+// content checksum (XXH64 of the frame's bytes) so that a damaged chunk is found.
 std::vector<std::uint8_t> compressChunk(const std::vector<std::uint8_t>& raw, int level);
 
 struct DecodedChunk {
@@ -67,8 +68,9 @@ struct DecodedChunk {
 // Decompresses and parses a stored chunk that claims `raw_size` bytes and `count`
 // samples. Damage of any kind (a frame that does not decompress, a length or count that
 // does not match, sizes that run past the end) is a RunStorageError naming `what`;
-// nothing is allocated beyond what the frame really decompresses to.
+// nothing is allocated beyond what the frame really decompresses to. A frame's checksum
+// is checked when it has one; `checksummed` (schema 3 on) requires it.
 DecodedChunk decodeChunk(const std::uint8_t* stored, std::size_t stored_size, std::int64_t raw_size,
-                         std::int64_t count, const std::string& what);
+                         std::int64_t count, const std::string& what, bool checksummed);
 
 }  // namespace skyroute

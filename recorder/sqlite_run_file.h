@@ -23,6 +23,16 @@ inline std::string textColumn(sqlite3_stmt* row, int column, const std::string& 
                      static_cast<std::size_t>(sqlite3_column_bytes(row, column)));
 }
 
+// Steps a reading statement: true for a row, false at its end; any other result (a
+// damaged page, an I/O error, a lock held too long) is an error naming the file, never
+// taken for the end of the data.
+inline bool nextRow(sqlite3_stmt* statement, const std::string& path, const std::string& what) {
+  const int rc = sqlite3_step(statement);
+  if (rc == SQLITE_ROW) return true;
+  if (rc == SQLITE_DONE) return false;
+  fail(sqlite3_db_handle(statement), path, "cannot read " + what);
+}
+
 // How long a writer or reader waits for a lock another connection holds.
 inline constexpr int kBusyTimeoutMs = 5000;
 

@@ -18,6 +18,7 @@ namespace skyroute {
 namespace {
 
 using run_file::fail;
+using run_file::nextRow;
 using run_file::textColumn;
 
 // Schema 1's samples.encoding: the payload as received, or deflated (zlib) from it.
@@ -56,8 +57,9 @@ bool inWalWithoutItsWal(const std::string& path) {
 class ChunkCursor {
  public:
   ChunkCursor(sqlite3* db, const std::string& path, std::int64_t topic_id, std::string topic,
-              std::string type, std::int64_t from_ns, std::int64_t to_ns)
-      : path_(path),
+              std::string type, std::int64_t from_ns, std::int64_t to_ns, bool checksummed)
+      : checksummed_(checksummed),
+        path_(path),
         topic_(std::move(topic)),
         type_(std::move(type)),
         statement_(db, path,
@@ -76,22 +78,21 @@ class ChunkCursor {
   // The next sample, reading the next chunk when this one is used up.
   void advance() {
     if (++at_ < chunk_.entries.size()) return;
-    const int rc = sqlite3_step(statement_);
-    if (rc == SQLITE_DONE) return;
-    if (rc != SQLITE_ROW) fail(sqlite3_db_handle(statement_), path_, "cannot read the chunks");
+    if (!nextRow(statement_, path_, "the chunks of " + topic_)) return;
     const std::string what = path_ + ": a chunk of " + topic_;
     if (textColumn(statement_, 1, path_, "a chunk's compression") != "zstd")
       throw RunStorageError(what + ": unknown compression");
     if (sqlite3_column_type(statement_, 3) != SQLITE_BLOB)
       throw RunStorageError(what + ": its data is not a blob");
-    chunk_ =
-        decodeChunk(static_cast<const std::uint8_t*>(sqlite3_column_blob(statement_, 3)),
-                    static_cast<std::size_t>(sqlite3_column_bytes(statement_, 3)),
-                    sqlite3_column_int64(statement_, 2), sqlite3_column_int64(statement_, 0), what);
+    chunk_ = decodeChunk(static_cast<const std::uint8_t*>(sqlite3_column_blob(statement_, 3)),
+                         static_cast<std::size_t>(sqlite3_column_bytes(statement_, 3)),
+                         sqlite3_column_int64(statement_, 2), sqlite3_column_int64(statement_, 0),
+                         what, checksummed_);
     at_ = 0;
   }
 
  private:
+  bool checksummed_;
   std::string path_, topic_, type_;
   SqliteStatement statement_;
   DecodedChunk chunk_;
@@ -155,7 +156,7 @@ SqliteRunReader::~SqliteRunReader() {
 RunMetadata SqliteRunReader::metadata() const {
   RunMetadata m;
   const SqliteStatement statement(db_, path_, "SELECT key, value FROM run");
-  while (sqlite3_step(statement) == SQLITE_ROW) {
+  while (nextRow(statement, path_, "the run table")) {
     const std::string key = textColumn(statement, 0, path_, "a key of the run table");
     m.values[key] = textColumn(statement, 1, path_, "the run table's " + key);
   }
@@ -174,7 +175,7 @@ std::vector<TopicSummary> SqliteRunReader::topics() const {
           : "SELECT t.name, t.type, COALESCE(SUM(c.count), 0), COALESCE(MIN(c.first_receive_ns), "
             "0), COALESCE(MAX(c.last_receive_ns), 0) FROM topics t LEFT JOIN chunks c ON "
             "c.topic_id = t.id GROUP BY t.id ORDER BY t.name");
-  while (sqlite3_step(statement) == SQLITE_ROW) {
+  while (nextRow(statement, path_, "the topics")) {
     TopicSummary t;
     t.name = textColumn(statement, 0, path_, "a topic's name");
     t.type = textColumn(statement, 1, path_, "a topic's type");
@@ -216,8 +217,7 @@ void SqliteRunReader::forEachRow(const std::vector<std::string>& topics, std::in
     sqlite3_bind_text(statement, static_cast<int>(i + 3), topics[i].c_str(), -1, SQLITE_TRANSIENT);
   }
   StoredSample sample;
-  int rc;
-  while ((rc = sqlite3_step(statement)) == SQLITE_ROW) {
+  while (nextRow(statement, path_, "the samples")) {
     sample.topic = textColumn(statement, 0, path_, "a sample's topic");
     sample.type = textColumn(statement, 1, path_, "a sample's type");
     sample.writer_guid = textColumn(statement, 2, path_, "a sample's writer");
@@ -256,7 +256,6 @@ void SqliteRunReader::forEachRow(const std::vector<std::string>& topics, std::in
     }
     if (!visit(sample)) break;
   }
-  if (rc != SQLITE_ROW && rc != SQLITE_DONE) fail(db_, path_, "cannot read the samples");
 }
 
 void SqliteRunReader::forEachInChunks(const std::vector<std::string>& topics, std::int64_t from_ns,
@@ -265,7 +264,7 @@ void SqliteRunReader::forEachInChunks(const std::vector<std::string>& topics, st
   std::vector<std::string> writers(1);  // by id; 0 is no writer
   {
     const SqliteStatement statement(db_, path_, "SELECT id, guid FROM writers ORDER BY id");
-    while (sqlite3_step(statement) == SQLITE_ROW) {
+    while (nextRow(statement, path_, "the writers")) {
       const std::int64_t id = sqlite3_column_int64(statement, 0);
       if (id <= 0 || id > 1000000) throw RunStorageError(path_ + ": damaged run file: writer id");
       writers.resize(std::max<std::size_t>(writers.size(), static_cast<std::size_t>(id) + 1));
@@ -275,13 +274,14 @@ void SqliteRunReader::forEachInChunks(const std::vector<std::string>& topics, st
   std::vector<std::unique_ptr<ChunkCursor>> cursors;
   {
     const SqliteStatement statement(db_, path_, "SELECT id, name, type FROM topics ORDER BY id");
-    while (sqlite3_step(statement) == SQLITE_ROW) {
+    while (nextRow(statement, path_, "the topics")) {
       std::string name = textColumn(statement, 1, path_, "a topic's name");
       if (!topics.empty() && std::find(topics.begin(), topics.end(), name) == topics.end())
         continue;
       cursors.push_back(std::make_unique<ChunkCursor>(
           db_, path_, sqlite3_column_int64(statement, 0), std::move(name),
-          textColumn(statement, 2, path_, "a topic's type"), from_ns, to_ns));
+          textColumn(statement, 2, path_, "a topic's type"), from_ns, to_ns,
+          version_ >= kFirstChecksummedSchemaVersion));
     }
   }
   // The topics' samples merged by their file-wide reception index.

@@ -20,8 +20,10 @@ struct sqlite3;
 
 namespace skyroute {
 
-// The schema version this build writes (PRAGMA user_version); it reads this one and 1.
-inline constexpr int kRunFileSchemaVersion = 2;
+// The schema version this build writes (PRAGMA user_version); it reads 1 to this one.
+// 3: every chunk's zstd frame has its content checksum (2 had none).
+inline constexpr int kRunFileSchemaVersion = 3;
+inline constexpr int kFirstChecksummedSchemaVersion = 3;
 inline constexpr int kOldestRunFileSchemaVersion = 1;
 // PRAGMA application_id of skyroute run files: "SKYR".
 inline constexpr int kRunFileApplicationId = 0x534B5952;

@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "common/file_io.h"
+#include "results/json_input.h"
 
 namespace skyroute {
 namespace {
@@ -142,7 +143,7 @@ namespace {
 nlohmann::json readJsonFile(const fs::path& path) {
   const std::optional<std::string> text = readFile(path.string());
   if (!text) throw InputError(path.string() + ": cannot read it (is this a train --out folder?)");
-  nlohmann::json json = nlohmann::json::parse(*text, nullptr, false);
+  nlohmann::json json = parseBoundedJson(*text, path.string());
   if (json.is_discarded()) throw InputError(path.string() + ": not JSON");
   return json;
 }

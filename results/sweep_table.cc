@@ -52,7 +52,7 @@ std::vector<double> returnsOf(const AlgorithmSummary& row) {
 std::string valuesText(const std::vector<double>& values, const char* separator) {
   std::string text;
   for (std::size_t i = 0; i < values.size(); ++i)
-    text += (i ? separator : "") + exactNumber(values[i]);
+    text += (i ? separator : "") + plainNumber(values[i]);
   return text;
 }
 
@@ -68,6 +68,7 @@ SweepTable sweepTable(const std::vector<std::string>& keys,
                       const std::vector<SweepPointTable>& points) {
   SweepTable table;
   table.keys = keys;
+  table.points = points.size();
   for (const SweepPointTable& point : points) {
     std::vector<const AlgorithmSummary*> learners;
     for (const AlgorithmSummary& row : point.table->rows) {
@@ -130,6 +131,12 @@ std::string sweepMarkdown(const SweepTable& table, const std::string& scenario_n
                    " | algorithm | length (km) | coverage (%) | energy (Wh) | longest outage (s) "
                    "| return | reached | dominated |\n" +
                    rule + "---|---:|---:|---:|---:|---:|---:|---|\n";
+  if (table.planned_points > table.points) {
+    md.insert(md.find("\n\n") + 2, "*Partial*: " + std::to_string(table.points) + " of " +
+                                       std::to_string(table.planned_points) +
+                                       " points finished (the sweep was stopped, or is "
+                                       "still running).\n\n");
+  }
   for (const SweepRow& r : table.rows) {
     md += "| " + valuesText(r.values, " | ") + " | " + r.summary->algorithm + " | ";
     for (PathMetric m : kSweepMetrics)

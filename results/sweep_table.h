@@ -40,6 +40,9 @@ struct SweepTable {
   std::vector<std::string> keys;
   std::vector<SweepRow> rows;
   std::vector<SweepComparison> comparisons;
+  // Points finished and points the sweep has: the table of a sweep still running, or
+  // stopped, holds fewer (and says so in sweep.md). 0 planned: as many as finished.
+  std::size_t points = 0, planned_points = 0;
 };
 
 struct SweepPointTable {

@@ -51,7 +51,7 @@ DdsNode::DdsNode(const std::string& participant_name, int domain, const std::str
   const std::string tag = announcedRunTag(run_id, security_.enabled());
   qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(tag.begin(), tag.end()));
   if (security_.enabled()) {
-    for (const auto& [name, value] : securityProperties(checkedRoleFiles(security_)))
+    for (const auto& [name, value] : securityProperties(checkedRoleFiles(security_, domain)))
       qos.properties().properties().emplace_back(name, value);
   }
   // A listener given here hears every discovery, also those during the creation.

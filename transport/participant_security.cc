@@ -1,8 +1,11 @@
 #include "transport/participant_security.h"
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "common/error.h"
+#include "common/file_io.h"
 #include "transport/process_roles.h"
 
 namespace skyroute {
@@ -16,7 +19,40 @@ RoleFiles roleFiles(const std::string& directory, const std::string& role) {
           (folder / "key.pem").string(),         (folder / "permissions.p7s").string()};
 }
 
-RoleFiles checkedRoleFiles(const ParticipantSecurity& security) {
+namespace {
+
+void checkKeyIsPrivate(const std::string& key, const std::string& directory) {
+  std::error_code ec;
+  const fs::perms mode = fs::status(key, ec).permissions();
+  const fs::perms others = fs::perms::group_all | fs::perms::others_all;
+  if (ec || (mode & others) == fs::perms::none) return;
+  char octal[8];
+  std::snprintf(octal, sizeof octal, "%04o", static_cast<unsigned>(mode) & 07777);
+  throw UsageError("--security " + directory + ": " + key + " is readable by others (mode " +
+                   octal + "); a private key must be its owner's alone (chmod 600 " + key + ")");
+}
+
+// The <min> and <max> of the first <domains> of the role's readable permissions.
+void checkDomainGranted(const fs::path& folder, int domain, const std::string& directory) {
+  const std::optional<std::string> xml = readFile((folder / "permissions.xml").string());
+  if (!xml) return;  // the signed document is what counts; the plugins check it
+  const auto number = [&](const std::string& tag) -> std::optional<long> {
+    const std::size_t at = xml->find("<" + tag + ">");
+    if (at == std::string::npos) return std::nullopt;
+    return std::strtol(xml->c_str() + at + tag.size() + 2, nullptr, 10);
+  };
+  const auto min = number("min"), max = number("max");
+  if (!min || !max || (domain >= *min && domain <= *max)) return;
+  throw UsageError("--security " + directory + ": the deployment grants DDS domains " +
+                   std::to_string(*min) + "-" + std::to_string(*max) + ", not domain " +
+                   std::to_string(domain) +
+                   " (make one with `skyroute security init DIR "
+                   "--domains` covering it, or run on a domain it grants)");
+}
+
+}  // namespace
+
+RoleFiles checkedRoleFiles(const ParticipantSecurity& security, std::optional<int> domain) {
   processRole(security.role);  // a role the deployment has
   std::error_code ec;
   const fs::path directory = fs::absolute(security.directory, ec);
@@ -30,6 +66,8 @@ RoleFiles checkedRoleFiles(const ParticipantSecurity& security) {
       throw UsageError("--security " + security.directory + ": no " + *file + " (the " +
                        security.role + " role's folder of `skyroute security init`)");
   }
+  checkKeyIsPrivate(files.private_key, security.directory);
+  if (domain) checkDomainGranted(directory / security.role, *domain, security.directory);
   return files;
 }
 

@@ -5,6 +5,7 @@
 // participant is unsecured, as every run was before.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,8 +26,12 @@ struct RoleFiles {
 RoleFiles roleFiles(const std::string& directory, const std::string& role);
 
 // The files of `security`'s role, with absolute paths; throws UsageError naming the
-// first one missing (the deployment or the role's folder not copied to this host).
-RoleFiles checkedRoleFiles(const ParticipantSecurity& security);
+// first one missing (the deployment or the role's folder not copied to this host), a
+// private key that others can read (refused, as ssh refuses one: it may have been
+// copied anywhere), and, when `domain` is given, a deployment whose permissions do not
+// grant that DDS domain (naming the domains they grant, which the security plugins
+// would only report as a refused topic).
+RoleFiles checkedRoleFiles(const ParticipantSecurity& security, std::optional<int> domain = {});
 
 // The participant properties, as (name, value) pairs, with file:// URIs.
 std::vector<std::pair<std::string, std::string>> securityProperties(const RoleFiles& files);

@@ -200,5 +200,43 @@ TEST_F(RunExport, BadTopicsAndBadRunFilesExitTwo) {
   EXPECT_FALSE(fs::exists(dir_ / "y.mcap"));
 }
 
+// Found by the second hostile sweep: `export RUN.db --format mcap --out RUN.db` replaced
+// the run file with the MCAP (exit 0), `export DIR --out DIR/summary.json` the results;
+// `--all --out FILE` gave a raw filesystem error and a missing folder failed only after
+// the work. Every output is checked before any work.
+TEST_F(RunExport, AnOutputThatIsAnInputOrNoFileIsRefusedFirst) {
+  const fs::path copy = dir_ / "mine.db";
+  fs::copy_file(run(), copy, fs::copy_options::overwrite_existing);
+  const auto size = fs::file_size(copy);
+  auto o =
+      runCommand(skyroute("export " + copy.string() + " --format mcap --out " + copy.string()));
+  EXPECT_EQ(o.status, 2);
+  EXPECT_THAT(o.output, HasSubstr("error: --out " + copy.string() + ": is also an input (" +
+                                  copy.string() + "); writing it would destroy what is read"));
+  EXPECT_EQ(fs::file_size(copy), size);
+  const fs::path summary = out() / "summary.json";
+  const std::string before = test::readFile(summary);
+  o = runCommand(skyroute("export " + out().string() + " --format plan --out " + summary.string()));
+  EXPECT_EQ(o.status, 2);
+  EXPECT_THAT(o.output, HasSubstr("is also an input"));
+  EXPECT_EQ(test::readFile(summary), before);
+  o = runCommand(skyroute("export " + copy.string() + " --all --out " + summary.string()));
+  EXPECT_EQ(o.status, 2);
+  EXPECT_THAT(o.output, HasSubstr("error: --out " + summary.string() + ": " + summary.string() +
+                                  " is a file, not a folder"));
+  o = runCommand(skyroute("export " + copy.string() + " --format mcap --out /dev/full"));
+  EXPECT_EQ(o.status, 2);
+  EXPECT_THAT(o.output, HasSubstr("error: --out /dev/full: is not a regular file"));
+  const fs::path deeper = dir_ / "new" / "folder" / "policy.csv";
+  o = runCommand(skyroute("export " + copy.string() +
+                          " --format csv --topics skyroute_policy --out " + deeper.string()));
+  EXPECT_EQ(o.status, 0) << o.output;
+  EXPECT_TRUE(fs::is_regular_file(deeper));
+  o = runCommand(skyroute("export " + copy.string() + " --format plan --seed -1 --out " +
+                          (dir_ / "s.plan").string()));
+  EXPECT_EQ(o.status, 2);
+  EXPECT_THAT(o.output, HasSubstr("error: --seed"));
+}
+
 }  // namespace
 }  // namespace skyroute

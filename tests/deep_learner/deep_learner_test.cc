@@ -91,6 +91,28 @@ TEST(DeepLearners, UpdateCountsByHand) {
   EXPECT_EQ(ppo.updates(), ppo_steps / 32) << "after " << ppo_steps << " steps";
 }
 
+// Found by the second hostile sweep: the run's memory estimate left the replay memory
+// out (a DQN run of replay_size 1e7 held 2.5 GB with no memory line, 1e8 was allowed at
+// about 21 GB per seed). The planned bytes are what the built learners hold, and a
+// replay memory of 1e7 transitions counts 1e7 of its slots (2 inputs of floats, an
+// action, a return and a discount).
+TEST(DeepLearners, TheMemoryEstimateIsWhatTheLearnersHold) {
+  test::TestWorld t(std::string(test::kCorridorYaml) + "  deep: {replay_size: 3000}\n");
+  const int states = t.world.stateCount(), actions = t.world.actionCount();
+  EXPECT_EQ(DqnLearner::plannedMemoryBytes(t.scenario, states, actions),
+            DqnLearner(t.scenario, states, actions, 1).memoryBytes());
+  EXPECT_EQ(PpoLearner::plannedMemoryBytes(t.scenario, states, actions),
+            PpoLearner(t.scenario, states, actions, 1).memoryBytes());
+  test::TestWorld big(std::string(test::kCorridorYaml) + "  deep: {replay_size: 10000000}\n");
+  const int width = DeepInputs(big.scenario, states, actions).size();
+  const std::uint64_t slot = 2 * 4 * static_cast<std::uint64_t>(width) + sizeof(long) + 8;
+  const std::uint64_t planned = DqnLearner::plannedMemoryBytes(big.scenario, states, actions);
+  EXPECT_GE(planned, 10'000'000 * slot);
+  EXPECT_LT(planned, 10'000'000 * slot + 10'000'000);
+  const std::vector<LearnerSlot> one{{"dqn", 1}};
+  EXPECT_GE(checkTrainingFits(big.scenario, one), planned);
+}
+
 // The corridor's only 4-step path, straight through the reliable cell (2, 1), returns
 // 7.7; both learners fly it after 400 episodes, for each of three seeds.
 TEST(DeepLearners, FlyTheCorridorsKnownOptimalPath) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "common/error.h"
+#include "common/number_text.h"
 #include "results/sweep_table.h"
 
 namespace skyroute {
@@ -30,6 +31,50 @@ TEST(Sweep, ParsesRangesToRoundValues) {
                           "k=1:2:3:4", "k=0:1:1e-9"}) {
     EXPECT_THROW(parseSweepAxis(bad), UsageError) << bad;
   }
+}
+
+// Found by the second hostile sweep: 100000 was written in its shortest form, 1e+05,
+// which an integer key refuses; a key given twice was accepted and one silently won.
+TEST(Sweep, WritesWholeValuesAsDigitsAndRefusesAKeyGivenTwice) {
+  EXPECT_EQ(plainNumber(100000.0), "100000");
+  EXPECT_EQ(plainNumber(-3.0), "-3");
+  EXPECT_EQ(plainNumber(-0.3), "-0.3");
+  EXPECT_EQ(plainNumber(1e20), "1e+20");
+  EXPECT_EQ(
+      loadScenarioWith(kPaper, {{"learning.episodes", plainNumber(100000.0)}}).learning.episodes,
+      100000);
+  EXPECT_EQ(parseSweepAxes({"a.b=1", "c.d=1:2:1"}).size(), 2u);
+  try {
+    parseSweepAxes({"rewards.move=-1", "rewards.goal=5", "rewards.move=-2"});
+    FAIL() << "a key given twice was accepted";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(),
+                 "--set rewards.move=-2: rewards.move is set twice (give each key once, with all "
+                 "its values)");
+  }
+}
+
+// Every finished point is handed on with the number of points in all, so the command
+// can keep it when the sweep is stopped; a partial table says how partial it is.
+TEST(Sweep, HandsOnEveryFinishedPointAndAPartialTableSaysSo) {
+  InProcessSettings settings;
+  settings.jobs = 1;
+  const RunRequest base = requestRun(loadScenario(kSmall), {"optimal"}, {1});
+  std::ostringstream progress;
+  std::vector<std::size_t> seen;
+  std::string partial;
+  runSweep(base, {parseSweepAxis("rewards.reliable_move=-0.6:-0.3:0.3")}, settings, progress,
+           [&](const std::vector<SweepPoint>& points, std::size_t planned) {
+             EXPECT_EQ(planned, 2u);
+             seen.push_back(points.size());
+             std::vector<SweepPointTable> tables;
+             for (const SweepPoint& p : points) tables.push_back({p.values, &p.table});
+             SweepTable table = sweepTable({"rewards.reliable_move"}, tables);
+             table.planned_points = planned;
+             if (points.size() == 1) partial = sweepMarkdown(table, "small");
+           });
+  EXPECT_EQ(seen, (std::vector<std::size_t>{1, 2}));
+  EXPECT_THAT(partial, ::testing::HasSubstr("*Partial*: 1 of 2 points finished"));
 }
 
 TEST(Sweep, OverridesSetKeysOfTheScenarioFile) {

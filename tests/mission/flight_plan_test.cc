@@ -65,7 +65,7 @@ TEST(FlightPlan, WhatCannotBeFlownIsAClearErrorNamingTheItem) {
       errorOf(planWith(
           R"({"type": "SimpleItem", "command": 22, "frame": 3, "autoContinue": true, "params": [0,0,0,0,0,0,50]},
  {"type": "ComplexItem", "complexItemType": "survey"})")),
-      "m.plan: item 2: a ComplexItem (\"survey\") cannot be flown by skyroute: draw it as "
+      "m.plan: item 2: a ComplexItem ('survey') cannot be flown by skyroute: draw it as "
       "waypoints");
   EXPECT_EQ(
       errorOf(planWith(
@@ -75,7 +75,7 @@ TEST(FlightPlan, WhatCannotBeFlownIsAClearErrorNamingTheItem) {
   EXPECT_EQ(
       errorOf(planWith(
           R"({"type": "SimpleItem", "command": 16, "frame": 3, "autoContinue": true, "params": [0,0,0,0,95,101.7,50]})")),
-      "m.plan: item 1: latitude / longitude out of range");
+      "m.plan: item 1: latitude / longitude out of range (-90..90, -180..180)");
   EXPECT_THAT(
       errorOf("QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t2.9\t101.7\t0\t1\n1\t0\t3\t16\t0\t0\n"),
       HasSubstr("m.plan: line 3: a QGC WPL row has 12 tab-separated numbers"));
@@ -97,6 +97,62 @@ TEST(FlightPlan, WhatCannotBeFlownIsAClearErrorNamingTheItem) {
               HasSubstr("m.plan: mission: version must be 2"));
   EXPECT_THAT(errorOf(R"({"fileType": "Plan", "mission": {"version": 2, "items": [{"type": 7}]}})"),
               HasSubstr("m.plan: item 1: an item without a type cannot be flown"));
+}
+
+// Found by the second hostile sweep: a ComplexItem nesting 100,000 levels ended the
+// process (SIGSEGV) when its message printed it; a plan's home at latitude 91 hung
+// evaluate with memory growing; cruise speeds of 0 and -12 m/s and an altitude of 1e308
+// m were flown.
+TEST(FlightPlan, NestingAndValuesAreBoundedAndNamed) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  EXPECT_EQ(errorOf(planWith(R"({"type": "ComplexItem", "complexItemType": )" + deep + "}")),
+            "m.plan: nests deeper than 64 levels: no document skyroute reads does");
+  EXPECT_EQ(errorOf(planWith(R"({"type": "ComplexItem", "complexItemType": [[1]]})")),
+            "m.plan: item 1: a ComplexItem (an array) cannot be flown by skyroute: draw it as "
+            "waypoints");
+  const std::string waypoint =
+      R"({"type": "SimpleItem", "command": 16, "frame": 3, "params": [0,0,0,0,2.9,101.75,ALT]})";
+  const auto withAltitude = [&](const std::string& altitude) {
+    std::string item = waypoint;
+    return item.replace(item.find("ALT"), 3, altitude);
+  };
+  EXPECT_EQ(errorOf(planWith(withAltitude("1e308"))),
+            "m.plan: item 1: altitude must be in -500..9000 m above home");
+  EXPECT_EQ(errorOf(planWith(withAltitude("-600"))),
+            "m.plan: item 1: altitude must be in -500..9000 m above home");
+  const auto withMission = [&](const std::string& from, const std::string& to) {
+    std::string plan = planWith(withAltitude("80") + ", " + withAltitude("90"));
+    return plan.replace(plan.find(from), from.size(), to);
+  };
+  EXPECT_EQ(errorOf(withMission("\"cruiseSpeed\": 12", "\"cruiseSpeed\": -12")),
+            "m.plan: mission: cruiseSpeed must be in 0.1..500 m/s, got -12");
+  EXPECT_EQ(errorOf(withMission("\"cruiseSpeed\": 12", "\"cruiseSpeed\": 0")),
+            "m.plan: mission: cruiseSpeed must be in 0.1..500 m/s, got 0");
+  EXPECT_EQ(errorOf(withMission("[2.903, 101.741, 30]", "[91, 0, 30]")),
+            "m.plan: mission: plannedHomePosition: latitude / longitude out of range (-90..90, "
+            "-180..180)");
+  EXPECT_EQ(errorOf(withMission("[2.903, 101.741, 30]", "[1e308, 0, 30]")),
+            "m.plan: mission: plannedHomePosition: latitude / longitude out of range (-90..90, "
+            "-180..180)");
+  EXPECT_EQ(errorOf("QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t91\t101.7\t0\t1\n"),
+            "m.plan: line 2 (home): latitude / longitude out of range (-90..90, -180..180)");
+}
+
+// Found by the second hostile sweep: a return to a home 24,588 km off the map was flown.
+TEST(Evaluate, AReturnToAHomeOffTheMapIsRefused) {
+  const FlightPlan plan = parseFlightPlan(
+      R"({"fileType": "Plan", "version": 1, "mission": {"version": 2, "cruiseSpeed": 12,
+ "plannedHomePosition": [-40.0, -60.0, 30], "items": [
+ {"type": "SimpleItem", "command": 16, "frame": 3, "params": [0,0,0,null,2.905,101.745,80]},
+ {"type": "SimpleItem", "command": 16, "frame": 3, "params": [0,0,0,null,2.91,101.75,80]},
+ {"type": "SimpleItem", "command": 20, "frame": 2, "params": [0,0,0,0,0,0,0]}]}})",
+      "m.plan");
+  try {
+    evaluateMission(test::towerListScenario(), plan, {});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("m.plan: the return to launch is off the map: "));
+  }
 }
 
 TEST(Evaluate, AMissionLeavingTheMapNamesTheItem) {

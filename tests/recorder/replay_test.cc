@@ -77,7 +77,7 @@ TEST_F(Replay, ResimulatingATamperedRecordingNamesTheFirstDifference) {
   const DecodedChunk chunk =
       decodeChunk(static_cast<const std::uint8_t*>(sqlite3_column_blob(q, 3)),
                   static_cast<std::size_t>(sqlite3_column_bytes(q, 3)), sqlite3_column_int64(q, 2),
-                  sqlite3_column_int64(q, 1), "tampered");
+                  sqlite3_column_int64(q, 1), "tampered", true);
   sqlite3_finalize(q);
   ChunkBuilder tampered;
   for (std::size_t i = 0; i < chunk.entries.size(); ++i) {

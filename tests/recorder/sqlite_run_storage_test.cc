@@ -157,7 +157,7 @@ TEST_F(RunStorage, SamplesAreStoredInZstdChunksAndComeBackExactly) {
   }
   EXPECT_LT(fs::file_size(path_), 60000u);
   SqliteRunReader reader(path_);
-  EXPECT_EQ(reader.schemaVersion(), 2);
+  EXPECT_EQ(reader.schemaVersion(), 3);
   std::vector<std::vector<std::uint8_t>> back;
   reader.forEach({}, 0, INT64_MAX,
                  [&](const StoredSample& s) { return back.push_back(s.payload), true; });
@@ -299,12 +299,12 @@ TEST_F(RunStorage, RefusesWhatIsNotACurrentRunFile) {
   sqlite3_exec(db, "PRAGMA user_version=0", nullptr, nullptr, nullptr);
   sqlite3_close(db);
   EXPECT_EQ(errorOpening(path_),
-            path_ + ": run file schema version 0, this build reads versions 1 to 2");
+            path_ + ": run file schema version 0, this build reads versions 1 to 3");
   sqlite3_open(path_.c_str(), &db);
-  sqlite3_exec(db, "PRAGMA user_version=3", nullptr, nullptr, nullptr);
+  sqlite3_exec(db, "PRAGMA user_version=4", nullptr, nullptr, nullptr);
   sqlite3_close(db);
   EXPECT_EQ(errorOpening(path_),
-            path_ + ": run file schema version 3, this build reads versions 1 to 2");
+            path_ + ": run file schema version 4, this build reads versions 1 to 3");
 
   const std::string truncated = (dir_ / "truncated.db").string();
   {
@@ -399,6 +399,78 @@ TEST_F(DamagedRunFile, ChunksAreCheckedNotTrusted) {
   EXPECT_THAT(chunkDamagedBy("DELETE FROM writers"),
               HasSubstr("a sample of plain names writer 1, not in writers"));
   EXPECT_EQ(chunkDamagedBy("UPDATE run SET value = 'x' WHERE key = 'run_id'"), "no error");
+}
+
+// Found by the second hostile sweep: zstd chunks carried no checksum, so a changed byte
+// of a block zstd stores raw read back as other samples. Schema 3 writes zstd's content
+// checksum in every chunk and refuses a chunk without one.
+TEST_F(DamagedRunFile, EveryChunkCarriesItsChecksumAndIsCheckedByIt) {
+  {
+    SqliteRunWriter writer(path_);
+    writer.setMetadata("run_id", "r");
+    writer.write(sample("plain", 1));
+    writer.finish();
+  }
+  EXPECT_EQ(rowsOf("PRAGMA user_version"), "3\n");
+  // The frame header's descriptor (byte 4) has Content_Checksum_flag (bit 2) set.
+  EXPECT_EQ(rowsOf("SELECT unicode(CAST(substr(data, 5, 1) AS TEXT)) & 4 FROM chunks"), "4\n");
+  EXPECT_THAT(damagedBy(path_,
+                        "UPDATE chunks SET data = CAST(substr(data, 1, length(data) - 1) || "
+                        "(CASE WHEN substr(data, -1) = x'00' THEN x'01' ELSE x'00' END) AS BLOB)"),
+              HasSubstr("a chunk of plain: damaged chunk: zstd: Restored data doesn't match "
+                        "checksum"));
+  // The same frame without its checksum: the flag cleared, the last 4 bytes dropped.
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path_.c_str(), &db), SQLITE_OK);
+  sqlite3_stmt* q = nullptr;
+  sqlite3_prepare_v2(db, "SELECT data FROM chunks", -1, &q, nullptr);
+  ASSERT_EQ(sqlite3_step(q), SQLITE_ROW);
+  const auto* bytes = static_cast<const std::uint8_t*>(sqlite3_column_blob(q, 0));
+  std::vector<std::uint8_t> frame(bytes, bytes + sqlite3_column_bytes(q, 0) - 4);
+  sqlite3_finalize(q);
+  frame[4] = static_cast<std::uint8_t>(frame[4] & ~4);
+  sqlite3_prepare_v2(db, "UPDATE chunks SET data = ?", -1, &q, nullptr);
+  sqlite3_bind_blob(q, 1, frame.data(), static_cast<int>(frame.size()), SQLITE_STATIC);
+  ASSERT_EQ(sqlite3_step(q), SQLITE_DONE);
+  sqlite3_finalize(q);
+  sqlite3_close(db);
+  EXPECT_THAT(damagedBy(path_, "SELECT 1"),
+              HasSubstr("a chunk of plain: damaged chunk: its zstd frame carries no content "
+                        "checksum, which every chunk of it has"));
+  EXPECT_EQ(damagedBy(path_, "PRAGMA user_version=2"), "no error");  // schema 2 had none
+}
+
+// Found by the second hostile sweep: a failed sqlite3_step was taken for the end of the
+// data, so a run file with a page zeroed exported "0 messages on 0 channels", exit 0.
+TEST_F(DamagedRunFile, AStepThatFailsIsAnErrorNamingTheFileNotTheEnd) {
+  {
+    SqliteRunWriter writer(path_);
+    writer.setMetadata("run_id", "r");
+    for (int i = 0; i < 3000; ++i) writer.write(sample(i % 2 ? "odd" : "even", i));
+    writer.finish();
+  }
+  const std::string copy = (dir_ / "zeroed.db").string();
+  fs::copy_file(path_, copy);
+  // The topics table's page zeroed, as in the sweep (page 3): opening still works (its
+  // count is read from the name's index), reading the topics does not.
+  const auto pages = std::stoll(rowsOf("PRAGMA page_count"));
+  const long long root =
+      std::stoll(rowsOf("SELECT rootpage FROM sqlite_master WHERE name = 'topics'"));
+  {
+    std::fstream file(copy, std::ios::in | std::ios::out | std::ios::binary);
+    file.seekp((root - 1) * 4096);
+    const std::string zeros(4096, '\0');
+    file.write(zeros.data(), zeros.size());
+  }
+  ASSERT_GT(pages, root);
+  std::string error = "no error";
+  try {
+    const SqliteRunReader reader(copy);
+    reader.forEach({}, 0, INT64_MAX, [](const StoredSample&) { return true; });
+  } catch (const RunStorageError& e) {
+    error = e.what();
+  }
+  EXPECT_EQ(error, copy + ": cannot read the topics: database disk image is malformed");
 }
 
 TEST_F(DamagedRunFile, RowsOfSchemaOneAreCheckedNotTrusted) {

@@ -69,6 +69,31 @@ TEST_F(SecuredProcess, AMissingDeploymentOrRoleFolderIsNamed) {
               HasSubstr("no process role 'pilot'"));
 }
 
+// Found by the second hostile sweep: a world-readable private key was used without a
+// word, and a deployment for other domains was reported as "may not read
+// skyroute_policy". Both are refused before the participant exists, naming the cause.
+TEST_F(SecuredProcess, AKeyOthersCanReadOrADomainNotGrantedIsRefusedByName) {
+  const std::string key = deployment_ + "/world/key.pem";
+  fs::permissions(key, fs::perms::others_read | fs::perms::group_read, fs::perm_options::add);
+  EXPECT_EQ(refusal([&] {
+              DdsNode node("test", domain_, qosFilePath(), nullptr, "", {deployment_, "world"});
+            }),
+            "--security " + deployment_ + ": " + key +
+                " is readable by others (mode 0644); a private key must be its owner's alone "
+                "(chmod 600 " +
+                key + ")");
+  fs::permissions(key, fs::perms::owner_read | fs::perms::owner_write, fs::perm_options::replace);
+  fs::remove_all(deployment_);
+  makeDeployment({3, 7});
+  EXPECT_EQ(refusal([&] {
+              DdsNode node("test", domain_, qosFilePath(), nullptr, "", {deployment_, "world"});
+            }),
+            "--security " + deployment_ + ": the deployment grants DDS domains 3-7, not domain " +
+                std::to_string(domain_) +
+                " (make one with `skyroute security init DIR --domains` covering it, or run on "
+                "a domain it grants)");
+}
+
 // The operator copied the channel's folder where the world's belongs: the world's first
 // endpoint the channel may not have (it subscribes to the radio map first) is named,
 // with exit status 2.
