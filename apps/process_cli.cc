@@ -25,6 +25,7 @@ void addProcessOptions(CLI::App& app, ProcessOptions& options, bool with_learner
   app.add_option("--timeout", options.timeout_s, "Seconds to wait for a peer before giving up")
       ->check(finiteRange(0.1, 86400.0))
       ->capture_default_str();
+  addPeerTimeoutOption(app, options.peer_timeout_s);
   app.add_flag("--expect-recorder", options.expect_recorder,
                "Start stepping only once skyroute-recorder also reads the lockstep topics");
   app.add_option("--record-topics", options.record_topics,
@@ -41,6 +42,13 @@ void addProcessOptions(CLI::App& app, ProcessOptions& options, bool with_learner
                    "Environments per learner (default: the scenario's parallel_envs)")
         ->check(CLI::Range(1, 4096));
   }
+}
+
+void addPeerTimeoutOption(CLI::App& app, double& seconds) {
+  app.add_option("--peer-timeout", seconds,
+                 "Seconds this process's peers keep it while they hear nothing of it (its DDS "
+                 "lease); launch passes its own")
+      ->check(finiteRange(1.0, 3600.0));
 }
 
 void addSecurityOption(CLI::App& app, std::string& directory) {

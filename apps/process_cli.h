@@ -19,6 +19,8 @@ void addProcessOptions(CLI::App& app, ProcessOptions& options, bool with_learner
 // --security DIR: the deployment of `skyroute security init` whose role folder the
 // process presents (DDS Security on); every DDS command takes it.
 void addSecurityOption(CLI::App& app, std::string& directory);
+// --peer-timeout SECONDS of a process that launch starts (its DDS lease).
+void addPeerTimeoutOption(CLI::App& app, double& seconds);
 
 // Parses the command line, then runs `body` with signals handled and the process tied
 // to its parent; bad input becomes exit status 2 with one line, any other failure 1.

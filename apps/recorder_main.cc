@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   app.add_option("--domain", options.domain, "DDS domain of the run")->check(CLI::Range(0, 232));
   app.add_option("--qos", options.qos_file, "Fast DDS XML profile file");
   addSecurityOption(app, options.security_dir);
+  addPeerTimeoutOption(app, options.peer_timeout_s);
   app.add_option("--scenario", options.scenario_file, "Scenario file to store with the run");
   app.add_option("--timeout", options.timeout_s, "Seconds without any sample before giving up")
       ->check(finiteRange(0.1, 86400.0))

@@ -52,6 +52,12 @@ void addDistributedOptions(CLI::App& command, TrainOptions& options) {
   command.add_option("--timeout", run.timeout_s, "Seconds a distributed process waits for a peer")
       ->check(finiteRange(0.1, 86400.0))
       ->capture_default_str();
+  command
+      .add_option("--peer-timeout", run.peer_timeout_s,
+                  "Seconds a silent process is waited for (a network partition, a stopped "
+                  "process) before it is named as lost; the run resumes with the same bits if "
+                  "it answers sooner (default: 3 on one host, 10 with --via)")
+      ->check(finiteRange(1.0, 3600.0));
   command.add_option("--record", run.record,
                      "Record the distributed run into this SQLite run file (by default every "
                      "topic but the heartbeat and the derived link_report and observation; "

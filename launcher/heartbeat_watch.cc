@@ -1,6 +1,7 @@
 #include "launcher/heartbeat_watch.h"
 
 #include <cstdio>
+#include <utility>
 
 #include "transport/heartbeat.h"
 
@@ -23,8 +24,29 @@ void HeartbeatWatch::started(const std::string& name, Clock::time_point at) {
 void HeartbeatWatch::heard(const Beat& beat, Clock::time_point at) {
   const auto it = watched_.find(beat.sender);
   if (it == watched_.end()) return;  // not a process this launcher started
+  if (it->second.quiet) {
+    notices_.push_back(beat.sender + " answers again after " + seconds(at - it->second.heard_at) +
+                       " of silence");
+    it->second.quiet = false;
+  }
   it->second.last = beat;
   it->second.heard_at = at;
+}
+
+std::vector<std::string> HeartbeatWatch::notices(
+    Clock::time_point now, const std::function<bool(const std::string&)>& running) {
+  for (auto& [name, w] : watched_) {
+    if (!w.last || w.quiet || !running(name) || now - w.heard_at < kQuietAfter) continue;
+    w.quiet = true;
+    notices_.push_back("waiting for " + name + ": no heartbeat for " + seconds(now - w.heard_at) +
+                       " (at tick " + std::to_string(w.last->tick) +
+                       "); it is named as lost after --peer-timeout " + silenceText());
+  }
+  return std::exchange(notices_, {});
+}
+
+std::string HeartbeatWatch::silenceText() const {
+  return seconds(limits_.silence);
 }
 
 std::optional<Stall> HeartbeatWatch::stalled(
@@ -39,22 +61,22 @@ std::optional<Stall> HeartbeatWatch::stalled(
 std::optional<std::string> HeartbeatWatch::check(const std::string& name, const Watched& w,
                                                  Clock::time_point now) const {
   if (!w.last) {
-    if (now - w.started <= step_limit_) return std::nullopt;
-    return name + " sent no heartbeat within " + seconds(step_limit_) + " of starting (--timeout)";
+    if (now - w.started <= limits_.step) return std::nullopt;
+    return name + " sent no heartbeat within " + seconds(limits_.step) + " of starting (--timeout)";
   }
   const Beat& beat = *w.last;
   const std::string at_tick = " (at tick " + std::to_string(beat.tick) + ")";
-  if (now - w.heard_at >= heartbeat::kSilenceLimit) {
+  if (now - w.heard_at >= limits_.silence) {
     return name + " stopped answering: no heartbeat for " + seconds(now - w.heard_at) + at_tick;
   }
   const auto idle = std::chrono::milliseconds(beat.main_idle_ms);
-  if (beat.busy.empty() && idle >= heartbeat::kSilenceLimit) {
+  if (beat.busy.empty() && idle >= limits_.silence) {
     return name + " stopped making progress: its main thread has been idle for " + seconds(idle) +
            at_tick + " while its DDS threads still answer";
   }
-  if (!beat.busy.empty() && idle > step_limit_) {
+  if (!beat.busy.empty() && idle > limits_.step) {
     return name + " has been " + beat.busy + " for " + seconds(idle) + ", longer than " +
-           seconds(step_limit_) + " (--timeout)" + at_tick;
+           seconds(limits_.step) + " (--timeout)" + at_tick;
   }
   return std::nullopt;
 }

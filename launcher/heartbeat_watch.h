@@ -2,9 +2,12 @@
 // process of the run stopped, and how, from the beats heard and when. Plain data and
 // clock values in, a message out, so the rules are tested with times set by hand:
 //   - no beat within the start limit (--timeout) of starting: it never came up;
-//   - no beat for heartbeat::kSilenceLimit: it stopped answering (SIGSTOP, cut off);
-//   - its main thread idle for kSilenceLimit outside a long step: it hangs while its DDS
-//     threads still answer;
+//   - no beat for the silence limit (--peer-timeout): it stopped answering (SIGSTOP, cut
+//     off); before that, no beat for kQuietAfter (three beats) is a notice that it is
+//     waited for, and its next beat a notice that it answers again (a partition that
+//     heals loses nothing: the run goes on with the same bits);
+//   - its main thread idle for the silence limit outside a long step: it hangs while
+//     its DDS threads still answer;
 //   - one long step for longer than the start limit (--timeout): it is stuck in it.
 #pragma once
 
@@ -14,6 +17,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace skyroute {
 
@@ -30,10 +34,18 @@ struct Stall {
   std::string what;  // a sentence that starts with the process's name
 };
 
+struct WatchLimits {
+  std::chrono::milliseconds step;     // --timeout: starting, or one long step
+  std::chrono::milliseconds silence;  // --peer-timeout
+};
+
 class HeartbeatWatch {
  public:
   using Clock = std::chrono::steady_clock;
-  explicit HeartbeatWatch(std::chrono::milliseconds step_limit) : step_limit_(step_limit) {}
+  // Three beats missed: the process has gone quiet.
+  static constexpr std::chrono::milliseconds kQuietAfter{1500};
+
+  explicit HeartbeatWatch(WatchLimits limits) : limits_(limits) {}
 
   // `name` was started at `at`; only started processes are watched.
   void started(const std::string& name, Clock::time_point at);
@@ -43,18 +55,26 @@ class HeartbeatWatch {
   // `running(name)` holds, at `now`; nothing when all is well.
   std::optional<Stall> stalled(Clock::time_point now,
                                const std::function<bool(const std::string&)>& running) const;
+  // The notices since the last call: "waiting for NAME: no heartbeat for 1.5 s (at tick
+  // T); it is named as lost after --peer-timeout 10.0 s", and "NAME answers again after
+  // 5.2 s of silence".
+  std::vector<std::string> notices(Clock::time_point now,
+                                   const std::function<bool(const std::string&)>& running);
+  std::string silenceText() const;  // "3.0 s"
 
  private:
   struct Watched {
     Clock::time_point started;
     std::optional<Beat> last;
     Clock::time_point heard_at;
+    bool quiet = false;  // said to be waited for
   };
   std::optional<std::string> check(const std::string& name, const Watched& w,
                                    Clock::time_point now) const;
 
-  std::chrono::milliseconds step_limit_;
+  WatchLimits limits_;
   std::map<std::string, Watched> watched_;
+  std::vector<std::string> notices_;
 };
 
 }  // namespace skyroute

@@ -106,6 +106,11 @@ Launch::Launch(RunRequest request, const LaunchOptions& options)
     for (std::string word; words >> word;) via_[process].push_back(word);
     if (via_[process].empty()) throw UsageError("--via '" + item + "': no command");
   }
+  if (options_.peer_timeout_s <= 0.0) {
+    options_.peer_timeout_s =
+        std::chrono::duration<double>(via_.empty() ? kDefaultPeerTimeout : kDefaultHostsPeerTimeout)
+            .count();
+  }
   if (!options.record.empty()) checkRecordPath();
   if (options.record.empty() && (!options.record_topics.empty() || !options.record_exclude.empty()))
     throw UsageError("--record-topics and --record-exclude choose what --record records");
@@ -159,7 +164,8 @@ std::vector<std::string> Launch::processArguments(const std::string& exe,
                                                   bool with_learners) const {
   std::vector<std::string> args = {
       exe,        options_.scenario,       "--run-id",  run_id_,
-      "--domain", std::to_string(domain_), "--timeout", std::to_string(options_.timeout_s)};
+      "--domain", std::to_string(domain_), "--timeout", std::to_string(options_.timeout_s),
+      "--peer-timeout", std::to_string(options_.peer_timeout_s)};
   if (!options_.security.empty()) args.insert(args.end(), {"--security", options_.security});
   if (!options_.record.empty()) {
     args.push_back("--expect-recorder");
@@ -197,7 +203,9 @@ void Launch::startProcesses(std::vector<std::unique_ptr<ChildProcess>>& children
                                      "--scenario",
                                      options_.scenario,
                                      "--timeout",
-                                     std::to_string(options_.timeout_s)};
+                                     std::to_string(options_.timeout_s),
+                                     "--peer-timeout",
+                                     std::to_string(options_.peer_timeout_s)};
     if (!options_.security.empty()) argv.insert(argv.end(), {"--security", options_.security});
     // The recorder takes the selection as --topics / --exclude.
     for (std::string arg : recorderSelection()) {
@@ -238,9 +246,12 @@ Experiment Launch::run(std::ostream& progress_out) {
   const auto complete = [&](const RunContents& run) {
     return run.optimum && run.policies.size() == request_.learners().size();
   };
+  const auto millis = [](double seconds) {
+    return std::chrono::milliseconds(static_cast<long long>(seconds * 1000.0));
+  };
   RunWatch watch(domain_, run_id_, children,
-                 std::chrono::milliseconds(static_cast<long long>(options_.timeout_s * 1000.0)),
-                 complete, options_.security);
+                 {millis(options_.timeout_s), millis(options_.peer_timeout_s)}, complete,
+                 options_.security);
   watch.run().algorithms = request_.algorithms;
   watch.run().seeds = request_.seeds;
 
@@ -256,6 +267,12 @@ Experiment Launch::run(std::ostream& progress_out) {
     progress.emplace(progress_out, "distributed training", total_episodes, episodes_done);
   try {
     while (!watch.poll(episodes_done)) {
+      // A process gone quiet, and one that answers again, said at once (a partition of
+      // the network or a stopped process), on their own lines.
+      for (const std::string& notice : watch.takeNotices()) {
+        if (progress) progress_out << "\n";
+        progress_out << notice << std::endl;
+      }
       if (stopRequested()) throw RunFailed("interrupted; stopped every process", kExitInterrupted);
       std::this_thread::sleep_for(kPoll);
     }

@@ -34,6 +34,10 @@ struct LaunchOptions {
   int domain = -1;          // -1: reserved per run on this machine
   std::string run_id;       // empty: chosen per run
   double timeout_s = 30.0;  // longest wait for a peer
+  // How long a silent process is waited for (every participant's DDS lease, and the
+  // launcher's heartbeat limit) before it is named as lost; 0: kDefaultPeerTimeout on
+  // one host, kDefaultHostsPeerTimeout when a process runs --via another.
+  double peer_timeout_s = 0.0;
   std::string channel_exe;  // empty: skyroute-channel beside this binary
   // "world=ssh host2" / "channel=ip netns exec ns1": run that process through the
   // command (on another host, in another namespace); the binary path stays the same.

@@ -61,14 +61,15 @@ class PeerWatch : public eprosima::fastdds::dds::DomainParticipantListener {
 
 RunWatch::RunWatch(int domain, std::string run_id,
                    std::vector<std::unique_ptr<ChildProcess>>& children,
-                   std::chrono::milliseconds step_limit,
-                   std::function<bool(const RunContents&)> complete, const std::string& security)
+                   WatchLimits limits, std::function<bool(const RunContents&)> complete,
+                   const std::string& security)
     : complete_(std::move(complete)),
       peers_(std::make_unique<PeerWatch>(run_id, !security.empty())),
-      node_("skyroute-launch", domain, qosFilePath(), peers_.get(), run_id, {security, "launcher"}),
+      node_("skyroute-launch", domain, qosFilePath(), peers_.get(), run_id, {security, "launcher"},
+            limits.silence),
       run_id_(std::move(run_id)),
       children_(children),
-      beats_(step_limit),
+      beats_(limits),
       records_({run_id_, false, /*scenario_from_announcement=*/false}) {
   // Only the run's samples reach these readers (transport/run_filter.h): a foreign writer
   // on the domain cannot flood them.
@@ -85,6 +86,12 @@ RunWatch::RunWatch(int domain, std::string run_id,
 }
 
 RunWatch::~RunWatch() = default;
+
+std::vector<std::string> RunWatch::takeNotices() {
+  return beats_.notices(SteadyClock::now(), [&](const std::string& name) {
+    return runningChild(name) != nullptr;
+  });
+}
 
 void RunWatch::watchStarted() {
   const auto now = SteadyClock::now();
@@ -185,12 +192,12 @@ void RunWatch::checkPeers() {
   for (const std::string& name : peers_->takeDropped()) {
     if (ChildProcess* child = runningChild(name)) {
       if (name == kRecorder) {
-        recorderFailed(name + " stopped answering (its DDS participant lease of 3 s expired)");
+        recorderFailed(name + " stopped answering (its DDS participant lease of " +
+                       beats_.silenceText() + " expired)");
         continue;
       }
-      throw RunFailed(name +
-                          " stopped answering (its DDS participant lease of 3 s expired); "
-                          "stopped every process. " +
+      throw RunFailed(name + " stopped answering (its DDS participant lease of " +
+                          beats_.silenceText() + " expired, --peer-timeout); stopped every process. " +
                           lastLines(*child),
                       1);
     }

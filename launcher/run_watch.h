@@ -29,13 +29,16 @@ class RunWatch {
   // `step_limit`: the longest a process may take to start or to do one long step;
   // `complete`: whether the run's contents hold every result it is to give.
   // `security`: the deployment the launcher role joins with; empty: off.
+  // `limits.silence` (--peer-timeout) is also the launcher's DDS lease.
   RunWatch(int domain, std::string run_id, std::vector<std::unique_ptr<ChildProcess>>& children,
-           std::chrono::milliseconds step_limit, std::function<bool(const RunContents&)> complete,
+           WatchLimits limits, std::function<bool(const RunContents&)> complete,
            const std::string& security = "");
   ~RunWatch();
 
   // Every child started so far is watched from now on.
   void watchStarted();
+  // The lines to print since the last call: a process gone quiet, one heard again.
+  std::vector<std::string> takeNotices();
   // Takes what arrived; true once every process has exited cleanly.
   bool poll(std::atomic<long long>& episodes_done);
   // Waits a moment for records still in flight; throws when a policy stays missing.

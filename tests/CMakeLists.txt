@@ -102,6 +102,14 @@ add_test(NAME netns.ThreeHostsOverTheDiscoveryServerEqualOneHost
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns/netns_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
 set_tests_properties(netns.ThreeHostsOverTheDiscoveryServerEqualOneHost PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# Faults on one process's link (loss, delay, reordering, a cut) through a userspace relay
+# between TUN devices: this kernel has no netem.
+add_executable(fault_relay netns/fault_relay.cc)
+add_test(NAME netns.ARunThroughALossyDelayedOrCutLinkGivesTheSameBits
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns/netns_fault_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
+set_tests_properties(netns.ARunThroughALossyDelayedOrCutLinkGivesTheSameBits PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+add_dependencies(fault_relay skyroute)
+
 # DDS Security across namespaces: a stranger, an unpermitted writer, a traffic capture.
 add_executable(netns_probe security/netns_probe.cc)
 target_link_libraries(netns_probe PRIVATE skyroute_transport)

@@ -35,7 +35,7 @@ std::string qosFilePath(const std::string& override_path) {
 
 DdsNode::DdsNode(const std::string& participant_name, int domain, const std::string& qos_file,
                  dds::DomainParticipantListener* listener, const std::string& run_id,
-                 const ParticipantSecurity& security)
+                 const ParticipantSecurity& security, std::chrono::milliseconds lease)
     : security_(security) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   if (factory->load_XML_profiles_file(qos_file) != ReturnCode::RETCODE_OK) {
@@ -47,6 +47,13 @@ DdsNode::DdsNode(const std::string& participant_name, int domain, const std::str
     throw DdsError("no participant profile 'skyroute_participant' in " + qos_file);
   }
   qos.name(participant_name);
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  discovery.leaseDuration = eprosima::fastrtps::Duration_t(std::chrono::duration<double>(lease).count());
+  // Announced at least six times within the lease, so a lost announcement or two costs
+  // nothing (the profile's 0.5 s for the default 3 s).
+  if (discovery.leaseDuration_announcementperiod.to_ns() * 6 > discovery.leaseDuration.to_ns())
+    discovery.leaseDuration_announcementperiod =
+        eprosima::fastrtps::Duration_t(std::chrono::duration<double>(lease).count() / 6.0);
   // Peers tell the processes of one run from any other participant on the domain by it.
   const std::string tag = announcedRunTag(run_id, security_.enabled());
   qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(tag.begin(), tag.end()));

@@ -37,6 +37,12 @@ class DdsError : public std::runtime_error {
 // executable, else the one of the build tree.
 std::string qosFilePath(const std::string& override_path = "");
 
+// How long a silent peer is waited for on one host: a stopped or lost process is named
+// this soon (the profile's leaseDuration says the same).
+inline constexpr std::chrono::milliseconds kDefaultPeerTimeout{3000};
+// The default when processes run on other hosts, where a network may pause for longer.
+inline constexpr std::chrono::milliseconds kDefaultHostsPeerTimeout{10000};
+
 class DdsNode {
  public:
   // `listener` (optional, not owned, must outlive the node) hears the participant's
@@ -44,9 +50,12 @@ class DdsNode {
   // the launcher watches the processes of its run and no stranger of the same name.
   // With `security` enabled the participant authenticates as its role, and an endpoint
   // the role's permissions do not grant is refused with a UsageError naming the topic.
+  // `lease`: how long the peers keep this participant while they hear nothing of it
+  // (the run's --peer-timeout; a partition shorter than it loses no sample).
   DdsNode(const std::string& participant_name, int domain, const std::string& qos_file,
           eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr,
-          const std::string& run_id = "", const ParticipantSecurity& security = {});
+          const std::string& run_id = "", const ParticipantSecurity& security = {},
+          std::chrono::milliseconds lease = kDefaultPeerTimeout);
   ~DdsNode();
   DdsNode(const DdsNode&) = delete;
   DdsNode& operator=(const DdsNode&) = delete;

@@ -6,7 +6,7 @@ ProcessNode::ProcessNode(const char* name, const char* role, const ProcessOption
     : name_(name),
       options_(options),
       dds_(name, options.domain, qosFilePath(options.qos_file), nullptr, options.run_id,
-           {options.security_dir, role}),
+           {options.security_dir, role}, options.peerTimeout()),
       heartbeat_(dds_, options.run_id, name),
       bad_(name) {
   control_writer_ = publish<msg::ControlPubSubType>(topic::kControl, profile::kRecords);

@@ -23,6 +23,7 @@ struct ProcessOptions {
   std::string algorithms = kDefaultAlgorithms;
   std::string seeds;             // empty: the scenario's
   double timeout_s = 30.0;       // longest wait for a peer before giving up
+  double peer_timeout_s = 3.0;   // this participant's DDS lease (launch --peer-timeout)
   int parallel_envs = 0;         // 0: the scenario's
   bool expect_recorder = false;  // lockstep writers wait for the recorder's readers too
   // What that recorder records (transport/topic_selection.h): its topics only wait.
@@ -33,6 +34,9 @@ struct ProcessOptions {
   // it records the topic.
   int lockstepReaders(const char* topic) const;
 
+  std::chrono::milliseconds peerTimeout() const {
+    return std::chrono::milliseconds(static_cast<long long>(peer_timeout_s * 1000.0));
+  }
   std::chrono::milliseconds timeout() const {
     return std::chrono::milliseconds(static_cast<long long>(timeout_s * 1000.0));
   }

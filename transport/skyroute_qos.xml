@@ -30,6 +30,18 @@
         <durability><kind>VOLATILE</kind></durability>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
+      <!-- A lost sample stops the lockstep until it is repaired, and a reader learns of
+           the loss only from the writer's next heartbeat (the next sample never comes:
+           the peer waits for this one). Fast DDS's 3 s period made each loss cost 1.6 -
+           2.4 s (5 % loss: 52 times the clean run). A heartbeat 20 ms after a sample
+           that is not yet acknowledged (none is sent once every reader has acked, so a
+           clean link sees almost none), a NACK answered at once and a heartbeat
+           answered at once bring a repair to about 20 ms plus a round trip. -->
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>20000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>0</nanosec></nackResponseDelay>
+        <nackSupressionDuration><sec>0</sec><nanosec>0</nanosec></nackSupressionDuration>
+      </times>
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="lockstep">
@@ -40,6 +52,10 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
+      <!-- A heartbeat that shows a gap is answered with a NACK at once (5 ms default). -->
+      <times>
+        <heartbeatResponseDelay><sec>0</sec><nanosec>0</nanosec></heartbeatResponseDelay>
+      </times>
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
 

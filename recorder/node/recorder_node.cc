@@ -75,14 +75,22 @@ void storeRunMetadata(RunWriter& storage, const RecorderOptions& options, const 
   if (!exclude.empty()) storage.setMetadata("record_exclude", exclude);
 }
 
+namespace {
+
+std::chrono::milliseconds leaseOf(const RecorderOptions& options) {
+  return std::chrono::milliseconds(static_cast<long long>(options.peer_timeout_s * 1000.0));
+}
+
+}  // namespace
+
 RecorderNode::RecorderNode(const RecorderOptions& options, RunWriter& storage)
     : options_(options),
       storage_(storage),
       discovery_(std::make_unique<TopicDiscovery>()),
       node_(kName, options.domain, qosFilePath(options.qos_file), discovery_.get(), options.run_id,
-            {options.security_dir, "recorder"}),
+            {options.security_dir, "recorder"}, leaseOf(options)),
       control_node_(std::string(kName) + "-control", options.domain, qosFilePath(options.qos_file),
-                    nullptr, options.run_id, {options.security_dir, "recorder"}),
+                    nullptr, options.run_id, {options.security_dir, "recorder"}, leaseOf(options)),
       heartbeat_(control_node_, options.run_id, kName) {
   control_writer_ =
       control_node_.makeWriter<msg::ControlPubSubType>(topic::kControl, profile::kRecords);

@@ -31,6 +31,7 @@ struct RecorderOptions {
   std::string security_dir;   // DDS Security as the recorder role; empty: off
   std::string scenario_file;  // stored in the run file when given
   double timeout_s = 30.0;    // longest silence before giving up
+  double peer_timeout_s = 3.0;  // its DDS lease (launch --peer-timeout)
   // What to record (transport/topic_selection.h): only `topics` when given, less those
   // `exclude` finds; empty: every topic but the heartbeat.
   std::vector<std::string> topics;

@@ -15,7 +15,7 @@ using ms = std::chrono::milliseconds;
 
 class HeartbeatRules : public ::testing::Test {
  protected:
-  HeartbeatRules() : watch_(ms(30000)) {
+  HeartbeatRules() : watch_({ms(30000), ms(3000)}) {
     watch_.started("skyroute-world", t0_);
     watch_.started("skyroute-channel", t0_);
   }
@@ -86,6 +86,30 @@ TEST_F(HeartbeatRules, ProcessesThatEndedOrWereNeverStartedAreNotWatched) {
   EXPECT_FALSE(at(3500));
   ASSERT_TRUE(at(4000));
   EXPECT_EQ(at(4000)->process, "skyroute-channel");
+}
+
+// Found by the second hostile sweep: any cut of 3 s or more lost the run, and nothing
+// was said while the launcher waited. The limit is --peer-timeout; a process gone quiet
+// for three beats is said to be waited for, once, and its next beat says it is back.
+TEST(HeartbeatNotices, AQuietProcessIsWaitedForUpToThePeerTimeoutAndItsReturnIsSaid) {
+  const Clock::time_point t0 = Clock::time_point() + std::chrono::hours(1);
+  HeartbeatWatch watch({ms(30000), ms(10000)});
+  watch.started("skyroute-channel", t0);
+  const auto running = [](const std::string&) { return true; };
+  watch.heard({"skyroute-channel", 40, "", 1}, t0 + ms(1000));
+  EXPECT_TRUE(watch.notices(t0 + ms(2499), running).empty());
+  EXPECT_EQ(watch.notices(t0 + ms(2500), running),
+            (std::vector<std::string>{"waiting for skyroute-channel: no heartbeat for 1.5 s (at "
+                                      "tick 40); it is named as lost after --peer-timeout 10.0 s"}));
+  EXPECT_TRUE(watch.notices(t0 + ms(4000), running).empty());  // said once
+  EXPECT_FALSE(watch.stalled(t0 + ms(10999), running));        // 9.999 s: still waited for
+  watch.heard({"skyroute-channel", 41, "", 1}, t0 + ms(6200));
+  EXPECT_EQ(watch.notices(t0 + ms(6200), running),
+            (std::vector<std::string>{"skyroute-channel answers again after 5.2 s of silence"}));
+  EXPECT_FALSE(watch.stalled(t0 + ms(16199), running));
+  const auto stall = watch.stalled(t0 + ms(16200), running);
+  ASSERT_TRUE(stall);
+  EXPECT_EQ(stall->what, "skyroute-channel stopped answering: no heartbeat for 10.0 s (at tick 41)");
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ TEST(RunWatch, NamesAProcessWhoseHeartbeatsStop) {
   const std::string run_id = "watch" + std::to_string(getpid());
   const int domain = 140 + static_cast<int>(getpid() % 20);
   std::vector<std::unique_ptr<ChildProcess>> children;
-  RunWatch watch(domain, run_id, children, std::chrono::seconds(30),
+  RunWatch watch(domain, run_id, children, {std::chrono::seconds(30), std::chrono::seconds(3)},
                  [](const RunContents&) { return false; });
   children.push_back(std::make_unique<ChildProcess>(
       "skyroute-world", std::vector<std::string>{"/bin/sleep", "60"}, "/dev/null"));

@@ -6,13 +6,17 @@
 #   netns_udp_qos IN OUT [PEER...]   the QoS profile IN for UDP only (nothing passes through
 #                              shared memory behind the network's back), with the PEER
 #                              addresses as initial peers when given
+#   netns_fault_link NAME ARG...  host NAME's link to the hub through fault_relay (a TUN
+#                              device each side, tests/netns/fault_relay.cc) with its ARGs
+#                              (--loss P --delay-ms MS --reorder P --seed N): ${relay[NAME]};
+#                              kill -USR1 cuts the link, -USR2 mends it
 #   background PID             a process that the cleanup stops
 # Work files go to $work, removed at exit with the namespaces.
 tag="sr$$"
 work=$(mktemp -d)
 namespaces=()
 background_pids=()
-declare -A ns ip
+declare -A ns ip index relay
 
 netns_cleanup() {
   for pid in "${background_pids[@]}"; do kill "$pid" 2>/dev/null || true; done
@@ -49,6 +53,7 @@ netns_hosts() {
     ip netns exec "$n" ip route add default via "10.77.${i}.1"
     ns[$host]="$n"
     ip[$host]="10.77.${i}.2"
+    index[$host]=$i
     i=$((i + 1))
   done
 }
@@ -67,4 +72,25 @@ netns_udp_qos() {
     grep -q initialPeersList "$out"
   fi
   grep -q udp_only "$out"
+}
+
+netns_fault_link() {
+  local host=$1 n=${ns[$1]} i=${index[$1]}
+  shift
+  ip netns exec "$n" ip link del "v${n}" 2>/dev/null || true  # the veth, the first time
+  "$bin/fault_relay" --ns-a "/run/netns/$n" --tun-a "t${i}h" --ns-b "/run/netns/${tag}hub" \
+    --tun-b "t${i}r" "$@" > "$work/relay_${host}.out" 2> "$work/relay_${host}.log" &
+  relay[$host]=$!
+  background $!
+  local tries=0
+  until grep -q ready "$work/relay_${host}.out" 2>/dev/null; do
+    tries=$((tries + 1))
+    [ $tries -lt 100 ] || { echo "FAIL: fault_relay did not start"; cat "$work/relay_${host}.log"; exit 1; }
+    sleep 0.05
+  done
+  ip netns exec "${tag}hub" ip addr add "10.77.${i}.1/24" dev "t${i}r"
+  ip netns exec "${tag}hub" ip link set "t${i}r" up
+  ip netns exec "$n" ip addr add "10.77.${i}.2/24" dev "t${i}h"
+  ip netns exec "$n" ip link set "t${i}h" up
+  ip netns exec "$n" ip route add default via "10.77.${i}.1"
 }
