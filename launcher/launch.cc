@@ -162,10 +162,16 @@ std::vector<std::string> Launch::recorderSelection() const {
 
 std::vector<std::string> Launch::processArguments(const std::string& exe,
                                                   bool with_learners) const {
-  std::vector<std::string> args = {
-      exe,        options_.scenario,       "--run-id",  run_id_,
-      "--domain", std::to_string(domain_), "--timeout", std::to_string(options_.timeout_s),
-      "--peer-timeout", std::to_string(options_.peer_timeout_s)};
+  std::vector<std::string> args = {exe,
+                                   options_.scenario,
+                                   "--run-id",
+                                   run_id_,
+                                   "--domain",
+                                   std::to_string(domain_),
+                                   "--timeout",
+                                   std::to_string(options_.timeout_s),
+                                   "--peer-timeout",
+                                   std::to_string(options_.peer_timeout_s)};
   if (!options_.security.empty()) args.insert(args.end(), {"--security", options_.security});
   if (!options_.record.empty()) {
     args.push_back("--expect-recorder");

@@ -60,9 +60,8 @@ class PeerWatch : public eprosima::fastdds::dds::DomainParticipantListener {
 };
 
 RunWatch::RunWatch(int domain, std::string run_id,
-                   std::vector<std::unique_ptr<ChildProcess>>& children,
-                   WatchLimits limits, std::function<bool(const RunContents&)> complete,
-                   const std::string& security)
+                   std::vector<std::unique_ptr<ChildProcess>>& children, WatchLimits limits,
+                   std::function<bool(const RunContents&)> complete, const std::string& security)
     : complete_(std::move(complete)),
       peers_(std::make_unique<PeerWatch>(run_id, !security.empty())),
       node_("skyroute-launch", domain, qosFilePath(), peers_.get(), run_id, {security, "launcher"},
@@ -88,9 +87,8 @@ RunWatch::RunWatch(int domain, std::string run_id,
 RunWatch::~RunWatch() = default;
 
 std::vector<std::string> RunWatch::takeNotices() {
-  return beats_.notices(SteadyClock::now(), [&](const std::string& name) {
-    return runningChild(name) != nullptr;
-  });
+  return beats_.notices(SteadyClock::now(),
+                        [&](const std::string& name) { return runningChild(name) != nullptr; });
 }
 
 void RunWatch::watchStarted() {
@@ -197,8 +195,8 @@ void RunWatch::checkPeers() {
         continue;
       }
       throw RunFailed(name + " stopped answering (its DDS participant lease of " +
-                          beats_.silenceText() + " expired, --peer-timeout); stopped every process. " +
-                          lastLines(*child),
+                          beats_.silenceText() +
+                          " expired, --peer-timeout); stopped every process. " + lastLines(*child),
                       1);
     }
   }

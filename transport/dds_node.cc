@@ -48,7 +48,8 @@ DdsNode::DdsNode(const std::string& participant_name, int domain, const std::str
   }
   qos.name(participant_name);
   auto& discovery = qos.wire_protocol().builtin.discovery_config;
-  discovery.leaseDuration = eprosima::fastrtps::Duration_t(std::chrono::duration<double>(lease).count());
+  discovery.leaseDuration =
+      eprosima::fastrtps::Duration_t(std::chrono::duration<double>(lease).count());
   // Announced at least six times within the lease, so a lost announcement or two costs
   // nothing (the profile's 0.5 s for the default 3 s).
   if (discovery.leaseDuration_announcementperiod.to_ns() * 6 > discovery.leaseDuration.to_ns())

@@ -33,12 +33,14 @@
       <!-- A lost sample stops the lockstep until it is repaired, and a reader learns of
            the loss only from the writer's next heartbeat (the next sample never comes:
            the peer waits for this one). Fast DDS's 3 s period made each loss cost 1.6 -
-           2.4 s (5 % loss: 52 times the clean run). A heartbeat 20 ms after a sample
-           that is not yet acknowledged (none is sent once every reader has acked, so a
-           clean link sees almost none), a NACK answered at once and a heartbeat
-           answered at once bring a repair to about 20 ms plus a round trip. -->
+           2.4 s (5 % loss: 52 times the clean run). A heartbeat every 5 ms while a
+           sample is not yet acknowledged (a reader acknowledges only in answer to a
+           heartbeat, so each sample costs one; none is sent once every reader has
+           acked), a NACK answered at once and a heartbeat answered at once bring a
+           repair to about 5 ms plus a round trip. At 20 ms, 5 % loss both ways took
+           2.33 times the clean run, at 5 ms see docs/benchmarks.md. -->
       <times>
-        <heartbeatPeriod><sec>0</sec><nanosec>20000000</nanosec></heartbeatPeriod>
+        <heartbeatPeriod><sec>0</sec><nanosec>5000000</nanosec></heartbeatPeriod>
         <nackResponseDelay><sec>0</sec><nanosec>0</nanosec></nackResponseDelay>
         <nackSupressionDuration><sec>0</sec><nanosec>0</nanosec></nackSupressionDuration>
       </times>

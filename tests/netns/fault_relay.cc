@@ -74,14 +74,22 @@ Options parse(int argc, char** argv) {
   Options o;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
-    if (key == "--ns-a") o.ns_a = value;
-    else if (key == "--tun-a") o.tun_a = value;
-    else if (key == "--ns-b") o.ns_b = value;
-    else if (key == "--tun-b") o.tun_b = value;
-    else if (key == "--loss") o.loss = std::atof(value.c_str());
-    else if (key == "--reorder") o.reorder = std::atof(value.c_str());
-    else if (key == "--delay-ms") o.delay_ms = std::atof(value.c_str());
-    else if (key == "--seed") o.seed = static_cast<unsigned>(std::atoi(value.c_str()));
+    if (key == "--ns-a")
+      o.ns_a = value;
+    else if (key == "--tun-a")
+      o.tun_a = value;
+    else if (key == "--ns-b")
+      o.ns_b = value;
+    else if (key == "--tun-b")
+      o.tun_b = value;
+    else if (key == "--loss")
+      o.loss = std::atof(value.c_str());
+    else if (key == "--reorder")
+      o.reorder = std::atof(value.c_str());
+    else if (key == "--delay-ms")
+      o.delay_ms = std::atof(value.c_str());
+    else if (key == "--seed")
+      o.seed = static_cast<unsigned>(std::atoi(value.c_str()));
     else {
       std::fprintf(stderr, "fault_relay: unknown option %s\n", key.c_str());
       std::exit(2);
@@ -122,7 +130,8 @@ int main(int argc, char** argv) {
     }
     int wait_ms = 50;
     if (!held.empty()) {
-      const auto until = std::chrono::duration_cast<std::chrono::milliseconds>(held.top().due - now);
+      const auto until =
+          std::chrono::duration_cast<std::chrono::milliseconds>(held.top().due - now);
       wait_ms = static_cast<int>(std::max<long>(0, std::min<long>(50, until.count())));
     }
     pollfd polled[2] = {{fds[0], POLLIN, 0}, {fds[1], POLLIN, 0}};

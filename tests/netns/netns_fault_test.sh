@@ -60,11 +60,7 @@ mend_link
 
 launch_through cut --seed 9
 run=$!
-# Cut the link once the run is under way (the world has the channel's radio map).
-for _ in $(seq 600); do
-  grep -q "radio map from channel model" "$work/cut/logs/skyroute-world.log" 2>/dev/null && break
-  sleep 0.05
-done
+netns_await_run "$work/cut" || { echo "FAIL: the run did not start"; cat "$work/cut.out"; exit 1; }
 sleep 0.5
 kill -USR1 "${relay[c]}"
 sleep 5

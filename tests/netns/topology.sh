@@ -10,6 +10,8 @@
 #                              device each side, tests/netns/fault_relay.cc) with its ARGs
 #                              (--loss P --delay-ms MS --reorder P --seed N): ${relay[NAME]};
 #                              kill -USR1 cuts the link, -USR2 mends it
+#   netns_await_run DIR        until the run writing DIR is under way (its world has the
+#                              channel's radio map); false after 30 s
 #   background PID             a process that the cleanup stops
 # Work files go to $work, removed at exit with the namespaces.
 tag="sr$$"
@@ -93,4 +95,13 @@ netns_fault_link() {
   ip netns exec "$n" ip addr add "10.77.${i}.2/24" dev "t${i}h"
   ip netns exec "$n" ip link set "t${i}h" up
   ip netns exec "$n" ip route add default via "10.77.${i}.1"
+}
+
+netns_await_run() {
+  local _
+  for _ in $(seq 600); do
+    grep -q "radio map from channel model" "$1/logs/skyroute-world.log" 2>/dev/null && return 0
+    sleep 0.05
+  done
+  return 1
 }
