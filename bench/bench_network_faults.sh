@@ -4,8 +4,9 @@
 # (tests/netns/topology.sh), the channel's link through tests/netns/fault_relay.cc.
 #   loss: the small map (200 episodes, qlearning and the optimum, seed 1) at 0, 1 and
 #         5 % loss both ways, REPEAT times each, medians and ratios to the clean run;
-#         once at 1 % with the QoS profile before issue 30 (Fast DDS's 3 s heartbeat);
-#   delay: the small map at 20 episodes with 10, 50 and 100 ms each way, against
+#         with BEFORE=1 also once at 1 % with the QoS profile before issue 30 (Fast
+#         DDS's 3 s heartbeat: minutes);
+#   delay: the small map at 5 episodes with 10, 50 and 100 ms each way, against
 #         ticks x round trip;
 #   cut: the link cut for 3 s and for 8 s in the middle of a run (--peer-timeout 10),
 #        and for 12 s (more than the timeout: the run is lost, the channel named).
@@ -34,7 +35,7 @@ background $!
 
 full="$src/tests/data/small.yaml"
 short="$work/short.yaml"
-sed -e 's/^  episodes: 200$/  episodes: 20/' "$full" > "$short"
+sed -e 's/^  episodes: 200$/  episodes: 5/' "$full" > "$short"
 
 # run NAME SCENARIO QOS PEER_TIMEOUT RELAY_ARGS...: prints "seconds ticks status"
 run() {
@@ -71,11 +72,13 @@ for loss in 0 0.01 0.05; do
   awk -v l="$loss" -v m="${loss_median[$loss]}" -v c="${loss_median[0]}" \
     'BEGIN {printf "  loss %4.1f %%: %7.2f s, %5.2f x the clean run\n", 100 * l, m, m / c}'
 done
-set -- $(run old-1 "$full" "$work/old_qos.xml" 10 --loss 0.01 --seed 1)
-awk -v m="$1" -v c="${loss_median[0]}" \
-  'BEGIN {printf "  loss  1.0 %% with the profile before issue 30: %7.2f s, %5.2f x\n", m, m / c}'
+if [ "${BEFORE:-0}" = 1 ]; then
+  set -- $(run old-1 "$full" "$work/old_qos.xml" 10 --loss 0.01 --seed 1)
+  awk -v m="$1" -v c="${loss_median[0]}" \
+    'BEGIN {printf "  loss  1.0 %% with the profile before issue 30: %7.2f s, %5.2f x\n", m, m / c}'
+fi
 
-echo "delay (each way), small map, 20 episodes"
+echo "delay (each way), small map, 5 episodes"
 for delay in 0 10 50 100; do
   set -- $(run "delay-$delay" "$short" "$work/udp_qos.xml" 10 --delay-ms "$delay")
   awk -v d="$delay" -v s="$1" -v t="$2" \
@@ -92,10 +95,7 @@ for cut in 3 8 12; do
     --via "world=ip netns exec ${ns[w]}" --via "channel=ip netns exec ${ns[c]}" \
     > "$work/cut-$cut.out" 2>&1 &
   launch=$!
-  for _ in $(seq 600); do
-    grep -q "radio map from channel model" "$work/cut-$cut/logs/skyroute-world.log" 2>/dev/null && break
-    sleep 0.05
-  done
+  netns_await_run "$work/cut-$cut"
   sleep 0.5
   kill -USR1 "${relay[c]}"
   sleep "$cut"

@@ -14,6 +14,7 @@
 
 #include "cellular_channel/channel_model.h"
 #include "common/error.h"
+#include "common/file_io.h"
 #include "common/lockstep.h"
 #include "common/progress_line.h"
 #include "common/seeds.h"
@@ -126,8 +127,18 @@ void Launch::checkSecurity() {
   options_.security = fs::absolute(options_.security).lexically_normal().string();
   std::vector<std::string> roles = {"launcher", "channel", "world", "learner"};
   if (!options_.record.empty()) roles.push_back("recorder");
+  // Every local role folder must be of the launcher's deployment: one copied from
+  // another deployment starts, but no peer lets it in (found by the second hostile
+  // sweep: it waited --timeout, then said "sent no heartbeat").
+  const RoleFiles launcher = checkedRoleFiles({options_.security, "launcher"});
+  const std::optional<std::string> ca = readFile(launcher.identity_ca);
   for (const std::string& role : roles) {
-    if (via_.count(role) == 0) checkedRoleFiles({options_.security, role});
+    if (via_.count(role) > 0) continue;
+    const RoleFiles files = checkedRoleFiles({options_.security, role});
+    if (readFile(files.identity_ca) != ca)
+      throw UsageError("--security " + options_.security + ": " + files.identity_ca +
+                       " is not the identity CA of the launcher's role folder: the " + role +
+                       " folder is of another deployment (copy it from this one)");
   }
 }
 

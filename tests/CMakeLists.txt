@@ -107,7 +107,8 @@ set_tests_properties(netns.ThreeHostsOverTheDiscoveryServerEqualOneHost PROPERTI
 add_executable(fault_relay netns/fault_relay.cc)
 add_test(NAME netns.ARunThroughALossyDelayedOrCutLinkGivesTheSameBits
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns/netns_fault_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
-set_tests_properties(netns.ARunThroughALossyDelayedOrCutLinkGivesTheSameBits PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+set_tests_properties(netns.ARunThroughALossyDelayedOrCutLinkGivesTheSameBits PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+  COST 1000)
 add_dependencies(fault_relay skyroute)
 
 # DDS Security across namespaces: a stranger, an unpermitted writer, a traffic capture.

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <sstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -92,6 +93,30 @@ TEST_F(SecuredProcess, AKeyOthersCanReadOrADomainNotGrantedIsRefusedByName) {
                 std::to_string(domain_) +
                 " (make one with `skyroute security init DIR --domains` covering it, or run on "
                 "a domain it grants)");
+}
+
+// Found by the second hostile sweep: a role folder of another deployment waited 30 s,
+// then said "sent no heartbeat". A local role folder of another deployment is refused
+// before anything starts, naming it.
+TEST_F(SecuredProcess, ARoleFolderOfAnotherDeploymentIsRefusedBeforeTheRun) {
+  const std::string other = (dir_ / "other").string();
+  SecurityInitOptions options;
+  options.directory = other;
+  std::ostringstream progress;
+  initSecurity(options, progress);
+  const fs::path world = fs::path(deployment_) / "world";
+  fs::remove_all(world);
+  fs::copy(fs::path(other) / "world", world);
+  const std::string scenario = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml";
+  const auto run = test::runCommand(
+      test::skyroute("launch " + scenario + " --security " + deployment_ +
+                     " --algo optimal --seeds 1 --quiet --out " + (dir_ / "out").string()));
+  EXPECT_EQ(run.status, 2) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("error: --security " + deployment_ + ": " + deployment_ +
+                                    "/world/identity_ca.pem is not the identity CA of the "
+                                    "launcher's role folder: the world folder is of another "
+                                    "deployment (copy it from this one)"));
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "logs"));
 }
 
 // The operator copied the channel's folder where the world's belongs: the world's first
