@@ -3,6 +3,7 @@ add_library(skyroute_common
   allocator.cc
   disc_index.cc
   error.cc
+  text_lines.cc
   file_io.cc
   geo.cc
   geometry.cc

@@ -1,21 +1,17 @@
 #include "common/tower_list.h"
 
-#include <zlib.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
-#include <limits>
 #include <map>
 #include <memory>
 #include <tuple>
 
 #include "common/csv.h"
-#include "common/file_io.h"
+#include "common/text_lines.h"
 #include "common/yaml_node.h"
 
 namespace skyroute {
@@ -42,74 +38,6 @@ struct MastGroup {
   long long enb = -1;
   Point first, sum;
   int cells = 0;
-};
-
-// Lines of a plain or gzip-compressed file (zlib reads a plain file as it is), ended by
-// \n, \r\n or a lone \r, a UTF-8 byte-order mark dropped from the first. A line may
-// have at most kMaxLineBytes (an OpenCelliD row has about 100), so one endless line
-// costs no more memory than that; the gzip stream must end whole and pass its CRC.
-class LineReader {
- public:
-  static constexpr std::size_t kMaxLineBytes = 4096;
-
-  explicit LineReader(const std::string& path) : path_(path) {
-    if (const auto why = unreadableDataFile(path, std::numeric_limits<std::uintmax_t>::max()))
-      throw InputError(path + ": the tower list " + *why);
-    file_ = gzopen(path.c_str(), "rb");
-    if (!file_) throw InputError(path + ": cannot open the tower list: " + std::strerror(errno));
-    gzbuffer(file_, 1 << 18);
-  }
-  ~LineReader() { gzclose(file_); }
-  LineReader(const LineReader&) = delete;
-  LineReader& operator=(const LineReader&) = delete;
-
-  // Line `number` (1-based, for messages); false at the end of the file.
-  bool next(std::string& line, long long number) {
-    line.clear();
-    for (;;) {
-      if (at_ == size_ && !fill()) return !line.empty() && dropMark(line, number);
-      const char c = buffer_[at_++];
-      if (after_cr_ && c == '\n') {
-        after_cr_ = false;
-        continue;
-      }
-      after_cr_ = c == '\r';
-      if (c == '\n' || c == '\r') return dropMark(line, number);
-      if (line.size() == kMaxLineBytes) {
-        throw ConfigError({path_, number, 0}, "",
-                          "a line longer than " + std::to_string(kMaxLineBytes) +
-                              " bytes: not a tower list (a row has 14 short fields)");
-      }
-      line += c;
-    }
-  }
-
- private:
-  bool fill() {
-    const int n = gzread(file_, buffer_, sizeof buffer_);
-    int code = Z_OK;
-    std::string why = gzerror(file_, &code);  // "PATH: what"
-    if (why.rfind(path_ + ": ", 0) == 0) why.erase(0, path_.size() + 2);
-    if (n < 0 || (n == 0 && code != Z_OK)) {
-      throw InputError(path_ + ": " +
-                       (code == Z_BUF_ERROR ? std::string("the gzip stream is cut short (the "
-                                                          "file is truncated)")
-                                            : "the gzip stream is damaged: " + why));
-    }
-    at_ = 0;
-    size_ = static_cast<std::size_t>(n);
-    return n > 0;
-  }
-  bool dropMark(std::string& line, long long number) {
-    if (number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
-    return true;
-  }
-
-  std::string path_;
-  gzFile file_ = nullptr;
-  char buffer_[1 << 16];
-  std::size_t at_ = 0, size_ = 0;
-  bool after_cr_ = false;
 };
 
 bool wholeNumber(const std::string& text, long long& value) {
@@ -305,7 +233,7 @@ std::vector<Site> readTowerList(const TowerListSpec& spec, const MapProjection& 
   const GeoBox box = boxAround(projection, grid, spec.margin_m);
   const double w = grid.cols() * grid.cellSize(), h = grid.rows() * grid.cellSize();
   MastGroups groups(spec);
-  LineReader reader(spec.path);
+  TextLines reader(spec.path, "the tower list", "a tower list (a row has 14 short fields)");
   std::string line;
   for (long long number = 1; reader.next(line, number); ++number) {
     if (line.empty()) continue;
