@@ -70,8 +70,18 @@ struct Options {
   unsigned seed = 1;
 };
 
+constexpr const char* kUsage =
+    "usage: fault_relay --ns-a NS --tun-a NAME --ns-b NS --tun-b NAME [--loss P] "
+    "[--delay-ms MS] [--reorder P] [--seed N]\n"
+    "Forwards IP packets between a TUN device in each of two network namespaces with the\n"
+    "faults asked for; SIGUSR1 cuts the link, SIGUSR2 mends it, SIGTERM ends it.\n";
+
 Options parse(int argc, char** argv) {
   Options o;
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::printf("%s", kUsage);
+    std::exit(0);
+  }
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
     if (key == "--ns-a")
@@ -96,9 +106,7 @@ Options parse(int argc, char** argv) {
     }
   }
   if (o.ns_a.empty() || o.tun_a.empty() || o.ns_b.empty() || o.tun_b.empty()) {
-    std::fprintf(stderr,
-                 "usage: fault_relay --ns-a NS --tun-a NAME --ns-b NS --tun-b NAME [--loss P] "
-                 "[--delay-ms MS] [--reorder P] [--seed N]\n");
+    std::fprintf(stderr, "%s", kUsage);
     std::exit(2);
   }
   return o;
