@@ -69,6 +69,12 @@ void addLogRow(MeasuredLayer& layer, const std::vector<std::string>& f, const Lo
   if (std::abs(latitude) > 90.0 || std::abs(longitude) > 180.0)
     bad("latitude or longitude out of range: " + f[c.latitude] + ", " + f[c.longitude]);
   const Point p = projection.toMap({latitude, longitude});
+  // A place about a quarter of the earth from area.origin has no transverse Mercator
+  // position (PROJ gives infinity), which no bucket holds (found by
+  // fuzz/fuzz_drive_test_log.cc: a longitude of 10 on a map at 101.7).
+  if (!(std::abs(p.x) <= 2e7 && std::abs(p.y) <= 2e7))
+    bad("the position " + f[c.latitude] + ", " + f[c.longitude] +
+        " is not on this map's projection (more than 20000 km from area.origin)");
   for (const auto& cell : c.cells) {
     double pci = 0, rsrp = 0, rsrq = 0;
     if (!csvNumber(f, cell[0], pci) || !csvNumber(f, cell[1], rsrp) ||

@@ -355,6 +355,10 @@ TEST(MeasuredMap, RefusesCellIdsAndPositionsOutOfRangeWithTheirLine) {
   EXPECT_THAT(errorFor("0,2.9,101.7,1008,-70,-8"), HasSubstr("'1008' is not a physical cell id"));
   EXPECT_THAT(errorFor("0,91,101.7,1,-70,-8"),
               HasSubstr(file + ":3: latitude or longitude out of range: 91, 101.7"));
+  // Found by fuzz_drive_test_log in its 10-minute run of issue 30.
+  EXPECT_THAT(errorFor("0,2.9,10,1,-70,-8"),
+              HasSubstr(file + ":3: the position 2.9, 10 is not on this map's projection (more "
+                               "than 20000 km from area.origin)"));
   std::filesystem::remove_all(logs);
 }
 
