@@ -27,10 +27,10 @@ struct RecorderOptions {
   std::string out;  // the run file to create
   std::string run_id = "run";
   int domain = 0;
-  std::string qos_file;       // empty: qosFilePath()
-  std::string security_dir;   // DDS Security as the recorder role; empty: off
-  std::string scenario_file;  // stored in the run file when given
-  double timeout_s = 30.0;    // longest silence before giving up
+  std::string qos_file;         // empty: qosFilePath()
+  std::string security_dir;     // DDS Security as the recorder role; empty: off
+  std::string scenario_file;    // stored in the run file when given
+  double timeout_s = 30.0;      // longest silence before giving up
   double peer_timeout_s = 3.0;  // its DDS lease (launch --peer-timeout)
   // What to record (transport/topic_selection.h): only `topics` when given, less those
   // `exclude` finds; empty: every topic but the heartbeat.

@@ -98,9 +98,10 @@ TEST(HeartbeatNotices, AQuietProcessIsWaitedForUpToThePeerTimeoutAndItsReturnIsS
   const auto running = [](const std::string&) { return true; };
   watch.heard({"skyroute-channel", 40, "", 1}, t0 + ms(1000));
   EXPECT_TRUE(watch.notices(t0 + ms(2499), running).empty());
-  EXPECT_EQ(watch.notices(t0 + ms(2500), running),
-            (std::vector<std::string>{"waiting for skyroute-channel: no heartbeat for 1.5 s (at "
-                                      "tick 40); it is named as lost after --peer-timeout 10.0 s"}));
+  EXPECT_EQ(
+      watch.notices(t0 + ms(2500), running),
+      (std::vector<std::string>{"waiting for skyroute-channel: no heartbeat for 1.5 s (at "
+                                "tick 40); it is named as lost after --peer-timeout 10.0 s"}));
   EXPECT_TRUE(watch.notices(t0 + ms(4000), running).empty());  // said once
   EXPECT_FALSE(watch.stalled(t0 + ms(10999), running));        // 9.999 s: still waited for
   watch.heard({"skyroute-channel", 41, "", 1}, t0 + ms(6200));
@@ -109,7 +110,8 @@ TEST(HeartbeatNotices, AQuietProcessIsWaitedForUpToThePeerTimeoutAndItsReturnIsS
   EXPECT_FALSE(watch.stalled(t0 + ms(16199), running));
   const auto stall = watch.stalled(t0 + ms(16200), running);
   ASSERT_TRUE(stall);
-  EXPECT_EQ(stall->what, "skyroute-channel stopped answering: no heartbeat for 10.0 s (at tick 41)");
+  EXPECT_EQ(stall->what,
+            "skyroute-channel stopped answering: no heartbeat for 10.0 s (at tick 41)");
 }
 
 }  // namespace
