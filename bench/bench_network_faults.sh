@@ -22,16 +22,14 @@ bin=$build/bin
 src=$(cd "$(dirname "$0")/.." && pwd)
 source "$src/tests/netns/topology.sh"
 netns_hosts ds w c l
-server=${ip[ds]}
 netns_udp_qos "$bin/skyroute_qos.xml" "$work/udp_qos.xml"
+netns_discovery_server ds
 # The profile before issue 30: no <times> (Fast DDS's 3 s heartbeat, 5 ms responses).
 python3 - "$work/udp_qos.xml" "$work/old_qos.xml" <<'EOF'
 import re, sys
 text = open(sys.argv[1]).read()
 open(sys.argv[2], "w").write(re.sub(r"<times>.*?</times>", "", text, flags=re.S))
 EOF
-ip netns exec "${ns[ds]}" fastdds discovery -i 0 -l "$server" -p 11811 > "$work/discovery.log" 2>&1 &
-background $!
 
 full="$src/tests/data/small.yaml"
 short="$work/short.yaml"

@@ -14,10 +14,8 @@ bin=$1
 src=$2
 source "$src/tests/netns/topology.sh"
 netns_hosts ds w c l
-server=${ip[ds]}
 netns_udp_qos "$bin/skyroute_qos.xml" "$work/udp_qos.xml"
-ip netns exec "${ns[ds]}" fastdds discovery -i 0 -l "$server" -p 11811 > "$work/discovery.log" 2>&1 &
-background $!
+netns_discovery_server ds
 
 scenario="$work/small.yaml"
 sed -e 's/^  episodes: 200$/  episodes: 60/' "$src/tests/data/small.yaml" > "$scenario"

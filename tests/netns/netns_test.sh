@@ -12,11 +12,9 @@ bin=$1
 src=$2
 source "$src/tests/netns/topology.sh"
 netns_hosts ds w c l
-server=${ip[ds]}
 netns_udp_qos "$bin/skyroute_qos.xml" "$work/udp_qos.xml"
+netns_discovery_server ds
 
-ip netns exec "${ns[ds]}" fastdds discovery -i 0 -l "$server" -p 11811 > "$work/discovery.log" 2>&1 &
-background $!
 ip netns exec "${ns[hub]}" tcpdump -i any -U -w "$work/traffic.pcap" udp > "$work/tcpdump.log" 2>&1 &
 capture=$!
 background $capture

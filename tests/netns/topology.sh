@@ -10,6 +10,8 @@
 #                              device each side, tests/netns/fault_relay.cc) with its ARGs
 #                              (--loss P --delay-ms MS --reorder P --seed N): ${relay[NAME]};
 #                              kill -USR1 cuts the link, -USR2 mends it
+#   netns_discovery_server HOST   a Fast DDS discovery server on HOST (port 11811):
+#                              ${server} is its address
 #   netns_await_run DIR        until the run writing DIR is under way (its world has the
 #                              channel's radio map); false after 30 s
 #   background PID             a process that the cleanup stops
@@ -104,4 +106,10 @@ netns_await_run() {
     sleep 0.05
   done
   return 1
+}
+
+netns_discovery_server() {
+  server=${ip[$1]}
+  ip netns exec "${ns[$1]}" fastdds discovery -i 0 -l "$server" -p 11811 > "$work/discovery.log" 2>&1 &
+  background $!
 }
