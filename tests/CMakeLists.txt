@@ -128,6 +128,7 @@ skyroute_test(recorder_test
 skyroute_test(run_file_test
   SOURCES recorder/run_file_test.cc
   LIBS skyroute_playback skyroute_run_storage)
+add_dependencies(run_file_test skyroute)
 
 skyroute_test(security_test
   SOURCES security/security_init_test.cc security/secured_participant_test.cc

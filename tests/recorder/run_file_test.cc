@@ -1,15 +1,18 @@
 // Reading a run back: what the payloads of a run file say, and payloads that decode but
-// do not hold together (counted as undecodable, never a crash).
+// do not hold together (counted as undecodable, never a crash), and what `skyroute info`
+// says of a complete file none of whose results decode.
 #include "recorder/playback/run_file.h"
 
 #include <unistd.h>
 
 #include <filesystem>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "idl/skyroute_runPubSubTypes.h"
 #include "recorder/sqlite_run_storage.h"
+#include "tests/apps/process_test_util.h"
 #include "transport/dds_node.h"
 #include "transport/messages.h"
 #include "transport/payload_codec.h"
@@ -57,6 +60,31 @@ TEST(RunFile, APolicyWhoseLengthsDisagreeIsCountedNotFatal) {
   EXPECT_EQ(read.curve.size(), 1u);
   EXPECT_EQ(run.runId(), "r");
   EXPECT_TRUE(run.complete);
+  fs::remove(path);
+}
+
+// Issue 30 item 14: a complete file whose policies do not decode said "the run did not
+// get as far", as if the run had stopped early.
+TEST(RunFile, InfoSaysHowManySamplesDoNotDecode) {
+  const fs::path path =
+      fs::temp_directory_path() / ("skyroute_run_info_" + std::to_string(getpid()) + ".db");
+  fs::remove(path);
+  {
+    SqliteRunWriter writer(path.string());
+    writer.setMetadata("run_id", "r");
+    for (std::int64_t sequence : {1, 2}) {
+      StoredSample s = policySample(msg::Policy(), sequence);
+      s.payload = {0x01, 0x02, 0x6e, 0x6f};  // not a Policy in CDR
+      writer.write(s);
+    }
+    writer.finish();
+  }
+  const auto info = test::runCommand(test::skyroute("info " + path.string()));
+  EXPECT_EQ(info.status, 0) << info.output;
+  EXPECT_THAT(info.output, ::testing::HasSubstr("(complete)"));
+  EXPECT_THAT(info.output,
+              ::testing::HasSubstr("results: none: 2 samples of the scenario, radio map and "
+                                   "policy topics do not decode"));
   fs::remove(path);
 }
 

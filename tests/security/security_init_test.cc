@@ -27,6 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 class SecurityInit : public test::DeploymentTest {
  protected:
@@ -154,6 +155,24 @@ TEST_F(SecurityInit, TheCommandRefusesBadInputWithStatusTwo) {
   const auto made = test::runCommand(test::skyroute("security init " + fresh + " --days 30"));
   EXPECT_EQ(made.status, 0) << made.output;
   EXPECT_TRUE(fs::exists(fresh + "/recorder/permissions.p7s"));
+}
+
+// Issue 30 item 14: a read-only disk printed a raw filesystem_error. A read-only tmpfs in
+// a mount namespace of its own (needs CAP_SYS_ADMIN; skipped, saying so, without it).
+TEST_F(SecurityInit, AReadOnlyDiskIsNamedNotARawFilesystemError) {
+  const fs::path mount_point = dir_ / "readonly";
+  fs::create_directories(mount_point);
+  if (test::runCommand("unshare -m true").status != 0) {
+    GTEST_SKIP() << "unshare -m is not allowed here: no read-only mount to test with";
+  }
+  const std::string target = (mount_point / "deployment").string();
+  const auto o =
+      test::runCommand("unshare -m sh -c 'mount -t tmpfs -o ro none " + mount_point.string() +
+                       " && " + test::skyroute("security init " + target) + "'");
+  EXPECT_EQ(o.status, 1) << o.output;
+  EXPECT_THAT(o.output, HasSubstr("error: " + target +
+                                  ": cannot write the deployment (Read-only file system)"));
+  EXPECT_THAT(o.output, Not(HasSubstr("filesystem error")));
 }
 
 }  // namespace
