@@ -104,12 +104,11 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
       files.emplace_back(options.out, exportFormat(options.format).write(mission));
     }
     char summary[160];
-    std::snprintf(summary, sizeof summary,
-                  "%zu waypoints, %.3f km, %.1f %% in reliable coverage, %d handovers",
+    std::snprintf(summary, sizeof summary, "%zu waypoints, %.3f km, %.1f %% in reliable coverage, ",
                   mission.waypoints.size(), mission.metrics.length_m / 1000.0,
-                  100.0 * mission.metrics.coverageReliability(), mission.metrics.handovers);
+                  100.0 * mission.metrics.coverageReliability());
     out << labels.algorithm << ", seed " << labels.seed << " (" << labels.route << "): " << summary
-        << "\n";
+        << mobilityText(mission.metrics.mobility) << "\n";
     return 0;
   });
   if (status != 0) return status;

@@ -7,6 +7,7 @@ add_library(skyroute_channel
   empirical_fit_model.cc
   empirical_model.cc
   handover.cc
+  mobility.cc
   link_profile.cc
   outage_probability.cc
   ideal_disc_model.cc

@@ -1,6 +1,8 @@
 #include "cellular_channel/handover.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "cellular_channel/interference.h"
 #include "cellular_channel/site_search.h"
@@ -28,63 +30,120 @@ std::vector<Point> samplesAlong(const std::vector<Point>& vertices, double sampl
   return points;
 }
 
-HandoverCount countHandovers(const Scenario& scenario, const ChannelModel& model,
-                             const std::vector<Cell>& path, const HandoverSpec& spec) {
+namespace {
+
+// The flight as mobility.h sees it: position by time along the legs, links from the
+// channel model, the last instant's links kept (a frame asks for them several times).
+class PathRadioView : public RadioView {
+ public:
+  PathRadioView(const Scenario& scenario, const ChannelModel& model,
+                const std::vector<Point>& vertices)
+      : scenario_(scenario), model_(model), search_(scenario, model), vertices_(vertices) {
+    starts_m_.push_back(0.0);
+    for (std::size_t i = 1; i < vertices_.size(); ++i)
+      starts_m_.push_back(starts_m_.back() + distance(vertices_[i - 1], vertices_[i]));
+  }
+  double lengthM() const { return starts_m_.back(); }
+
+  void measure(double t_s, int serving, std::vector<CellSample>& out) override {
+    linksAt(t_s);
+    out.clear();
+    const int strongest = strongestIndex();
+    std::vector<int> order(near_.links.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return near_.links[static_cast<std::size_t>(a)].distance_m <
+             near_.links[static_cast<std::size_t>(b)].distance_m;
+    });
+    const std::size_t nearest =
+        std::min(order.size(), static_cast<std::size_t>(scenario_.channel.mobility.measured_cells));
+    std::vector<char> measured(near_.links.size(), 0);
+    for (std::size_t k = 0; k < nearest; ++k) measured[static_cast<std::size_t>(order[k])] = 1;
+    measured[static_cast<std::size_t>(strongest)] = 1;
+    bool serving_measured = false;
+    for (std::size_t i = 0; i < near_.links.size(); ++i) {
+      const LinkMeasurement& l = near_.links[i];
+      if (l.site == serving) measured[i] = 1, serving_measured = true;
+      if (measured[i]) out.push_back({l.site, l.rsrp_dbm, l.rsrq_db});
+    }
+    if (!serving_measured && serving >= 0) {  // a far serving site, summed in aggregate
+      const LinkMeasurement l = farLink(serving);
+      out.push_back({serving, l.rsrp_dbm, l.rsrq_db});
+    }
+  }
+
+  double sinrDb(double t_s, int site) override {
+    linksAt(t_s);
+    for (std::size_t i = 0; i < near_.links.size(); ++i)
+      if (near_.links[i].site == site)
+        return skyroute::sinrDb(near_, static_cast<int>(i), scenario_.channel.interference);
+    const InterferenceSpec& spec = scenario_.channel.interference;
+    double summed_mw = near_.far_mid_mw;
+    for (std::size_t i = 0; i < near_.links.size(); ++i)
+      if (near_.summed[i]) summed_mw += milliwatts(near_.rsrp_dbm[i]);
+    return farLink(site).rsrp_dbm -
+           10.0 * std::log10(milliwatts(spec.noisePerResourceElementDbm()) + spec.load * summed_mw);
+  }
+
+  int strongest(double t_s) override {
+    linksAt(t_s);
+    return near_.links[static_cast<std::size_t>(strongestIndex())].site;
+  }
+  double altitudeM(double) override { return scenario_.altitude_m; }
+  double flownM(double t_s) override { return std::min(t_s * scenario_.speed_mps, lengthM()); }
+
+ private:
+  void linksAt(double t_s) {
+    if (t_s == at_s_) return;
+    at_s_ = t_s;
+    search_.linksAt(positionAt(flownM(t_s)), 1, /*need_power=*/true, near_);
+  }
+  int strongestIndex() const { return strongestSite(near_.rsrp_dbm); }
+  LinkMeasurement farLink(int site) const {
+    LinkMeasurement l = model_.link(scenario_.sites, site, position_, scenario_.altitude_m);
+    if (model_.rsrqFromInterference())
+      l.rsrq_db = l.rsrp_dbm - rsrqDenominatorDb(near_, scenario_.channel.interference);
+    return l;
+  }
+  Point positionAt(double flown_m) {
+    const auto leg = std::upper_bound(starts_m_.begin(), starts_m_.end(), flown_m);
+    const std::size_t i = static_cast<std::size_t>(leg - starts_m_.begin());
+    if (i >= vertices_.size()) return position_ = vertices_.back();
+    const Point a = vertices_[i - 1], b = vertices_[i];
+    const double t = (flown_m - starts_m_[i - 1]) / (starts_m_[i] - starts_m_[i - 1]);
+    return position_ = {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t};
+  }
+
+  const Scenario& scenario_;
+  const ChannelModel& model_;
+  const SiteSearch search_;
+  const std::vector<Point>& vertices_;
+  std::vector<double> starts_m_;  // flown distance at each vertex
+  double at_s_ = -1.0;
+  Point position_;
+  NearbyLinks near_;
+};
+
+}  // namespace
+
+MobilityTrace flyAlong(const Scenario& scenario, const ChannelModel& model,
+                       const std::vector<Point>& vertices) {
+  if (vertices.empty() || scenario.sites.empty()) return {};
+  PathRadioView view(scenario, model, vertices);
+  return flyMobility(view, view.lengthM() / scenario.speed_mps, scenario.channel.mobility);
+}
+
+MobilityTrace flyPath(const Scenario& scenario, const ChannelModel& model,
+                      const std::vector<Cell>& path) {
   std::vector<Point> vertices;
   for (Cell c : path) vertices.push_back(scenario.grid.center(c));
-  return countHandoversAlong(scenario, model, vertices, spec);
+  return flyAlong(scenario, model, vertices);
 }
 
-HandoverCount countHandoversAlong(const Scenario& scenario, const ChannelModel& model,
-                                  const std::vector<Point>& vertices, const HandoverSpec& spec) {
-  HandoverCount result;
-  if (vertices.empty() || scenario.sites.empty()) return result;
-  const std::vector<Point> points = samplesAlong(vertices, spec.sample_m);
-  // The strongest site from the sites that can be it (site_search.h), the serving one's
-  // power from its own link where the search did not ask it.
-  const SiteSearch search(scenario, model);
-  NearbyLinks near;
-  const auto powerOf = [&](int site, Point p) {
-    for (std::size_t k = 0; k < near.links.size(); ++k) {
-      if (near.links[k].site == site) return near.rsrp_dbm[k];
-    }
-    return model.link(scenario.sites, site, p, scenario.altitude_m).rsrp_dbm;
-  };
-  int serving = -1, candidate = -1;
-  double candidate_since_m = 0.0, flown_m = 0.0;
-  const double trigger_m = spec.time_to_trigger_s * scenario.speed_mps;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (i > 0) flown_m += distance(points[i - 1], points[i]);
-    search.linksAt(points[i], 1, /*need_power=*/false, near);
-    const std::size_t strongest = static_cast<std::size_t>(strongestSite(near.rsrp_dbm));
-    const int best = near.links[strongest].site;
-    if (serving < 0) {
-      serving = best;
-    } else if (best != serving &&
-               near.rsrp_dbm[strongest] > powerOf(serving, points[i]) + spec.a3_offset_db) {
-      if (best != candidate) {
-        candidate = best;
-        candidate_since_m = flown_m;
-      }
-      if (flown_m - candidate_since_m >= trigger_m) {
-        serving = best;
-        candidate = -1;
-        ++result.handovers;
-      }
-    } else {
-      candidate = -1;  // the condition broke: the timer restarts
-    }
-    result.serving.push_back(serving);
-  }
-  return result;
-}
-
-int HandoverCounter::count(const std::vector<Cell>& path) {
-  const auto it = counted_.find(path);
-  if (it != counted_.end()) return it->second;
-  const int handovers = countHandovers(scenario_, model_, path, spec_).handovers;
-  counted_.emplace(path, handovers);
-  return handovers;
+const MobilityMetrics& HandoverCounter::metrics(const std::vector<Cell>& path) {
+  const auto it = flown_.find(path);
+  if (it != flown_.end()) return it->second;
+  return flown_.emplace(path, flyPath(scenario_, model_, path).metrics).first->second;
 }
 
 }  // namespace skyroute

@@ -1,55 +1,43 @@
-// Handovers along a flown path: the serving cell changes when a neighbour's RSRP exceeds
-// the serving one's by the A3 offset for the whole time-to-trigger (3GPP TS 36.331
-// event A3 with hysteresis folded into the offset). The UAV flies the path's cell
-// centres (or a mission's waypoints) in straight segments at the scenario's speed; the
-// links are sampled every `sample_m` metres of flown distance from the take-off, and at
-// the end.
+// Handovers and link failures along a flown path: the UAV flies the path's cell centres
+// (or a mission's waypoints) in straight legs at the scenario's speed and altitude, and
+// the UE state machine of mobility.h runs on what it measures there, with the scenario's
+// channel.mobility. The links come from the scenario's channel model: every site's
+// RSRP and the serving cell's SINR against all of them (interference.h), with the
+// measured cells the serving and strongest ones and the `measured_cells` nearest.
 #pragma once
 
 #include <map>
 #include <vector>
 
 #include "cellular_channel/channel_model.h"
+#include "cellular_channel/mobility.h"
 
 namespace skyroute {
 
-struct HandoverSpec {
-  double a3_offset_db = 3.0;
-  double time_to_trigger_s = 0.32;
-  double sample_m = 10.0;
-};
+// The mobility of a flight along straight legs between `vertices` (metres on the map).
+MobilityTrace flyAlong(const Scenario& scenario, const ChannelModel& model,
+                       const std::vector<Point>& vertices);
+// The same through the centres of `path`'s cells.
+MobilityTrace flyPath(const Scenario& scenario, const ChannelModel& model,
+                      const std::vector<Cell>& path);
 
-struct HandoverCount {
-  int handovers = 0;
-  std::vector<int> serving;  // the serving site at each sample, take-off first
-};
-
-// The take-off's strongest site serves first.
-HandoverCount countHandovers(const Scenario& scenario, const ChannelModel& model,
-                             const std::vector<Cell>& path, const HandoverSpec& spec = {});
-
-// The same along straight legs between `vertices` (metres on the map): a mission.
-HandoverCount countHandoversAlong(const Scenario& scenario, const ChannelModel& model,
-                                  const std::vector<Point>& vertices,
-                                  const HandoverSpec& spec = {});
 // The points sampled: the first vertex, then every `sample_m` of flown distance, then the
 // last vertex. Collinear vertices change nothing.
 std::vector<Point> samplesAlong(const std::vector<Point>& vertices, double sample_m);
 
-// countHandovers for many paths of one scenario, each distinct path counted once (seeds
+// flyPath's metrics for many paths of one scenario, each distinct path flown once (seeds
 // often share a greedy path). Keeps references: the scenario and model must outlive it.
 class HandoverCounter {
  public:
-  HandoverCounter(const Scenario& scenario, const ChannelModel& model, HandoverSpec spec = {})
-      : scenario_(scenario), model_(model), spec_(spec) {}
-  int count(const std::vector<Cell>& path);
-  const HandoverSpec& spec() const { return spec_; }
+  HandoverCounter(const Scenario& scenario, const ChannelModel& model)
+      : scenario_(scenario), model_(model) {}
+  const MobilityMetrics& metrics(const std::vector<Cell>& path);
+  const MobilitySpec& spec() const { return scenario_.channel.mobility; }
 
  private:
   const Scenario& scenario_;
   const ChannelModel& model_;
-  HandoverSpec spec_;
-  std::map<std::vector<Cell>, int> counted_;
+  std::map<std::vector<Cell>, MobilityMetrics> flown_;
 };
 
 }  // namespace skyroute

@@ -13,6 +13,7 @@
 #include "common/error.h"
 #include "common/geo.h"
 #include "common/geometry.h"
+#include "common/mobility_spec.h"
 #include "common/named.h"
 
 namespace skyroute {
@@ -92,6 +93,7 @@ struct ChannelSpec {
   ReliableZoneSpec reliable_zone;
   InterferenceSpec interference;
   std::optional<FadingSpec> fading;  // channel.fading: off unless given
+  MobilitySpec mobility;             // channel.mobility: handovers and link failures
   // The model's own parameters (`channel.parameters`), read by the model's factory so
   // that errors still name file, line and key. Null when absent.
   std::shared_ptr<const ConfigNode> parameters;

@@ -2,6 +2,9 @@
 
 #include "common/config_block.h"
 
+#include <cmath>
+#include <utility>
+
 namespace skyroute {
 namespace {
 
@@ -35,6 +38,70 @@ void readFading(const ConfigNode& b, const char* k, ChannelSpec& spec) {
   spec.fading = FadingSpec{};
   readBlock<FadingSpec>(*fading, *spec.fading,
                         {numberKey("rician_k_db", &FadingSpec::rician_k_db, -50.0, 50.0)});
+}
+
+// channel.mobility (common/mobility_spec.h). The evaluation windows must be whole frames
+// (ns-3 aborts otherwise); other times are rounded up to a frame (mobility.h).
+A3Spec readA3(const ConfigNode& node, A3Spec a3) {
+  readBlock<A3Spec>(node, a3,
+                    {numberKey("hysteresis_db", &A3Spec::hysteresis_db, 0.0, 15.0),
+                     numberKey("offset_db", &A3Spec::offset_db, -15.0, 15.0),
+                     numberKey("time_to_trigger_s", &A3Spec::time_to_trigger_s, 0.0, 5.12)});
+  return a3;
+}
+
+void requireWholeFrames(const ConfigNode& b, const char* key, double seconds) {
+  const double frames = seconds / kRadioFrameS;
+  if (b.has(key) && std::abs(frames - std::round(frames)) > 1e-6)
+    b.child(key).fail("must be a whole number of 10 ms radio frames");
+}
+
+void readMobility(const ConfigNode& b, const char* k, ChannelSpec& spec) {
+  const auto node = b.optionalChild(k);
+  if (!node) return;
+  using M = MobilitySpec;
+  MobilitySpec& m = spec.mobility;
+  const auto seconds = [](const char* key, double M::*member, double most) {
+    return numberKey(key, member, 0.0, most);
+  };
+  readBlock<M>(*node, m,
+               {numberKey("measurement_period_s", &M::measurement_period_s, kRadioFrameS, 10.0),
+                integerKey("filter_k", &M::filter_k, 0, 19),
+                choiceKey("algorithm", &M::algorithm, kHandoverAlgorithmNames),
+                {"a3",
+                 [](const ConfigNode& n, const char* key, M& out) {
+                   if (n.has(key)) out.a3 = readA3(n.child(key), out.a3);
+                 }},
+                optionalNumberKey("height_threshold_m", &M::height_threshold_m, 0.0, 10000.0),
+                {"a3_above",
+                 [](const ConfigNode& n, const char* key, M& out) {
+                   if (n.has(key)) out.a3_above = readA3(n.child(key), out.a3);
+                 }},
+                integerKey("triggering_cells", &M::triggering_cells, 1, 8),
+                numberKey("a2_threshold_db", &M::a2_threshold_db, -40.0, 0.0),
+                numberKey("a4_neighbour_offset_db", &M::a4_neighbour_offset_db, 0.0, 15.0),
+                seconds("interruption_s", &M::interruption_s, 10.0),
+                numberKey("qout_db", &M::qout_db, -30.0, 30.0),
+                numberKey("qin_db", &M::qin_db, -30.0, 30.0),
+                numberKey("qout_window_s", &M::qout_window_s, kRadioFrameS, 10.0),
+                numberKey("qin_window_s", &M::qin_window_s, kRadioFrameS, 10.0),
+                integerKey("n310", &M::n310, 1, 20),
+                seconds("t310_s", &M::t310_s, 60.0),
+                integerKey("n311", &M::n311, 1, 10),
+                seconds("reestablishment_s", &M::reestablishment_s, 60.0),
+                seconds("ping_pong_s", &M::ping_pong_s, 3600.0),
+                integerKey("measured_cells", &M::measured_cells, 1, 64)});
+  using Window = std::pair<const char*, double>;
+  for (const auto& [key, value] :
+       {Window{"measurement_period_s", m.measurement_period_s},
+        Window{"qout_window_s", m.qout_window_s}, Window{"qin_window_s", m.qin_window_s}}) {
+    requireWholeFrames(*node, key, value);
+  }
+  if (m.qin_db < m.qout_db)
+    node->child(node->has("qin_db") ? "qin_db" : "qout_db")
+        .fail("Qin must not be below Qout (in-sync needs a better link than out-of-sync)");
+  if (m.a3_above && !m.height_threshold_m)
+    node->child("a3_above").fail("needs height_threshold_m, the height above which it applies");
 }
 
 EpsilonSpec readEpsilon(const ConfigNode& learning) {
@@ -130,6 +197,7 @@ ChannelSpec readChannel(const ConfigNode& root) {
                 {"reliable_zone", readZone},
                 {"interference", readInterference},
                 {"fading", readFading},
+                {"mobility", readMobility},
                 {"parameters", [](const ConfigNode& b, const char* k, C& out) {
                    if (const auto parameters = b.optionalChild(k)) {
                      parameters->requireMap();

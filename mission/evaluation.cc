@@ -5,6 +5,7 @@
 
 #include "cellular_channel/channel_model.h"
 #include "common/error.h"
+#include "mission/mobility_json.h"
 #include "planner/exact_optimum.h"
 
 namespace skyroute {
@@ -138,11 +139,11 @@ nlohmann::ordered_json evaluationJson(const Evaluation& e) {
   const auto metrics = [&](const RouteMetrics& r, const FlightCost& c) {
     nlohmann::ordered_json json{{"length_m", r.length_m},
                                 {"coverage_reliability", r.coverageReliability()},
-                                {"handovers", r.handovers},
                                 {"longest_outside_coverage_m", r.longest_outside_m},
                                 {"longest_outside_coverage_s", r.longest_outside_m / e.speed_mps},
                                 {"energy_wh", c.energy.wattHours()},
                                 {"energy_j_per_km", c.energy.joulesPerKm()}};
+    addMobilityJson(json, r.mobility);
     if (battery) json["over_battery"] = c.over_battery;
     json["outage_share"] = c.outage.share;
     json["outages"] = c.outage.count;
@@ -161,7 +162,10 @@ nlohmann::ordered_json evaluationJson(const Evaluation& e) {
                               : ""},
          {"min_rsrp_dbm", leg.min_rsrp_dbm},
          {"min_sinr_db", leg.min_sinr_db},
-         {"crosses_no_fly", leg.crosses_no_fly}});
+         {"crosses_no_fly", leg.crosses_no_fly},
+         {"handovers", leg.handovers},
+         {"handover_failures", leg.handover_failures},
+         {"radio_link_failures", leg.radio_link_failures}});
   }
   nlohmann::ordered_json json = {{"mission", e.plan.source},
                                  {"format", e.plan.format},
@@ -183,7 +187,7 @@ std::string evaluationText(const Evaluation& e) {
   const auto line = [&](const std::string& what, const RouteMetrics& r, const FlightCost& c) {
     std::string text = what + ": " + formatted("%.3f km", r.length_m / 1000.0) + ", " +
                        formatted("%.1f %% in reliable coverage", 100.0 * r.coverageReliability()) +
-                       ", " + std::to_string(r.handovers) + " handovers, longest stretch outside " +
+                       ", " + mobilityText(r.mobility) + ", longest stretch outside " +
                        formatted("%.0f m", r.longest_outside_m) + " (" +
                        formatted("%.1f s", r.longest_outside_m / e.speed_mps) +
                        formatted(" at %.1f m/s)", e.speed_mps) + "\n";

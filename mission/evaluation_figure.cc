@@ -21,7 +21,7 @@ std::string drawEvaluation(const Evaluation& e, const std::string& directory, in
     path.length_km = r.length_m / 1000.0;
     path.coverage_reliability = r.coverageReliability();
     path.reached_goal = true;
-    path.handovers = r.handovers;
+    path.handovers = r.mobility.handovers;
     return path;
   };
   if (e.optimum) {

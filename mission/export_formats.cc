@@ -1,5 +1,7 @@
 #include "mission/export_formats.h"
 
+#include "mission/mobility_json.h"
+
 #include "common/error.h"
 
 namespace skyroute {
@@ -37,7 +39,6 @@ nlohmann::ordered_json missionMetadata(const MissionDocument& m) {
       {"speed_mps", m.speed_mps},
       {"length_m", r.length_m},
       {"coverage_reliability", r.coverageReliability()},
-      {"handovers", r.handovers},
       {"longest_outside_coverage_m", r.longest_outside_m},
       {"longest_outside_coverage_s", r.longest_outside_m / m.speed_mps},
       {"energy_wh", m.energy.wattHours()},
@@ -46,6 +47,7 @@ nlohmann::ordered_json missionMetadata(const MissionDocument& m) {
       {"outages", m.outage.count},
       {"longest_outage_m", m.outage.longest_m},
       {"longest_outage_s", m.outage.longest_s}};
+  addMobilityJson(metadata, r.mobility);
   // Only for a channel with shadowing or fading (cellular_channel/link_profile.h).
   if (m.outage.expected_share) metadata["expected_outage"] = *m.outage.expected_share;
   metadata["projection"] = m.projection;

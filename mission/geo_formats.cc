@@ -111,7 +111,10 @@ std::string writeGeoJson(const MissionDocument& m) {
          {"serving_site", m.leg_serving_site[i]},
          {"min_rsrp_dbm", leg.min_rsrp_dbm},
          {"min_sinr_db", leg.min_sinr_db},
-         {"crosses_no_fly", leg.crosses_no_fly}}));
+         {"crosses_no_fly", leg.crosses_no_fly},
+         {"handovers", leg.handovers},
+         {"handover_failures", leg.handover_failures},
+         {"radio_link_failures", leg.radio_link_failures}}));
   }
   for (const MissionSite& site : m.sites) {
     const Json at = Json::array({site.at.longitude_deg, site.at.latitude_deg});

@@ -55,6 +55,25 @@ LegMetrics measureLeg(const Scenario& scenario, const ChannelModel& model, Point
   return leg;
 }
 
+// Each event counts on the leg (of horizontal length) under its flown distance; one at
+// the very end on the last such leg.
+void attributeToLegs(const std::vector<MobilityEvent>& events, std::vector<LegMetrics>& legs) {
+  for (const MobilityEvent& e : events) {
+    double start_m = 0.0;
+    LegMetrics* on = nullptr;
+    for (LegMetrics& leg : legs) {
+      if (leg.length_m <= 0.0) continue;
+      on = &leg;
+      if (e.flown_m < start_m + leg.length_m) break;
+      start_m += leg.length_m;
+    }
+    if (!on) return;
+    on->handovers += e.kind == MobilityEventKind::kHandover ? 1 : 0;
+    on->handover_failures += e.kind == MobilityEventKind::kHandoverFailure ? 1 : 0;
+    on->radio_link_failures += e.kind == MobilityEventKind::kRadioLinkFailure ? 1 : 0;
+  }
+}
+
 }  // namespace
 
 std::vector<Point> turnPoints(const Grid& grid, const std::vector<Cell>& path,
@@ -135,7 +154,9 @@ RouteMetrics measureRoute(const Scenario& scenario, const ChannelModel& model,
     outside_run_m += (1.0 - t) * length;
     route.longest_outside_m = std::max(route.longest_outside_m, outside_run_m);
   }
-  route.handovers = countHandoversAlong(scenario, model, vertices).handovers;
+  const MobilityTrace mobility = flyAlong(scenario, model, vertices);
+  route.mobility = mobility.metrics;
+  attributeToLegs(mobility.events, route.legs);
   return route;
 }
 

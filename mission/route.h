@@ -2,14 +2,15 @@
 // scenario's channel says along them. The metrics are Table II's, measured the same way
 // along any polyline, so a learned path and a mission drawn by hand compare alike:
 // length, coverage reliability (eq. 4, exact along each leg from the reliable zone's
-// discs), handovers (cellular_channel/handover.h along the legs), and the longest
-// continuous stretch outside reliable coverage.
+// discs), the UE's handovers and link failures (cellular_channel/handover.h along the
+// legs), and the longest continuous stretch outside reliable coverage.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "cellular_channel/channel_model.h"
+#include "cellular_channel/mobility.h"
 #include "common/scenario.h"
 
 namespace skyroute {
@@ -21,6 +22,9 @@ struct LegMetrics {
   double min_rsrp_dbm = 0.0;  // of the strongest site, over the leg's samples
   double min_sinr_db = 0.0;   // of the strongest site, over the leg's samples
   bool crosses_no_fly = false;
+  int handovers = 0;  // the mobility events whose flown distance falls on this leg
+  int handover_failures = 0;
+  int radio_link_failures = 0;
 
   double coverageReliability() const { return length_m > 0.0 ? reliable_m / length_m : 0.0; }
 };
@@ -28,7 +32,7 @@ struct LegMetrics {
 struct RouteMetrics {
   double length_m = 0.0;
   double reliable_length_m = 0.0;
-  int handovers = 0;
+  MobilityMetrics mobility;        // handovers and link failures along the legs
   double longest_outside_m = 0.0;  // the longest continuous stretch outside the zone
   std::vector<LegMetrics> legs;
 
@@ -44,8 +48,8 @@ std::vector<Point> turnPoints(const Grid& grid, const std::vector<Cell>& path,
 
 // The metrics of flying straight between `vertices` at the scenario's altitude, or at
 // `altitudes_m[i - 1]` for the leg from vertex i - 1 to i when given (one per vertex; a
-// leg between two altitudes is a climb, of no horizontal length). The handover count is
-// taken at the scenario's altitude.
+// leg between two altitudes is a climb, of no horizontal length). The mobility is flown
+// at the scenario's altitude.
 RouteMetrics measureRoute(const Scenario& scenario, const ChannelModel& model,
                           const std::vector<Point>& vertices,
                           const std::vector<double>& altitudes_m = {});

@@ -79,13 +79,11 @@ LinkTrace linkTraceOf(const Scenario& scenario, const ChannelModel& model,
   }
   std::vector<Point> vertices;
   for (Cell c : cells) vertices.push_back(scenario.grid.center(c));
-  const HandoverSpec spec;
-  const std::vector<Point> points = samplesAlong(vertices, spec.sample_m);
-  const HandoverCount count = countHandoversAlong(scenario, model, vertices, spec);
-  double flown_m = 0.0;
-  for (std::size_t i = 1; i < points.size() && i < count.serving.size(); ++i) {
-    flown_m += distance(points[i - 1], points[i]);
-    if (count.serving[i] != count.serving[i - 1]) trace.handovers_m.push_back(flown_m);
+  for (const MobilityEvent& e : flyAlong(scenario, model, vertices).events) {
+    if (e.kind == MobilityEventKind::kHandover) trace.handovers_m.push_back(e.flown_m);
+    if (e.kind == MobilityEventKind::kRadioLinkFailure ||
+        e.kind == MobilityEventKind::kHandoverFailure)
+      trace.failures_m.push_back(e.flown_m);
   }
   return trace;
 }
@@ -110,7 +108,7 @@ RenderInput renderInputFor(const RunContents& run, const ChannelModel& model,
   if (run.optimum) {
     input.paths.push_back(
         pathOf(displayName(kOptimalName), {&*run.optimum}, colourOf(kOptimalName)));
-    input.paths.back().handovers = handovers.count(run.optimum->greedy.path);
+    input.paths.back().handovers = handovers.metrics(run.optimum->greedy.path).handovers;
     input.optimal_return = run.optimum->greedy.stats.episode_return;
   } else {
     missing.push_back("the exact optimum: the run has no optimal policy (yet)");
@@ -134,7 +132,7 @@ RenderInput renderInputFor(const RunContents& run, const ChannelModel& model,
     const int colour = colourOf(algorithm);
     if (runs.empty()) continue;
     input.paths.push_back(pathOf(displayName(algorithm), runs, colour));
-    input.paths.back().handovers = handovers.count(input.paths.back().cells);
+    input.paths.back().handovers = handovers.metrics(input.paths.back().cells).handovers;
     CurvesToDraw curves;
     curves.label = displayName(algorithm);
     curves.colour_index = colour;

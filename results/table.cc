@@ -77,6 +77,16 @@ const std::array<MetricColumn, kPathMetricCount>& pathMetrics() {
        MetricNeeds::kOutage, true},
       {"expected_outage", "expected outage (% of time)", "E[outage] %", 14, "%.1f", 100.0, false,
        MetricNeeds::kExpectedOutage, true},
+      {"handovers_per_km", "handovers per km", "HO/km", 12, "%.2f", 1.0, false,
+       MetricNeeds::kHandovers, true},
+      {"ping_pongs", "ping-pongs", "ping-pong", 12, "%.1f", 1.0, true, MetricNeeds::kHandovers,
+       true},
+      {"handover_failures", "handover failures", "HOF", 10, "%.1f", 1.0, true,
+       MetricNeeds::kHandovers, true},
+      {"radio_link_failures", "radio link failures", "RLF", 10, "%.1f", 1.0, true,
+       MetricNeeds::kHandovers, true},
+      {"interruption_s", "interruption (s)", "interrupt s", 13, "%.2f", 1.0, false,
+       MetricNeeds::kHandovers, true},
       {"return", "return", "return", 19, "%.2f", 1.0, false, MetricNeeds::kPath, false},
       {"gap", "gap to optimum", "gap to optimum", 25, "%.2f", 1.0, false, MetricNeeds::kPath,
        false},
@@ -134,9 +144,16 @@ ResultsTable summarise(const Scenario& scenario, const Experiment& experiment,
 
 void addHandovers(ResultsTable& table, HandoverCounter& counter) {
   for (AlgorithmSummary& row : table.rows) {
-    for (std::size_t i = 0; i < row.runs.size(); ++i)
-      row.per_run[i][kHandovers] = counter.count(row.runs[i]->greedy.path);
-    summariseMetric(row, kHandovers);
+    for (std::size_t i = 0; i < row.runs.size(); ++i) {
+      const MobilityMetrics& m = counter.metrics(row.runs[i]->greedy.path);
+      MetricValues& v = row.per_run[i];
+      v[kHandovers] = m.handovers, v[kHandoversPerKm] = m.handoversPerKm();
+      v[kPingPongs] = m.ping_pongs, v[kHandoverFailures] = m.handover_failures;
+      v[kRadioLinkFailures] = m.radio_link_failures, v[kInterruptionS] = m.interruption_s;
+    }
+    for (PathMetric m : {kHandovers, kHandoversPerKm, kPingPongs, kHandoverFailures,
+                         kRadioLinkFailures, kInterruptionS})
+      summariseMetric(row, m);
   }
   table.handovers = counter.spec();
 }
@@ -165,7 +182,7 @@ namespace {
 // Table II (length, coverage, handovers, return, gap, reached), then the energy and
 // the C2 link's outages (docs/metrics.md), when the table has them.
 bool energyOrLink(int m) {
-  return m >= kEnergyWh && m <= kExpectedOutage;
+  return m >= kEnergyWh && m <= kInterruptionS;
 }
 
 void printBlock(std::ostream& out, const ResultsTable& table, std::size_t name_width,
@@ -261,12 +278,8 @@ std::string tableMarkdown(const Scenario& scenario, const Experiment& experiment
     md += tail;
   }
   if (table.handovers) {
-    char spec[128];
-    std::snprintf(spec, sizeof spec,
-                  "A3 offset %g dB, time-to-trigger %g ms, links sampled every %g m",
-                  table.handovers->a3_offset_db, table.handovers->time_to_trigger_s * 1000.0,
-                  table.handovers->sample_m);
-    md += std::string("\nHandovers: serving-cell changes along the greedy path (") + spec + ").\n";
+    md += "\nHandovers: the UE's mobility along the greedy path (" +
+          describeMobility(*table.handovers) + "; docs/metrics.md).\n";
   }
   if (table.outage) {
     char spec[160];

@@ -31,12 +31,18 @@ enum PathMetric {
   kLongestOutageM,
   kLongestOutageS,
   kExpectedOutage,
+  kHandoversPerKm,
+  kPingPongs,
+  kHandoverFailures,
+  kRadioLinkFailures,
+  kInterruptionS,
   kReturn,
   kGap,
   kPathMetricCount
 };
 
-// What a column needs besides the path: nothing, the channel model (handovers, outage),
+// What a column needs besides the path: nothing, the channel model (handovers and link
+// failures, outage),
 // or a battery in the scenario (vehicle.battery_wh).
 // The expected outage needs a model with shadowing or channel.fading.
 enum class MetricNeeds { kPath, kHandovers, kOutage, kExpectedOutage, kBattery };
@@ -75,7 +81,7 @@ struct AlgorithmSummary {
 
 struct ResultsTable {
   std::vector<AlgorithmSummary> rows;
-  std::optional<HandoverSpec> handovers;  // how they were counted, once they were
+  std::optional<MobilitySpec> handovers;  // how they were counted, once they were
   std::optional<OutageSpec> outage;       // the same for the outage columns
   bool expected_outage = false;           // the channel has shadowing or fading
   bool battery = false;                   // the scenario gives one
@@ -89,7 +95,8 @@ struct ResultsTable {
 ResultsTable summarise(const Scenario& scenario, const Experiment& experiment,
                        const std::vector<std::string>& algorithms);
 
-// Counts the handovers along every run's greedy path with `counter`'s model.
+// Flies every run's greedy path through `counter`'s UE state machine: handovers, their
+// rate, ping-pongs, handover and radio link failures, interruption.
 void addHandovers(ResultsTable& table, HandoverCounter& counter);
 // The outage columns of every run's greedy path (cellular_channel/link_profile.h).
 void addOutages(ResultsTable& table, OutageCounter& counter);

@@ -29,7 +29,7 @@ skyroute_test(cellular_channel_test
   SOURCES cellular_channel/empirical_model_test.cc cellular_channel/ideal_disc_model_test.cc
           cellular_channel/channel_models_test.cc cellular_channel/channel_fit_test.cc
           cellular_channel/site_search_test.cc cellular_channel/link_profile_test.cc
-          cellular_channel/outage_probability_test.cc
+          cellular_channel/outage_probability_test.cc cellular_channel/mobility_test.cc
   LIBS skyroute_channel)
 
 skyroute_test(sim_world_test

@@ -85,12 +85,15 @@ void drawPanel(Canvas& c, const LinkProfileGeometry& g, const cv::Rect& panel,
   for (std::size_t i = 0; i < values.size(); ++i)
     if (std::isfinite(values[i])) points.push_back(at(path.link.flown_m[i], values[i]));
   c.polyline(points, seriesColour(path.colour_index), 2.0);
-  for (double h : path.link.handovers_m) {
-    const cv::Point top = at(h, hi);
+  // A handover: a black triangle hanging from the top edge; a failure: a vermillion one.
+  const auto mark = [&](double flown_m, const cv::Scalar& colour) {
+    const cv::Point top = at(flown_m, hi);
     c.fillTranslucent(
         {top + cv::Point(-c.px(5), 0), top + cv::Point(c.px(5), 0), top + cv::Point(0, c.px(8))},
-        colour::kBlack, 1.0);
-  }
+        colour, 1.0);
+  };
+  for (double h : path.link.handovers_m) mark(h, colour::kBlack);
+  for (double f : path.link.failures_m) mark(f, colour::kVermillion);
   c.rectangle(panel, colour::kBlack, 1.2);
   leftAxisTitle(c, axis, panel, 48, ticks_reach, kTextSize);
 }

@@ -21,6 +21,7 @@ struct LinkTrace {
   std::vector<double> sinr_db;
   std::vector<std::pair<double, double>> reliable;  // stretches in the reliable zone, flown m
   std::vector<double> handovers_m;                  // where the serving cell changes
+  std::vector<double> failures_m;  // where a radio link or a handover failed (mobility.h)
 };
 
 // One algorithm's greedy path: the one most seeds share, and the other seeds' distinct

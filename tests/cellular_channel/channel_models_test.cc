@@ -14,7 +14,6 @@
 
 #include "cellular_channel/channel_model.h"
 #include "cellular_channel/coverage_sampler.h"
-#include "cellular_channel/handover.h"
 #include "cellular_channel/interference.h"
 #include "cellular_channel/measured_map_model.h"
 #include "cellular_channel/shadowing.h"
@@ -222,47 +221,6 @@ namespace skyroute {
 namespace {
 
 // Two sites at the ends of a straight 2.75 km flight along one row.
-Scenario twoSitesInARow() {
-  return parseScenario(R"(name: row
-area: {width_m: 3000, height_m: 500, cell_size_m: 250}
-flight: {altitude_m: 80, speed_mps: 15}
-sites:
-  - {name: A, x_m: 125, y_m: 125}
-  - {name: B, x_m: 2875, y_m: 125}
-start: [0, 0]
-goal: [11, 0]
-)",
-                       "row.yaml");
-}
-
-std::vector<Cell> theRow() {
-  std::vector<Cell> path;
-  for (int x = 0; x < 12; ++x) path.push_back({x, 0});
-  return path;
-}
-
-TEST(Handover, A3WithTimeToTriggerHandsOverOnceWhereTheOffsetIsExceeded) {
-  const Scenario s = twoSitesInARow();
-  const auto model = makeChannelModel(s);  // empirical: RSRP falls 10.55 dB per decade
-  const HandoverCount plain = countHandovers(s, *model, theRow(), {0.0, 0.0, 10.0});
-  EXPECT_EQ(plain.handovers, 1);
-  // Equal RSRP at x = 1500 m, the 138th sample after take-off (x = 125 + 10 k).
-  EXPECT_EQ(plain.serving[137], 0);
-  EXPECT_EQ(plain.serving[138], 1);
-  // 3 dB offset: B must be 1.925 x closer, x > 1934.8 m, first at sample 181; the
-  // 320 ms (4.8 m at 15 m/s) time-to-trigger holds at the next sample, 182.
-  const HandoverCount a3 = countHandovers(s, *model, theRow(), {3.0, 0.32, 10.0});
-  EXPECT_EQ(a3.handovers, 1);
-  EXPECT_EQ(a3.serving[181], 0);
-  EXPECT_EQ(a3.serving[182], 1);
-  // A time-to-trigger longer than the rest of the flight: no handover.
-  EXPECT_EQ(countHandovers(s, *model, theRow(), {3.0, 100.0, 10.0}).handovers, 0);
-  // There and back again: two.
-  std::vector<Cell> back = theRow();
-  for (int x = 10; x >= 0; --x) back.push_back({x, 0});
-  EXPECT_EQ(countHandovers(s, *model, back, {3.0, 0.32, 10.0}).handovers, 2);
-}
-
 }  // namespace
 }  // namespace skyroute
 

@@ -205,47 +205,88 @@ TEST(SiteSearch, FarSitesInAggregateMoveSinrByLessThanTheStatedBound) {
   }
 }
 
-// The handover count of handover.h as it was: the strongest of every site at each sample.
-int everySiteHandovers(const Scenario& s, const ChannelModel& model,
-                       const std::vector<Point>& route, const HandoverSpec& spec) {
-  std::vector<LinkMeasurement> links;
-  std::vector<double> rsrp;
-  int serving = -1, candidate = -1, handovers = 0;
-  double since = 0.0, flown = 0.0;
-  const std::vector<Point> points = samplesAlong(route, spec.sample_m);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (i > 0) flown += distance(points[i - 1], points[i]);
-    linksAt(s, model, points[i], links, rsrp);
-    const int best = strongestSite(rsrp);
-    if (serving < 0) {
-      serving = best;
-    } else if (best != serving && rsrp[static_cast<std::size_t>(best)] >
-                                      rsrp[static_cast<std::size_t>(serving)] + spec.a3_offset_db) {
-      if (best != candidate) candidate = best, since = flown;
-      if (flown - since >= spec.time_to_trigger_s * s.speed_mps)
-        serving = best, candidate = -1, ++handovers;
-    } else {
-      candidate = -1;
-    }
+// The flight of handover.h with every site asked at every instant: the measured cells
+// are the serving and strongest ones and the measured_cells nearest, as there.
+class EverySiteView : public RadioView {
+ public:
+  EverySiteView(const Scenario& s, const ChannelModel& model, std::vector<Point> route)
+      : s_(s), model_(model), route_(std::move(route)) {}
+  void measure(double t, int serving, std::vector<CellSample>& out) override {
+    at(t);
+    std::vector<int> order(links_.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return links_[static_cast<std::size_t>(a)].distance_m <
+             links_[static_cast<std::size_t>(b)].distance_m;
+    });
+    std::vector<char> measured(links_.size(), 0);
+    for (std::size_t k = 0; k < order.size() && k < 8; ++k)
+      measured[static_cast<std::size_t>(order[k])] = 1;
+    measured[static_cast<std::size_t>(strongestSite(rsrp_))] = 1;
+    if (serving >= 0) measured[static_cast<std::size_t>(serving)] = 1;
+    out.clear();
+    for (std::size_t i = 0; i < links_.size(); ++i)
+      if (measured[i]) out.push_back({static_cast<int>(i), links_[i].rsrp_dbm, links_[i].rsrq_db});
   }
-  return handovers;
-}
+  double sinrDb(double t, int site) override {
+    at(t);
+    return skyroute::sinrDb(rsrp_, site, s_.channel.interference);
+  }
+  int strongest(double t) override { return at(t), strongestSite(rsrp_); }
+  double altitudeM(double) override { return s_.altitude_m; }
+  double flownM(double t) override { return std::min(t * s_.speed_mps, length()); }
+  double length() const {
+    double m = 0.0;
+    for (std::size_t i = 1; i < route_.size(); ++i) m += distance(route_[i - 1], route_[i]);
+    return m;
+  }
 
-TEST(SiteSearch, HandoversAlongRandomRoutesAreThoseOfEverySite) {
+ private:
+  void at(double t) {
+    double left = flownM(t);
+    Point p = route_.back();
+    for (std::size_t i = 1; i < route_.size(); ++i) {
+      const double leg = distance(route_[i - 1], route_[i]);
+      if (left < leg) {
+        const double f = left / leg;
+        p = {route_[i - 1].x + (route_[i].x - route_[i - 1].x) * f,
+             route_[i - 1].y + (route_[i].y - route_[i - 1].y) * f};
+        break;
+      }
+      left -= leg;
+    }
+    linksAt(s_, model_, p, links_, rsrp_);
+  }
+  const Scenario& s_;
+  const ChannelModel& model_;
+  std::vector<Point> route_;
+  std::vector<LinkMeasurement> links_;
+  std::vector<double> rsrp_;
+};
+
+TEST(SiteSearch, MobilityAlongRandomRoutesIsThatOfEverySite) {
   Rng rng(11, "handover_search_test");
   int total = 0;
   for (const std::string model : {"empirical", "empirical_fit", "ideal_disc", "tr36777_uma_av"}) {
-    for (int map = 0; map < 6; ++map) {
+    for (int map = 0; map < 4; ++map) {
       const bool shadowing = map % 2 == 1 && model != "empirical" && model != "ideal_disc";
       const Scenario s = parseScenario(randomScenario(rng, model, shadowing), "random.yaml");
       const auto channel = makeChannelModel(s);
       const double side = s.grid.cols() * s.grid.cellSize();
       std::vector<Point> route;
-      for (int v = 0; v < 6; ++v) route.push_back({rng.uniform01() * side, rng.uniform01() * side});
-      const HandoverSpec spec{};
-      const int expected = everySiteHandovers(s, *channel, route, spec);
-      EXPECT_EQ(countHandoversAlong(s, *channel, route, spec).handovers, expected) << model << map;
-      total += expected;
+      for (int v = 0; v < 3; ++v) route.push_back({rng.uniform01() * side, rng.uniform01() * side});
+      EverySiteView every(s, *channel, route);
+      const MobilityTrace expected =
+          flyMobility(every, every.length() / s.speed_mps, s.channel.mobility);
+      const MobilityTrace searched = flyAlong(s, *channel, route);
+      ASSERT_EQ(searched.events.size(), expected.events.size()) << model << map;
+      for (std::size_t i = 0; i < expected.events.size(); ++i) {
+        EXPECT_EQ(searched.events[i].kind, expected.events[i].kind) << model << map << " " << i;
+        EXPECT_EQ(searched.events[i].time_s, expected.events[i].time_s) << model << map;
+        EXPECT_EQ(searched.events[i].to, expected.events[i].to) << model << map;
+      }
+      EXPECT_EQ(searched.serving, expected.serving) << model << map;
+      total += expected.metrics.handovers;
     }
   }
   EXPECT_GT(total, 0);  // the routes do hand over

@@ -154,6 +154,64 @@ TEST(ScenarioErrors, OutOfRange) {
             "bad.yaml:10:22: episode.max_steps: must be in [1, 100000000], got 0");
 }
 
+// channel.mobility (common/mobility_spec.h): ns-3 3.37's defaults, every key read, and
+// each bad value refused where it stands.
+TEST(Scenario, MobilityDefaultsAreNs3sAndEveryKeyIsRead) {
+  const MobilitySpec d = parseScenario(test::kTinyYaml, "tiny.yaml").channel.mobility;
+  EXPECT_EQ(d.measurement_period_s, 0.2);
+  EXPECT_EQ(d.filter_k, 4);
+  EXPECT_EQ(d.a3.hysteresis_db, 3.0);
+  EXPECT_EQ(d.a3.time_to_trigger_s, 0.256);
+  EXPECT_EQ(d.qout_db, -5.0);
+  EXPECT_EQ(d.qin_db, -3.9);
+  EXPECT_EQ(d.n310, 6);
+  EXPECT_EQ(d.t310_s, 1.0);
+  EXPECT_EQ(d.n311, 2);
+  EXPECT_EQ(d.interruption_s, 0.05);
+  const MobilitySpec m =
+      parseScenario(tinyWith("channel:\n  mobility: {measurement_period_s: 0.04, filter_k: 8, "
+                             "algorithm: a2a4_rsrq, a3: {hysteresis_db: 1, offset_db: 2, "
+                             "time_to_trigger_s: 0.1}, height_threshold_m: 60, a3_above: "
+                             "{hysteresis_db: 6}, triggering_cells: 2, n310: 1, t310_s: 2}\n"),
+                    "m.yaml")
+          .channel.mobility;
+  EXPECT_EQ(m.measurement_period_s, 0.04);
+  EXPECT_EQ(m.filter_k, 8);
+  EXPECT_EQ(m.algorithm, HandoverAlgorithm::kA2A4Rsrq);
+  EXPECT_EQ(m.a3.offset_db, 2.0);
+  ASSERT_TRUE(m.a3_above.has_value());
+  EXPECT_EQ(m.a3_above->hysteresis_db, 6.0);
+  EXPECT_EQ(m.a3_above->time_to_trigger_s, 0.1);  // the rest as below the threshold
+  EXPECT_EQ(m.a3At(50.0).hysteresis_db, 1.0);
+  EXPECT_EQ(m.a3At(70.0).hysteresis_db, 6.0);
+  EXPECT_EQ(m.triggering_cells, 2);
+  EXPECT_EQ(m.t310_s, 2.0);
+}
+
+TEST(ScenarioErrors, BadMobilityValuesAreRefusedWhereTheyStand) {
+  const auto mobility = [](const std::string& block) {
+    return errorOf(tinyWith("channel:\n  mobility:\n    " + block + "\n"));
+  };
+  EXPECT_EQ(mobility("t310_s: -1"),
+            "bad.yaml:12:13: channel.mobility.t310_s: must be in [0, 60], got -1");
+  EXPECT_EQ(mobility("filter_k: 20"),
+            "bad.yaml:12:15: channel.mobility.filter_k: must be in [0, 19], got 20");
+  EXPECT_EQ(mobility("qin_db: -6"),
+            "bad.yaml:12:13: channel.mobility.qin_db: Qin must not be below Qout (in-sync needs "
+            "a better link than out-of-sync)");
+  EXPECT_EQ(mobility("measurement_period_s: 0.015"),
+            "bad.yaml:12:27: channel.mobility.measurement_period_s: must be a whole number of "
+            "10 ms radio frames");
+  EXPECT_THAT(mobility("a3: {time_to_trigger_s: -0.1}"),
+              StartsWith("bad.yaml:12:29: channel.mobility.a3.time_to_trigger_s: must be in"));
+  EXPECT_THAT(mobility("a3_above: {hysteresis_db: 5}"),
+              StartsWith("bad.yaml:12:15: channel.mobility.a3_above: needs height_threshold_m"));
+  EXPECT_THAT(mobility("algorithm: a5"), HasSubstr("expected one of: a3_rsrp, a2a4_rsrq"));
+  EXPECT_THAT(mobility("n311: 0"), StartsWith("bad.yaml:12:11: channel.mobility.n311: must be"));
+  EXPECT_THAT(mobility("handover_margin: 3"),
+              StartsWith("bad.yaml:12:5: channel.mobility.handover_margin: unknown key"));
+}
+
 // learning.deep is kept as written for the deep learners' module, which reads its keys
 // (tests/deep_learner/deep_spec_test.cc); here it must be a map. A predicted model with
 // headings is refused whichever order the keys come in.

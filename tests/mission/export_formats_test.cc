@@ -153,7 +153,8 @@ TEST(QgcPlan, CarriesTheNoFlyAreaAsAnExclusionPolygonAndTheRunInItsMetadata) {
   EXPECT_EQ(meta["algorithm"], "qlearning");
   EXPECT_EQ(meta["seed"], "3");
   EXPECT_EQ(meta["length_m"], m.metrics.length_m);
-  EXPECT_EQ(meta["handovers"], m.metrics.handovers);
+  EXPECT_EQ(meta["handovers"], m.metrics.mobility.handovers);
+  EXPECT_EQ(meta["radio_link_failures"], m.metrics.mobility.radio_link_failures);
   // Energy and outage as Table II measures the same path (docs/metrics.md).
   const Scenario s = test::towerListScenario();
   const auto model = makeChannelModel(s);

@@ -176,7 +176,7 @@ TEST(Evaluate, AnExportedRouteGivesBackItsMetricsAndTheOptimumBetweenItsEnds) {
       evaluateMission(test::towerListScenario(), parseFlightPlan(writeQgcPlan(m), "m.plan"), {});
   EXPECT_NEAR(e.metrics.length_m, m.metrics.length_m, 1e-6);
   EXPECT_NEAR(e.metrics.reliable_length_m, m.metrics.reliable_length_m, 1e-6);
-  EXPECT_EQ(e.metrics.handovers, m.metrics.handovers);
+  EXPECT_EQ(e.metrics.mobility.handovers, m.metrics.mobility.handovers);
   EXPECT_EQ(e.speed_mps, 15.0);
   ASSERT_TRUE(e.way_back.has_value());
   ASSERT_TRUE(e.optimum.has_value());

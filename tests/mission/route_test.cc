@@ -43,7 +43,7 @@ TEST(Route, CoverageAndTheLongestStretchOutsideAreMeasuredAcrossLegs) {
   ASSERT_EQ(r.legs.size(), 2u);
   EXPECT_DOUBLE_EQ(r.legs[0].coverageReliability(), 0.5);
   EXPECT_EQ(r.legs[0].serving_site, 0);
-  EXPECT_EQ(r.handovers, 0);  // one site
+  EXPECT_EQ(r.mobility.handovers, 0);  // one site
   EXPECT_FALSE(r.legs[0].crosses_no_fly);
 }
 
