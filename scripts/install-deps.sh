@@ -34,6 +34,9 @@ packages=(
   # learners, and not the serial one: the serial build gave other bits when two
   # learners multiplied on two threads at once
   libtorch-dev python3-torch libopenblas0-pthread
+  # ns-3 3.37 (issue 31): its LTE model's handovers and radio link failures, and its
+  # TR 38.901 path loss, checked against ours in tests/ns3
+  libns3-dev
   # command line, tests, benchmarks
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
 )

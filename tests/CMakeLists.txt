@@ -188,3 +188,18 @@ skyroute_test(transport_test
   SOURCES transport/run_filter_test.cc transport/policy_message_test.cc transport/run_message_test.cc
           transport/outage_message_test.cc transport/topic_selection_test.cc
   LIBS skyroute_transport)
+
+# ns-3 3.37 (libns3-dev) checks our channel models and handovers against its own; the
+# tests skip, saying why, where it is not installed.
+# Through pkg-config: Debian's ns3Config.cmake names helper programs the package does
+# not install, and fails. Its .pc files' -I/usr\; is not used (the headers are in
+# /usr/include/ns3, found by default).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NS3 QUIET ns3-propagation ns3-mobility ns3-core)
+skyroute_test(ns3_test
+  SOURCES ns3/ns3_path_loss_test.cc
+  LIBS skyroute_channel)
+if(NS3_FOUND)
+  target_link_libraries(ns3_test PRIVATE ${NS3_LIBRARIES})
+  target_compile_definitions(ns3_test PRIVATE SKYROUTE_HAVE_NS3)
+endif()
