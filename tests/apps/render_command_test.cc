@@ -71,11 +71,13 @@ TEST_F(Render, ARecordedRunGivesEveryFigureAndTheTable) {
                                "handovers |"));
   EXPECT_THAT(table, HasSubstr("| qlearning |"));
   // The optimum flies E3 N E2 N2 E2 S E4 N: 4 km in 8 legs, so 4000 x 9.2356535 J/m and 8
-  // accelerations of 229.436 J: 38778.1 J = 10.77 Wh, 9695 J/km; it is never out.
+  // accelerations of 229.436 J: 38778.1 J = 10.77 Wh, 9695 J/km; it is never out. Its 2
+  // handovers over 4 km are 0.50 per km, each 50 ms without a serving cell: 0.10 s.
   EXPECT_THAT(
       table,
       HasSubstr("| optimal | 16.0 ± 0.0 | 4.00 ± 0.00 | 92.5 ± 0.0 | 2.0 ± 0.0 | 10.77 ± 0.00 "
-                "| 9695 ± 0 | 0.0 ± 0.0 | 0.0 ± 0.0 | 0 ± 0 | 0.0 ± 0.0 | 4.80 ± 0.00 |"));
+                "| 9695 ± 0 | 0.0 ± 0.0 | 0.0 ± 0.0 | 0 ± 0 | 0.0 ± 0.0 | 0.50 ± 0.00 | 0.0 ± 0.0 "
+                "| 0.0 ± 0.0 | 0.0 ± 0.0 | 0.10 ± 0.00 | 4.80 ± 0.00 |"));
   const std::string csv = readFile(out / "table.csv");
   EXPECT_THAT(csv, HasSubstr("algorithm,seeds,steps_mean,steps_ci95,"));
   EXPECT_THAT(csv, HasSubstr("\noptimal,2,16,0,4,0,"));
