@@ -176,6 +176,9 @@ class MobilityMachine {
     for (auto it = pending_.begin(); it != pending_.end();) {  // no longer measured
       it = filtered_.count(it->first) ? std::next(it) : pending_.erase(it);
     }
+    for (auto it = triggered_.begin(); it != triggered_.end();) {
+      it = filtered_.count(*it) ? std::next(it) : triggered_.erase(it);
+    }
   }
 
   void reportA3() {

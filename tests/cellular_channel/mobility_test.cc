@@ -25,7 +25,8 @@ class FunctionView : public RadioView {
   void measure(double t, int, std::vector<CellSample>& out) override {
     out.clear();
     for (std::size_t s = 0; s < rsrp_.size(); ++s)
-      out.push_back({static_cast<int>(s), rsrp_[s](t), rsrp_[s](t) + 70.0});  // RSRQ: a shift
+      if (measured_(static_cast<int>(s), t))
+        out.push_back({static_cast<int>(s), rsrp_[s](t), rsrp_[s](t) + 70.0});  // RSRQ: a shift
   }
   double sinrDb(double t, int site) override { return sinr_[static_cast<std::size_t>(site)](t); }
   int strongest(double t) override {
@@ -37,6 +38,7 @@ class FunctionView : public RadioView {
   double altitudeM(double t) override { return altitude_(t); }
   double flownM(double t) override { return 10.0 * t; }
   Level altitude_ = [](double) { return 80.0; };
+  std::function<bool(int site, double t)> measured_ = [](int, double) { return true; };
 
  private:
   std::vector<Level> rsrp_, sinr_;
@@ -222,6 +224,15 @@ TEST(Mobility, TwoTriggeringCellsNeedTwoNeighbours) {
   EXPECT_EQ(trace.events[0].to, 2);
   spec.triggering_cells = 1;
   EXPECT_EQ(flyMobility(one, 10.0, spec).metrics.handovers, 1);
+  // A triggered cell no longer measured no longer counts: cell 1 triggers at 5.26 s and
+  // is lost from 6 s, cell 2 triggers from 8 s: one cell, no handover (and no lookup of
+  // the lost cell's filtered value, which threw before).
+  spec.triggering_cells = 2;
+  FunctionView lost(
+      {constant(-80.0), rising(0.0), [](double t) { return t < 8.0 ? -100.0 : -70.0; }},
+      {constant(20.0), constant(20.0), constant(20.0)});
+  lost.measured_ = [](int site, double t) { return site != 1 || t < 6.0; };
+  EXPECT_EQ(flyMobility(lost, 10.0, spec).metrics.handovers, 0);
 }
 
 // Release 15: above 100 m the A3 hysteresis is 12 dB, so a neighbour 10 dB stronger
