@@ -66,6 +66,12 @@ struct Filtered {
   double rsrq_db = 0.0;
 };
 
+struct FrameSum {
+  double rsrp_db = 0.0;
+  double rsrq_db = 0.0;
+  int frames = 0;
+};
+
 class MobilityMachine {
  public:
   MobilityMachine(RadioView& view, const MobilitySpec& spec)
@@ -96,6 +102,7 @@ class MobilityMachine {
       if (mode_ != Mode::kConnected) return;  // the handover failed
     }
     if (monitorRadioLink()) return;
+    if (spec_.l1_averaging || measuring) sampleCells();
     if (measuring) measureCells();
     if (spec_.algorithm == HandoverAlgorithm::kA3Rsrp) reportA3();
   }
@@ -138,10 +145,24 @@ class MobilityMachine {
   }
 
   // ---- measurements and events
-  void measureCells() {
+  // Layer 1: each cell's RSRP and RSRQ summed (dB) over the frames since the last
+  // measurement; a cell the last frame does not measure is not reported.
+  void sampleCells() {
     view_.measure(t_, serving_, samples_);
-    std::map<int, Filtered> next;
+    if (!spec_.l1_averaging) frame_sums_.clear();
+    std::map<int, FrameSum> kept;
     for (const CellSample& s : samples_) {
+      FrameSum sum = frame_sums_.count(s.site) ? frame_sums_[s.site] : FrameSum{};
+      sum.rsrp_db += s.rsrp_dbm, sum.rsrq_db += s.rsrq_db, ++sum.frames;
+      kept[s.site] = sum;
+    }
+    frame_sums_ = std::move(kept);
+  }
+
+  void measureCells() {
+    std::map<int, Filtered> next;
+    for (const auto& [site, sum] : frame_sums_) {
+      const CellSample s{site, sum.rsrp_db / sum.frames, sum.rsrq_db / sum.frames};
       const auto old = filtered_.find(s.site);
       Filtered f{s.rsrp_dbm, s.rsrq_db};
       if (old != filtered_.end()) {
@@ -151,6 +172,7 @@ class MobilityMachine {
       next[s.site] = f;
     }
     filtered_ = std::move(next);  // a cell no longer measured starts afresh
+    frame_sums_.clear();
     const auto serving = filtered_.find(serving_);
     if (serving == filtered_.end()) return;  // the serving cell was not measured
     if (spec_.algorithm == HandoverAlgorithm::kA3Rsrp) {
@@ -226,6 +248,7 @@ class MobilityMachine {
     until_frame_ = frame_ + framesOf(seconds);
     pending_.clear();
     triggered_.clear();
+    frame_sums_.clear();
     resetRadioLinkMonitoring();
     if (until_frame_ > frame_) return interrupted();
     mode == Mode::kExecuting ? completeHandover() : reestablish();  // no interruption at all
@@ -293,6 +316,7 @@ class MobilityMachine {
   int before_last_ = -1;
   long long last_handover_frame_ = -1;
   std::vector<CellSample> samples_;
+  std::map<int, FrameSum> frame_sums_;  // layer 1, since the last measurement
   std::map<int, Filtered> filtered_;
   std::map<int, long long> pending_;  // A3 entered at frame
   std::set<int> triggered_;

@@ -6,7 +6,8 @@
 //                               qout_window of frames all below Qout) start T310, N311
 //                               in-sync ones (qin_window of frames above Qin) stop it;
 //                               T310 expiring is a radio link failure (RLF);
-//   every measurement period    each measured cell's RSRP and RSRQ through the layer-3
+//   every measurement period    each measured cell's RSRP and RSRQ (the mean in dB of
+//                               the period's frames, l1_averaging) through the layer-3
 //                               filter F = (1 - a) F + a M, a = 2^(-k/4) (in dB, the
 //                               first measurement taken as it is); event A3 per
 //                               neighbour: entering Mn - Hys > Mp + Off starts its

@@ -3,6 +3,9 @@
 // ns-3 3.37's LTE model (LENA), so that its handovers can be compared with ours:
 //
 //   measurement_period_s  0.2   LteUePhy::UeMeasurementsFilterPeriod (200 ms reports)
+//   l1_averaging          true  a report's RSRP / RSRQ are the mean (in dB) of the
+//                               period's frames, as LteUePhy averages its subframes;
+//                               false: the frame of the report alone
 //   filter_k              4     TS 36.331 filterCoefficient fc4: F = (1 - a) F + a M,
 //                               a = 1 / 2^(k / 4), in dB (5.5.3.2)
 //   A3 (a3_rsrp)                A3RsrpHandoverAlgorithm: hysteresis 3 dB, 256 ms TTT,
@@ -48,6 +51,7 @@ struct A3Spec {
 
 struct MobilitySpec {
   double measurement_period_s = 0.2;
+  bool l1_averaging = true;
   int filter_k = 4;
   HandoverAlgorithm algorithm = HandoverAlgorithm::kA3Rsrp;
   A3Spec a3;

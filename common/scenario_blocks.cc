@@ -66,6 +66,10 @@ void readMobility(const ConfigNode& b, const char* k, ChannelSpec& spec) {
   };
   readBlock<M>(*node, m,
                {numberKey("measurement_period_s", &M::measurement_period_s, kRadioFrameS, 10.0),
+                {"l1_averaging",
+                 [](const ConfigNode& n, const char* key, M& out) {
+                   if (n.has(key)) out.l1_averaging = n.child(key).asBool();
+                 }},
                 integerKey("filter_k", &M::filter_k, 0, 19),
                 choiceKey("algorithm", &M::algorithm, kHandoverAlgorithmNames),
                 {"a3",

@@ -196,10 +196,18 @@ skyroute_test(transport_test
 # /usr/include/ns3, found by default).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NS3 QUIET ns3-propagation ns3-mobility ns3-core)
+pkg_check_modules(NS3_LTE QUIET ns3-lte ns3-internet ns3-point-to-point)
 skyroute_test(ns3_test
   SOURCES ns3/ns3_path_loss_test.cc
   LIBS skyroute_channel)
 if(NS3_FOUND)
   target_link_libraries(ns3_test PRIVATE ${NS3_LIBRARIES})
   target_compile_definitions(ns3_test PRIVATE SKYROUTE_HAVE_NS3)
+endif()
+skyroute_test(ns3_lte_test
+  SOURCES ns3/ns3_handover_test.cc $<$<BOOL:${NS3_LTE_FOUND}>:ns3/ns3_lte_flight.cc>
+  LIBS skyroute_channel)
+if(NS3_LTE_FOUND)
+  target_link_libraries(ns3_lte_test PRIVATE ${NS3_LTE_LIBRARIES} ${NS3_LIBRARIES})
+  target_compile_definitions(ns3_lte_test PRIVATE SKYROUTE_HAVE_NS3)
 endif()

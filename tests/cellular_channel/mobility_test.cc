@@ -58,15 +58,21 @@ const MobilityEvent* only(const MobilityTrace& trace, MobilityEventKind kind) {
   return found;
 }
 
-// A falls 1 dB/s from -80 dBm, B rises 1 dB/s from -100.1 dBm. Unfiltered (k = 0), A3's
-// B - 3 > A holds for t > 11.55 s: first measured at 11.6 s (the 200 ms grid), still at
-// 11.8 s, so the 256 ms time-to-trigger (26 frames) ends at 11.86 s; the execution's
-// 50 ms (5 frames) ends at 11.91 s, where B serves.
+// A falls 1 dB/s from -80 dBm, B rises 1 dB/s from -100.1 dBm. With neither layer-1
+// averaging nor the layer-3 filter, A3's B - 3 > A holds for t > 11.55 s: first
+// measured at 11.6 s (the 200 ms grid), still at 11.8 s, so the 256 ms time-to-trigger
+// (26 frames) ends at 11.86 s; the execution's 50 ms (5 frames) ends at 11.91 s, where
+// B serves. Layer-1 averaging (the default) reports the mean of the period's 20 frames,
+// t - 0.19 .. t, which for a steady slope is the value at t - 0.095 s: A3 then holds
+// for t > 11.645 s, measured at 11.8 s, done at 12.11 s. The layer-3 filter (k = 4,
+// a = 1/2) lags a steady slope of s per measurement by s (1 - a) / a = 0.2 dB for each
+// cell: t > 11.845 s, measured at 12.0 s, done at 12.31 s.
 TEST(Mobility, TwoSitesCrossingHandOverOnceAtTheWorkedOutTime) {
   FunctionView view({[](double t) { return -80.0 - t; }, [](double t) { return -100.1 + t; }},
                     {constant(20.0), constant(20.0)});
   MobilitySpec spec;
   spec.filter_k = 0;
+  spec.l1_averaging = false;
   const MobilityTrace trace = flyMobility(view, 20.0, spec);
   EXPECT_EQ(trace.metrics.handovers, 1);
   EXPECT_EQ(trace.metrics.ping_pongs, 0);
@@ -80,19 +86,20 @@ TEST(Mobility, TwoSitesCrossingHandOverOnceAtTheWorkedOutTime) {
   EXPECT_NEAR(h->flown_m, 119.1, 1e-9);
   EXPECT_DOUBLE_EQ(trace.metrics.flown_m, 200.0);
   EXPECT_DOUBLE_EQ(trace.metrics.handoversPerKm(), 5.0);
-  // The serving cell at each measurement: A until 11.8 s, -1 while executing (none of
-  // the grid's instants falls in 11.86-11.91 s), B from 12.0 s.
+  // The serving cell at each measurement: A until 11.8 s, B from 12.0 s.
   ASSERT_EQ(trace.serving.size(), 101u);
   EXPECT_EQ(trace.serving[59], 0);
   EXPECT_EQ(trace.serving[60], 1);
 
-  // The default filter (k = 4, a = 1/2) lags a steady slope of s per measurement by
-  // s (1 - a) / a: A reads 0.2 dB high, B 0.2 dB low, so A3 holds from t > 11.75 s,
-  // measured at 11.8 s: the handover completes one measurement later, at 12.11 s.
+  spec.l1_averaging = true;
+  const MobilityTrace averaged_trace = flyMobility(view, 20.0, spec);
+  const MobilityEvent* averaged = only(averaged_trace, MobilityEventKind::kHandover);
+  ASSERT_NE(averaged, nullptr);
+  EXPECT_NEAR(averaged->time_s, 12.11, 1e-9);
   const MobilityTrace filtered = flyMobility(view, 20.0, MobilitySpec{});
   const MobilityEvent* f = only(filtered, MobilityEventKind::kHandover);
   ASSERT_NE(f, nullptr);
-  EXPECT_NEAR(f->time_s, 12.11, 1e-9);
+  EXPECT_NEAR(f->time_s, 12.31, 1e-9);
 }
 
 // One site; its SINR is 10 dB but -10 dB (below Qout, -5 dB) from 5 s for `fade_s`.
@@ -138,8 +145,9 @@ TEST(Mobility, AFadeShorterThanT310AllowsIsNoFailureALongerOneIs) {
 }
 
 // A for t < 10 s and from 10 + `stay_s`, B strongest between (10 dB apart, unfiltered).
-// To B: measured at 10.0 s, held at 10.2 s, triggered at 10.26 s, done at 10.31 s. Back
-// to A: measured at 10 + stay, done 0.31 s later; a ping-pong when that is within
+// The measurement at 10.0 s averages frames 9.81-10.0 s, only the last of them B's: A3
+// is first met at 10.2 s, held at 10.4 s, triggered at 10.46 s, done at 10.51 s. Back
+// to A: met at 10 + stay + 0.2 s, done 0.31 s later; a ping-pong when that is within
 // ping_pong_s (1 s) of the first.
 MobilityTrace visitB(double stay_s, double ping_pong_s = 1.0) {
   const auto inB = [stay_s](double t) { return t >= 10.0 - 1e-9 && t < 10.0 + stay_s - 1e-9; };
@@ -157,19 +165,20 @@ TEST(Mobility, AReturnWithinThePingPongTimeIsAPingPong) {
   EXPECT_EQ(quick.metrics.handovers, 2);
   EXPECT_EQ(quick.metrics.ping_pongs, 1);
   ASSERT_EQ(quick.events.size(), 2u);
-  EXPECT_NEAR(quick.events[0].time_s, 10.31, 1e-9);
-  EXPECT_NEAR(quick.events[1].time_s, 10.91, 1e-9);
+  EXPECT_NEAR(quick.events[0].time_s, 10.51, 1e-9);
+  EXPECT_NEAR(quick.events[1].time_s, 11.11, 1e-9);
   EXPECT_FALSE(quick.events[0].ping_pong);
   EXPECT_TRUE(quick.events[1].ping_pong);
   EXPECT_NEAR(quick.metrics.interruption_s, 0.1, 1e-9);
-  const MobilityTrace slow = visitB(1.6);  // back at 11.91 s, 1.6 s after: not one
+  const MobilityTrace slow = visitB(1.6);  // back at 12.11 s, 1.6 s after: not one
   EXPECT_EQ(slow.metrics.handovers, 2);
   EXPECT_EQ(slow.metrics.ping_pongs, 0);
   EXPECT_EQ(visitB(1.6, 2.0).metrics.ping_pongs, 1);  // within a 2 s ping-pong time
 }
 
-// B is the stronger from 10 s but its SINR is below Qout: the handover fails at its end
-// (10.31 s), and the UE re-establishes 200 ms later to the strongest cell, B.
+// B is the stronger from 10 s but its SINR is below Qout: met at 10.2 s (as above), the
+// handover fails at its end (10.51 s), and the UE re-establishes 200 ms later to the
+// strongest cell, B.
 TEST(Mobility, AHandoverIntoACellBelowQoutFails) {
   FunctionView view({[](double t) { return t < 10.0 - 1e-9 ? -80.0 : -90.0; },
                      [](double t) { return t < 10.0 - 1e-9 ? -90.0 : -80.0; }},
@@ -181,17 +190,18 @@ TEST(Mobility, AHandoverIntoACellBelowQoutFails) {
   EXPECT_EQ(trace.metrics.handover_failures, 1);
   const MobilityEvent* hof = only(trace, MobilityEventKind::kHandoverFailure);
   ASSERT_NE(hof, nullptr);
-  EXPECT_NEAR(hof->time_s, 10.31, 1e-9);
+  EXPECT_NEAR(hof->time_s, 10.51, 1e-9);
   const MobilityEvent* back = only(trace, MobilityEventKind::kReestablishment);
   ASSERT_NE(back, nullptr);
-  EXPECT_NEAR(back->time_s, 10.51, 1e-9);
+  EXPECT_NEAR(back->time_s, 10.71, 1e-9);
   EXPECT_EQ(back->to, 1);
   EXPECT_NEAR(trace.metrics.interruption_s, 0.25, 1e-9);
 }
 
-// A2/A4 on RSRQ (here RSRP + 70 dB): A's RSRQ is -t dB, B's -6 dB. A2 holds from
-// t > 4.5 s, but B is 0.5 dB better only from t >= 6.5 s: measured at 6.6 s (the grid
-// has 6.4 and 6.6), the handover starts there and is done at 6.65 s.
+// A2/A4 on RSRQ (here RSRP + 70 dB): A's RSRQ is -t dB, B's -6 dB; averaged over the
+// period, A reads -(t - 0.095). A2 holds from t > 4.595 s, but B is 0.5 dB better only
+// from t >= 6.595 s: measured at 6.6 s (the grid has 6.4 and 6.6), the handover starts
+// there and is done at 6.65 s.
 TEST(Mobility, A2A4HandsOverWhenTheServingRsrqIsLowAndANeighbourBetter) {
   FunctionView view({[](double t) { return -70.0 - t; }, constant(-76.0)},
                     {constant(20.0), constant(20.0)});
