@@ -1,14 +1,19 @@
 // Environment steps per second of training on scenarios/paper.yaml in one process, one
 // core: the library's Q-learning and SARSA through the Learner interface, against a
-// bare hand-written Q-learning loop over the same transition table (the ceiling).
+// bare hand-written Q-learning loop over the same transition table (the ceiling); and
+// what the UE state machine (cellular_channel/mobility.h) costs a run beside them: the
+// flight of one greedy path (the optimum's, 13 km) through it, as every table flies each
+// distinct greedy path once.
 #include <benchmark/benchmark.h>
 
 #include <string>
 
 #include "cellular_channel/channel_model.h"
+#include "cellular_channel/handover.h"
 #include "common/rng.h"
 #include "learner/exploration.h"
 #include "learner/training.h"
+#include "planner/exact_optimum.h"
 
 namespace skyroute {
 namespace {
@@ -86,7 +91,21 @@ void BM_BareQLearningLoop(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 
+void BM_FlyTheOptimumsPathThroughTheMobility(benchmark::State& state) {
+  const Paper& p = paper();
+  const auto model = makeChannelModel(p.scenario);
+  const RunResult optimum = planOptimal(p.scenario, p.world, 1);
+  double flown_s = 0.0;
+  for (auto _ : state) {
+    const MobilityTrace trace = flyPath(p.scenario, *model, optimum.greedy.path);
+    flown_s += trace.metrics.flown_m / p.scenario.speed_mps;
+    benchmark::DoNotOptimize(trace.metrics.handovers);
+  }
+  state.counters["flight_s_per_s"] = benchmark::Counter(flown_s, benchmark::Counter::kIsRate);
+}
+
 BENCHMARK(BM_TrainQLearning)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FlyTheOptimumsPathThroughTheMobility)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TrainSarsa)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BareQLearningLoop)->Unit(benchmark::kMillisecond);
 

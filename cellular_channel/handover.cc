@@ -47,6 +47,15 @@ class PathRadioView : public RadioView {
 
   void measure(double t_s, int serving, std::vector<CellSample>& out) override {
     linksAt(t_s);
+    if (at_m_ == measured_at_m_ && serving == measured_serving_) {
+      out = measured_;  // the same links and serving cell as the last frame
+      return;
+    }
+    measureAnew(serving, out);
+    measured_ = out, measured_at_m_ = at_m_, measured_serving_ = serving;
+  }
+
+  void measureAnew(int serving, std::vector<CellSample>& out) {
     out.clear();
     const int strongest = strongestIndex();
     std::vector<int> order(near_.links.size());
@@ -74,6 +83,13 @@ class PathRadioView : public RadioView {
 
   double sinrDb(double t_s, int site) override {
     linksAt(t_s);
+    if (at_m_ != sinr_at_m_ || site != sinr_site_) {
+      sinr_db_ = sinrAnew(site), sinr_at_m_ = at_m_, sinr_site_ = site;
+    }
+    return sinr_db_;
+  }
+
+  double sinrAnew(int site) const {
     for (std::size_t i = 0; i < near_.links.size(); ++i)
       if (near_.links[i].site == site)
         return skyroute::sinrDb(near_, static_cast<int>(i), scenario_.channel.interference);
@@ -93,10 +109,15 @@ class PathRadioView : public RadioView {
   double flownM(double t_s) override { return std::min(t_s * scenario_.speed_mps, lengthM()); }
 
  private:
+  // The links where the UAV is at t, taken every link_step_m of flown distance (the
+  // nearest such point; every frame's own point with 0) and kept while it stays there.
   void linksAt(double t_s) {
-    if (t_s == at_s_) return;
-    at_s_ = t_s;
-    search_.linksAt(positionAt(flownM(t_s)), 1, /*need_power=*/true, near_);
+    const double step = scenario_.channel.mobility.link_step_m;
+    const double flown =
+        step > 0.0 ? std::min(std::round(flownM(t_s) / step) * step, lengthM()) : flownM(t_s);
+    if (flown == at_m_) return;
+    at_m_ = flown;
+    search_.linksAt(positionAt(flown), 1, /*need_power=*/true, near_);
   }
   int strongestIndex() const { return strongestSite(near_.rsrp_dbm); }
   LinkMeasurement farLink(int site) const {
@@ -118,8 +139,14 @@ class PathRadioView : public RadioView {
   const ChannelModel& model_;
   const SiteSearch search_;
   const std::vector<Point>& vertices_;
-  std::vector<double> starts_m_;  // flown distance at each vertex
-  double at_s_ = -1.0;
+  std::vector<double> starts_m_;      // flown distance at each vertex
+  double at_m_ = -1.0;                // the flown distance of near_
+  std::vector<CellSample> measured_;  // measure()'s answer at measured_at_m_
+  double measured_at_m_ = -1.0;
+  int measured_serving_ = -2;
+  double sinr_db_ = 0.0;  // sinrDb()'s answer for sinr_site_ at sinr_at_m_
+  double sinr_at_m_ = -1.0;
+  int sinr_site_ = -2;
   Point position_;
   NearbyLinks near_;
 };

@@ -3,7 +3,9 @@
 // the UE state machine of mobility.h runs on what it measures there, with the scenario's
 // channel.mobility. The links come from the scenario's channel model: every site's
 // RSRP and the serving cell's SINR against all of them (interference.h), with the
-// measured cells the serving and strongest ones and the `measured_cells` nearest.
+// measured cells the serving and strongest ones and the `measured_cells` nearest. The
+// links are taken every `link_step_m` (1 m) of flown distance and held between: at
+// 15 m/s one evaluation serves about 7 frames.
 #pragma once
 
 #include <map>

@@ -67,6 +67,7 @@ struct Filtered {
 };
 
 struct FrameSum {
+  int site = -1;
   double rsrp_db = 0.0;
   double rsrq_db = 0.0;
   int frames = 0;
@@ -150,18 +151,26 @@ class MobilityMachine {
   void sampleCells() {
     view_.measure(t_, serving_, samples_);
     if (!spec_.l1_averaging) frame_sums_.clear();
-    std::map<int, FrameSum> kept;
+    kept_sums_.clear();
+    std::size_t next_old = 0;  // both lists come mostly in ascending site order
     for (const CellSample& s : samples_) {
-      FrameSum sum = frame_sums_.count(s.site) ? frame_sums_[s.site] : FrameSum{};
+      FrameSum sum{s.site};
+      if (next_old < frame_sums_.size() && frame_sums_[next_old].site == s.site) {
+        sum = frame_sums_[next_old++];
+      } else {
+        for (const FrameSum& old : frame_sums_)
+          if (old.site == s.site) sum = old;
+      }
       sum.rsrp_db += s.rsrp_dbm, sum.rsrq_db += s.rsrq_db, ++sum.frames;
-      kept[s.site] = sum;
+      kept_sums_.push_back(sum);
     }
-    frame_sums_ = std::move(kept);
+    std::swap(frame_sums_, kept_sums_);
   }
 
   void measureCells() {
     std::map<int, Filtered> next;
-    for (const auto& [site, sum] : frame_sums_) {
+    for (const FrameSum& sum : frame_sums_) {
+      const int site = sum.site;
       const CellSample s{site, sum.rsrp_db / sum.frames, sum.rsrq_db / sum.frames};
       const auto old = filtered_.find(s.site);
       Filtered f{s.rsrp_dbm, s.rsrq_db};
@@ -316,7 +325,8 @@ class MobilityMachine {
   int before_last_ = -1;
   long long last_handover_frame_ = -1;
   std::vector<CellSample> samples_;
-  std::map<int, FrameSum> frame_sums_;  // layer 1, since the last measurement
+  std::vector<FrameSum> frame_sums_;  // layer 1, since the last measurement
+  std::vector<FrameSum> kept_sums_;   // the next frame's, reused
   std::map<int, Filtered> filtered_;
   std::map<int, long long> pending_;  // A3 entered at frame
   std::set<int> triggered_;

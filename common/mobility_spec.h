@@ -27,6 +27,8 @@
 //   ping_pong_s           1.0   a return to the previous cell this soon after a handover
 //   measured_cells        8     the UE measures the serving and strongest cells and this
 //                               many nearest (TS 36.133 8.1.2.2.1: at least 8 per carrier)
+//   link_step_m           1     the links are evaluated every metre flown and held between
+//                               (0: at every frame's own point); ours, for speed
 //   aerial (Release 15)         A3's offset, hysteresis and TTT above a height threshold
 //                               (TS 36.331 heightThreshold), and numberOfTriggeringCells
 #pragma once
@@ -72,6 +74,7 @@ struct MobilitySpec {
   double reestablishment_s = 0.2;
   double ping_pong_s = 1.0;
   int measured_cells = 8;
+  double link_step_m = 1.0;
 
   // The A3 parameters at `altitude_m`.
   const A3Spec& a3At(double altitude_m) const {

@@ -94,7 +94,8 @@ void readMobility(const ConfigNode& b, const char* k, ChannelSpec& spec) {
                 integerKey("n311", &M::n311, 1, 10),
                 seconds("reestablishment_s", &M::reestablishment_s, 60.0),
                 seconds("ping_pong_s", &M::ping_pong_s, 3600.0),
-                integerKey("measured_cells", &M::measured_cells, 1, 64)});
+                integerKey("measured_cells", &M::measured_cells, 1, 64),
+                numberKey("link_step_m", &M::link_step_m, 0.0, 100.0)});
   using Window = std::pair<const char*, double>;
   for (const auto& [key, value] :
        {Window{"measurement_period_s", m.measurement_period_s},

@@ -270,7 +270,8 @@ TEST(SiteSearch, MobilityAlongRandomRoutesIsThatOfEverySite) {
   for (const std::string model : {"empirical", "empirical_fit", "ideal_disc", "tr36777_uma_av"}) {
     for (int map = 0; map < 4; ++map) {
       const bool shadowing = map % 2 == 1 && model != "empirical" && model != "ideal_disc";
-      const Scenario s = parseScenario(randomScenario(rng, model, shadowing), "random.yaml");
+      Scenario s = parseScenario(randomScenario(rng, model, shadowing), "random.yaml");
+      s.channel.mobility.link_step_m = 0.0;  // every frame's point, as EverySiteView
       const auto channel = makeChannelModel(s);
       const double side = s.grid.cols() * s.grid.cellSize();
       std::vector<Point> route;
