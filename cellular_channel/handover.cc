@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <set>
+#include <thread>
 
 #include "cellular_channel/interference.h"
 #include "cellular_channel/site_search.h"
@@ -171,6 +173,25 @@ const MobilityMetrics& HandoverCounter::metrics(const std::vector<Cell>& path) {
   const auto it = flown_.find(path);
   if (it != flown_.end()) return it->second;
   return flown_.emplace(path, flyPath(scenario_, model_, path).metrics).first->second;
+}
+
+void HandoverCounter::flyAll(const std::vector<const std::vector<Cell>*>& paths) {
+  std::vector<const std::vector<Cell>*> todo;
+  std::set<std::vector<Cell>> seen;
+  for (const std::vector<Cell>* path : paths)
+    if (!flown_.count(*path) && seen.insert(*path).second) todo.push_back(path);
+  std::vector<MobilityMetrics> metrics(todo.size());
+  const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1,
+                                                      std::max<std::size_t>(1, todo.size()));
+  std::vector<std::thread> workers;
+  for (std::size_t w = 0; w < threads; ++w) {
+    workers.emplace_back([&, w] {
+      for (std::size_t i = w; i < todo.size(); i += threads)
+        metrics[i] = flyPath(scenario_, model_, *todo[i]).metrics;
+    });
+  }
+  for (std::thread& worker : workers) worker.join();
+  for (std::size_t i = 0; i < todo.size(); ++i) flown_.emplace(*todo[i], metrics[i]);
 }
 
 }  // namespace skyroute

@@ -34,6 +34,9 @@ class HandoverCounter {
   HandoverCounter(const Scenario& scenario, const ChannelModel& model)
       : scenario_(scenario), model_(model) {}
   const MobilityMetrics& metrics(const std::vector<Cell>& path);
+  // Flies the distinct paths not flown yet, on every hardware thread (each path alone, so
+  // the metrics are those of flying them one by one).
+  void flyAll(const std::vector<const std::vector<Cell>*>& paths);
   const MobilitySpec& spec() const { return scenario_.channel.mobility; }
 
  private:

@@ -143,6 +143,10 @@ ResultsTable summarise(const Scenario& scenario, const Experiment& experiment,
 }
 
 void addHandovers(ResultsTable& table, HandoverCounter& counter) {
+  std::vector<const std::vector<Cell>*> paths;
+  for (const AlgorithmSummary& row : table.rows)
+    for (const RunResult* run : row.runs) paths.push_back(&run->greedy.path);
+  counter.flyAll(paths);
   for (AlgorithmSummary& row : table.rows) {
     for (std::size_t i = 0; i < row.runs.size(); ++i) {
       const MobilityMetrics& m = counter.metrics(row.runs[i]->greedy.path);

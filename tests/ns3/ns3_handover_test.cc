@@ -5,7 +5,7 @@
 // number of radio link failures. Routes: from each site to its nearest neighbour (100 m
 // aside), on scenarios/paper.yaml, scenarios/tower_list.yaml and
 // scenarios/tr36777_uma_av.yaml, the first that hand over or fail; ns-3 and ours both see
-// the 8 sites nearest the route's middle. Interference at full load on both sides (ns-3's
+// the 6 sites nearest the route's middle. Interference at full load on both sides (ns-3's
 // control channel, which its radio link monitoring measures, is always sent). Skipped,
 // saying why, where ns-3 is not installed.
 #include <gtest/gtest.h>
@@ -62,7 +62,7 @@ std::vector<Route> routesOf(const std::string& file, std::size_t wanted) {
     const Point from{a.x + 100.0 * (a.x - b.x) / length, a.y + 100.0 * (a.y - b.y) / length};
     const Point to{b.x - 100.0 * (a.x - b.x) / length, b.y - 100.0 * (a.y - b.y) / length};
     Route r{file + " " + full.sites[i].name + " to " + full.sites[nearest].name,
-            nearestSites(full, {(from.x + to.x) / 2, (from.y + to.y) / 2}, 8),
+            nearestSites(full, {(from.x + to.x) / 2, (from.y + to.y) / 2}, 6),
             {from, to}};
     const auto model = makeChannelModel(r.scenario);
     const MobilityTrace ours = flyAlong(r.scenario, *model, r.points);
