@@ -223,7 +223,8 @@ TEST(RenderFigures, WritesEveryImageAndSaysWhatIsMissing) {
 }
 
 // The link profile: per path an RSRP and a SINR panel over the distance flown, the
-// reliable stretch shaded, the outage threshold dashed, the handover a black triangle.
+// reliable stretch shaded, the outage threshold dashed, the handover a black triangle and
+// a radio link failure a vermillion one.
 TEST(LinkProfileFigure, ShadesTheReliableStretchAndDrawsTheLinkTheThresholdAndTheHandover) {
   RenderInput input = smallInput();
   input.paths.resize(1);
@@ -235,6 +236,7 @@ TEST(LinkProfileFigure, ShadesTheReliableStretchAndDrawsTheLinkTheThresholdAndTh
   }
   link.reliable = {{0.0, 500.0}};
   link.handovers_m = {700.0};
+  link.failures_m = {900.0};
   input.scenario.metrics.outage.sinr_db = -5.0;
   const RenderOptions options{800, 1.0};
   const cv::Mat image = drawLinkProfile(input, options);
@@ -271,6 +273,8 @@ TEST(LinkProfileFigure, ShadesTheReliableStretchAndDrawsTheLinkTheThresholdAndTh
   EXPECT_NE(image.at<cv::Vec3b>(g.toPixel(sinr, 400.0, g.sinr_hi, g.sinr_lo, g.sinr_hi) +
                                 cv::Point(0, 3)),
             bgr(colour::kBlack));
+  const cv::Point failure = g.toPixel(sinr, 900.0, g.sinr_hi, g.sinr_lo, g.sinr_hi);
+  EXPECT_EQ(image.at<cv::Vec3b>(failure + cv::Point(0, 3)), bgr(colour::kVermillion));
 }
 
 // The sweep's front: a point where it belongs, filled, a dominated one hollow (white in
