@@ -61,6 +61,11 @@ class HeartbeatWatch {
   std::vector<std::string> notices(Clock::time_point now,
                                    const std::function<bool(const std::string&)>& running);
   std::string silenceText() const;  // "3.0 s"
+  // Whether a heartbeat of `name` has been heard since it was started.
+  bool heardFrom(const std::string& name) const {
+    const auto it = watched_.find(name);
+    return it != watched_.end() && it->second.last.has_value();
+  }
 
  private:
   struct Watched {

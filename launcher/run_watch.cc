@@ -6,10 +6,12 @@
 
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
+#include "common/file_io.h"
 #include "idl/skyroute_runPubSubTypes.h"
 #include "idl/skyroute_stepPubSubTypes.h"
 #include "transport/control.h"
 #include "transport/messages.h"
+#include "transport/participant_security.h"
 #include "transport/process_support.h"
 
 namespace skyroute {
@@ -69,7 +71,10 @@ RunWatch::RunWatch(int domain, std::string run_id,
       run_id_(std::move(run_id)),
       children_(children),
       beats_(limits),
-      records_({run_id_, false, /*scenario_from_announcement=*/false}) {
+      records_({run_id_, false, /*scenario_from_announcement=*/false}),
+      identity_(security.empty()
+                    ? std::string()
+                    : identityFingerprint(roleFiles(security, "launcher").identity_ca)) {
   // Only the run's samples reach these readers (transport/run_filter.h): a foreign writer
   // on the domain cannot flood them.
   policy_reader_ =
@@ -186,7 +191,35 @@ void RunWatch::recorderFailed(const std::string& what) {
   recording_failure_ = what;
 }
 
+void RunWatch::checkDeployments() {
+  if (identity_.empty()) return;
+  for (auto& child : children_) {
+    const std::string& name = child->name();
+    if (same_deployment_.count(name) || beats_.heardFrom(name) || child->poll()) continue;
+    const std::string log = readFile(child->logPath()).value_or("");
+    const std::size_t at = log.find(kIdentityLogLine);
+    if (at == std::string::npos) continue;  // not started that far yet
+    const std::size_t begin = at + std::char_traits<char>::length(kIdentityLogLine);
+    const std::size_t end = log.find_first_of(" \n", begin);
+    if (end == std::string::npos) continue;  // the line is still being written
+    const std::string theirs = log.substr(begin, end - begin);
+    if (theirs == identity_) {
+      same_deployment_.insert(name);
+      continue;
+    }
+    throw RunFailed(name +
+                        " cannot authenticate: its role folder is of another deployment "
+                        "(identity CA " +
+                        theirs + " where the launcher's is " + identity_ +
+                        "; copy this deployment's role folder to its host); stopped every "
+                        "process. " +
+                        lastLines(*child),
+                    2);
+  }
+}
+
 void RunWatch::checkPeers() {
+  checkDeployments();
   for (const std::string& name : peers_->takeDropped()) {
     if (ChildProcess* child = runningChild(name)) {
       if (name == kRecorder) {

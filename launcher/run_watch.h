@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,10 @@ class RunWatch {
   void takePolicies();
   void takeRecords(std::atomic<long long>& episodes_done);
   void checkPeers();
+  // A secured process not heard from whose log names another identity CA than the
+  // launcher's: its role folder is of another deployment (on its host), and it will
+  // never authenticate. Named at once instead of after --timeout.
+  void checkDeployments();
   bool allExited();
   ChildProcess* runningChild(const std::string& name);
   // A recorder that fails (aborts, exits badly, stops answering) fails the run, unless
@@ -73,6 +78,8 @@ class RunWatch {
   eprosima::fastdds::dds::DataReader* radio_reader_;
   eprosima::fastdds::dds::DataReader* heartbeat_reader_;
   RunAccumulator records_;  // the run's policies and channel model as they arrive
+  std::string identity_;    // the launcher's identity CA fingerprint; empty: unsecured
+  std::set<std::string> same_deployment_;  // processes whose log showed the launcher's
   bool shutdown_seen_ = false;
   std::optional<std::string> abort_reason_;  // the first process to give up, and why
   std::string abort_sender_;

@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "common/file_io.h"
+#include "common/rng.h"
 #include "transport/process_roles.h"
 
 namespace skyroute {
@@ -69,6 +70,14 @@ RoleFiles checkedRoleFiles(const ParticipantSecurity& security, std::optional<in
   checkKeyIsPrivate(files.private_key, security.directory);
   if (domain) checkDomainGranted(directory / security.role, *domain, security.directory);
   return files;
+}
+
+std::string identityFingerprint(const std::string& identity_ca_file) {
+  const std::optional<std::string> bytes = readFile(identity_ca_file);
+  if (!bytes) return "none";
+  char hex[32];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hashName(*bytes)));
+  return std::string("fnv1a64:") + hex;
 }
 
 std::vector<std::pair<std::string, std::string>> securityProperties(const RoleFiles& files) {

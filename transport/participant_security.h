@@ -33,6 +33,15 @@ RoleFiles roleFiles(const std::string& directory, const std::string& role);
 // would only report as a refused topic).
 RoleFiles checkedRoleFiles(const ParticipantSecurity& security, std::optional<int> domain = {});
 
+// Which deployment an identity CA is: "fnv1a64:" and the FNV-1a hash of the file's bytes
+// in hex ("none" when it cannot be read). Not a security check (the handshake is): a name
+// to tell two deployments apart in a message. A secured process logs it at its start as
+// kIdentityLogLine + the fingerprint, so the launcher can name a process on another host
+// whose role folder is of another deployment (it never authenticates, so it sends no
+// heartbeat the launcher could hear).
+std::string identityFingerprint(const std::string& identity_ca_file);
+inline constexpr char kIdentityLogLine[] = "secured with identity CA ";
+
 // The participant properties, as (name, value) pairs, with file:// URIs.
 std::vector<std::pair<std::string, std::string>> securityProperties(const RoleFiles& files);
 

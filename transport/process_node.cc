@@ -1,5 +1,7 @@
 #include "transport/process_node.h"
 
+#include "transport/participant_security.h"
+
 namespace skyroute {
 
 ProcessNode::ProcessNode(const char* name, const char* role, const ProcessOptions& options)
@@ -9,6 +11,10 @@ ProcessNode::ProcessNode(const char* name, const char* role, const ProcessOption
            {options.security_dir, role}, options.peerTimeout()),
       heartbeat_(dds_, options.run_id, name),
       bad_(name) {
+  if (!options.security_dir.empty()) {
+    const std::string ca = roleFiles(options.security_dir, role).identity_ca;
+    log(std::string(kIdentityLogLine) + identityFingerprint(ca) + " (" + ca + ")");
+  }
   control_writer_ = publish<msg::ControlPubSubType>(topic::kControl, profile::kRecords);
   auto* control_reader = dds_.makeRunReader<msg::ControlPubSubType>(
       topic::kControl, profile::kRecords, options.run_id);

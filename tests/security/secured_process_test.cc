@@ -21,6 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 class SecuredProcess : public test::MadeDeploymentTest {
  protected:
@@ -148,6 +149,29 @@ TEST_F(SecuredProcess, LaunchChecksEveryLocalRoleFolderBeforeStartingAnything) {
       " --via 'learner=env' --algo optimal --seeds 1 --quiet --out " + (dir_ / "via").string()));
   EXPECT_EQ(via.status, 1) << via.output;  // the learner finds no folder of its own
   EXPECT_THAT(via.output, HasSubstr("learner"));
+}
+
+// Issue 30 item 13: a process on another host whose copy of the role folder is another
+// deployment's never authenticates, so it sends no heartbeat: the launcher waited
+// --timeout and said only that. Its first log line names its identity CA; the launcher
+// compares it with its own and names the other deployment at once, exit 2. The other
+// host is played by a --via prefix that hands the process another deployment's folder.
+TEST_F(SecuredProcess, AProcessOnAnotherHostWithAnotherDeploymentIsNamedAtOnce) {
+  const std::string other = (dir_ / "other").string();
+  SecurityInitOptions options;
+  options.directory = other;
+  std::ostringstream progress;
+  initSecurity(options, progress);
+  const std::string scenario = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml";
+  const std::string via =
+      std::string(SKYROUTE_SOURCE_DIR) + "/tests/security/another_deployment_via.sh " + other;
+  const auto run = test::runCommand(test::skyroute(
+      "launch " + scenario + " --security " + deployment_ + " --via 'world=" + via +
+      "' --algo optimal --seeds 1 --quiet --timeout 60 --out " + (dir_ / "out").string()));
+  EXPECT_EQ(run.status, 2) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("skyroute-world cannot authenticate: its role folder is of "
+                                    "another deployment (identity CA fnv1a64:"));
+  EXPECT_THAT(run.output, Not(HasSubstr("sent no heartbeat")));  // not after --timeout
 }
 
 }  // namespace
