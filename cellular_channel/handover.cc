@@ -39,11 +39,16 @@ namespace {
 class PathRadioView : public RadioView {
  public:
   PathRadioView(const Scenario& scenario, const ChannelModel& model,
-                const std::vector<Point>& vertices)
-      : scenario_(scenario), model_(model), search_(scenario, model), vertices_(vertices) {
+                const std::vector<Point>& vertices, const std::vector<double>& altitudes_m)
+      : scenario_(scenario), model_(model), vertices_(vertices) {
     starts_m_.push_back(0.0);
     for (std::size_t i = 1; i < vertices_.size(); ++i)
       starts_m_.push_back(starts_m_.back() + distance(vertices_[i - 1], vertices_[i]));
+    // A site search per altitude flown: it asks the model at its scenario's altitude.
+    for (std::size_t i = 0; i < vertices_.size(); ++i) {
+      const double altitude = i < altitudes_m.size() ? altitudes_m[i] : scenario.altitude_m;
+      leg_layer_.push_back(layerAt(altitude));
+    }
   }
   double lengthM() const { return starts_m_.back(); }
 
@@ -107,7 +112,7 @@ class PathRadioView : public RadioView {
     linksAt(t_s);
     return near_.links[static_cast<std::size_t>(strongestIndex())].site;
   }
-  double altitudeM(double) override { return scenario_.altitude_m; }
+  double altitudeM(double t_s) override { return linksAt(t_s), altitudeNow(); }
   double flownM(double t_s) override { return std::min(t_s * scenario_.speed_mps, lengthM()); }
 
  private:
@@ -117,20 +122,48 @@ class PathRadioView : public RadioView {
     const double step = scenario_.channel.mobility.link_step_m;
     const double flown =
         step > 0.0 ? std::min(std::round(flownM(t_s) / step) * step, lengthM()) : flownM(t_s);
-    if (flown == at_m_) return;
-    at_m_ = flown;
-    search_.linksAt(positionAt(flown), 1, /*need_power=*/true, near_);
+    const Point p = positionAt(flown);  // also sets leg_ to the leg flown there
+    if (flown == at_m_ && leg_ == at_leg_) return;
+    at_m_ = flown, at_leg_ = leg_;
+    layers_[leg_layer_[leg_]]->search.linksAt(p, 1, /*need_power=*/true, near_);
+    measured_at_m_ = sinr_at_m_ = -1.0;  // new links: the answers kept are stale
   }
+  std::size_t lastLeg() const {
+    for (std::size_t k = vertices_.size() - 1; k-- > 0;)
+      if (starts_m_[k + 1] > starts_m_[k]) return k;
+    return 0;
+  }
+
+  struct Layer {
+    Layer(const Scenario& s, double altitude, const ChannelModel& model)
+        : scenario(atAltitude(s, altitude)), search(scenario, model) {}
+    static Scenario atAltitude(Scenario s, double altitude) {
+      s.altitude_m = altitude;
+      return s;
+    }
+    Scenario scenario;
+    SiteSearch search;
+  };
+  std::size_t layerAt(double altitude) {
+    for (std::size_t k = 0; k < layers_.size(); ++k)
+      if (layers_[k]->scenario.altitude_m == altitude) return k;
+    layers_.push_back(std::make_unique<Layer>(scenario_, altitude, model_));
+    return layers_.size() - 1;
+  }
+  double altitudeNow() const { return layers_[leg_layer_[leg_]]->scenario.altitude_m; }
   int strongestIndex() const { return strongestSite(near_.rsrp_dbm); }
   LinkMeasurement farLink(int site) const {
-    LinkMeasurement l = model_.link(scenario_.sites, site, position_, scenario_.altitude_m);
+    LinkMeasurement l = model_.link(scenario_.sites, site, position_, altitudeNow());
     if (model_.rsrqFromInterference())
       l.rsrq_db = l.rsrp_dbm - rsrqDenominatorDb(near_, scenario_.channel.interference);
     return l;
   }
+  // The point `flown_m` along the legs; leg_ becomes the index of the vertex the leg
+  // there starts from (a climb, of no length, is never the leg at a distance).
   Point positionAt(double flown_m) {
     const auto leg = std::upper_bound(starts_m_.begin(), starts_m_.end(), flown_m);
     const std::size_t i = static_cast<std::size_t>(leg - starts_m_.begin());
+    leg_ = i >= vertices_.size() ? lastLeg() : i - 1;
     if (i >= vertices_.size()) return position_ = vertices_.back();
     const Point a = vertices_[i - 1], b = vertices_[i];
     const double t = (flown_m - starts_m_[i - 1]) / (starts_m_[i] - starts_m_[i - 1]);
@@ -139,10 +172,12 @@ class PathRadioView : public RadioView {
 
   const Scenario& scenario_;
   const ChannelModel& model_;
-  const SiteSearch search_;
   const std::vector<Point>& vertices_;
+  std::vector<std::unique_ptr<Layer>> layers_;  // a site search per altitude
+  std::vector<std::size_t> leg_layer_;          // per vertex: the layer of its leg
+  std::size_t leg_ = 0, at_leg_ = 0;
   std::vector<double> starts_m_;      // flown distance at each vertex
-  double at_m_ = -1.0;                // the flown distance of near_
+  double at_m_ = -1.0;                // the flown distance of near_ (on at_leg_)
   std::vector<CellSample> measured_;  // measure()'s answer at measured_at_m_
   double measured_at_m_ = -1.0;
   int measured_serving_ = -2;
@@ -156,17 +191,23 @@ class PathRadioView : public RadioView {
 }  // namespace
 
 MobilityTrace flyAlong(const Scenario& scenario, const ChannelModel& model,
-                       const std::vector<Point>& vertices) {
+                       const std::vector<Point>& vertices, const std::vector<double>& altitudes_m) {
   if (vertices.empty() || scenario.sites.empty()) return {};
-  PathRadioView view(scenario, model, vertices);
+  PathRadioView view(scenario, model, vertices, altitudes_m);
   return flyMobility(view, view.lengthM() / scenario.speed_mps, scenario.channel.mobility);
 }
 
 MobilityTrace flyPath(const Scenario& scenario, const ChannelModel& model,
                       const std::vector<Cell>& path) {
   std::vector<Point> vertices;
-  for (Cell c : path) vertices.push_back(scenario.grid.center(c));
-  return flyAlong(scenario, model, vertices);
+  std::vector<double> altitudes_m;
+  for (Cell c : path) {
+    vertices.push_back(scenario.grid.center(c));
+    const std::size_t layer = static_cast<std::size_t>(c.z);
+    altitudes_m.push_back(layer < scenario.altitudes_m.size() ? scenario.altitudes_m[layer]
+                                                              : scenario.altitude_m);
+  }
+  return flyAlong(scenario, model, vertices, altitudes_m);
 }
 
 const MobilityMetrics& HandoverCounter::metrics(const std::vector<Cell>& path) {

@@ -16,10 +16,13 @@
 
 namespace skyroute {
 
-// The mobility of a flight along straight legs between `vertices` (metres on the map).
+// The mobility of a flight along straight legs between `vertices` (metres on the map),
+// the leg from vertex i - 1 to i at `altitudes_m[i - 1]` when given (one per vertex; a
+// climb, of no horizontal length, takes no time here), else at the scenario's altitude.
 MobilityTrace flyAlong(const Scenario& scenario, const ChannelModel& model,
-                       const std::vector<Point>& vertices);
-// The same through the centres of `path`'s cells.
+                       const std::vector<Point>& vertices,
+                       const std::vector<double>& altitudes_m = {});
+// The same through the centres of `path`'s cells, each at its layer's altitude.
 MobilityTrace flyPath(const Scenario& scenario, const ChannelModel& model,
                       const std::vector<Cell>& path);
 

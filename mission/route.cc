@@ -154,7 +154,7 @@ RouteMetrics measureRoute(const Scenario& scenario, const ChannelModel& model,
     outside_run_m += (1.0 - t) * length;
     route.longest_outside_m = std::max(route.longest_outside_m, outside_run_m);
   }
-  const MobilityTrace mobility = flyAlong(scenario, model, vertices);
+  const MobilityTrace mobility = flyAlong(scenario, model, vertices, altitudes_m);
   route.mobility = mobility.metrics;
   attributeToLegs(mobility.events, route.legs);
   return route;

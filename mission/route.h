@@ -48,8 +48,8 @@ std::vector<Point> turnPoints(const Grid& grid, const std::vector<Cell>& path,
 
 // The metrics of flying straight between `vertices` at the scenario's altitude, or at
 // `altitudes_m[i - 1]` for the leg from vertex i - 1 to i when given (one per vertex; a
-// leg between two altitudes is a climb, of no horizontal length). The mobility is flown
-// at the scenario's altitude.
+// leg between two altitudes is a climb, of no horizontal length). The mobility flies each
+// leg at its altitude.
 RouteMetrics measureRoute(const Scenario& scenario, const ChannelModel& model,
                           const std::vector<Point>& vertices,
                           const std::vector<double>& altitudes_m = {});

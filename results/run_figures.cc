@@ -77,9 +77,7 @@ LinkTrace linkTraceOf(const Scenario& scenario, const ChannelModel& model,
     if (!now && inside) trace.reliable.back().second = edge;
     inside = now;
   }
-  std::vector<Point> vertices;
-  for (Cell c : cells) vertices.push_back(scenario.grid.center(c));
-  for (const MobilityEvent& e : flyAlong(scenario, model, vertices).events) {
+  for (const MobilityEvent& e : flyPath(scenario, model, cells).events) {
     if (e.kind == MobilityEventKind::kHandover) trace.handovers_m.push_back(e.flown_m);
     if (e.kind == MobilityEventKind::kRadioLinkFailure ||
         e.kind == MobilityEventKind::kHandoverFailure)

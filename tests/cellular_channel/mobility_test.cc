@@ -293,5 +293,33 @@ channel:
   EXPECT_EQ(both.metrics.ping_pongs, 0);
 }
 
+// A path flies each leg at its layer's altitude: the row of two sites flown in the upper
+// layer (120 m, after a climb at the take-off, which takes no time) meets Release 15's
+// A3 set above 100 m, 15 dB of hysteresis and 15 dB of offset, more than B ever gains
+// over A anywhere along the row: no handover. In the
+// lower layer (80 m) the ordinary 3 dB set hands over once.
+TEST(Mobility, EachLegFliesAtItsLayersAltitude) {
+  Scenario s = parseScenario(R"(name: row
+area: {width_m: 3000, height_m: 500, cell_size_m: 250}
+flight: {altitudes_m: [80, 120], speed_mps: 15}
+actions: standard_3d
+sites:
+  - {name: A, x_m: 125, y_m: 125}
+  - {name: B, x_m: 2875, y_m: 125}
+start: [0, 0]
+goal: [11, 0]
+channel:
+  mobility: {height_threshold_m: 100, a3_above: {hysteresis_db: 15, offset_db: 15}}
+)",
+                             "row.yaml");
+  const auto model = makeChannelModel(s);
+  std::vector<Cell> low, high = {{0, 0, 0}};
+  for (int x = 0; x < 12; ++x) low.push_back({x, 0, 0}), high.push_back({x, 0, 1});
+  EXPECT_EQ(flyPath(s, *model, low).metrics.handovers, 1);
+  const MobilityTrace up = flyPath(s, *model, high);
+  EXPECT_EQ(up.metrics.handovers, 0);
+  EXPECT_NEAR(up.metrics.flown_m, 2750.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace skyroute
