@@ -7,8 +7,10 @@
 # a generous limit, never a sleep that a slow machine could outrun.
 include(GoogleTest)
 
+# PROPERTIES: ctest properties of every test the suite holds (RUN_SERIAL TRUE for one
+# that loads both cores, so timing-sensitive tests never share the machine with it).
 function(skyroute_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -16,7 +18,11 @@ function(skyroute_test name)
     SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SKYROUTE_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
     $<$<BOOL:${SKYROUTE_TORCH}>:SKYROUTE_HAVE_TORCH=1>)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(T_PROPERTIES)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${T_PROPERTIES})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 skyroute_test(common_test
@@ -107,8 +113,11 @@ set_tests_properties(netns.ThreeHostsOverTheDiscoveryServerEqualOneHost PROPERTI
 add_executable(fault_relay netns/fault_relay.cc)
 add_test(NAME netns.ARunThroughALossyDelayedOrCutLinkGivesTheSameBits
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns/netns_fault_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
+# Alone: its relay and run load both cores, and a launch beside it was starved into
+# "stopped making progress" (Launch.AStrayProcessOfTheSameNameDoesNotAbortTheRun, 138 s
+# instead of 15 s, in a fresh-clone CI run).
 set_tests_properties(netns.ARunThroughALossyDelayedOrCutLinkGivesTheSameBits PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
-  COST 1000)
+  COST 1000 RUN_SERIAL TRUE)
 add_dependencies(fault_relay skyroute)
 
 # DDS Security across namespaces: a stranger, an unpermitted writer, a traffic capture.
@@ -206,7 +215,8 @@ if(NS3_FOUND)
 endif()
 skyroute_test(ns3_lte_test
   SOURCES ns3/ns3_handover_test.cc $<$<BOOL:${NS3_LTE_FOUND}>:ns3/ns3_lte_flight.cc>
-  LIBS skyroute_channel)
+  LIBS skyroute_channel
+  PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
 if(NS3_LTE_FOUND)
   target_link_libraries(ns3_lte_test PRIVATE ${NS3_LTE_LIBRARIES} ${NS3_LIBRARIES})
   target_compile_definitions(ns3_lte_test PRIVATE SKYROUTE_HAVE_NS3)
