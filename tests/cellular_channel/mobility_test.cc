@@ -6,6 +6,7 @@
 #include "cellular_channel/mobility.h"
 
 #include <functional>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -259,24 +260,26 @@ TEST(Mobility, A3ByHeightUsesTheSetAboveTheThreshold) {
   EXPECT_EQ(flyMobility(view, 10.0, spec).metrics.handovers, 0);
 }
 
+// Two sites 2,750 m apart on a row of 12 cells of 250 m, with the `flight` block and the
+// channel's `mobility` block given.
+Scenario rowOfTwoSites(const std::string& flight, const std::string& mobility) {
+  return parseScenario("name: row\narea: {width_m: 3000, height_m: 500, cell_size_m: 250}\n" +
+                           flight +
+                           "\nsites:\n  - {name: A, x_m: 125, y_m: 125}\n"
+                           "  - {name: B, x_m: 2875, y_m: 125}\nstart: [0, 0]\ngoal: [11, 0]\n"
+                           "channel:\n  " +
+                           mobility + "\n",
+                       "row.yaml");
+}
+
 // Along a flown path: two sites 2,750 m apart on a row, the empirical model (RSRP
 // falling 10.55 dB per decade of horizontal distance). Unfiltered, A3 holds where B is
 // 10^(3 / 10.55) = 1.925 times closer than A: x > 1934.8 m, flown 1809.8 m from the
 // take-off (x = 125 m) at 15 m/s: 120.65 s, measured at 120.8 s, triggered at 121.06 s,
 // done at 121.11 s (1816.65 m flown).
 TEST(Mobility, AlongARowOfTwoSitesTheHandoverIsWhereTheFormulaSays) {
-  Scenario s = parseScenario(R"(name: row
-area: {width_m: 3000, height_m: 500, cell_size_m: 250}
-flight: {altitude_m: 80, speed_mps: 15}
-sites:
-  - {name: A, x_m: 125, y_m: 125}
-  - {name: B, x_m: 2875, y_m: 125}
-start: [0, 0]
-goal: [11, 0]
-channel:
-  mobility: {filter_k: 0}
-)",
-                             "row.yaml");
+  const Scenario s =
+      rowOfTwoSites("flight: {altitude_m: 80, speed_mps: 15}", "mobility: {filter_k: 0}");
   const auto model = makeChannelModel(s);
   std::vector<Cell> row;
   for (int x = 0; x < 12; ++x) row.push_back({x, 0});
@@ -299,19 +302,9 @@ channel:
 // over A anywhere along the row: no handover. In the
 // lower layer (80 m) the ordinary 3 dB set hands over once.
 TEST(Mobility, EachLegFliesAtItsLayersAltitude) {
-  Scenario s = parseScenario(R"(name: row
-area: {width_m: 3000, height_m: 500, cell_size_m: 250}
-flight: {altitudes_m: [80, 120], speed_mps: 15}
-actions: standard_3d
-sites:
-  - {name: A, x_m: 125, y_m: 125}
-  - {name: B, x_m: 2875, y_m: 125}
-start: [0, 0]
-goal: [11, 0]
-channel:
-  mobility: {height_threshold_m: 100, a3_above: {hysteresis_db: 15, offset_db: 15}}
-)",
-                             "row.yaml");
+  const Scenario s = rowOfTwoSites(
+      "flight: {altitudes_m: [80, 120], speed_mps: 15}\nactions: standard_3d",
+      "mobility: {height_threshold_m: 100, a3_above: {hysteresis_db: 15, offset_db: 15}}");
   const auto model = makeChannelModel(s);
   std::vector<Cell> low, high = {{0, 0, 0}};
   for (int x = 0; x < 12; ++x) low.push_back({x, 0, 0}), high.push_back({x, 0, 1});

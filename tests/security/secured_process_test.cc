@@ -25,6 +25,16 @@ using ::testing::Not;
 
 class SecuredProcess : public test::MadeDeploymentTest {
  protected:
+  // A second deployment, made as `security init` makes one, beside the test's own.
+  std::string otherDeployment() {
+    const std::string other = (dir_ / "other").string();
+    SecurityInitOptions options;
+    options.directory = other;
+    std::ostringstream progress;
+    initSecurity(options, progress);
+    return other;
+  }
+
   const int domain_ = 140 + static_cast<int>(::getpid() % 40);
 };
 
@@ -100,11 +110,7 @@ TEST_F(SecuredProcess, AKeyOthersCanReadOrADomainNotGrantedIsRefusedByName) {
 // then said "sent no heartbeat". A local role folder of another deployment is refused
 // before anything starts, naming it.
 TEST_F(SecuredProcess, ARoleFolderOfAnotherDeploymentIsRefusedBeforeTheRun) {
-  const std::string other = (dir_ / "other").string();
-  SecurityInitOptions options;
-  options.directory = other;
-  std::ostringstream progress;
-  initSecurity(options, progress);
+  const std::string other = otherDeployment();
   const fs::path world = fs::path(deployment_) / "world";
   fs::remove_all(world);
   fs::copy(fs::path(other) / "world", world);
@@ -157,11 +163,7 @@ TEST_F(SecuredProcess, LaunchChecksEveryLocalRoleFolderBeforeStartingAnything) {
 // compares it with its own and names the other deployment at once, exit 2. The other
 // host is played by a --via prefix that hands the process another deployment's folder.
 TEST_F(SecuredProcess, AProcessOnAnotherHostWithAnotherDeploymentIsNamedAtOnce) {
-  const std::string other = (dir_ / "other").string();
-  SecurityInitOptions options;
-  options.directory = other;
-  std::ostringstream progress;
-  initSecurity(options, progress);
+  const std::string other = otherDeployment();
   const std::string scenario = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml";
   const std::string via =
       std::string(SKYROUTE_SOURCE_DIR) + "/tests/security/another_deployment_via.sh " + other;
