@@ -8,6 +8,7 @@ add_library(skyroute_channel
   empirical_model.cc
   handover.cc
   mobility.cc
+  mobility_legs.cc
   link_profile.cc
   outage_probability.cc
   ideal_disc_model.cc

@@ -32,22 +32,36 @@ std::vector<Point> samplesAlong(const std::vector<Point>& vertices, double sampl
   return points;
 }
 
+AltitudeSearches::Layer::Layer(const Scenario& s, double altitude, const ChannelModel& model)
+    : scenario(atAltitude(s, altitude)), search(scenario, model) {}
+
+Scenario AltitudeSearches::Layer::atAltitude(Scenario s, double altitude) {
+  s.altitude_m = altitude;
+  return s;
+}
+
+const AltitudeSearches::Layer& AltitudeSearches::at(double altitude_m) {
+  for (const auto& layer : layers_)
+    if (layer->scenario.altitude_m == altitude_m) return *layer;
+  layers_.push_back(std::make_unique<Layer>(scenario_, altitude_m, model_));
+  return *layers_.back();
+}
+
 namespace {
 
 // The flight as mobility.h sees it: position by time along the legs, links from the
 // channel model, the last instant's links kept (a frame asks for them several times).
 class PathRadioView : public RadioView {
  public:
-  PathRadioView(const Scenario& scenario, const ChannelModel& model,
-                const std::vector<Point>& vertices, const std::vector<double>& altitudes_m)
-      : scenario_(scenario), model_(model), vertices_(vertices) {
+  PathRadioView(AltitudeSearches& searches, const std::vector<Point>& vertices,
+                const std::vector<double>& altitudes_m)
+      : scenario_(searches.scenario()), model_(searches.model()), vertices_(vertices) {
     starts_m_.push_back(0.0);
     for (std::size_t i = 1; i < vertices_.size(); ++i)
       starts_m_.push_back(starts_m_.back() + distance(vertices_[i - 1], vertices_[i]));
-    // A site search per altitude flown: it asks the model at its scenario's altitude.
     for (std::size_t i = 0; i < vertices_.size(); ++i) {
-      const double altitude = i < altitudes_m.size() ? altitudes_m[i] : scenario.altitude_m;
-      leg_layer_.push_back(layerAt(altitude));
+      const double altitude = i < altitudes_m.size() ? altitudes_m[i] : scenario_.altitude_m;
+      leg_layer_.push_back(&searches.at(altitude));
     }
   }
   double lengthM() const { return starts_m_.back(); }
@@ -125,7 +139,7 @@ class PathRadioView : public RadioView {
     const Point p = positionAt(flown);  // also sets leg_ to the leg flown there
     if (flown == at_m_ && leg_ == at_leg_) return;
     at_m_ = flown, at_leg_ = leg_;
-    layers_[leg_layer_[leg_]]->search.linksAt(p, 1, /*need_power=*/true, near_);
+    leg_layer_[leg_]->search.linksAt(p, 1, /*need_power=*/true, near_);
     measured_at_m_ = sinr_at_m_ = -1.0;  // new links: the answers kept are stale
   }
   std::size_t lastLeg() const {
@@ -134,23 +148,7 @@ class PathRadioView : public RadioView {
     return 0;
   }
 
-  struct Layer {
-    Layer(const Scenario& s, double altitude, const ChannelModel& model)
-        : scenario(atAltitude(s, altitude)), search(scenario, model) {}
-    static Scenario atAltitude(Scenario s, double altitude) {
-      s.altitude_m = altitude;
-      return s;
-    }
-    Scenario scenario;
-    SiteSearch search;
-  };
-  std::size_t layerAt(double altitude) {
-    for (std::size_t k = 0; k < layers_.size(); ++k)
-      if (layers_[k]->scenario.altitude_m == altitude) return k;
-    layers_.push_back(std::make_unique<Layer>(scenario_, altitude, model_));
-    return layers_.size() - 1;
-  }
-  double altitudeNow() const { return layers_[leg_layer_[leg_]]->scenario.altitude_m; }
+  double altitudeNow() const { return leg_layer_[leg_]->scenario.altitude_m; }
   int strongestIndex() const { return strongestSite(near_.rsrp_dbm); }
   LinkMeasurement farLink(int site) const {
     LinkMeasurement l = model_.link(scenario_.sites, site, position_, altitudeNow());
@@ -173,8 +171,7 @@ class PathRadioView : public RadioView {
   const Scenario& scenario_;
   const ChannelModel& model_;
   const std::vector<Point>& vertices_;
-  std::vector<std::unique_ptr<Layer>> layers_;  // a site search per altitude
-  std::vector<std::size_t> leg_layer_;          // per vertex: the layer of its leg
+  std::vector<const AltitudeSearches::Layer*> leg_layer_;  // per vertex: its leg's search
   std::size_t leg_ = 0, at_leg_ = 0;
   std::vector<double> starts_m_;      // flown distance at each vertex
   double at_m_ = -1.0;                // the flown distance of near_ (on at_leg_)
@@ -193,8 +190,28 @@ class PathRadioView : public RadioView {
 MobilityTrace flyAlong(const Scenario& scenario, const ChannelModel& model,
                        const std::vector<Point>& vertices, const std::vector<double>& altitudes_m) {
   if (vertices.empty() || scenario.sites.empty()) return {};
-  PathRadioView view(scenario, model, vertices, altitudes_m);
+  AltitudeSearches searches(scenario, model);
+  PathRadioView view(searches, vertices, altitudes_m);
   return flyMobility(view, view.lengthM() / scenario.speed_mps, scenario.channel.mobility);
+}
+
+LegFlier::LegFlier(const Scenario& scenario, const ChannelModel& model)
+    : searches_(scenario, model) {
+  searches_.at(scenario.altitude_m);
+  for (double altitude : scenario.altitudes_m) searches_.at(altitude);
+}
+
+MobilityTrace LegFlier::fly(Point from, Point to, double altitude_m, int first_serving) const {
+  const std::vector<Point> vertices{from, to};
+  PathRadioView view(searches_, vertices, {altitude_m, altitude_m});
+  return flyMobility(view, view.lengthM() / searches_.scenario().speed_mps,
+                     searches_.scenario().channel.mobility, first_serving);
+}
+
+int LegFlier::strongestAt(Point p, double altitude_m) const {
+  const std::vector<Point> vertices{p};
+  PathRadioView view(searches_, vertices, {altitude_m});
+  return view.strongest(0.0);
 }
 
 MobilityTrace flyPath(const Scenario& scenario, const ChannelModel& model,

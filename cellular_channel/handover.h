@@ -9,12 +9,37 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <vector>
 
 #include "cellular_channel/channel_model.h"
 #include "cellular_channel/mobility.h"
+#include "cellular_channel/site_search.h"
 
 namespace skyroute {
+
+// A site search per altitude flown, each asking the model at its own scenario's altitude.
+// at() adds a missing altitude; once every altitude is in, at() only reads, and threads
+// may share it.
+class AltitudeSearches {
+ public:
+  struct Layer {
+    Layer(const Scenario& s, double altitude, const ChannelModel& model);
+    static Scenario atAltitude(Scenario s, double altitude);
+    Scenario scenario;
+    SiteSearch search;
+  };
+  AltitudeSearches(const Scenario& scenario, const ChannelModel& model)
+      : scenario_(scenario), model_(model) {}
+  const Layer& at(double altitude_m);
+  const Scenario& scenario() const { return scenario_; }
+  const ChannelModel& model() const { return model_; }
+
+ private:
+  const Scenario& scenario_;
+  const ChannelModel& model_;
+  std::vector<std::unique_ptr<Layer>> layers_;
+};
 
 // The mobility of a flight along straight legs between `vertices` (metres on the map),
 // the leg from vertex i - 1 to i at `altitudes_m[i - 1]` when given (one per vertex; a
@@ -29,6 +54,21 @@ MobilityTrace flyPath(const Scenario& scenario, const ChannelModel& model,
 // The points sampled: the first vertex, then every `sample_m` of flown distance, then the
 // last vertex. Collinear vertices change nothing.
 std::vector<Point> samplesAlong(const std::vector<Point>& vertices, double sample_m);
+
+// Single straight legs flown from a given serving cell, as the legs of the (cell, serving
+// cell) MDP (common/mobility_legs.h) are: filters and timers fresh at the leg's start.
+// The scenario's altitudes are searched at construction, so threads may share it.
+class LegFlier {
+ public:
+  LegFlier(const Scenario& scenario, const ChannelModel& model);
+  MobilityTrace fly(Point from, Point to, double altitude_m, int first_serving) const;
+  // The strongest site at `p`: the take-off's first serving cell.
+  int strongestAt(Point p, double altitude_m) const;
+
+ private:
+  // at() of an altitude already searched only reads (see AltitudeSearches).
+  mutable AltitudeSearches searches_;
+};
 
 // flyPath's metrics for many paths of one scenario, each distinct path flown once (seeds
 // often share a greedy path). Keeps references: the scenario and model must outlive it.

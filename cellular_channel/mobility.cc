@@ -78,11 +78,11 @@ class MobilityMachine {
   MobilityMachine(RadioView& view, const MobilitySpec& spec)
       : view_(view), spec_(spec), a_(std::pow(0.5, spec.filter_k / 4.0)) {}
 
-  MobilityTrace fly(double duration_s) {
+  MobilityTrace fly(double duration_s, int first_serving) {
     const long long last = static_cast<long long>(std::floor(duration_s / kRadioFrameS + 1e-9));
     const long long measure_every =
         std::max(1LL, std::llround(spec_.measurement_period_s / kRadioFrameS));
-    serving_ = view_.strongest(0.0);
+    serving_ = first_serving >= 0 ? first_serving : view_.strongest(0.0);
     for (frame_ = 0; frame_ <= last; ++frame_) {
       t_ = static_cast<double>(frame_) * kRadioFrameS;
       const bool measuring = frame_ % measure_every == 0;
@@ -90,6 +90,10 @@ class MobilityMachine {
       if (measuring) trace_.serving.push_back(mode_ == Mode::kConnected ? serving_ : -1);
     }
     trace_.metrics.flown_m = view_.flownM(duration_s);
+    trace_.final_serving = mode_ == Mode::kConnected  ? serving_
+                           : mode_ == Mode::kExecuting ? target_
+                                                       : view_.strongest(t_);
+    trace_.ended_executing = mode_ == Mode::kExecuting;
     return trace_;
   }
 
@@ -337,8 +341,9 @@ class MobilityMachine {
 
 }  // namespace
 
-MobilityTrace flyMobility(RadioView& view, double duration_s, const MobilitySpec& spec) {
-  return MobilityMachine(view, spec).fly(duration_s);
+MobilityTrace flyMobility(RadioView& view, double duration_s, const MobilitySpec& spec,
+                          int first_serving) {
+  return MobilityMachine(view, spec).fly(duration_s, first_serving);
 }
 
 }  // namespace skyroute

@@ -80,6 +80,10 @@ struct MobilityTrace {
   MobilityMetrics metrics;
   std::vector<MobilityEvent> events;
   std::vector<int> serving;  // at each measurement instant, t = m * period; -1 interrupted
+  // The cell serving at the end: a handover's target while it executes, the strongest
+  // cell while a re-establishment is under way.
+  int final_serving = -1;
+  bool ended_executing = false;  // a handover was executing at the end
 };
 
 // One line saying how `spec` decides, for the tables' notes ("A3 on RSRP: hysteresis
@@ -90,8 +94,9 @@ std::string describeMobility(const MobilitySpec& spec);
 // 0.35 s interrupted": the metrics in the text of `evaluate` and `mission`.
 std::string mobilityText(const MobilityMetrics& m);
 
-// Flies `duration_s` of `view` through the state machine; the strongest cell at t = 0
-// serves first.
-MobilityTrace flyMobility(RadioView& view, double duration_s, const MobilitySpec& spec);
+// Flies `duration_s` of `view` through the state machine; `first_serving` serves first,
+// or the strongest cell at t = 0 when it is -1.
+MobilityTrace flyMobility(RadioView& view, double duration_s, const MobilitySpec& spec,
+                          int first_serving = -1);
 
 }  // namespace skyroute

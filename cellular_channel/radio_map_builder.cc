@@ -4,6 +4,7 @@
 #include "cellular_channel/channel_model.h"
 #include "cellular_channel/interference.h"
 #include "cellular_channel/link_profile.h"
+#include "cellular_channel/mobility_legs.h"
 #include "cellular_channel/site_search.h"
 #include "common/disc_index.h"
 #include "common/parallel.h"
@@ -27,9 +28,18 @@ void linksAt(const Scenario& scenario, const ChannelModel& model, Point p,
 
 namespace {
 RadioMap buildLayer(const Scenario& scenario, const ChannelModel& model);
+RadioMap buildLayers(const Scenario& scenario, const ChannelModel& model);
 }  // namespace
 
 RadioMap buildRadioMap(const Scenario& scenario, const ChannelModel& model) {
+  RadioMap map = buildLayers(scenario, model);
+  if (scenario.rewards.paysMobility()) map.legs = buildMobilityLegs(scenario, model);
+  return map;
+}
+
+namespace {
+
+RadioMap buildLayers(const Scenario& scenario, const ChannelModel& model) {
   if (scenario.altitudes_m.size() <= 1) return buildLayer(scenario, model);
   // One map per layer at its altitude, the layers one after the other.
   RadioMap map;
@@ -54,8 +64,6 @@ RadioMap buildRadioMap(const Scenario& scenario, const ChannelModel& model) {
   }
   return map;
 }
-
-namespace {
 
 RadioMap buildLayer(const Scenario& scenario, const ChannelModel& model) {
   const Grid& grid = scenario.grid;

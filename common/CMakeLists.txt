@@ -15,6 +15,7 @@ add_library(skyroute_common
   scenario_blocks.cc
   scenario_reader.cc
   seeds.cc
+  state_moves.cc
   stats.cc
   tower_list.cc
   yaml_node.cc

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/geometry.h"
+#include "common/mobility_legs.h"
 
 namespace skyroute {
 
@@ -44,6 +45,9 @@ struct RadioMap {
   // Per cell: P(the C2 link is out) at its centre (cellular_channel/outage_probability.h);
   // only with rewards.outage_per_s, empty otherwise.
   std::vector<double> outage_probability;
+  // The (cell, serving cell) MDP's legs (common/mobility_legs.h); only with
+  // rewards.handover or rewards.rlf, empty otherwise.
+  MobilityLegs legs;
   // The reliable zone at the flight altitude (layer 0's) as a union of discs, so
   // coverage along a segment (eq. 4) is measured exactly rather than only at cell centres.
   std::vector<Disc> reliable_zone;

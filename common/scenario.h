@@ -49,6 +49,13 @@ struct RewardTable {
   // a move adds outage_per_s x P_out of its destination cell's centre x the move's
   // flight time; <= 0. Off (0) in the paper. P_out: cellular_channel/outage_probability.h.
   double outage_per_s = 0.0;
+  // Reward per completed handover and per link failure (a radio link failure or a
+  // handover failure, both of which lose the C2 link until re-establishment) of the UE
+  // state machine (channel.mobility) over a move; <= 0. Off (0) in the paper. The world
+  // and the exact optimum then run on (cell, serving cell): common/mobility_legs.h.
+  double handover = 0.0;
+  double rlf = 0.0;
+  bool paysMobility() const { return handover != 0.0 || rlf != 0.0; }
 };
 
 // A point is in the reliable zone when some site is within max_distance_m horizontally,

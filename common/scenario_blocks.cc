@@ -139,7 +139,9 @@ RewardTable readRewards(const ConfigNode& root) {
                 numberKey("climb_per_m", &R::climb_per_m, -1e6, 1e6),
                 numberKey("descend_per_m", &R::descend_per_m, -1e6, 1e6),
                 numberKey("energy_per_kj", &R::energy_per_kj, -1e6, 0.0),
-                numberKey("outage_per_s", &R::outage_per_s, -1e6, 0.0)});
+                numberKey("outage_per_s", &R::outage_per_s, -1e6, 0.0),
+                numberKey("handover", &R::handover, -1e6, 0.0),
+                numberKey("rlf", &R::rlf, -1e6, 0.0)});
   return r;
 }
 

@@ -7,15 +7,15 @@
 namespace skyroute {
 namespace {
 
-double actionValue(const GridWorld& world, const std::vector<double>& v, int cell, int action,
+template <class World>
+double actionValue(const World& world, const std::vector<double>& v, int cell, int action,
                    double gamma) {
   const Transition& t = world.transition(cell, action);
   return t.reaches_goal ? t.reward : t.reward + gamma * v[static_cast<std::size_t>(t.next)];
 }
 
-}  // namespace
-
-OptimalPlan solveOptimal(const GridWorld& world, double gamma) {
+template <class World>
+OptimalPlan iterateValues(const World& world, double gamma) {
   const int cells = world.stateCount();
   const int actions = world.actionCount();
   OptimalPlan plan;
@@ -55,5 +55,12 @@ OptimalPlan solveOptimal(const GridWorld& world, double gamma) {
   }
   return plan;
 }
+
+}  // namespace
+
+OptimalPlan solveOptimal(const GridWorld& world, double gamma) {
+  return iterateValues(world, gamma);
+}
+OptimalPlan solveOptimal(const LegMdp& mdp, double gamma) { return iterateValues(mdp, gamma); }
 
 }  // namespace skyroute

@@ -9,17 +9,20 @@
 
 #include <vector>
 
+#include "planner/leg_mdp.h"
 #include "sim_world/grid_world.h"
 
 namespace skyroute {
 
 struct OptimalPlan {
-  std::vector<double> values;  // V(s) per cell
-  std::vector<int> policy;     // greedy action per cell (lowest index on a tie)
+  std::vector<double> values;  // V(s) per state (per entry on a LegMdp)
+  std::vector<int> policy;     // greedy action per state (lowest index on a tie)
   int sweeps = 0;
   bool converged = false;  // V stopped changing before max_steps sweeps
 };
 
 OptimalPlan solveOptimal(const GridWorld& world, double gamma);
+// The same on the (cell, serving cell) MDP: values and policy per entry.
+OptimalPlan solveOptimal(const LegMdp& mdp, double gamma);
 
 }  // namespace skyroute

@@ -21,7 +21,8 @@ struct Reversed {
   std::vector<std::pair<int, int>> from;
 };
 
-Reversed reverse(const GridWorld& world) {
+template <class World>
+Reversed reverse(const World& world) {
   const int cells = world.stateCount(), actions = world.actionCount();
   Reversed r;
   r.index.assign(static_cast<std::size_t>(cells) + 1, 0);
@@ -49,7 +50,8 @@ Reversed reverse(const GridWorld& world) {
 }
 
 // True when every move but those into the destination costs (reward <= 0).
-bool isShortestPathProblem(const GridWorld& world) {
+template <class World>
+bool isShortestPathProblem(const World& world) {
   for (int c = 0; c < world.stateCount(); ++c) {
     if (world.isGoal(c) || world.isNoFly(c)) continue;
     for (int a = 0; a < world.actionCount(); ++a) {
@@ -60,7 +62,8 @@ bool isShortestPathProblem(const GridWorld& world) {
   return true;
 }
 
-int stepsFromStart(const GridWorld& world, const std::vector<int>& policy) {
+template <class World>
+int stepsFromStart(const World& world, const std::vector<int>& policy) {
   int cell = world.startCell(), steps = 0;
   while (!world.isGoal(cell) && steps <= world.maxSteps()) {
     cell = world.transition(cell, policy[static_cast<std::size_t>(cell)]).next;
@@ -85,7 +88,8 @@ bool tiedReturns(double a, double b) {
 // metres, then the lowest action. Cells are taken in Dijkstra's settling order and a
 // move counts only towards a cell settled before, so the policy never cycles, and the
 // move that set the cell's value (Dijkstra's tree) is always among the candidates.
-std::vector<int> tiedCoveredPolicy(const GridWorld& world, const std::vector<double>& values,
+template <class World>
+std::vector<int> tiedCoveredPolicy(const World& world, const std::vector<double>& values,
                                    const std::vector<int>& settled_order) {
   const std::size_t cells = values.size();
   std::vector<int> policy(cells, 0);
@@ -117,9 +121,8 @@ std::vector<int> tiedCoveredPolicy(const GridWorld& world, const std::vector<dou
   return policy;
 }
 
-}  // namespace
-
-std::optional<OptimalPlan> solveShortestPath(const GridWorld& world, double gamma) {
+template <class World>
+std::optional<OptimalPlan> shortestPath(const World& world, double gamma) {
   if (gamma != 1.0 || !isShortestPathProblem(world)) return std::nullopt;
   const int cells = world.stateCount(), actions = world.actionCount();
   OptimalPlan plan;
@@ -173,9 +176,23 @@ std::optional<OptimalPlan> solveShortestPath(const GridWorld& world, double gamm
   return std::nullopt;  // the step limit binds: value iteration's optimum differs
 }
 
-OptimalPlan solveExactOptimum(const GridWorld& world, double gamma) {
-  if (auto plan = solveShortestPath(world, gamma)) return std::move(*plan);
+template <class World>
+OptimalPlan exactOptimum(const World& world, double gamma) {
+  if (auto plan = shortestPath(world, gamma)) return std::move(*plan);
   return solveOptimal(world, gamma);
 }
+
+}  // namespace
+
+std::optional<OptimalPlan> solveShortestPath(const GridWorld& world, double gamma) {
+  return shortestPath(world, gamma);
+}
+std::optional<OptimalPlan> solveShortestPath(const LegMdp& mdp, double gamma) {
+  return shortestPath(mdp, gamma);
+}
+OptimalPlan solveExactOptimum(const GridWorld& world, double gamma) {
+  return exactOptimum(world, gamma);
+}
+OptimalPlan solveExactOptimum(const LegMdp& mdp, double gamma) { return exactOptimum(mdp, gamma); }
 
 }  // namespace skyroute

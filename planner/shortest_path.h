@@ -31,8 +31,10 @@ namespace skyroute {
 // The plan, or nullopt where the shortest path is not the optimum (see above). Cells
 // that cannot reach the destination keep the value -infinity and action 0.
 std::optional<OptimalPlan> solveShortestPath(const GridWorld& world, double gamma);
+std::optional<OptimalPlan> solveShortestPath(const LegMdp& mdp, double gamma);
 
 // solveShortestPath where it applies, else solveOptimal (value iteration).
 OptimalPlan solveExactOptimum(const GridWorld& world, double gamma);
+OptimalPlan solveExactOptimum(const LegMdp& mdp, double gamma);
 
 }  // namespace skyroute

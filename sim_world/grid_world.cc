@@ -3,6 +3,7 @@
 #include <string>
 
 #include "common/disc_index.h"
+#include "common/state_moves.h"
 #include "sim_world/flight_energy.h"
 
 namespace skyroute {
@@ -26,13 +27,7 @@ GridWorld::GridWorld(const Scenario& scenario, const RadioMap& radio)
     throw std::invalid_argument("GridWorld: the radio map is for another grid");
   }
   auto model = std::make_shared<Model>();
-  // No-fly cells are no-fly in every layer.
-  model->no_fly.assign(static_cast<std::size_t>(stateCount()), 0);
-  for (int layer = 0; layer < layers_; ++layer) {
-    for (Cell c : scenario.no_fly) {
-      model->no_fly[static_cast<std::size_t>(layer * grid_.cellCount() + grid_.index(c))] = 1;
-    }
-  }
+  model->no_fly = noFlyStates(scenario);
   const FlightEnergy energy(scenario);
   model->table.resize(static_cast<std::size_t>(stateCount()) *
                       static_cast<std::size_t>(action_count_));
@@ -51,14 +46,42 @@ GridWorld::GridWorld(const Scenario& scenario, const RadioMap& radio)
         if (vertical != Vertical::kNone) {
           const bool up = vertical == Vertical::kClimb;
           const double height_m = up ? climb_m : descent_m;
-          t = verticalTransition(state, up, height_m, energy, *model);
+          t = verticalTransition(state, moveTarget(scenario, model->no_fly, state, a), up,
+                                 height_m, energy);
           continue;
         }
-        t = planarTransition(state, kMoves[static_cast<std::size_t>(a)], zone, energy, *model);
+        t = planarTransition(state, kMoves[static_cast<std::size_t>(a)],
+                             moveTarget(scenario, model->no_fly, state, a), zone, energy);
       }
     }
   }
   model_ = std::move(model);
+  if (!radio.legs.empty()) checkLegs(radio.legs);
+}
+
+// The legs must be of this world: the same action set, the take-off first, and every
+// leg's next entry over the state this world's move reaches.
+void GridWorld::checkLegs(const MobilityLegs& legs) const {
+  const auto entries = static_cast<std::size_t>(legs.entryCount());
+  const auto fail = [](const std::string& why) {
+    throw std::invalid_argument("GridWorld: the mobility legs are for another world: " + why);
+  };
+  if (legs.actions != action_count_) fail("another action set");
+  if (legs.serving.size() != entries || legs.next.size() != entries * legs.actions ||
+      legs.handovers.size() != legs.next.size() || legs.failures.size() != legs.next.size())
+    fail("columns of different lengths");
+  if (legs.state[0] != start_) fail("the first entry is not the take-off");
+  for (std::size_t e = 0; e < entries; ++e) {
+    const int state = legs.state[e];
+    if (state < 0 || state >= stateCount()) fail("a state outside the grid");
+    for (int a = 0; a < action_count_; ++a) {
+      const int next = legs.next[legs.leg(static_cast<int>(e), a)];
+      if (next < 0 || static_cast<std::size_t>(next) >= entries) fail("a next entry out of range");
+      const int expected = isGoal(state) ? state : transition(state, a).next;
+      if (legs.state[static_cast<std::size_t>(next)] != expected)
+        fail("entry " + std::to_string(e) + "'s move " + std::to_string(a) + " leads elsewhere");
+    }
+  }
 }
 
 Transition GridWorld::invalidTransition(int state) const {
@@ -67,17 +90,13 @@ Transition GridWorld::invalidTransition(int state) const {
   return t;
 }
 
-Transition GridWorld::planarTransition(int state, const Move& move, const DiscIndex& zone,
-                                       const FlightEnergy& energy, const Model& model) const {
-  const int cells = grid_.cellCount(), layer_start = state - state % cells;
-  const Cell from = grid_.cellAt(state % cells);
-  const Cell to{from.x + move.dx, from.y + move.dy};
+Transition GridWorld::planarTransition(int state, const Move& move, int next,
+                                       const DiscIndex& zone, const FlightEnergy& energy) const {
+  if (next < 0) return invalidTransition(state);
+  const int cells = grid_.cellCount();
+  const Cell from = grid_.cellAt(state % cells), to = grid_.cellAt(next % cells);
   Transition t;
-  if (!grid_.contains(to) ||
-      model.no_fly[static_cast<std::size_t>(layer_start + grid_.index(to))]) {
-    return invalidTransition(state);
-  }
-  t.next = layer_start + grid_.index(to);
+  t.next = next;
   t.length_cells = move.length_cells;
   t.length_m = move.length_cells * grid_.cellSize();
   t.reliable_length_m = zone.lengthInside(grid_.center(from), grid_.center(to));
@@ -87,13 +106,10 @@ Transition GridWorld::planarTransition(int state, const Move& move, const DiscIn
   return t;
 }
 
-Transition GridWorld::verticalTransition(int state, bool up, double height_m,
-                                         const FlightEnergy& energy, const Model& model) const {
+Transition GridWorld::verticalTransition(int state, int next, bool up, double height_m,
+                                         const FlightEnergy& energy) const {
   Transition t;
-  const int next = state + (up ? 1 : -1) * grid_.cellCount();
-  if (height_m <= 0.0 || model.no_fly[static_cast<std::size_t>(next)]) {
-    return invalidTransition(state);
-  }
+  if (next < 0 || height_m <= 0.0) return invalidTransition(state);
   t.next = next;
   t.length_m = height_m;
   t.climb = up ? 1 : -1;
@@ -112,6 +128,7 @@ Observation GridWorld::observe(int cell, int heading, double speed_mps,
                                const CellLink& link) const {
   Observation o;
   o.cell = cell;
+  o.mdp_state = radio_.legs.empty() ? cell : entry_;
   o.position = grid_.cellAt(cell % grid_.cellCount());
   o.position.z = cell / grid_.cellCount();
   o.heading = heading;
@@ -129,6 +146,7 @@ Observation GridWorld::reset(std::uint64_t seed) {
 
 int GridWorld::beginReset(std::uint64_t /*seed: the paper's world is deterministic*/) {
   cell_ = start_;
+  entry_ = 0;
   heading_ = -1;
   pending_ = nullptr;
   done_ = false;
@@ -148,6 +166,10 @@ int GridWorld::propose(int action) {
   }
   pending_ = &transition(cell_, action);
   cell_ = pending_->next;
+  if (!radio_.legs.empty()) {
+    pending_leg_reward_ = radio_.legs.reward(rewards_, entry_, action);
+    entry_ = radio_.legs.next[radio_.legs.leg(entry_, action)];
+  }
   if (!pending_->invalid) heading_ = action;
   return cell_;
 }
@@ -159,6 +181,7 @@ StepResult GridWorld::complete(const CellLink& link) {
   pending_ = nullptr;
   StepResult result;
   result.reward = reward(t, link);
+  if (!radio_.legs.empty()) result.reward += pending_leg_reward_;
   ++stats_.steps;
   stats_.episode_return += result.reward;
   stats_.length_m += t.length_m;

@@ -35,6 +35,9 @@ class FlightEnergy;
 
 struct Observation {
   int cell = 0;            // grid index of the UAV's cell
+  // The state the exact optimum plans on: the cell, or with rewards.handover / rlf the
+  // (cell, serving cell) entry of the radio map's mobility legs (common/mobility_legs.h).
+  int mdp_state = 0;
   Cell position;           // the same as column and row
   int heading = -1;        // the last move that changed the cell (kMoves index), -1 before any
   double speed_mps = 0.0;  // flight speed after a move, 0 while it has not moved
@@ -141,6 +144,8 @@ class GridWorld {
   int startCell() const { return start_; }
   int maxSteps() const { return max_steps_; }
   const Grid& grid() const { return grid_; }
+  const RadioMap& radio() const { return radio_; }
+  const RewardTable& rewards() const { return rewards_; }
   bool isNoFly(int cell) const { return model_->no_fly[static_cast<std::size_t>(cell)] != 0; }
   const Transition& transition(int cell, int action) const {
     return model_->table[static_cast<std::size_t>(cell) * static_cast<std::size_t>(action_count_) +
@@ -169,12 +174,15 @@ class GridWorld {
   std::shared_ptr<const Model> model_;
   // A refused move: the UAV stays in `state` and pays `invalid`.
   Transition invalidTransition(int state) const;
-  Transition planarTransition(int state, const Move& move, const DiscIndex& zone,
-                              const FlightEnergy& energy, const Model& model) const;
-  Transition verticalTransition(int state, bool up, double height_m, const FlightEnergy& energy,
-                                const Model& model) const;
+  Transition planarTransition(int state, const Move& move, int next, const DiscIndex& zone,
+                              const FlightEnergy& energy) const;
+  Transition verticalTransition(int state, int next, bool up, double height_m,
+                                const FlightEnergy& energy) const;
+  void checkLegs(const MobilityLegs& legs) const;
 
   int cell_ = 0;
+  int entry_ = 0;  // with mobility legs: the (cell, serving cell) entry
+  double pending_leg_reward_ = 0.0;
   int heading_ = -1;
   const Transition* pending_ = nullptr;  // proposed, not yet completed
   const Transition* last_ = nullptr;

@@ -187,8 +187,47 @@ msg::RadioMap toMsg(const std::string& run_id, const std::string& model, const R
   m.reliable(std::vector<std::uint8_t>(radio.reliable.begin(), radio.reliable.end()));
   packLinks(radio.links, m);
   m.outage_probability(radio.outage_probability);
+  const MobilityLegs& legs = radio.legs;
+  m.leg_actions(legs.actions);
+  m.leg_state(legs.state);
+  m.leg_serving(legs.serving);
+  m.leg_next(legs.next);
+  m.leg_handovers(legs.handovers);
+  m.leg_failures(legs.failures);
   return m;
 }
+
+namespace {
+
+// The legs' columns of consistent lengths and every index in range; that they are this
+// world's legs GridWorld checks.
+MobilityLegs legsOf(const msg::RadioMap& m, std::size_t states) {
+  MobilityLegs legs;
+  if (m.leg_state().empty() && m.leg_next().empty()) return legs;
+  if (m.leg_actions() < 1 || m.leg_actions() > 10)
+    throw BadMessage("leg_actions " + std::to_string(m.leg_actions()) + " (1 to 10)");
+  const std::size_t entries = m.leg_state().size();
+  const std::size_t leg_count = entries * static_cast<std::size_t>(m.leg_actions());
+  requireSize(m.leg_serving().size(), entries, "leg_serving");
+  requireSize(m.leg_next().size(), leg_count, "leg_next");
+  requireSize(m.leg_handovers().size(), leg_count, "leg_handovers");
+  requireSize(m.leg_failures().size(), leg_count, "leg_failures");
+  for (int state : m.leg_state())
+    if (state < 0 || static_cast<std::size_t>(state) >= states)
+      throw BadMessage("leg_state holds a state outside the map");
+  for (int next : m.leg_next())
+    if (next < 0 || static_cast<std::size_t>(next) >= entries)
+      throw BadMessage("leg_next holds an entry outside the legs");
+  legs.actions = m.leg_actions();
+  legs.state = m.leg_state();
+  legs.serving = m.leg_serving();
+  legs.next = m.leg_next();
+  legs.handovers = m.leg_handovers();
+  legs.failures = m.leg_failures();
+  return legs;
+}
+
+}  // namespace
 
 RadioMap fromMsg(const msg::RadioMap& m, const Grid& grid) {
   if (m.cols() != grid.cols() || m.rows() != grid.rows() || m.cell_size_m() != grid.cellSize()) {
@@ -220,6 +259,7 @@ RadioMap fromMsg(const msg::RadioMap& m, const Grid& grid) {
   radio.reliable.assign(m.reliable().begin(), m.reliable().end());
   radio.outage_probability =
       requireProbabilities(m.outage_probability(), cells, "outage_probability");
+  radio.legs = legsOf(m, cells);
   for (std::size_t i = 0; i < m.zone_x().size(); ++i) {
     const int layer = m.zone_layer()[i];
     if (layer < 0 || layer >= m.layers()) {

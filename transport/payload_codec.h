@@ -24,15 +24,26 @@ bool decodePayload(const std::vector<std::uint8_t>& bytes, Message& message) {
   }
 }
 
-// decodePayload for a payload recorded before `added_sequences` sequences were appended
-// to its type's IDL (RadioMap's outage_probability): it reads as one with them empty.
-// An empty sequence is its 4-byte zero length, and the older payloads end 4-aligned
-// (their last member is a sequence of 4- or 8-byte numbers), so nothing pads before it.
 template <class PubSubType, class Message>
-bool decodeGrownPayload(std::vector<std::uint8_t> bytes, Message& message, int added_sequences) {
+std::vector<std::uint8_t> encodePayload(const Message& message);
+
+// decodePayload for a payload recorded before up to `added_fields` 4-byte fields were
+// appended to its type's IDL (RadioMap's outage_probability sequence, then its mobility
+// legs' long and five sequences): it reads as one with them zero and empty. An empty
+// sequence is its 4-byte zero length, and the older payloads end 4-aligned (their last
+// member is a sequence of 4- or 8-byte numbers), so nothing pads before it. A padding
+// counts only if the message it decodes to encodes to exactly the padded bytes, so a
+// payload cut anywhere else stays refused.
+template <class PubSubType, class Message>
+bool decodeGrownPayload(std::vector<std::uint8_t> bytes, Message& message, int added_fields) {
   if (decodePayload<PubSubType>(bytes, message)) return true;
-  bytes.insert(bytes.end(), static_cast<std::size_t>(4 * added_sequences), std::uint8_t{0});
-  return decodePayload<PubSubType>(bytes, message);
+  for (int k = 1; k <= added_fields; ++k) {
+    bytes.insert(bytes.end(), 4, std::uint8_t{0});
+    if (decodePayload<PubSubType>(bytes, message) &&
+        encodePayload<PubSubType>(message).size() == bytes.size())
+      return true;
+  }
+  return false;
 }
 
 template <class PubSubType, class Message>

@@ -69,12 +69,15 @@ TEST(IdlTypes, AnOlderPayloadReadsItsNewFieldsAsEmpty) {
   m.reliable({1, 0});
   m.zone_layer({0});
   auto bytes = encodePayload<msg::RadioMapPubSubType>(m);
-  bytes.resize(bytes.size() - 4);
+  bytes.resize(bytes.size() - 28);  // outage_probability and the mobility legs' 6 fields
   const IdlStruct& type = idlStructOf("skyroute::msg::RadioMap");
   const auto fields = decodeCdr(type, bytes);
-  EXPECT_EQ(fields.back().values.size(), 0u);
-  EXPECT_EQ(type.fields.back().name, "outage_probability");
-  EXPECT_EQ(fields[type.fields.size() - 2].values, std::vector<std::string>{"0"});
+  const std::size_t zone_layer = type.fields.size() - 8;
+  EXPECT_EQ(type.fields[zone_layer + 1].name, "outage_probability");
+  EXPECT_EQ(type.fields.back().name, "leg_failures");
+  for (std::size_t f = zone_layer + 1; f < type.fields.size(); ++f)
+    EXPECT_EQ(fields[f].values.size(), 0u) << type.fields[f].name;
+  EXPECT_EQ(fields[zone_layer].values, std::vector<std::string>{"0"});
   bytes.resize(bytes.size() - 2);
   EXPECT_THROW(decodeCdr(type, bytes), std::invalid_argument);
   EXPECT_THROW(decodeCdr(type, {0, 9, 0, 0}), std::invalid_argument);  // no such encoding

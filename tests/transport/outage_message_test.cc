@@ -46,23 +46,27 @@ TEST(OutageMessages, TheLinkReportCarriesItsProbabilities) {
   EXPECT_THROW(fromMsg(m), BadMessage);
 }
 
-// The older payload is today's without its last 4 bytes (the empty sequence's length):
-// it no longer decodes as it is, and decodes whole, the same map, as a grown payload.
+// The older payloads are today's without their last 4 bytes (outage_probability's
+// empty length) and 24 more (the mobility legs' long and five empty sequences): they no
+// longer decode as they are, and decode whole, the same map, as grown payloads.
 TEST(OutageMessages, ARadioMapRecordedBeforeTheFieldStillDecodes) {
   const RadioMap radio = twoCellMap();
-  std::vector<std::uint8_t> bytes =
+  const std::vector<std::uint8_t> today =
       encodePayload<msg::RadioMapPubSubType>(toMsg("run-1", "ideal_disc", radio));
-  bytes.resize(bytes.size() - 4);
-  msg::RadioMap m;
-  EXPECT_FALSE(decodePayload<msg::RadioMapPubSubType>(bytes, m));
-  ASSERT_TRUE(decodeGrownPayload<msg::RadioMapPubSubType>(bytes, m, 1));
-  EXPECT_EQ(m.run_id(), "run-1");
-  EXPECT_EQ(m.model(), "ideal_disc");
-  EXPECT_EQ(m.reliable(), (std::vector<std::uint8_t>{1, 0}));
-  EXPECT_TRUE(m.outage_probability().empty());
-  // A payload cut anywhere else stays refused.
-  bytes.resize(bytes.size() - 3);
-  EXPECT_FALSE(decodeGrownPayload<msg::RadioMapPubSubType>(bytes, m, 1));
+  for (std::size_t cut : {24u, 28u}) {
+    std::vector<std::uint8_t> bytes(today.begin(), today.end() - static_cast<long>(cut));
+    msg::RadioMap m;
+    EXPECT_FALSE(decodePayload<msg::RadioMapPubSubType>(bytes, m));
+    ASSERT_TRUE(decodeGrownPayload<msg::RadioMapPubSubType>(bytes, m, 7)) << cut;
+    EXPECT_EQ(m.run_id(), "run-1");
+    EXPECT_EQ(m.model(), "ideal_disc");
+    EXPECT_EQ(m.reliable(), (std::vector<std::uint8_t>{1, 0}));
+    EXPECT_TRUE(m.outage_probability().empty());
+    EXPECT_TRUE(m.leg_state().empty());
+    // A payload cut anywhere else stays refused.
+    bytes.resize(bytes.size() - 3);
+    EXPECT_FALSE(decodeGrownPayload<msg::RadioMapPubSubType>(bytes, m, 7)) << cut;
+  }
 }
 
 }  // namespace

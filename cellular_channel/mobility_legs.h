@@ -1,0 +1,15 @@
+// Builds the (cell, serving cell) MDP's legs (common/mobility_legs.h) for a scenario:
+// a breadth-first search from the take-off, served by its strongest site, flying every
+// move of every entry found with LegFlier (cellular_channel/handover.h). The moves of
+// one depth are flown on every hardware thread and numbered in (entry, action) order,
+// so the table is the same for any number of threads.
+#pragma once
+
+#include "cellular_channel/channel_model.h"
+#include "common/mobility_legs.h"
+
+namespace skyroute {
+
+MobilityLegs buildMobilityLegs(const Scenario& scenario, const ChannelModel& model);
+
+}  // namespace skyroute

@@ -1,0 +1,19 @@
+// Where a move of the scenario's action set leads from a world state (layer * the grid's
+// cells + cell): the one geometry the world's transition table (sim_world/grid_world.h)
+// and the mobility legs (common/mobility_legs.h) share.
+#pragma once
+
+#include <vector>
+
+#include "common/scenario.h"
+
+namespace skyroute {
+
+// Per state: 1 where it is no-fly (a no-fly cell is no-fly in every layer).
+std::vector<char> noFlyStates(const Scenario& scenario);
+
+// The state `action` leads to from `state`, or -1 for a refused move: off the grid, into
+// a no-fly state, a climb from the top layer or a descent from the lowest.
+int moveTarget(const Scenario& scenario, const std::vector<char>& no_fly, int state, int action);
+
+}  // namespace skyroute
