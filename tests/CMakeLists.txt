@@ -41,10 +41,12 @@ skyroute_test(cellular_channel_test
 skyroute_test(sim_world_test
   SOURCES sim_world/grid_world_test.cc sim_world/propulsion_test.cc
           sim_world/flight_energy_test.cc sim_world/outage_reward_test.cc
+          sim_world/mobility_legs_test.cc
   LIBS skyroute_world skyroute_channel)
 
 skyroute_test(planner_test
   SOURCES planner/optimal_planner_test.cc planner/shortest_path_test.cc
+          planner/mobility_optimum_test.cc planner/scratch_test.cc
   LIBS skyroute_planner skyroute_channel)
 
 skyroute_test(learner_test

@@ -1,0 +1,107 @@
+// The (cell, serving cell) MDP's legs (common/mobility_legs.h) on a row of two sites,
+// worked by hand, and the world paying rewards.handover from them.
+#include "cellular_channel/mobility_legs.h"
+
+#include <gtest/gtest.h>
+
+#include "common/state_moves.h"
+#include "tests/test_world.h"
+
+namespace skyroute {
+namespace {
+
+// A row of 12 cells of 250 m, sites A (x = 125 m) and B (x = 2,875 m), the empirical
+// model, filter_k 0. Served by A from the take-off, A3 (3 dB) holds where B is 1.925
+// times closer than A (x > 1,934.8 m): inside the leg from cell 7 (x = 1,875 m) to 8.
+// Served by B, the mirror image: A takes over where x < 1,065.2 m, inside the leg from
+// cell 4 to 3.
+const char* const kRow = R"(name: row
+area: {width_m: 3000, height_m: 250, cell_size_m: 250}
+flight: {altitude_m: 80, speed_mps: 15}
+sites:
+  - {name: A, x_m: 125, y_m: 125}
+  - {name: B, x_m: 2875, y_m: 125}
+start: [0, 0]
+goal: [11, 0]
+rewards: {handover: -2}
+channel:
+  mobility: {filter_k: 0}
+)";
+constexpr int kA = 0, kB = 1, kEast = 0, kWest = 2;
+
+// The entry of (state, serving), or -1.
+int entryOf(const MobilityLegs& legs, int state, int serving) {
+  for (int e = 0; e < legs.entryCount(); ++e)
+    if (legs.state[static_cast<std::size_t>(e)] == state &&
+        legs.serving[static_cast<std::size_t>(e)] == serving)
+      return e;
+  return -1;
+}
+
+TEST(MobilityLegs, AlongARowOfTwoSitesTheHandoverLegsAreWhereTheFormulaSays) {
+  const test::TestWorld t(kRow);
+  const MobilityLegs& legs = t.radio.legs;
+  ASSERT_FALSE(legs.empty());
+  EXPECT_EQ(legs.actions, 4);
+  EXPECT_EQ(legs.state[0], 0);
+  EXPECT_EQ(legs.serving[0], kA);
+  // Eastward from the take-off A serves cells 0-7; the leg from 7 hands over to B.
+  for (int cell = 0; cell < 8; ++cell) {
+    const int e = entryOf(legs, cell, kA);
+    ASSERT_GE(e, 0) << cell;
+    const std::size_t east = legs.leg(e, kEast);
+    EXPECT_EQ(legs.handovers[east], cell == 7 ? 1 : 0) << cell;
+    EXPECT_EQ(legs.failures[east], 0) << cell;
+    EXPECT_EQ(legs.next[east], entryOf(legs, cell + 1, cell == 7 ? kB : kA)) << cell;
+  }
+  // Back west served by B: no handover until the leg from 4 to 3.
+  for (int cell = 8; cell >= 4; --cell) {
+    const int e = entryOf(legs, cell, kB);
+    ASSERT_GE(e, 0) << cell;
+    const std::size_t west = legs.leg(e, kWest);
+    EXPECT_EQ(legs.handovers[west], cell == 4 ? 1 : 0) << cell;
+    EXPECT_EQ(legs.next[west], entryOf(legs, cell - 1, cell == 4 ? kA : kB)) << cell;
+  }
+  // Where no leg can bring a serving cell, there is no entry: B never serves cell 2.
+  EXPECT_EQ(entryOf(legs, 2, kB), -1);
+  EXPECT_EQ(entryOf(legs, 9, kA), -1);
+  // A refused move stays in its entry, and costs no handover.
+  EXPECT_EQ(legs.next[legs.leg(0, kWest)], 0);
+  EXPECT_EQ(legs.handovers[legs.leg(0, kWest)], 0);
+  // The destination's entries are terminal.
+  const int goal = entryOf(legs, 11, kB);
+  ASSERT_GE(goal, 0);
+  EXPECT_EQ(legs.next[legs.leg(goal, kWest)], goal);
+}
+
+// The world pays rewards.handover on the leg that hands over, and only there: flying
+// east, each step's reward is the transition table's, the leg from 7 two less.
+TEST(MobilityLegs, TheWorldPaysTheHandoverOfTheLegItFlies) {
+  test::TestWorld t(kRow);
+  Observation o = t.world.reset(1);
+  EXPECT_EQ(o.mdp_state, 0);
+  for (int cell = 0; cell < 11; ++cell) {
+    const StepResult r = t.world.step(kEast);
+    const double table = t.world.transition(cell, kEast).reward;
+    EXPECT_EQ(r.reward, cell == 7 ? table + -2.0 : table) << cell;
+    EXPECT_EQ(t.radio.legs.state[static_cast<std::size_t>(r.observation.mdp_state)], cell + 1);
+    EXPECT_EQ(t.radio.legs.serving[static_cast<std::size_t>(r.observation.mdp_state)],
+              cell >= 7 ? kB : kA);
+  }
+  // A world refuses legs of another world.
+  RadioMap other = t.radio;
+  other.legs.next[other.legs.leg(0, kEast)] = 0;
+  EXPECT_THROW(GridWorld(t.scenario, other), std::invalid_argument);
+}
+
+// Without rewards.handover or rewards.rlf there are no legs, and the paper's bits stay.
+TEST(MobilityLegs, OnlyTheRewardsThatNeedThemBuildThem) {
+  std::string yaml = kRow;
+  yaml.replace(yaml.find("rewards: {handover: -2}"), 23, "rewards: {rlf: 0}");
+  test::TestWorld t(yaml);
+  EXPECT_TRUE(t.radio.legs.empty());
+  EXPECT_EQ(t.world.reset(1).mdp_state, 0);
+}
+
+}  // namespace
+}  // namespace skyroute
