@@ -3,13 +3,16 @@
 // bare hand-written Q-learning loop over the same transition table (the ceiling); and
 // what the UE state machine (cellular_channel/mobility.h) costs a run beside them: the
 // flight of one greedy path (the optimum's, 13 km) through it, as every table flies each
-// distinct greedy path once.
+// distinct greedy path once; and with rewards.handover (-1) on, what building the
+// (cell, serving cell) legs costs (cellular_channel/mobility_legs.h) and training on the
+// world that pays them.
 #include <benchmark/benchmark.h>
 
 #include <string>
 
 #include "cellular_channel/channel_model.h"
 #include "cellular_channel/handover.h"
+#include "cellular_channel/mobility_legs.h"
 #include "common/rng.h"
 #include "learner/exploration.h"
 #include "learner/training.h"
@@ -18,9 +21,15 @@
 namespace skyroute {
 namespace {
 
+Scenario paperScenario(double handover) {
+  Scenario s = loadScenario(std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/paper.yaml");
+  s.rewards.handover = handover;
+  return s;
+}
+
 struct Paper {
-  Paper()
-      : scenario(loadScenario(std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/paper.yaml")),
+  explicit Paper(double handover = 0.0)
+      : scenario(paperScenario(handover)),
         radio(buildRadioMap(scenario, *makeChannelModel(scenario))),
         world(scenario, radio) {}
   Scenario scenario;
@@ -32,9 +41,12 @@ const Paper& paper() {
   static const Paper instance;
   return instance;
 }
+const Paper& paperPayingHandovers() {
+  static const Paper instance(-1.0);
+  return instance;
+}
 
-void trainBenchmark(benchmark::State& state, const char* algorithm) {
-  const Paper& p = paper();
+void trainBenchmark(benchmark::State& state, const char* algorithm, const Paper& p = paper()) {
   long long steps = 0;
   std::uint64_t seed = 1;
   for (auto _ : state) {
@@ -51,6 +63,21 @@ void BM_TrainQLearning(benchmark::State& state) {
 }
 void BM_TrainSarsa(benchmark::State& state) {
   trainBenchmark(state, "sarsa");
+}
+void BM_TrainQLearningPayingHandovers(benchmark::State& state) {
+  trainBenchmark(state, "qlearning", paperPayingHandovers());
+}
+
+void BM_BuildMobilityLegs(benchmark::State& state) {
+  const Scenario scenario = paperScenario(-1.0);
+  const auto model = makeChannelModel(scenario);
+  int entries = 0;
+  for (auto _ : state) {
+    const MobilityLegs legs = buildMobilityLegs(scenario, *model);
+    entries = legs.entryCount();
+    benchmark::DoNotOptimize(legs.next.data());
+  }
+  state.counters["entries"] = entries;
 }
 
 // The same algorithm written as one tight loop over the precomputed transitions, with
@@ -105,6 +132,8 @@ void BM_FlyTheOptimumsPathThroughTheMobility(benchmark::State& state) {
 }
 
 BENCHMARK(BM_TrainQLearning)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrainQLearningPayingHandovers)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BuildMobilityLegs)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FlyTheOptimumsPathThroughTheMobility)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TrainSarsa)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BareQLearningLoop)->Unit(benchmark::kMillisecond);

@@ -55,13 +55,23 @@ GridWorld::GridWorld(const Scenario& scenario, const RadioMap& radio)
       }
     }
   }
+  if (!radio.legs.empty()) addLegs(radio.legs, *model);
   model_ = std::move(model);
-  if (!radio.legs.empty()) checkLegs(radio.legs);
+  legs_ = model_->legs.empty() ? nullptr : model_->legs.data();
+}
+
+void GridWorld::addLegs(const MobilityLegs& legs, Model& model) const {
+  checkLegs(legs, model);
+  model.legs.reserve(legs.next.size());
+  for (int e = 0; e < legs.entryCount(); ++e) {
+    for (int a = 0; a < action_count_; ++a)
+      model.legs.push_back({legs.next[legs.leg(e, a)], legs.reward(rewards_, e, a)});
+  }
 }
 
 // The legs must be of this world: the same action set, the take-off first, and every
 // leg's next entry over the state this world's move reaches.
-void GridWorld::checkLegs(const MobilityLegs& legs) const {
+void GridWorld::checkLegs(const MobilityLegs& legs, const Model& model) const {
   const auto entries = static_cast<std::size_t>(legs.entryCount());
   const auto fail = [](const std::string& why) {
     throw std::invalid_argument("GridWorld: the mobility legs are for another world: " + why);
@@ -77,7 +87,9 @@ void GridWorld::checkLegs(const MobilityLegs& legs) const {
     for (int a = 0; a < action_count_; ++a) {
       const int next = legs.next[legs.leg(static_cast<int>(e), a)];
       if (next < 0 || static_cast<std::size_t>(next) >= entries) fail("a next entry out of range");
-      const int expected = isGoal(state) ? state : transition(state, a).next;
+      const int expected =
+          isGoal(state) ? state
+                        : model.table[static_cast<std::size_t>(state) * action_count_ + a].next;
       if (legs.state[static_cast<std::size_t>(next)] != expected)
         fail("entry " + std::to_string(e) + "'s move " + std::to_string(a) + " leads elsewhere");
     }
@@ -128,7 +140,7 @@ Observation GridWorld::observe(int cell, int heading, double speed_mps,
                                const CellLink& link) const {
   Observation o;
   o.cell = cell;
-  o.mdp_state = radio_.legs.empty() ? cell : entry_;
+  o.mdp_state = legs_ ? entry_ : cell;
   o.position = grid_.cellAt(cell % grid_.cellCount());
   o.position.z = cell / grid_.cellCount();
   o.heading = heading;
@@ -166,9 +178,11 @@ int GridWorld::propose(int action) {
   }
   pending_ = &transition(cell_, action);
   cell_ = pending_->next;
-  if (!radio_.legs.empty()) {
-    pending_leg_reward_ = radio_.legs.reward(rewards_, entry_, action);
-    entry_ = radio_.legs.next[radio_.legs.leg(entry_, action)];
+  if (legs_) {
+    const LegStep& leg = legs_[static_cast<std::size_t>(entry_) * action_count_ +
+                               static_cast<std::size_t>(action)];
+    pending_leg_reward_ = leg.reward;
+    entry_ = leg.next;
   }
   if (!pending_->invalid) heading_ = action;
   return cell_;
@@ -181,7 +195,7 @@ StepResult GridWorld::complete(const CellLink& link) {
   pending_ = nullptr;
   StepResult result;
   result.reward = reward(t, link);
-  if (!radio_.legs.empty()) result.reward += pending_leg_reward_;
+  if (legs_) result.reward += pending_leg_reward_;
   ++stats_.steps;
   stats_.episode_return += result.reward;
   stats_.length_m += t.length_m;

@@ -167,18 +167,26 @@ class GridWorld {
   RewardTable rewards_;
   // The immutable part, shared by copies: a batch of 1024 worlds must not hold 1024
   // transition tables (that thrashed the caches and made a tick 80x slower).
+  // A leg of the (cell, serving cell) MDP as a step reads it: one look-up.
+  struct LegStep {
+    int next = 0;         // the next entry
+    double reward = 0.0;  // MobilityLegs::reward
+  };
   struct Model {
     std::vector<char> no_fly;
     std::vector<Transition> table;
+    std::vector<LegStep> legs;  // per entry x action; empty without mobility legs
   };
   std::shared_ptr<const Model> model_;
+  const LegStep* legs_ = nullptr;  // model_->legs, or null without mobility legs
+  void addLegs(const MobilityLegs& legs, Model& model) const;
+  void checkLegs(const MobilityLegs& legs, const Model& model) const;
   // A refused move: the UAV stays in `state` and pays `invalid`.
   Transition invalidTransition(int state) const;
   Transition planarTransition(int state, const Move& move, int next, const DiscIndex& zone,
                               const FlightEnergy& energy) const;
   Transition verticalTransition(int state, int next, bool up, double height_m,
                                 const FlightEnergy& energy) const;
-  void checkLegs(const MobilityLegs& legs) const;
 
   int cell_ = 0;
   int entry_ = 0;  // with mobility legs: the (cell, serving cell) entry

@@ -102,7 +102,8 @@ TEST(ScenarioErrors, UnknownTopLevelKey) {
 TEST(ScenarioErrors, UnknownNestedKeyNamesItsPath) {
   EXPECT_EQ(errorOf(tinyWith("rewards:\n  gaol: 1\n")),
             "bad.yaml:11:3: rewards.gaol: unknown key (expected one of: goal, move, invalid, "
-            "reliable_move, climb_per_m, descend_per_m, energy_per_kj, outage_per_s)");
+            "reliable_move, climb_per_m, descend_per_m, energy_per_kj, outage_per_s, handover, "
+            "rlf)");
 }
 
 // The energy keys: read, and refused with their line where they make no sense (a
@@ -125,6 +126,14 @@ TEST(ScenarioErrors, EnergyAndBatteryKeys) {
             "bad.yaml:10:26: rewards.energy_per_kj: must be in [-1e+06, 0], got 0.5");
   EXPECT_EQ(errorOf(tinyWith("rewards: {outage_per_s: 1}\n")),
             "bad.yaml:10:25: rewards.outage_per_s: must be in [-1e+06, 0], got 1");
+  EXPECT_EQ(errorOf(tinyWith("rewards: {handover: 0.5}\n")),
+            "bad.yaml:10:21: rewards.handover: must be in [-1e+06, 0], got 0.5");
+  EXPECT_EQ(errorOf(tinyWith("rewards: {handover: -1, rlf: 2}\n")),
+            "bad.yaml:10:30: rewards.rlf: must be in [-1e+06, 0], got 2");
+  EXPECT_EQ(parseScenario(std::string(test::kTinyYaml) + "rewards: {handover: -1, rlf: -5}\n",
+                          "ok.yaml")
+                .rewards.rlf,
+            -5.0);
   EXPECT_EQ(errorOf(tinyWith("vehicle: {battery_reserve: 1}\n")),
             "bad.yaml:10:28: vehicle.battery_reserve: must be in [0, 0.99], got 1");
   EXPECT_THAT(errorOf(tinyWith("vehicle: {over_battery: land}\n")),

@@ -33,6 +33,39 @@ TEST(OutageMessages, TheRadioMapCarriesItsProbabilities) {
   EXPECT_THROW(fromMsg(m, radio.grid), BadMessage);
 }
 
+// The mobility legs of rewards.handover travel in the radio map whole, and a message
+// whose columns disagree or whose indices leave the map or the legs is refused.
+TEST(OutageMessages, TheRadioMapCarriesTheMobilityLegs) {
+  RadioMap radio = twoCellMap();
+  EXPECT_TRUE(fromMsg(toMsg("r", "ideal_disc", radio), radio.grid).legs.empty());
+  MobilityLegs& legs = radio.legs;
+  legs.actions = 4;
+  legs.state = {0, 1};
+  legs.serving = {0, 3};
+  legs.next = {1, 0, 0, 0, 1, 1, 1, 1};
+  legs.handovers = {1, 0, 0, 0, 0, 0, 0, 0};
+  legs.failures = {0, 0, 0, 0, 0, 0, 2, 0};
+  const MobilityLegs back = fromMsg(toMsg("r", "ideal_disc", radio), radio.grid).legs;
+  EXPECT_EQ(back.actions, 4);
+  EXPECT_EQ(back.state, legs.state);
+  EXPECT_EQ(back.serving, legs.serving);
+  EXPECT_EQ(back.next, legs.next);
+  EXPECT_EQ(back.handovers, legs.handovers);
+  EXPECT_EQ(back.failures, legs.failures);
+  msg::RadioMap m = toMsg("r", "ideal_disc", radio);
+  m.leg_next({1, 0, 0, 0, 1, 1, 1, 2});  // entry 2 does not exist
+  EXPECT_THROW(fromMsg(m, radio.grid), BadMessage);
+  m = toMsg("r", "ideal_disc", radio);
+  m.leg_state({0, 2});  // a 2-cell map has no state 2
+  EXPECT_THROW(fromMsg(m, radio.grid), BadMessage);
+  m = toMsg("r", "ideal_disc", radio);
+  m.leg_failures({0});
+  EXPECT_THROW(fromMsg(m, radio.grid), BadMessage);
+  m = toMsg("r", "ideal_disc", radio);
+  m.leg_actions(0);
+  EXPECT_THROW(fromMsg(m, radio.grid), BadMessage);
+}
+
 TEST(OutageMessages, TheLinkReportCarriesItsProbabilities) {
   LinkReport report;
   report.tick = 3;
