@@ -316,6 +316,22 @@ TEST_F(Launch, OutageRewardRunsDistributedWithTheInProcessBits) {
   runModel("tr36777_uma_av", scenario + " --algo qlearning,optimal --seeds 1-2 --parallel-envs 16");
 }
 
+// rewards.handover over DDS: the mobility legs travel in the radio map, and the world
+// process pays them as the in-process world does (the paper's map, where the optimum
+// changes with the reward).
+TEST_F(Launch, HandoverRewardRunsDistributedWithTheInProcessBits) {
+  std::string yaml = readFile(fs::path(SKYROUTE_SOURCE_DIR) / "scenarios" / "paper.yaml");
+  yaml.replace(yaml.find("episodes: 3000"), 14, "episodes: 300");
+  yaml.replace(yaml.find("max_steps: 1000"), 15, "max_steps: 200");
+  yaml.replace(yaml.find("reliable_move: -0.3"), 19, "reliable_move: -0.3\n  handover: -1");
+  const std::string scenario = (dir_ / "handover.yaml").string();
+  std::ofstream(scenario) << yaml;
+  expectSameBitsBothWays("handover",
+                         scenario + " --algo qlearning,optimal --seeds 1-2 --parallel-envs 16");
+  // The optimum of the augmented MDP: 50 steps (52 without the reward).
+  EXPECT_THAT(readFile(dir_ / "handover_dist" / "summary.json"), HasSubstr("\"handovers\": 7.0"));
+}
+
 void Launch::expectSameBitsBothWays(const std::string& tag, const std::string& common,
                                     std::string* launch_output) {
   const fs::path dist = dir_ / (tag + "_dist"), inproc = dir_ / (tag + "_inproc");
