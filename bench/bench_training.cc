@@ -68,6 +68,30 @@ void BM_TrainQLearningPayingHandovers(benchmark::State& state) {
   trainBenchmark(state, "qlearning", paperPayingHandovers());
 }
 
+// The world alone, off and with rewards.handover: random moves (one seeded stream, the
+// same for both), reset at each episode's end.
+void stepBenchmark(benchmark::State& state, const Paper& p) {
+  GridWorld world = p.world;
+  Rng rng(7, "bench.actions");
+  long long steps = 0;
+  for (auto _ : state) {
+    world.reset(1);
+    double total = 0.0;
+    for (int i = 0; i < 100000; ++i, ++steps) {
+      const StepResult r = world.step(static_cast<int>(rng.below(4)));
+      total += r.reward;
+      if (r.terminated || r.truncated) world.reset(1);
+    }
+    benchmark::DoNotOptimize(total);
+  }
+  state.counters["env_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+void BM_StepTheWorld(benchmark::State& state) { stepBenchmark(state, paper()); }
+void BM_StepTheWorldPayingHandovers(benchmark::State& state) {
+  stepBenchmark(state, paperPayingHandovers());
+}
+
 void BM_BuildMobilityLegs(benchmark::State& state) {
   const Scenario scenario = paperScenario(-1.0);
   const auto model = makeChannelModel(scenario);
@@ -134,6 +158,8 @@ void BM_FlyTheOptimumsPathThroughTheMobility(benchmark::State& state) {
 BENCHMARK(BM_TrainQLearning)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TrainQLearningPayingHandovers)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildMobilityLegs)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepTheWorld)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepTheWorldPayingHandovers)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FlyTheOptimumsPathThroughTheMobility)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TrainSarsa)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BareQLearningLoop)->Unit(benchmark::kMillisecond);

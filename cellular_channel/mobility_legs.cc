@@ -41,7 +41,7 @@ class LegBuilder {
       parallelBlocks((end - begin) * actions, [&](int from, int to) {
         for (int k = from; k < to; ++k)
           flown[static_cast<std::size_t>(k)] = fly(begin + k / actions, k % actions);
-      });
+      }, /*min_per_thread=*/2);  // a leg takes about a millisecond
       legs_.next.resize(static_cast<std::size_t>(end) * actions, 0);
       legs_.handovers.resize(legs_.next.size(), 0);
       legs_.failures.resize(legs_.next.size(), 0);

@@ -5,6 +5,7 @@ add_library(skyroute_common
   error.cc
   text_lines.cc
   file_io.cc
+  fleet_reader.cc
   geo.cc
   geometry.cc
   lockstep.cc

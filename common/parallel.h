@@ -9,10 +9,12 @@
 
 namespace skyroute {
 
+// `min_per_thread` items make a thread worth starting (64 cheap radio-map cells; 1 for
+// items of milliseconds).
 template <class Body>
-void parallelBlocks(int count, Body body) {
-  const int threads =
-      std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, std::max(1, count / 64));
+void parallelBlocks(int count, Body body, int min_per_thread = 64) {
+  const int threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1,
+                                 std::max(1, count / min_per_thread));
   if (threads == 1) return body(0, count);
   std::vector<std::thread> workers;
   for (int t = 0; t < threads; ++t) {

@@ -11,6 +11,7 @@
 
 #include "common/actions.h"
 #include "common/error.h"
+#include "common/fleet_spec.h"
 #include "common/geo.h"
 #include "common/geometry.h"
 #include "common/mobility_spec.h"
@@ -232,6 +233,8 @@ struct Scenario {
   // Episodes of one learner run side by side in lockstep, sharing its Q-table; 1 is the
   // paper's single UAV.
   int parallel_envs = 1;
+  // Many UAVs over this map (common/fleet_spec.h); empty for the paper's one.
+  FleetSpec fleet;
   // What the loader decided that the user should see: places snapped to cells, the
   // sites a tower list gave.
   std::vector<std::string> placement_notes;

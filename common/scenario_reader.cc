@@ -5,8 +5,10 @@
 #include <set>
 
 #include "common/scenario.h"
+#include "common/fleet_reader.h"
 #include "common/scenario_blocks.h"
 #include "common/scenario_places.h"
+#include "common/state_moves.h"
 #include "common/seeds.h"
 #include "common/tower_list.h"
 #include "common/yaml_node.h"
@@ -185,32 +187,6 @@ std::vector<std::uint64_t> readSeeds(const ConfigNode& root) {
   }
 }
 
-// Breadth-first search over valid cells with the scenario's move set.
-bool goalReachable(const Scenario& s) {
-  const Grid& grid = s.grid;
-  std::vector<char> blocked(static_cast<std::size_t>(grid.cellCount()), 0);
-  for (Cell c : s.no_fly) blocked[static_cast<std::size_t>(grid.index(c))] = 1;
-  std::vector<char> seen(blocked.size(), 0);
-  std::deque<Cell> frontier = {s.start};
-  seen[static_cast<std::size_t>(grid.index(s.start))] = 1;
-  const int moves = planarMoveCount(s.actions);  // layers share the no-fly cells
-  while (!frontier.empty()) {
-    const Cell c = frontier.front();
-    frontier.pop_front();
-    if (c == s.goal) return true;
-    for (int a = 0; a < moves; ++a) {
-      const Cell n{c.x + kMoves[static_cast<std::size_t>(a)].dx,
-                   c.y + kMoves[static_cast<std::size_t>(a)].dy};
-      if (!grid.contains(n)) continue;
-      const auto i = static_cast<std::size_t>(grid.index(n));
-      if (blocked[i] || seen[i]) continue;
-      seen[i] = 1;
-      frontier.push_back(n);
-    }
-  }
-  return false;
-}
-
 std::optional<GeoPoint> readOrigin(const ConfigNode& root) {
   const auto origin = root.child("area").optionalChild("origin");
   if (!origin) return std::nullopt;
@@ -242,7 +218,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
   const ConfigNode root = ConfigNode::parse(yaml_text, source_name);
   root.allowOnlyKeys({"name", "description", "seeds", "area", "flight", "sites", "sites_from",
                       "start", "goal", "no_fly", "actions", "rewards", "episode", "channel",
-                      "learning", "parallel_envs", "vehicle", "metrics"});
+                      "learning", "parallel_envs", "vehicle", "metrics", "fleet"});
   Scenario s;
   s.source_file = source_name;
   s.name = root.string("name", "scenario");
@@ -270,6 +246,16 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
   s.seeds = readSeeds(root);
   s.parallel_envs = static_cast<int>(root.integer("parallel_envs", 1, 1, 4096));
 
+  if (const auto fleet = root.optionalChild("fleet")) {
+    s.fleet = readFleet(*fleet, s, places);
+    // A fleet scenario may leave out the single UAV's ends: the first mission's.
+    if (!root.has("start") && !root.has("goal")) {
+      s.start = s.fleet.missions.front().start;
+      s.goal = s.fleet.missions.front().goal;
+      s.start.z = s.goal.z = 0;
+      return s;
+    }
+  }
   const ConfigNode start = root.child("start");
   const ConfigNode goal = root.child("goal");
   s.start = readPlaceCell(start, places, "start");
@@ -279,7 +265,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
     if (c == s.goal) goal.fail("the destination cell is a no-fly cell");
   }
   if (s.start == s.goal) goal.fail("the destination must differ from the take-off cell");
-  if (!goalReachable(s)) {
+  if (!reachableOnTheMap(s, s.start, s.goal)) {
     goal.fail(std::string("unreachable from the take-off cell with the '") +
               actionSetName(s.actions) + "' action set: no-fly cells block every route");
   }

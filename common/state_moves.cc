@@ -1,5 +1,7 @@
 #include "common/state_moves.h"
 
+#include <deque>
+
 #include "common/actions.h"
 
 namespace skyroute {
@@ -35,6 +37,31 @@ int moveTarget(const Scenario& scenario, const std::vector<char>& no_fly, int st
     }
   }
   return next >= 0 && !no_fly[static_cast<std::size_t>(next)] ? next : -1;
+}
+
+bool reachableOnTheMap(const Scenario& s, Cell from, Cell to) {
+  const Grid& grid = s.grid;
+  std::vector<char> blocked(static_cast<std::size_t>(grid.cellCount()), 0);
+  for (Cell c : s.no_fly) blocked[static_cast<std::size_t>(grid.index(c))] = 1;
+  std::vector<char> seen(blocked.size(), 0);
+  std::deque<Cell> frontier = {from};
+  seen[static_cast<std::size_t>(grid.index(from))] = 1;
+  const int moves = planarMoveCount(s.actions);  // layers share the no-fly cells
+  while (!frontier.empty()) {
+    const Cell c = frontier.front();
+    frontier.pop_front();
+    if (c.x == to.x && c.y == to.y) return true;
+    for (int a = 0; a < moves; ++a) {
+      const Cell n{c.x + kMoves[static_cast<std::size_t>(a)].dx,
+                   c.y + kMoves[static_cast<std::size_t>(a)].dy};
+      if (!grid.contains(n)) continue;
+      const auto i = static_cast<std::size_t>(grid.index(n));
+      if (blocked[i] || seen[i]) continue;
+      seen[i] = 1;
+      frontier.push_back(n);
+    }
+  }
+  return false;
 }
 
 }  // namespace skyroute

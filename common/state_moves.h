@@ -16,4 +16,8 @@ std::vector<char> noFlyStates(const Scenario& scenario);
 // a no-fly state, a climb from the top layer or a descent from the lowest.
 int moveTarget(const Scenario& scenario, const std::vector<char>& no_fly, int state, int action);
 
+// Whether `to` can be reached from `from` over cells that are not no-fly, with the
+// scenario's planar moves (breadth-first; layers share the no-fly cells).
+bool reachableOnTheMap(const Scenario& scenario, Cell from, Cell to);
+
 }  // namespace skyroute

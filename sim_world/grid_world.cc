@@ -140,7 +140,7 @@ Observation GridWorld::observe(int cell, int heading, double speed_mps,
                                const CellLink& link) const {
   Observation o;
   o.cell = cell;
-  o.mdp_state = legs_ ? entry_ : cell;
+  o.mdp_state = entry_;
   o.position = grid_.cellAt(cell % grid_.cellCount());
   o.position.z = cell / grid_.cellCount();
   o.heading = heading;
@@ -158,7 +158,7 @@ Observation GridWorld::reset(std::uint64_t seed) {
 
 int GridWorld::beginReset(std::uint64_t /*seed: the paper's world is deterministic*/) {
   cell_ = start_;
-  entry_ = 0;
+  entry_ = legs_ ? 0 : start_;
   heading_ = -1;
   pending_ = nullptr;
   done_ = false;
@@ -183,6 +183,8 @@ int GridWorld::propose(int action) {
                                static_cast<std::size_t>(action)];
     pending_leg_reward_ = leg.reward;
     entry_ = leg.next;
+  } else {
+    entry_ = cell_;  // without mobility legs the MDP's state is the cell
   }
   if (!pending_->invalid) heading_ = action;
   return cell_;

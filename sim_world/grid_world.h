@@ -151,7 +151,6 @@ class GridWorld {
     return model_->table[static_cast<std::size_t>(cell) * static_cast<std::size_t>(action_count_) +
                          static_cast<std::size_t>(action)];
   }
-  Observation observe(int cell, int heading, double speed_mps, const CellLink& link) const;
 
  private:
   const RadioMap& radio_;
@@ -180,6 +179,8 @@ class GridWorld {
   std::shared_ptr<const Model> model_;
   const LegStep* legs_ = nullptr;  // model_->legs, or null without mobility legs
   void addLegs(const MobilityLegs& legs, Model& model) const;
+  // The observation of the UAV in `cell` (the world's own, cell_), of MDP state entry_.
+  Observation observe(int cell, int heading, double speed_mps, const CellLink& link) const;
   void checkLegs(const MobilityLegs& legs, const Model& model) const;
   // A refused move: the UAV stays in `state` and pays `invalid`.
   Transition invalidTransition(int state) const;

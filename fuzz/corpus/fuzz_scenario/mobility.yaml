@@ -5,6 +5,7 @@ sites:
   - {name: B, x_m: 875, y_m: 875}
 start: [0, 0]
 goal: [3, 3]
+rewards: {handover: -0.5, rlf: -4}
 channel:
   mobility:
     measurement_period_s: 0.04
