@@ -1,6 +1,7 @@
 #include "common/fleet_reader.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -192,8 +193,10 @@ FleetSpec readFleet(const ConfigNode& node, const Scenario& s, const PlaceContex
     for (const Mission& other : fleet.missions) {
       const double apart = distance(s.grid.center(m.start), s.grid.center(other.start));
       if (other.departure_s == m.departure_s && apart < fleet.separation_m) {
-        where.fail("missions " + other.id + " and " + m.id + " take off at the same time " +
-                   std::to_string(apart) + " m apart, closer than fleet.separation_m");
+        char text[64];
+        std::snprintf(text, sizeof text, " take off at the same time %.1f m apart", apart);
+        where.fail("missions " + other.id + " and " + m.id + text +
+                   ", closer than fleet.separation_m");
       }
     }
     fleet.missions.push_back(m);
