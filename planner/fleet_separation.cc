@@ -1,0 +1,71 @@
+#include "planner/fleet_separation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace skyroute {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+Point Motion::at(double t) const {
+  if (t1 <= t0) return to;
+  const double f = std::clamp((t - t0) / (t1 - t0), 0.0, 1.0);
+  return {from.x + (to.x - from.x) * f, from.y + (to.y - from.y) * f};
+}
+
+std::vector<Motion> motionsOf(const TimedRoute& route, const Scenario& scenario) {
+  std::vector<Motion> motions;
+  const auto height = [&](const Cell& c) {
+    return scenario.altitudes_m[static_cast<std::size_t>(c.z)];
+  };
+  for (std::size_t i = 1; i < route.steps.size(); ++i) {
+    const TimedCell& a = route.steps[i - 1];
+    const TimedCell& b = route.steps[i];
+    const double za = height(a.cell), zb = height(b.cell);
+    motions.push_back({scenario.grid.center(a.cell), scenario.grid.center(b.cell), a.time_s,
+                       b.time_s, std::min(za, zb), std::max(za, zb)});
+  }
+  return motions;
+}
+
+double closestDistance(const Motion& a, const Motion& b, double vertical_m, double* when) {
+  const double t0 = std::max(a.t0, b.t0), t1 = std::min(a.t1, b.t1);
+  if (t1 < t0) return kInfinity;
+  // The height ranges' gap: separated when it is at least vertical_m.
+  const double gap = std::max(a.z_low, b.z_low) - std::min(a.z_high, b.z_high);
+  if (gap >= vertical_m) return kInfinity;
+  const Point pa = a.at(t0), pb = b.at(t0), qa = a.at(t1), qb = b.at(t1);
+  const double dx = pa.x - pb.x, dy = pa.y - pb.y;
+  const double span = t1 - t0;
+  const double vx = span > 0.0 ? ((qa.x - qb.x) - dx) / span : 0.0;
+  const double vy = span > 0.0 ? ((qa.y - qb.y) - dy) / span : 0.0;
+  const double vv = vx * vx + vy * vy;
+  const double s = vv > 0.0 ? std::clamp(-(dx * vx + dy * vy) / vv, 0.0, span) : 0.0;
+  if (when) *when = t0 + s;
+  return std::hypot(dx + vx * s, dy + vy * s);
+}
+
+ClosestApproach closestApproach(const std::vector<TimedRoute>& routes, const Scenario& scenario) {
+  ClosestApproach closest{kInfinity, 0.0, -1, -1};
+  std::vector<std::vector<Motion>> motions;
+  for (const TimedRoute& r : routes) motions.push_back(motionsOf(r, scenario));
+  const double vertical = scenario.fleet.vertical_separation_m;
+  for (std::size_t i = 0; i < routes.size(); ++i) {
+    for (std::size_t j = i + 1; j < routes.size(); ++j) {
+      for (const Motion& a : motions[i]) {
+        for (const Motion& b : motions[j]) {
+          if (b.t0 > a.t1) break;  // a route's motions are in time order
+          double when = 0.0;
+          const double d = closestDistance(a, b, vertical, &when);
+          if (d < closest.distance_m) {
+            closest = {d, when, static_cast<int>(i), static_cast<int>(j)};
+          }
+        }
+      }
+    }
+  }
+  return closest;
+}
+
+}  // namespace skyroute
