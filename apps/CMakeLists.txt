@@ -3,6 +3,7 @@
 add_library(skyroute_app
   channel_command.cc
   cli_checks.cc
+  fleet_command.cc
   info_command.cc
   mission_commands.cc
   process_cli.cc
@@ -17,7 +18,7 @@ add_library(skyroute_app
 target_link_libraries(skyroute_app
   PUBLIC skyroute_launcher skyroute_playback skyroute_results skyroute_transport skyroute_common
   PRIVATE skyroute_mission skyroute_run_export skyroute_experiment skyroute_run_request skyroute_channel
-          skyroute_run_storage
+          skyroute_run_storage skyroute_planner
           skyroute_security CLI11::CLI11
           Threads::Threads)
 

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/channel_command.h"
+#include "apps/fleet_command.h"
 #include "apps/info_command.h"
 #include "apps/mission_commands.h"
 #include "apps/process_cli.h"
@@ -40,6 +41,8 @@ int main(int argc, char** argv) {
   CLI::App* sweep = skyroute::addSweepCommand(app, sweep_options);
   skyroute::EvaluateOptions evaluate_options;
   CLI::App* evaluate = skyroute::addEvaluateCommand(app, evaluate_options);
+  skyroute::FleetOptions fleet_options;
+  CLI::App* fleet = skyroute::addFleetCommand(app, fleet_options);
   skyroute::SecurityCommandOptions security_options;
   const skyroute::SecurityCommands security = skyroute::addSecurityCommand(app, security_options);
   if (const int status = skyroute::parseCommandLine(app, argc, argv); status >= 0) return status;
@@ -58,5 +61,6 @@ int main(int argc, char** argv) {
     return skyroute::runSecurityInit(security_options, std::cout, std::cerr);
   }
   if (evaluate->parsed()) return skyroute::runEvaluate(evaluate_options, std::cout, std::cerr);
+  if (fleet->parsed()) return skyroute::runFleetCommand(fleet_options, std::cout, std::cerr);
   return skyroute::kExitBadInput;
 }

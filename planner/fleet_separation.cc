@@ -46,26 +46,47 @@ double closestDistance(const Motion& a, const Motion& b, double vertical_m, doub
   return std::hypot(dx + vx * s, dy + vy * s);
 }
 
-ClosestApproach closestApproach(const std::vector<TimedRoute>& routes, const Scenario& scenario) {
-  ClosestApproach closest{kInfinity, 0.0, -1, -1};
+namespace {
+
+// The closest approach of every pair of routes (a < b), in pair order.
+std::vector<ClosestApproach> pairApproaches(const std::vector<TimedRoute>& routes,
+                                            const Scenario& scenario) {
   std::vector<std::vector<Motion>> motions;
   for (const TimedRoute& r : routes) motions.push_back(motionsOf(r, scenario));
   const double vertical = scenario.fleet.vertical_separation_m;
+  std::vector<ClosestApproach> pairs;
   for (std::size_t i = 0; i < routes.size(); ++i) {
     for (std::size_t j = i + 1; j < routes.size(); ++j) {
+      ClosestApproach closest{kInfinity, 0.0, static_cast<int>(i), static_cast<int>(j)};
       for (const Motion& a : motions[i]) {
         for (const Motion& b : motions[j]) {
           if (b.t0 > a.t1) break;  // a route's motions are in time order
           double when = 0.0;
           const double d = closestDistance(a, b, vertical, &when);
-          if (d < closest.distance_m) {
-            closest = {d, when, static_cast<int>(i), static_cast<int>(j)};
-          }
+          if (d < closest.distance_m) closest.distance_m = d, closest.time_s = when;
         }
       }
+      pairs.push_back(closest);
     }
   }
+  return pairs;
+}
+
+}  // namespace
+
+ClosestApproach closestApproach(const std::vector<TimedRoute>& routes, const Scenario& scenario) {
+  ClosestApproach closest{kInfinity, 0.0, -1, -1};
+  for (const ClosestApproach& pair : pairApproaches(routes, scenario))
+    if (pair.distance_m < closest.distance_m) closest = pair;
   return closest;
+}
+
+std::vector<ClosestApproach> conflicts(const std::vector<TimedRoute>& routes,
+                                       const Scenario& scenario) {
+  std::vector<ClosestApproach> found;
+  for (const ClosestApproach& pair : pairApproaches(routes, scenario))
+    if (pair.distance_m < scenario.fleet.separation_m) found.push_back(pair);
+  return found;
 }
 
 }  // namespace skyroute

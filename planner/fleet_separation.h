@@ -39,6 +39,9 @@ struct ClosestApproach {
 };
 
 ClosestApproach closestApproach(const std::vector<TimedRoute>& routes, const Scenario& scenario);
+// Every pair closer than fleet.separation_m at some instant, with its closest approach.
+std::vector<ClosestApproach> conflicts(const std::vector<TimedRoute>& routes,
+                                       const Scenario& scenario);
 
 // A straight motion from `from` to `to` over [t0, t1] (t1 >= t0) at heights [z_low, z_high].
 struct Motion {

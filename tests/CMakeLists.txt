@@ -77,7 +77,7 @@ skyroute_test(mission_test
 
 skyroute_test(apps_test
   SOURCES apps/train_command_test.cc apps/channel_command_test.cc apps/sweep_command_test.cc
-          apps/linked_libraries_test.cc
+          apps/linked_libraries_test.cc apps/fleet_command_test.cc
   LIBS skyroute_app skyroute_render nlohmann_json::nlohmann_json ${OPENCV_IMGCODECS_LIBRARY})
 add_dependencies(apps_test skyroute)
 

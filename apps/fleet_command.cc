@@ -1,0 +1,85 @@
+#include "apps/fleet_command.h"
+
+#include <filesystem>
+#include <ostream>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "cellular_channel/channel_model.h"
+#include "common/error.h"
+#include "common/exit_status.h"
+#include "common/file_io.h"
+#include "results/fleet_table.h"
+
+namespace skyroute {
+
+CLI::App* addFleetCommand(CLI::App& app, FleetOptions& options) {
+  CLI::App* fleet = app.add_subcommand(
+      "fleet", "Plan a scenario's fleet (its fleet: block) and report every UAV against its own optimum");
+  fleet->add_option("scenario", options.scenario, "Scenario YAML file with a fleet: block")
+      ->required();
+  fleet->add_option("--algo", options.algorithms,
+                    "Comma-separated fleet planners: fleet_independent, fleet_prioritised")
+      ->capture_default_str();
+  fleet->add_option("--out", options.out, "Directory for fleet.md, fleet.csv, fleet_routes.csv")
+      ->required();
+  fleet->add_flag("--quiet", options.quiet, "Print only the files written");
+  return fleet;
+}
+
+namespace {
+
+std::vector<std::string> plannerNames(const std::string& list) {
+  std::vector<std::string> names;
+  std::stringstream in(list);
+  for (std::string name; std::getline(in, name, ',');) {
+    if (name != kFleetIndependentName && name != kFleetPrioritisedName) {
+      throw UsageError("--algo: unknown fleet planner '" + name +
+                       "' (expected fleet_independent or fleet_prioritised)");
+    }
+    names.push_back(name);
+  }
+  if (names.empty()) throw UsageError("--algo: name at least one fleet planner");
+  return names;
+}
+
+int planFleet(const FleetOptions& options, std::ostream& out, std::ostream& err) {
+  const std::vector<std::string> names = plannerNames(options.algorithms);
+  Scenario scenario = loadScenario(options.scenario);
+  if (scenario.fleet.empty())
+    throw InputError(options.scenario + ": has no fleet: block to plan");
+  scenario.rewards.handover = scenario.rewards.rlf = 0.0;  // the fleet plans on cells
+  checkOutputDirectory(options.out, "--out");
+  const RadioMap radio = buildRadioMap(scenario, *makeChannelModel(scenario));
+  const FleetPlan independent = planFleetIndependent(scenario, radio);
+  std::vector<FleetPlan> plans;
+  for (const std::string& name : names) {
+    plans.push_back(name == kFleetIndependentName ? independent
+                                                  : planFleetPrioritised(scenario, radio));
+  }
+  const FleetTable table = fleetTable(scenario, plans, independent);
+  const std::string md = fleetMarkdown(table, scenario.name);
+  const std::string dir = options.out + "/";
+  try {
+    std::filesystem::create_directories(options.out);
+    writeFilesAtomically({{dir + "fleet.md", md},
+                          {dir + "fleet.csv", fleetCsv(table)},
+                          {dir + "fleet_routes.csv", fleetRoutesCsv(scenario, plans)}});
+  } catch (const std::exception& e) {
+    err << "error: " << e.what() << "\n";
+    return kExitFailed;
+  }
+  if (!options.quiet) out << md;
+  for (const char* file : {"fleet.md", "fleet.csv", "fleet_routes.csv"})
+    out << "wrote " << dir << file << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+int runFleetCommand(const FleetOptions& options, std::ostream& out, std::ostream& err) {
+  return reportingBadInput(err, [&] { return planFleet(options, out, err); });
+}
+
+}  // namespace skyroute

@@ -1,0 +1,29 @@
+// `skyroute fleet SCENARIO --out DIR [--algo fleet_independent,fleet_prioritised]`: the
+// fleet planners of a scenario's `fleet:` block (planner/fleet_planner.h), the fleet
+// table (results/fleet_table.h) on the terminal and in DIR (fleet.md, fleet.csv,
+// fleet_routes.csv).
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace skyroute {
+
+struct FleetOptions {
+  std::string scenario;
+  std::string algorithms = "fleet_independent,fleet_prioritised";
+  std::string out;
+  bool quiet = false;
+};
+
+CLI::App* addFleetCommand(CLI::App& app, FleetOptions& options);
+
+// 0; 2 for bad input (no fleet block, an unknown planner, a UAV with no clear route), 1
+// when a file cannot be written.
+int runFleetCommand(const FleetOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace skyroute

@@ -1,0 +1,126 @@
+#include "results/fleet_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "common/number_text.h"
+
+namespace skyroute {
+namespace {
+
+std::string fixed(double value, int digits) {
+  if (!std::isfinite(value)) return "-";
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*f", digits, value);
+  return text;
+}
+
+double lengthKm(const Scenario& s, const TimedRoute& r) {
+  double metres = 0.0;
+  for (std::size_t i = 1; i < r.steps.size(); ++i)
+    metres += distance(s.grid.center(r.steps[i - 1].cell), s.grid.center(r.steps[i].cell));
+  return metres / 1000.0;
+}
+
+int waitsOf(const TimedRoute& r) {
+  int waits = 0;
+  for (std::size_t i = 1; i < r.steps.size(); ++i) waits += r.steps[i].cell == r.steps[i - 1].cell;
+  return waits;
+}
+
+std::string pairName(const FleetTable& t, const ClosestApproach& c) {
+  return t.ids[static_cast<std::size_t>(c.a)] + "-" + t.ids[static_cast<std::size_t>(c.b)];
+}
+
+}  // namespace
+
+FleetTable fleetTable(const Scenario& scenario, const std::vector<FleetPlan>& plans,
+                      const FleetPlan& independent) {
+  FleetTable table;
+  table.separation_m = scenario.fleet.separation_m;
+  for (const Mission& m : scenario.fleet.missions) table.ids.push_back(m.id);
+  for (const FleetPlan& plan : plans) {
+    FleetTotals totals;
+    totals.algorithm = plan.algorithm;
+    double first = std::numeric_limits<double>::infinity(), last = 0.0;
+    for (std::size_t i = 0; i < plan.routes.size(); ++i) {
+      const TimedRoute& r = plan.routes[i];
+      FleetRow row;
+      row.algorithm = plan.algorithm;
+      row.id = r.id;
+      row.arrived = r.arrived;
+      row.departure_s = r.steps.empty() ? 0.0 : r.steps.front().time_s;
+      row.arrival_s = r.steps.empty() ? 0.0 : r.steps.back().time_s;
+      row.length_km = lengthKm(scenario, r);
+      row.cost = r.cost;
+      row.own_optimum_cost = independent.routes[i].cost;
+      row.waits = waitsOf(r);
+      totals.summed_cost += r.cost;
+      totals.summed_length_km += row.length_km;
+      first = std::min(first, row.departure_s);
+      last = std::max(last, row.arrival_s);
+      table.rows.push_back(row);
+    }
+    totals.makespan_s = plan.routes.empty() ? 0.0 : last - first;
+    totals.closest = closestApproach(plan.routes, scenario);
+    totals.conflicts = conflicts(plan.routes, scenario);
+    table.totals.push_back(totals);
+  }
+  return table;
+}
+
+std::string fleetMarkdown(const FleetTable& t, const std::string& scenario_name) {
+  std::string md = "# Fleet plans: " + scenario_name + "\n\n";
+  md += "| planner | UAV | departs s | arrives s | length km | waits | cost | own optimum | over it |\n";
+  md += "|---|---|---|---|---|---|---|---|---|\n";
+  for (const FleetRow& r : t.rows) {
+    md += "| " + r.algorithm + " | " + r.id + " | " + fixed(r.departure_s, 1) + " | " +
+          (r.arrived ? fixed(r.arrival_s, 1) : "not arrived") + " | " + fixed(r.length_km, 2) +
+          " | " + std::to_string(r.waits) + " | " + fixed(r.cost, 2) + " | " +
+          fixed(r.own_optimum_cost, 2) + " | " + fixed(r.cost - r.own_optimum_cost, 2) + " |\n";
+  }
+  md += "\n| planner | summed cost | summed length km | makespan s | closest approach m | "
+        "pairs closer than " + fixed(t.separation_m, 0) + " m |\n|---|---|---|---|---|---|\n";
+  for (const FleetTotals& f : t.totals) {
+    std::string pairs;
+    for (const ClosestApproach& c : f.conflicts)
+      pairs += (pairs.empty() ? "" : ", ") + pairName(t, c) + " at " + fixed(c.time_s, 1) + " s";
+    const std::string closest =
+        f.closest.a < 0 ? "-" : fixed(f.closest.distance_m, 1) + " (" + pairName(t, f.closest) + ")";
+    md += "| " + f.algorithm + " | " + fixed(f.summed_cost, 2) + " | " +
+          fixed(f.summed_length_km, 2) + " | " + fixed(f.makespan_s, 1) + " | " + closest +
+          " | " + std::to_string(f.conflicts.size()) + (pairs.empty() ? "" : ": " + pairs) + " |\n";
+  }
+  return md;
+}
+
+std::string fleetCsv(const FleetTable& t) {
+  std::string csv = "algorithm,id,departure_s,arrival_s,arrived,length_km,waits,cost,own_optimum_cost\n";
+  for (const FleetRow& r : t.rows) {
+    csv += r.algorithm + "," + r.id + "," + exactNumber(r.departure_s) + "," +
+           exactNumber(r.arrival_s) + "," + (r.arrived ? "1" : "0") + "," +
+           exactNumber(r.length_km) + "," + std::to_string(r.waits) + "," + exactNumber(r.cost) +
+           "," + exactNumber(r.own_optimum_cost) + "\n";
+  }
+  return csv;
+}
+
+std::string fleetRoutesCsv(const Scenario& s, const std::vector<FleetPlan>& plans) {
+  std::string csv = "algorithm,id,step,x,y,layer,x_m,y_m,time_s\n";
+  for (const FleetPlan& plan : plans) {
+    for (const TimedRoute& r : plan.routes) {
+      for (std::size_t i = 0; i < r.steps.size(); ++i) {
+        const Cell c = r.steps[i].cell;
+        const Point p = s.grid.center(c);
+        csv += plan.algorithm + "," + r.id + "," + std::to_string(i) + "," + std::to_string(c.x) +
+               "," + std::to_string(c.y) + "," + std::to_string(c.z) + "," + exactNumber(p.x) +
+               "," + exactNumber(p.y) + "," + exactNumber(r.steps[i].time_s) + "\n";
+      }
+    }
+  }
+  return csv;
+}
+
+}  // namespace skyroute

@@ -1,0 +1,47 @@
+// The fleet table of a fleet scenario's plans (planner/fleet_planner.h): a row per UAV
+// and planner (departure, arrival, length, cost, and its cost over its own exact optimum,
+// each UAV's lower bound), and per planner the fleet's totals (summed cost, makespan,
+// the closest approach and the pairs closer than the separation), for the terminal and
+// fleet.md, fleet.csv; the routes in time as fleet_routes.csv
+// (algorithm,id,step,x,y,layer,x_m,y_m,time_s).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "common/scenario.h"
+#include "planner/fleet_planner.h"
+
+namespace skyroute {
+
+struct FleetRow {
+  std::string algorithm, id;
+  double departure_s = 0.0, arrival_s = 0.0, length_km = 0.0;
+  double cost = 0.0, own_optimum_cost = 0.0;
+  int waits = 0;
+  bool arrived = false;
+};
+
+struct FleetTotals {
+  std::string algorithm;
+  double summed_cost = 0.0, makespan_s = 0.0, summed_length_km = 0.0;
+  ClosestApproach closest;
+  std::vector<ClosestApproach> conflicts;
+};
+
+struct FleetTable {
+  std::vector<FleetRow> rows;
+  std::vector<FleetTotals> totals;
+  std::vector<std::string> ids;  // mission ids, for the pairs' names
+  double separation_m = 0.0;
+};
+
+// `plans` of one scenario, and the independent plan as every UAV's own optimum.
+FleetTable fleetTable(const Scenario& scenario, const std::vector<FleetPlan>& plans,
+                      const FleetPlan& independent);
+
+std::string fleetMarkdown(const FleetTable& table, const std::string& scenario_name);
+std::string fleetCsv(const FleetTable& table);
+std::string fleetRoutesCsv(const Scenario& scenario, const std::vector<FleetPlan>& plans);
+
+}  // namespace skyroute

@@ -1,0 +1,63 @@
+// `skyroute fleet`: the paper's fleet of 8 planned, the prioritised plan clear of every
+// other UAV where the independent optima are not, and bad input refused with exit 2
+// and nothing written.
+#include "apps/fleet_command.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "common/exit_status.h"
+
+namespace skyroute {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("skyroute_fleet_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+TEST(FleetCommand, ThePapersFleetIsPlannedClearOfEveryOtherUav) {
+  const fs::path dir = freshDir("paper");
+  std::ostringstream out, err;
+  FleetOptions options;
+  options.scenario = SKYROUTE_SOURCE_DIR "/scenarios/paper_fleet.yaml";
+  options.out = dir.string();
+  ASSERT_EQ(runFleetCommand(options, out, err), kExitOk) << err.str();
+  // The independent optima cross the corridor into each other; the prioritised plan
+  // keeps every pair at least 100 m apart, at a cost over each UAV's own optimum.
+  EXPECT_THAT(out.str(), HasSubstr("| fleet_independent | 78.60 | 80.50 | 866.7 | 0.0 (U1-U4) | 14:"));
+  EXPECT_THAT(out.str(), HasSubstr("| fleet_prioritised | 82.20 |"));
+  EXPECT_THAT(out.str(), HasSubstr("| 0 |\n"));
+  for (const char* file : {"fleet.md", "fleet.csv", "fleet_routes.csv"})
+    EXPECT_TRUE(fs::exists(dir / file)) << file;
+  std::ifstream routes(dir / "fleet_routes.csv");
+  std::string header;
+  std::getline(routes, header);
+  EXPECT_EQ(header, "algorithm,id,step,x,y,layer,x_m,y_m,time_s");
+}
+
+TEST(FleetCommand, BadInputIsRefusedAndNothingIsWritten) {
+  const fs::path dir = freshDir("bad");
+  std::ostringstream out, err;
+  FleetOptions options;
+  options.scenario = SKYROUTE_SOURCE_DIR "/scenarios/paper.yaml";
+  options.out = dir.string();
+  EXPECT_EQ(runFleetCommand(options, out, err), kExitBadInput);
+  EXPECT_THAT(err.str(), HasSubstr("has no fleet: block to plan"));
+  options.scenario = SKYROUTE_SOURCE_DIR "/scenarios/paper_fleet.yaml";
+  options.algorithms = "fleet_cbs";
+  EXPECT_EQ(runFleetCommand(options, out, err), kExitBadInput);
+  EXPECT_THAT(err.str(), HasSubstr("unknown fleet planner 'fleet_cbs'"));
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+}  // namespace
+}  // namespace skyroute
