@@ -16,11 +16,13 @@ namespace skyroute {
 
 CLI::App* addFleetCommand(CLI::App& app, FleetOptions& options) {
   CLI::App* fleet = app.add_subcommand(
-      "fleet", "Plan a scenario's fleet (its fleet: block) and report every UAV against its own optimum");
+      "fleet",
+      "Plan a scenario's fleet (its fleet: block) and report every UAV against its own optimum");
   fleet->add_option("scenario", options.scenario, "Scenario YAML file with a fleet: block")
       ->required();
-  fleet->add_option("--algo", options.algorithms,
-                    "Comma-separated fleet planners: fleet_independent, fleet_prioritised")
+  fleet
+      ->add_option("--algo", options.algorithms,
+                   "Comma-separated fleet planners: fleet_independent, fleet_prioritised")
       ->capture_default_str();
   fleet->add_option("--out", options.out, "Directory for fleet.md, fleet.csv, fleet_routes.csv")
       ->required();
@@ -47,8 +49,7 @@ std::vector<std::string> plannerNames(const std::string& list) {
 int planFleet(const FleetOptions& options, std::ostream& out, std::ostream& err) {
   const std::vector<std::string> names = plannerNames(options.algorithms);
   Scenario scenario = loadScenario(options.scenario);
-  if (scenario.fleet.empty())
-    throw InputError(options.scenario + ": has no fleet: block to plan");
+  if (scenario.fleet.empty()) throw InputError(options.scenario + ": has no fleet: block to plan");
   scenario.rewards.handover = scenario.rewards.rlf = 0.0;  // the fleet plans on cells
   checkOutputDirectory(options.out, "--out");
   const RadioMap radio = buildRadioMap(scenario, *makeChannelModel(scenario));

@@ -87,7 +87,9 @@ void stepBenchmark(benchmark::State& state, const Paper& p) {
   state.counters["env_steps_per_s"] =
       benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
-void BM_StepTheWorld(benchmark::State& state) { stepBenchmark(state, paper()); }
+void BM_StepTheWorld(benchmark::State& state) {
+  stepBenchmark(state, paper());
+}
 void BM_StepTheWorldPayingHandovers(benchmark::State& state) {
   stepBenchmark(state, paperPayingHandovers());
 }

@@ -90,7 +90,7 @@ class MobilityMachine {
       if (measuring) trace_.serving.push_back(mode_ == Mode::kConnected ? serving_ : -1);
     }
     trace_.metrics.flown_m = view_.flownM(duration_s);
-    trace_.final_serving = mode_ == Mode::kConnected  ? serving_
+    trace_.final_serving = mode_ == Mode::kConnected   ? serving_
                            : mode_ == Mode::kExecuting ? target_
                                                        : view_.strongest(t_);
     trace_.ended_executing = mode_ == Mode::kExecuting;

@@ -20,7 +20,9 @@ struct Flown {
   int failures = 0;
 };
 
-std::uint8_t count8(int n) { return static_cast<std::uint8_t>(std::min(n, 255)); }
+std::uint8_t count8(int n) {
+  return static_cast<std::uint8_t>(std::min(n, 255));
+}
 
 class LegBuilder {
  public:
@@ -30,23 +32,25 @@ class LegBuilder {
   }
 
   MobilityLegs build() {
-    const int start = scenario_.start_layer * scenario_.grid.cellCount() +
-                      scenario_.grid.index(scenario_.start);
+    const int start =
+        scenario_.start_layer * scenario_.grid.cellCount() + scenario_.grid.index(scenario_.start);
     entryOf(start, flier_.strongestAt(centre(start), altitudeOf(start)));
     // Depth by depth: entries [begin, end) were found at the last depth.
     for (int begin = 0, end = legs_.entryCount(); begin < end;
          begin = end, end = legs_.entryCount()) {
       const int actions = legs_.actions;
       std::vector<Flown> flown(static_cast<std::size_t>(end - begin) * actions);
-      parallelBlocks((end - begin) * actions, [&](int from, int to) {
-        for (int k = from; k < to; ++k)
-          flown[static_cast<std::size_t>(k)] = fly(begin + k / actions, k % actions);
-      }, /*min_per_thread=*/2);  // a leg takes about a millisecond
+      parallelBlocks((end - begin) * actions,
+                     [&](int from, int to) {
+                       for (int k = from; k < to; ++k)
+                         flown[static_cast<std::size_t>(k)] = fly(begin + k / actions, k % actions);
+                     },
+                     /*min_per_thread=*/2);  // a leg takes about a millisecond
       legs_.next.resize(static_cast<std::size_t>(end) * actions, 0);
       legs_.handovers.resize(legs_.next.size(), 0);
       legs_.failures.resize(legs_.next.size(), 0);
-      for (int k = 0; k < (end - begin) * actions; ++k) record(begin + k / actions, k % actions,
-                                                               flown[static_cast<std::size_t>(k)]);
+      for (int k = 0; k < (end - begin) * actions; ++k)
+        record(begin + k / actions, k % actions, flown[static_cast<std::size_t>(k)]);
     }
     legs_.next.resize(static_cast<std::size_t>(legs_.entryCount()) * legs_.actions, 0);
     legs_.handovers.resize(legs_.next.size(), 0);

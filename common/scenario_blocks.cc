@@ -132,16 +132,16 @@ RewardTable readRewards(const ConfigNode& root) {
   const auto node = root.optionalChild("rewards");
   if (!node) return r;
   using R = RewardTable;
-  readBlock<R>(*node, r,
-               {numberKey("goal", &R::goal, -1e6, 1e6), numberKey("move", &R::move, -1e6, 1e6),
-                numberKey("invalid", &R::invalid, -1e6, 1e6),
-                numberKey("reliable_move", &R::reliable_move, -1e6, 1e6),
-                numberKey("climb_per_m", &R::climb_per_m, -1e6, 1e6),
-                numberKey("descend_per_m", &R::descend_per_m, -1e6, 1e6),
-                numberKey("energy_per_kj", &R::energy_per_kj, -1e6, 0.0),
-                numberKey("outage_per_s", &R::outage_per_s, -1e6, 0.0),
-                numberKey("handover", &R::handover, -1e6, 0.0),
-                numberKey("rlf", &R::rlf, -1e6, 0.0)});
+  readBlock<R>(
+      *node, r,
+      {numberKey("goal", &R::goal, -1e6, 1e6), numberKey("move", &R::move, -1e6, 1e6),
+       numberKey("invalid", &R::invalid, -1e6, 1e6),
+       numberKey("reliable_move", &R::reliable_move, -1e6, 1e6),
+       numberKey("climb_per_m", &R::climb_per_m, -1e6, 1e6),
+       numberKey("descend_per_m", &R::descend_per_m, -1e6, 1e6),
+       numberKey("energy_per_kj", &R::energy_per_kj, -1e6, 0.0),
+       numberKey("outage_per_s", &R::outage_per_s, -1e6, 0.0),
+       numberKey("handover", &R::handover, -1e6, 0.0), numberKey("rlf", &R::rlf, -1e6, 0.0)});
   return r;
 }
 

@@ -4,12 +4,12 @@
 #include <deque>
 #include <set>
 
-#include "common/scenario.h"
 #include "common/fleet_reader.h"
+#include "common/scenario.h"
 #include "common/scenario_blocks.h"
 #include "common/scenario_places.h"
-#include "common/state_moves.h"
 #include "common/seeds.h"
+#include "common/state_moves.h"
 #include "common/tower_list.h"
 #include "common/yaml_node.h"
 

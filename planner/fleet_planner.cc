@@ -15,7 +15,9 @@ namespace {
 
 constexpr long long kMaxExpansions = 20'000'000;
 
-int stateOf(const Scenario& s, Cell c) { return c.z * s.grid.cellCount() + s.grid.index(c); }
+int stateOf(const Scenario& s, Cell c) {
+  return c.z * s.grid.cellCount() + s.grid.index(c);
+}
 Cell cellOf(const Scenario& s, int state) {
   Cell c = s.grid.cellAt(state % s.grid.cellCount());
   c.z = state / s.grid.cellCount();
@@ -59,8 +61,12 @@ class SpaceTimeSearch {
  public:
   SpaceTimeSearch(const Scenario& s, const GridWorld& world, const std::vector<double>& values,
                   const Reservations& reserved)
-      : s_(s), world_(world), values_(values), reserved_(reserved),
-        wait_s_(s.grid.cellSize() / s.speed_mps), wait_cost_(-s.rewards.move) {}
+      : s_(s),
+        world_(world),
+        values_(values),
+        reserved_(reserved),
+        wait_s_(s.grid.cellSize() / s.speed_mps),
+        wait_cost_(-s.rewards.move) {}
 
   TimedRoute plan(const Mission& m, long long& expansions) {
     const double horizon = m.departure_s + world_.maxSteps() * std::sqrt(2.0) * wait_s_;
@@ -109,14 +115,14 @@ class SpaceTimeSearch {
   void expand(int index, const Node& node) {
     const auto free = [&](int next, double t1) {
       const double za = height(node.state), zb = height(next);
-      const Motion m{centre(node.state), centre(next), node.time_s, t1, std::min(za, zb),
-                     std::max(za, zb)};
+      const Motion m{centre(node.state), centre(next),    node.time_s, t1,
+                     std::min(za, zb),   std::max(za, zb)};
       return !reserved_.conflicts(m);
     };
     for (int a = 0; a < world_.actionCount(); ++a) {
       const Transition& t = world_.transition(node.state, a);
-      if (t.invalid || (values_[static_cast<std::size_t>(t.next)] ==
-                        -std::numeric_limits<double>::infinity()))
+      if (t.invalid ||
+          (values_[static_cast<std::size_t>(t.next)] == -std::numeric_limits<double>::infinity()))
         continue;
       const double t1 = node.time_s + world_.flightSeconds(t);
       if (free(t.next, t1)) push(t.next, t1, node.g - t.reward, index);

@@ -19,7 +19,7 @@ class LegMdp {
   int actionCount() const { return actions_; }
   bool isGoal(int entry) const { return goal_[static_cast<std::size_t>(entry)] != 0; }
   bool isNoFly(int /*entry*/) const { return false; }  // no entry is over a no-fly cell
-  int startCell() const { return 0; }                   // the take-off's entry
+  int startCell() const { return 0; }                  // the take-off's entry
   int maxSteps() const { return max_steps_; }
   const Transition& transition(int entry, int action) const {
     return table_[static_cast<std::size_t>(entry) * static_cast<std::size_t>(actions_) +

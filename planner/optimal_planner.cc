@@ -61,6 +61,8 @@ OptimalPlan iterateValues(const World& world, double gamma) {
 OptimalPlan solveOptimal(const GridWorld& world, double gamma) {
   return iterateValues(world, gamma);
 }
-OptimalPlan solveOptimal(const LegMdp& mdp, double gamma) { return iterateValues(mdp, gamma); }
+OptimalPlan solveOptimal(const LegMdp& mdp, double gamma) {
+  return iterateValues(mdp, gamma);
+}
 
 }  // namespace skyroute

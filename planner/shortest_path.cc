@@ -193,6 +193,8 @@ std::optional<OptimalPlan> solveShortestPath(const LegMdp& mdp, double gamma) {
 OptimalPlan solveExactOptimum(const GridWorld& world, double gamma) {
   return exactOptimum(world, gamma);
 }
-OptimalPlan solveExactOptimum(const LegMdp& mdp, double gamma) { return exactOptimum(mdp, gamma); }
+OptimalPlan solveExactOptimum(const LegMdp& mdp, double gamma) {
+  return exactOptimum(mdp, gamma);
+}
 
 }  // namespace skyroute

@@ -73,7 +73,9 @@ FleetTable fleetTable(const Scenario& scenario, const std::vector<FleetPlan>& pl
 
 std::string fleetMarkdown(const FleetTable& t, const std::string& scenario_name) {
   std::string md = "# Fleet plans: " + scenario_name + "\n\n";
-  md += "| planner | UAV | departs s | arrives s | length km | waits | cost | own optimum | over it |\n";
+  md +=
+      "| planner | UAV | departs s | arrives s | length km | waits | cost | own optimum | over it "
+      "|\n";
   md += "|---|---|---|---|---|---|---|---|---|\n";
   for (const FleetRow& r : t.rows) {
     md += "| " + r.algorithm + " | " + r.id + " | " + fixed(r.departure_s, 1) + " | " +
@@ -81,23 +83,27 @@ std::string fleetMarkdown(const FleetTable& t, const std::string& scenario_name)
           " | " + std::to_string(r.waits) + " | " + fixed(r.cost, 2) + " | " +
           fixed(r.own_optimum_cost, 2) + " | " + fixed(r.cost - r.own_optimum_cost, 2) + " |\n";
   }
-  md += "\n| planner | summed cost | summed length km | makespan s | closest approach m | "
-        "pairs closer than " + fixed(t.separation_m, 0) + " m |\n|---|---|---|---|---|---|\n";
+  md +=
+      "\n| planner | summed cost | summed length km | makespan s | closest approach m | "
+      "pairs closer than " +
+      fixed(t.separation_m, 0) + " m |\n|---|---|---|---|---|---|\n";
   for (const FleetTotals& f : t.totals) {
     std::string pairs;
     for (const ClosestApproach& c : f.conflicts)
       pairs += (pairs.empty() ? "" : ", ") + pairName(t, c) + " at " + fixed(c.time_s, 1) + " s";
     const std::string closest =
-        f.closest.a < 0 ? "-" : fixed(f.closest.distance_m, 1) + " (" + pairName(t, f.closest) + ")";
+        f.closest.a < 0 ? "-"
+                        : fixed(f.closest.distance_m, 1) + " (" + pairName(t, f.closest) + ")";
     md += "| " + f.algorithm + " | " + fixed(f.summed_cost, 2) + " | " +
-          fixed(f.summed_length_km, 2) + " | " + fixed(f.makespan_s, 1) + " | " + closest +
-          " | " + std::to_string(f.conflicts.size()) + (pairs.empty() ? "" : ": " + pairs) + " |\n";
+          fixed(f.summed_length_km, 2) + " | " + fixed(f.makespan_s, 1) + " | " + closest + " | " +
+          std::to_string(f.conflicts.size()) + (pairs.empty() ? "" : ": " + pairs) + " |\n";
   }
   return md;
 }
 
 std::string fleetCsv(const FleetTable& t) {
-  std::string csv = "algorithm,id,departure_s,arrival_s,arrived,length_km,waits,cost,own_optimum_cost\n";
+  std::string csv =
+      "algorithm,id,departure_s,arrival_s,arrived,length_km,waits,cost,own_optimum_cost\n";
   for (const FleetRow& r : t.rows) {
     csv += r.algorithm + "," + r.id + "," + exactNumber(r.departure_s) + "," +
            exactNumber(r.arrival_s) + "," + (r.arrived ? "1" : "0") + "," +

@@ -46,8 +46,8 @@ GridWorld::GridWorld(const Scenario& scenario, const RadioMap& radio)
         if (vertical != Vertical::kNone) {
           const bool up = vertical == Vertical::kClimb;
           const double height_m = up ? climb_m : descent_m;
-          t = verticalTransition(state, moveTarget(scenario, model->no_fly, state, a), up,
-                                 height_m, energy);
+          t = verticalTransition(state, moveTarget(scenario, model->no_fly, state, a), up, height_m,
+                                 energy);
           continue;
         }
         t = planarTransition(state, kMoves[static_cast<std::size_t>(a)],
@@ -102,8 +102,8 @@ Transition GridWorld::invalidTransition(int state) const {
   return t;
 }
 
-Transition GridWorld::planarTransition(int state, const Move& move, int next,
-                                       const DiscIndex& zone, const FlightEnergy& energy) const {
+Transition GridWorld::planarTransition(int state, const Move& move, int next, const DiscIndex& zone,
+                                       const FlightEnergy& energy) const {
   if (next < 0) return invalidTransition(state);
   const int cells = grid_.cellCount();
   const Cell from = grid_.cellAt(state % cells), to = grid_.cellAt(next % cells);
@@ -179,8 +179,8 @@ int GridWorld::propose(int action) {
   pending_ = &transition(cell_, action);
   cell_ = pending_->next;
   if (legs_) {
-    const LegStep& leg = legs_[static_cast<std::size_t>(entry_) * action_count_ +
-                               static_cast<std::size_t>(action)];
+    const LegStep& leg =
+        legs_[static_cast<std::size_t>(entry_) * action_count_ + static_cast<std::size_t>(action)];
     pending_leg_reward_ = leg.reward;
     entry_ = leg.next;
   } else {

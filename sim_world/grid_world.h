@@ -34,7 +34,7 @@ class DiscIndex;
 class FlightEnergy;
 
 struct Observation {
-  int cell = 0;            // grid index of the UAV's cell
+  int cell = 0;  // grid index of the UAV's cell
   // The state the exact optimum plans on: the cell, or with rewards.handover / rlf the
   // (cell, serving cell) entry of the radio map's mobility legs (common/mobility_legs.h).
   int mdp_state = 0;

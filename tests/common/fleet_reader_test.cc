@@ -91,7 +91,8 @@ TEST(Fleet, AMissionListIsReadAndItsBadRowNamedByLine) {
 }
 
 TEST(Fleet, GeneratedMissionsAreApartAndTheSameForTheSameSeed) {
-  const std::string yaml = "fleet: {separation_m: 100, generate: {count: 5, seed: 3, min_trip_m: 500}}\n";
+  const std::string yaml =
+      "fleet: {separation_m: 100, generate: {count: 5, seed: 3, min_trip_m: 500}}\n";
   const Scenario a = test::tinyScenario(yaml), b = test::tinyScenario(yaml);
   ASSERT_EQ(a.fleet.missions.size(), 5u);
   for (std::size_t i = 0; i < 5; ++i) {

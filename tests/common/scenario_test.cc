@@ -130,10 +130,10 @@ TEST(ScenarioErrors, EnergyAndBatteryKeys) {
             "bad.yaml:10:21: rewards.handover: must be in [-1e+06, 0], got 0.5");
   EXPECT_EQ(errorOf(tinyWith("rewards: {handover: -1, rlf: 2}\n")),
             "bad.yaml:10:30: rewards.rlf: must be in [-1e+06, 0], got 2");
-  EXPECT_EQ(parseScenario(std::string(test::kTinyYaml) + "rewards: {handover: -1, rlf: -5}\n",
-                          "ok.yaml")
-                .rewards.rlf,
-            -5.0);
+  EXPECT_EQ(
+      parseScenario(std::string(test::kTinyYaml) + "rewards: {handover: -1, rlf: -5}\n", "ok.yaml")
+          .rewards.rlf,
+      -5.0);
   EXPECT_EQ(errorOf(tinyWith("vehicle: {battery_reserve: 1}\n")),
             "bad.yaml:10:28: vehicle.battery_reserve: must be in [0, 0.99], got 1");
   EXPECT_THAT(errorOf(tinyWith("vehicle: {over_battery: land}\n")),

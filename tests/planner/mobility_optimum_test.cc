@@ -11,7 +11,8 @@ namespace skyroute {
 namespace {
 
 struct Paper {
-  explicit Paper(double handover) : scenario(loadScenario(SKYROUTE_SOURCE_DIR "/scenarios/paper.yaml")) {
+  explicit Paper(double handover)
+      : scenario(loadScenario(SKYROUTE_SOURCE_DIR "/scenarios/paper.yaml")) {
     scenario.rewards.handover = handover;
     model = makeChannelModel(scenario);
     radio = buildRadioMap(scenario, *model);
@@ -60,8 +61,8 @@ TEST(MobilityOptimum, IsValueIterationsOptimumOnTheAugmentedStateBitForBit) {
   EXPECT_EQ(flown.greedy.stats.episode_return, iterated.values[0]);
   // The plain MDP's optimum is worth more: the handovers cost.
   const Paper off(0.0);
-  EXPECT_GT(solveOptimal(GridWorld(off.scenario, off.radio), 1.0).values[static_cast<std::size_t>(
-                world.startCell())],
+  EXPECT_GT(solveOptimal(GridWorld(off.scenario, off.radio), 1.0)
+                .values[static_cast<std::size_t>(world.startCell())],
             iterated.values[0]);
 }
 
