@@ -48,11 +48,15 @@ const Paper& paperPayingHandovers() {
 
 void trainBenchmark(benchmark::State& state, const char* algorithm, const Paper& p = paper()) {
   long long steps = 0;
-  std::uint64_t seed = 1;
+  // Every iteration trains seeds 1-10, so iterations (and two benchmarks) do the same
+  // work: a seed's episodes differ in length, and a run of a few iterations would
+  // compare different seeds.
   for (auto _ : state) {
-    const RunResult run = trainLearner(algorithm, p.scenario, p.world, seed++);
-    for (const EpisodeRecord& e : run.curve) steps += e.steps;
-    benchmark::DoNotOptimize(run.greedy.stats.episode_return);
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      const RunResult run = trainLearner(algorithm, p.scenario, p.world, seed);
+      for (const EpisodeRecord& e : run.curve) steps += e.steps;
+      benchmark::DoNotOptimize(run.greedy.stats.episode_return);
+    }
   }
   state.counters["env_steps_per_s"] =
       benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
