@@ -63,7 +63,8 @@ demo: build
 	$(BUILD)/bin/skyroute export $(or $(RECORD),$(DEMO_OUT)) --algo best --all --out $(DEMO_OUT)/best_learned
 
 bench: build
-	$(BUILD)/bin/bench_training --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+	$(BUILD)/bin/bench_training --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+	  --benchmark_enable_random_interleaving=true
 	$(BUILD)/bin/bench_codec
 	$(BUILD)/bin/bench_lockstep --steps 5000 --secure
 	$(BUILD)/bin/bench_render --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
