@@ -13,7 +13,7 @@
 namespace skyroute {
 namespace {
 
-constexpr long long kMaxExpansions = 20'000'000;
+constexpr long long kMaxExpansions = 2'000'000;  // about 200 MB of nodes
 
 int stateOf(const Scenario& s, Cell c) {
   return c.z * s.grid.cellCount() + s.grid.index(c);
@@ -213,7 +213,8 @@ FleetPlan planFleetPrioritised(const Scenario& scenario, const RadioMap& radio) 
     TimedRoute route = search.plan(m, plan.expansions);
     if (!route.arrived) {
       throw InputError("fleet_prioritised: mission " + m.id +
-                       " finds no route clear of the UAVs planned before it");
+                       " finds no route clear of the UAVs planned before it within its step "
+                       "limit and 2,000,000 expansions");
     }
     reserved.add(route);
     plan.routes.push_back(std::move(route));

@@ -90,5 +90,29 @@ TEST(FleetPlanner, ThePrioritisedPlanKeepsTheSeparationAndNoUavBeatsItsOwnOptimu
   EXPECT_EQ(later.routes[1].steps.size(), independent.routes[1].steps.size());
 }
 
+// A single row, two UAVs head-on: the second cannot let the first pass (it hovers from
+// its departure over the first one's destination), and says so by name.
+TEST(FleetPlanner, AUavWithNoClearRouteIsNamed) {
+  const Scenario s = parseScenario(R"(name: row
+area: {width_m: 500, height_m: 100, cell_size_m: 100}
+sites: [{name: A, x_m: 250, y_m: 50}]
+fleet:
+  separation_m: 50
+  missions:
+    - {id: East, start: [0, 0], goal: [4, 0]}
+    - {id: West, start: [4, 0], goal: [0, 0]}
+)",
+                                   "row.yaml");
+  const RadioMap radio = buildRadioMap(s, *makeChannelModel(s));
+  EXPECT_EQ(closestApproach(planFleetIndependent(s, radio).routes, s).distance_m, 0.0);
+  try {
+    planFleetPrioritised(s, radio);
+    ADD_FAILURE() << "a route through the other UAV was planned";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mission West finds no route clear"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace skyroute
