@@ -15,11 +15,18 @@
 //                                 departure_s (or _latitude_deg / _longitude_deg for
 //                                 the _x_m / _y_m columns, with area.origin)
 //     generate: {count: 8, seed: 1, min_trip_m: 3000}   or drawn (benchmarks)
+//     ground_hold_cost: 0.3       the cost of holding on the ground, before the take-off,
+//                                 for one straight move's time (default: -rewards.
+//                                 reliable_move, the cheapest the table prices a move's
+//                                 time; 0: ground holds are free)
 //
 // Time is the flight's: each UAV flies at flight.speed_mps, a move takes its length over
-// the speed, and a UAV may wait (hover) in its cell.
+// the speed, and a UAV may wait (hover) in its cell for one straight move's time, paid as
+// a move into that cell (rewards.move or reliable_move) plus its hover energy
+// (rewards.energy_per_kj) and its outage time (rewards.outage_per_s).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +46,7 @@ struct FleetSpec {
   double separation_m = 100.0;
   double vertical_separation_m = 30.0;
   double c2_rate_kbps = 100.0;
+  std::optional<double> ground_hold_cost;  // unset: -rewards.reliable_move
   bool empty() const { return missions.empty(); }
 };
 

@@ -9,8 +9,11 @@
 //                       exact single-UAV cost-to-go as its heuristic (consistent, so the
 //                       first arrival popped is the cheapest), avoiding the motions of
 //                       the UAVs planned before it (planner/fleet_separation.h). A UAV
-//                       may wait (hover) in its cell for one straight move's time, at
-//                       the cost of a move outside coverage (-rewards.move).
+//                       may wait (hover) in its cell for one straight move's time,
+//                       paid as a move into that cell plus its hover energy and outage
+//                       time; before its take-off it may hold on the ground, at
+//                       fleet.ground_hold_cost a move's time; it hovers over its
+//                       destination while its landing is not clear.
 //
 // A route's cost is minus its return in its own MDP, waits included.
 #pragma once

@@ -14,11 +14,29 @@ Point Motion::at(double t) const {
   return {from.x + (to.x - from.x) * f, from.y + (to.y - from.y) * f};
 }
 
+namespace {
+double heightOf(const Scenario& scenario, Cell c) {
+  return scenario.altitudes_m[static_cast<std::size_t>(c.z)];
+}
+}  // namespace
+
+Motion takeOffMotion(const Scenario& scenario, Cell cell, double departure_s) {
+  const Point p = scenario.grid.center(cell);
+  const double h = heightOf(scenario, cell);
+  return {p, p, departure_s, departure_s + h / scenario.vehicle.climb_mps, 0.0, h};
+}
+
+Motion landingMotion(const Scenario& scenario, Cell cell, double arrival_s) {
+  const Point p = scenario.grid.center(cell);
+  const double h = heightOf(scenario, cell);
+  return {p, p, arrival_s, arrival_s + h / scenario.vehicle.descent_mps, 0.0, h};
+}
+
 std::vector<Motion> motionsOf(const TimedRoute& route, const Scenario& scenario) {
   std::vector<Motion> motions;
-  const auto height = [&](const Cell& c) {
-    return scenario.altitudes_m[static_cast<std::size_t>(c.z)];
-  };
+  if (route.steps.empty()) return motions;
+  const auto height = [&](const Cell& c) { return heightOf(scenario, c); };
+  motions.push_back(takeOffMotion(scenario, route.steps.front().cell, route.departure_s));
   for (std::size_t i = 1; i < route.steps.size(); ++i) {
     const TimedCell& a = route.steps[i - 1];
     const TimedCell& b = route.steps[i];
@@ -26,6 +44,8 @@ std::vector<Motion> motionsOf(const TimedRoute& route, const Scenario& scenario)
     motions.push_back({scenario.grid.center(a.cell), scenario.grid.center(b.cell), a.time_s,
                        b.time_s, std::min(za, zb), std::max(za, zb)});
   }
+  if (route.arrived)
+    motions.push_back(landingMotion(scenario, route.steps.back().cell, route.steps.back().time_s));
   return motions;
 }
 

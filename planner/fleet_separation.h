@@ -1,7 +1,9 @@
-// How close the UAVs of a fleet come, in continuous time: each UAV is airborne from its
-// departure at its take-off cell's centre to its arrival over the destination, flying
-// straight between the cell centres of its timed route at its altitude layer (a wait
-// hovers in place). Two UAVs are separated at an instant when they are at least
+// How close the UAVs of a fleet come, in continuous time: each UAV leaves the ground at
+// its departure and climbs over its take-off cell's centre to its altitude layer (at
+// vehicle.climb_mps), flies straight between the cell centres of its timed route (a wait
+// hovers in place), and descends over its destination to the ground (at
+// vehicle.descent_mps); before its departure and after its landing it is not in the
+// airspace. Two UAVs are separated at an instant when they are at least
 // fleet.separation_m apart horizontally or fleet.vertical_separation_m apart in height;
 // during a climb the height is taken as anywhere between its two layers, so a climb
 // conflicts with every height it passes (conservative, never missing a conflict).
@@ -23,9 +25,12 @@ struct TimedCell {
   double time_s = 0.0;
 };
 
-// One UAV's route in space and time, and what it cost (minus its return).
+// One UAV's route in space and time, and what it cost (minus its return). steps[0] is
+// over the take-off at its altitude, climbSeconds() after the departure; an arrived
+// route lands from its last step.
 struct TimedRoute {
   std::string id;
+  double departure_s = 0.0;  // leaves the ground
   std::vector<TimedCell> steps;
   double cost = 0.0;
   bool arrived = false;
@@ -51,8 +56,13 @@ struct Motion {
   Point at(double t) const;
 };
 
-// The motions of a route (one per step after the first).
+// The motions of a route: the take-off climb, one per step after the first, and the
+// landing of an arrived route.
 std::vector<Motion> motionsOf(const TimedRoute& route, const Scenario& scenario);
+// The take-off climb and the landing over `cell`: from the ground to its layer's height
+// and back, at the vehicle's vertical speeds.
+Motion takeOffMotion(const Scenario& scenario, Cell cell, double departure_s);
+Motion landingMotion(const Scenario& scenario, Cell cell, double arrival_s);
 
 // The smallest horizontal distance of two motions over the time they share, where their
 // height ranges are closer than `vertical_m`; +infinity when they share none.

@@ -51,8 +51,9 @@ FleetTable fleetTable(const Scenario& scenario, const std::vector<FleetPlan>& pl
       row.algorithm = plan.algorithm;
       row.id = r.id;
       row.arrived = r.arrived;
-      row.departure_s = r.steps.empty() ? 0.0 : r.steps.front().time_s;
-      row.arrival_s = r.steps.empty() ? 0.0 : r.steps.back().time_s;
+      row.departure_s = r.departure_s;
+      row.arrival_s = !r.arrived ? 0.0
+                                 : landingMotion(scenario, r.steps.back().cell, r.steps.back().time_s).t1;
       row.length_km = lengthKm(scenario, r);
       row.cost = r.cost;
       row.own_optimum_cost = independent.routes[i].cost;

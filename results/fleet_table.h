@@ -1,5 +1,5 @@
 // The fleet table of a fleet scenario's plans (planner/fleet_planner.h): a row per UAV
-// and planner (departure, arrival, length, cost, and its cost over its own exact optimum,
+// and planner (departure from the ground, landing, length, cost, its cost over its own optimum,
 // each UAV's lower bound), and per planner the fleet's totals (summed cost, makespan,
 // the closest approach and the pairs closer than the separation), for the terminal and
 // fleet.md, fleet.csv; the routes in time as fleet_routes.csv

@@ -10,6 +10,7 @@ FlightEnergy::FlightEnergy(const Scenario& scenario)
   const VehicleSpec& v = scenario.vehicle;
   const RotaryWingPower power(v);
   const double hover_w = power.power(0.0);
+  hover_w_ = hover_w;
   level_j_per_m_ = power.energyPerMetre(scenario.speed_mps);
   climb_j_per_m_ = (hover_w + v.weight_n * v.climb_mps) / v.climb_mps;
   descent_j_per_m_ = hover_w / v.descent_mps;

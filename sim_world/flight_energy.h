@@ -44,6 +44,7 @@ class FlightEnergy {
   double climbJoules(double height_m) const { return climb_j_per_m_ * height_m; }
   double descentJoules(double height_m) const { return descent_j_per_m_ * height_m; }
   double stopJoules() const { return stop_j_; }
+  double hoverJoules(double seconds) const { return hover_w_ * seconds; }
   double accelerationJoules() const { return acceleration_j_; }
 
   // `path` as Rollout::path: the take-off cell, then one cell per step (z the layer); a
@@ -65,6 +66,7 @@ class FlightEnergy {
 
   double cell_size_m_;
   std::vector<double> altitudes_m_;
+  double hover_w_;
   double level_j_per_m_, climb_j_per_m_, descent_j_per_m_, stop_j_, acceleration_j_;
   std::optional<double> usable_j_;
 };

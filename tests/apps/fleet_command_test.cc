@@ -34,8 +34,8 @@ TEST(FleetCommand, ThePapersFleetIsPlannedClearOfEveryOtherUav) {
   // The independent optima cross the corridor into each other; the prioritised plan
   // keeps every pair at least 100 m apart, at a cost over each UAV's own optimum.
   EXPECT_THAT(out.str(),
-              HasSubstr("| fleet_independent | 78.60 | 80.50 | 866.7 | 0.0 (U1-U4) | 14:"));
-  EXPECT_THAT(out.str(), HasSubstr("| fleet_prioritised | 82.20 |"));
+              HasSubstr("| fleet_independent | 78.60 | 80.50 | 946.7 | 0.0 (U1-U4) | 14:"));
+  EXPECT_THAT(out.str(), HasSubstr("| fleet_prioritised | 81.50 | 81.50 | 946.7 | 150.0 (U3-U7) | 0 |"));
   EXPECT_THAT(out.str(), HasSubstr("| 0 |\n"));
   for (const char* file : {"fleet.md", "fleet.csv", "fleet_routes.csv"})
     EXPECT_TRUE(fs::exists(dir / file)) << file;
