@@ -10,6 +10,7 @@
 #include "common/error.h"
 #include "common/exit_status.h"
 #include "common/file_io.h"
+#include "mission/fleet_plans.h"
 #include "results/fleet_table.h"
 
 namespace skyroute {
@@ -26,6 +27,10 @@ CLI::App* addFleetCommand(CLI::App& app, FleetOptions& options) {
       ->capture_default_str();
   fleet->add_option("--out", options.out, "Directory for fleet.md, fleet.csv, fleet_routes.csv")
       ->required();
+  fleet
+      ->add_option("--start-time", options.start_time,
+                   "The fleet's time 0 in the timed GeoJSON and KML, as YYYY-MM-DDTHH:MM:SSZ")
+      ->default_str(kDefaultFleetStart);
   fleet->add_flag("--quiet", options.quiet, "Print only the files written");
   return fleet;
 }
@@ -52,7 +57,9 @@ int planFleet(const FleetOptions& options, std::ostream& out, std::ostream& err)
   if (scenario.fleet.empty()) throw InputError(options.scenario + ": has no fleet: block to plan");
   scenario.rewards.handover = scenario.rewards.rlf = 0.0;  // the fleet plans on cells
   checkOutputDirectory(options.out, "--out");
-  const RadioMap radio = buildRadioMap(scenario, *makeChannelModel(scenario));
+  parseUtcTime(options.start_time.empty() ? kDefaultFleetStart : options.start_time);
+  const auto model = makeChannelModel(scenario);
+  const RadioMap radio = buildRadioMap(scenario, *model);
   const FleetPlan independent = planFleetIndependent(scenario, radio);
   std::vector<FleetPlan> plans;
   for (const std::string& name : names) {
@@ -62,18 +69,28 @@ int planFleet(const FleetOptions& options, std::ostream& out, std::ostream& err)
   const FleetTable table = fleetTable(scenario, plans, independent);
   const std::string md = fleetMarkdown(table, scenario.name);
   const std::string dir = options.out + "/";
+  std::vector<std::pair<std::string, std::string>> files = {
+      {dir + "fleet.md", md},
+      {dir + "fleet.csv", fleetCsv(table)},
+      {dir + "fleet_routes.csv", fleetRoutesCsv(scenario, plans)}};
+  if (scenario.geo_origin) {  // on the earth: the flight plans too
+    for (const FleetPlan& plan : plans) {
+      for (auto& [name, text] : fleetPlanFiles(scenario, *model, plan, options.start_time))
+        files.push_back({dir + plan.algorithm + "/" + name, std::move(text)});
+    }
+  }
   try {
-    std::filesystem::create_directories(options.out);
-    writeFilesAtomically({{dir + "fleet.md", md},
-                          {dir + "fleet.csv", fleetCsv(table)},
-                          {dir + "fleet_routes.csv", fleetRoutesCsv(scenario, plans)}});
+    for (const FleetPlan& plan : plans) std::filesystem::create_directories(dir + plan.algorithm);
+    writeFilesAtomically(files);
   } catch (const std::exception& e) {
     err << "error: " << e.what() << "\n";
     return kExitFailed;
   }
   if (!options.quiet) out << md;
-  for (const char* file : {"fleet.md", "fleet.csv", "fleet_routes.csv"})
-    out << "wrote " << dir << file << "\n";
+  out << "wrote " << files.size() << " files in " << options.out << ": fleet.md, fleet.csv, "
+      << "fleet_routes.csv" << (scenario.geo_origin ? ", and per planner <id>.plan, <id>.waypoints, "
+                                                  "fleet.geojson, fleet.kml"
+                                                : "") << "\n";
   return kExitOk;
 }
 

@@ -1,7 +1,9 @@
 // `skyroute fleet SCENARIO --out DIR [--algo fleet_independent,fleet_prioritised]`: the
 // fleet planners of a scenario's `fleet:` block (planner/fleet_planner.h), the fleet
 // table (results/fleet_table.h) on the terminal and in DIR (fleet.md, fleet.csv,
-// fleet_routes.csv).
+// fleet_routes.csv), and each planner's flight plans in DIR/<planner>/ (<id>.plan,
+// <id>.waypoints, fleet.geojson, fleet.kml: mission/fleet_plans.h) when the scenario is
+// placed on the earth.
 #pragma once
 
 #include <iosfwd>
@@ -17,6 +19,7 @@ struct FleetOptions {
   std::string scenario;
   std::string algorithms = "fleet_independent,fleet_prioritised";
   std::string out;
+  std::string start_time;  // the fleet's time 0, ISO 8601 UTC
   bool quiet = false;
 };
 

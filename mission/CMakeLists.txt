@@ -5,6 +5,8 @@ add_library(skyroute_mission
   evaluation_figure.cc
   export_formats.cc
   flight_plan.cc
+  flight_schedule.cc
+  fleet_plans.cc
   geo_formats.cc
   mission_document.cc
   plan_formats.cc
@@ -13,4 +15,4 @@ add_library(skyroute_mission
 )
 target_link_libraries(skyroute_mission
   PUBLIC skyroute_results skyroute_channel skyroute_common nlohmann_json::nlohmann_json
-  PRIVATE skyroute_planner skyroute_world skyroute_render)
+  PUBLIC skyroute_planner PRIVATE skyroute_world skyroute_render)

@@ -39,12 +39,21 @@ std::string writeQgcWpl(const MissionDocument& mission);
 std::string writeGeoJson(const MissionDocument& mission);
 std::string writeKml(const MissionDocument& mission);
 
+// `text` with the characters XML content and attributes cannot hold as they are
+// (&, <, >, ") escaped.
+std::string xmlEscaped(const std::string& text);
+
 // MAVLink ids the plan formats use (common.xml).
 namespace mavlink {
 inline constexpr int kCmdNavWaypoint = 16;
 inline constexpr int kCmdNavReturnToLaunch = 20;
 inline constexpr int kCmdNavLand = 21;
 inline constexpr int kCmdNavTakeoff = 22;
+inline constexpr int kCmdNavDelay = 93;        // param1: seconds
+inline constexpr int kCmdDoChangeSpeed = 178;  // param1: 0 air, 1 ground, 2 climb, 3 descent
+inline constexpr int kSpeedGround = 1;
+inline constexpr int kSpeedClimb = 2;
+inline constexpr int kSpeedDescent = 3;
 inline constexpr int kFrameGlobal = 0;             // altitude above mean sea level
 inline constexpr int kFrameMission = 2;            // no position
 inline constexpr int kFrameGlobalRelativeAlt = 3;  // altitude above home

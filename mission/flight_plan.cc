@@ -51,6 +51,7 @@ std::string commandName(int command) {
 struct Flyer {
   FlightPlan plan;
   std::optional<GeoPoint> home;
+  double speed_mps = kNan;  // the last commanded ground speed
 
   [[noreturn]] void fail(const std::string& item, const std::string& why) const {
     throw InputError(plan.source + ": " + item + ": " + why);
@@ -65,6 +66,38 @@ struct Flyer {
     plan.points.push_back(p);
     plan.altitudes_m.push_back(altitude);
     plan.point_items.push_back(item);
+    plan.hold_s.push_back(0.0);
+    plan.speed_mps.push_back(speed_mps);
+  }
+  void hold(double seconds, const std::string& item) {
+    if (!(seconds >= 0.0 && seconds <= 86400.0)) fail(item, "a hold must be 0..86400 s");
+    if (plan.points.empty()) {
+      plan.departure_s += seconds;
+    } else {
+      plan.hold_s.back() += seconds;
+    }
+  }
+  // DO_CHANGE_SPEED: params[1] of speed type params[0]; -1 (or 0) changes nothing.
+  void changeSpeed(const double params[7], const std::string& item) {
+    const double speed = params[1];
+    if (!(speed > 0.0)) return;
+    if (!(speed <= 500.0)) fail(item, "a speed must be at most 500 m/s");
+    const int type = static_cast<int>(params[0]);
+    if (type == mavlink::kSpeedClimb) {
+      plan.climb_mps = speed;
+    } else if (type == mavlink::kSpeedDescent) {
+      plan.descent_mps = speed;
+    } else {
+      speed_mps = speed;
+    }
+  }
+  // The schedule's part of an item that moves nothing.
+  void schedule(int command, const double params[7], const std::string& name) {
+    if (command == mavlink::kCmdNavDelay) {
+      if (params[0] >= 0.0) return hold(params[0], name);
+      if (plan.untimed.empty()) plan.untimed = name + ": MAV_CMD_NAV_DELAY until a time of day";
+    }
+    if (command == mavlink::kCmdDoChangeSpeed) changeSpeed(params, name);
   }
   void checkPosition(GeoPoint p, const std::string& item) const {
     if (!(std::fabs(p.latitude_deg) <= 90.0 && std::fabs(p.longitude_deg) <= 180.0))
@@ -96,7 +129,9 @@ struct Flyer {
           if (command == mavlink::kCmdNavLand) return;  // lands where it is
           fail(name, "a waypoint without a position");
         }
-        return fly(at, altitude, name);
+        fly(at, altitude, name);
+        if (command != mavlink::kCmdNavLand) hold(params[0], name);  // param1: hold (s)
+        return;
       case mavlink::kCmdNavReturnToLaunch:
         if (plan.points.empty()) fail(name, "return to launch before any position");
         plan.return_to = home ? *home : plan.points.front();
@@ -104,7 +139,7 @@ struct Flyer {
       default:
         if (changesNothingForCoverage(command)) {
           plan.skipped.push_back(name + ": " + commandName(command));
-          return;
+          return schedule(command, params, name);
         }
         fail(name, "MAVLink command " + std::to_string(command) +
                        " is not one skyroute can fly (take-off, waypoint, spline waypoint, "
@@ -145,6 +180,7 @@ FlightPlan parseQgcPlan(const Json& root, Flyer flyer) {
   const Json& home = field(mission, "plannedHomePosition");
   if (home.is_array() && home.size() >= 2 && home[0].is_number() && home[1].is_number()) {
     flyer.setHome({home[0].get<double>(), home[1].get<double>()}, "mission: plannedHomePosition");
+    if (home.size() >= 3 && home[2].is_number()) flyer.plan.home_amsl_m = home[2].get<double>();
   }
   if (!field(mission, "items").is_array()) flyer.fail("mission", "no items");
   int index = 0;
@@ -204,6 +240,7 @@ FlightPlan parseQgcWpl(const std::string& text, Flyer flyer) {
     const double params[7] = {f[4], f[5], f[6], f[7], f[8], f[9], f[10]};
     if (index == 0 && flyer.plan.points.empty() && !flyer.home) {
       flyer.setHome({f[8], f[9]}, "line " + std::to_string(number) + " (home)");  // row 0
+      flyer.plan.home_amsl_m = f[10];
       continue;
     }
     flyer.item(static_cast<int>(f[3]), static_cast<int>(f[2]), params,

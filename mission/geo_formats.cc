@@ -30,29 +30,6 @@ Json feature(Json geometry, Json properties) {
           {"properties", std::move(properties)}};
 }
 
-std::string xmlEscaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 // "lon,lat,alt" tuples; `altitudes` one per point, or empty for `altitude` everywhere.
 std::string kmlCoordinates(const std::vector<GeoPoint>& points, double altitude,
                            const std::vector<double>& altitudes = {}) {
@@ -78,6 +55,29 @@ std::string kmlData(const Json& metadata) {
 }
 
 }  // namespace
+
+std::string xmlEscaped(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
 
 std::string writeGeoJson(const MissionDocument& m) {
   // RFC 7946 heights are above the ellipsoid; skyroute knows the flight altitude above

@@ -5,6 +5,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <stdexcept>
 
 namespace skyroute {
 namespace {
@@ -91,7 +92,7 @@ std::vector<std::vector<Point>> noFlyRectangles(const Scenario& scenario) {
 
 MissionDocument missionDocument(const Scenario& scenario, const ChannelModel& model,
                                 const std::vector<Cell>& path, const MissionLabels& labels,
-                                const MissionOptions& options) {
+                                const MissionOptions& options, const PathSchedule& schedule) {
   const MapProjection projection = mapProjection(scenario, "a flight plan");
   if (path.size() < 2) throw InputError("the route has no move: nothing to fly");
   MissionDocument doc;
@@ -103,7 +104,22 @@ MissionDocument missionDocument(const Scenario& scenario, const ChannelModel& mo
   doc.speed_mps = scenario.speed_mps;
   doc.projection = projection.definition();
   std::vector<std::size_t> kept;
-  doc.vertices = turnPoints(scenario.grid, path, &kept);
+  const bool timed = !schedule.arrive_s.empty();
+  if (timed && (schedule.arrive_s.size() != path.size() || schedule.leave_s.size() != path.size()))
+    throw std::logic_error("missionDocument: a schedule needs a time per cell of the path");
+  std::vector<char> held(path.size(), 0);
+  for (std::size_t i = 0; timed && i < path.size(); ++i)
+    held[i] = schedule.leave_s[i] > schedule.arrive_s[i];
+  doc.vertices = turnPoints(scenario.grid, path, &kept, &held);
+  if (timed) {
+    doc.departure_s = schedule.departure_s;
+    doc.climb_mps = scenario.vehicle.climb_mps;
+    doc.descent_mps = scenario.vehicle.descent_mps;
+    for (const std::size_t i : kept) {
+      doc.vertex_arrive_s.push_back(schedule.arrive_s[i]);
+      doc.vertex_leave_s.push_back(schedule.leave_s[i]);
+    }
+  }
   for (const Point p : doc.vertices) doc.waypoints.push_back(projection.toGeo(p));
   for (const std::size_t i : kept) {
     const auto layer = static_cast<std::size_t>(

@@ -55,6 +55,13 @@ struct CoveragePiece {
   std::vector<double> altitudes_m;  // above the take-off, one per point of `line`
 };
 
+// When a timed route (a fleet's) reaches and leaves each cell of its path: the time
+// between is a hold (a hover). Empty for a route flown without a schedule.
+struct PathSchedule {
+  double departure_s = 0.0;  // leaves the ground, climbing over the take-off
+  std::vector<double> arrive_s, leave_s;  // one per cell of the path
+};
+
 struct MissionDocument {
   std::string scenario_name;
   std::string scenario_file;
@@ -74,14 +81,21 @@ struct MissionDocument {
   std::vector<std::vector<GeoPoint>> no_fly;         // rings, counter-clockwise, not closed
   std::vector<std::vector<GeoPoint>> reliable_zone;  // one ring per disc, the same way
   std::string projection;                            // PROJ definition of the map
+  // A timed route's schedule at its vertices (empty when untimed), and the vertical
+  // speeds it was planned with (scenario.vehicle).
+  double departure_s = 0.0;
+  std::vector<double> vertex_arrive_s, vertex_leave_s;
+  double climb_mps = 0.0, descent_mps = 0.0;
 
   GeoPoint home() const { return waypoints.front(); }
+  bool timed() const { return !vertex_arrive_s.empty(); }
 };
 
 // Throws InputError when the scenario is not placed on the earth or the path is empty.
+// With a schedule, every cell held at is a vertex of its own.
 MissionDocument missionDocument(const Scenario& scenario, const ChannelModel& model,
                                 const std::vector<Cell>& path, const MissionLabels& labels,
-                                const MissionOptions& options);
+                                const MissionOptions& options, const PathSchedule& schedule = {});
 
 // The no-fly cells as few rectangles (runs of a row, stacked while they match), each
 // as its four corners on the map, counter-clockwise from the south-west.

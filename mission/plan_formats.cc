@@ -4,8 +4,14 @@
 // Both fly: take-off at the first waypoint, a waypoint at each turn and at the
 // destination, then return to launch or land there. Altitudes are above home
 // (MAV_FRAME_GLOBAL_RELATIVE_ALT); home itself is given above mean sea level.
+// A timed route (a fleet's) keeps its schedule in MAVLink's own items (common.xml):
+// NAV_DELAY (93) holds it on the ground until its departure (ArduPilot takes off after
+// it), DO_CHANGE_SPEED (178) sets the ground, climb and descent speeds it was planned
+// at, and each waypoint's param1 is its hold time (s, rotary wing).
 #include <cstdio>
+#include <initializer_list>
 #include <limits>
+#include <utility>
 
 #include "mission/export_formats.h"
 
@@ -18,20 +24,45 @@ struct MissionItem {
   double params[7] = {};  // NaN is written as null (yaw: "keep the current heading")
 };
 
+MissionItem unpositioned(int command, std::initializer_list<double> first_params) {
+  MissionItem item;
+  item.command = command;
+  item.frame = mavlink::kFrameMission;
+  std::copy(first_params.begin(), first_params.end(), item.params);
+  return item;
+}
+
+// The schedule's items ahead of the take-off: the departure and the planned speeds.
+void scheduleItems(const MissionDocument& m, std::vector<MissionItem>& items) {
+  if (m.departure_s > 0.0)
+    items.push_back(unpositioned(mavlink::kCmdNavDelay, {m.departure_s, -1, -1, -1}));
+  const std::pair<int, double> speeds[] = {{mavlink::kSpeedGround, m.speed_mps},
+                                           {mavlink::kSpeedClimb, m.climb_mps},
+                                           {mavlink::kSpeedDescent, m.descent_mps}};
+  for (const auto& [type, speed] : speeds)
+    items.push_back(unpositioned(mavlink::kCmdDoChangeSpeed, {double(type), speed, -1, 0}));
+}
+
 std::vector<MissionItem> missionItems(const MissionDocument& m) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<MissionItem> items;
-  const auto at = [&](int command, const GeoPoint& p, double altitude) {
+  const auto at = [&](int command, const GeoPoint& p, double altitude, double hold_s = 0.0) {
     MissionItem item;
     item.command = command;
-    const double params[7] = {0, 0, 0, nan, p.latitude_deg, p.longitude_deg, altitude};
+    const double params[7] = {hold_s, 0, 0, nan, p.latitude_deg, p.longitude_deg, altitude};
     std::copy(std::begin(params), std::end(params), item.params);
     items.push_back(item);
   };
+  const auto hold = [&](std::size_t i) {
+    return m.timed() ? m.vertex_leave_s[i] - m.vertex_arrive_s[i] : 0.0;
+  };
+  if (m.timed()) scheduleItems(m, items);
   // Each waypoint at its layer's altitude; a climb is two waypoints over one place.
   at(mavlink::kCmdNavTakeoff, m.waypoints.front(), m.vertex_altitudes_m.front());
+  if (hold(0) > 0.0)  // a take-off has no hold time: a waypoint over it holds
+    at(mavlink::kCmdNavWaypoint, m.waypoints.front(), m.vertex_altitudes_m.front(), hold(0));
   for (std::size_t i = 1; i < m.waypoints.size(); ++i) {
-    at(mavlink::kCmdNavWaypoint, m.waypoints[i], m.vertex_altitudes_m[i]);
+    at(mavlink::kCmdNavWaypoint, m.waypoints[i], m.vertex_altitudes_m[i], hold(i));
   }
   if (m.options.end == MissionEnd::kLand) {
     at(mavlink::kCmdNavLand, m.waypoints.back(), 0.0);

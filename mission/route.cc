@@ -77,14 +77,14 @@ void attributeToLegs(const std::vector<MobilityEvent>& events, std::vector<LegMe
 }  // namespace
 
 std::vector<Point> turnPoints(const Grid& grid, const std::vector<Cell>& path,
-                              std::vector<std::size_t>* kept) {
+                              std::vector<std::size_t>* kept, const std::vector<char>* must_keep) {
   std::vector<Point> points;
   const auto keep = [&](std::size_t i) {
     points.push_back(grid.center(path[i]));
     if (kept) kept->push_back(i);
   };
   for (std::size_t i = 0; i < path.size(); ++i) {
-    if (i == 0 || i + 1 == path.size()) {
+    if (i == 0 || i + 1 == path.size() || (must_keep && (*must_keep)[i])) {
       keep(i);
       continue;
     }

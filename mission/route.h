@@ -42,9 +42,11 @@ struct RouteMetrics {
 // The cell centres of `path` (take-off first) where the heading changes, with the
 // first and the last: straight runs become one leg. A climb or descent between layers
 // is a change of heading: its cell appears twice, once per layer. `kept` receives the
-// index into `path` of each point.
+// index into `path` of each point; `must_keep` (one flag per cell of the path) marks
+// cells kept whatever the heading (a hold of a timed route).
 std::vector<Point> turnPoints(const Grid& grid, const std::vector<Cell>& path,
-                              std::vector<std::size_t>* kept = nullptr);
+                              std::vector<std::size_t>* kept = nullptr,
+                              const std::vector<char>* must_keep = nullptr);
 
 // The metrics of flying straight between `vertices` at the scenario's altitude, or at
 // `altitudes_m[i - 1]` for the leg from vertex i - 1 to i when given (one per vertex; a

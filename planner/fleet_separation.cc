@@ -66,23 +66,17 @@ double closestDistance(const Motion& a, const Motion& b, double vertical_m, doub
   return std::hypot(dx + vx * s, dy + vy * s);
 }
 
-namespace {
-
-// The closest approach of every pair of routes (a < b), in pair order.
-std::vector<ClosestApproach> pairApproaches(const std::vector<TimedRoute>& routes,
-                                            const Scenario& scenario) {
-  std::vector<std::vector<Motion>> motions;
-  for (const TimedRoute& r : routes) motions.push_back(motionsOf(r, scenario));
-  const double vertical = scenario.fleet.vertical_separation_m;
+std::vector<ClosestApproach> closestApproaches(const std::vector<std::vector<Motion>>& flights,
+                                               double vertical_m) {
   std::vector<ClosestApproach> pairs;
-  for (std::size_t i = 0; i < routes.size(); ++i) {
-    for (std::size_t j = i + 1; j < routes.size(); ++j) {
+  for (std::size_t i = 0; i < flights.size(); ++i) {
+    for (std::size_t j = i + 1; j < flights.size(); ++j) {
       ClosestApproach closest{kInfinity, 0.0, static_cast<int>(i), static_cast<int>(j)};
-      for (const Motion& a : motions[i]) {
-        for (const Motion& b : motions[j]) {
-          if (b.t0 > a.t1) break;  // a route's motions are in time order
+      for (const Motion& a : flights[i]) {
+        for (const Motion& b : flights[j]) {
+          if (b.t0 > a.t1) break;  // a flight's motions are in time order
           double when = 0.0;
-          const double d = closestDistance(a, b, vertical, &when);
+          const double d = closestDistance(a, b, vertical_m, &when);
           if (d < closest.distance_m) closest.distance_m = d, closest.time_s = when;
         }
       }
@@ -92,21 +86,35 @@ std::vector<ClosestApproach> pairApproaches(const std::vector<TimedRoute>& route
   return pairs;
 }
 
+std::vector<ClosestApproach> conflictsAmong(const std::vector<std::vector<Motion>>& flights,
+                                            double separation_m, double vertical_m) {
+  std::vector<ClosestApproach> found;
+  for (const ClosestApproach& pair : closestApproaches(flights, vertical_m))
+    if (pair.distance_m < separation_m) found.push_back(pair);
+  return found;
+}
+
+namespace {
+std::vector<std::vector<Motion>> flightsOf(const std::vector<TimedRoute>& routes,
+                                           const Scenario& scenario) {
+  std::vector<std::vector<Motion>> flights;
+  for (const TimedRoute& r : routes) flights.push_back(motionsOf(r, scenario));
+  return flights;
+}
 }  // namespace
 
 ClosestApproach closestApproach(const std::vector<TimedRoute>& routes, const Scenario& scenario) {
   ClosestApproach closest{kInfinity, 0.0, -1, -1};
-  for (const ClosestApproach& pair : pairApproaches(routes, scenario))
+  for (const ClosestApproach& pair :
+       closestApproaches(flightsOf(routes, scenario), scenario.fleet.vertical_separation_m))
     if (pair.distance_m < closest.distance_m) closest = pair;
   return closest;
 }
 
 std::vector<ClosestApproach> conflicts(const std::vector<TimedRoute>& routes,
                                        const Scenario& scenario) {
-  std::vector<ClosestApproach> found;
-  for (const ClosestApproach& pair : pairApproaches(routes, scenario))
-    if (pair.distance_m < scenario.fleet.separation_m) found.push_back(pair);
-  return found;
+  return conflictsAmong(flightsOf(routes, scenario), scenario.fleet.separation_m,
+                        scenario.fleet.vertical_separation_m);
 }
 
 }  // namespace skyroute

@@ -64,6 +64,13 @@ std::vector<Motion> motionsOf(const TimedRoute& route, const Scenario& scenario)
 Motion takeOffMotion(const Scenario& scenario, Cell cell, double departure_s);
 Motion landingMotion(const Scenario& scenario, Cell cell, double arrival_s);
 
+// The closest approach of every pair of flights (a < b, in pair order), each flight its
+// motions in time order; and the pairs among them closer than `separation_m`.
+std::vector<ClosestApproach> closestApproaches(const std::vector<std::vector<Motion>>& flights,
+                                               double vertical_m);
+std::vector<ClosestApproach> conflictsAmong(const std::vector<std::vector<Motion>>& flights,
+                                            double separation_m, double vertical_m);
+
 // The smallest horizontal distance of two motions over the time they share, where their
 // height ranges are closer than `vertical_m`; +infinity when they share none.
 double closestDistance(const Motion& a, const Motion& b, double vertical_m, double* when = nullptr);

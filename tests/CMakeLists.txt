@@ -72,8 +72,8 @@ skyroute_test(experiment_test
 
 skyroute_test(mission_test
   SOURCES mission/route_test.cc mission/export_formats_test.cc mission/real_readers_test.cc
-          mission/flight_plan_test.cc
-  LIBS skyroute_mission skyroute_channel nlohmann_json::nlohmann_json)
+          mission/flight_plan_test.cc mission/fleet_plans_test.cc
+  LIBS skyroute_mission skyroute_planner skyroute_channel nlohmann_json::nlohmann_json)
 
 skyroute_test(apps_test
   SOURCES apps/train_command_test.cc apps/channel_command_test.cc apps/sweep_command_test.cc

@@ -37,8 +37,11 @@ TEST(FleetCommand, ThePapersFleetIsPlannedClearOfEveryOtherUav) {
               HasSubstr("| fleet_independent | 78.60 | 80.50 | 946.7 | 0.0 (U1-U4) | 14:"));
   EXPECT_THAT(out.str(), HasSubstr("| fleet_prioritised | 81.50 | 81.50 | 946.7 | 150.0 (U3-U7) | 0 |"));
   EXPECT_THAT(out.str(), HasSubstr("| 0 |\n"));
-  for (const char* file : {"fleet.md", "fleet.csv", "fleet_routes.csv"})
+  for (const char* file : {"fleet.md", "fleet.csv", "fleet_routes.csv", "fleet_prioritised/U1.plan",
+                           "fleet_prioritised/U8.waypoints", "fleet_independent/fleet.geojson",
+                           "fleet_independent/fleet.kml"})
     EXPECT_TRUE(fs::exists(dir / file)) << file;
+  EXPECT_THAT(out.str(), HasSubstr("wrote 39 files in "));
   std::ifstream routes(dir / "fleet_routes.csv");
   std::string header;
   std::getline(routes, header);
@@ -57,6 +60,10 @@ TEST(FleetCommand, BadInputIsRefusedAndNothingIsWritten) {
   options.algorithms = "fleet_cbs";
   EXPECT_EQ(runFleetCommand(options, out, err), kExitBadInput);
   EXPECT_THAT(err.str(), HasSubstr("unknown fleet planner 'fleet_cbs'"));
+  options.algorithms = "fleet_prioritised";
+  options.start_time = "tomorrow at noon";
+  EXPECT_EQ(runFleetCommand(options, out, err), kExitBadInput);
+  EXPECT_THAT(err.str(), HasSubstr("'tomorrow at noon' is not a UTC time"));
   EXPECT_FALSE(fs::exists(dir));
 }
 
