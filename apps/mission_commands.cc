@@ -12,6 +12,7 @@
 #include "common/error.h"
 #include "common/file_io.h"
 #include "mission/evaluation.h"
+#include "mission/fleet_evaluation.h"
 #include "mission/export_formats.h"
 #include "mission/route_choice.h"
 #include "recorder/playback/run_file.h"
@@ -133,7 +134,10 @@ CLI::App* addEvaluateCommand(CLI::App& app, EvaluateOptions& options) {
       "through a scenario's channel model: length, coverage reliability, handovers, no-fly "
       "crossings, the longest stretch outside reliable coverage, and the exact optimum "
       "between its ends");
-  cmd->add_option("mission", options.mission, "The mission file")->required();
+  cmd->add_option("mission", options.mission,
+                  "The mission file, or a folder of them (one .plan or .waypoints per UAV, "
+                  "checked together for separation in time)")
+      ->required();
   cmd->add_option("scenario", options.scenario, "The scenario (placed on the earth)")->required();
   cmd->add_option("--out", options.out, "Folder for evaluation.json and evaluation.png");
   cmd->add_flag("--json", options.json, "Print the evaluation as JSON");
@@ -145,7 +149,36 @@ CLI::App* addEvaluateCommand(CLI::App& app, EvaluateOptions& options) {
   return cmd;
 }
 
+namespace {
+
+// A folder of plans, one per UAV: each evaluated, and all checked for separation.
+int runFleetEvaluate(const EvaluateOptions& options, std::ostream& out, std::ostream& err) {
+  FleetEvaluation fleet;
+  if (const int status = reportingBadInput(err, [&] {
+        fleet = evaluateFleet(loadScenario(options.scenario), options.mission, {options.speed_mps});
+        return 0;
+      })) {
+    return status;
+  }
+  const nlohmann::ordered_json json = fleetEvaluationJson(fleet);
+  out << (options.json ? json.dump(2) + "\n" : fleetEvaluationText(fleet));
+  if (options.out.empty()) return 0;
+  try {
+    fs::create_directories(options.out);
+    const std::string path = (fs::path(options.out) / "fleet_evaluation.json").string();
+    writeFileAtomically(path, json.dump(2) + "\n");
+    if (!options.json) out << "wrote " << path << "\n";
+  } catch (const std::exception& e) {
+    err << "error: " << e.what() << "\n";
+    return kExitFailed;
+  }
+  return 0;
+}
+
+}  // namespace
+
 int runEvaluate(const EvaluateOptions& options, std::ostream& out, std::ostream& err) {
+  if (fs::is_directory(options.mission)) return runFleetEvaluate(options, out, err);
   Evaluation evaluation;
   if (const int status = reportingBadInput(err, [&] {
         const Scenario scenario = loadScenario(options.scenario);

@@ -6,6 +6,7 @@ add_library(skyroute_mission
   export_formats.cc
   flight_plan.cc
   flight_schedule.cc
+  fleet_evaluation.cc
   fleet_plans.cc
   geo_formats.cc
   mission_document.cc

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
@@ -157,12 +158,25 @@ std::vector<std::pair<std::string, std::string>> fleetPlanFiles(const Scenario& 
   return files;
 }
 
-std::vector<ClosestApproach> planConflicts(const std::vector<FlightPlan>& plans,
-                                           const Scenario& scenario) {
+PlanCheck checkPlans(const std::vector<FlightPlan>& plans, const Scenario& scenario) {
   const MapProjection projection = mapProjection(scenario, "a fleet's plans");
-  std::vector<std::vector<Motion>> flights;
-  for (const FlightPlan& plan : plans) flights.push_back(flownInTime(plan, projection, scenario));
-  return conflictsAmong(flights, scenario.fleet.separation_m, scenario.fleet.vertical_separation_m);
+  PlanCheck check;
+  for (const FlightPlan& plan : plans)
+    check.flights.push_back(flownInTime(plan, projection, scenario));
+  const std::vector<ClosestApproach> pairs =
+      closestApproaches(check.flights, scenario.fleet.vertical_separation_m);
+  check.closest = {std::numeric_limits<double>::infinity(), 0.0, -1, -1};
+  for (const ClosestApproach& pair : pairs) {
+    if (pair.distance_m < scenario.fleet.separation_m) check.conflicts.push_back(pair);
+    if (pair.distance_m < check.closest.distance_m) check.closest = pair;
+  }
+  return check;
+}
+
+Point positionAt(const std::vector<Motion>& flight, double time_s) {
+  for (const Motion& m : flight)
+    if (time_s <= m.t1) return m.at(time_s);
+  return flight.back().to;
 }
 
 }  // namespace skyroute

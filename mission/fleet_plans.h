@@ -42,7 +42,13 @@ std::string utcTime(double seconds_since_epoch);
 // Plans made anywhere, one per UAV, flown in time (mission/flight_schedule.h) and
 // checked pair by pair: every pair closer than fleet.separation_m horizontally while
 // closer than fleet.vertical_separation_m in height, with its closest approach.
-std::vector<ClosestApproach> planConflicts(const std::vector<FlightPlan>& plans,
-                                           const Scenario& scenario);
+struct PlanCheck {
+  std::vector<std::vector<Motion>> flights;  // per plan, in time order
+  std::vector<ClosestApproach> conflicts;
+  ClosestApproach closest;  // of all pairs; distance +infinity when none share the air
+};
+PlanCheck checkPlans(const std::vector<FlightPlan>& plans, const Scenario& scenario);
+// Where a flight is at `time_s` (its last position after it, its first before).
+Point positionAt(const std::vector<Motion>& flight, double time_s);
 
 }  // namespace skyroute

@@ -9,7 +9,9 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include "apps/mission_commands.h"
 #include "common/exit_status.h"
 
 namespace skyroute {
@@ -46,6 +48,44 @@ TEST(FleetCommand, ThePapersFleetIsPlannedClearOfEveryOtherUav) {
   std::string header;
   std::getline(routes, header);
   EXPECT_EQ(header, "algorithm,id,step,x,y,layer,x_m,y_m,time_s");
+}
+
+// The planned fleet's folders of plans evaluated back, as plans made elsewhere would be:
+// the prioritised ones keep the separation, the independent ones are named pair by pair.
+TEST(FleetCommand, EvaluateOfAFolderOfPlansChecksThemTogether) {
+  const fs::path dir = freshDir("evaluate");
+  std::ostringstream out, err;
+  FleetOptions options;
+  options.scenario = SKYROUTE_SOURCE_DIR "/scenarios/paper_fleet.yaml";
+  options.out = dir.string();
+  options.quiet = true;
+  ASSERT_EQ(runFleetCommand(options, out, err), kExitOk) << err.str();
+  EvaluateOptions evaluate;
+  evaluate.scenario = options.scenario;
+  evaluate.mission = (dir / "fleet_prioritised").string();
+  std::ostringstream clear;
+  ASSERT_EQ(runEvaluate(evaluate, clear, err), kExitOk) << err.str();
+  EXPECT_THAT(clear.str(), HasSubstr("UAV U8: "));
+  EXPECT_THAT(clear.str(), HasSubstr("closest approach 150.0 m (U3 and U7 at "));
+  EXPECT_THAT(clear.str(), HasSubstr(", no pair closer\n"));
+  evaluate.mission = (dir / "fleet_independent").string();
+  evaluate.json = true;
+  evaluate.out = (dir / "checked").string();
+  std::ostringstream crossing;
+  ASSERT_EQ(runEvaluate(evaluate, crossing, err), kExitOk) << err.str();
+  const auto json = nlohmann::json::parse(crossing.str());
+  EXPECT_EQ(json["plans"].size(), 8u);
+  EXPECT_EQ(json["plans"][0]["id"], "U1");
+  ASSERT_EQ(json["conflicts"].size(), 14u);
+  EXPECT_EQ(json["conflicts"][0]["a"], "U1");
+  EXPECT_EQ(json["conflicts"][0]["b"], "U4");
+  EXPECT_NEAR(json["conflicts"][0]["distance_m"].get<double>(), 0.0, 1e-6);  // via lat / lon
+  EXPECT_TRUE(fs::exists(dir / "checked" / "fleet_evaluation.json"));
+  // A folder without plans.
+  evaluate.mission = (dir / "checked").string();
+  EXPECT_EQ(runEvaluate(evaluate, crossing, err), kExitBadInput);
+  EXPECT_THAT(err.str(), HasSubstr("checked: holds no .plan or .waypoints files"));
+  fs::remove_all(dir);
 }
 
 TEST(FleetCommand, BadInputIsRefusedAndNothingIsWritten) {

@@ -2,7 +2,7 @@
 // UAV's .plan and .waypoints read with readFlightPlan, flown in continuous time from the
 // items alone (departure, speeds, holds, take-off climb, landing) and sampled every 50 ms:
 // no two prioritised UAVs are ever closer than the separation while closer than the
-// vertical separation, where the independent optima are; planConflicts (the analytic
+// vertical separation, where the independent optima are; checkPlans (the analytic
 // check of `evaluate`) says the same. And the timed GeoJSON / KML read by GDAL.
 #include "mission/fleet_plans.h"
 
@@ -127,8 +127,9 @@ TEST(FleetPlans, ThePrioritisedPlansReadBackKeepTheSeparationWhereTheIndependent
   EXPECT_EQ(pairsTooClose(flown_p, f.s), 0);
   EXPECT_EQ(pairsTooClose(flown_w, f.s), 0);
   EXPECT_EQ(pairsTooClose(flown_i, f.s), 14);  // the check can fail: the independent optima
-  EXPECT_TRUE(planConflicts(prioritised.plans, f.s).empty());
-  EXPECT_EQ(planConflicts(independent.plans, f.s).size(), 14u);
+  EXPECT_TRUE(checkPlans(prioritised.plans, f.s).conflicts.empty());
+  EXPECT_EQ(checkPlans(independent.plans, f.s).conflicts.size(), 14u);
+  EXPECT_NEAR(checkPlans(prioritised.plans, f.s).closest.distance_m, 150.0, 1e-3);
 }
 
 TEST(FleetPlans, AHoverIsAWaypointHoldTimeAndTheDepartureANavDelay) {
@@ -197,7 +198,7 @@ TEST(FleetPlans, APlanDelayedUntilATimeOfDayHasNoScheduleToCheck) {
       "3\t0\t3\t16\t0\t0\t0\t0\t2.906\t101.744\t80\t1\n",
       "late.waypoints");
   try {
-    planConflicts({plan, plan}, f.s);
+    checkPlans({plan, plan}, f.s);
     ADD_FAILURE() << "a plan without a schedule was checked";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("late.waypoints: item 1 (line 3): MAV_CMD_NAV_DELAY until a "
