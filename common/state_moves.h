@@ -9,6 +9,16 @@
 
 namespace skyroute {
 
+// A world state of a cell (its z the layer), and the cell of a state.
+inline int worldState(const Grid& grid, Cell c) {
+  return c.z * grid.cellCount() + grid.index(c);
+}
+inline Cell cellOfState(const Grid& grid, int state) {
+  Cell c = grid.cellAt(state % grid.cellCount());
+  c.z = state / grid.cellCount();
+  return c;
+}
+
 // Per state: 1 where it is no-fly (a no-fly cell is no-fly in every layer).
 std::vector<char> noFlyStates(const Scenario& scenario);
 

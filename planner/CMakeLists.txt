@@ -7,5 +7,6 @@ add_library(skyroute_planner
   leg_mdp.cc
   optimal_planner.cc
   shortest_path.cc
+  space_time_search.cc
 )
 target_link_libraries(skyroute_planner PUBLIC skyroute_world skyroute_common)

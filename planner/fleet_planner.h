@@ -5,15 +5,9 @@
 //   fleet_independent   each UAV's own exact optimum (planner/exact_optimum.h) flown
 //                       from its departure at cruise speed, the others ignored: the
 //                       baseline, and every UAV's lower bound; its conflicts are reported
-//   fleet_prioritised   the UAVs in mission order, each by A* over (state, time) with the
-//                       exact single-UAV cost-to-go as its heuristic (consistent, so the
-//                       first arrival popped is the cheapest), avoiding the motions of
-//                       the UAVs planned before it (planner/fleet_separation.h). A UAV
-//                       may wait (hover) in its cell for one straight move's time,
-//                       paid as a move into that cell plus its hover energy and outage
-//                       time; before its take-off it may hold on the ground, at
-//                       fleet.ground_hold_cost a move's time; it hovers over its
-//                       destination while its landing is not clear.
+//   fleet_prioritised   the UAVs in mission order, each by the space-time A* of
+//                       planner/space_time_search.h avoiding the motions of the UAVs
+//                       planned before it (their take-off climbs and landings too).
 //
 // A route's cost is minus its return in its own MDP, waits included.
 #pragma once

@@ -1,0 +1,203 @@
+#include "planner/space_time_search.h"
+
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <tuple>
+
+#include "common/state_moves.h"
+#include "sim_world/flight_energy.h"
+
+namespace skyroute {
+namespace {
+
+Cell cellOf(const Scenario& s, int state) {
+  return cellOfState(s.grid, state);
+}
+
+// One UAV by A* over (state, time).
+class SpaceTimeSearch {
+ public:
+  SpaceTimeSearch(const Scenario& s, const GridWorld& world, const RadioMap& radio,
+                  const std::vector<double>& values, const Airspace& airspace)
+      : s_(s),
+        world_(world),
+        radio_(radio),
+        values_(values),
+        airspace_(airspace),
+        wait_s_(s.grid.cellSize() / s.speed_mps),
+        ground_hold_cost_(s.fleet.ground_hold_cost.value_or(-s.rewards.reliable_move)),
+        hover_kj_(FlightEnergy(s).hoverJoules(wait_s_) / 1000.0) {}
+
+  TimedRoute plan(const Mission& m, long long& expansions) {
+    const double horizon = m.departure_s + world_.maxSteps() * std::sqrt(2.0) * wait_s_;
+    push(kOnTheGround, m.departure_s, 0.0, -1);
+    while (!open_.empty()) {
+      const auto [f, minus_g, index] = open_.top();
+      open_.pop();
+      const Node node = nodes_[static_cast<std::size_t>(index)];
+      if (node.closed) continue;
+      nodes_[static_cast<std::size_t>(index)].closed = true;
+      if (++expansions > kMaxSpaceTimeExpansions) break;
+      if (node.time_s > horizon) continue;
+      if (node.state == kOnTheGround) {
+        takeOff(index, node);
+      } else if (world_.isGoal(node.state)) {
+        // Lands when the descent is clear, else hovers over the destination.
+        if (!airspace_.blocked({node.state, kLanded, node.time_s},
+                               landingMotion(s_, cellOf(s_, node.state), node.time_s)))
+          return routeTo(index, m);
+        wait(index, node);
+      } else {
+        expand(index, node);
+      }
+    }
+    TimedRoute none;
+    none.id = m.id;
+    none.departure_s = m.departure_s;
+    return none;
+  }
+
+ private:
+  struct Node {
+    int state;
+    double time_s, g;
+    int parent;
+    bool closed = false;
+  };
+  // f, -g, node: a min-heap on f, and among equal f the deepest first, so that the free
+  // waits on the ground are taken only when the routes from earlier departures are spent.
+  using Entry = std::tuple<double, double, int>;
+
+  double heuristic(int state) const {
+    if (state == kOnTheGround) state = world_.startCell();
+    return -values_[static_cast<std::size_t>(state)];
+  }
+  Point centre(int state) const { return s_.grid.center(cellOf(s_, state)); }
+  double height(int state) const {
+    return s_.altitudes_m[static_cast<std::size_t>(state / s_.grid.cellCount())];
+  }
+
+  // A hover for wait_s_ in `state`'s cell: a move into it, its hover energy and outage.
+  double waitCost(int state) const {
+    const CellLink link = radio_.cellLink(state);
+    const RewardTable& r = s_.rewards;
+    double reward = link.reliable ? r.reliable_move : r.move;
+    if (r.energy_per_kj != 0.0) reward += r.energy_per_kj * hover_kj_;
+    if (r.outage_per_s != 0.0) reward += r.outage_per_s * link.outage_probability * wait_s_;
+    return -reward;
+  }
+
+  void takeOff(int index, const Node& node) {
+    push(kOnTheGround, node.time_s + wait_s_, node.g + ground_hold_cost_, index);
+    const Motion climb = takeOffMotion(s_, cellOf(s_, world_.startCell()), node.time_s);
+    if (!airspace_.blocked({kOnTheGround, world_.startCell(), node.time_s}, climb))
+      push(world_.startCell(), climb.t1, node.g, index);
+  }
+
+  void push(int state, double time_s, double g, int parent) {
+    const auto key = std::make_pair(state, std::llround(time_s * 1000.0));
+    const auto it = index_.find(key);
+    if (it != index_.end() && nodes_[static_cast<std::size_t>(it->second)].g <= g) return;
+    nodes_.push_back({state, time_s, g, parent});
+    const int index = static_cast<int>(nodes_.size() - 1);
+    index_[key] = index;
+    open_.push({g + heuristic(state), -g, index});
+  }
+
+  bool free(const Node& node, int next, double t1) const {
+    const double za = height(node.state), zb = height(next);
+    const Motion m{centre(node.state), centre(next), node.time_s, t1, std::min(za, zb),
+                   std::max(za, zb)};
+    return !airspace_.blocked({node.state, next, node.time_s}, m);
+  }
+
+  void wait(int index, const Node& node) {
+    const double t1 = node.time_s + wait_s_;
+    if (free(node, node.state, t1)) push(node.state, t1, node.g + waitCost(node.state), index);
+  }
+
+  void expand(int index, const Node& node) {
+    for (int a = 0; a < world_.actionCount(); ++a) {
+      const Transition& t = world_.transition(node.state, a);
+      if (t.invalid ||
+          (values_[static_cast<std::size_t>(t.next)] == -std::numeric_limits<double>::infinity()))
+        continue;
+      const double t1 = node.time_s + world_.flightSeconds(t);
+      if (free(node, t.next, t1)) push(t.next, t1, node.g - t.reward, index);
+    }
+    wait(index, node);
+  }
+
+  TimedRoute routeTo(int index, const Mission& m) const {
+    TimedRoute r;
+    r.id = m.id;
+    r.arrived = true;
+    r.cost = nodes_[static_cast<std::size_t>(index)].g;
+    for (int k = index; k >= 0; k = nodes_[static_cast<std::size_t>(k)].parent) {
+      const Node& n = nodes_[static_cast<std::size_t>(k)];
+      if (n.state == kOnTheGround) {
+        r.departure_s = n.time_s;
+        break;  // the last wait on the ground: the departure
+      }
+      r.steps.insert(r.steps.begin(), {cellOf(s_, n.state), n.time_s});
+    }
+    return r;
+  }
+
+  const Scenario& s_;
+  const GridWorld& world_;
+  const RadioMap& radio_;
+  const std::vector<double>& values_;
+  const Airspace& airspace_;
+  const double wait_s_, ground_hold_cost_, hover_kj_;
+  std::vector<Node> nodes_;
+  std::map<std::pair<int, long long>, int> index_;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
+};
+
+}  // namespace
+
+void Reservations::add(const TimedRoute& route) {
+  for (const Motion& m : motionsOf(route, scenario_)) {
+    motions_.push_back(m);
+    for (long long b = bucket(m.t0); b <= bucket(m.t1); ++b)
+      buckets_[b].push_back(motions_.size() - 1);
+  }
+}
+
+bool Reservations::blocked(const MotionStep&, const Motion& motion) const {
+  const double separation = scenario_.fleet.separation_m;
+  for (long long b = bucket(motion.t0); b <= bucket(motion.t1); ++b) {
+    const auto it = buckets_.find(b);
+    if (it == buckets_.end()) continue;
+    for (std::size_t k : it->second) {
+      if (closestDistance(motion, motions_[k], scenario_.fleet.vertical_separation_m) < separation)
+        return true;
+    }
+  }
+  return false;
+}
+
+long long Reservations::bucket(double t) const {
+  return static_cast<long long>(std::floor(t / bucket_s_));
+}
+
+TimedRoute planInSpaceTime(const Scenario& s, const GridWorld& world, const RadioMap& radio,
+                           const std::vector<double>& values, const Mission& m,
+                           const Airspace& airspace, long long& expansions) {
+  return SpaceTimeSearch(s, world, radio, values, airspace).plan(m, expansions);
+}
+
+std::vector<MotionStep> motionStepsOf(const TimedRoute& route, const Scenario& scenario) {
+  std::vector<MotionStep> steps;
+  if (route.steps.empty()) return steps;
+  const auto state = [&](const TimedCell& c) { return worldState(scenario.grid, c.cell); };
+  steps.push_back({kOnTheGround, state(route.steps.front()), route.departure_s});
+  for (std::size_t i = 1; i < route.steps.size(); ++i)
+    steps.push_back({state(route.steps[i - 1]), state(route.steps[i]), route.steps[i - 1].time_s});
+  if (route.arrived) steps.push_back({state(route.steps.back()), kLanded, route.steps.back().time_s});
+  return steps;
+}
+
+}  // namespace skyroute

@@ -1,0 +1,72 @@
+// One UAV's route in space and time among others (the fleet planners' low level): A*
+// over (state, time) from the ground at its departure to the ground at its destination,
+// with the exact single-UAV cost-to-go as its heuristic (consistent, so the first
+// landing popped is the cheapest route the airspace allows; among equal estimates the
+// deepest node first). Each motion is asked of an `Airspace` before it is taken:
+//
+//   the take-off climb      from the ground (kOnTheGround) over the take-off cell
+//   a move                  from its state to the next, in the world's flight time
+//   a hover                 in its cell for one straight move's time, paid as a move into
+//                           that cell plus its hover energy and outage time
+//   a hold on the ground    before the take-off, one straight move's time, at
+//                           fleet.ground_hold_cost (no motion: it is not in the air)
+//   the landing             the descent over the destination (to kLanded); while it is
+//                           refused, the UAV hovers there
+//
+// The search gives up past the episode's step limit in time (max_steps diagonal moves)
+// or 2,000,000 expansions (about 200 MB), returning a route that has not arrived.
+#pragma once
+
+#include <map>
+#include <vector>
+
+#include "common/radio_map.h"
+#include "common/scenario.h"
+#include "planner/fleet_separation.h"
+#include "sim_world/grid_world.h"
+
+namespace skyroute {
+
+inline constexpr long long kMaxSpaceTimeExpansions = 2'000'000;
+inline constexpr int kOnTheGround = -1;  // a motion's `from` before the take-off
+inline constexpr int kLanded = -2;       // a motion's `to` after the landing
+
+// Which motion of a route a Motion is: from and to states, and when it begins.
+struct MotionStep {
+  int from = kOnTheGround, to = kLanded;
+  double t0 = 0.0;
+};
+
+// What the other UAVs leave of the airspace to the one being planned.
+class Airspace {
+ public:
+  virtual ~Airspace() = default;
+  virtual bool blocked(const MotionStep& step, const Motion& motion) const = 0;
+};
+
+// The motions of the UAVs planned before (prioritised planning), bucketed by time so a
+// motion asks only those it overlaps.
+class Reservations : public Airspace {
+ public:
+  Reservations(const Scenario& s, double bucket_s) : scenario_(s), bucket_s_(bucket_s) {}
+  void add(const TimedRoute& route);
+  bool blocked(const MotionStep& step, const Motion& motion) const override;
+
+ private:
+  long long bucket(double t) const;
+  const Scenario& scenario_;
+  double bucket_s_;
+  std::vector<Motion> motions_;
+  std::map<long long, std::vector<std::size_t>> buckets_;
+};
+
+// Mission `m` over `world` (its own scenario `s`), `values` its exact single-UAV values
+// (planner/exact_optimum.h); `expansions` counts the A* nodes expanded.
+TimedRoute planInSpaceTime(const Scenario& s, const GridWorld& world, const RadioMap& radio,
+                           const std::vector<double>& values, const Mission& m,
+                           const Airspace& airspace, long long& expansions);
+
+// The steps of a route, one per motion of motionsOf(route).
+std::vector<MotionStep> motionStepsOf(const TimedRoute& route, const Scenario& scenario);
+
+}  // namespace skyroute
