@@ -11,6 +11,7 @@
 #include "common/exit_status.h"
 #include "common/file_io.h"
 #include "mission/fleet_plans.h"
+#include "planner/fleet_cbs.h"
 #include "results/fleet_table.h"
 
 namespace skyroute {
@@ -23,7 +24,8 @@ CLI::App* addFleetCommand(CLI::App& app, FleetOptions& options) {
       ->required();
   fleet
       ->add_option("--algo", options.algorithms,
-                   "Comma-separated fleet planners: fleet_independent, fleet_prioritised")
+                   "Comma-separated fleet planners: fleet_independent, fleet_prioritised, "
+                   "fleet_cbs")
       ->capture_default_str();
   fleet->add_option("--out", options.out, "Directory for fleet.md, fleet.csv, fleet_routes.csv")
       ->required();
@@ -31,6 +33,16 @@ CLI::App* addFleetCommand(CLI::App& app, FleetOptions& options) {
       ->add_option("--start-time", options.start_time,
                    "The fleet's time 0 in the timed GeoJSON and KML, as YYYY-MM-DDTHH:MM:SSZ")
       ->default_str(kDefaultFleetStart);
+  fleet
+      ->add_option("--cbs-max-nodes", options.cbs_max_nodes,
+                   "fleet_cbs: stop after this many search nodes with its best plan and bound")
+      ->check(CLI::Range(1LL, 100'000'000LL))
+      ->capture_default_str();
+  fleet
+      ->add_option("--cbs-time-limit", options.cbs_time_limit_s,
+                   "fleet_cbs: stop after this many seconds with its best plan and bound")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
   fleet->add_flag("--quiet", options.quiet, "Print only the files written");
   return fleet;
 }
@@ -41,9 +53,9 @@ std::vector<std::string> plannerNames(const std::string& list) {
   std::vector<std::string> names;
   std::stringstream in(list);
   for (std::string name; std::getline(in, name, ',');) {
-    if (name != kFleetIndependentName && name != kFleetPrioritisedName) {
+    if (name != kFleetIndependentName && name != kFleetPrioritisedName && name != kFleetCbsName) {
       throw UsageError("--algo: unknown fleet planner '" + name +
-                       "' (expected fleet_independent or fleet_prioritised)");
+                       "' (expected fleet_independent, fleet_prioritised or fleet_cbs)");
     }
     names.push_back(name);
   }
@@ -63,8 +75,14 @@ int planFleet(const FleetOptions& options, std::ostream& out, std::ostream& err)
   const FleetPlan independent = planFleetIndependent(scenario, radio);
   std::vector<FleetPlan> plans;
   for (const std::string& name : names) {
-    plans.push_back(name == kFleetIndependentName ? independent
-                                                  : planFleetPrioritised(scenario, radio));
+    if (name == kFleetIndependentName) {
+      plans.push_back(independent);
+    } else if (name == kFleetPrioritisedName) {
+      plans.push_back(planFleetPrioritised(scenario, radio));
+    } else {
+      plans.push_back(
+          planFleetCbs(scenario, radio, {options.cbs_max_nodes, options.cbs_time_limit_s}));
+    }
   }
   const FleetTable table = fleetTable(scenario, plans, independent);
   const std::string md = fleetMarkdown(table, scenario.name);

@@ -1,4 +1,4 @@
-// `skyroute fleet SCENARIO --out DIR [--algo fleet_independent,fleet_prioritised]`: the
+// `skyroute fleet SCENARIO --out DIR [--algo fleet_independent,fleet_prioritised,fleet_cbs]`: the
 // fleet planners of a scenario's `fleet:` block (planner/fleet_planner.h), the fleet
 // table (results/fleet_table.h) on the terminal and in DIR (fleet.md, fleet.csv,
 // fleet_routes.csv), and each planner's flight plans in DIR/<planner>/ (<id>.plan,
@@ -20,6 +20,8 @@ struct FleetOptions {
   std::string algorithms = "fleet_independent,fleet_prioritised";
   std::string out;
   std::string start_time;  // the fleet's time 0, ISO 8601 UTC
+  long long cbs_max_nodes = 100'000;
+  double cbs_time_limit_s = 60.0;
   bool quiet = false;
 };
 

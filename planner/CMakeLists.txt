@@ -2,6 +2,7 @@
 # learners so that what reports, exports and the launcher need never links a learner.
 add_library(skyroute_planner
   exact_optimum.cc
+  fleet_cbs.cc
   fleet_planner.cc
   fleet_separation.cc
   leg_mdp.cc

@@ -23,11 +23,18 @@ namespace skyroute {
 
 inline constexpr const char* kFleetIndependentName = "fleet_independent";
 inline constexpr const char* kFleetPrioritisedName = "fleet_prioritised";
+inline constexpr const char* kFleetCbsName = "fleet_cbs";
 
 struct FleetPlan {
   std::string algorithm;
   std::vector<TimedRoute> routes;  // in mission order
-  long long expansions = 0;        // A* nodes expanded (prioritised)
+  long long expansions = 0;        // low-level A* nodes expanded
+  // Conflict-based search: whether the plan is proven the fleet's optimum, else the
+  // lower bound it proved on the summed cost; its high-level nodes and how it stopped.
+  bool proven_optimal = false;
+  double lower_bound = 0.0;
+  long long search_nodes = 0;
+  std::string note;
 };
 
 FleetPlan planFleetIndependent(const Scenario& scenario, const RadioMap& radio);

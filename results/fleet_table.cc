@@ -65,6 +65,11 @@ FleetTable fleetTable(const Scenario& scenario, const std::vector<FleetPlan>& pl
       table.rows.push_back(row);
     }
     totals.makespan_s = plan.routes.empty() ? 0.0 : last - first;
+    for (const TimedRoute& r : independent.routes) totals.lower_bound += r.cost;
+    if (plan.algorithm == kFleetCbsName) {
+      totals.lower_bound = std::max(totals.lower_bound, plan.lower_bound);
+      totals.search = plan.note + ", " + std::to_string(plan.search_nodes) + " nodes";
+    }
     totals.closest = closestApproach(plan.routes, scenario);
     totals.conflicts = conflicts(plan.routes, scenario);
     table.totals.push_back(totals);
@@ -85,9 +90,9 @@ std::string fleetMarkdown(const FleetTable& t, const std::string& scenario_name)
           fixed(r.own_optimum_cost, 2) + " | " + fixed(r.cost - r.own_optimum_cost, 2) + " |\n";
   }
   md +=
-      "\n| planner | summed cost | summed length km | makespan s | closest approach m | "
-      "pairs closer than " +
-      fixed(t.separation_m, 0) + " m |\n|---|---|---|---|---|---|\n";
+      "\n| planner | summed cost | lower bound | summed length km | makespan s | closest approach "
+      "m | pairs closer than " +
+      fixed(t.separation_m, 0) + " m | search |\n|---|---|---|---|---|---|---|---|\n";
   for (const FleetTotals& f : t.totals) {
     std::string pairs;
     for (const ClosestApproach& c : f.conflicts)
@@ -95,9 +100,10 @@ std::string fleetMarkdown(const FleetTable& t, const std::string& scenario_name)
     const std::string closest =
         f.closest.a < 0 ? "-"
                         : fixed(f.closest.distance_m, 1) + " (" + pairName(t, f.closest) + ")";
-    md += "| " + f.algorithm + " | " + fixed(f.summed_cost, 2) + " | " +
-          fixed(f.summed_length_km, 2) + " | " + fixed(f.makespan_s, 1) + " | " + closest + " | " +
-          std::to_string(f.conflicts.size()) + (pairs.empty() ? "" : ": " + pairs) + " |\n";
+    md += "| " + f.algorithm + " | " + fixed(f.summed_cost, 2) + " | " + fixed(f.lower_bound, 2) +
+          " | " + fixed(f.summed_length_km, 2) + " | " + fixed(f.makespan_s, 1) + " | " + closest +
+          " | " + std::to_string(f.conflicts.size()) + (pairs.empty() ? "" : ": " + pairs) + " | " +
+          (f.search.empty() ? "-" : f.search) + " |\n";
   }
   return md;
 }

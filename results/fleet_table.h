@@ -1,7 +1,7 @@
 // The fleet table of a fleet scenario's plans (planner/fleet_planner.h): a row per UAV
 // and planner (departure from the ground, landing, length, cost, its cost over its own optimum,
 // each UAV's lower bound), and per planner the fleet's totals (summed cost, makespan,
-// the closest approach and the pairs closer than the separation), for the terminal and
+// the closest approach, the pairs closer than the separation, the proven lower bound), for the terminal and
 // fleet.md, fleet.csv; the routes in time as fleet_routes.csv
 // (algorithm,id,step,x,y,layer,x_m,y_m,time_s).
 #pragma once
@@ -25,6 +25,10 @@ struct FleetRow {
 struct FleetTotals {
   std::string algorithm;
   double summed_cost = 0.0, makespan_s = 0.0, summed_length_km = 0.0;
+  // The best proven lower bound on the fleet's optimum: the UAVs' own optima summed, or
+  // conflict-based search's; and how the search ended ("proven optimal", "stopped at ...").
+  double lower_bound = 0.0;
+  std::string search;
   ClosestApproach closest;
   std::vector<ClosestApproach> conflicts;
 };

@@ -47,6 +47,7 @@ skyroute_test(sim_world_test
 skyroute_test(planner_test
   SOURCES planner/optimal_planner_test.cc planner/shortest_path_test.cc
           planner/mobility_optimum_test.cc planner/fleet_planner_test.cc
+          planner/fleet_cbs_test.cc
   LIBS skyroute_planner skyroute_channel)
 
 skyroute_test(learner_test

@@ -32,18 +32,22 @@ TEST(FleetCommand, ThePapersFleetIsPlannedClearOfEveryOtherUav) {
   FleetOptions options;
   options.scenario = SKYROUTE_SOURCE_DIR "/scenarios/paper_fleet.yaml";
   options.out = dir.string();
+  options.algorithms = "fleet_independent,fleet_prioritised,fleet_cbs";
+  options.cbs_time_limit_s = 1e6;  // the node limit alone: the same answer on any machine
   ASSERT_EQ(runFleetCommand(options, out, err), kExitOk) << err.str();
+  // Conflict-based search proves the prioritised plan's summed cost the fleet's optimum.
+  EXPECT_THAT(out.str(), HasSubstr("| fleet_cbs | 81.50 | 81.50 | 81.50 | 946.7 |"));
+  EXPECT_THAT(out.str(), HasSubstr("| proven optimal, 14646 nodes |"));
   // The independent optima cross the corridor into each other; the prioritised plan
   // keeps every pair at least 100 m apart, at a cost over each UAV's own optimum.
   EXPECT_THAT(out.str(),
-              HasSubstr("| fleet_independent | 78.60 | 80.50 | 946.7 | 0.0 (U1-U4) | 14:"));
-  EXPECT_THAT(out.str(), HasSubstr("| fleet_prioritised | 81.50 | 81.50 | 946.7 | 150.0 (U3-U7) | 0 |"));
-  EXPECT_THAT(out.str(), HasSubstr("| 0 |\n"));
+              HasSubstr("| fleet_independent | 78.60 | 78.60 | 80.50 | 946.7 | 0.0 (U1-U4) | 14:"));
+  EXPECT_THAT(out.str(), HasSubstr("| fleet_prioritised | 81.50 | 78.60 | 81.50 | 946.7 | 150.0 (U3-U7) | 0 | - |"));
   for (const char* file : {"fleet.md", "fleet.csv", "fleet_routes.csv", "fleet_prioritised/U1.plan",
                            "fleet_prioritised/U8.waypoints", "fleet_independent/fleet.geojson",
                            "fleet_independent/fleet.kml"})
     EXPECT_TRUE(fs::exists(dir / file)) << file;
-  EXPECT_THAT(out.str(), HasSubstr("wrote 39 files in "));
+  EXPECT_THAT(out.str(), HasSubstr("wrote 57 files in "));
   std::ifstream routes(dir / "fleet_routes.csv");
   std::string header;
   std::getline(routes, header);
@@ -97,9 +101,9 @@ TEST(FleetCommand, BadInputIsRefusedAndNothingIsWritten) {
   EXPECT_EQ(runFleetCommand(options, out, err), kExitBadInput);
   EXPECT_THAT(err.str(), HasSubstr("has no fleet: block to plan"));
   options.scenario = SKYROUTE_SOURCE_DIR "/scenarios/paper_fleet.yaml";
-  options.algorithms = "fleet_cbs";
+  options.algorithms = "fleet_magic";
   EXPECT_EQ(runFleetCommand(options, out, err), kExitBadInput);
-  EXPECT_THAT(err.str(), HasSubstr("unknown fleet planner 'fleet_cbs'"));
+  EXPECT_THAT(err.str(), HasSubstr("unknown fleet planner 'fleet_magic'"));
   options.algorithms = "fleet_prioritised";
   options.start_time = "tomorrow at noon";
   EXPECT_EQ(runFleetCommand(options, out, err), kExitBadInput);

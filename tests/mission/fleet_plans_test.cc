@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "common/error.h"
+#include "planner/fleet_cbs.h"
 #include "tests/mission/mission_test_util.h"
 
 namespace skyroute {
@@ -130,6 +131,30 @@ TEST(FleetPlans, ThePrioritisedPlansReadBackKeepTheSeparationWhereTheIndependent
   EXPECT_TRUE(checkPlans(prioritised.plans, f.s).conflicts.empty());
   EXPECT_EQ(checkPlans(independent.plans, f.s).conflicts.size(), 14u);
   EXPECT_NEAR(checkPlans(prioritised.plans, f.s).closest.distance_m, 150.0, 1e-3);
+}
+
+// Conflict-based search's own plan (a drawn fleet of 3 where it beats planning one UAV
+// after the other) read back and flown: clear, where the independent optima are not.
+TEST(FleetPlans, TheConflictBasedSearchPlansReadBackKeepTheSeparation) {
+  const Scenario s = parseScenario(
+      "name: tiny\narea: {width_m: 400, height_m: 400, cell_size_m: 100,\n"
+      "  origin: {latitude_deg: 2.9, longitude_deg: 101.74}}\n"
+      "sites: [{name: A, x_m: 150, y_m: 150}]\n"
+      "channel: {reliable_zone: {max_distance_m: 120}}\n"
+      "fleet:\n  separation_m: 60\n  generate: {count: 3, seed: 3, min_trip_m: 200}\n",
+      "tiny.yaml");
+  const RadioMap radio = buildRadioMap(s, *makeChannelModel(s));
+  const MapProjection projection = mapProjection(s, "test");
+  const FleetPlan cbs = planFleetCbs(s, radio);
+  ASSERT_TRUE(cbs.proven_optimal);
+  const auto flown = [&](const FleetPlan& plan) {
+    std::vector<std::vector<Keyframe>> flights;
+    for (const FlightPlan& p : writtenAndReadBack(s, plan).plans)
+      flights.push_back(keyframes(p, projection));
+    return flights;
+  };
+  EXPECT_EQ(pairsTooClose(flown(cbs), s), 0);
+  EXPECT_GT(pairsTooClose(flown(planFleetIndependent(s, radio)), s), 0);
 }
 
 TEST(FleetPlans, AHoverIsAWaypointHoldTimeAndTheDepartureANavDelay) {
