@@ -31,3 +31,6 @@ add_dependencies(bench_city_scale skyroute)
 add_executable(bench_learners bench_learners.cc)
 target_link_libraries(bench_learners PRIVATE skyroute_planner skyroute_learner skyroute_channel CLI11::CLI11)
 target_compile_definitions(bench_learners PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_fleet bench_fleet.cc)
+target_link_libraries(bench_fleet PRIVATE skyroute_planner skyroute_channel CLI11::CLI11)

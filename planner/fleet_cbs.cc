@@ -35,8 +35,8 @@ class ForbiddenMotions : public Airspace {
 
 // One UAV's own world, as the low level plans it.
 struct Agent {
-  Agent(const Scenario& scenario, const Mission& m, const RadioMap& radio)
-      : mission(m), s(missionScenario(scenario, m)), world(s, radio),
+  Agent(const Scenario& scenario, const Mission& m, const GridWorld& base)
+      : mission(m), s(missionScenario(scenario, m)), world(missionWorld(base, m)),
         values(solveExactOptimum(world, 1.0).values) {}
   Mission mission;
   Scenario s;
@@ -61,8 +61,10 @@ class ConflictBasedSearch {
  public:
   ConflictBasedSearch(const Scenario& scenario, const RadioMap& radio, const CbsLimits& limits)
       : scenario_(scenario), radio_(radio), limits_(limits) {
+    if (scenario.fleet.missions.empty()) return;
+    const GridWorld base(missionScenario(scenario, scenario.fleet.missions.front()), radio);
     for (const Mission& m : scenario.fleet.missions)
-      agents_.push_back(std::make_unique<Agent>(scenario, m, radio));
+      agents_.push_back(std::make_unique<Agent>(scenario, m, base));
   }
 
   FleetPlan run() {

@@ -50,12 +50,20 @@ Scenario missionScenario(const Scenario& scenario, const Mission& m) {
   return s;
 }
 
+GridWorld missionWorld(const GridWorld& base, const Mission& m) {
+  Cell start = m.start;
+  start.z = 0;
+  return base.forMission(start, m.start.z, m.goal);
+}
+
 FleetPlan planFleetIndependent(const Scenario& scenario, const RadioMap& radio) {
   FleetPlan plan;
   plan.algorithm = kFleetIndependentName;
+  if (scenario.fleet.missions.empty()) return plan;
+  const GridWorld base(missionScenario(scenario, scenario.fleet.missions.front()), radio);
   for (const Mission& m : scenario.fleet.missions) {
     const Scenario s = missionScenario(scenario, m);
-    const GridWorld world(s, radio);
+    const GridWorld world = missionWorld(base, m);
     plan.routes.push_back(timedPath(s, world, m, planOptimal(s, world, 1).greedy));
   }
   return plan;
@@ -65,9 +73,11 @@ FleetPlan planFleetPrioritised(const Scenario& scenario, const RadioMap& radio) 
   FleetPlan plan;
   plan.algorithm = kFleetPrioritisedName;
   Reservations reserved(scenario, scenario.grid.cellSize() / scenario.speed_mps);
+  if (scenario.fleet.missions.empty()) return plan;
+  const GridWorld base(missionScenario(scenario, scenario.fleet.missions.front()), radio);
   for (const Mission& m : scenario.fleet.missions) {
     const Scenario s = missionScenario(scenario, m);
-    const GridWorld world(s, radio);
+    const GridWorld world = missionWorld(base, m);
     const OptimalPlan single = solveExactOptimum(world, 1.0);
     TimedRoute route = planInSpaceTime(s, world, radio, single.values, m, reserved, plan.expansions);
     if (!route.arrived) {

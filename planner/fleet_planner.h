@@ -18,6 +18,7 @@
 #include "common/radio_map.h"
 #include "common/scenario.h"
 #include "planner/fleet_separation.h"
+#include "sim_world/grid_world.h"
 
 namespace skyroute {
 
@@ -44,5 +45,7 @@ FleetPlan planFleetPrioritised(const Scenario& scenario, const RadioMap& radio);
 
 // The scenario as mission `m`'s own: its take-off and destination.
 Scenario missionScenario(const Scenario& scenario, const Mission& m);
+// Mission `m`'s world, derived from `base` (any mission's world over the same map).
+GridWorld missionWorld(const GridWorld& base, const Mission& m);
 
 }  // namespace skyroute

@@ -60,6 +60,25 @@ GridWorld::GridWorld(const Scenario& scenario, const RadioMap& radio)
   legs_ = model_->legs.empty() ? nullptr : model_->legs.data();
 }
 
+GridWorld GridWorld::forMission(Cell start, int start_layer, Cell goal) const {
+  if (legs_) throw std::logic_error("GridWorld::forMission: the mobility legs are a take-off's own");
+  GridWorld world = *this;
+  world.start_ = start_layer * grid_.cellCount() + grid_.index(start);
+  world.goal_ = grid_.index(goal);
+  auto model = std::make_shared<Model>(*model_);
+  const int cells = grid_.cellCount();
+  for (Transition& t : model->table) {
+    if (t.invalid || t.climb != 0) continue;  // a climb never reaches the destination
+    const int to = t.next % cells;
+    if (to != goal_ && to != world.goal_) continue;
+    t.reaches_goal = to == world.goal_;
+    t.reward = world.reward(t, radio_.cellLink(t.next));
+  }
+  world.model_ = std::move(model);
+  world.done_ = true;
+  return world;
+}
+
 void GridWorld::addLegs(const MobilityLegs& legs, Model& model) const {
   checkLegs(legs, model);
   model.legs.reserve(legs.next.size());

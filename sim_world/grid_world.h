@@ -99,6 +99,11 @@ inline double moveReward(const RewardTable& rewards, const Transition& t, bool n
 class GridWorld {
  public:
   GridWorld(const Scenario& scenario, const RadioMap& radio);
+  // The same world for another take-off and destination (a fleet's missions over one
+  // map): a copy of the transition table with only the moves into the old and the new
+  // destination redone, instead of the whole table built again. Not with mobility legs,
+  // which are a take-off's own (std::logic_error).
+  GridWorld forMission(Cell start, int start_layer, Cell goal) const;
 
   // What the world of `cells` cells and `actions` moves holds: a Transition per pair
   // and a no-fly flag per cell (shared by copies of the world).

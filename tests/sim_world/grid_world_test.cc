@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cellular_channel/channel_model.h"
 #include "tests/test_scenarios.h"
 #include "tests/test_world.h"
 
@@ -181,6 +182,41 @@ TEST(GridWorldLayers, NoFlyCellsAreNoFlyInEveryLayer) {
   EXPECT_TRUE(h.world.isNoFly(1));
   EXPECT_TRUE(h.world.isNoFly(10));
   EXPECT_TRUE(h.world.transition(9, 0).invalid);  // east from (0, 0) at 100 m
+}
+
+}  // namespace
+}  // namespace skyroute
+
+namespace skyroute {
+namespace {
+
+// A world made for another mission from a built one is the world built for it, bit for
+// bit, on the paper's map (three missions, one of them reaching the old destination).
+TEST(GridWorld, ForMissionIsTheWorldBuiltForThatMission) {
+  Scenario s = loadScenario(SKYROUTE_SOURCE_DIR "/scenarios/paper.yaml");
+  const RadioMap radio = buildRadioMap(s, *makeChannelModel(s));
+  const GridWorld base(s, radio);
+  for (const auto& [start, goal] : {std::pair<Cell, Cell>{{38, 13}, {1, 2}},
+                                    std::pair<Cell, Cell>{{10, 0}, {24, 15}},
+                                    std::pair<Cell, Cell>{{5, 5}, {38, 13}}}) {
+    Scenario m = s;
+    m.start = start;
+    m.goal = goal;
+    const GridWorld built(m, radio);
+    const GridWorld derived = base.forMission(start, 0, goal);
+    EXPECT_EQ(derived.startCell(), built.startCell());
+    for (int state = 0; state < built.stateCount(); ++state) {
+      for (int a = 0; a < built.actionCount(); ++a) {
+        const Transition& x = built.transition(state, a);
+        const Transition& y = derived.transition(state, a);
+        ASSERT_TRUE(x.next == y.next && x.reward == y.reward && x.reaches_goal == y.reaches_goal &&
+                    x.invalid == y.invalid && x.length_m == y.length_m &&
+                    x.reliable_length_m == y.reliable_length_m && x.energy_j == y.energy_j)
+            << "state " << state << " action " << a;
+      }
+    }
+    EXPECT_TRUE(derived.isGoal(built.grid().index(goal)));
+  }
 }
 
 }  // namespace

@@ -1,0 +1,75 @@
+// The fleet planners at scale: a fleet drawn by fleet.generate (seed 1, trips of at
+// least a quarter of the map's side) on the city-scale maps of issue 13 (city_scale_maps.h,
+// 100 m separation), planned independently and prioritised; per configuration the wall
+// time, the A* expansions, the peak resident memory of the process and the check that
+// the prioritised plan has no pair closer than the separation. One configuration per
+// process, so that the peak memory is its own.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "bench/city_scale_maps.h"
+#include "cellular_channel/channel_model.h"
+#include "planner/fleet_planner.h"
+
+namespace {
+
+using skyroute::bench::Clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double peakMegabytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // KiB on Linux
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Fleet planning time and memory against fleet size and map size"};
+  std::string map = "20000:100";
+  int uavs = 100;
+  bool header = false;
+  app.add_option("--map", map, "The map as SIDE_M:CELL_M (20000:100: 40,000 cells)")
+      ->capture_default_str();
+  app.add_option("--uavs", uavs, "UAVs in the fleet")->check(CLI::Range(1, 100000))->capture_default_str();
+  app.add_flag("--header", header, "Print the table's header first");
+  CLI11_PARSE(app, argc, argv);
+  const double side = std::stod(map.substr(0, map.find(':')));
+  const double cell = std::stod(map.substr(map.find(':') + 1));
+  int sites = 0;
+  std::string yaml = skyroute::bench::hexagonalScenario(side, cell, 0.0, sites);
+  yaml += "fleet: {separation_m: 100, generate: {count: " + std::to_string(uavs) +
+          ", seed: 1, min_trip_m: " + std::to_string(side / 4.0) + "}}\n";
+  const skyroute::Scenario scenario = skyroute::parseScenario(yaml, "fleet.yaml");
+  const auto model = skyroute::makeChannelModel(scenario);
+  auto start = Clock::now();
+  const skyroute::RadioMap radio = skyroute::buildRadioMap(scenario, *model);
+  const double radio_s = secondsSince(start);
+  start = Clock::now();
+  const skyroute::FleetPlan independent = skyroute::planFleetIndependent(scenario, radio);
+  const double independent_s = secondsSince(start);
+  start = Clock::now();
+  const skyroute::FleetPlan prioritised = skyroute::planFleetPrioritised(scenario, radio);
+  const double prioritised_s = secondsSince(start);
+  const std::size_t clear = skyroute::conflicts(prioritised.routes, scenario).size();
+  const std::size_t crossing = skyroute::conflicts(independent.routes, scenario).size();
+  if (header) {
+    std::printf(
+        "| map | cells | UAVs | radio map | independent | prioritised | per UAV | A* "
+        "expansions | peak memory | pairs in conflict: independent / prioritised |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n");
+  }
+  std::printf("| %s | %d | %d | %.2f s | %.2f s | %.2f s | %.1f ms | %lld | %.0f MB | %zu / %zu |\n",
+              map.c_str(), scenario.grid.cellCount(), uavs, radio_s, independent_s, prioritised_s,
+              1000.0 * prioritised_s / uavs, prioritised.expansions, peakMegabytes(), crossing,
+              clear);
+  return clear == 0 ? 0 : 1;
+}
