@@ -12,6 +12,7 @@
 #include "common/file_io.h"
 #include "mission/fleet_plans.h"
 #include "planner/fleet_cbs.h"
+#include "results/fleet_figures.h"
 #include "results/fleet_table.h"
 
 namespace skyroute {
@@ -91,6 +92,8 @@ int planFleet(const FleetOptions& options, std::ostream& out, std::ostream& err)
       {dir + "fleet.md", md},
       {dir + "fleet.csv", fleetCsv(table)},
       {dir + "fleet_routes.csv", fleetRoutesCsv(scenario, plans)}};
+  for (auto& [name, png] : fleetFigures(scenario, *model, radio, plans))
+    files.push_back({dir + name, std::move(png)});
   if (scenario.geo_origin) {  // on the earth: the flight plans too
     for (const FleetPlan& plan : plans) {
       for (auto& [name, text] : fleetPlanFiles(scenario, *model, plan, options.start_time))
@@ -105,10 +108,10 @@ int planFleet(const FleetOptions& options, std::ostream& out, std::ostream& err)
     return kExitFailed;
   }
   if (!options.quiet) out << md;
-  out << "wrote " << files.size() << " files in " << options.out << ": fleet.md, fleet.csv, "
-      << "fleet_routes.csv" << (scenario.geo_origin ? ", and per planner <id>.plan, <id>.waypoints, "
-                                                  "fleet.geojson, fleet.kml"
-                                                : "") << "\n";
+  out << "wrote " << files.size() << " files in " << options.out
+      << ": fleet.md, fleet.csv, fleet_routes.csv, separation.png, and per planner routes.png"
+      << (scenario.geo_origin ? ", <id>.plan, <id>.waypoints, fleet.geojson, fleet.kml" : "")
+      << "\n";
   return kExitOk;
 }
 

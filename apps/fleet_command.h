@@ -1,7 +1,8 @@
 // `skyroute fleet SCENARIO --out DIR [--algo fleet_independent,fleet_prioritised,fleet_cbs]`: the
 // fleet planners of a scenario's `fleet:` block (planner/fleet_planner.h), the fleet
 // table (results/fleet_table.h) on the terminal and in DIR (fleet.md, fleet.csv,
-// fleet_routes.csv), and each planner's flight plans in DIR/<planner>/ (<id>.plan,
+// fleet_routes.csv, separation.png: results/fleet_figures.h), and each planner's
+// routes.png and flight plans in DIR/<planner>/ (<id>.plan,
 // <id>.waypoints, fleet.geojson, fleet.kml: mission/fleet_plans.h) when the scenario is
 // placed on the earth.
 #pragma once

@@ -94,26 +94,49 @@ std::vector<ClosestApproach> conflictsAmong(const std::vector<std::vector<Motion
   return found;
 }
 
-namespace {
-std::vector<std::vector<Motion>> flightsOf(const std::vector<TimedRoute>& routes,
-                                           const Scenario& scenario) {
+const Motion* motionAt(const std::vector<Motion>& flight, double time_s) {
+  for (const Motion& m : flight) {
+    if (time_s < m.t0) return nullptr;
+    if (time_s <= m.t1) return &m;
+  }
+  return nullptr;
+}
+
+double closestAt(const std::vector<std::vector<Motion>>& flights, double time_s,
+                 double vertical_m) {
+  std::vector<const Motion*> now;
+  for (const auto& flight : flights)
+    if (const Motion* m = motionAt(flight, time_s)) now.push_back(m);
+  double closest = kInfinity;
+  for (std::size_t i = 0; i < now.size(); ++i) {
+    for (std::size_t j = i + 1; j < now.size(); ++j) {
+      const double gap = std::max(now[i]->z_low, now[j]->z_low) -
+                         std::min(now[i]->z_high, now[j]->z_high);
+      if (gap < vertical_m) closest = std::min(closest, distance(now[i]->at(time_s), now[j]->at(time_s)));
+    }
+  }
+  return closest;
+}
+
+
+std::vector<std::vector<Motion>> motionsOfAll(const std::vector<TimedRoute>& routes,
+                                              const Scenario& scenario) {
   std::vector<std::vector<Motion>> flights;
   for (const TimedRoute& r : routes) flights.push_back(motionsOf(r, scenario));
   return flights;
 }
-}  // namespace
 
 ClosestApproach closestApproach(const std::vector<TimedRoute>& routes, const Scenario& scenario) {
   ClosestApproach closest{kInfinity, 0.0, -1, -1};
   for (const ClosestApproach& pair :
-       closestApproaches(flightsOf(routes, scenario), scenario.fleet.vertical_separation_m))
+       closestApproaches(motionsOfAll(routes, scenario), scenario.fleet.vertical_separation_m))
     if (pair.distance_m < closest.distance_m) closest = pair;
   return closest;
 }
 
 std::vector<ClosestApproach> conflicts(const std::vector<TimedRoute>& routes,
                                        const Scenario& scenario) {
-  return conflictsAmong(flightsOf(routes, scenario), scenario.fleet.separation_m,
+  return conflictsAmong(motionsOfAll(routes, scenario), scenario.fleet.separation_m,
                         scenario.fleet.vertical_separation_m);
 }
 

@@ -56,6 +56,9 @@ struct Motion {
   Point at(double t) const;
 };
 
+// Every route's motions (motionsOf), in the routes' order.
+std::vector<std::vector<Motion>> motionsOfAll(const std::vector<TimedRoute>& routes,
+                                              const Scenario& scenario);
 // The motions of a route: the take-off climb, one per step after the first, and the
 // landing of an arrived route.
 std::vector<Motion> motionsOf(const TimedRoute& route, const Scenario& scenario);
@@ -70,6 +73,15 @@ std::vector<ClosestApproach> closestApproaches(const std::vector<std::vector<Mot
                                                double vertical_m);
 std::vector<ClosestApproach> conflictsAmong(const std::vector<std::vector<Motion>>& flights,
                                             double separation_m, double vertical_m);
+
+// The motion of `flight` (in time order) under way at `time_s`, or null when it is not in
+// the air then.
+const Motion* motionAt(const std::vector<Motion>& flight, double time_s);
+// The smallest horizontal distance at `time_s` between two flights in the air and not
+// separated in height (their motions' height ranges closer than `vertical_m`); +infinity
+// when there are no such two.
+double closestAt(const std::vector<std::vector<Motion>>& flights, double time_s,
+                 double vertical_m);
 
 // The smallest horizontal distance of two motions over the time they share, where their
 // height ranges are closer than `vertical_m`; +infinity when they share none.

@@ -45,9 +45,10 @@ TEST(FleetCommand, ThePapersFleetIsPlannedClearOfEveryOtherUav) {
   EXPECT_THAT(out.str(), HasSubstr("| fleet_prioritised | 81.50 | 78.60 | 81.50 | 946.7 | 150.0 (U3-U7) | 0 | - |"));
   for (const char* file : {"fleet.md", "fleet.csv", "fleet_routes.csv", "fleet_prioritised/U1.plan",
                            "fleet_prioritised/U8.waypoints", "fleet_independent/fleet.geojson",
-                           "fleet_independent/fleet.kml"})
+                           "fleet_independent/fleet.kml", "separation.png",
+                           "fleet_cbs/routes.png"})
     EXPECT_TRUE(fs::exists(dir / file)) << file;
-  EXPECT_THAT(out.str(), HasSubstr("wrote 57 files in "));
+  EXPECT_THAT(out.str(), HasSubstr("wrote 61 files in "));
   std::ifstream routes(dir / "fleet_routes.csv");
   std::string header;
   std::getline(routes, header);

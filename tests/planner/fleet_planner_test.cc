@@ -82,6 +82,20 @@ TEST(FleetPlanner, IndependentOptimaMeetOverTheMiddle) {
   EXPECT_NEAR(closest.time_s, 80.0 / 3.0 + 200.0 / 15.0, 1e-9);
 }
 
+// The closest approach at an instant, by hand: two UAVs head-on along a row meet at
+// 50 s; a third 40 m above does not count; before and after the flights nothing does.
+TEST(FleetSeparation, TheClosestApproachAtAnInstantCountsOnlyUavsInTheAirAndNotSeparated) {
+  const std::vector<std::vector<Motion>> flights = {{{{0, 0}, {1000, 0}, 0, 100, 80, 80}},
+                                                    {{{1000, 0}, {0, 0}, 0, 100, 80, 80}},
+                                                    {{{500, 0}, {500, 0}, 0, 200, 120, 120}}};
+  EXPECT_EQ(closestAt(flights, 50.0, 30.0), 0.0);
+  EXPECT_EQ(closestAt(flights, 25.0, 30.0), 500.0);  // at 250 m and 750 m
+  EXPECT_EQ(closestAt(flights, 150.0, 30.0), kNone);  // only the one above is in the air
+  EXPECT_EQ(closestAt(flights, 50.0, 50.0), 0.0);
+  EXPECT_EQ(closestAt(flights, 25.0, 50.0), 250.0);  // 40 m apart in height: now too close
+  EXPECT_EQ(motionAt(flights[0], 100.5), nullptr);
+}
+
 // A route's motions: the climb from the ground over the take-off (80 m at 3 m/s), the
 // moves, and the descent over the destination (80 m at 1.5 m/s), each by hand.
 TEST(FleetSeparation, ARouteClimbsFromTheGroundAndLandsAtItsEnd) {
