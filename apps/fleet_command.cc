@@ -91,6 +91,7 @@ int planFleet(const FleetOptions& options, std::ostream& out, std::ostream& err)
   std::vector<std::pair<std::string, std::string>> files = {
       {dir + "fleet.md", md},
       {dir + "fleet.csv", fleetCsv(table)},
+      {dir + "summary.json", fleetJson(table, scenario.name)},
       {dir + "fleet_routes.csv", fleetRoutesCsv(scenario, plans)}};
   for (auto& [name, png] : fleetFigures(scenario, *model, radio, plans))
     files.push_back({dir + name, std::move(png)});
@@ -109,7 +110,8 @@ int planFleet(const FleetOptions& options, std::ostream& out, std::ostream& err)
   }
   if (!options.quiet) out << md;
   out << "wrote " << files.size() << " files in " << options.out
-      << ": fleet.md, fleet.csv, fleet_routes.csv, separation.png, and per planner routes.png"
+      << ": fleet.md, fleet.csv, summary.json, fleet_routes.csv, separation.png, and per planner "
+         "routes.png"
       << (scenario.geo_origin ? ", <id>.plan, <id>.waypoints, fleet.geojson, fleet.kml" : "")
       << "\n";
   return kExitOk;

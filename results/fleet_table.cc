@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 
+#include <nlohmann/json.hpp>
+
 #include "common/number_text.h"
 
 namespace skyroute {
@@ -118,6 +120,43 @@ std::string fleetCsv(const FleetTable& t) {
            "," + exactNumber(r.own_optimum_cost) + "\n";
   }
   return csv;
+}
+
+std::string fleetJson(const FleetTable& t, const std::string& scenario_name) {
+  using Json = nlohmann::ordered_json;
+  const auto approach = [&](const ClosestApproach& c) {
+    if (c.a < 0) return Json(nullptr);
+    return Json{{"a", t.ids[static_cast<std::size_t>(c.a)]},
+                {"b", t.ids[static_cast<std::size_t>(c.b)]},
+                {"distance_m", c.distance_m},
+                {"time_s", c.time_s}};
+  };
+  Json planners = Json::object();
+  for (const FleetTotals& f : t.totals) {
+    Json pairs = Json::array(), uavs = Json::array();
+    for (const ClosestApproach& c : f.conflicts) pairs.push_back(approach(c));
+    for (const FleetRow& r : t.rows) {
+      if (r.algorithm != f.algorithm) continue;
+      uavs.push_back({{"id", r.id},
+                      {"departure_s", r.departure_s},
+                      {"landing_s", r.arrived ? Json(r.arrival_s) : Json(nullptr)},
+                      {"length_km", r.length_km},
+                      {"waits", r.waits},
+                      {"cost", r.cost},
+                      {"own_optimum_cost", r.own_optimum_cost}});
+    }
+    planners[f.algorithm] = {{"summed_cost", f.summed_cost},
+                             {"lower_bound", f.lower_bound},
+                             {"summed_length_km", f.summed_length_km},
+                             {"makespan_s", f.makespan_s},
+                             {"closest_approach", approach(f.closest)},
+                             {"conflicts", pairs},
+                             {"search", f.search},
+                             {"uavs", uavs}};
+  }
+  return Json{{"scenario", scenario_name}, {"separation_m", t.separation_m}, {"planners", planners}}
+             .dump(2) +
+         "\n";
 }
 
 std::string fleetRoutesCsv(const Scenario& s, const std::vector<FleetPlan>& plans) {

@@ -2,7 +2,7 @@
 // and planner (departure from the ground, landing, length, cost, its cost over its own optimum,
 // each UAV's lower bound), and per planner the fleet's totals (summed cost, makespan,
 // the closest approach, the pairs closer than the separation, the proven lower bound), for the terminal and
-// fleet.md, fleet.csv; the routes in time as fleet_routes.csv
+// fleet.md, fleet.csv, summary.json; the routes in time as fleet_routes.csv
 // (algorithm,id,step,x,y,layer,x_m,y_m,time_s).
 #pragma once
 
@@ -46,6 +46,9 @@ FleetTable fleetTable(const Scenario& scenario, const std::vector<FleetPlan>& pl
 
 std::string fleetMarkdown(const FleetTable& table, const std::string& scenario_name);
 std::string fleetCsv(const FleetTable& table);
+// summary.json: per planner its totals (with the closest approach and every conflicting
+// pair by name) and its UAVs' rows.
+std::string fleetJson(const FleetTable& table, const std::string& scenario_name);
 std::string fleetRoutesCsv(const Scenario& scenario, const std::vector<FleetPlan>& plans);
 
 }  // namespace skyroute

@@ -48,7 +48,11 @@ TEST(FleetCommand, ThePapersFleetIsPlannedClearOfEveryOtherUav) {
                            "fleet_independent/fleet.kml", "separation.png",
                            "fleet_cbs/routes.png"})
     EXPECT_TRUE(fs::exists(dir / file)) << file;
-  EXPECT_THAT(out.str(), HasSubstr("wrote 61 files in "));
+  EXPECT_THAT(out.str(), HasSubstr("wrote 62 files in "));
+  const auto summary = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
+  EXPECT_EQ(summary["planners"]["fleet_independent"]["conflicts"].size(), 14u);
+  EXPECT_NEAR(summary["planners"]["fleet_cbs"]["lower_bound"].get<double>(), 81.5, 1e-9);
+  EXPECT_EQ(summary["planners"]["fleet_prioritised"]["uavs"][6]["departure_s"], 60.0);
   std::ifstream routes(dir / "fleet_routes.csv");
   std::string header;
   std::getline(routes, header);
