@@ -26,12 +26,18 @@ fs::path freshDir(const std::string& name) {
   return dir;
 }
 
-TEST(FleetCommand, ThePapersFleetIsPlannedClearOfEveryOtherUav) {
-  const fs::path dir = freshDir("paper");
-  std::ostringstream out, err;
+// `skyroute fleet` of the paper's fleet into a fresh `dir`.
+FleetOptions paperFleetInto(const fs::path& dir) {
   FleetOptions options;
   options.scenario = SKYROUTE_SOURCE_DIR "/scenarios/paper_fleet.yaml";
   options.out = dir.string();
+  return options;
+}
+
+TEST(FleetCommand, ThePapersFleetIsPlannedClearOfEveryOtherUav) {
+  const fs::path dir = freshDir("paper");
+  std::ostringstream out, err;
+  FleetOptions options = paperFleetInto(dir);
   options.algorithms = "fleet_independent,fleet_prioritised,fleet_cbs";
   options.cbs_time_limit_s = 1e6;  // the node limit alone: the same answer on any machine
   ASSERT_EQ(runFleetCommand(options, out, err), kExitOk) << err.str();
@@ -64,9 +70,7 @@ TEST(FleetCommand, ThePapersFleetIsPlannedClearOfEveryOtherUav) {
 TEST(FleetCommand, EvaluateOfAFolderOfPlansChecksThemTogether) {
   const fs::path dir = freshDir("evaluate");
   std::ostringstream out, err;
-  FleetOptions options;
-  options.scenario = SKYROUTE_SOURCE_DIR "/scenarios/paper_fleet.yaml";
-  options.out = dir.string();
+  FleetOptions options = paperFleetInto(dir);
   options.quiet = true;
   ASSERT_EQ(runFleetCommand(options, out, err), kExitOk) << err.str();
   EvaluateOptions evaluate;
