@@ -14,6 +14,7 @@
 
 #include "bench/city_scale_maps.h"
 #include "cellular_channel/channel_model.h"
+#include "common/error.h"
 #include "planner/fleet_planner.h"
 
 namespace {
@@ -57,7 +58,15 @@ int main(int argc, char** argv) {
   const skyroute::FleetPlan independent = skyroute::planFleetIndependent(scenario, radio);
   const double independent_s = secondsSince(start);
   start = Clock::now();
-  const skyroute::FleetPlan prioritised = skyroute::planFleetPrioritised(scenario, radio);
+  skyroute::FleetPlan prioritised;
+  try {
+    prioritised = skyroute::planFleetPrioritised(scenario, radio);
+  } catch (const skyroute::InputError& e) {  // a UAV with no clear route: the row says so
+    std::printf("| %s | %d | %d | %.2f s | %.2f s | failed after %.2f s: %s |\n", map.c_str(),
+                scenario.grid.cellCount(), uavs, radio_s, independent_s, secondsSince(start),
+                e.what());
+    return 1;
+  }
   const double prioritised_s = secondsSince(start);
   const std::size_t clear = skyroute::conflicts(prioritised.routes, scenario).size();
   const std::size_t crossing = skyroute::conflicts(independent.routes, scenario).size();
