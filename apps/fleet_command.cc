@@ -28,7 +28,10 @@ CLI::App* addFleetCommand(CLI::App& app, FleetOptions& options) {
                    "Comma-separated fleet planners: fleet_independent, fleet_prioritised, "
                    "fleet_cbs")
       ->capture_default_str();
-  fleet->add_option("--out", options.out, "Directory for fleet.md, fleet.csv, fleet_routes.csv")
+  fleet
+      ->add_option("--out", options.out,
+                   "Directory for the fleet table (fleet.md, fleet.csv, summary.json), the "
+                   "routes in time, the figures and each planner's flight plans")
       ->required();
   fleet
       ->add_option("--start-time", options.start_time,

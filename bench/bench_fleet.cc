@@ -40,7 +40,9 @@ int main(int argc, char** argv) {
   bool header = false;
   app.add_option("--map", map, "The map as SIDE_M:CELL_M (20000:100: 40,000 cells)")
       ->capture_default_str();
-  app.add_option("--uavs", uavs, "UAVs in the fleet")->check(CLI::Range(1, 100000))->capture_default_str();
+  app.add_option("--uavs", uavs, "UAVs in the fleet")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
   app.add_flag("--header", header, "Print the table's header first");
   CLI11_PARSE(app, argc, argv);
   const double side = std::stod(map.substr(0, map.find(':')));
@@ -76,9 +78,9 @@ int main(int argc, char** argv) {
         "expansions | peak memory | pairs in conflict: independent / prioritised |\n"
         "|---|---|---|---|---|---|---|---|---|---|\n");
   }
-  std::printf("| %s | %d | %d | %.2f s | %.2f s | %.2f s | %.1f ms | %lld | %.0f MB | %zu / %zu |\n",
-              map.c_str(), scenario.grid.cellCount(), uavs, radio_s, independent_s, prioritised_s,
-              1000.0 * prioritised_s / uavs, prioritised.expansions, peakMegabytes(), crossing,
-              clear);
+  std::printf(
+      "| %s | %d | %d | %.2f s | %.2f s | %.2f s | %.1f ms | %lld | %.0f MB | %zu / %zu |\n",
+      map.c_str(), scenario.grid.cellCount(), uavs, radio_s, independent_s, prioritised_s,
+      1000.0 * prioritised_s / uavs, prioritised.expansions, peakMegabytes(), crossing, clear);
   return clear == 0 ? 0 : 1;
 }

@@ -66,9 +66,9 @@ std::string fleetEvaluationText(const FleetEvaluation& f) {
   text += closest.a < 0 ? "no two in the air together"
                         : "closest approach " + formatted("%.1f m", closest.distance_m) + " (" +
                               pairName(f, closest) + formatted(" at %.1f s)", closest.time_s);
-  text += f.check.conflicts.empty() ? ", no pair closer\n"
-                                    : ", " + std::to_string(f.check.conflicts.size()) +
-                                          " pairs closer:\n";
+  text += f.check.conflicts.empty()
+              ? ", no pair closer\n"
+              : ", " + std::to_string(f.check.conflicts.size()) + " pairs closer:\n";
   for (std::size_t k = 0; k < f.check.conflicts.size(); ++k) {
     const ClosestApproach& c = f.check.conflicts[k];
     text += "  " + pairName(f, c) + ": " + formatted("%.1f m", c.distance_m) +
@@ -76,8 +76,9 @@ std::string fleetEvaluationText(const FleetEvaluation& f) {
             latLon(f.conflict_positions[k].first) + " and " +
             latLon(f.conflict_positions[k].second) + "\n";
   }
-  text += "note: each plan's coverage is its own; the load the others put on the network is "
-          "not modelled\n";
+  text +=
+      "note: each plan's coverage is its own; the load the others put on the network is "
+      "not modelled\n";
   return text;
 }
 

@@ -60,8 +60,8 @@ std::string fleetGeoJson(const std::vector<MissionDocument>& docs,
   for (std::size_t k = 0; k < docs.size(); ++k) {
     Json coordinates = Json::array(), times = Json::array(), iso = Json::array();
     for (const TimedVertex& v : timedVertices(docs[k])) {
-      coordinates.push_back(Json::array({v.at.longitude_deg, v.at.latitude_deg,
-                                         docs[k].options.home_amsl_m + v.altitude_m}));
+      coordinates.push_back(Json::array(
+          {v.at.longitude_deg, v.at.latitude_deg, docs[k].options.home_amsl_m + v.altitude_m}));
       times.push_back(v.time_s);
       iso.push_back(utcTime(epoch_s + v.time_s));
     }
@@ -154,7 +154,8 @@ std::vector<std::pair<std::string, std::string>> fleetPlanFiles(const Scenario& 
     files.push_back({r.id + ".waypoints", writeQgcWpl(docs.back())});
   }
   files.push_back({"fleet.geojson", fleetGeoJson(docs, ids, epoch_s)});
-  files.push_back({"fleet.kml", fleetKml(docs, ids, scenario.name + " " + plan.algorithm, epoch_s)});
+  files.push_back(
+      {"fleet.kml", fleetKml(docs, ids, scenario.name + " " + plan.algorithm, epoch_s)});
   return files;
 }
 

@@ -58,7 +58,7 @@ struct CoveragePiece {
 // When a timed route (a fleet's) reaches and leaves each cell of its path: the time
 // between is a hold (a hover). Empty for a route flown without a schedule.
 struct PathSchedule {
-  double departure_s = 0.0;  // leaves the ground, climbing over the take-off
+  double departure_s = 0.0;               // leaves the ground, climbing over the take-off
   std::vector<double> arrive_s, leave_s;  // one per cell of the path
 };
 

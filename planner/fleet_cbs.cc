@@ -36,7 +36,9 @@ class ForbiddenMotions : public Airspace {
 // One UAV's own world, as the low level plans it.
 struct Agent {
   Agent(const Scenario& scenario, const Mission& m, const GridWorld& base)
-      : mission(m), s(missionScenario(scenario, m)), world(missionWorld(base, m)),
+      : mission(m),
+        s(missionScenario(scenario, m)),
+        world(missionWorld(base, m)),
         values(solveExactOptimum(world, 1.0).values) {}
   Mission mission;
   Scenario s;
@@ -78,7 +80,8 @@ class ConflictBasedSearch {
     }
     TreeNode root;
     root.forbidden.resize(agents_.size());
-    for (std::size_t i = 0; i < agents_.size(); ++i) root.routes.push_back(replan(i, root.forbidden[i]));
+    for (std::size_t i = 0; i < agents_.size(); ++i)
+      root.routes.push_back(replan(i, root.forbidden[i]));
     finish(root);
     const auto started = std::chrono::steady_clock::now();
     push(std::move(root));

@@ -32,6 +32,7 @@ struct CbsLimits {
   double time_limit_s = 60.0;
 };
 
-FleetPlan planFleetCbs(const Scenario& scenario, const RadioMap& radio, const CbsLimits& limits = {});
+FleetPlan planFleetCbs(const Scenario& scenario, const RadioMap& radio,
+                       const CbsLimits& limits = {});
 
 }  // namespace skyroute

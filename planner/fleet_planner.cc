@@ -79,7 +79,8 @@ FleetPlan planFleetPrioritised(const Scenario& scenario, const RadioMap& radio) 
     const Scenario s = missionScenario(scenario, m);
     const GridWorld world = missionWorld(base, m);
     const OptimalPlan single = solveExactOptimum(world, 1.0);
-    TimedRoute route = planInSpaceTime(s, world, radio, single.values, m, reserved, plan.expansions);
+    TimedRoute route =
+        planInSpaceTime(s, world, radio, single.values, m, reserved, plan.expansions);
     if (!route.arrived) {
       throw InputError("fleet_prioritised: mission " + m.id +
                        " finds no route clear of the UAVs planned before it within its step "

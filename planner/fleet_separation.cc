@@ -110,14 +110,14 @@ double closestAt(const std::vector<std::vector<Motion>>& flights, double time_s,
   double closest = kInfinity;
   for (std::size_t i = 0; i < now.size(); ++i) {
     for (std::size_t j = i + 1; j < now.size(); ++j) {
-      const double gap = std::max(now[i]->z_low, now[j]->z_low) -
-                         std::min(now[i]->z_high, now[j]->z_high);
-      if (gap < vertical_m) closest = std::min(closest, distance(now[i]->at(time_s), now[j]->at(time_s)));
+      const double gap =
+          std::max(now[i]->z_low, now[j]->z_low) - std::min(now[i]->z_high, now[j]->z_high);
+      if (gap < vertical_m)
+        closest = std::min(closest, distance(now[i]->at(time_s), now[j]->at(time_s)));
     }
   }
   return closest;
 }
-
 
 std::vector<std::vector<Motion>> motionsOfAll(const std::vector<TimedRoute>& routes,
                                               const Scenario& scenario) {

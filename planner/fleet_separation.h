@@ -80,8 +80,7 @@ const Motion* motionAt(const std::vector<Motion>& flight, double time_s);
 // The smallest horizontal distance at `time_s` between two flights in the air and not
 // separated in height (their motions' height ranges closer than `vertical_m`); +infinity
 // when there are no such two.
-double closestAt(const std::vector<std::vector<Motion>>& flights, double time_s,
-                 double vertical_m);
+double closestAt(const std::vector<std::vector<Motion>>& flights, double time_s, double vertical_m);
 
 // The smallest horizontal distance of two motions over the time they share, where their
 // height ranges are closer than `vertical_m`; +infinity when they share none.

@@ -107,8 +107,8 @@ class SpaceTimeSearch {
 
   bool free(const Node& node, int next, double t1) const {
     const double za = height(node.state), zb = height(next);
-    const Motion m{centre(node.state), centre(next), node.time_s, t1, std::min(za, zb),
-                   std::max(za, zb)};
+    const Motion m{centre(node.state), centre(next),    node.time_s, t1,
+                   std::min(za, zb),   std::max(za, zb)};
     return !airspace_.blocked({node.state, next, node.time_s}, m);
   }
 
@@ -196,7 +196,8 @@ std::vector<MotionStep> motionStepsOf(const TimedRoute& route, const Scenario& s
   steps.push_back({kOnTheGround, state(route.steps.front()), route.departure_s});
   for (std::size_t i = 1; i < route.steps.size(); ++i)
     steps.push_back({state(route.steps[i - 1]), state(route.steps[i]), route.steps[i - 1].time_s});
-  if (route.arrived) steps.push_back({state(route.steps.back()), kLanded, route.steps.back().time_s});
+  if (route.arrived)
+    steps.push_back({state(route.steps.back()), kLanded, route.steps.back().time_s});
   return steps;
 }
 

@@ -35,7 +35,8 @@ namespace {
 
 // A UAV's route as the paths figure draws it: its cells (hovers folded), length and
 // coverage reliability (eq. 4, over the reliable zone of each move's layer).
-PathToDraw pathOf(const Scenario& scenario, const RadioMap& radio, const TimedRoute& r, int colour) {
+PathToDraw pathOf(const Scenario& scenario, const RadioMap& radio, const TimedRoute& r,
+                  int colour) {
   PathToDraw path;
   path.label = r.id;
   path.colour_index = colour;
@@ -80,7 +81,8 @@ std::vector<std::pair<std::string, std::string>> fleetFigures(const Scenario& sc
     input.paths.clear();
     for (std::size_t k = 0; k < plans[p].routes.size(); ++k)
       input.paths.push_back(pathOf(scenario, radio, plans[p].routes[k], static_cast<int>(k % 10)));
-    figures.push_back({plans[p].algorithm + "/routes.png", encodePng(drawPathsMap(input, options))});
+    figures.push_back(
+        {plans[p].algorithm + "/routes.png", encodePng(drawPathsMap(input, options))});
     chart.series.push_back(closestApproachOverTime(scenario, plans[p], 1.0, static_cast<int>(p)));
   }
   figures.push_back({"separation.png", encodePng(drawSeriesChart(chart, options))});

@@ -54,8 +54,8 @@ FleetTable fleetTable(const Scenario& scenario, const std::vector<FleetPlan>& pl
       row.id = r.id;
       row.arrived = r.arrived;
       row.departure_s = r.departure_s;
-      row.arrival_s = !r.arrived ? 0.0
-                                 : landingMotion(scenario, r.steps.back().cell, r.steps.back().time_s).t1;
+      row.arrival_s =
+          !r.arrived ? 0.0 : landingMotion(scenario, r.steps.back().cell, r.steps.back().time_s).t1;
       row.length_km = lengthKm(scenario, r);
       row.cost = r.cost;
       row.own_optimum_cost = independent.routes[i].cost;

@@ -1,8 +1,8 @@
 // The fleet table of a fleet scenario's plans (planner/fleet_planner.h): a row per UAV
 // and planner (departure from the ground, landing, length, cost, its cost over its own optimum,
 // each UAV's lower bound), and per planner the fleet's totals (summed cost, makespan,
-// the closest approach, the pairs closer than the separation, the proven lower bound), for the terminal and
-// fleet.md, fleet.csv, summary.json; the routes in time as fleet_routes.csv
+// the closest approach, the pairs closer than the separation, the proven lower bound), for the
+// terminal and fleet.md, fleet.csv, summary.json; the routes in time as fleet_routes.csv
 // (algorithm,id,step,x,y,layer,x_m,y_m,time_s).
 #pragma once
 

@@ -61,7 +61,8 @@ GridWorld::GridWorld(const Scenario& scenario, const RadioMap& radio)
 }
 
 GridWorld GridWorld::forMission(Cell start, int start_layer, Cell goal) const {
-  if (legs_) throw std::logic_error("GridWorld::forMission: the mobility legs are a take-off's own");
+  if (legs_)
+    throw std::logic_error("GridWorld::forMission: the mobility legs are a take-off's own");
   GridWorld world = *this;
   world.start_ = start_layer * grid_.cellCount() + grid_.index(start);
   world.goal_ = grid_.index(goal);

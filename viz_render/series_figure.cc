@@ -66,11 +66,12 @@ cv::Mat drawSeriesChart(const SeriesChart& chart, const RenderOptions& options,
   const auto gridline_y = [&](cv::Point p) {
     c.line({g.plot.x, p.y}, {g.plot.br().x, p.y}, colour::kLightGrey, 1.0);
   };
-  drawTicks(c, TickSide::kBelow, g.x_min, g.x_max, 8, kTextSize,
-            [&](double v) { return cv::Point(g.toPixel(v, g.y_min).x, g.plot.br().y); }, gridline_x);
-  const int reach = drawTicks(c, TickSide::kLeft, g.y_min, g.y_max, 6, kTextSize,
-                              [&](double v) { return cv::Point(g.plot.x, g.toPixel(g.x_min, v).y); },
-                              gridline_y);
+  drawTicks(
+      c, TickSide::kBelow, g.x_min, g.x_max, 8, kTextSize,
+      [&](double v) { return cv::Point(g.toPixel(v, g.y_min).x, g.plot.br().y); }, gridline_x);
+  const int reach = drawTicks(
+      c, TickSide::kLeft, g.y_min, g.y_max, 6, kTextSize,
+      [&](double v) { return cv::Point(g.plot.x, g.toPixel(g.x_min, v).y); }, gridline_y);
   c.rectangle(g.plot, colour::kBlack, 1.0);
   if (chart.limit) {
     const int y = g.toPixel(g.x_min, *chart.limit).y;

@@ -48,11 +48,12 @@ TEST(FleetCommand, ThePapersFleetIsPlannedClearOfEveryOtherUav) {
   // keeps every pair at least 100 m apart, at a cost over each UAV's own optimum.
   EXPECT_THAT(out.str(),
               HasSubstr("| fleet_independent | 78.60 | 78.60 | 80.50 | 946.7 | 0.0 (U1-U4) | 14:"));
-  EXPECT_THAT(out.str(), HasSubstr("| fleet_prioritised | 81.50 | 78.60 | 81.50 | 946.7 | 150.0 (U3-U7) | 0 | - |"));
+  EXPECT_THAT(
+      out.str(),
+      HasSubstr("| fleet_prioritised | 81.50 | 78.60 | 81.50 | 946.7 | 150.0 (U3-U7) | 0 | - |"));
   for (const char* file : {"fleet.md", "fleet.csv", "fleet_routes.csv", "fleet_prioritised/U1.plan",
                            "fleet_prioritised/U8.waypoints", "fleet_independent/fleet.geojson",
-                           "fleet_independent/fleet.kml", "separation.png",
-                           "fleet_cbs/routes.png"})
+                           "fleet_independent/fleet.kml", "separation.png", "fleet_cbs/routes.png"})
     EXPECT_TRUE(fs::exists(dir / file)) << file;
   EXPECT_THAT(out.str(), HasSubstr("wrote 62 files in "));
   const auto summary = nlohmann::json::parse(std::ifstream(dir / "summary.json"));

@@ -40,8 +40,9 @@ std::vector<Keyframe> keyframes(const FlightPlan& plan, const MapProjection& pro
     const Point p = projection.toMap(plan.points[i]);
     const Keyframe& last = k.back();
     const double dz = plan.altitudes_m[i] - last.z;
-    const double seconds = dz != 0.0 ? std::fabs(dz) / (dz > 0 ? *plan.climb_mps : *plan.descent_mps)
-                                     : std::hypot(p.x - last.x, p.y - last.y) / plan.speed_mps[i];
+    const double seconds = dz != 0.0
+                               ? std::fabs(dz) / (dz > 0 ? *plan.climb_mps : *plan.descent_mps)
+                               : std::hypot(p.x - last.x, p.y - last.y) / plan.speed_mps[i];
     k.push_back({last.t + seconds, p.x, p.y, plan.altitudes_m[i]});
     if (plan.hold_s[i] > 0) k.push_back({k.back().t + plan.hold_s[i], p.x, p.y, k.back().z});
   }
@@ -165,7 +166,8 @@ TEST(FleetPlans, AHoverIsAWaypointHoldTimeAndTheDepartureANavDelay) {
     const TimedRoute& r = plan.routes[k];
     double hovered = 0.0;
     for (std::size_t i = 1; i < r.steps.size(); ++i)
-      if (r.steps[i].cell == r.steps[i - 1].cell) hovered += r.steps[i].time_s - r.steps[i - 1].time_s;
+      if (r.steps[i].cell == r.steps[i - 1].cell)
+        hovered += r.steps[i].time_s - r.steps[i - 1].time_s;
     double held = 0.0;
     for (double h : w.plans[k].hold_s) held += h;
     EXPECT_NEAR(held, hovered, 1e-9) << r.id;
@@ -173,7 +175,8 @@ TEST(FleetPlans, AHoverIsAWaypointHoldTimeAndTheDepartureANavDelay) {
     EXPECT_EQ(w.plans[k].speed_mps.back(), 15.0);
     // Landed where it planned to: the last position is its destination, on the ground.
     EXPECT_LT(distance(f.projection.toMap(w.plans[k].points.back()),
-                       f.s.grid.center(r.steps.back().cell)), 0.01);
+                       f.s.grid.center(r.steps.back().cell)),
+              0.01);
     EXPECT_EQ(w.plans[k].altitudes_m.back(), 0.0);
     EXPECT_FALSE(w.plans[k].return_to);
   }
@@ -207,8 +210,8 @@ TEST(FleetPlans, TheTimedGeoJsonAndKmlAreReadByGdal) {
 
 TEST(FleetPlans, AStartTimeThatIsNoUtcTimeIsRefused) {
   EXPECT_EQ(utcTime(parseUtcTime("2026-06-01T08:00:00Z") + 26.6666), "2026-06-01T08:00:26.667Z");
-  for (const char* bad : {"2026-06-01 08:00:00", "2026-13-01T08:00:00Z", "yesterday",
-                          "2026-06-01T08:00:00Zjunk"}) {
+  for (const char* bad :
+       {"2026-06-01 08:00:00", "2026-13-01T08:00:00Z", "yesterday", "2026-06-01T08:00:00Zjunk"}) {
     EXPECT_THROW(parseUtcTime(bad), InputError) << bad;
   }
 }

@@ -71,7 +71,8 @@ Joint exhaustive(const Scenario& s, const RadioMap& radio, double bound) {
   for (const Mission& m : s.fleet.missions) {
     const Scenario ms = missionScenario(s, m);
     const GridWorld world(ms, radio);
-    own.push_back(-solveExactOptimum(world, 1.0).values[static_cast<std::size_t>(world.startCell())]);
+    own.push_back(
+        -solveExactOptimum(world, 1.0).values[static_cast<std::size_t>(world.startCell())]);
     owns += own.back();
   }
   for (std::size_t i = 0; i < s.fleet.missions.size(); ++i) {
@@ -106,13 +107,13 @@ double summed(const FleetPlan& p) {
 }
 
 Scenario tinyFleet(int count, int seed) {
-  return parseScenario("name: tiny\narea: {width_m: 400, height_m: 400, cell_size_m: 100}\n"
-                       "sites: [{name: A, x_m: 150, y_m: 150}]\n"
-                       "channel: {reliable_zone: {max_distance_m: 120}}\n"
-                       "fleet:\n  separation_m: 60\n  generate: {count: " +
-                           std::to_string(count) + ", seed: " + std::to_string(seed) +
-                           ", min_trip_m: 200}\n",
-                       "tiny.yaml");
+  return parseScenario(
+      "name: tiny\narea: {width_m: 400, height_m: 400, cell_size_m: 100}\n"
+      "sites: [{name: A, x_m: 150, y_m: 150}]\n"
+      "channel: {reliable_zone: {max_distance_m: 120}}\n"
+      "fleet:\n  separation_m: 60\n  generate: {count: " +
+          std::to_string(count) + ", seed: " + std::to_string(seed) + ", min_trip_m: 200}\n",
+      "tiny.yaml");
 }
 
 // Drawn fleets of 2 and 3 on 4 x 4 cells of 100 m whose optimum costs at most 0.6 over
@@ -120,8 +121,8 @@ Scenario tinyFleet(int count, int seed) {
 // planning one UAV after the other costs more than the optimum.
 TEST(FleetCbs, EqualsTheExhaustiveJointOptimumOnTinyMaps) {
   int better_than_prioritised = 0;
-  const std::pair<int, int> fleets[] = {{2, 2},  {2, 3},  {2, 11}, {2, 21}, {3, 3},
-                                        {3, 7},  {3, 11}, {3, 16}, {3, 18}, {3, 25}};
+  const std::pair<int, int> fleets[] = {{2, 2}, {2, 3},  {2, 11}, {2, 21}, {3, 3},
+                                        {3, 7}, {3, 11}, {3, 16}, {3, 18}, {3, 25}};
   for (const auto& [count, seed] : fleets) {
     const Scenario s = tinyFleet(count, seed);
     const RadioMap radio = buildRadioMap(s, *makeChannelModel(s));

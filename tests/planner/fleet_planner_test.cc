@@ -89,7 +89,7 @@ TEST(FleetSeparation, TheClosestApproachAtAnInstantCountsOnlyUavsInTheAirAndNotS
                                                     {{{1000, 0}, {0, 0}, 0, 100, 80, 80}},
                                                     {{{500, 0}, {500, 0}, 0, 200, 120, 120}}};
   EXPECT_EQ(closestAt(flights, 50.0, 30.0), 0.0);
-  EXPECT_EQ(closestAt(flights, 25.0, 30.0), 500.0);  // at 250 m and 750 m
+  EXPECT_EQ(closestAt(flights, 25.0, 30.0), 500.0);   // at 250 m and 750 m
   EXPECT_EQ(closestAt(flights, 150.0, 30.0), kNone);  // only the one above is in the air
   EXPECT_EQ(closestAt(flights, 50.0, 50.0), 0.0);
   EXPECT_EQ(closestAt(flights, 25.0, 50.0), 250.0);  // 40 m apart in height: now too close

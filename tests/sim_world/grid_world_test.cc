@@ -196,9 +196,9 @@ TEST(GridWorld, ForMissionIsTheWorldBuiltForThatMission) {
   Scenario s = loadScenario(SKYROUTE_SOURCE_DIR "/scenarios/paper.yaml");
   const RadioMap radio = buildRadioMap(s, *makeChannelModel(s));
   const GridWorld base(s, radio);
-  for (const auto& [start, goal] : {std::pair<Cell, Cell>{{38, 13}, {1, 2}},
-                                    std::pair<Cell, Cell>{{10, 0}, {24, 15}},
-                                    std::pair<Cell, Cell>{{5, 5}, {38, 13}}}) {
+  for (const auto& [start, goal] :
+       {std::pair<Cell, Cell>{{38, 13}, {1, 2}}, std::pair<Cell, Cell>{{10, 0}, {24, 15}},
+        std::pair<Cell, Cell>{{5, 5}, {38, 13}}}) {
     Scenario m = s;
     m.start = start;
     m.goal = goal;
