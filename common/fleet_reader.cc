@@ -172,7 +172,7 @@ FleetSpec readFleet(const ConfigNode& node, const Scenario& s, const PlaceContex
       node.number("vertical_separation_m", fleet.vertical_separation_m, 0.0, 1e4);
   fleet.c2_rate_kbps = node.number("c2_rate_kbps", fleet.c2_rate_kbps, 0.0, 1e6, true);
   if (node.has("ground_hold_cost"))
-    fleet.ground_hold_cost = node.number("ground_hold_cost", 0.0, 0.0, 1e6);
+    fleet.ground_hold_cost = node.number("ground_hold_cost", 0.0, 0.0, 1e5);
   const int given = (node.has("missions") ? 1 : 0) + (node.has("missions_from") ? 1 : 0) +
                     (node.has("generate") ? 1 : 0);
   if (given != 1) node.fail("give exactly one of missions, missions_from and generate");

@@ -38,6 +38,10 @@ TEST(Fleet, MissionsAreReadWithTheirDefaults) {
   EXPECT_EQ(s.fleet.separation_m, 200.0);
   EXPECT_EQ(s.fleet.vertical_separation_m, 30.0);
   EXPECT_EQ(s.fleet.c2_rate_kbps, 100.0);
+  EXPECT_FALSE(s.fleet.ground_hold_cost);  // the planners take -rewards.reliable_move
+  EXPECT_EQ(test::tinyScenario("fleet:\n  ground_hold_cost: 0\n  generate: {count: 2}\n")
+                .fleet.ground_hold_cost,
+            0.0);
   EXPECT_TRUE(test::tinyScenario().fleet.empty());
 }
 
@@ -63,6 +67,8 @@ TEST(Fleet, BadMissionsAreNamedWhereTheyAre) {
             "tiny.yaml:11:3: fleet: give exactly one of missions, missions_from and generate");
   EXPECT_EQ(errorOf("fleet:\n  separation_m: -1\n  generate: {count: 2}\n"),
             "tiny.yaml:11:17: fleet.separation_m: must be in [0, 100000], got -1");
+  EXPECT_EQ(errorOf("fleet:\n  ground_hold_cost: -0.5\n  generate: {count: 2}\n"),
+            "tiny.yaml:11:21: fleet.ground_hold_cost: must be in [0, 100000], got -0.5");
 }
 
 TEST(Fleet, AMissionListIsReadAndItsBadRowNamedByLine) {

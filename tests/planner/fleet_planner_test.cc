@@ -144,6 +144,18 @@ TEST(FleetPlanner, ThePrioritisedPlanKeepsTheSeparationAndNoUavBeatsItsOwnOptimu
   EXPECT_EQ(later.routes[1].steps.size(), independent.routes[1].steps.size());
 }
 
+// With fleet.ground_hold_cost 0 a hold on the ground is free: U2 holds there and flies
+// its own optimum at its own optimum's cost, later.
+TEST(FleetPlanner, FreeGroundHoldsCostNothing) {
+  Crossing c;
+  c.scenario.fleet.ground_hold_cost = 0.0;
+  const FleetPlan independent = planFleetIndependent(c.scenario, c.radio);
+  const FleetPlan prioritised = planFleetPrioritised(c.scenario, c.radio);
+  EXPECT_EQ(prioritised.routes[1].cost, independent.routes[1].cost);
+  EXPECT_NEAR(prioritised.routes[1].departure_s, 100.0 / 15.0, 1e-12);
+  EXPECT_GE(closestApproach(prioritised.routes, c.scenario).distance_m, 50.0);
+}
+
 // Two UAVs from one take-off to one destination a second apart: the second holds on the
 // ground until it can fly the first's route and land after the first has landed (a
 // descent of 80 / 1.5 s), paying 0.3 a hold and nothing else.
