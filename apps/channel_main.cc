@@ -3,13 +3,17 @@
 
 #include "apps/process_cli.h"
 #include "cellular_channel/node/channel_node.h"
+#include "cellular_channel/node/fleet_channel_node.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "skyroute-channel: publishes the scenario's radio map and answers the link "
-      "queries of a distributed run until it is shut down"};
+      "queries of a distributed run until it is shut down; with --fleet, solves the network a "
+      "fleet shares at every sample"};
   skyroute::ProcessOptions options;
   skyroute::addProcessOptions(app, options, false);
-  return skyroute::runProcessMain("skyroute-channel", argc, argv, app, options,
-                                  [](const auto& o) { return skyroute::ChannelNode(o).run(); });
+  skyroute::addFleetProcessOptions(app, options, false);
+  return skyroute::runProcessMain("skyroute-channel", argc, argv, app, options, [](const auto& o) {
+    return o.fleet ? skyroute::FleetChannelNode(o).run() : skyroute::ChannelNode(o).run();
+  });
 }

@@ -6,10 +6,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/cli_checks.h"
 #include "cellular_channel/channel_model.h"
 #include "common/error.h"
 #include "common/exit_status.h"
 #include "common/file_io.h"
+#include "launcher/fleet_launch.h"
+#include "launcher/run_failed.h"
 #include "mission/fleet_plans.h"
 #include "planner/fleet_cbs.h"
 #include "planner/fleet_interference.h"
@@ -47,6 +50,18 @@ CLI::App* addFleetCommand(CLI::App& app, FleetOptions& options) {
       ->add_option("--cbs-time-limit", options.cbs_time_limit_s,
                    "fleet_cbs: stop after this many seconds with its best plan and bound")
       ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  fleet
+      ->add_option("--worlds", options.worlds,
+                   "Fly every plan through the shared network in processes: skyroute-channel and "
+                   "this many skyroute-world, UAV u in world u mod K (0: in this process; the "
+                   "same bits); their logs in OUT/logs/<planner>/")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  fleet
+      ->add_option("--timeout", options.timeout_s,
+                   "With --worlds: seconds to wait for a process before giving up")
+      ->check(finiteRange(0.1, 86400.0))
       ->capture_default_str();
   fleet->add_flag("--quiet", options.quiet, "Print only the files written");
   return fleet;
@@ -95,8 +110,18 @@ int planFleet(const FleetOptions& options, std::ostream& out, std::ostream& err)
     }
   }
   std::vector<FleetNetworkTimeline> networks;
-  for (const FleetPlan& plan : plans)
-    networks.push_back(networkOver(scenario, network, plan.routes));
+  for (const FleetPlan& plan : plans) {
+    if (options.worlds == 0) {
+      networks.push_back(networkOver(scenario, network, plan.routes));
+      continue;
+    }
+    const FleetLaunchOptions launch{options.scenario, options.worlds,
+                                    options.out + "/logs/" + plan.algorithm, options.timeout_s,
+                                    0.0, !options.quiet};
+    networks.push_back(flyFleet(launch, scenario, network, plan, err));
+    out << plan.algorithm << ": flown by skyroute-channel and " << options.worlds
+        << " world process" << (options.worlds > 1 ? "es" : "") << "\n";
+  }
   const FleetTable table = fleetTable(scenario, plans, independent, networks);
   const std::string md = fleetMarkdown(table, scenario.name);
   const std::string dir = options.out + "/";
@@ -133,7 +158,12 @@ int planFleet(const FleetOptions& options, std::ostream& out, std::ostream& err)
 }  // namespace
 
 int runFleetCommand(const FleetOptions& options, std::ostream& out, std::ostream& err) {
-  return reportingBadInput(err, [&] { return planFleet(options, out, err); });
+  try {
+    return reportingBadInput(err, [&] { return planFleet(options, out, err); });
+  } catch (const RunFailed& e) {
+    if (!e.reported()) err << "error: " << e.what() << "\n";
+    return e.status();
+  }
 }
 
 }  // namespace skyroute

@@ -23,6 +23,10 @@ struct FleetOptions {
   std::string start_time;  // the fleet's time 0, ISO 8601 UTC
   long long cbs_max_nodes = 100'000;
   double cbs_time_limit_s = 60.0;
+  // 0: every plan flown through the shared network in this process; K: by processes,
+  // skyroute-channel and K skyroute-world (launcher/fleet_launch.h), the same bits.
+  int worlds = 0;
+  double timeout_s = 30.0;  // with worlds: the longest wait for a process
   bool quiet = false;
 };
 

@@ -44,6 +44,22 @@ void addProcessOptions(CLI::App& app, ProcessOptions& options, bool with_learner
   }
 }
 
+void addFleetProcessOptions(CLI::App& app, ProcessOptions& options, bool world) {
+  app.add_flag("--fleet", options.fleet,
+               "Fly the fleet plan that `skyroute fleet --worlds` publishes, sample by sample "
+               "through the network the UAVs share, instead of a training run");
+  app.add_option("--worlds", options.worlds, "With --fleet: how many world processes fly it")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+  if (world) {
+    app.add_option("--world-index", options.world_index,
+                   "With --fleet: which world process this is, from 0; it flies UAVs index, "
+                   "index + worlds, ...")
+        ->check(CLI::Range(0, 1023))
+        ->capture_default_str();
+  }
+}
+
 void addPeerTimeoutOption(CLI::App& app, double& seconds) {
   app.add_option("--peer-timeout", seconds,
                  "Seconds this process's peers keep it while they hear nothing of it (its DDS "

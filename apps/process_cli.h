@@ -15,6 +15,9 @@ namespace skyroute {
 
 // Adds the shared options; `with_learners` adds --algo, --seeds and --parallel-envs.
 void addProcessOptions(CLI::App& app, ProcessOptions& options, bool with_learners);
+// --fleet and --worlds (and, for a world process, --world-index): a fleet flown by
+// processes (docs/fleet.md, "Distributed"), as `skyroute fleet --worlds` starts them.
+void addFleetProcessOptions(CLI::App& app, ProcessOptions& options, bool world);
 
 // --security DIR: the deployment of `skyroute security init` whose role folder the
 // process presents (DDS Security on); every DDS command takes it.

@@ -1,12 +1,9 @@
 #include "launcher/launch.h"
 
-#include <fcntl.h>
-#include <sys/file.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
-#include <ctime>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -18,6 +15,7 @@
 #include "common/lockstep.h"
 #include "common/progress_line.h"
 #include "common/seeds.h"
+#include "launcher/run_setup.h"
 #include "launcher/run_watch.h"
 #include "launcher/supervisor.h"
 #include "transport/participant_security.h"
@@ -32,40 +30,6 @@ using SteadyClock = std::chrono::steady_clock;
 
 constexpr auto kPoll = std::chrono::milliseconds(20);
 constexpr auto kStopGrace = std::chrono::milliseconds(2000);
-
-// Reserves a DDS domain for this run on this machine: the first of 10..159, starting at
-// one chosen by the pid, whose lock file this process can hold. The lock goes with the
-// process, so a killed launcher frees its domain.
-// The lock file of the reserved domain, held open (and so flock'ed) for the run and
-// closed after it, the children stopped first (it is declared before them).
-struct DomainLock {
-  int fd = -1;
-  DomainLock() = default;
-  DomainLock(const DomainLock&) = delete;
-  DomainLock& operator=(const DomainLock&) = delete;
-  ~DomainLock() {
-    if (fd >= 0) ::close(fd);
-  }
-};
-
-int reserveDomain(int& lock_fd) {
-  constexpr int kFirst = 10, kCount = 150;
-  const int start = static_cast<int>(getpid() % kCount);
-  for (int k = 0; k < kCount; ++k) {
-    const int domain = kFirst + (start + k) % kCount;
-    const std::string path =
-        (fs::temp_directory_path() / ("skyroute-domain-" + std::to_string(domain) + ".lock"))
-            .string();
-    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-    if (fd < 0) continue;
-    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
-      lock_fd = fd;
-      return domain;
-    }
-    ::close(fd);
-  }
-  throw std::runtime_error("no free DDS domain among 10..159 on this machine");
-}
 
 // The full path of `program` as the shell would find it on $PATH.
 std::string findProgram(const std::string& program) {
@@ -88,10 +52,7 @@ Launch::Launch(const LaunchOptions& options)
 
 Launch::Launch(RunRequest request, const LaunchOptions& options)
     : options_(options), request_(std::move(request)) {
-  const long pid = static_cast<long>(getpid());
-  run_id_ = options.run_id.empty()
-                ? "run-" + std::to_string(pid) + "-" + std::to_string(std::time(nullptr))
-                : options.run_id;
+  run_id_ = options.run_id.empty() ? newRunId() : options.run_id;
   // A domain per run keeps concurrent runs apart (reserved in run()); the run id
   // filters anything that still crosses.
   domain_ = options.domain;
@@ -173,17 +134,9 @@ std::vector<std::string> Launch::recorderSelection() const {
 
 std::vector<std::string> Launch::processArguments(const std::string& exe,
                                                   bool with_learners) const {
-  std::vector<std::string> args = {exe,
-                                   options_.scenario,
-                                   "--run-id",
-                                   run_id_,
-                                   "--domain",
-                                   std::to_string(domain_),
-                                   "--timeout",
-                                   std::to_string(options_.timeout_s),
-                                   "--peer-timeout",
-                                   std::to_string(options_.peer_timeout_s)};
-  if (!options_.security.empty()) args.insert(args.end(), {"--security", options_.security});
+  std::vector<std::string> args = skyroute::processArguments(
+      exe, {options_.scenario, run_id_, domain_, options_.timeout_s, options_.peer_timeout_s,
+            options_.security});
   if (!options_.record.empty()) {
     args.push_back("--expect-recorder");
     const std::vector<std::string> selection = recorderSelection();
@@ -249,7 +202,7 @@ void Launch::announce(std::ostream& progress_out) const {
 Experiment Launch::run(std::ostream& progress_out) {
   installStopSignals();
   DomainLock domain_lock;
-  if (domain_ < 0) domain_ = reserveDomain(domain_lock.fd);
+  if (domain_ < 0) domain_ = reserveDomain(domain_lock);
   std::vector<std::unique_ptr<ChildProcess>> children;
   struct StopAll {
     std::vector<std::unique_ptr<ChildProcess>>& children;

@@ -46,6 +46,8 @@ class RunWatch {
   void awaitEveryPolicy();
 
   RunContents& run() { return records_.contents(); }
+  // The launcher's participant, for a run's own topics (a fleet's plan and samples).
+  DdsNode& node() { return node_; }
   bool shutdownSeen() const { return shutdown_seen_; }
   // Why the recorder failed after the learner had ended the run (the results stand, the
   // run file is incomplete); nothing when it did not.

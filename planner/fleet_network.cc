@@ -80,23 +80,59 @@ void summarise(FleetNetworkTimeline& t, std::size_t sites) {
 
 }  // namespace
 
-FleetNetworkTimeline networkOver(const Scenario& scenario, const NetworkMap& map,
-                                 const std::vector<TimedRoute>& routes) {
+double flightEnd(const Scenario& scenario, const std::vector<TimedRoute>& routes) {
   double end = 0.0;
   for (const TimedRoute& r : routes) end = std::max(end, endOf(r, scenario));
-  return networkOver(map, scenario.fleet.network.sample_s, end, routes.size(),
+  return end;
+}
+
+std::uint32_t flightSamples(double sample_s, double end_s) {
+  std::uint32_t k = 0;
+  while (static_cast<double>(k) * sample_s < end_s) ++k;
+  return k;
+}
+
+FleetNetworkTimeline networkOver(const Scenario& scenario, const NetworkMap& map,
+                                 const std::vector<TimedRoute>& routes) {
+  return networkOver(map, scenario.fleet.network.sample_s, flightEnd(scenario, routes),
+                     routes.size(),
                      [&](std::size_t u, double t) { return stateAt(routes[u], scenario, t); });
+}
+
+NetworkTimelineBuilder::NetworkTimelineBuilder(double sample_s, std::size_t uavs) {
+  t_.sample_s = sample_s;
+  t_.uavs.resize(uavs);
+  for (UavNetworkStats& u : t_.uavs) u.worst_sinr_db = std::numeric_limits<double>::infinity();
+}
+
+void NetworkTimelineBuilder::add(double time_s, const std::vector<int>& who,
+                                 const NetworkInstant& n) {
+  for (std::size_t i = 0; i < who.size(); ++i) {
+    UavNetworkStats& u = t_.uavs[static_cast<std::size_t>(who[i])];
+    u.airborne_s += t_.sample_s;
+    if (n.outage[i]) u.outage_s += t_.sample_s;
+    u.mean_rate_kbps += n.rate_kbps[i];
+    u.mean_sinr_db += n.sinr_db[i];
+    u.worst_sinr_db = std::min(u.worst_sinr_db, n.sinr_db[i]);
+  }
+  t_.times_s.push_back(time_s);
+  t_.site_load.push_back(n.site_load);
+  t_.rise_db.push_back(n.rise_db);
+}
+
+FleetNetworkTimeline NetworkTimelineBuilder::finish(int sites) && {
+  for (UavNetworkStats& u : t_.uavs)
+    if (u.airborne_s == 0.0) u.worst_sinr_db = 0.0;
+  summarise(t_, static_cast<std::size_t>(sites));
+  return std::move(t_);
 }
 
 FleetNetworkTimeline networkOver(const NetworkMap& map, double sample_s, double end_s,
                                  std::size_t uavs,
                                  const std::function<int(std::size_t, double)>& stateOf) {
-  FleetNetworkTimeline t;
-  t.sample_s = sample_s;
-  t.uavs.resize(uavs);
-  for (UavNetworkStats& u : t.uavs) u.worst_sinr_db = std::numeric_limits<double>::infinity();
-  for (long long k = 0; static_cast<double>(k) * t.sample_s < end_s; ++k) {
-    const double time = static_cast<double>(k) * t.sample_s;
+  NetworkTimelineBuilder builder(sample_s, uavs);
+  for (std::uint32_t k = 0, samples = flightSamples(sample_s, end_s); k < samples; ++k) {
+    const double time = static_cast<double>(k) * sample_s;
     std::vector<int> states, who;
     for (std::size_t u = 0; u < uavs; ++u) {
       const int state = stateOf(u, time);
@@ -104,23 +140,9 @@ FleetNetworkTimeline networkOver(const NetworkMap& map, double sample_s, double 
       states.push_back(state);
       who.push_back(static_cast<int>(u));
     }
-    const NetworkInstant n = shareNetwork(map, states);
-    for (std::size_t i = 0; i < who.size(); ++i) {
-      UavNetworkStats& u = t.uavs[static_cast<std::size_t>(who[i])];
-      u.airborne_s += t.sample_s;
-      if (n.outage[i]) u.outage_s += t.sample_s;
-      u.mean_rate_kbps += n.rate_kbps[i];
-      u.mean_sinr_db += n.sinr_db[i];
-      u.worst_sinr_db = std::min(u.worst_sinr_db, n.sinr_db[i]);
-    }
-    t.times_s.push_back(time);
-    t.site_load.push_back(n.site_load);
-    t.rise_db.push_back(n.rise_db);
+    builder.add(time, who, shareNetwork(map, states));
   }
-  for (UavNetworkStats& u : t.uavs)
-    if (u.airborne_s == 0.0) u.worst_sinr_db = 0.0;
-  summarise(t, static_cast<std::size_t>(map.sites));
-  return t;
+  return std::move(builder).finish(map.sites);
 }
 
 }  // namespace skyroute

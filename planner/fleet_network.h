@@ -6,6 +6,7 @@
 // report of the network, and what the interference-aware planner prices.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -45,6 +46,24 @@ struct FleetNetworkTimeline {
 
 FleetNetworkTimeline networkOver(const Scenario& scenario, const NetworkMap& map,
                                  const std::vector<TimedRoute>& routes);
+// When the last of the routes lands (or ends, not arrived); 0 for none.
+double flightEnd(const Scenario& scenario, const std::vector<TimedRoute>& routes);
+// The samples k = 0, 1, ... while k x sample_s < end_s.
+std::uint32_t flightSamples(double sample_s, double end_s);
+
+// A timeline built sample by sample: networkOver's, and the fleet launcher's from the
+// channel process's samples (launcher/fleet_launch.h), so both give the same bits.
+class NetworkTimelineBuilder {
+ public:
+  NetworkTimelineBuilder(double sample_s, std::size_t uavs);
+  // The instant at `time_s`; its per-UAV entries are of the UAVs `who`, in order. Reads
+  // its site_load, rise_db, outage, rate_kbps and sinr_db.
+  void add(double time_s, const std::vector<int>& who, const NetworkInstant& n);
+  FleetNetworkTimeline finish(int sites) &&;
+
+ private:
+  FleetNetworkTimeline t_;
+};
 // The same for `uavs` flights of any shape: `stateOf(u, t)` is the state UAV u is over at
 // t (-1: not in the air, or off the map), sampled from 0 while t < `end_s`.
 FleetNetworkTimeline networkOver(const NetworkMap& map, double sample_s, double end_s,

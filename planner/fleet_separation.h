@@ -16,26 +16,9 @@
 #include <vector>
 
 #include "common/scenario.h"
+#include "common/timed_route.h"
 
 namespace skyroute {
-
-// A UAV over `cell`'s centre at `time_s`: the route's vertices, the first its departure.
-struct TimedCell {
-  Cell cell;
-  double time_s = 0.0;
-};
-
-// One UAV's route in space and time, and what it cost (minus its return). steps[0] is
-// over the take-off at its altitude, climbSeconds() after the departure; an arrived
-// route lands from its last step.
-struct TimedRoute {
-  std::string id;
-  double departure_s = 0.0;  // leaves the ground
-  std::vector<TimedCell> steps;
-  double cost = 0.0;
-  double network_cost = 0.0;  // fleet_interference: the network's prices it paid besides
-  bool arrived = false;
-};
 
 // The closest two routes come while both are airborne without vertical separation.
 struct ClosestApproach {

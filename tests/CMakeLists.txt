@@ -201,6 +201,7 @@ skyroute_test(launcher_test
 skyroute_test(transport_test
   SOURCES transport/run_filter_test.cc transport/policy_message_test.cc transport/run_message_test.cc
           transport/outage_message_test.cc transport/topic_selection_test.cc
+          transport/fleet_message_test.cc
   LIBS skyroute_transport)
 
 # ns-3 3.37 (libns3-dev) checks our channel models and handovers against its own; the

@@ -4,6 +4,7 @@
 add_library(skyroute_transport
   control.cc
   dds_node.cc
+  fleet_messages.cc
   heartbeat.cc
   messages.cc
   participant_security.cc

@@ -4,22 +4,10 @@
 #include <cmath>
 
 #include "common/scenario.h"
+#include "transport/message_checks.h"
 
 namespace skyroute {
 namespace {
-
-void requireSize(std::size_t actual, std::size_t expected, const char* field) {
-  if (actual != expected) {
-    throw BadMessage(std::string(field) + " has " + std::to_string(actual) + " entries, expected " +
-                     std::to_string(expected));
-  }
-}
-
-void requireFinite(const std::vector<double>& values, const char* field) {
-  for (double v : values) {
-    if (!std::isfinite(v)) throw BadMessage(std::string(field) + " holds a non-finite number");
-  }
-}
 
 // An optional per-slot or per-cell probability: empty, or `expected` values in [0, 1].
 std::vector<double> requireProbabilities(const std::vector<double>& values, std::size_t expected,

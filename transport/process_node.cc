@@ -4,7 +4,7 @@
 
 namespace skyroute {
 
-ProcessNode::ProcessNode(const char* name, const char* role, const ProcessOptions& options)
+ProcessNode::ProcessNode(const std::string& name, const char* role, const ProcessOptions& options)
     : name_(name),
       options_(options),
       dds_(name, options.domain, qosFilePath(options.qos_file), nullptr, options.run_id,

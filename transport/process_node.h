@@ -44,7 +44,7 @@ class ProcessNode {
  protected:
   // `role` is the process role (transport/process_roles.h) it authenticates as with
   // --security.
-  ProcessNode(const char* name, const char* role, const ProcessOptions& options);
+  ProcessNode(const std::string& name, const char* role, const ProcessOptions& options);
 
   // The process's own run, from waiting for its peers to its last acknowledgement.
   virtual int serve() = 0;
@@ -137,7 +137,7 @@ class ProcessNode {
   const std::set<std::string>& readyPeers() const { return ready_; }
   std::optional<int> endOfRun() const { return end_of_run_; }
 
-  const char* const name_;
+  const std::string name_;
   const ProcessOptions& options_;
   DdsNode dds_;
   Heartbeat heartbeat_;  // nodes report their tick and their long steps (Heartbeat::Busy)

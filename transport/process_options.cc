@@ -14,6 +14,10 @@ RunSpec resolveRun(const ProcessOptions& options) {
   return spec;
 }
 
+std::string worldProcessName(int worlds, int index) {
+  return worlds == 1 ? std::string("skyroute-world") : "skyroute-world-" + std::to_string(index + 1);
+}
+
 int ProcessOptions::lockstepReaders(const char* topic) const {
   return expect_recorder && recordsTopic(record_topics, record_exclude, topic) ? 2 : 1;
 }

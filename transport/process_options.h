@@ -29,6 +29,11 @@ struct ProcessOptions {
   // What that recorder records (transport/topic_selection.h): its topics only wait.
   std::vector<std::string> record_topics;
   std::string record_exclude;
+  // A fleet flown by processes (docs/fleet.md, "Distributed"): the fleet's world
+  // processes, and which of them this one is (it flies UAVs world_index, + worlds, ...).
+  bool fleet = false;
+  int worlds = 1;
+  int world_index = 0;
 
   // The readers a lockstep writer of `topic` waits for: the peer, and the recorder when
   // it records the topic.
@@ -41,6 +46,10 @@ struct ProcessOptions {
     return std::chrono::milliseconds(static_cast<long long>(timeout_s * 1000.0));
   }
 };
+
+// A fleet's world process's name: skyroute-world alone, skyroute-world-<index + 1> of
+// several (the launcher names the process it starts so, and the process itself).
+std::string worldProcessName(int worlds, int index);
 
 // The resolved run: scenario, algorithms, seeds. Throws ConfigError / UsageError.
 struct RunSpec {

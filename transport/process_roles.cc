@@ -11,16 +11,20 @@ const std::vector<ProcessRole>& processRoles() {
   static const std::vector<ProcessRole> roles = [] {
     std::vector<std::string> recordable(std::begin(kRecordable), std::end(kRecordable));
     return std::vector<ProcessRole>{
-        {"channel", {kLinkQuery, kControl}, {kRadioMap, kLinkReport, kControl, kHeartbeat}},
+        {"channel",
+         {kLinkQuery, kControl, kFleetPlan, kFleetState},
+         {kRadioMap, kLinkReport, kControl, kHeartbeat, kFleetLink, kFleetSites}},
         {"world",
-         {kRadioMap, kAction, kLinkReport, kControl},
-         {kLinkQuery, kObservation, kControl, kHeartbeat}},
+         {kRadioMap, kAction, kLinkReport, kControl, kFleetPlan, kFleetSites},
+         {kLinkQuery, kObservation, kControl, kHeartbeat, kFleetState}},
         {"learner",
          {kRadioMap, kObservation, kControl},
          {kScenario, kAction, kEpisodeStats, kPolicy, kControl, kHeartbeat}},
         // The recorder reads every topic but the heartbeat, and aborts through control.
         {"recorder", recordable, {kControl, kHeartbeat}},
-        {"launcher", {kPolicy, kEpisodeStats, kRadioMap, kControl, kHeartbeat}, {}},
+        {"launcher",
+         {kPolicy, kEpisodeStats, kRadioMap, kControl, kHeartbeat, kFleetLink, kFleetSites},
+         {kFleetPlan}},
         {"renderer", {kScenario, kRadioMap, kPolicy, kControl}, {}},
         // Replay writes back whatever the file recorded.
         {"replay", {}, recordable},

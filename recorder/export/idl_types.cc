@@ -107,6 +107,8 @@ class Parser {
   IdlField field() {
     IdlField f;
     std::string type = next();
+    // Annotations (@key) do not change a field's layout in the CDR payload.
+    while (type.size() > 1 && type[0] == '@') type = next();
     if (type == "sequence") {
       f.sequence = true;
       expect("<");

@@ -371,5 +371,35 @@ TEST_F(Launch, EveryProcessHasHelpAndRefusesABadScenario) {
   }
 }
 
+// The fleet flown by processes (skyroute fleet --worlds K): the channel process solves
+// the shared network from the states of K world processes, each flying its share of the
+// UAVs, and the fleet's files are those of the in-process flight, byte for byte.
+TEST_F(Launch, TheFleetFlownByOneOrTwoWorldProcessesGivesTheInProcessBits) {
+  const std::string fleet =
+      std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/paper_fleet.yaml --algo fleet_prioritised";
+  const auto inproc = runCommand(skyroute("fleet " + fleet + " --quiet --out " +
+                                          (dir_ / "inproc").string()));
+  ASSERT_EQ(inproc.status, 0) << inproc.output;
+  for (const char* worlds : {"1", "2"}) {
+    const fs::path out = dir_ / (std::string("worlds") + worlds);
+    const auto dist = runCommand(skyroute("fleet " + fleet + " --quiet --worlds " + worlds +
+                                          " --out " + out.string()));
+    ASSERT_EQ(dist.status, 0) << dist.output;
+    EXPECT_THAT(dist.output, HasSubstr("flown by skyroute-channel and " + std::string(worlds) +
+                                       " world process"));
+    for (const char* file : {"fleet.csv", "summary.json", "fleet_routes.csv",
+                             "rise_over_thermal.png", "fleet_prioritised/site_load.png"}) {
+      const std::string left = readFile(dir_ / "inproc" / file);
+      EXPECT_FALSE(left.empty()) << file;
+      EXPECT_TRUE(left == readFile(out / file)) << file << " differs with --worlds " << worlds;
+    }
+    // Every world process flew its own UAVs and said so in its log.
+    const std::string log = readFile(
+        out / "logs" / "fleet_prioritised" /
+        (std::string(worlds) == "1" ? "skyroute-world.log" : "skyroute-world-2.log"));
+    EXPECT_THAT(log, HasSubstr("UAV samples in the air"));
+  }
+}
+
 }  // namespace
 }  // namespace skyroute
