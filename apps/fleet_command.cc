@@ -63,6 +63,9 @@ CLI::App* addFleetCommand(CLI::App& app, FleetOptions& options) {
                    "With --worlds: seconds to wait for a process before giving up")
       ->check(finiteRange(0.1, 86400.0))
       ->capture_default_str();
+  fleet->add_flag("--record", options.record,
+                  "With --worlds: record each planner's flight (every fleet topic) into "
+                  "OUT/<planner>/run.db, for skyroute info, replay and export");
   fleet->add_flag("--quiet", options.quiet, "Print only the files written");
   return fleet;
 }
@@ -91,6 +94,8 @@ int planFleet(const FleetOptions& options, std::ostream& out, std::ostream& err)
   if (scenario.fleet.empty()) throw InputError(options.scenario + ": has no fleet: block to plan");
   scenario.rewards.handover = scenario.rewards.rlf = 0.0;  // the fleet plans on cells
   checkOutputDirectory(options.out, "--out");
+  if (options.record && options.worlds == 0)
+    throw UsageError("--record records a flight by processes: give --worlds too");
   parseUtcTime(options.start_time.empty() ? kDefaultFleetStart : options.start_time);
   const auto model = makeChannelModel(scenario);
   const RadioMap radio = buildRadioMap(scenario, *model);
@@ -115,12 +120,19 @@ int planFleet(const FleetOptions& options, std::ostream& out, std::ostream& err)
       networks.push_back(networkOver(scenario, network, plan.routes));
       continue;
     }
-    const FleetLaunchOptions launch{options.scenario, options.worlds,
-                                    options.out + "/logs/" + plan.algorithm, options.timeout_s,
-                                    0.0, !options.quiet};
+    const std::string planner_dir = options.out + "/" + plan.algorithm;
+    const FleetLaunchOptions launch{options.scenario,
+                                    options.worlds,
+                                    options.out + "/logs/" + plan.algorithm,
+                                    options.timeout_s,
+                                    0.0,
+                                    !options.quiet,
+                                    options.record ? planner_dir + "/run.db" : ""};
+    std::filesystem::create_directories(planner_dir);
     networks.push_back(flyFleet(launch, scenario, network, plan, err));
     out << plan.algorithm << ": flown by skyroute-channel and " << options.worlds
-        << " world process" << (options.worlds > 1 ? "es" : "") << "\n";
+        << " world process" << (options.worlds > 1 ? "es" : "")
+        << (options.record ? ", recorded in " + launch.record : std::string()) << "\n";
   }
   const FleetTable table = fleetTable(scenario, plans, independent, networks);
   const std::string md = fleetMarkdown(table, scenario.name);

@@ -27,6 +27,7 @@ struct FleetOptions {
   // skyroute-channel and K skyroute-world (launcher/fleet_launch.h), the same bits.
   int worlds = 0;
   double timeout_s = 30.0;  // with worlds: the longest wait for a process
+  bool record = false;      // with worlds: each flight recorded into OUT/<planner>/run.db
   bool quiet = false;
 };
 

@@ -1,5 +1,6 @@
 #include "apps/info_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <ostream>
 
@@ -12,6 +13,7 @@
 #include "recorder/sqlite_run_storage.h"
 #include "results/result_files.h"
 #include "results/table.h"
+#include "transport/topics.h"
 
 namespace skyroute {
 
@@ -119,6 +121,11 @@ void printText(const RunFileContents& run, const RunResults& results, std::ostre
     out << "results: none: " << run.undecodable
         << " samples of the scenario, radio map and policy topics do not decode (a damaged "
            "run file, or one of another skyroute's messages)\n";
+  } else if (std::any_of(run.topics.begin(), run.topics.end(),
+                         [](const TopicSummary& t) { return t.name == topic::kFleetPlan; })) {
+    out << "results: a fleet flown by processes (skyroute fleet --worlds --record): its fleet "
+           "table is in that command's folder; each UAV's states and links are here, keyed by "
+           "UAV\n";
   } else {
     out << "results: not in the run file (the run did not get as far as publishing every policy)\n";
   }

@@ -98,9 +98,12 @@ void startFleetProcesses(const FleetLaunchOptions& options, const ProcessRun& ru
   const std::string bin = executableDirectory();
   const std::string worlds = std::to_string(options.worlds);
   const auto start = [&](const std::string& name, std::vector<std::string> argv) {
+    if (!options.record.empty() && name != "skyroute-recorder") argv.push_back("--expect-recorder");
     children.push_back(
         std::make_unique<ChildProcess>(name, argv, (log_dir / (name + ".log")).string()));
   };
+  if (!options.record.empty())
+    start("skyroute-recorder", recorderArguments(bin + "/skyroute-recorder", options.record, run));
   std::vector<std::string> channel = processArguments(bin + "/skyroute-channel", run);
   channel.insert(channel.end(), {"--fleet", "--worlds", worlds});
   start("skyroute-channel", channel);
@@ -164,6 +167,12 @@ FleetNetworkTimeline flyFleet(const FleetLaunchOptions& options, const Scenario&
   try {
     while (!watch.poll(ignored)) {
       samples.take(link_reader, sites_reader);
+      // The run is over: the plan's writer leaves, so the recorder sees every writer of
+      // the run gone and finishes the file at once.
+      if (watch.shutdownSeen() && plan_writer) {
+        node.deleteWriter(plan_writer);
+        plan_writer = nullptr;
+      }
       done = samples.sitesHeard();
       for (const std::string& notice : watch.takeNotices()) {
         if (progress) progress_out << "\n";

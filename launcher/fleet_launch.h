@@ -23,6 +23,9 @@ struct FleetLaunchOptions {
   double timeout_s = 30.0;      // longest wait for a peer
   double peer_timeout_s = 0.0;  // each participant's lease; 0: kDefaultPeerTimeout
   bool progress = false;        // a progress line on the terminal
+  // The run file the flight is recorded into (skyroute-recorder, every topic of the
+  // fleet); empty: not recorded. Its folder must exist.
+  std::string record;
 };
 
 // Throws UsageError for a bad --worlds, RunFailed (already printed on `progress_out`) when

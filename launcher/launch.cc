@@ -163,20 +163,10 @@ void Launch::startProcesses(std::vector<std::unique_ptr<ChildProcess>>& children
         std::make_unique<ChildProcess>(name, argv, (log_dir_ / (name + ".log")).string()));
   };
   if (!options_.record.empty()) {
-    std::vector<std::string> argv = {bin + "/skyroute-recorder",
-                                     "--out",
-                                     options_.record,
-                                     "--run-id",
-                                     run_id_,
-                                     "--domain",
-                                     std::to_string(domain_),
-                                     "--scenario",
-                                     options_.scenario,
-                                     "--timeout",
-                                     std::to_string(options_.timeout_s),
-                                     "--peer-timeout",
-                                     std::to_string(options_.peer_timeout_s)};
-    if (!options_.security.empty()) argv.insert(argv.end(), {"--security", options_.security});
+    std::vector<std::string> argv = recorderArguments(
+        bin + "/skyroute-recorder", options_.record,
+        {options_.scenario, run_id_, domain_, options_.timeout_s, options_.peer_timeout_s,
+         options_.security});
     // The recorder takes the selection as --topics / --exclude.
     for (std::string arg : recorderSelection()) {
       if (arg.rfind("--record-", 0) == 0) arg = "--" + arg.substr(9);

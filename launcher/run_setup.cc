@@ -53,4 +53,23 @@ std::vector<std::string> processArguments(const std::string& exe, const ProcessR
   return args;
 }
 
+std::vector<std::string> recorderArguments(const std::string& exe, const std::string& record,
+                                           const ProcessRun& run) {
+  std::vector<std::string> args = {exe,
+                                   "--out",
+                                   record,
+                                   "--run-id",
+                                   run.run_id,
+                                   "--domain",
+                                   std::to_string(run.domain),
+                                   "--scenario",
+                                   run.scenario,
+                                   "--timeout",
+                                   std::to_string(run.timeout_s),
+                                   "--peer-timeout",
+                                   std::to_string(run.peer_timeout_s)};
+  if (!run.security.empty()) args.insert(args.end(), {"--security", run.security});
+  return args;
+}
+
 }  // namespace skyroute

@@ -37,5 +37,8 @@ struct ProcessRun {
   std::string security;  // empty: off
 };
 std::vector<std::string> processArguments(const std::string& exe, const ProcessRun& run);
+// skyroute-recorder's, recording the run into the run file `record`.
+std::vector<std::string> recorderArguments(const std::string& exe, const std::string& record,
+                                           const ProcessRun& run);
 
 }  // namespace skyroute

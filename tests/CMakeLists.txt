@@ -85,7 +85,7 @@ add_dependencies(apps_test skyroute)
 
 skyroute_test(launch_test
   SOURCES apps/launch_test.cc
-  LIBS Threads::Threads)
+  LIBS Threads::Threads nlohmann_json::nlohmann_json)
 add_dependencies(launch_test skyroute)
 
 # Hangs the main thread it is signalled to, in the processes the stall test starts.

@@ -12,6 +12,7 @@ add_library(skyroute_transport
   process_options.cc
   process_roles.cc
   process_support.cc
+  raw_type.cc
   run_filter.cc
   topic_selection.cc
 )

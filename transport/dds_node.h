@@ -100,6 +100,11 @@ class DdsNode {
                                                  eprosima::fastdds::dds::TypeSupport type,
                                                  const char* profile_name);
 
+  // Deletes a writer this node made: its readers see it leave.
+  void deleteWriter(eprosima::fastdds::dds::DataWriter* writer) {
+    publisher_->delete_datawriter(writer);
+  }
+
   eprosima::fastdds::dds::DomainParticipant* participant() { return participant_; }
 
  private:

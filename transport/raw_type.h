@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <fastdds/dds/topic/TopicDataType.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
 
 namespace skyroute {
 
@@ -49,5 +50,24 @@ class RawType : public eprosima::fastdds::dds::TopicDataType {
   void deleteData(void* data) override { delete static_cast<RawSample*>(data); }
   bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
 };
+
+// A RawType of a keyed topic (one DDS instance per key, as the fleet's per-UAV topics):
+// the key of a sample is what the type's generated code makes of it, so the recorder's
+// and the player's endpoints match the keyed writers and readers of the run and keep its
+// instances apart.
+class KeyedRawType : public RawType {
+ public:
+  KeyedRawType(const std::string& type_name, eprosima::fastdds::dds::TopicDataType* typed);
+  ~KeyedRawType() override;
+  bool getKey(void* data, eprosima::fastrtps::rtps::InstanceHandle_t* handle,
+              bool force_md5) override;
+
+ private:
+  eprosima::fastdds::dds::TopicDataType* typed_;  // owned
+};
+
+// The raw type for topics of `type_name`: keyed for the keyed types of this build
+// (idl/skyroute_fleet.idl's state and link), else plain.
+eprosima::fastdds::dds::TypeSupport rawTypeFor(const std::string& type_name);
 
 }  // namespace skyroute

@@ -201,6 +201,23 @@
       </qos>
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
+    <!-- A keyed topic's (a fleet's UAVs): every instance (Fast DDS keeps 10 by default, and
+         unlimited instances need unlimited samples). -->
+    <data_reader profile_name="record_keyed">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>0</max_samples>
+          <max_instances>0</max_instances>
+          <max_samples_per_instance>0</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+    </data_reader>
     <data_reader profile_name="record_transient_local">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>

@@ -17,15 +17,15 @@ inline constexpr const char* kEpisodeStats = "skyroute_episode_stats";
 inline constexpr const char* kPolicy = "skyroute_policy";
 inline constexpr const char* kControl = "skyroute_control";
 inline constexpr const char* kHeartbeat = "skyroute_heartbeat";  // to the launcher, not recorded
-// A fleet flown by processes (idl/skyroute_fleet.idl); not recorded yet.
+// A fleet flown by processes (idl/skyroute_fleet.idl).
 inline constexpr const char* kFleetPlan = "skyroute_fleet_plan";
 inline constexpr const char* kFleetState = "skyroute_fleet_state";  // keyed by UAV
 inline constexpr const char* kFleetLink = "skyroute_fleet_link";    // keyed by UAV
 inline constexpr const char* kFleetSites = "skyroute_fleet_sites";
 // Every topic a recorder can record (all but the heartbeat).
-inline constexpr const char* kRecordable[] = {kScenario,     kRadioMap,   kAction,
-                                              kLinkQuery,    kLinkReport, kObservation,
-                                              kEpisodeStats, kPolicy,     kControl};
+inline constexpr const char* kRecordable[] = {
+    kScenario, kRadioMap, kAction,     kLinkQuery, kLinkReport,  kObservation, kEpisodeStats,
+    kPolicy,   kControl,  kFleetPlan, kFleetState, kFleetLink, kFleetSites};
 }  // namespace topic
 
 // QoS profile names in skyroute_qos.xml.

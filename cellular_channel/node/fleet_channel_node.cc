@@ -80,10 +80,12 @@ int FleetChannelNode::serve() {
   const std::string timeout = std::to_string(options_.timeout_s) + " s";
   if (const Wait w = serveUntil([&] { return plan_.has_value(); }); w != Wait::kDone)
     return notDone(w, "skyroute-launch: no fleet plan within " + timeout);
-  // Every world and the launcher read the sites; the launcher reads the links.
-  if (Wait w = matched(sites_writer_, options_.worlds + 1); w != Wait::kDone)
+  // Every world and the launcher read the sites, the launcher the links (and the
+  // recorder both with --expect-recorder).
+  if (Wait w = matched(sites_writer_, options_.worlds + options_.lockstepReaders(topic::kFleetSites));
+      w != Wait::kDone)
     return notDone(w, "the world processes: did not subscribe within " + timeout);
-  if (Wait w = matched(link_writer_, 1); w != Wait::kDone)
+  if (Wait w = matched(link_writer_, options_.lockstepReaders(topic::kFleetLink)); w != Wait::kDone)
     return notDone(w, "skyroute-launch: did not subscribe within " + timeout);
   if (Wait w = matched(state_reader_, options_.worlds); w != Wait::kDone)
     return notDone(w, "the world processes: did not publish within " + timeout);

@@ -110,12 +110,13 @@ void RecorderNode::subscribeDiscovered() {
       logLine(kName, "not recording " + t.name + " (--topics / --exclude)");
       continue;
     }
-    dds::TypeSupport type(new RawType(t.type));
+    dds::TypeSupport type = rawTypeFor(t.type);
     // Only the run's samples: a foreign writer on the domain neither floods the file nor
     // holds the run's keep-all writers back through a recorder busy with its samples.
-    auto* reader = node_.makeRunReader(
-        t.name, type, t.transient_local ? "record_transient_local" : "record_volatile",
-        options_.run_id);
+    const char* profile = type->m_isGetKeyDefined ? "record_keyed"
+                          : t.transient_local     ? "record_transient_local"
+                                                  : "record_volatile";
+    auto* reader = node_.makeRunReader(t.name, type, profile, options_.run_id);
     subscriptions_.push_back({t.name, t.type, reader});
     waiter_.attach(reader);
     logLine(kName, "recording " + t.name + " (" + t.type + ")");

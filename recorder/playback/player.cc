@@ -20,6 +20,10 @@ const char* profileFor(const std::string& topic_name) {
       topic_name == topic::kLinkReport || topic_name == topic::kObservation) {
     return profile::kLockstep;
   }
+  if (topic_name == topic::kFleetPlan) return profile::kLatched;
+  if (topic_name == topic::kFleetState || topic_name == topic::kFleetLink)
+    return profile::kFleetLockstep;
+  if (topic_name == topic::kFleetSites) return profile::kLockstep;
   return profile::kRecords;
 }
 
@@ -44,7 +48,7 @@ int republish(const PlayOptions& options, const RunFileContents& run, const RunR
     if (!topics.empty() && std::find(topics.begin(), topics.end(), t.name) == topics.end())
       continue;
     writers[t.name] = node.makeWriter(
-        t.name, eprosima::fastdds::dds::TypeSupport(new RawType(t.type)), profileFor(t.name));
+        t.name, rawTypeFor(t.type), profileFor(t.name));
   }
   // Give subscribers a moment to match before the first sample: until some writer has a
   // reader (discovery of a busy machine's participants can take seconds; up to 5 s, then

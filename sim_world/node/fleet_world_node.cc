@@ -47,7 +47,8 @@ int FleetWorldNode::serve() {
   const std::string timeout = std::to_string(options_.timeout_s) + " s";
   if (const Wait w = serveUntil([&] { return plan_.has_value(); }); w != Wait::kDone)
     return notDone(w, "skyroute-launch: no fleet plan within " + timeout);
-  if (const Wait w = matched(state_writer_, 1); w != Wait::kDone)
+  if (const Wait w = matched(state_writer_, options_.lockstepReaders(topic::kFleetState));
+      w != Wait::kDone)
     return notDone(w, "skyroute-channel: did not subscribe within " + timeout);
   sendControl(command::kReady);
   if (plan_->samples > 0) {

@@ -6,10 +6,12 @@
 #include <filesystem>
 #include <fstream>
 #include <future>
+#include <map>
 #include <thread>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "tests/apps/process_test_util.h"
 #include "tests/cellular_channel/drive_test_log.h"
@@ -399,6 +401,50 @@ TEST_F(Launch, TheFleetFlownByOneOrTwoWorldProcessesGivesTheInProcessBits) {
         (std::string(worlds) == "1" ? "skyroute-world.log" : "skyroute-world-2.log"));
     EXPECT_THAT(log, HasSubstr("UAV samples in the air"));
   }
+}
+
+// The flight recorded (--record): every fleet topic in the run file, a state per UAV and
+// sample, a link per airborne UAV sample, the sites per sample; and Foxglove's own reader
+// takes its MCAP export and decodes the keyed topics against their IDL.
+TEST_F(Launch, AFleetFlightIsRecordedAndFoxgloveReadsItsExport) {
+  const fs::path out = dir_ / "recorded";
+  const auto flown = runCommand(skyroute("fleet " + std::string(SKYROUTE_SOURCE_DIR) +
+                                         "/scenarios/paper_fleet.yaml --algo fleet_prioritised "
+                                         "--quiet --worlds 2 --record --out " +
+                                         out.string()));
+  ASSERT_EQ(flown.status, 0) << flown.output;
+  const fs::path run = out / "fleet_prioritised" / "run.db";
+  const auto info = runCommand(skyroute("info --json " + run.string()));
+  ASSERT_EQ(info.status, 0) << info.output;
+  const nlohmann::json j = nlohmann::json::parse(info.output);
+  EXPECT_TRUE(j["complete"].get<bool>());
+  std::map<std::string, long long> count;
+  for (const auto& t : j["topics"]) count[t["name"]] = t["count"].get<long long>();
+  // 8 UAVs over the plan's 947 samples of 1 s (the last lands at 946.67 s), every UAV's
+  // state at every sample, and a link at each of its samples in the air.
+  const nlohmann::json summary = nlohmann::json::parse(readFile(out / "summary.json"));
+  double airborne_s = 0.0;
+  for (const auto& uav : summary["planners"]["fleet_prioritised"]["uavs"]) airborne_s += uav["airborne_s"].get<double>();
+  EXPECT_EQ(count["skyroute_fleet_plan"], 1);
+  EXPECT_EQ(count["skyroute_fleet_sites"], 947);
+  EXPECT_EQ(count["skyroute_fleet_state"], 8 * 947);
+  EXPECT_EQ(count["skyroute_fleet_link"], static_cast<long long>(airborne_s));
+
+  if (std::system("command -v node > /dev/null 2>&1") != 0 ||
+      !fs::exists(fs::path(SKYROUTE_SOURCE_DIR) / "tests/node/node_modules/@mcap/core"))
+    GTEST_SKIP() << "node or tests/node/node_modules missing: run scripts/install-deps.sh";
+  const fs::path mcap = dir_ / "fleet.mcap";
+  const auto exported =
+      runCommand(skyroute("export " + run.string() + " --format mcap --out " + mcap.string()));
+  ASSERT_EQ(exported.status, 0) << exported.output;
+  const auto read = runCommand("node " + std::string(SKYROUTE_SOURCE_DIR) +
+                               "/tests/node/read_mcap.js " + mcap.string() + " 2>/dev/null");
+  ASSERT_EQ(read.status, 0) << read.output;
+  const nlohmann::json m = nlohmann::json::parse(read.output);
+  EXPECT_EQ(m["counts"]["skyroute_fleet_state"], 8 * 947);
+  EXPECT_EQ(m["first"]["skyroute_fleet_state"]["tick"], 0);
+  EXPECT_EQ(m["first"]["skyroute_fleet_plan"]["uav_id"].size(), 8u);
+  EXPECT_EQ(m["first"]["skyroute_fleet_plan"]["samples"], 947);
 }
 
 }  // namespace

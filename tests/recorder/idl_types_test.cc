@@ -34,6 +34,19 @@ TEST(IdlTypes, ReadTheSubsetWithModulesAndComments) {
   }
 }
 
+// An annotation (the fleet topics' @key) leaves the field as it is in the payload.
+TEST(IdlTypes, AKeyAnnotationIsAFieldLikeAnyOther) {
+  const auto structs = parseIdl("struct S { string run_id; @key long uav; double x; };");
+  ASSERT_EQ(structs.size(), 1u);
+  ASSERT_EQ(structs[0].fields.size(), 3u);
+  EXPECT_EQ(structs[0].fields[1].name, "uav");
+  EXPECT_EQ(structs[0].fields[1].type, IdlPrimitive::kLong);
+  const IdlStruct& state = idlStructOf("skyroute::msg::FleetState");
+  ASSERT_EQ(state.fields.size(), 4u);
+  EXPECT_EQ(state.fields[1].name, "uav");
+  EXPECT_EQ(state.fields[3].name, "state");
+}
+
 TEST(IdlTypes, DecodeWhatTheGeneratedTypeWrote) {
   msg::EpisodeStats m;
   m.run_id("run-1");

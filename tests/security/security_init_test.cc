@@ -91,7 +91,7 @@ TEST_F(SecurityInit, KeysAreOwnerOnlyAndNeverPrinted) {
     EXPECT_THAT(file(role.name + "/key.pem"), HasSubstr("BEGIN PRIVATE KEY"));
   }
   EXPECT_THAT(progress_, ::testing::Not(HasSubstr("PRIVATE")));
-  EXPECT_THAT(progress_, HasSubstr("security: world (4 topics written, 4 read)"));
+  EXPECT_THAT(progress_, HasSubstr("security: world (5 topics written, 6 read)"));
 }
 
 // The permissions grant the role's topics of transport/process_roles.h and no other, in
