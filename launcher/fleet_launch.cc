@@ -128,7 +128,10 @@ FleetNetworkTimeline flyFleet(const FleetLaunchOptions& options, const Scenario&
                            flightSamples(sample_s, flightEnd(scenario, plan.routes)), plan.routes};
   installStopSignals();
   DomainLock domain_lock;
-  ProcessRun run{options.scenario, newRunId(), reserveDomain(domain_lock), options.timeout_s,
+  ProcessRun run{options.scenario,
+                 newRunId(),
+                 reserveDomain(domain_lock),
+                 options.timeout_s,
                  options.peer_timeout_s > 0.0
                      ? options.peer_timeout_s
                      : std::chrono::duration<double>(kDefaultPeerTimeout).count(),

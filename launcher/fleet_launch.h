@@ -17,9 +17,9 @@
 namespace skyroute {
 
 struct FleetLaunchOptions {
-  std::string scenario;  // the scenario YAML's path, as the processes read it
-  int worlds = 1;        // world processes; UAV u flies in world u mod worlds
-  std::string log_dir;   // the processes' logs; empty: a temporary folder
+  std::string scenario;         // the scenario YAML's path, as the processes read it
+  int worlds = 1;               // world processes; UAV u flies in world u mod worlds
+  std::string log_dir;          // the processes' logs; empty: a temporary folder
   double timeout_s = 30.0;      // longest wait for a peer
   double peer_timeout_s = 0.0;  // each participant's lease; 0: kDefaultPeerTimeout
   bool progress = false;        // a progress line on the terminal

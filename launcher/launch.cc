@@ -134,9 +134,9 @@ std::vector<std::string> Launch::recorderSelection() const {
 
 std::vector<std::string> Launch::processArguments(const std::string& exe,
                                                   bool with_learners) const {
-  std::vector<std::string> args = skyroute::processArguments(
-      exe, {options_.scenario, run_id_, domain_, options_.timeout_s, options_.peer_timeout_s,
-            options_.security});
+  std::vector<std::string> args =
+      skyroute::processArguments(exe, {options_.scenario, run_id_, domain_, options_.timeout_s,
+                                       options_.peer_timeout_s, options_.security});
   if (!options_.record.empty()) {
     args.push_back("--expect-recorder");
     const std::vector<std::string> selection = recorderSelection();
@@ -163,10 +163,10 @@ void Launch::startProcesses(std::vector<std::unique_ptr<ChildProcess>>& children
         std::make_unique<ChildProcess>(name, argv, (log_dir_ / (name + ".log")).string()));
   };
   if (!options_.record.empty()) {
-    std::vector<std::string> argv = recorderArguments(
-        bin + "/skyroute-recorder", options_.record,
-        {options_.scenario, run_id_, domain_, options_.timeout_s, options_.peer_timeout_s,
-         options_.security});
+    std::vector<std::string> argv =
+        recorderArguments(bin + "/skyroute-recorder", options_.record,
+                          {options_.scenario, run_id_, domain_, options_.timeout_s,
+                           options_.peer_timeout_s, options_.security});
     // The recorder takes the selection as --topics / --exclude.
     for (std::string arg : recorderSelection()) {
       if (arg.rfind("--record-", 0) == 0) arg = "--" + arg.substr(9);

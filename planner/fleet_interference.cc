@@ -1,12 +1,10 @@
 #include "planner/fleet_interference.h"
 
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
+#include <functional>
 #include <limits>
 #include <map>
-#include <memory>
 #include <queue>
+#include <utility>
 
 #include "planner/fleet_network.h"
 #include "planner/space_time_search.h"
@@ -157,12 +155,8 @@ class StaticPrice : public MotionCost {
 
 bool sameRoute(const TimedRoute& a, const TimedRoute& b) {
   if (a.departure_s != b.departure_s || a.steps.size() != b.steps.size()) return false;
-  for (std::size_t i = 0; i < a.steps.size(); ++i) {
-    const TimedCell &x = a.steps[i], &y = b.steps[i];
-    if (x.cell.x != y.cell.x || x.cell.y != y.cell.y || x.cell.z != y.cell.z ||
-        x.time_s != y.time_s)
-      return false;
-  }
+  for (std::size_t i = 0; i < a.steps.size(); ++i)
+    if (a.steps[i].cell != b.steps[i].cell || a.steps[i].time_s != b.steps[i].time_s) return false;
   return true;
 }
 

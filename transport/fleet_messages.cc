@@ -113,14 +113,10 @@ FleetUavLink fromMsg(const msg::FleetLink& m, std::size_t uavs, std::size_t site
   if (!(m.share() >= 0.0 && m.share() <= 1.0)) throw BadMessage("share outside [0, 1]");
   if (!(m.rate_kbps() >= 0.0)) throw BadMessage("rate_kbps negative or not a number");
   if (m.outage() > 1) throw BadMessage("outage is neither 0 nor 1");
-  return {m.uav(),
-          m.tick(),
-          m.serving_site(),
-          finite(m.sinr_db(), "sinr_db"),
-          m.share(),
-          finite(m.rate_kbps(), "rate_kbps"),
-          m.outage() == 1,
-          finite(m.rb_power_dbm(), "rb_power_dbm")};
+  return {m.uav(),          m.tick(),
+          m.serving_site(), finite(m.sinr_db(), "sinr_db"),
+          m.share(),        finite(m.rate_kbps(), "rate_kbps"),
+          m.outage() == 1,  finite(m.rb_power_dbm(), "rb_power_dbm")};
 }
 
 msg::FleetSites toMsg(const std::string& run_id, const FleetSiteSample& sites) {

@@ -15,7 +15,8 @@ RunSpec resolveRun(const ProcessOptions& options) {
 }
 
 std::string worldProcessName(int worlds, int index) {
-  return worlds == 1 ? std::string("skyroute-world") : "skyroute-world-" + std::to_string(index + 1);
+  return worlds == 1 ? std::string("skyroute-world")
+                     : "skyroute-world-" + std::to_string(index + 1);
 }
 
 int ProcessOptions::lockstepReaders(const char* topic) const {

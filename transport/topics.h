@@ -24,8 +24,8 @@ inline constexpr const char* kFleetLink = "skyroute_fleet_link";    // keyed by 
 inline constexpr const char* kFleetSites = "skyroute_fleet_sites";
 // Every topic a recorder can record (all but the heartbeat).
 inline constexpr const char* kRecordable[] = {
-    kScenario, kRadioMap, kAction,     kLinkQuery, kLinkReport,  kObservation, kEpisodeStats,
-    kPolicy,   kControl,  kFleetPlan, kFleetState, kFleetLink, kFleetSites};
+    kScenario, kRadioMap, kAction,    kLinkQuery,  kLinkReport, kObservation, kEpisodeStats,
+    kPolicy,   kControl,  kFleetPlan, kFleetState, kFleetLink,  kFleetSites};
 }  // namespace topic
 
 // QoS profile names in skyroute_qos.xml.

@@ -64,9 +64,9 @@ bool FleetChannelNode::publishReadySamples() {
     const NetworkInstant n = shareNetwork(network_, airborne);
     for (std::size_t i = 0; i < who.size(); ++i) {
       msg::FleetLink link =
-          toMsg(options_.run_id, FleetUavLink{who[i], next_sample_, n.serving[i], n.sinr_db[i],
-                                              n.share[i], n.rate_kbps[i], n.outage[i] != 0,
-                                              n.rb_power_dbm[i]});
+          toMsg(options_.run_id,
+                FleetUavLink{who[i], next_sample_, n.serving[i], n.sinr_db[i], n.share[i],
+                             n.rate_kbps[i], n.outage[i] != 0, n.rb_power_dbm[i]});
       if (!send(link_writer_, link)) return false;
     }
     msg::FleetSites sites = toMsg(options_.run_id, {next_sample_, n.site_load, n.rise_db});
@@ -82,7 +82,8 @@ int FleetChannelNode::serve() {
     return notDone(w, "skyroute-launch: no fleet plan within " + timeout);
   // Every world and the launcher read the sites, the launcher the links (and the
   // recorder both with --expect-recorder).
-  if (Wait w = matched(sites_writer_, options_.worlds + options_.lockstepReaders(topic::kFleetSites));
+  if (Wait w =
+          matched(sites_writer_, options_.worlds + options_.lockstepReaders(topic::kFleetSites));
       w != Wait::kDone)
     return notDone(w, "the world processes: did not subscribe within " + timeout);
   if (Wait w = matched(link_writer_, options_.lockstepReaders(topic::kFleetLink)); w != Wait::kDone)

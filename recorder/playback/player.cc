@@ -47,8 +47,7 @@ int republish(const PlayOptions& options, const RunFileContents& run, const RunR
   for (const TopicSummary& t : run.topics) {
     if (!topics.empty() && std::find(topics.begin(), topics.end(), t.name) == topics.end())
       continue;
-    writers[t.name] = node.makeWriter(
-        t.name, rawTypeFor(t.type), profileFor(t.name));
+    writers[t.name] = node.makeWriter(t.name, rawTypeFor(t.type), profileFor(t.name));
   }
   // Give subscribers a moment to match before the first sample: until some writer has a
   // reader (discovery of a busy machine's participants can take seconds; up to 5 s, then

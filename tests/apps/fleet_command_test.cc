@@ -38,6 +38,17 @@ FleetOptions paperFleetInto(const fs::path& dir) {
   return fleetInto("paper_fleet", dir);
 }
 
+// `skyroute evaluate FOLDER SCENARIO`'s report: the plans read back from their files and
+// flown together in continuous time.
+std::string evaluatedFolder(const std::string& scenario, const fs::path& folder) {
+  EvaluateOptions evaluate;
+  evaluate.scenario = scenario;
+  evaluate.mission = folder.string();
+  std::ostringstream out, err;
+  EXPECT_EQ(runEvaluate(evaluate, out, err), kExitOk) << err.str();
+  return out.str();
+}
+
 TEST(FleetCommand, ThePapersFleetIsPlannedClearOfEveryOtherUav) {
   const fs::path dir = freshDir("paper");
   std::ostringstream out, err;
@@ -71,6 +82,10 @@ TEST(FleetCommand, ThePapersFleetIsPlannedClearOfEveryOtherUav) {
   std::string header;
   std::getline(routes, header);
   EXPECT_EQ(header, "algorithm,id,step,x,y,layer,x_m,y_m,time_s");
+  // Conflict-based search's plans read back from their .plan files and flown in
+  // continuous time: no pair closer than the separation.
+  EXPECT_THAT(evaluatedFolder(options.scenario, dir / "fleet_cbs"),
+              HasSubstr(", no pair closer\n"));
 }
 
 // The Challita-like fleet: the interference-aware plan puts less uplink interference on
@@ -93,6 +108,9 @@ TEST(FleetCommand, TheInterferenceAwarePlanRaisesTheGroundSitesLessThanShortestP
   EXPECT_THAT(aware["search"].get<std::string>(), HasSubstr("best responses settled after"));
   EXPECT_EQ(aware["uavs"][0]["outage_s"], 0.0);
   EXPECT_TRUE(fs::exists(dir / "fleet_interference" / "U5.plan"));
+  // Its plans read back and flown in continuous time: no pair closer than the separation.
+  EXPECT_THAT(evaluatedFolder(options.scenario, dir / "fleet_interference"),
+              HasSubstr(", no pair closer\n"));
   fs::remove_all(dir);
 }
 

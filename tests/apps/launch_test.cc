@@ -379,13 +379,13 @@ TEST_F(Launch, EveryProcessHasHelpAndRefusesABadScenario) {
 TEST_F(Launch, TheFleetFlownByOneOrTwoWorldProcessesGivesTheInProcessBits) {
   const std::string fleet =
       std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/paper_fleet.yaml --algo fleet_prioritised";
-  const auto inproc = runCommand(skyroute("fleet " + fleet + " --quiet --out " +
-                                          (dir_ / "inproc").string()));
+  const auto inproc =
+      runCommand(skyroute("fleet " + fleet + " --quiet --out " + (dir_ / "inproc").string()));
   ASSERT_EQ(inproc.status, 0) << inproc.output;
   for (const char* worlds : {"1", "2"}) {
     const fs::path out = dir_ / (std::string("worlds") + worlds);
-    const auto dist = runCommand(skyroute("fleet " + fleet + " --quiet --worlds " + worlds +
-                                          " --out " + out.string()));
+    const auto dist = runCommand(
+        skyroute("fleet " + fleet + " --quiet --worlds " + worlds + " --out " + out.string()));
     ASSERT_EQ(dist.status, 0) << dist.output;
     EXPECT_THAT(dist.output, HasSubstr("flown by skyroute-channel and " + std::string(worlds) +
                                        " world process"));
@@ -396,9 +396,9 @@ TEST_F(Launch, TheFleetFlownByOneOrTwoWorldProcessesGivesTheInProcessBits) {
       EXPECT_TRUE(left == readFile(out / file)) << file << " differs with --worlds " << worlds;
     }
     // Every world process flew its own UAVs and said so in its log.
-    const std::string log = readFile(
-        out / "logs" / "fleet_prioritised" /
-        (std::string(worlds) == "1" ? "skyroute-world.log" : "skyroute-world-2.log"));
+    const std::string log =
+        readFile(out / "logs" / "fleet_prioritised" /
+                 (std::string(worlds) == "1" ? "skyroute-world.log" : "skyroute-world-2.log"));
     EXPECT_THAT(log, HasSubstr("UAV samples in the air"));
   }
 }
@@ -424,7 +424,8 @@ TEST_F(Launch, AFleetFlightIsRecordedAndFoxgloveReadsItsExport) {
   // state at every sample, and a link at each of its samples in the air.
   const nlohmann::json summary = nlohmann::json::parse(readFile(out / "summary.json"));
   double airborne_s = 0.0;
-  for (const auto& uav : summary["planners"]["fleet_prioritised"]["uavs"]) airborne_s += uav["airborne_s"].get<double>();
+  for (const auto& uav : summary["planners"]["fleet_prioritised"]["uavs"])
+    airborne_s += uav["airborne_s"].get<double>();
   EXPECT_EQ(count["skyroute_fleet_plan"], 1);
   EXPECT_EQ(count["skyroute_fleet_sites"], 947);
   EXPECT_EQ(count["skyroute_fleet_state"], 8 * 947);

@@ -21,11 +21,14 @@ std::vector<std::string> recorded(const std::vector<std::string>& topics,
   return kept;
 }
 
+// A fleet's flight keeps all four fleet topics.
 TEST(TopicSelection, TheDefaultLeavesOutTheTwoDerivedAnswers) {
-  EXPECT_EQ(recorded({}, ""),
-            (std::vector<std::string>{"skyroute_scenario", "skyroute_radio_map", "skyroute_action",
-                                      "skyroute_link_query", "skyroute_episode_stats",
-                                      "skyroute_policy", "skyroute_control"}));
+  EXPECT_EQ(
+      recorded({}, ""),
+      (std::vector<std::string>{"skyroute_scenario", "skyroute_radio_map", "skyroute_action",
+                                "skyroute_link_query", "skyroute_episode_stats", "skyroute_policy",
+                                "skyroute_control", "skyroute_fleet_plan", "skyroute_fleet_state",
+                                "skyroute_fleet_link", "skyroute_fleet_sites"}));
   EXPECT_EQ(effectiveExclude({}, ""), "link_report|observation");
 }
 
@@ -38,12 +41,12 @@ TEST(TopicSelection, AllIsEveryTopicButTheHeartbeat) {
 TEST(TopicSelection, AListOrAnExpressionReplacesTheDefault) {
   EXPECT_EQ(recorded({"skyroute_observation"}, ""),
             (std::vector<std::string>{"skyroute_observation", "skyroute_control"}));
-  EXPECT_EQ(recorded({}, "policy"),
+  EXPECT_EQ(recorded({}, "policy|fleet"),
             (std::vector<std::string>{"skyroute_scenario", "skyroute_radio_map", "skyroute_action",
                                       "skyroute_link_query", "skyroute_link_report",
                                       "skyroute_observation", "skyroute_episode_stats",
                                       "skyroute_control"}));
-  EXPECT_EQ(recorded({"all"}, "radio|query|report|observation|action|episode|scenario"),
+  EXPECT_EQ(recorded({"all"}, "radio|query|report|observation|action|episode|scenario|fleet"),
             (std::vector<std::string>{"skyroute_policy", "skyroute_control"}));
 }
 
