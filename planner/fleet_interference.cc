@@ -175,10 +175,10 @@ double priceAll(const Scenario& scenario, const NetworkMap& map, std::vector<Tim
 
 // One UAV's best response to the others; true when it took a cheaper route.
 bool respond(const Scenario& scenario, const RadioMap& radio, const NetworkMap& map,
-             const GridWorld& base, std::size_t u, FleetPlan& plan) {
+             GridWorld& world, std::size_t u, FleetPlan& plan) {
   const Mission& m = scenario.fleet.missions[u];
   const Scenario s = missionScenario(scenario, m);
-  const GridWorld world = missionWorld(base, m);
+  aimWorld(world, m);
   Reservations others(scenario, scenario.grid.cellSize() / scenario.speed_mps);
   for (std::size_t v = 0; v < plan.routes.size(); ++v)
     if (v != u) others.add(plan.routes[v]);
@@ -205,11 +205,11 @@ FleetPlan planFleetInterference(const Scenario& scenario, const RadioMap& radio,
   FleetPlan plan = planFleetPrioritised(scenario, radio);
   plan.algorithm = kFleetInterferenceName;
   if (plan.routes.empty()) return plan;
-  const GridWorld base(missionScenario(scenario, scenario.fleet.missions.front()), radio);
+  GridWorld world(missionScenario(scenario, scenario.fleet.missions.front()), radio);
   for (int round = 0; round < scenario.fleet.interference.max_rounds; ++round) {
     FleetPlan::Round r;
     for (std::size_t u = 0; u < plan.routes.size(); ++u)
-      if (respond(scenario, radio, network, base, u, plan)) ++r.changed;
+      if (respond(scenario, radio, network, world, u, plan)) ++r.changed;
     r.summed_price = priceAll(scenario, network, plan.routes);
     plan.rounds.push_back(r);
     if (r.changed == 0) break;

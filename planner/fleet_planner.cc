@@ -50,20 +50,26 @@ Scenario missionScenario(const Scenario& scenario, const Mission& m) {
   return s;
 }
 
-GridWorld missionWorld(const GridWorld& base, const Mission& m) {
+void aimWorld(GridWorld& world, const Mission& m) {
   Cell start = m.start;
   start.z = 0;
-  return base.forMission(start, m.start.z, m.goal);
+  world.retarget(start, m.start.z, m.goal);
+}
+
+GridWorld missionWorld(const GridWorld& base, const Mission& m) {
+  GridWorld world = base;
+  aimWorld(world, m);
+  return world;
 }
 
 FleetPlan planFleetIndependent(const Scenario& scenario, const RadioMap& radio) {
   FleetPlan plan;
   plan.algorithm = kFleetIndependentName;
   if (scenario.fleet.missions.empty()) return plan;
-  const GridWorld base(missionScenario(scenario, scenario.fleet.missions.front()), radio);
+  GridWorld world(missionScenario(scenario, scenario.fleet.missions.front()), radio);
   for (const Mission& m : scenario.fleet.missions) {
     const Scenario s = missionScenario(scenario, m);
-    const GridWorld world = missionWorld(base, m);
+    aimWorld(world, m);
     plan.routes.push_back(timedPath(s, world, m, planOptimal(s, world, 1).greedy));
   }
   return plan;
@@ -74,10 +80,10 @@ FleetPlan planFleetPrioritised(const Scenario& scenario, const RadioMap& radio) 
   plan.algorithm = kFleetPrioritisedName;
   Reservations reserved(scenario, scenario.grid.cellSize() / scenario.speed_mps);
   if (scenario.fleet.missions.empty()) return plan;
-  const GridWorld base(missionScenario(scenario, scenario.fleet.missions.front()), radio);
+  GridWorld world(missionScenario(scenario, scenario.fleet.missions.front()), radio);
   for (const Mission& m : scenario.fleet.missions) {
     const Scenario s = missionScenario(scenario, m);
-    const GridWorld world = missionWorld(base, m);
+    aimWorld(world, m);
     const OptimalPlan single = solveExactOptimum(world, 1.0);
     TimedRoute route =
         planInSpaceTime(s, world, radio, single.values, m, reserved, plan.expansions);

@@ -54,5 +54,8 @@ FleetPlan planFleetPrioritised(const Scenario& scenario, const RadioMap& radio);
 Scenario missionScenario(const Scenario& scenario, const Mission& m);
 // Mission `m`'s world, derived from `base` (any mission's world over the same map).
 GridWorld missionWorld(const GridWorld& base, const Mission& m);
+// `world` (any mission's over the map) turned to mission `m` in place: a planner going
+// through the missions one by one holds one world, and so one transition table.
+void aimWorld(GridWorld& world, const Mission& m);
 
 }  // namespace skyroute

@@ -61,23 +61,48 @@ GridWorld::GridWorld(const Scenario& scenario, const RadioMap& radio)
 }
 
 GridWorld GridWorld::forMission(Cell start, int start_layer, Cell goal) const {
+  GridWorld world = *this;
+  world.retarget(start, start_layer, goal);
+  return world;
+}
+
+void GridWorld::retarget(Cell start, int start_layer, Cell goal) {
   if (legs_)
     throw std::logic_error("GridWorld::forMission: the mobility legs are a take-off's own");
-  GridWorld world = *this;
-  world.start_ = start_layer * grid_.cellCount() + grid_.index(start);
-  world.goal_ = grid_.index(goal);
-  auto model = std::make_shared<Model>(*model_);
+  // Every Model is made non-const (make_shared<Model>), so the one this world alone
+  // holds may be changed; one shared with copies is copied first.
+  if (model_.use_count() > 1) model_ = std::make_shared<Model>(*model_);
+  Model& model = const_cast<Model&>(*model_);
+  const int old_goal = goal_;
+  start_ = start_layer * grid_.cellCount() + grid_.index(start);
+  goal_ = grid_.index(goal);
   const int cells = grid_.cellCount();
-  for (Transition& t : model->table) {
-    if (t.invalid || t.climb != 0) continue;  // a climb never reaches the destination
-    const int to = t.next % cells;
-    if (to != goal_ && to != world.goal_) continue;
-    t.reaches_goal = to == world.goal_;
-    t.reward = world.reward(t, radio_.cellLink(t.next));
+  const int layers = stateCount() / cells;
+  // A planar move goes one cell at most (common/actions.h), and a climb never reaches
+  // the destination: the moves into a cell start in the 3 x 3 cells around it.
+  for (const int target : {old_goal, goal_}) {
+    const Cell centre = grid_.cellAt(target);
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Cell from{centre.x + dx, centre.y + dy};
+        if (!grid_.contains(from)) continue;
+        for (int z = 0; z < layers; ++z) {
+          const auto state = static_cast<std::size_t>(z * cells + grid_.index(from));
+          for (int a = 0; a < action_count_; ++a) {
+            Transition& t = model.table[state * static_cast<std::size_t>(action_count_) +
+                                        static_cast<std::size_t>(a)];
+            if (t.invalid || t.climb != 0) continue;
+            const int to = t.next % cells;
+            if (to != old_goal && to != goal_) continue;
+            t.reaches_goal = to == goal_;
+            t.reward = reward(t, radio_.cellLink(t.next));
+          }
+        }
+      }
+    }
   }
-  world.model_ = std::move(model);
-  world.done_ = true;
-  return world;
+  pending_ = last_ = nullptr;
+  done_ = true;
 }
 
 void GridWorld::addLegs(const MobilityLegs& legs, Model& model) const {

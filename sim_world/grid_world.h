@@ -104,6 +104,11 @@ class GridWorld {
   // destination redone, instead of the whole table built again. Not with mobility legs,
   // which are a take-off's own (std::logic_error).
   GridWorld forMission(Cell start, int start_layer, Cell goal) const;
+  // This world turned to another mission in place, the same world forMission gives: the
+  // moves into the old and the new destination (from the cells around them) redone, the
+  // table copied first only while copies of this world share it. A fleet planner going
+  // through its missions one by one so copies one table, not one per mission.
+  void retarget(Cell start, int start_layer, Cell goal);
 
   // What the world of `cells` cells and `actions` moves holds: a Transition per pair
   // and a no-fly flag per cell (shared by copies of the world).

@@ -190,12 +190,28 @@ TEST(GridWorldLayers, NoFlyCellsAreNoFlyInEveryLayer) {
 namespace skyroute {
 namespace {
 
+void expectSameTable(const GridWorld& built, const GridWorld& derived) {
+  for (int state = 0; state < built.stateCount(); ++state) {
+    for (int a = 0; a < built.actionCount(); ++a) {
+      const Transition& x = built.transition(state, a);
+      const Transition& y = derived.transition(state, a);
+      ASSERT_TRUE(x.next == y.next && x.reward == y.reward && x.reaches_goal == y.reaches_goal &&
+                  x.invalid == y.invalid && x.length_m == y.length_m &&
+                  x.reliable_length_m == y.reliable_length_m && x.energy_j == y.energy_j)
+          << "state " << state << " action " << a;
+    }
+  }
+}
+
 // A world made for another mission from a built one is the world built for it, bit for
-// bit, on the paper's map (three missions, one of them reaching the old destination).
+// bit, on the paper's map (three missions, one of them reaching the old destination);
+// so is one world turned in place from mission to mission, and the built one it was
+// copied from stays as it was.
 TEST(GridWorld, ForMissionIsTheWorldBuiltForThatMission) {
   Scenario s = loadScenario(SKYROUTE_SOURCE_DIR "/scenarios/paper.yaml");
   const RadioMap radio = buildRadioMap(s, *makeChannelModel(s));
   const GridWorld base(s, radio);
+  GridWorld turned = base;
   for (const auto& [start, goal] :
        {std::pair<Cell, Cell>{{38, 13}, {1, 2}}, std::pair<Cell, Cell>{{10, 0}, {24, 15}},
         std::pair<Cell, Cell>{{5, 5}, {38, 13}}}) {
@@ -203,20 +219,15 @@ TEST(GridWorld, ForMissionIsTheWorldBuiltForThatMission) {
     m.start = start;
     m.goal = goal;
     const GridWorld built(m, radio);
-    const GridWorld derived = base.forMission(start, 0, goal);
-    EXPECT_EQ(derived.startCell(), built.startCell());
-    for (int state = 0; state < built.stateCount(); ++state) {
-      for (int a = 0; a < built.actionCount(); ++a) {
-        const Transition& x = built.transition(state, a);
-        const Transition& y = derived.transition(state, a);
-        ASSERT_TRUE(x.next == y.next && x.reward == y.reward && x.reaches_goal == y.reaches_goal &&
-                    x.invalid == y.invalid && x.length_m == y.length_m &&
-                    x.reliable_length_m == y.reliable_length_m && x.energy_j == y.energy_j)
-            << "state " << state << " action " << a;
-      }
+    turned.retarget(start, 0, goal);
+    const GridWorld copied = base.forMission(start, 0, goal);
+    for (const GridWorld* derived : {&copied, static_cast<const GridWorld*>(&turned)}) {
+      EXPECT_EQ(derived->startCell(), built.startCell());
+      expectSameTable(built, *derived);
+      EXPECT_TRUE(derived->isGoal(built.grid().index(goal)));
     }
-    EXPECT_TRUE(derived.isGoal(built.grid().index(goal)));
   }
+  expectSameTable(GridWorld(s, radio), base);
 }
 
 }  // namespace
