@@ -141,12 +141,7 @@ FleetNetworkTimeline flyFleet(const FleetLaunchOptions& options, const Scenario&
                                : fs::path(options.log_dir);
   fs::create_directories(log_dir);
   std::vector<std::unique_ptr<ChildProcess>> children;
-  struct StopAll {
-    std::vector<std::unique_ptr<ChildProcess>>& children;
-    ~StopAll() {
-      for (auto& child : children) child->stop(kStopGrace);
-    }
-  } stop_all{children};
+  const StopChildren stop_all{children, kStopGrace};
   RunWatch watch(run.domain, run.run_id, children,
                  {millis(options.timeout_s), millis(run.peer_timeout_s)},
                  [](const RunContents&) { return true; });

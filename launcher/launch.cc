@@ -194,12 +194,7 @@ Experiment Launch::run(std::ostream& progress_out) {
   DomainLock domain_lock;
   if (domain_ < 0) domain_ = reserveDomain(domain_lock);
   std::vector<std::unique_ptr<ChildProcess>> children;
-  struct StopAll {
-    std::vector<std::unique_ptr<ChildProcess>>& children;
-    ~StopAll() {
-      for (auto& child : children) child->stop(kStopGrace);
-    }
-  } stop_all{children};
+  const StopChildren stop_all{children, kStopGrace};
   fs::create_directories(log_dir_);
   if (!record_dir_.empty()) fs::create_directories(record_dir_);
   const auto started = SteadyClock::now();

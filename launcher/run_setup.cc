@@ -38,38 +38,26 @@ std::string newRunId() {
          std::to_string(std::time(nullptr));
 }
 
-std::vector<std::string> processArguments(const std::string& exe, const ProcessRun& run) {
-  std::vector<std::string> args = {exe,
-                                   run.scenario,
-                                   "--run-id",
-                                   run.run_id,
-                                   "--domain",
-                                   std::to_string(run.domain),
-                                   "--timeout",
-                                   std::to_string(run.timeout_s),
-                                   "--peer-timeout",
-                                   std::to_string(run.peer_timeout_s)};
+namespace {
+
+// What every process of the run takes: its id and domain, the waits, the deployment.
+std::vector<std::string> withRunArguments(std::vector<std::string> args, const ProcessRun& run) {
+  args.insert(args.end(), {"--run-id", run.run_id, "--domain", std::to_string(run.domain),
+                           "--timeout", std::to_string(run.timeout_s), "--peer-timeout",
+                           std::to_string(run.peer_timeout_s)});
   if (!run.security.empty()) args.insert(args.end(), {"--security", run.security});
   return args;
 }
 
+}  // namespace
+
+std::vector<std::string> processArguments(const std::string& exe, const ProcessRun& run) {
+  return withRunArguments({exe, run.scenario}, run);
+}
+
 std::vector<std::string> recorderArguments(const std::string& exe, const std::string& record,
                                            const ProcessRun& run) {
-  std::vector<std::string> args = {exe,
-                                   "--out",
-                                   record,
-                                   "--run-id",
-                                   run.run_id,
-                                   "--domain",
-                                   std::to_string(run.domain),
-                                   "--scenario",
-                                   run.scenario,
-                                   "--timeout",
-                                   std::to_string(run.timeout_s),
-                                   "--peer-timeout",
-                                   std::to_string(run.peer_timeout_s)};
-  if (!run.security.empty()) args.insert(args.end(), {"--security", run.security});
-  return args;
+  return withRunArguments({exe, "--out", record, "--scenario", run.scenario}, run);
 }
 
 }  // namespace skyroute

@@ -7,6 +7,7 @@
 #include <sys/types.h>
 
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,16 @@ class ChildProcess {
   std::string log_path_;
   pid_t pid_ = -1;
   std::optional<int> status_;
+};
+
+// Stops every child of `children` (SIGTERM, then SIGKILL after `grace`) when it goes out
+// of scope: a run's children never outlive its launch, however it ends.
+struct StopChildren {
+  std::vector<std::unique_ptr<ChildProcess>>& children;
+  std::chrono::milliseconds grace;
+  ~StopChildren() {
+    for (auto& child : children) child->stop(grace);
+  }
 };
 
 // "exited with status 3", "killed by signal 9 (Killed)".
