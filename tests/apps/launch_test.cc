@@ -111,9 +111,15 @@ TEST_F(Launch, AStrayProcessOfTheSameNameDoesNotAbortTheRun) {
   const std::string scenario = small(2500);  // about 15 s distributed
   const std::string domain = std::to_string(180 + ::getpid() % 40);
   const std::string stray = "stray" + std::to_string(::getpid());
+  // The killed stray's readers hold the run's keep-all writers until its 3 s lease
+  // expires, so the run's processes wait that long for their writes; under load that
+  // crossed the run's own 3 s limit for a main thread idle ("stopped making progress",
+  // 1 of 454 in a ctest -j2), hence the run's limit of 6 s: the stray's lease still
+  // expires mid-run, which is what this test is about.
   auto launched = std::async(std::launch::async, [&] {
-    return runCommand(skyroute("launch " + scenario + " --algo qlearning --seeds 1 --domain " +
-                               domain + " --out " + (dir_ / "o").string()));
+    return runCommand(skyroute("launch " + scenario +
+                               " --algo qlearning --seeds 1 --peer-timeout 6 --domain " + domain +
+                               " --out " + (dir_ / "o").string()));
   });
   waitForWorld();
   ASSERT_EQ(
