@@ -96,6 +96,7 @@ int planFleet(const FleetOptions& options, std::ostream& out, std::ostream& err)
   checkOutputDirectory(options.out, "--out");
   if (options.record && options.worlds == 0)
     throw UsageError("--record records a flight by processes: give --worlds too");
+  if (options.worlds > 0) checkFleetWorlds(options.worlds, scenario.fleet.missions.size());
   parseUtcTime(options.start_time.empty() ? kDefaultFleetStart : options.start_time);
   const auto model = makeChannelModel(scenario);
   const RadioMap radio = buildRadioMap(scenario, *model);

@@ -116,13 +116,17 @@ void startFleetProcesses(const FleetLaunchOptions& options, const ProcessRun& ru
 
 }  // namespace
 
+void checkFleetWorlds(int worlds, std::size_t uavs) {
+  if (worlds < 1 || static_cast<std::size_t>(worlds) > uavs) {
+    throw UsageError("--worlds " + std::to_string(worlds) + ": between 1 and the " +
+                     std::to_string(uavs) + " UAVs of the fleet");
+  }
+}
+
 FleetNetworkTimeline flyFleet(const FleetLaunchOptions& options, const Scenario& scenario,
                               const NetworkMap& map, const FleetPlan& plan,
                               std::ostream& progress_out) {
-  if (options.worlds < 1 || static_cast<std::size_t>(options.worlds) > plan.routes.size()) {
-    throw UsageError("--worlds " + std::to_string(options.worlds) + ": between 1 and the " +
-                     std::to_string(plan.routes.size()) + " UAVs of the fleet");
-  }
+  checkFleetWorlds(options.worlds, plan.routes.size());
   const double sample_s = scenario.fleet.network.sample_s;
   const FleetFlight flight{plan.algorithm, sample_s,
                            flightSamples(sample_s, flightEnd(scenario, plan.routes)), plan.routes};

@@ -28,6 +28,9 @@ struct FleetLaunchOptions {
   std::string record;
 };
 
+// UsageError unless 1 <= worlds <= uavs.
+void checkFleetWorlds(int worlds, std::size_t uavs);
+
 // Throws UsageError for a bad --worlds, RunFailed (already printed on `progress_out`) when
 // a process fails.
 FleetNetworkTimeline flyFleet(const FleetLaunchOptions& options, const Scenario& scenario,

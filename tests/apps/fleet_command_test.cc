@@ -167,6 +167,14 @@ TEST(FleetCommand, BadInputIsRefusedAndNothingIsWritten) {
   options.start_time = "tomorrow at noon";
   EXPECT_EQ(runFleetCommand(options, out, err), kExitBadInput);
   EXPECT_THAT(err.str(), HasSubstr("'tomorrow at noon' is not a UTC time"));
+  options.start_time = "";
+  options.worlds = 9;  // more world processes than the fleet's 8 UAVs
+  EXPECT_EQ(runFleetCommand(options, out, err), kExitBadInput);
+  EXPECT_THAT(err.str(), HasSubstr("--worlds 9: between 1 and the 8 UAVs of the fleet"));
+  options.worlds = 0;
+  options.record = true;
+  EXPECT_EQ(runFleetCommand(options, out, err), kExitBadInput);
+  EXPECT_THAT(err.str(), HasSubstr("--record records a flight by processes: give --worlds too"));
   EXPECT_FALSE(fs::exists(dir));
 }
 
