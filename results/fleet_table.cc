@@ -109,7 +109,10 @@ FleetTable fleetTable(const Scenario& scenario, const std::vector<FleetPlan>& pl
     for (const TimedRoute& r : independent.routes) totals.lower_bound += r.cost;
     if (plan.algorithm == kFleetCbsName) {
       totals.lower_bound = std::max(totals.lower_bound, plan.lower_bound);
-      totals.search = plan.note + ", " + std::to_string(plan.search_nodes) + " nodes";
+      // A stopped search's note names its nodes already.
+      totals.search = plan.proven_optimal
+                          ? plan.note + ", " + std::to_string(plan.search_nodes) + " nodes"
+                          : plan.note;
     }
     totals.closest = closestApproach(plan.routes, scenario);
     totals.conflicts = conflicts(plan.routes, scenario);

@@ -94,7 +94,8 @@ void initSecurity(const SecurityInitOptions& options, std::ostream& progress) {
                                                    options.domains, not_before, not_after);
     writePublic(dir / role.name / "permissions.xml", permissions);
     writePublic(files.permissions, signSmime(permissions, permissions_ca));
-    progress << "security: " << role.name << " (" << role.writes.size() << " topics written, "
+    progress << "security: " << role.name << " (" << role.writes.size()
+             << (role.writes.size() == 1 ? " topic" : " topics") << " written, "
              << role.reads.size() << " read)\n";
   }
   progress << "security: wrote " << options.directory << " (keys owner-only; copy DIR/<role> to "

@@ -382,13 +382,13 @@ TEST_F(Launch, EveryProcessHasHelpAndRefusesABadScenario) {
 // The fleet flown by processes (skyroute fleet --worlds K): the channel process solves
 // the shared network from the states of K world processes, each flying its share of the
 // UAVs, and the fleet's files are those of the in-process flight, byte for byte.
-TEST_F(Launch, TheFleetFlownByOneOrTwoWorldProcessesGivesTheInProcessBits) {
+TEST_F(Launch, TheFleetFlownByOneTwoOrFourWorldProcessesGivesTheInProcessBits) {
   const std::string fleet =
       std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/paper_fleet.yaml --algo fleet_prioritised";
   const auto inproc =
       runCommand(skyroute("fleet " + fleet + " --quiet --out " + (dir_ / "inproc").string()));
   ASSERT_EQ(inproc.status, 0) << inproc.output;
-  for (const char* worlds : {"1", "2"}) {
+  for (const char* worlds : {"1", "2", "4"}) {
     const fs::path out = dir_ / (std::string("worlds") + worlds);
     const auto dist = runCommand(
         skyroute("fleet " + fleet + " --quiet --worlds " + worlds + " --out " + out.string()));
@@ -404,7 +404,8 @@ TEST_F(Launch, TheFleetFlownByOneOrTwoWorldProcessesGivesTheInProcessBits) {
     // Every world process flew its own UAVs and said so in its log.
     const std::string log =
         readFile(out / "logs" / "fleet_prioritised" /
-                 (std::string(worlds) == "1" ? "skyroute-world.log" : "skyroute-world-2.log"));
+                 (std::string(worlds) == "1" ? "skyroute-world.log"
+                                             : "skyroute-world-" + std::string(worlds) + ".log"));
     EXPECT_THAT(log, HasSubstr("UAV samples in the air"));
   }
 }

@@ -92,6 +92,7 @@ TEST_F(SecurityInit, KeysAreOwnerOnlyAndNeverPrinted) {
   }
   EXPECT_THAT(progress_, ::testing::Not(HasSubstr("PRIVATE")));
   EXPECT_THAT(progress_, HasSubstr("security: world (5 topics written, 6 read)"));
+  EXPECT_THAT(progress_, HasSubstr("security: launcher (1 topic written, 7 read)"));
 }
 
 // The permissions grant the role's topics of transport/process_roles.h and no other, in
