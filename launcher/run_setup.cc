@@ -14,11 +14,10 @@ DomainLock::~DomainLock() {
   if (fd >= 0) ::close(fd);
 }
 
-int reserveDomain(DomainLock& lock) {
-  constexpr int kFirst = 10, kCount = 150;
-  const int start = static_cast<int>(getpid() % kCount);
-  for (int k = 0; k < kCount; ++k) {
-    const int domain = kFirst + (start + k) % kCount;
+int reserveDomain(DomainLock& lock, int first, int count) {
+  const int start = static_cast<int>(getpid() % count);
+  for (int k = 0; k < count; ++k) {
+    const int domain = first + (start + k) % count;
     const std::string path = (std::filesystem::temp_directory_path() /
                               ("skyroute-domain-" + std::to_string(domain) + ".lock"))
                                  .string();
@@ -30,7 +29,8 @@ int reserveDomain(DomainLock& lock) {
     }
     ::close(fd);
   }
-  throw std::runtime_error("no free DDS domain among 10..159 on this machine");
+  throw std::runtime_error("no free DDS domain among " + std::to_string(first) + ".." +
+                           std::to_string(first + count - 1) + " on this machine");
 }
 
 std::string newRunId() {

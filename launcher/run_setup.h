@@ -17,11 +17,12 @@ struct DomainLock {
   ~DomainLock();
 };
 
-// Reserves a DDS domain for this run on this machine: the first of 10..159, starting at
+// Reserves a DDS domain for this run on this machine: the first of first..first+count-1
+// (launches take 10..159; the tests hold theirs above, tests/test_domain.h), starting at
 // one chosen by the pid, whose lock file this process can hold. The lock goes with the
 // process, so a killed launcher frees its domain. Throws std::runtime_error when none is
 // free.
-int reserveDomain(DomainLock& lock);
+int reserveDomain(DomainLock& lock, int first = 10, int count = 150);
 
 // A run's id when none is given: the launcher's pid and the time.
 std::string newRunId();

@@ -85,8 +85,12 @@ add_dependencies(apps_test skyroute)
 
 skyroute_test(launch_test
   SOURCES apps/launch_test.cc
-  LIBS Threads::Threads nlohmann_json::nlohmann_json)
-add_dependencies(launch_test skyroute)
+  LIBS skyroute_launcher Threads::Threads nlohmann_json::nlohmann_json)
+# A participant of another run on the run's domain, for the stray-process test.
+add_executable(stray_participant apps/stray_participant.cc)
+target_link_libraries(stray_participant PRIVATE skyroute_transport)
+target_include_directories(stray_participant PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(launch_test skyroute stray_participant)
 
 # Hangs the main thread it is signalled to, in the processes the stall test starts.
 add_library(hang_main_thread MODULE apps/hang_main_thread.cc)
@@ -99,7 +103,7 @@ add_dependencies(stalled_process_test skyroute hang_main_thread)
 
 skyroute_test(foreign_flood_test
   SOURCES apps/foreign_flood_test.cc
-  LIBS skyroute_transport Threads::Threads)
+  LIBS skyroute_launcher skyroute_transport Threads::Threads)
 add_dependencies(foreign_flood_test skyroute)
 
 skyroute_test(bad_messages_test
@@ -146,21 +150,21 @@ add_dependencies(run_file_test skyroute)
 skyroute_test(security_test
   SOURCES security/security_init_test.cc security/secured_participant_test.cc
           security/secured_process_test.cc
-  LIBS skyroute_security)
+  LIBS skyroute_security skyroute_launcher)
 add_dependencies(security_test skyroute)
 
 skyroute_test(recorder_node_test
   SOURCES recorder/recorder_node_test.cc
-  LIBS skyroute_recorder_node)
+  LIBS skyroute_recorder_node skyroute_launcher)
 
 skyroute_test(recording_test
   SOURCES recorder/recorder_test.cc
-  LIBS skyroute_transport nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads)
+  LIBS skyroute_launcher skyroute_transport nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads)
 add_dependencies(recording_test skyroute)
 find_package(ZLIB REQUIRED)
 skyroute_test(replay_test
   SOURCES recorder/replay_test.cc
-  LIBS skyroute_run_storage skyroute_transport SQLite::SQLite3 Threads::Threads)
+  LIBS skyroute_launcher skyroute_run_storage skyroute_transport SQLite::SQLite3 Threads::Threads)
 add_dependencies(replay_test skyroute)
 
 # The figures are read back with OpenCV's imgcodecs, a PNG reader not ours.
@@ -171,7 +175,7 @@ skyroute_test(viz_render_test
 
 skyroute_test(render_command_test
   SOURCES apps/render_command_test.cc
-  LIBS skyroute_render ${OPENCV_IMGCODECS_LIBRARY})
+  LIBS skyroute_render skyroute_launcher ${OPENCV_IMGCODECS_LIBRARY})
 add_dependencies(render_command_test skyroute)
 
 skyroute_test(mission_commands_test

@@ -17,6 +17,7 @@
 #include "launcher/supervisor.h"
 #include "tests/apps/foreign_writer.h"
 #include "tests/apps/process_test_util.h"
+#include "tests/test_domain.h"
 #include "transport/control.h"
 #include "transport/dds_node.h"
 
@@ -39,7 +40,8 @@ msg::ActionBatch actions(const std::string& run_id, std::uint32_t tick,
 
 TEST(BadMessages, AreCountedAndDroppedWithoutDesynchronisingTheLockstep) {
   const std::string run_id = "badmsg" + std::to_string(getpid());
-  const int domain = 200 + static_cast<int>(getpid() % 30);
+  const test::HeldDomain held(200, 30);
+  const int domain = held.id();
   const fs::path dir = fs::temp_directory_path() / run_id;
   fs::create_directories(dir);
   const std::string bin = SKYROUTE_BIN_DIR;

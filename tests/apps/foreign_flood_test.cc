@@ -16,6 +16,7 @@
 #include "idl/skyroute_stepPubSubTypes.h"
 #include "tests/apps/foreign_writer.h"
 #include "tests/apps/process_test_util.h"
+#include "tests/test_domain.h"
 #include "transport/dds_node.h"
 
 namespace skyroute {
@@ -35,7 +36,8 @@ TEST_F(ForeignFlood, NeitherStallsNorChangesTheRun) {
 
   const std::string scenario = test::smallScenario(dir_, 800);
   const std::string options = scenario + " --algo qlearning,sarsa --seeds 1-2";
-  const int domain = 190 + static_cast<int>(getpid() % 40);
+  const test::HeldDomain held(190, 40);
+  const int domain = held.id();
   auto launched = std::async(std::launch::async, [&] {
     return test::runCommand(test::skyroute("launch " + options + " --domain " +
                                            std::to_string(domain) + " --out " +

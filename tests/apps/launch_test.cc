@@ -15,6 +15,7 @@
 
 #include "tests/apps/process_test_util.h"
 #include "tests/cellular_channel/drive_test_log.h"
+#include "tests/test_domain.h"
 
 namespace skyroute {
 namespace {
@@ -104,34 +105,31 @@ TEST_F(Launch, KillingTheChannelStopsTheRunWithin5sNamingIt) {
   EXPECT_EQ(test::processesMentioning(run_id), 0) << "processes left behind";
 }
 
-// A stray skyroute-world started by hand on the run's domain, for another run id, and
+// A stray participant named skyroute-world on the run's domain, of another run id, and
 // then killed is not the run's process: its lease expiring must not abort the run (the
-// launcher watches the participants that announced its run id, not names).
+// launcher watches the participants that announced its run id, not names). The stray has
+// no endpoints: a whole stray skyroute-world killed while the run's writers still held
+// its readers left Fast DDS 2.9 sending GAPs to a reader that never acknowledged, which
+// slowed the run to a crawl (docs/reliability.md, "A stray killed on the run's domain").
 TEST_F(Launch, AStrayProcessOfTheSameNameDoesNotAbortTheRun) {
   const std::string scenario = small(2500);  // about 15 s distributed
-  const std::string domain = std::to_string(180 + ::getpid() % 40);
+  const test::HeldDomain held(180, 40);
+  const std::string domain = std::to_string(held.id());
   const std::string stray = "stray" + std::to_string(::getpid());
-  // The killed stray's readers hold the run's keep-all writers until its 3 s lease
-  // expires, so the run's processes wait that long for their writes; under load that
-  // crossed the run's own 3 s limit for a main thread idle ("stopped making progress",
-  // 1 of 454 in a ctest -j2), hence the run's limit of 6 s: the stray's lease still
-  // expires mid-run, which is what this test is about.
   auto launched = std::async(std::launch::async, [&] {
-    return runCommand(skyroute("launch " + scenario +
-                               " --algo qlearning --seeds 1 --peer-timeout 6 --domain " + domain +
-                               " --out " + (dir_ / "o").string()));
+    return runCommand(skyroute("launch " + scenario + " --algo qlearning --seeds 1 --domain " +
+                               domain + " --out " + (dir_ / "o").string()));
   });
   waitForWorld();
-  ASSERT_EQ(
-      runCommand("(" + std::string(SKYROUTE_BIN_DIR) + "/skyroute-world " + scenario +
-                 " --domain " + domain + " --run-id " + stray + " --timeout 60 > /dev/null 2>&1 &)")
-          .status,
-      0);
+  ASSERT_EQ(runCommand("(" + std::string(SKYROUTE_BIN_DIR) + "/stray_participant skyroute-world " +
+                       domain + " " + stray + " > /dev/null 2>&1 &)")
+                .status,
+            0);
   std::this_thread::sleep_for(std::chrono::milliseconds(1000));  // discovered by then
-  ASSERT_EQ(
-      runCommand("pkill -KILL -f -- '" + test::pgrepPattern("skyroute-world .*" + stray) + "'")
-          .status,
-      0);
+  ASSERT_EQ(runCommand("pkill -KILL -f -- '" +
+                       test::pgrepPattern("stray_participant skyroute-world .*" + stray) + "'")
+                .status,
+            0);
   // The stray's 3 s lease expires while the run goes on (it used to abort the run then).
   ASSERT_EQ(launched.wait_for(std::chrono::seconds(4)), std::future_status::timeout)
       << "the run ended before the stray's lease expired: make it longer";

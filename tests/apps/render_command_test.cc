@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "tests/apps/process_test_util.h"
+#include "tests/test_domain.h"
 
 namespace skyroute {
 namespace {
@@ -84,7 +85,8 @@ TEST_F(Render, ARecordedRunGivesEveryFigureAndTheTable) {
 }
 
 TEST_F(Render, ALiveRunIsDrawnWhenItEndsLikeItsRunFile) {
-  const int domain = 160 + static_cast<int>(getpid() % 20);
+  const test::HeldDomain held(160, 20);
+  const int domain = held.id();
   const fs::path live = dir_ / "live";
   // The renderer's messages go to a file, so the replay starts once it listens: a replay
   // that ends before the renderer's readers exist is seen by nobody.

@@ -14,6 +14,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/test_domain.h"
 #include "transport/heartbeat.h"
 
 namespace skyroute {
@@ -21,7 +22,8 @@ namespace {
 
 TEST(RunWatch, NamesAProcessWhoseHeartbeatsStop) {
   const std::string run_id = "watch" + std::to_string(getpid());
-  const int domain = 140 + static_cast<int>(getpid() % 20);
+  const test::HeldDomain held(140, 20);
+  const int domain = held.id();
   std::vector<std::unique_ptr<ChildProcess>> children;
   RunWatch watch(domain, run_id, children, {std::chrono::seconds(30), std::chrono::seconds(3)},
                  [](const RunContents&) { return false; });

@@ -13,6 +13,7 @@
 
 #include "common/exit_status.h"
 #include "idl/skyroute_runPubSubTypes.h"
+#include "tests/test_domain.h"
 #include "transport/control.h"
 #include "transport/dds_node.h"
 #include "transport/payload_codec.h"
@@ -48,7 +49,8 @@ class FakeRunWriter : public RunWriter {
 };
 
 int testDomain() {
-  return 170 + static_cast<int>(getpid() % 50);
+  static const test::HeldDomain held(170, 50);
+  return held.id();
 }
 
 RecorderOptions options() {

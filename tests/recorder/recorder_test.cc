@@ -17,6 +17,7 @@
 
 #include "idl/skyroute_runPubSubTypes.h"
 #include "tests/apps/process_test_util.h"
+#include "tests/test_domain.h"
 #include "transport/dds_node.h"
 
 namespace skyroute {
@@ -240,7 +241,8 @@ TEST_F(Recording, AFullDiskStopsTheRunNamingTheRecorderAndTheCause) {
 // waits for every writer of the run to leave), so it is surely alive when it is killed.
 TEST_F(Recording, ARecorderLostAfterTheRunEndedLosesOnlyTheRecording) {
   const std::string run_id = "recfail" + std::to_string(getpid());
-  const int domain = 160 + static_cast<int>(getpid() % 20);
+  const test::HeldDomain held(160, 20);
+  const int domain = held.id();
   DdsNode lingering("test-lingering-writer", domain, qosFilePath(), nullptr, run_id);
   lingering.makeWriter<msg::EpisodeStatsPubSubType>(topic::kEpisodeStats, profile::kRecords);
   const std::string db = (dir_ / "run.db").string();

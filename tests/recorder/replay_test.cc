@@ -15,6 +15,7 @@
 #include "idl/skyroute_runPubSubTypes.h"
 #include "recorder/sample_chunk.h"
 #include "tests/apps/process_test_util.h"
+#include "tests/test_domain.h"
 #include "transport/dds_node.h"
 
 namespace skyroute {
@@ -104,7 +105,8 @@ TEST_F(Replay, ResimulatingATamperedRecordingNamesTheFirstDifference) {
 }
 
 TEST_F(Replay, ReplayReachesAnySubscriberLikeALiveRun) {
-  const int domain = 180 + static_cast<int>(getpid() % 40);
+  const test::HeldDomain held(180, 40);
+  const int domain = held.id();
   std::atomic<bool> stop{false};
   DdsNode node("test-subscriber", domain, qosFilePath());
   auto* policies = node.makeReader<msg::PolicyPubSubType>(topic::kPolicy, profile::kRecords);
@@ -129,7 +131,8 @@ TEST_F(Replay, ReplayReachesAnySubscriberLikeALiveRun) {
 }
 
 TEST_F(Replay, StartAndEndSelectAWindowOfTheRecording) {
-  const int domain = 180 + static_cast<int>((getpid() + 7) % 40);
+  const test::HeldDomain held(180, 40);
+  const int domain = held.id();
   // Policies are published at the end of the run: a window that stops before the end
   // holds none of them, one that starts at 0 and runs to the end holds all five.
   const auto early =

@@ -24,6 +24,7 @@
 #include "idl/skyroute_stepPubSubTypes.h"
 #include "security/deployment.h"
 #include "tests/security/test_deployment.h"
+#include "tests/test_domain.h"
 #include "transport/dds_node.h"
 
 namespace skyroute {
@@ -94,7 +95,8 @@ bool receives(dds::DataReader* reader, const std::string& run_id, double seconds
 
 class SecuredParticipant : public test::MadeDeploymentTest {
  protected:
-  const int domain_ = 180 + static_cast<int>(::getpid() % 40);
+  const test::HeldDomain held_{180, 40};
+  const int domain_ = held_.id();
 };
 
 TEST_F(SecuredParticipant, TheRolesAuthenticateAndTalkAndAStrangerHearsNothing) {

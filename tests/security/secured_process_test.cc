@@ -14,6 +14,7 @@
 #include "idl/skyroute_runPubSubTypes.h"
 #include "idl/skyroute_stepPubSubTypes.h"
 #include "tests/security/test_deployment.h"
+#include "tests/test_domain.h"
 #include "transport/dds_node.h"
 
 namespace skyroute {
@@ -35,7 +36,8 @@ class SecuredProcess : public test::MadeDeploymentTest {
     return other;
   }
 
-  const int domain_ = 140 + static_cast<int>(::getpid() % 40);
+  const test::HeldDomain held_{140, 40};
+  const int domain_ = held_.id();
 };
 
 std::string refusal(const std::function<void()>& make) {
