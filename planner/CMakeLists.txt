@@ -9,6 +9,7 @@ add_library(skyroute_planner
   fleet_separation.cc
   leg_mdp.cc
   optimal_planner.cc
+  resumable_values.cc
   shortest_path.cc
   space_time_search.cc
 )

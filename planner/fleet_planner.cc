@@ -4,6 +4,7 @@
 
 #include "common/state_moves.h"
 #include "planner/exact_optimum.h"
+#include "planner/resumable_values.h"
 #include "planner/shortest_path.h"
 #include "planner/space_time_search.h"
 #include "sim_world/grid_world.h"
@@ -81,12 +82,15 @@ FleetPlan planFleetPrioritised(const Scenario& scenario, const RadioMap& radio) 
   Reservations reserved(scenario, scenario.grid.cellSize() / scenario.speed_mps);
   if (scenario.fleet.missions.empty()) return plan;
   GridWorld world(missionScenario(scenario, scenario.fleet.missions.front()), radio);
+  ResumableValues values(world);
   for (const Mission& m : scenario.fleet.missions) {
     const Scenario s = missionScenario(scenario, m);
     aimWorld(world, m);
-    const OptimalPlan single = solveExactOptimum(world, 1.0);
-    TimedRoute route =
-        planInSpaceTime(s, world, radio, single.values, m, reserved, plan.expansions);
+    // The heuristic's values as far as the search asks (a fraction of a big map).
+    TimedRoute route = values.aim()
+                           ? planInSpaceTime(s, world, radio, values, m, reserved, plan.expansions)
+                           : planInSpaceTime(s, world, radio, solveExactOptimum(world, 1.0).values,
+                                             m, reserved, plan.expansions);
     if (!route.arrived) {
       throw InputError("fleet_prioritised: mission " + m.id +
                        " finds no route clear of the UAVs planned before it within its step "

@@ -9,45 +9,12 @@
 #include <utility>
 #include <vector>
 
+#include "planner/reversed_moves.h"
+
 namespace skyroute {
 namespace {
 
 constexpr double kUnreached = -std::numeric_limits<double>::infinity();
-
-// Predecessors of every cell: for cell c, the (cell, action) pairs whose move leads to c,
-// in compressed rows (index[c] .. index[c + 1]).
-struct Reversed {
-  std::vector<int> index;
-  std::vector<std::pair<int, int>> from;
-};
-
-template <class World>
-Reversed reverse(const World& world) {
-  const int cells = world.stateCount(), actions = world.actionCount();
-  Reversed r;
-  r.index.assign(static_cast<std::size_t>(cells) + 1, 0);
-  const auto usable = [&](int cell) { return !world.isGoal(cell) && !world.isNoFly(cell); };
-  for (int c = 0; c < cells; ++c) {
-    if (!usable(c)) continue;
-    for (int a = 0; a < actions; ++a) {
-      const Transition& t = world.transition(c, a);
-      if (!t.invalid && !t.reaches_goal) ++r.index[static_cast<std::size_t>(t.next) + 1];
-    }
-  }
-  for (int c = 0; c < cells; ++c)
-    r.index[static_cast<std::size_t>(c) + 1] += r.index[static_cast<std::size_t>(c)];
-  r.from.resize(static_cast<std::size_t>(r.index.back()));
-  std::vector<int> fill(r.index.begin(), r.index.end() - 1);
-  for (int c = 0; c < cells; ++c) {
-    if (!usable(c)) continue;
-    for (int a = 0; a < actions; ++a) {
-      const Transition& t = world.transition(c, a);
-      if (!t.invalid && !t.reaches_goal)
-        r.from[static_cast<std::size_t>(fill[static_cast<std::size_t>(t.next)]++)] = {c, a};
-    }
-  }
-  return r;
-}
 
 // True when every move but those into the destination costs (reward <= 0).
 template <class World>
@@ -147,7 +114,9 @@ std::optional<OptimalPlan> shortestPath(const World& world, double gamma) {
     if (plan.values[static_cast<std::size_t>(c)] != kUnreached)
       frontier.push({plan.values[static_cast<std::size_t>(c)], c});
   }
-  const Reversed reversed = reverse(world);
+  const ReversedMoves reversed = reverseMoves(
+      world, [&](int c) { return !world.isGoal(c) && !world.isNoFly(c); },
+      [](const Transition& t) { return !t.reaches_goal; });
   std::vector<char> settled(static_cast<std::size_t>(cells), 0);
   std::vector<int> settled_order;
   while (!frontier.empty()) {

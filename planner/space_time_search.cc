@@ -1,11 +1,16 @@
 #include "planner/space_time_search.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <map>
 #include <queue>
 #include <tuple>
+#include <utility>
 
 #include "common/state_moves.h"
+#include "planner/resumable_values.h"
 #include "sim_world/flight_energy.h"
 
 namespace skyroute {
@@ -19,12 +24,12 @@ Cell cellOf(const Scenario& s, int state) {
 class SpaceTimeSearch {
  public:
   SpaceTimeSearch(const Scenario& s, const GridWorld& world, const RadioMap& radio,
-                  const std::vector<double>& values, const Airspace& airspace,
+                  std::function<double(int)> value, const Airspace& airspace,
                   const MotionCost* extra)
       : s_(s),
         world_(world),
         radio_(radio),
-        values_(values),
+        value_(std::move(value)),
         airspace_(airspace),
         extra_(extra),
         wait_s_(s.grid.cellSize() / s.speed_mps),
@@ -37,7 +42,7 @@ class SpaceTimeSearch {
     // On the ground the take-off's price is still ahead (at the departure's, for a
     // price that changes in time).
     const Motion climb = takeOffMotion(s_, cellOf(s_, world_.startCell()), m.departure_s);
-    ground_h_ = -values_[static_cast<std::size_t>(world_.startCell())] +
+    ground_h_ = -value_(world_.startCell()) +
                 priced({kOnTheGround, world_.startCell(), m.departure_s}, climb.t1);
     push(kOnTheGround, m.departure_s, {0.0, 0.0}, -1);
     while (!open_.empty()) {
@@ -96,7 +101,7 @@ class SpaceTimeSearch {
   double heuristic(int state) const {
     if (state == kLanded) return 0.0;
     if (state == kOnTheGround) return ground_h_;
-    return -values_[static_cast<std::size_t>(state)];
+    return -value_(state);
   }
   Point centre(int state) const { return s_.grid.center(cellOf(s_, state)); }
   double height(int state) const {
@@ -161,9 +166,7 @@ class SpaceTimeSearch {
   void expand(int index, const Node& node) {
     for (int a = 0; a < world_.actionCount(); ++a) {
       const Transition& t = world_.transition(node.state, a);
-      if (t.invalid ||
-          (values_[static_cast<std::size_t>(t.next)] == -std::numeric_limits<double>::infinity()))
-        continue;
+      if (t.invalid || value_(t.next) == -std::numeric_limits<double>::infinity()) continue;
       const double t1 = node.time_s + world_.flightSeconds(t);
       if (free(node, t.next, t1))
         push(t.next, t1, node.g.plus(-t.reward, moveCost(node, t.next, t1)), index);
@@ -192,7 +195,7 @@ class SpaceTimeSearch {
   const Scenario& s_;
   const GridWorld& world_;
   const RadioMap& radio_;
-  const std::vector<double>& values_;
+  const std::function<double(int)> value_;  // the exact single-UAV values
   const Airspace& airspace_;
   const MotionCost* extra_;
   const double wait_s_, ground_hold_cost_, hover_kj_;
@@ -204,25 +207,52 @@ class SpaceTimeSearch {
 
 }  // namespace
 
+Reservations::Reservations(const Scenario& s, double bucket_s)
+    : scenario_(s),
+      bucket_s_(bucket_s),
+      // A move (at most a cell's diagonal) widened by the separation spans two tiles a side.
+      tile_m_(2.0 * (s.fleet.separation_m + s.grid.cellSize())) {}
+
+template <class Visit>
+void Reservations::forEachKey(const Motion& m, double margin_m, Visit&& visit) const {
+  // A tile index in 16 bits (maps of up to 32,768 tiles a side: a 32,768-tile side is
+  // thousands of kilometres), the time bucket above them.
+  const auto tile = [&](double x) {
+    return static_cast<long long>(std::floor(x / tile_m_)) + (1LL << 15);
+  };
+  const long long x0 = tile(std::min(m.from.x, m.to.x) - margin_m),
+                  x1 = tile(std::max(m.from.x, m.to.x) + margin_m),
+                  y0 = tile(std::min(m.from.y, m.to.y) - margin_m),
+                  y1 = tile(std::max(m.from.y, m.to.y) + margin_m);
+  for (long long b = bucket(m.t0); b <= bucket(m.t1); ++b)
+    for (long long x = x0; x <= x1; ++x)
+      for (long long y = y0; y <= y1; ++y) visit((b << 32) | (x << 16) | y);
+}
+
 void Reservations::add(const TimedRoute& route) {
   for (const Motion& m : motionsOf(route, scenario_)) {
     motions_.push_back(m);
-    for (long long b = bucket(m.t0); b <= bucket(m.t1); ++b)
-      buckets_[b].push_back(motions_.size() - 1);
+    forEachKey(m, scenario_.fleet.separation_m,
+               [&](long long key) { buckets_[key].push_back(motions_.size() - 1); });
   }
 }
 
 bool Reservations::blocked(const MotionStep&, const Motion& motion) const {
   const double separation = scenario_.fleet.separation_m;
-  for (long long b = bucket(motion.t0); b <= bucket(motion.t1); ++b) {
-    const auto it = buckets_.find(b);
-    if (it == buckets_.end()) continue;
+  bool found = false;
+  forEachKey(motion, 0.0, [&](long long key) {
+    if (found) return;
+    const auto it = buckets_.find(key);
+    if (it == buckets_.end()) return;
     for (std::size_t k : it->second) {
-      if (closestDistance(motion, motions_[k], scenario_.fleet.vertical_separation_m) < separation)
-        return true;
+      if (closestDistance(motion, motions_[k], scenario_.fleet.vertical_separation_m) <
+          separation) {
+        found = true;
+        return;
+      }
     }
-  }
-  return false;
+  });
+  return found;
 }
 
 long long Reservations::bucket(double t) const {
@@ -233,7 +263,15 @@ TimedRoute planInSpaceTime(const Scenario& s, const GridWorld& world, const Radi
                            const std::vector<double>& values, const Mission& m,
                            const Airspace& airspace, long long& expansions,
                            const MotionCost* extra) {
-  return SpaceTimeSearch(s, world, radio, values, airspace, extra).plan(m, expansions);
+  const auto value = [&values](int state) { return values[static_cast<std::size_t>(state)]; };
+  return SpaceTimeSearch(s, world, radio, value, airspace, extra).plan(m, expansions);
+}
+
+TimedRoute planInSpaceTime(const Scenario& s, const GridWorld& world, const RadioMap& radio,
+                           ResumableValues& values, const Mission& m, const Airspace& airspace,
+                           long long& expansions) {
+  const auto value = [&values](int state) { return values.value(state); };
+  return SpaceTimeSearch(s, world, radio, value, airspace, nullptr).plan(m, expansions);
 }
 
 std::vector<MotionStep> motionStepsOf(const TimedRoute& route, const Scenario& scenario) {

@@ -17,7 +17,7 @@
 // or 2,000,000 expansions (about 200 MB), returning a route that has not arrived.
 #pragma once
 
-#include <map>
+#include <unordered_map>
 #include <vector>
 
 #include "common/radio_map.h"
@@ -26,6 +26,8 @@
 #include "sim_world/grid_world.h"
 
 namespace skyroute {
+
+class ResumableValues;  // planner/resumable_values.h
 
 inline constexpr long long kMaxSpaceTimeExpansions = 2'000'000;
 inline constexpr int kOnTheGround = -1;  // a motion's `from` before the take-off
@@ -44,20 +46,27 @@ class Airspace {
   virtual bool blocked(const MotionStep& step, const Motion& motion) const = 0;
 };
 
-// The motions of the UAVs planned before (prioritised planning), bucketed by time so a
-// motion asks only those it overlaps.
+// The motions of the UAVs planned before (prioritised planning), bucketed by time and by
+// tile of the map, so a motion asks only those it overlaps in time near where it flies:
+// a reserved motion is filed under every tile its extent, widened by the separation,
+// touches (two motions closer than the separation have points that close, and the
+// closest distance is horizontal, planner/fleet_separation.h), the asking motion looks in
+// the tiles its own extent touches. The answers are those of asking every motion.
 class Reservations : public Airspace {
  public:
-  Reservations(const Scenario& s, double bucket_s) : scenario_(s), bucket_s_(bucket_s) {}
+  Reservations(const Scenario& s, double bucket_s);
   void add(const TimedRoute& route);
   bool blocked(const MotionStep& step, const Motion& motion) const override;
 
  private:
   long long bucket(double t) const;
+  // The (time bucket, tile) keys of a motion's extent widened by `margin_m`.
+  template <class Visit>
+  void forEachKey(const Motion& m, double margin_m, Visit&& visit) const;
   const Scenario& scenario_;
-  double bucket_s_;
+  double bucket_s_, tile_m_;
   std::vector<Motion> motions_;
-  std::map<long long, std::vector<std::size_t>> buckets_;
+  std::unordered_map<long long, std::vector<std::size_t>> buckets_;
 };
 
 // A price on a motion beyond the MDP's reward (the shared network's, planner/
@@ -75,6 +84,10 @@ TimedRoute planInSpaceTime(const Scenario& s, const GridWorld& world, const Radi
                            const std::vector<double>& values, const Mission& m,
                            const Airspace& airspace, long long& expansions,
                            const MotionCost* extra = nullptr);
+// The same with the values computed as the search asks for them (the same route).
+TimedRoute planInSpaceTime(const Scenario& s, const GridWorld& world, const RadioMap& radio,
+                           ResumableValues& values, const Mission& m, const Airspace& airspace,
+                           long long& expansions);
 
 // The steps of a route, one per motion of motionsOf(route).
 std::vector<MotionStep> motionStepsOf(const TimedRoute& route, const Scenario& scenario);

@@ -1,0 +1,55 @@
+// The values solveShortestPath gives (planner/shortest_path.h), computed only as far as
+// they are asked for: Dijkstra from the destination over the reversed moves, paused once
+// the state asked for is settled and resumed at the next question (the reverse resumable
+// search of Silver, "Cooperative Pathfinding", AIIDE 2005). A value asked for is the one
+// the whole Dijkstra gives, bit for bit: the same relaxations in the same order, only
+// paused. So an A* that asks for the states it pushes (planner/space_time_search.h)
+// searches as with every value at hand, while a mission settles only the states closer
+// to its destination than the farthest it pushes, not the whole map.
+//
+// For one world turned from mission to mission in place (GridWorld::retarget): the
+// reversed moves are built once, aim() starts again for the world's current mission.
+// Unlike solveExactOptimum it does not fall back to value iteration where the cheapest
+// route needs more than episode.max_steps moves: the values stay a consistent estimate
+// there, and the space-time search keeps its own step limit.
+#pragma once
+
+#include <queue>
+#include <utility>
+#include <vector>
+
+#include "planner/reversed_moves.h"
+#include "sim_world/grid_world.h"
+
+namespace skyroute {
+
+class ResumableValues {
+ public:
+  explicit ResumableValues(const GridWorld& world);
+
+  // Starts again for the world's current destination. False where the shortest path is
+  // not the optimum: a move other than into the destination pays a positive reward (then
+  // solveExactOptimum, which takes value iteration).
+  bool aim();
+  // The state's value (minus its cheapest cost to the destination); -infinity where the
+  // destination cannot be reached, 0 in the destination and in no-fly cells.
+  double value(int state);
+  // States settled since aim(): what the questions cost.
+  long long settled() const { return settled_count_; }
+
+ private:
+  bool movesIntoCostNothingPositive(int state) const;
+  void settleUntil(int state);
+
+  const GridWorld& world_;
+  ReversedMoves reversed_;  // every valid move out of a flyable state, into goals too
+  int goal_ = -1;           // the destination's cell (all layers) at the last aim()
+  bool shortest_ = true;
+  std::vector<double> values_;
+  std::vector<char> settled_;
+  long long settled_count_ = 0;
+  // Max-heap on the value (min on the cost), ties by state for a fixed order.
+  std::priority_queue<std::pair<double, int>> frontier_;
+};
+
+}  // namespace skyroute
