@@ -28,6 +28,12 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+std::string secondsText(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f s", seconds);
+  return text;
+}
+
 double peakMegabytes() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -72,15 +78,20 @@ int main(int argc, char** argv) {
   CLI::App app{"Fleet planning time and memory against fleet size and map size"};
   std::string map = "20000:100";
   int uavs = 100;
-  bool header = false, interference = false;
+  bool header = false, interference = false, skip_independent = false;
   app.add_option("--map", map, "The map as SIDE_M:CELL_M (20000:100: 40,000 cells)")
       ->capture_default_str();
   app.add_option("--uavs", uavs, "UAVs in the fleet")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   app.add_flag("--header", header, "Print the table's header first");
-  app.add_flag("--interference", interference,
-               "Plan interference-aware too (its own table: --header prints that one's)");
+  auto* with_interference =
+      app.add_flag("--interference", interference,
+                   "Plan interference-aware too (its own table: --header prints that one's)");
+  app.add_flag("--skip-independent", skip_independent,
+               "Leave out the independent plan (its time and conflicts print as -): on the "
+               "biggest fleets it takes longer than the prioritised one")
+      ->excludes(with_interference);
   CLI11_PARSE(app, argc, argv);
   const double side = std::stod(map.substr(0, map.find(':')));
   const double cell = std::stod(map.substr(map.find(':') + 1));
@@ -94,21 +105,25 @@ int main(int argc, char** argv) {
   const skyroute::RadioMap radio = skyroute::buildRadioMap(scenario, *model);
   const double radio_s = secondsSince(start);
   start = Clock::now();
-  const skyroute::FleetPlan independent = skyroute::planFleetIndependent(scenario, radio);
+  const skyroute::FleetPlan independent =
+      skip_independent ? skyroute::FleetPlan{} : skyroute::planFleetIndependent(scenario, radio);
   const double independent_s = secondsSince(start);
+  const std::string independent_time = skip_independent ? "-" : secondsText(independent_s);
   start = Clock::now();
   skyroute::FleetPlan prioritised;
   try {
     prioritised = skyroute::planFleetPrioritised(scenario, radio);
   } catch (const skyroute::InputError& e) {  // a UAV with no clear route: the row says so
-    std::printf("| %s | %d | %d | %.2f s | %.2f s | failed after %.2f s: %s |\n", map.c_str(),
-                scenario.grid.cellCount(), uavs, radio_s, independent_s, secondsSince(start),
-                e.what());
+    std::printf("| %s | %d | %d | %.2f s | %s | failed after %.2f s: %s |\n", map.c_str(),
+                scenario.grid.cellCount(), uavs, radio_s, independent_time.c_str(),
+                secondsSince(start), e.what());
     return 1;
   }
   const double prioritised_s = secondsSince(start);
   const std::size_t clear = skyroute::conflicts(prioritised.routes, scenario).size();
-  const std::size_t crossing = skyroute::conflicts(independent.routes, scenario).size();
+  const std::string crossing =
+      skip_independent ? "-"
+                       : std::to_string(skyroute::conflicts(independent.routes, scenario).size());
   if (interference) return interferenceRow(scenario, radio, independent, map, uavs, header);
   if (header) {
     std::printf(
@@ -116,9 +131,9 @@ int main(int argc, char** argv) {
         "expansions | peak memory | pairs in conflict: independent / prioritised |\n"
         "|---|---|---|---|---|---|---|---|---|---|\n");
   }
-  std::printf(
-      "| %s | %d | %d | %.2f s | %.2f s | %.2f s | %.1f ms | %lld | %.0f MB | %zu / %zu |\n",
-      map.c_str(), scenario.grid.cellCount(), uavs, radio_s, independent_s, prioritised_s,
-      1000.0 * prioritised_s / uavs, prioritised.expansions, peakMegabytes(), crossing, clear);
+  std::printf("| %s | %d | %d | %.2f s | %s | %.2f s | %.1f ms | %lld | %.0f MB | %s / %zu |\n",
+              map.c_str(), scenario.grid.cellCount(), uavs, radio_s, independent_time.c_str(),
+              prioritised_s, 1000.0 * prioritised_s / uavs, prioritised.expansions, peakMegabytes(),
+              crossing.c_str(), clear);
   return clear == 0 ? 0 : 1;
 }

@@ -1,5 +1,6 @@
 #include "planner/resumable_values.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <limits>
 
@@ -20,6 +21,16 @@ ResumableValues::ResumableValues(const GridWorld& world)
   // others whose reward a retarget changes.
   for (int s = 0; s < world.stateCount() && shortest_; ++s)
     if (!world.isGoal(s)) shortest_ = movesIntoCostNothingPositive(s);
+  reward_.resize(reversed_.from.size());
+  for (int s = 0; s < world.stateCount(); ++s) refreshRewardsInto(s);
+}
+
+void ResumableValues::refreshRewardsInto(int state) {
+  const std::size_t row = static_cast<std::size_t>(state);
+  for (int k = reversed_.index[row]; k < reversed_.index[row + 1]; ++k) {
+    const auto [from, action] = reversed_.from[static_cast<std::size_t>(k)];
+    reward_[static_cast<std::size_t>(k)] = world_.transition(from, action).reward;
+  }
 }
 
 bool ResumableValues::movesIntoCostNothingPositive(int state) const {
@@ -34,21 +45,25 @@ bool ResumableValues::movesIntoCostNothingPositive(int state) const {
 
 bool ResumableValues::aim() {
   const int cells = world_.stateCount();
+  const int plane = world_.grid().cellCount();
   if (goal_ >= 0) {
-    for (int s = goal_; s < cells && shortest_; s += world_.grid().cellCount())
-      if (!world_.isGoal(s)) shortest_ = movesIntoCostNothingPositive(s);
+    for (int s = goal_; s < cells; s += plane) {
+      refreshRewardsInto(s);  // moves into the former destination are moves again
+      if (shortest_ && !world_.isGoal(s)) shortest_ = movesIntoCostNothingPositive(s);
+    }
   }
   for (int s = 0; s < cells; ++s) {
     if (world_.isGoal(s)) {
-      goal_ = s % world_.grid().cellCount();
+      goal_ = s % plane;
       break;
     }
   }
+  for (int s = goal_; s < cells; s += plane) refreshRewardsInto(s);
   if (!shortest_) return false;
   values_.assign(static_cast<std::size_t>(cells), kUnreached);
   settled_.assign(static_cast<std::size_t>(cells), 0);
   settled_count_ = 0;
-  frontier_ = {};
+  frontier_.clear();
   // The destination is 0, a no-fly cell is never entered (0, as value iteration has it),
   // a state with a move into the destination starts at its best such move's reward.
   for (int s = goal_; s < cells; s += world_.grid().cellCount()) {
@@ -69,29 +84,37 @@ bool ResumableValues::aim() {
     const std::size_t row = static_cast<std::size_t>(s);
     for (int k = reversed_.index[row]; k < reversed_.index[row + 1]; ++k) {
       const int from = reversed_.from[static_cast<std::size_t>(k)].first;
-      if (!world_.isGoal(from)) frontier_.push({values_[static_cast<std::size_t>(from)], from});
+      if (!world_.isGoal(from)) push(values_[static_cast<std::size_t>(from)], from);
     }
   }
   return true;
 }
 
+void ResumableValues::push(double value, int state) {
+  frontier_.emplace_back(value, state);
+  std::push_heap(frontier_.begin(), frontier_.end());
+}
+
 void ResumableValues::settleUntil(int state) {
   while (!settled_[static_cast<std::size_t>(state)] && !frontier_.empty()) {
-    const auto [value, cell] = frontier_.top();
-    frontier_.pop();
+    std::pop_heap(frontier_.begin(), frontier_.end());
+    const auto [value, cell] = frontier_.back();
+    frontier_.pop_back();
     const std::size_t c = static_cast<std::size_t>(cell);
     if (settled_[c] || value != values_[c]) continue;
     settled_[c] = 1;
     ++settled_count_;
     for (int k = reversed_.index[c]; k < reversed_.index[c + 1]; ++k) {
-      const auto [from, action] = reversed_.from[static_cast<std::size_t>(k)];
-      if (world_.isGoal(from)) continue;  // the destination's own moves lead nowhere
+      const int from = reversed_.from[static_cast<std::size_t>(k)].first;
+      // Settled already (the destination's states among them: their own moves lead
+      // nowhere): no move can raise its value, with every move costing.
+      if (settled_[static_cast<std::size_t>(from)]) continue;
       // r + V(s'), the very sum value iteration forms.
-      const double candidate = world_.transition(from, action).reward + value;
+      const double candidate = reward_[static_cast<std::size_t>(k)] + value;
       double& v = values_[static_cast<std::size_t>(from)];
       if (candidate > v) {
         v = candidate;
-        frontier_.push({candidate, from});
+        push(candidate, from);
       }
     }
   }

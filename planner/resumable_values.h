@@ -8,13 +8,14 @@
 // to its destination than the farthest it pushes, not the whole map.
 //
 // For one world turned from mission to mission in place (GridWorld::retarget): the
-// reversed moves are built once, aim() starts again for the world's current mission.
+// reversed moves and their rewards are kept from one mission to the next, those into the
+// former and the new destination (the only ones a retarget changes) taken again, and
+// aim() starts again for the world's current mission.
 // Unlike solveExactOptimum it does not fall back to value iteration where the cheapest
 // route needs more than episode.max_steps moves: the values stay a consistent estimate
 // there, and the space-time search keeps its own step limit.
 #pragma once
 
-#include <queue>
 #include <utility>
 #include <vector>
 
@@ -39,17 +40,21 @@ class ResumableValues {
 
  private:
   bool movesIntoCostNothingPositive(int state) const;
+  void refreshRewardsInto(int state);
+  void push(double value, int state);
   void settleUntil(int state);
 
   const GridWorld& world_;
-  ReversedMoves reversed_;  // every valid move out of a flyable state, into goals too
-  int goal_ = -1;           // the destination's cell (all layers) at the last aim()
+  ReversedMoves reversed_;      // every valid move out of a flyable state, into goals too
+  std::vector<double> reward_;  // each reversed move's reward, read in its row's order
+  int goal_ = -1;               // the destination's cell (all layers) at the last aim()
   bool shortest_ = true;
   std::vector<double> values_;
   std::vector<char> settled_;
   long long settled_count_ = 0;
-  // Max-heap on the value (min on the cost), ties by state for a fixed order.
-  std::priority_queue<std::pair<double, int>> frontier_;
+  // Max-heap on the value (min on the cost), ties by state for a fixed order; a vector
+  // of its own (std::push_heap, std::pop_heap) so that aim() keeps its capacity.
+  std::vector<std::pair<double, int>> frontier_;
 };
 
 }  // namespace skyroute
