@@ -66,11 +66,11 @@ bool ResumableValues::aim() {
   frontier_.clear();
   // The destination is 0, a no-fly cell is never entered (0, as value iteration has it),
   // a state with a move into the destination starts at its best such move's reward.
-  for (int s = goal_; s < cells; s += world_.grid().cellCount()) {
+  for (int s = goal_; s < cells; s += plane) {
     values_[static_cast<std::size_t>(s)] = 0.0;
     settled_[static_cast<std::size_t>(s)] = 1;
   }
-  for (int s = goal_; s < cells; s += world_.grid().cellCount()) {
+  for (int s = goal_; s < cells; s += plane) {
     const std::size_t row = static_cast<std::size_t>(s);
     for (int k = reversed_.index[row]; k < reversed_.index[row + 1]; ++k) {
       const auto [from, action] = reversed_.from[static_cast<std::size_t>(k)];
@@ -80,7 +80,7 @@ bool ResumableValues::aim() {
       if (t.reward > v) v = t.reward;
     }
   }
-  for (int s = goal_; s < cells; s += world_.grid().cellCount()) {
+  for (int s = goal_; s < cells; s += plane) {
     const std::size_t row = static_cast<std::size_t>(s);
     for (int k = reversed_.index[row]; k < reversed_.index[row + 1]; ++k) {
       const int from = reversed_.from[static_cast<std::size_t>(k)].first;

@@ -226,14 +226,17 @@ void Reservations::forEachKey(const Motion& m, double margin_m, Visit&& visit) c
                   y1 = tile(std::max(m.from.y, m.to.y) + margin_m);
   for (long long b = bucket(m.t0); b <= bucket(m.t1); ++b)
     for (long long x = x0; x <= x1; ++x)
-      for (long long y = y0; y <= y1; ++y) visit((b << 32) | (x << 16) | y);
+      for (long long y = y0; y <= y1; ++y)
+        if (visit((b << 32) | (x << 16) | y)) return;  // the visitor has its answer
 }
 
 void Reservations::add(const TimedRoute& route) {
   for (const Motion& m : motionsOf(route, scenario_)) {
     motions_.push_back(m);
-    forEachKey(m, scenario_.fleet.separation_m,
-               [&](long long key) { buckets_[key].push_back(motions_.size() - 1); });
+    forEachKey(m, scenario_.fleet.separation_m, [&](long long key) {
+      buckets_[key].push_back(motions_.size() - 1);
+      return false;
+    });
   }
 }
 
@@ -241,16 +244,13 @@ bool Reservations::blocked(const MotionStep&, const Motion& motion) const {
   const double separation = scenario_.fleet.separation_m;
   bool found = false;
   forEachKey(motion, 0.0, [&](long long key) {
-    if (found) return;
     const auto it = buckets_.find(key);
-    if (it == buckets_.end()) return;
+    if (it == buckets_.end()) return false;
     for (std::size_t k : it->second) {
-      if (closestDistance(motion, motions_[k], scenario_.fleet.vertical_separation_m) <
-          separation) {
-        found = true;
-        return;
-      }
+      if (closestDistance(motion, motions_[k], scenario_.fleet.vertical_separation_m) < separation)
+        return found = true;
     }
+    return false;
   });
   return found;
 }

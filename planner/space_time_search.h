@@ -60,7 +60,8 @@ class Reservations : public Airspace {
 
  private:
   long long bucket(double t) const;
-  // The (time bucket, tile) keys of a motion's extent widened by `margin_m`.
+  // Visits the (time bucket, tile) keys of a motion's extent widened by `margin_m`
+  // until `visit(key)` returns true.
   template <class Visit>
   void forEachKey(const Motion& m, double margin_m, Visit&& visit) const;
   const Scenario& scenario_;
