@@ -1,5 +1,6 @@
 #include "planner/fleet_interference.h"
 
+#include <deque>
 #include <functional>
 #include <limits>
 #include <map>
@@ -12,15 +13,44 @@
 namespace skyroute {
 namespace {
 
+// The whole fleet's network sample by sample, kept across responses and rounds: the
+// others' instant of a UAV not in the air at a sample is the whole fleet's there, the
+// same for every UAV that asks. Each sample keeps the last one solved with the exact
+// states it was solved for, so a route changed since only misses.
+class FleetInstants {
+ public:
+  explicit FleetInstants(const NetworkMap& map) : map_(map) {}
+  const NetworkInstant& at(long long k, const std::vector<int>& states) {
+    if (static_cast<std::size_t>(k) >= slots_.size()) slots_.resize(static_cast<std::size_t>(k) + 1);
+    Slot& slot = slots_[static_cast<std::size_t>(k)];
+    if (!slot.solved || slot.states != states) {
+      slot.instant = shareNetwork(map_, states);
+      slot.states = states;
+      slot.solved = true;
+    }
+    return slot.instant;
+  }
+
+ private:
+  struct Slot {
+    bool solved = false;
+    std::vector<int> states;
+    NetworkInstant instant;
+  };
+  const NetworkMap& map_;
+  std::deque<Slot> slots_;  // grows without moving the instants handed out
+};
+
 // What the shared network charges one UAV for its motions, the others' routes fixed.
 class NetworkPrice : public MotionCost {
  public:
   NetworkPrice(const Scenario& scenario, const NetworkMap& map,
-               const std::vector<TimedRoute>& routes, int uav)
+               const std::vector<TimedRoute>& routes, int uav, FleetInstants& fleet)
       : scenario_(scenario),
         map_(map),
         routes_(routes),
         uav_(uav),
+        fleet_(fleet),
         sample_s_(scenario.fleet.network.sample_s),
         nobody_(shareNetwork(map, {})) {
     for (std::size_t v = 0; v < routes.size(); ++v) {
@@ -82,6 +112,8 @@ class NetworkPrice : public MotionCost {
     const auto it = instants_.find(k);
     if (it != instants_.end()) return it->second;
     const std::vector<int> states = airborneStates(routes_, scenario_, sampleTime(k), uav_);
+    if (stateAt(routes_[static_cast<std::size_t>(uav_)], scenario_, sampleTime(k)) < 0)
+      return fleet_.at(k, states);  // the UAV is not in the air then: the whole fleet's
     return instants_.emplace(k, shareNetwork(map_, states)).first->second;
   }
 
@@ -89,6 +121,7 @@ class NetworkPrice : public MotionCost {
   const NetworkMap& map_;
   const std::vector<TimedRoute>& routes_;
   const int uav_;
+  FleetInstants& fleet_;
   const double sample_s_;
   const NetworkInstant nobody_;
   double others_end_ = 0.0;
@@ -161,10 +194,12 @@ bool sameRoute(const TimedRoute& a, const TimedRoute& b) {
 }
 
 // Every route's network price under the others as they now are, and the summed price.
-double priceAll(const Scenario& scenario, const NetworkMap& map, std::vector<TimedRoute>& routes) {
+double priceAll(const Scenario& scenario, const NetworkMap& map, std::vector<TimedRoute>& routes,
+                FleetInstants& fleet) {
   std::vector<double> prices;
   for (std::size_t u = 0; u < routes.size(); ++u)
-    prices.push_back(NetworkPrice(scenario, map, routes, static_cast<int>(u)).priceOf(routes[u]));
+    prices.push_back(
+        NetworkPrice(scenario, map, routes, static_cast<int>(u), fleet).priceOf(routes[u]));
   double summed = 0.0;
   for (std::size_t u = 0; u < routes.size(); ++u) {
     routes[u].network_cost = prices[u];
@@ -175,14 +210,14 @@ double priceAll(const Scenario& scenario, const NetworkMap& map, std::vector<Tim
 
 // One UAV's best response to the others; true when it took a cheaper route.
 bool respond(const Scenario& scenario, const RadioMap& radio, const NetworkMap& map,
-             GridWorld& world, std::size_t u, FleetPlan& plan) {
+             GridWorld& world, std::size_t u, FleetPlan& plan, FleetInstants& fleet) {
   const Mission& m = scenario.fleet.missions[u];
   const Scenario s = missionScenario(scenario, m);
   aimWorld(world, m);
   Reservations others(scenario, scenario.grid.cellSize() / scenario.speed_mps);
   for (std::size_t v = 0; v < plan.routes.size(); ++v)
     if (v != u) others.add(plan.routes[v]);
-  const NetworkPrice price(scenario, map, plan.routes, static_cast<int>(u));
+  const NetworkPrice price(scenario, map, plan.routes, static_cast<int>(u), fleet);
   const std::vector<double> rates = price.ratesBesideTheMean();
   const Motion landing = landingMotion(scenario, m.goal, 0.0);
   const std::vector<double> values = pricedValues(world, rates, landing.t1 - landing.t0);
@@ -198,6 +233,28 @@ bool respond(const Scenario& scenario, const RadioMap& radio, const NetworkMap& 
   return true;
 }
 
+// The turns of the best responses: a UAV none of whose others changed its route since
+// its own last response is not asked again, since the same inputs give the same search
+// and so the same answer (no change: its route is that answer or was kept against it).
+class Turns {
+ public:
+  explicit Turns(std::size_t uavs) : changed_at_(uavs, -1), responded_at_(uavs, -1) {}
+  bool due(std::size_t u) const {
+    if (responded_at_[u] < 0) return true;
+    for (std::size_t v = 0; v < changed_at_.size(); ++v)
+      if (v != u && changed_at_[v] > responded_at_[u]) return true;
+    return false;
+  }
+  void responded(std::size_t u, bool changed) {
+    responded_at_[u] = ++turn_;
+    if (changed) changed_at_[u] = turn_;
+  }
+
+ private:
+  std::vector<long long> changed_at_, responded_at_;
+  long long turn_ = 0;
+};
+
 }  // namespace
 
 FleetPlan planFleetInterference(const Scenario& scenario, const RadioMap& radio,
@@ -206,11 +263,19 @@ FleetPlan planFleetInterference(const Scenario& scenario, const RadioMap& radio,
   plan.algorithm = kFleetInterferenceName;
   if (plan.routes.empty()) return plan;
   GridWorld world(missionScenario(scenario, scenario.fleet.missions.front()), radio);
+  FleetInstants fleet(network);
+  Turns turns(plan.routes.size());
   for (int round = 0; round < scenario.fleet.interference.max_rounds; ++round) {
     FleetPlan::Round r;
-    for (std::size_t u = 0; u < plan.routes.size(); ++u)
-      if (respond(scenario, radio, network, world, u, plan)) ++r.changed;
-    r.summed_price = priceAll(scenario, network, plan.routes);
+    for (std::size_t u = 0; u < plan.routes.size(); ++u) {
+      if (!turns.due(u)) continue;
+      const bool changed = respond(scenario, radio, network, world, u, plan, fleet);
+      turns.responded(u, changed);
+      if (changed) ++r.changed;
+    }
+    // Unchanged routes keep the prices the last round gave them.
+    r.summed_price = round > 0 && r.changed == 0 ? plan.rounds.back().summed_price
+                                                 : priceAll(scenario, network, plan.routes, fleet);
     plan.rounds.push_back(r);
     if (r.changed == 0) break;
   }
