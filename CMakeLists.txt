@@ -62,12 +62,16 @@ if(SKYROUTE_TORCH)
   find_package(Torch REQUIRED CONFIG)
 endif()
 
+# The Python module (python/, issue 33). Off in the sanitizer and fuzz trees, as the
+# deep learners: Python is not built with the sanitizers.
+option(SKYROUTE_PYTHON "Build the Python module skyroute (pybind11)" ${SKYROUTE_TORCH_DEFAULT})
+
 # The static libraries that the deep learners' module links into a shared object are
 # compiled position-independent; -fno-semantic-interposition keeps their calls inlined
 # as in the programs (what is inlined never changes a result: no FMA contraction in
 # ISO C++ mode).
 function(skyroute_module_ready target)
-  if(SKYROUTE_TORCH)
+  if(SKYROUTE_TORCH OR SKYROUTE_PYTHON)
     set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
       target_compile_options(${target} PRIVATE -fno-semantic-interposition)
@@ -102,6 +106,10 @@ add_subdirectory(results)
 add_subdirectory(experiment)
 add_subdirectory(launcher)
 add_subdirectory(mission)
+add_subdirectory(gym_env)
+if(SKYROUTE_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(apps)
 add_subdirectory(bench)
 if(SKYROUTE_FUZZ)

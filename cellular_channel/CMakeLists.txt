@@ -22,5 +22,6 @@ add_library(skyroute_channel
 )
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(skyroute_channel PUBLIC skyroute_common PRIVATE Eigen3::Eigen Threads::Threads)
+skyroute_module_ready(skyroute_channel)
 
 add_subdirectory(node)

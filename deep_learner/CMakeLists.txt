@@ -3,7 +3,6 @@
 # loads libtorch. skyroute_deep_learners holds their code (the tests link it);
 # skyroute_deep is the module, lib/libskyroute_deep.so, with one exported entry point.
 add_library(skyroute_deep_learners STATIC
-  deep_inputs.cc
   deep_network.cc
   deep_spec.cc
   dqn_learner.cc

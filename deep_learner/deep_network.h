@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "common/rng.h"
-#include "deep_learner/deep_inputs.h"
+#include "learner/deep_inputs.h"
 #include "deep_learner/deep_spec.h"
 #include "learner/shaping.h"
 

@@ -2,7 +2,7 @@
 
 #include <deque>
 
-#include "deep_learner/deep_inputs.h"
+#include "learner/deep_inputs.h"
 #include "deep_learner/deep_network.h"
 #include "learner/exploration.h"
 #include "learner/shaping.h"

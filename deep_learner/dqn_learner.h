@@ -8,7 +8,7 @@
 // steps; a gradient step every deep.train_every steps once deep.warmup steps are stored.
 // Exploration is the tabular learners' epsilon-greedy schedule (learning.epsilon).
 // Rewards are divided by the reward table's largest magnitude, and shaped as the
-// tabular learners' are when learning.shaping is on. Inputs: deep_learner/deep_inputs.h.
+// tabular learners' are when learning.shaping is on. Inputs: learner/deep_inputs.h.
 #pragma once
 
 #include <memory>

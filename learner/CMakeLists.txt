@@ -1,5 +1,6 @@
 add_library(skyroute_learner
   algorithms.cc
+  deep_inputs.cc
   deep_module.cc
   exploration.cc
   learned_model.cc

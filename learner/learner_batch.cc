@@ -6,6 +6,7 @@
 
 #include "learner/algorithms.h"
 #include "sim_world/rollout.h"
+#include "sim_world/world_batch.h"
 
 namespace skyroute {
 
@@ -54,16 +55,7 @@ ActionBatch LearnerBatch::start() {
 }
 
 Observation LearnerBatch::observationOf(const ObservationBatch& batch, std::size_t slot) const {
-  Observation o;
-  o.cell = batch.cell[slot];
-  o.position = grid_.cellAt(o.cell);
-  o.heading = batch.heading[slot];
-  o.speed_mps = batch.speed_mps[slot];
-  o.reliable = (batch.flags[slot] & kReliable) != 0;
-  o.serving_site = batch.serving_site[slot];
-  o.links = batch.links.data() + slot * static_cast<std::size_t>(batch.neighbours);
-  o.link_count = batch.neighbours;
-  return o;
+  return skyroute::observationOf(batch, slot, grid_);
 }
 
 ActionBatch LearnerBatch::step(const ObservationBatch& batch) {

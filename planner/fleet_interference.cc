@@ -21,7 +21,8 @@ class FleetInstants {
  public:
   explicit FleetInstants(const NetworkMap& map) : map_(map) {}
   const NetworkInstant& at(long long k, const std::vector<int>& states) {
-    if (static_cast<std::size_t>(k) >= slots_.size()) slots_.resize(static_cast<std::size_t>(k) + 1);
+    if (static_cast<std::size_t>(k) >= slots_.size())
+      slots_.resize(static_cast<std::size_t>(k) + 1);
     Slot& slot = slots_[static_cast<std::size_t>(k)];
     if (!slot.solved || slot.states != states) {
       slot.instant = shareNetwork(map_, states);

@@ -37,6 +37,9 @@ packages=(
   # ns-3 3.37 (issue 31): its LTE model's handovers and radio link failures, and its
   # TR 38.901 path loss, checked against ours in tests/ns3
   libns3-dev
+  # the Python module (issue 33): pybind11 binds the environments, numpy holds their
+  # batches
+  pybind11-dev python3-dev python3-numpy
   # command line, tests, benchmarks
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -83,4 +83,17 @@ ObservationBatch WorldBatch::finish(const LinkReport& report) {
   return out;
 }
 
+Observation observationOf(const ObservationBatch& batch, std::size_t slot, const Grid& grid) {
+  Observation o;
+  o.cell = batch.cell[slot];
+  o.position = grid.cellAt(o.cell);
+  o.heading = batch.heading[slot];
+  o.speed_mps = batch.speed_mps[slot];
+  o.reliable = (batch.flags[slot] & kReliable) != 0;
+  o.serving_site = batch.serving_site[slot];
+  o.links = batch.links.data() + slot * static_cast<std::size_t>(batch.neighbours);
+  o.link_count = batch.neighbours;
+  return o;
+}
+
 }  // namespace skyroute

@@ -30,4 +30,8 @@ class WorldBatch {
   std::uint32_t tick_ = 0;
 };
 
+// Slot `slot` of a batch as the Observation the world made (its links point into the
+// batch; no mdp_state).
+Observation observationOf(const ObservationBatch& batch, std::size_t slot, const Grid& grid);
+
 }  // namespace skyroute

@@ -65,6 +65,18 @@ if(SKYROUTE_TORCH)
   add_dependencies(learner_test skyroute_deep)
 endif()
 
+skyroute_test(gym_env_test
+  SOURCES gym_env/vector_env_test.cc
+  LIBS skyroute_gym_env)
+
+# The Python module (python/) through Python's unittest, with Debian's Python.
+if(SKYROUTE_PYTHON)
+  add_test(NAME python.Environments
+    COMMAND ${Python_EXECUTABLE} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python -v)
+  set_tests_properties(python.Environments PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+endif()
+
 skyroute_test(results_test
   SOURCES results/run_accumulator_test.cc
   LIBS skyroute_results)

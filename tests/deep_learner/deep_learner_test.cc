@@ -6,7 +6,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "deep_learner/deep_inputs.h"
+#include "learner/deep_inputs.h"
 #include "deep_learner/dqn_learner.h"
 #include "deep_learner/ppo_learner.h"
 #include "learner/algorithms.h"

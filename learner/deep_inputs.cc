@@ -1,7 +1,8 @@
-#include "deep_learner/deep_inputs.h"
+#include "learner/deep_inputs.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace skyroute {
 namespace {
@@ -77,6 +78,16 @@ void DeepInputs::encode(const Observation& o, float* out) const {
   float* heading = radio + 1 + 2 * neighbours_;
   for (int h = 0; h < headings_; ++h) heading[h] = 0.0f;
   if (headings_ > 0) heading[o.heading < 0 ? headings_ - 1 : o.heading] = 1.0f;
+}
+
+void DeepInputs::bounds(float* low, float* high) const {
+  const int radio = positionFeatures() + 1;  // after the positions and the reliable flag
+  for (int i = 0; i < size_; ++i) {
+    const bool link = i >= radio && i < radio + 2 * neighbours_;
+    const bool heading = i >= radio + 2 * neighbours_;
+    low[i] = heading ? 0.0f : -1.0f;
+    high[i] = link ? std::numeric_limits<float>::infinity() : 1.0f;
+  }
 }
 
 void DeepInputs::remember(const Observation& o) {

@@ -36,6 +36,9 @@ class DeepInputs {
   int worldStates() const { return world_states_; }
   // Writes size() floats of `o` to `out`.
   void encode(const Observation& o, float* out) const;
+  // The range of every input, size() floats each: an observation space's bounds. RSRP
+  // and RSRQ have their reporting floors below and no bound above.
+  void bounds(float* low, float* high) const;
   // Keeps the reliable flag and links of `o` for its world state (a measurement flown).
   void remember(const Observation& o);
   // Of world state `state` (layer * cells + cell) with the links last seen there and no

@@ -1,0 +1,33 @@
+# The Python module `skyroute` (issue 33): the package's Python files and the compiled
+# _skyroute (pybind11) side by side in build/python/skyroute, so that
+# PYTHONPATH=build/python imports it from the build tree; `cmake --install` puts the
+# package into SKYROUTE_PYTHON_INSTALL_DIR.
+# Debian's Python, whose numpy and torch the module and its tests use, unless told
+# otherwise (a python3 earlier on PATH, pyenv's say, may have neither).
+if(EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG REQUIRED)
+
+set(SKYROUTE_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/skyroute)
+# NO_EXTRAS: no link-time optimisation (its serial LTRANS warns), the symbols still hidden.
+pybind11_add_module(_skyroute MODULE NO_EXTRAS bindings.cc)
+set_target_properties(_skyroute PROPERTIES CXX_VISIBILITY_PRESET hidden)
+target_link_libraries(_skyroute PRIVATE skyroute_gym_env)
+set_target_properties(_skyroute PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SKYROUTE_PYTHON_PACKAGE_DIR})
+
+set(SKYROUTE_PYTHON_FILES __init__.py spaces.py)
+foreach(file ${SKYROUTE_PYTHON_FILES})
+  configure_file(skyroute/${file} ${SKYROUTE_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
+endforeach()
+configure_file(skyroute/_paths.py.in ${SKYROUTE_PYTHON_PACKAGE_DIR}/_paths.py @ONLY)
+
+set(SKYROUTE_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+    "Where cmake --install puts the Python package skyroute (relative to the prefix)")
+install(TARGETS _skyroute LIBRARY DESTINATION ${SKYROUTE_PYTHON_INSTALL_DIR}/skyroute)
+list(TRANSFORM SKYROUTE_PYTHON_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/skyroute/)
+install(FILES ${SKYROUTE_PYTHON_FILES} DESTINATION ${SKYROUTE_PYTHON_INSTALL_DIR}/skyroute)
+# The scenario files beside the package, for the registered environment ids.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/
+        DESTINATION ${SKYROUTE_PYTHON_INSTALL_DIR}/skyroute/scenarios)

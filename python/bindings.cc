@@ -1,0 +1,125 @@
+// The compiled half of the Python module `skyroute` (python/skyroute/__init__.py is the
+// other): the environments of gym_env/vector_env.h over numpy arrays. Observations,
+// rewards and flags are written by C++ straight into the arrays returned, no copy
+// after. Bad input raises ValueError (TypeError for a wrong dtype) with the message the
+// command line prints.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "cellular_channel/channel_model.h"
+#include "common/error.h"
+#include "common/scenario.h"
+#include "gym_env/vector_env.h"
+
+namespace py = pybind11;
+
+namespace skyroute {
+namespace {
+
+// The scenario, its radio map and the environments on them, owned together.
+class PythonVectorEnv {
+ public:
+  PythonVectorEnv(const std::string& scenario_path, int num_envs, std::uint64_t seed,
+                  bool autoreset)
+      : scenario_(std::make_unique<Scenario>(loadScenario(scenario_path))),
+        radio_(
+            std::make_unique<RadioMap>(buildRadioMap(*scenario_, *makeChannelModel(*scenario_)))),
+        env_(*scenario_, *radio_, num_envs, seed, autoreset) {}
+
+  int numEnvs() const { return env_.numEnvs(); }
+  int observationSize() const { return env_.observationSize(); }
+  int actionCount() const { return env_.actionCount(); }
+  std::string name() const { return scenario_->name; }
+
+  py::tuple bounds() const {
+    py::array_t<float> low(observationSize()), high(observationSize());
+    env_.observationBounds(low.mutable_data(), high.mutable_data());
+    return py::make_tuple(low, high);
+  }
+
+  py::array_t<float> reset(std::optional<std::uint64_t> seed) {
+    py::array_t<float> observations(shape());
+    env_.reset(seed, observations.mutable_data());
+    return observations;
+  }
+
+  py::tuple step(const py::array& actions) {
+    const py::array_t<std::int64_t> checked = checkedActions(actions);
+    const py::ssize_t n = numEnvs();
+    py::array_t<float> observations(shape());
+    py::array_t<double> rewards(n);
+    py::array_t<bool> terminated(n), truncated(n);
+    env_.step(checked.data(), observations.mutable_data(), rewards.mutable_data(),
+              reinterpret_cast<std::uint8_t*>(terminated.mutable_data()),
+              reinterpret_cast<std::uint8_t*>(truncated.mutable_data()));
+    return py::make_tuple(observations, rewards, terminated, truncated, infos());
+  }
+
+ private:
+  std::vector<py::ssize_t> shape() const { return {numEnvs(), observationSize()}; }
+
+  py::array_t<std::int64_t> checkedActions(const py::array& actions) const {
+    const char kind = actions.dtype().kind();
+    if (kind != 'i' && kind != 'u')
+      throw py::type_error("actions must be integers, got dtype " +
+                           std::string(py::str(actions.dtype())));
+    if (actions.ndim() != 1 || actions.shape(0) != numEnvs()) {
+      std::string got = "(";
+      for (py::ssize_t d = 0; d < actions.ndim(); ++d)
+        got += (d ? ", " : "") + std::to_string(actions.shape(d));
+      throw py::value_error("actions must have shape (" + std::to_string(numEnvs()) + ",), got " +
+                            got + (actions.ndim() == 1 ? ",)" : ")"));
+    }
+    return py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>(actions);
+  }
+
+  // What the world made of the step besides the observation, slot by slot.
+  py::dict infos() const {
+    const ObservationBatch& b = env_.lastBatch();
+    py::dict infos;
+    infos["cell"] = py::array_t<std::int32_t>(b.cell.size(), b.cell.data());
+    infos["serving_site"] = py::array_t<std::int32_t>(b.serving_site.size(), b.serving_site.data());
+    py::array_t<bool> reliable(b.size());
+    for (std::size_t i = 0; i < b.size(); ++i)
+      reliable.mutable_data()[i] = (b.flags[i] & kReliable) != 0;
+    infos["reliable"] = reliable;
+    infos["length_m"] = py::array_t<double>(b.length_m.size(), b.length_m.data());
+    infos["reliable_length_m"] =
+        py::array_t<double>(b.reliable_length_m.size(), b.reliable_length_m.data());
+    return infos;
+  }
+
+  std::unique_ptr<Scenario> scenario_;
+  std::unique_ptr<RadioMap> radio_;
+  VectorEnv env_;
+};
+
+}  // namespace
+}  // namespace skyroute
+
+PYBIND11_MODULE(_skyroute, m) {
+  m.doc() = "skyroute's environments stepped in C++ (see the package skyroute)";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const skyroute::InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+  py::class_<skyroute::PythonVectorEnv>(m, "VectorEnvCore")
+      .def(py::init<const std::string&, int, std::uint64_t, bool>(), py::arg("scenario"),
+           py::arg("num_envs"), py::arg("seed"), py::arg("autoreset"))
+      .def_property_readonly("num_envs", &skyroute::PythonVectorEnv::numEnvs)
+      .def_property_readonly("observation_size", &skyroute::PythonVectorEnv::observationSize)
+      .def_property_readonly("action_count", &skyroute::PythonVectorEnv::actionCount)
+      .def_property_readonly("name", &skyroute::PythonVectorEnv::name)
+      .def("bounds", &skyroute::PythonVectorEnv::bounds)
+      .def("reset", &skyroute::PythonVectorEnv::reset, py::arg("seed") = py::none())
+      .def("step", &skyroute::PythonVectorEnv::step, py::arg("actions"));
+}

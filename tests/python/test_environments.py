@@ -1,0 +1,180 @@
+"""The Python module's environments (python/skyroute) against the rules Gymnasium's
+checker applies and against values worked out by hand on the corridor scenario of
+tests/test_scenarios.h: from (0, 1) to (4, 1) straight east, rewards -1, -0.3 (the
+reliable cell), -1, then +10 at the destination."""
+import os
+import tempfile
+import unittest
+
+import numpy as np
+
+import skyroute
+
+CORRIDOR = """name: corridor
+area: {width_m: 500, height_m: 300, cell_size_m: 100}
+sites: [{name: A, x_m: 250, y_m: 250}]
+start: [0, 1]
+goal: [4, 1]
+channel: {reliable_zone: {max_distance_m: 100}}
+episode: {max_steps: %d}
+"""
+EAST, WEST = 0, 2
+SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+PAPER = os.path.join(SOURCE, "scenarios", "paper.yaml")
+
+
+class Corridor(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+        self.path = self.scenario(200)
+
+    def tearDown(self):
+        self.dir.cleanup()
+
+    def scenario(self, max_steps, name="corridor.yaml"):
+        path = os.path.join(self.dir.name, name)
+        with open(path, "w") as f:
+            f.write(CORRIDOR % max_steps)
+        return path
+
+
+class SingleEnvironment(Corridor):
+    def test_the_straight_route_pays_the_hand_computed_rewards_and_terminates(self):
+        env = skyroute.make(self.path, seed=0)
+        obs, info = env.reset(seed=0)
+        self.assertEqual(obs.shape, env.observation_space.shape)
+        self.assertEqual(obs.dtype, np.float32)
+        self.assertEqual(info, {})
+        rewards, ends = [], []
+        for _ in range(4):
+            obs, reward, terminated, truncated, info = env.step(EAST)
+            self.assertIsInstance(reward, float)
+            self.assertTrue(env.observation_space.contains(obs))
+            rewards.append(reward)
+            ends.append((terminated, truncated))
+        self.assertEqual(rewards, [-1.0, -0.3, -1.0, 10.0])
+        self.assertEqual(ends, [(False, False)] * 3 + [(True, False)])
+        self.assertEqual(info["cell"], 1 * 5 + 4)  # (4, 1), row-major
+        self.assertEqual(info["length_m"], 100.0)
+
+    def test_the_step_limit_truncates_without_terminating(self):
+        env = skyroute.make(self.scenario(3), seed=0)
+        env.reset()
+        ends = [env.step(WEST)[2:4] for _ in range(3)]  # west of the start: refused moves
+        self.assertEqual(ends, [(False, False), (False, False), (False, True)])
+
+    def test_a_step_after_the_end_is_refused_until_reset(self):
+        env = skyroute.make(self.scenario(1), seed=0)
+        env.reset()
+        env.step(EAST)
+        with self.assertRaisesRegex(ValueError, "before a reset"):
+            env.step(EAST)
+        env.reset()
+        self.assertEqual(env.step(EAST)[1], -1.0)
+
+    def test_a_step_before_the_first_reset_is_refused(self):
+        with self.assertRaisesRegex(ValueError, "step before reset"):
+            skyroute.make(self.path).step(EAST)
+
+    def test_bad_actions_raise_and_change_nothing(self):
+        env = skyroute.make(self.path)
+        env.reset()
+        with self.assertRaisesRegex(ValueError, r"env 0: action 4 is outside the action set \(0..3\)"):
+            env.step(4)
+        with self.assertRaises(TypeError):
+            env.step(1.0)
+        self.assertEqual(env.step(EAST)[1], -1.0)  # still the first move
+
+    def test_a_missing_scenario_raises_the_command_lines_message(self):
+        with self.assertRaisesRegex(ValueError, "no-such.yaml"):
+            skyroute.make(os.path.join(self.dir.name, "no-such.yaml"))
+
+    def test_a_bad_key_names_file_line_and_key(self):
+        path = os.path.join(self.dir.name, "bad.yaml")
+        with open(path, "w") as f:
+            f.write((CORRIDOR % 200).replace("max_steps", "max_stepz"))
+        with self.assertRaisesRegex(ValueError, r"bad.yaml:7:\d+: .*max_stepz"):
+            skyroute.make(path)
+
+
+class VectorEnvironment(Corridor):
+    def test_shapes_dtypes_and_spaces(self):
+        envs = skyroute.make_vector(self.path, num_envs=3, seed=5)
+        obs, infos = envs.reset(seed=5)
+        self.assertEqual(obs.shape, (3, envs.single_observation_space.shape[0]))
+        self.assertEqual(obs.dtype, np.float32)
+        self.assertEqual(envs.single_action_space.n, 4)
+        self.assertTrue(envs.observation_space.contains(obs))
+        obs, rewards, terminated, truncated, infos = envs.step(np.array([0, 1, 2]))
+        self.assertEqual(rewards.dtype, np.float64)
+        self.assertEqual(terminated.dtype, np.bool_)
+        self.assertEqual(truncated.dtype, np.bool_)
+        self.assertEqual(rewards.shape, (3,))
+        self.assertTrue(envs.observation_space.contains(obs))
+        for key in skyroute.INFO_KEYS:
+            self.assertEqual(infos[key].shape, (3,))
+            self.assertTrue(infos["_" + key].all())
+
+    def test_autoreset_on_the_step_after_the_end(self):
+        envs = skyroute.make_vector(self.path, num_envs=2, seed=0)
+        first, _ = envs.reset(seed=0)
+        for _ in range(3):
+            envs.step(np.array([EAST, WEST]))
+        obs, rewards, terminated, truncated, _ = envs.step(np.array([EAST, WEST]))
+        self.assertEqual(list(terminated), [True, False])
+        obs, rewards, terminated, truncated, _ = envs.step(np.array([EAST, WEST]))
+        np.testing.assert_array_equal(obs[0], first[0])  # the reset observation
+        self.assertEqual(rewards[0], 0.0)
+        self.assertFalse(terminated[0] or truncated[0])
+        self.assertEqual(envs.step(np.array([EAST, WEST]))[1][0], -1.0)  # a new episode
+
+    def test_the_batch_is_its_single_environments_slot_by_slot(self):
+        rng = np.random.default_rng(7)
+        envs = skyroute.make_vector(PAPER, num_envs=4, seed=10)
+        singles = [skyroute.make(PAPER, seed=10 + i) for i in range(4)]
+        batch_obs, _ = envs.reset(seed=10)
+        for i, env in enumerate(singles):
+            np.testing.assert_array_equal(env.reset(seed=10 + i)[0], batch_obs[i])
+        ended = [False] * 4
+        for _ in range(300):
+            actions = rng.integers(0, 4, size=4)
+            obs, rewards, terminated, truncated, _ = envs.step(actions)
+            for i, env in enumerate(singles):
+                if ended[i]:  # the batch resets by itself; the single one is told to
+                    single_obs, single_reward = env.reset()[0], 0.0
+                    single_end = (False, False)
+                else:
+                    single_obs, single_reward, *single_end, _ = env.step(int(actions[i]))
+                np.testing.assert_array_equal(obs[i], single_obs)
+                self.assertEqual(rewards[i], single_reward)
+                self.assertEqual((terminated[i], truncated[i]), tuple(single_end))
+                ended[i] = bool(terminated[i] or truncated[i])
+
+    def test_the_same_seed_gives_the_same_episode(self):
+        def episode():
+            envs = skyroute.make_vector(PAPER, num_envs=8, seed=3)
+            rng = np.random.default_rng(11)
+            trace = [envs.reset(seed=3)[0]]
+            for _ in range(200):
+                obs, rewards, *_ = envs.step(rng.integers(0, 4, size=8))
+                trace += [obs, rewards]
+            return trace
+
+        for a, b in zip(episode(), episode()):
+            np.testing.assert_array_equal(a, b)
+
+    def test_bad_action_batches_raise(self):
+        envs = skyroute.make_vector(self.path, num_envs=2)
+        envs.reset()
+        with self.assertRaisesRegex(ValueError, r"shape \(2,\), got \(3,\)"):
+            envs.step(np.array([0, 0, 0]))
+        with self.assertRaisesRegex(TypeError, "integers"):
+            envs.step(np.array([0.0, 1.0]))
+        with self.assertRaisesRegex(ValueError, "env 1: action -1 is outside"):
+            envs.step(np.array([0, -1]))
+        with self.assertRaisesRegex(ValueError, "num_envs"):
+            skyroute.make_vector(self.path, num_envs=0)
+
+
+if __name__ == "__main__":
+    unittest.main()
