@@ -17,7 +17,7 @@ RECORD ?= $(DEMO_OUT)/run.db
 # The in-process unit tests under AddressSanitizer and UndefinedBehaviorSanitizer (CI).
 UNIT_TESTS = common_test cellular_channel_test sim_world_test planner_test learner_test results_test \
              experiment_test mission_test \
-             recorder_test viz_render_test architecture_test
+             recorder_test viz_render_test architecture_test gym_env_test
 
 # The threaded parts under ThreadSanitizer: the experiment runner's worker threads, the
 # recorder's DDS threads and main loop and its storing thread, the launcher's watch fed by
@@ -81,6 +81,7 @@ bench: build
 	$(BUILD)/bin/bench_fleet --map 20000:100 --uavs 10 --interference --header
 	$(BUILD)/bin/bench_fleet --map 20000:100 --uavs 30 --interference
 	$(BUILD)/bin/bench_fleet --map 20000:100 --uavs 100 --interference
+	PYTHONPATH=$(BUILD)/python /usr/bin/python3 bench/bench_python_envs.py --bin $(BUILD)/bin --header
 
 sanitize-unit: deps
 	cmake -S . -B build-sanitize-unit -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -34,3 +34,7 @@ target_compile_definitions(bench_learners PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT
 
 add_executable(bench_fleet bench_fleet.cc)
 target_link_libraries(bench_fleet PRIVATE skyroute_planner skyroute_channel CLI11::CLI11)
+
+add_executable(bench_gym_env bench_gym_env.cc)
+target_link_libraries(bench_gym_env PRIVATE skyroute_gym_env CLI11::CLI11)
+target_compile_definitions(bench_gym_env PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

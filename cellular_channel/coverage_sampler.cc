@@ -49,4 +49,13 @@ CoverageField sampleCoverage(const Scenario& scenario, const ChannelModel& model
   return field;
 }
 
+double coverageSpacing(const Scenario& scenario, double requested_m) {
+  constexpr double kMaxCoverageSamples = 400000.0;
+  if (requested_m > 0.0) return requested_m;
+  const double width_m = scenario.grid.cols() * scenario.grid.cellSize();
+  const double height_m = scenario.grid.rows() * scenario.grid.cellSize();
+  return std::max(scenario.grid.cellSize() / 10.0,
+                  std::sqrt(width_m * height_m / kMaxCoverageSamples));
+}
+
 }  // namespace skyroute

@@ -14,4 +14,8 @@ namespace skyroute {
 // edge by less than one sample). Throws std::invalid_argument for sample_m <= 0.
 CoverageField sampleCoverage(const Scenario& scenario, const ChannelModel& model, double sample_m);
 
+// The coverage raster's spacing for a figure: `requested_m`, or a tenth of a cell with at
+// most 400k samples over the map when 0.
+double coverageSpacing(const Scenario& scenario, double requested_m);
+
 }  // namespace skyroute

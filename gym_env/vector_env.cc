@@ -71,8 +71,17 @@ void VectorEnv::exchange(const ActionBatch& actions, float* observations) {
     throw std::invalid_argument(text);
   }
   const std::size_t size = static_cast<std::size_t>(observationSize());
-  for (std::size_t i = 0; i < last_.size(); ++i)
-    inputs_.encode(observationOf(last_, i, scenario_.grid), observations + i * size);
+  trails_.resize(last_.size());
+  for (std::size_t i = 0; i < last_.size(); ++i) {
+    const Observation o = observationOf(last_, i, scenario_.grid);
+    inputs_.encode(o, observations + i * size);
+    Trail& trail = trails_[i];
+    if (last_.flags[i] & kAfterReset) trail = Trail{};
+    trail.cells.push_back(o.position);
+    trail.length_m += last_.length_m[i];
+    trail.reliable_length_m += last_.reliable_length_m[i];
+    trail.reached_goal = (last_.flags[i] & kTerminated) != 0;
+  }
 }
 
 }  // namespace skyroute

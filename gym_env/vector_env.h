@@ -49,6 +49,13 @@ class VectorEnv {
 
   // The last step's batch as the world made it: cells, serving sites, lengths, flags.
   const ObservationBatch& lastBatch() const { return last_; }
+  // Per slot, its episode so far: the cells flown, take-off first, and the metres.
+  struct Trail {
+    std::vector<Cell> cells;
+    double length_m = 0.0, reliable_length_m = 0.0;
+    bool reached_goal = false;
+  };
+  const std::vector<Trail>& trails() const { return trails_; }
 
  private:
   void exchange(const ActionBatch& actions, float* observations);
@@ -61,6 +68,7 @@ class VectorEnv {
   bool autoreset_;
   std::optional<WorldBatch> worlds_;
   std::vector<std::uint8_t> ended_;  // per slot: its episode ended at the last step
+  std::vector<Trail> trails_;
   ObservationBatch last_;
   std::uint32_t tick_ = 0;
 };

@@ -14,3 +14,4 @@ add_library(skyroute_planner
   space_time_search.cc
 )
 target_link_libraries(skyroute_planner PUBLIC skyroute_world skyroute_channel skyroute_common)
+skyroute_module_ready(skyroute_planner)

@@ -5,11 +5,13 @@
 
 namespace skyroute {
 
+OptimalPlan exactPlan(const GridWorld& world, double gamma) {
+  return world.radio().legs.empty() ? solveExactOptimum(world, gamma)
+                                    : solveExactOptimum(LegMdp(world), gamma);
+}
+
 RunResult planOptimal(const Scenario& scenario, GridWorld world, std::uint64_t seed) {
-  // With mobility legs the plan is per (cell, serving cell) entry, o.mdp_state.
-  const OptimalPlan plan = world.radio().legs.empty()
-                               ? solveExactOptimum(world, scenario.learning.gamma)
-                               : solveExactOptimum(LegMdp(world), scenario.learning.gamma);
+  const OptimalPlan plan = exactPlan(world, scenario.learning.gamma);
   RunResult result;
   result.algorithm = kOptimalName;
   result.seed = seed;

@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -15,7 +16,10 @@
 #include "cellular_channel/channel_model.h"
 #include "common/error.h"
 #include "common/scenario.h"
+#include "gym_env/env_figure.h"
 #include "gym_env/vector_env.h"
+#include "planner/exact_optimum.h"
+#include "sim_world/rollout.h"
 
 namespace py = pybind11;
 
@@ -28,8 +32,8 @@ class PythonVectorEnv {
   PythonVectorEnv(const std::string& scenario_path, int num_envs, std::uint64_t seed,
                   bool autoreset)
       : scenario_(std::make_unique<Scenario>(loadScenario(scenario_path))),
-        radio_(
-            std::make_unique<RadioMap>(buildRadioMap(*scenario_, *makeChannelModel(*scenario_)))),
+        model_(makeChannelModel(*scenario_)),
+        radio_(std::make_unique<RadioMap>(buildRadioMap(*scenario_, *model_))),
         env_(*scenario_, *radio_, num_envs, seed, autoreset) {}
 
   int numEnvs() const { return env_.numEnvs(); }
@@ -47,6 +51,17 @@ class PythonVectorEnv {
     py::array_t<float> observations(shape());
     env_.reset(seed, observations.mutable_data());
     return observations;
+  }
+
+  // The map with the first environments' paths this episode, RGB (height, width, 3).
+  py::array_t<std::uint8_t> render() {
+    if (!figure_) figure_ = std::make_unique<EnvFigure>(*scenario_, *model_);
+    const cv::Mat image = figure_->draw(env_.trails());
+    py::array_t<std::uint8_t> rgb({image.rows, image.cols, 3});
+    for (int row = 0; row < image.rows; ++row)
+      std::copy(image.ptr<std::uint8_t>(row), image.ptr<std::uint8_t>(row) + 3 * image.cols,
+                rgb.mutable_data(row, 0, 0));
+    return rgb;
   }
 
   py::tuple step(const py::array& actions) {
@@ -96,9 +111,42 @@ class PythonVectorEnv {
   }
 
   std::unique_ptr<Scenario> scenario_;
+  std::unique_ptr<ChannelModel> model_;
   std::unique_ptr<RadioMap> radio_;
   VectorEnv env_;
+  std::unique_ptr<EnvFigure> figure_;  // made on the first render()
 };
+
+// The exact optimum of a scenario (planner/exact_optimum.h) as plain Python: its route
+// flown once from the take-off, the actions that fly it, its metrics and V(s).
+py::dict optimum(const std::string& scenario_path) {
+  const Scenario scenario = loadScenario(scenario_path);
+  const RadioMap radio = buildRadioMap(scenario, *makeChannelModel(scenario));
+  GridWorld world(scenario, radio);
+  const OptimalPlan plan = exactPlan(world, scenario.learning.gamma);
+  py::list actions;
+  const Rollout route = rollout(
+      world,
+      [&](const Observation& o) {
+        const int a = plan.policy[static_cast<std::size_t>(o.mdp_state)];
+        actions.append(a);
+        return a;
+      },
+      0);
+  py::list path;
+  for (const Cell& c : route.path) path.append(py::make_tuple(c.x, c.y, c.z));
+  py::dict result;
+  result["actions"] = actions;
+  result["path"] = path;
+  result["return"] = route.stats.episode_return;
+  result["steps"] = route.stats.steps;
+  result["length_m"] = route.stats.length_m;
+  result["reliable_length_m"] = route.stats.reliable_length_m;
+  result["coverage_reliability"] = route.stats.coverageReliability();
+  result["reached_goal"] = route.stats.reached_goal;
+  result["values"] = py::array_t<double>(plan.values.size(), plan.values.data());
+  return result;
+}
 
 }  // namespace
 }  // namespace skyroute
@@ -121,5 +169,7 @@ PYBIND11_MODULE(_skyroute, m) {
       .def_property_readonly("name", &skyroute::PythonVectorEnv::name)
       .def("bounds", &skyroute::PythonVectorEnv::bounds)
       .def("reset", &skyroute::PythonVectorEnv::reset, py::arg("seed") = py::none())
-      .def("step", &skyroute::PythonVectorEnv::step, py::arg("actions"));
+      .def("step", &skyroute::PythonVectorEnv::step, py::arg("actions"))
+      .def("render", &skyroute::PythonVectorEnv::render);
+  m.def("optimum", &skyroute::optimum, py::arg("scenario"));
 }

@@ -15,16 +15,6 @@
 namespace skyroute {
 
 // The most samples the coverage raster takes: keeps rendering well under a second.
-constexpr double kMaxCoverageSamples = 400000.0;
-
-double coverageSpacing(const Scenario& scenario, double requested_m) {
-  if (requested_m > 0.0) return requested_m;
-  const double width_m = scenario.grid.cols() * scenario.grid.cellSize();
-  const double height_m = scenario.grid.rows() * scenario.grid.cellSize();
-  return std::max(scenario.grid.cellSize() / 10.0,
-                  std::sqrt(width_m * height_m / kMaxCoverageSamples));
-}
-
 namespace {
 
 std::string seedList(const std::vector<std::uint64_t>& seeds) {

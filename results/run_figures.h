@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cellular_channel/channel_model.h"
+#include "cellular_channel/coverage_sampler.h"  // coverageSpacing, which callers use with it
 #include "cellular_channel/handover.h"
 #include "results/run_contents.h"
 #include "viz_render/render_input.h"
@@ -23,10 +24,6 @@ struct RunFigureOptions {
   double sample_m = 0.0;  // coverage raster spacing; 0: a tenth of a cell (at most 400k samples)
   bool quiet = false;     // print only errors
 };
-
-// The coverage raster's spacing: `requested_m`, or a tenth of a cell with at most 400k
-// samples over the map when 0.
-double coverageSpacing(const Scenario& scenario, double requested_m);
 
 // The run's own channel model. Throws UsageError when the run has no scenario,
 // ConfigError when its model is unknown here (or needs files this machine lacks).

@@ -17,3 +17,4 @@ add_library(skyroute_render canvas.cc map_figure.cc curve_figure.cc front_figure
 target_include_directories(skyroute_render SYSTEM PUBLIC ${OPENCV_INCLUDE_DIR})
 target_link_libraries(skyroute_render PUBLIC skyroute_common ${OPENCV_RENDER_LIBRARIES}
                       PRIVATE PNG::PNG)
+skyroute_module_ready(skyroute_render)

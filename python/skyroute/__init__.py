@@ -46,6 +46,12 @@ def _scenario_path(scenario):
     return path
 
 
+def _render_mode(mode):
+    if mode not in (None, "rgb_array"):
+        raise ValueError(f"render_mode must be None or 'rgb_array', got {mode!r}")
+    return mode
+
+
 def _seed(seed):
     if seed is None:
         return None
@@ -61,9 +67,9 @@ def _seed(seed):
 class VectorEnv(_VectorBase):
     """num_envs single-UAV environments of one scenario, stepped together in C++."""
 
-    metadata = {"render_modes": [], "autoreset_mode": "NextStep"}
+    metadata = {"render_modes": ["rgb_array"], "autoreset_mode": "NextStep"}
 
-    def __init__(self, scenario, num_envs, seed=0):
+    def __init__(self, scenario, num_envs, seed=0, render_mode="rgb_array"):
         self._core = _skyroute.VectorEnvCore(_scenario_path(scenario), int(num_envs),
                                              _seed(seed), True)
         self.num_envs = self._core.num_envs
@@ -72,7 +78,7 @@ class VectorEnv(_VectorBase):
         self.single_action_space = spaces.discrete(self._core.action_count)
         self.observation_space = spaces.batched_box(low, high, self.num_envs)
         self.action_space = spaces.batched_discrete(self._core.action_count, self.num_envs)
-        self.render_mode = None
+        self.render_mode = _render_mode(render_mode)
         if gymnasium is not None and hasattr(gymnasium.vector, "AutoresetMode"):
             self.metadata = dict(self.metadata,
                                  autoreset_mode=gymnasium.vector.AutoresetMode.NEXT_STEP)
@@ -87,6 +93,11 @@ class VectorEnv(_VectorBase):
             infos["_" + key] = np.ones(self.num_envs, dtype=bool)
         return observations, rewards, terminations, truncations, infos
 
+    def render(self):
+        """The map over its RSRP heatmap with the first 8 environments' paths this
+        episode: an RGB array (height, width, 3) of uint8; None with render_mode None."""
+        return self._core.render() if self.render_mode else None
+
     def close(self, **kwargs):
         pass
 
@@ -94,14 +105,14 @@ class VectorEnv(_VectorBase):
 class Env(_EnvBase):
     """One single-UAV environment; a step after the end is refused until reset()."""
 
-    metadata = {"render_modes": []}
+    metadata = {"render_modes": ["rgb_array"]}
 
-    def __init__(self, scenario, seed=0):
+    def __init__(self, scenario, seed=0, render_mode="rgb_array"):
         self._core = _skyroute.VectorEnvCore(_scenario_path(scenario), 1, _seed(seed), False)
         low, high = self._core.bounds()
         self.observation_space = spaces.box(low, high)
         self.action_space = spaces.discrete(self._core.action_count)
-        self.render_mode = None
+        self.render_mode = _render_mode(render_mode)
 
     def reset(self, *, seed=None, options=None):
         return self._core.reset(_seed(seed))[0], {}
@@ -115,18 +126,30 @@ class Env(_EnvBase):
         return (observations[0], float(rewards[0]), bool(terminations[0]),
                 bool(truncations[0]), info)
 
+    def render(self):
+        """The map with this episode's path so far: RGB (height, width, 3) uint8."""
+        return self._core.render() if self.render_mode else None
+
     def close(self):
         pass
 
 
-def make_vector(scenario, num_envs, seed=0):
+def make_vector(scenario, num_envs, seed=0, render_mode="rgb_array"):
     """A batch of num_envs environments of the scenario file (slot i seeded seed + i)."""
-    return VectorEnv(scenario, num_envs, seed)
+    return VectorEnv(scenario, num_envs, seed, render_mode)
 
 
-def make(scenario, seed=0):
+def make(scenario, seed=0, render_mode="rgb_array"):
     """One environment of the scenario file."""
-    return Env(scenario, seed)
+    return Env(scenario, seed, render_mode)
+
+
+def optimum(scenario):
+    """The scenario's exact optimum (planner/exact_optimum.h): a dict of its route flown
+    from the take-off ("actions", "path" as (x, y, layer) cells, take-off first), its
+    "return", "steps", "length_m", "reliable_length_m", "coverage_reliability",
+    "reached_goal", and "values", V(s) per state as a numpy array."""
+    return _skyroute.optimum(_scenario_path(scenario))
 
 
 def _environment_id(file_name):

@@ -97,6 +97,49 @@ class SingleEnvironment(Corridor):
             skyroute.make(path)
 
 
+class Optimum(Corridor):
+    def test_the_corridors_optimum_is_straight_east(self):
+        best = skyroute.optimum(self.path)
+        self.assertEqual(best["actions"], [EAST] * 4)
+        self.assertEqual(best["path"], [(x, 1, 0) for x in range(5)])
+        self.assertEqual(best["return"], sum([-1.0, -0.3, -1.0, 10.0]))
+        self.assertTrue(best["reached_goal"])
+        self.assertEqual(best["length_m"], 400.0)
+        # (2, 1)'s centre is on the zone's edge: the cell is reliable (its reward), but the
+        # path only touches the disc, so no length of it is inside (eq. 4)
+        self.assertEqual(best["reliable_length_m"], 0.0)
+        self.assertEqual(best["values"].shape, (15,))
+
+    def test_its_actions_fly_the_same_return_in_the_environment(self):
+        best = skyroute.optimum(PAPER)
+        env = skyroute.make(PAPER)
+        env.reset()
+        paid, terminated = [], False
+        for action in best["actions"]:
+            _, reward, terminated, truncated, _ = env.step(action)
+            paid.append(reward)
+        self.assertTrue(terminated)
+        self.assertEqual(sum(paid), best["return"])
+
+
+class Render(Corridor):
+    def test_the_map_with_the_paths_is_an_rgb_array(self):
+        envs = skyroute.make_vector(self.path, num_envs=2)
+        envs.reset()
+        before = envs.render()
+        self.assertEqual(before.dtype, np.uint8)
+        self.assertEqual(before.ndim, 3)
+        self.assertEqual(before.shape[2], 3)
+        self.assertEqual(before.shape[1], 800)
+        envs.step(np.array([EAST, EAST]))
+        after = envs.render()
+        self.assertEqual(after.shape, before.shape)
+        self.assertTrue((after != before).any())  # the paths grew
+        self.assertIsNone(skyroute.make(self.path, render_mode=None).render())
+        with self.assertRaisesRegex(ValueError, "render_mode"):
+            skyroute.make(self.path, render_mode="human")
+
+
 class VectorEnvironment(Corridor):
     def test_shapes_dtypes_and_spaces(self):
         envs = skyroute.make_vector(self.path, num_envs=3, seed=5)
