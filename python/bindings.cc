@@ -40,6 +40,9 @@ class PythonVectorEnv {
   int observationSize() const { return env_.observationSize(); }
   int actionCount() const { return env_.actionCount(); }
   std::string name() const { return scenario_->name; }
+  py::tuple gridShape() const {
+    return py::make_tuple(scenario_->grid.cols(), scenario_->grid.rows());
+  }
 
   py::tuple bounds() const {
     py::array_t<float> low(observationSize()), high(observationSize());
@@ -167,6 +170,7 @@ PYBIND11_MODULE(_skyroute, m) {
       .def_property_readonly("observation_size", &skyroute::PythonVectorEnv::observationSize)
       .def_property_readonly("action_count", &skyroute::PythonVectorEnv::actionCount)
       .def_property_readonly("name", &skyroute::PythonVectorEnv::name)
+      .def_property_readonly("grid_shape", &skyroute::PythonVectorEnv::gridShape)
       .def("bounds", &skyroute::PythonVectorEnv::bounds)
       .def("reset", &skyroute::PythonVectorEnv::reset, py::arg("seed") = py::none())
       .def("step", &skyroute::PythonVectorEnv::step, py::arg("actions"))

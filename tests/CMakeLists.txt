@@ -74,7 +74,7 @@ if(SKYROUTE_PYTHON)
   add_test(NAME python.Environments
     COMMAND ${Python_EXECUTABLE} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python -v)
   set_tests_properties(python.Environments PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SKYROUTE_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 endif()
 
 skyroute_test(results_test

@@ -18,6 +18,7 @@ import os
 import numpy as np
 
 from . import _skyroute, spaces
+from .results import read_results
 
 try:
     import gymnasium
@@ -73,6 +74,7 @@ class VectorEnv(_VectorBase):
         self._core = _skyroute.VectorEnvCore(_scenario_path(scenario), int(num_envs),
                                              _seed(seed), True)
         self.num_envs = self._core.num_envs
+        self.grid_shape = self._core.grid_shape  # (columns, rows) of the map's cells
         low, high = self._core.bounds()
         self.single_observation_space = spaces.box(low, high)
         self.single_action_space = spaces.discrete(self._core.action_count)
@@ -109,6 +111,7 @@ class Env(_EnvBase):
 
     def __init__(self, scenario, seed=0, render_mode="rgb_array"):
         self._core = _skyroute.VectorEnvCore(_scenario_path(scenario), 1, _seed(seed), False)
+        self.grid_shape = self._core.grid_shape  # (columns, rows) of the map's cells
         low, high = self._core.bounds()
         self.observation_space = spaces.box(low, high)
         self.action_space = spaces.discrete(self._core.action_count)

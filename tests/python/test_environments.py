@@ -3,6 +3,7 @@ checker applies and against values worked out by hand on the corridor scenario o
 tests/test_scenarios.h: from (0, 1) to (4, 1) straight east, rewards -1, -0.3 (the
 reliable cell), -1, then +10 at the destination."""
 import os
+import subprocess
 import tempfile
 import unittest
 
@@ -21,6 +22,7 @@ episode: {max_steps: %d}
 EAST, WEST = 0, 2
 SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 PAPER = os.path.join(SOURCE, "scenarios", "paper.yaml")
+BIN = os.environ.get("SKYROUTE_BIN_DIR", os.path.join(SOURCE, "build", "bin"))
 
 
 class Corridor(unittest.TestCase):
@@ -120,6 +122,43 @@ class Optimum(Corridor):
             paid.append(reward)
         self.assertTrue(terminated)
         self.assertEqual(sum(paid), best["return"])
+
+
+class AgainstTrain(Corridor):
+    """The command line's run of the same scenario, read back with read_results."""
+
+    def train(self, scenario):
+        out = os.path.join(self.dir.name, "out")
+        subprocess.run([os.path.join(BIN, "skyroute"), "train", scenario, "--inproc",
+                        "--algo", "qlearning,optimal", "--seeds", "1-2", "--out", out],
+                       check=True, capture_output=True)
+        return skyroute.read_results(out)
+
+    def test_the_optimums_actions_earn_trains_optimal_return_to_the_bit(self):
+        results = self.train(PAPER)
+        per_seed = results["summary"]["algorithms"]["optimal"]["per_seed"]
+        best = skyroute.optimum(PAPER)
+        env = skyroute.make(PAPER)
+        env.reset()
+        paid = 0.0
+        for action in best["actions"]:
+            paid += env.step(action)[1]
+        self.assertEqual([s["return"] for s in per_seed], [paid, paid])
+        self.assertEqual(results["paths"][("optimal", 1)], best["path"])
+
+    def test_read_results_gives_the_curves_and_paths_by_algorithm_and_seed(self):
+        results = self.train(self.path)
+        self.assertEqual(sorted(results["paths"]),
+                         [("optimal", 1), ("optimal", 2), ("qlearning", 1), ("qlearning", 2)])
+        self.assertEqual(results["paths"][("optimal", 1)], [(x, 1, 0) for x in range(5)])
+        curve = results["curves"][("qlearning", 1)]
+        self.assertEqual(list(curve["episode"]), list(range(len(curve["episode"]))))
+        self.assertEqual(set(curve), {"episode", "return", "steps", "coverage_reliability",
+                                      "epsilon"})
+        self.assertIsNone(results["table"])
+        self.assertEqual(results["weights"], {})
+        with self.assertRaisesRegex(FileNotFoundError, "summary.json"):
+            skyroute.read_results(self.dir.name)
 
 
 class Render(Corridor):
