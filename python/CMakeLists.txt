@@ -17,7 +17,7 @@ set_target_properties(_skyroute PROPERTIES CXX_VISIBILITY_PRESET hidden)
 target_link_libraries(_skyroute PRIVATE skyroute_gym_env skyroute_planner)
 set_target_properties(_skyroute PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SKYROUTE_PYTHON_PACKAGE_DIR})
 
-set(SKYROUTE_PYTHON_FILES __init__.py results.py spaces.py)
+set(SKYROUTE_PYTHON_FILES __init__.py fleet.py results.py spaces.py)
 foreach(file ${SKYROUTE_PYTHON_FILES})
   configure_file(skyroute/${file} ${SKYROUTE_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
 endforeach()

@@ -17,6 +17,7 @@
 #include "common/error.h"
 #include "common/scenario.h"
 #include "gym_env/env_figure.h"
+#include "gym_env/fleet_env.h"
 #include "gym_env/vector_env.h"
 #include "planner/exact_optimum.h"
 #include "sim_world/rollout.h"
@@ -120,6 +121,59 @@ class PythonVectorEnv {
   std::unique_ptr<EnvFigure> figure_;  // made on the first render()
 };
 
+// A scenario's fleet (gym_env/fleet_env.h) over numpy arrays, agents in mission order.
+class PythonFleetEnv {
+ public:
+  PythonFleetEnv(const std::string& scenario_path, std::uint64_t seed)
+      : scenario_(std::make_unique<Scenario>(loadScenario(scenario_path))),
+        radio_(
+            std::make_unique<RadioMap>(buildRadioMap(*scenario_, *makeChannelModel(*scenario_)))),
+        env_(*scenario_, *radio_, seed) {}
+
+  std::vector<std::string> agentIds() const {
+    std::vector<std::string> ids;
+    for (int a = 0; a < env_.agents(); ++a) ids.push_back(env_.agentId(a));
+    return ids;
+  }
+  int observationSize() const { return env_.observationSize(); }
+  int actionCount() const { return env_.actionCount(); }
+  py::tuple bounds() const {
+    py::array_t<float> low(observationSize()), high(observationSize());
+    env_.observationBounds(low.mutable_data(), high.mutable_data());
+    return py::make_tuple(low, high);
+  }
+  py::array_t<float> reset(std::optional<std::uint64_t> seed) {
+    py::array_t<float> observations(shape());
+    env_.reset(seed, observations.mutable_data());
+    return observations;
+  }
+  // actions: one per agent (those of agents no longer flying are ignored).
+  py::tuple step(const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& a) {
+    const py::ssize_t n = env_.agents();
+    if (a.ndim() != 1 || a.shape(0) != n) throw py::value_error("one action per agent");
+    py::array_t<float> observations(shape());
+    py::array_t<double> rewards(n);
+    py::array_t<bool> terminated(n), truncated(n);
+    env_.step(a.data(), observations.mutable_data(), rewards.mutable_data(),
+              reinterpret_cast<std::uint8_t*>(terminated.mutable_data()),
+              reinterpret_cast<std::uint8_t*>(truncated.mutable_data()));
+    return py::make_tuple(observations, rewards, terminated, truncated);
+  }
+  std::vector<int> cells() const {
+    std::vector<int> cells;
+    for (int a = 0; a < env_.agents(); ++a) cells.push_back(env_.cell(a));
+    return cells;
+  }
+  std::vector<std::pair<int, int>> conflicts() const { return env_.conflicts(); }
+
+ private:
+  std::vector<py::ssize_t> shape() const { return {env_.agents(), observationSize()}; }
+
+  std::unique_ptr<Scenario> scenario_;
+  std::unique_ptr<RadioMap> radio_;
+  FleetEnv env_;
+};
+
 // The exact optimum of a scenario (planner/exact_optimum.h) as plain Python: its route
 // flown once from the take-off, the actions that fly it, its metrics and V(s).
 py::dict optimum(const std::string& scenario_path) {
@@ -175,5 +229,15 @@ PYBIND11_MODULE(_skyroute, m) {
       .def("reset", &skyroute::PythonVectorEnv::reset, py::arg("seed") = py::none())
       .def("step", &skyroute::PythonVectorEnv::step, py::arg("actions"))
       .def("render", &skyroute::PythonVectorEnv::render);
+  py::class_<skyroute::PythonFleetEnv>(m, "FleetEnvCore")
+      .def(py::init<const std::string&, std::uint64_t>(), py::arg("scenario"), py::arg("seed"))
+      .def_property_readonly("agent_ids", &skyroute::PythonFleetEnv::agentIds)
+      .def_property_readonly("observation_size", &skyroute::PythonFleetEnv::observationSize)
+      .def_property_readonly("action_count", &skyroute::PythonFleetEnv::actionCount)
+      .def("bounds", &skyroute::PythonFleetEnv::bounds)
+      .def("reset", &skyroute::PythonFleetEnv::reset, py::arg("seed") = py::none())
+      .def("step", &skyroute::PythonFleetEnv::step, py::arg("actions"))
+      .def("cells", &skyroute::PythonFleetEnv::cells)
+      .def("conflicts", &skyroute::PythonFleetEnv::conflicts);
   m.def("optimum", &skyroute::optimum, py::arg("scenario"));
 }

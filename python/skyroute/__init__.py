@@ -176,3 +176,5 @@ def _register():
 
 
 _register()
+
+from .fleet import FleetEnv, make_fleet  # noqa: E402 (after _scenario_path, which it uses)

@@ -161,6 +161,57 @@ class AgainstTrain(Corridor):
             skyroute.read_results(self.dir.name)
 
 
+class Fleet(Corridor):
+    """Two UAVs along the corridor, A east and B west: they meet in (2, 1) after two
+    moves, closer than the 100 m separation (the same cell); one cell apart (100 m) they
+    are not. Each pays the corridor's -1, -0.3, -1, +10 and leaves the agents."""
+
+    def fleet(self):
+        path = os.path.join(self.dir.name, "fleet.yaml")
+        with open(path, "w") as f:
+            f.write((CORRIDOR % 200) + "fleet:\n  missions:\n"
+                    "    - {id: A, start: [0, 1], goal: [4, 1]}\n"
+                    "    - {id: B, start: [4, 1], goal: [0, 1]}\n")
+        return skyroute.make_fleet(path, seed=0)
+
+    def test_two_agents_meet_pay_and_leave(self):
+        env = self.fleet()
+        self.assertEqual(env.possible_agents, ["A", "B"])
+        observations, infos = env.reset(seed=0)
+        self.assertEqual(sorted(observations), ["A", "B"])
+        self.assertEqual(infos["A"], {"cell": 5, "conflicts": []})
+        self.assertTrue(env.observation_space("A").contains(observations["A"]))
+        self.assertEqual(env.action_space("B").n, 4)
+        paid, met = {"A": [], "B": []}, []
+        for _ in range(4):
+            observations, rewards, terminated, truncated, infos = env.step({"A": EAST, "B": WEST})
+            for agent in rewards:
+                paid[agent].append(rewards[agent])
+            met.append(infos["A"]["conflicts"])
+            self.assertEqual(infos["A"]["conflicts"] != [], infos["B"]["conflicts"] != [])
+        self.assertEqual(paid, {"A": [-1.0, -0.3, -1.0, 10.0], "B": [-1.0, -0.3, -1.0, 10.0]})
+        self.assertEqual(met, [[], ["B"], [], []])
+        self.assertEqual(terminated, {"A": True, "B": True})
+        self.assertEqual(env.agents, [])
+        with self.assertRaisesRegex(ValueError, "call reset"):
+            env.step({})
+
+    def test_actions_must_name_the_agents_flying(self):
+        env = self.fleet()
+        env.reset()
+        with self.assertRaisesRegex(ValueError, r"missing \['B'\]"):
+            env.step({"A": EAST})
+        with self.assertRaisesRegex(ValueError, "agent B: action 9 is outside"):
+            env.step({"A": EAST, "B": 9})
+        with self.assertRaises(TypeError):
+            env.step({"A": EAST, "B": 0.5})
+        self.assertEqual(env.step({"A": EAST, "B": WEST})[1], {"A": -1.0, "B": -1.0})
+
+    def test_a_scenario_without_missions_is_refused(self):
+        with self.assertRaisesRegex(ValueError, "no fleet"):
+            skyroute.make_fleet(self.path)
+
+
 class Render(Corridor):
     def test_the_map_with_the_paths_is_an_rgb_array(self):
         envs = skyroute.make_vector(self.path, num_envs=2)
