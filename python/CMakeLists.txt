@@ -14,7 +14,7 @@ set(SKYROUTE_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/skyroute)
 # NO_EXTRAS: no link-time optimisation (its serial LTRANS warns), the symbols still hidden.
 pybind11_add_module(_skyroute MODULE NO_EXTRAS bindings.cc)
 set_target_properties(_skyroute PROPERTIES CXX_VISIBILITY_PRESET hidden)
-target_link_libraries(_skyroute PRIVATE skyroute_gym_env skyroute_planner)
+target_link_libraries(_skyroute PRIVATE skyroute_gym_env skyroute_planner skyroute_results)
 set_target_properties(_skyroute PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SKYROUTE_PYTHON_PACKAGE_DIR})
 
 set(SKYROUTE_PYTHON_FILES __init__.py fleet.py results.py spaces.py)

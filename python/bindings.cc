@@ -20,6 +20,7 @@
 #include "gym_env/fleet_env.h"
 #include "gym_env/vector_env.h"
 #include "planner/exact_optimum.h"
+#include "results/table.h"
 #include "sim_world/rollout.h"
 
 namespace py = pybind11;
@@ -205,6 +206,46 @@ py::dict optimum(const std::string& scenario_path) {
   return result;
 }
 
+// Table II's metrics of a route given as actions from the take-off (the paths the
+// tables measure: energy, outage, handovers and the rest, as `train` reports them).
+py::dict evaluate(const std::vector<int>& actions, const std::string& scenario_path) {
+  const Scenario scenario = loadScenario(scenario_path);
+  const std::unique_ptr<ChannelModel> model = makeChannelModel(scenario);
+  const RadioMap radio = buildRadioMap(scenario, *model);
+  GridWorld world(scenario, radio);
+  Experiment experiment;
+  experiment.channel_model = scenario.channel.model;
+  experiment.optimum = planOptimal(scenario, world, 0);
+  RunResult route;
+  route.algorithm = "route";
+  route.greedy.path.push_back(world.reset(0).position);
+  for (std::size_t i = 0; i < actions.size(); ++i) {
+    if (world.done())
+      throw py::value_error("action " + std::to_string(i) + " comes after the episode ended");
+    if (actions[i] < 0 || actions[i] >= world.actionCount())
+      throw py::value_error("action " + std::to_string(i) + " (" + std::to_string(actions[i]) +
+                            ") is outside the action set (0.." +
+                            std::to_string(world.actionCount() - 1) + ")");
+    route.greedy.path.push_back(world.step(actions[i]).observation.position);
+  }
+  route.greedy.stats = world.stats();
+  experiment.runs.push_back(route);
+  ResultsTable table = summarise(scenario, experiment, {"route"});
+  HandoverCounter handovers(scenario, *model);
+  addHandovers(table, handovers);
+  OutageCounter outages(scenario, *model);
+  addOutages(table, outages);
+  const AlgorithmSummary& row = table.rows.front();
+  py::dict metrics;
+  for (int m = 0; m < kPathMetricCount; ++m)
+    if (table.shows(static_cast<PathMetric>(m)))
+      metrics[pathMetrics()[static_cast<std::size_t>(m)].key] =
+          row.per_run.front()[static_cast<std::size_t>(m)];
+  metrics["reached_goal"] = route.greedy.stats.reached_goal;
+  metrics["optimal_return"] = row.optimal_return;
+  return metrics;
+}
+
 }  // namespace
 }  // namespace skyroute
 
@@ -240,4 +281,5 @@ PYBIND11_MODULE(_skyroute, m) {
       .def("cells", &skyroute::PythonFleetEnv::cells)
       .def("conflicts", &skyroute::PythonFleetEnv::conflicts);
   m.def("optimum", &skyroute::optimum, py::arg("scenario"));
+  m.def("evaluate", &skyroute::evaluate, py::arg("actions"), py::arg("scenario"));
 }

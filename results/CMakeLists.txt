@@ -6,3 +6,4 @@ add_library(skyroute_results run_contents.cc table.cc result_files.cc run_figure
 target_link_libraries(skyroute_results
   PUBLIC skyroute_planner skyroute_channel skyroute_world skyroute_render skyroute_common
          nlohmann_json::nlohmann_json)
+skyroute_module_ready(skyroute_results)

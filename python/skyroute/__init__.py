@@ -155,6 +155,14 @@ def optimum(scenario):
     return _skyroute.optimum(_scenario_path(scenario))
 
 
+def evaluate(actions, scenario):
+    """Table II's metrics of the route the actions fly from the take-off (as `train`
+    reports a greedy path: length, coverage reliability, energy, outage, handovers and
+    the rest the scenario's channel gives, return and gap to the optimum), a dict keyed
+    as summary.json; "reached_goal" says whether the actions reach the destination."""
+    return _skyroute.evaluate([int(a) for a in actions], _scenario_path(scenario))
+
+
 def _environment_id(file_name):
     stem = os.path.splitext(file_name)[0]
     return "skyroute/" + "".join(part.capitalize() for part in stem.split("_")) + "-v0"

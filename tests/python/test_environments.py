@@ -146,6 +146,20 @@ class AgainstTrain(Corridor):
         self.assertEqual([s["return"] for s in per_seed], [paid, paid])
         self.assertEqual(results["paths"][("optimal", 1)], best["path"])
 
+    def test_evaluate_gives_table_ii_as_train_wrote_it(self):
+        results = self.train(PAPER)
+        written = results["summary"]["algorithms"]["optimal"]["per_seed"][0]
+        metrics = skyroute.evaluate(skyroute.optimum(PAPER)["actions"], PAPER)
+        self.assertGreaterEqual(len(metrics), 15)
+        for key, value in metrics.items():
+            if key != "optimal_return":
+                self.assertEqual(value, written[key], key)
+        half = skyroute.evaluate(skyroute.optimum(PAPER)["actions"][:10], PAPER)
+        self.assertFalse(half["reached_goal"])
+        self.assertEqual(half["steps"], 10)
+        with self.assertRaisesRegex(ValueError, r"action 1 \(7\) is outside"):
+            skyroute.evaluate([0, 7], PAPER)
+
     def test_read_results_gives_the_curves_and_paths_by_algorithm_and_seed(self):
         results = self.train(self.path)
         self.assertEqual(sorted(results["paths"]),
