@@ -75,6 +75,16 @@ if(SKYROUTE_PYTHON)
     COMMAND ${Python_EXECUTABLE} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python -v)
   set_tests_properties(python.Environments PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SKYROUTE_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  # The PyTorch example reaches the optimum's return for its seed (exit 0), else exit 1.
+  add_test(NAME python.TheDqnExampleReachesTheOptimum
+    COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/dqn_torch.py --seed 1)
+  set_tests_properties(python.TheDqnExampleReachesTheOptimum PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  add_test(NAME python.TheRandomAgentExampleRuns
+    COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/random_agent.py
+            --steps 200 --png ${CMAKE_CURRENT_BINARY_DIR}/random_agent.png)
+  set_tests_properties(python.TheRandomAgentExampleRuns PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
 endif()
 
 skyroute_test(results_test
