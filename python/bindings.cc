@@ -28,39 +28,69 @@ namespace py = pybind11;
 namespace skyroute {
 namespace {
 
-// The scenario, its radio map and the environments on them, owned together.
+// A scenario file read, its channel model and radio map: what an environment stands on,
+// kept where the environment's references to them stay valid.
+struct LoadedScenario {
+  explicit LoadedScenario(const std::string& path)
+      : scenario(std::make_unique<Scenario>(loadScenario(path))),
+        model(makeChannelModel(*scenario)),
+        radio(std::make_unique<RadioMap>(buildRadioMap(*scenario, *model))) {}
+  std::unique_ptr<Scenario> scenario;
+  std::unique_ptr<ChannelModel> model;
+  std::unique_ptr<RadioMap> radio;
+};
+
+// What both environments give Python alike: their observation bounds, a reset into a
+// new array, and a step into new arrays (rows: environments or agents).
+template <class Env>
+py::tuple boundsOf(const Env& env) {
+  py::array_t<float> low(env.observationSize()), high(env.observationSize());
+  env.observationBounds(low.mutable_data(), high.mutable_data());
+  return py::make_tuple(low, high);
+}
+
+template <class Env>
+py::array_t<float> resetOf(Env& env, py::ssize_t rows, std::optional<std::uint64_t> seed) {
+  py::array_t<float> observations({rows, static_cast<py::ssize_t>(env.observationSize())});
+  env.reset(seed, observations.mutable_data());
+  return observations;
+}
+
+template <class Env>
+py::tuple stepOf(Env& env, py::ssize_t rows, const std::int64_t* actions) {
+  py::array_t<float> observations({rows, static_cast<py::ssize_t>(env.observationSize())});
+  py::array_t<double> rewards(rows);
+  py::array_t<bool> terminated(rows), truncated(rows);
+  env.step(actions, observations.mutable_data(), rewards.mutable_data(),
+           reinterpret_cast<std::uint8_t*>(terminated.mutable_data()),
+           reinterpret_cast<std::uint8_t*>(truncated.mutable_data()));
+  return py::make_tuple(observations, rewards, terminated, truncated);
+}
+
+// The environments of a scenario, owned with it.
 class PythonVectorEnv {
  public:
   PythonVectorEnv(const std::string& scenario_path, int num_envs, std::uint64_t seed,
                   bool autoreset)
-      : scenario_(std::make_unique<Scenario>(loadScenario(scenario_path))),
-        model_(makeChannelModel(*scenario_)),
-        radio_(std::make_unique<RadioMap>(buildRadioMap(*scenario_, *model_))),
-        env_(*scenario_, *radio_, num_envs, seed, autoreset) {}
+      : loaded_(scenario_path),
+        scenario_(*loaded_.scenario),
+        env_(scenario_, *loaded_.radio, num_envs, seed, autoreset) {}
 
   int numEnvs() const { return env_.numEnvs(); }
   int observationSize() const { return env_.observationSize(); }
   int actionCount() const { return env_.actionCount(); }
-  std::string name() const { return scenario_->name; }
+  std::string name() const { return scenario_.name; }
   py::tuple gridShape() const {
-    return py::make_tuple(scenario_->grid.cols(), scenario_->grid.rows());
+    return py::make_tuple(scenario_.grid.cols(), scenario_.grid.rows());
   }
-
-  py::tuple bounds() const {
-    py::array_t<float> low(observationSize()), high(observationSize());
-    env_.observationBounds(low.mutable_data(), high.mutable_data());
-    return py::make_tuple(low, high);
-  }
-
+  py::tuple bounds() const { return boundsOf(env_); }
   py::array_t<float> reset(std::optional<std::uint64_t> seed) {
-    py::array_t<float> observations(shape());
-    env_.reset(seed, observations.mutable_data());
-    return observations;
+    return resetOf(env_, numEnvs(), seed);
   }
 
   // The map with the first environments' paths this episode, RGB (height, width, 3).
   py::array_t<std::uint8_t> render() {
-    if (!figure_) figure_ = std::make_unique<EnvFigure>(*scenario_, *model_);
+    if (!figure_) figure_ = std::make_unique<EnvFigure>(scenario_, *loaded_.model);
     const cv::Mat image = figure_->draw(env_.trails());
     py::array_t<std::uint8_t> rgb({image.rows, image.cols, 3});
     for (int row = 0; row < image.rows; ++row)
@@ -71,19 +101,11 @@ class PythonVectorEnv {
 
   py::tuple step(const py::array& actions) {
     const py::array_t<std::int64_t> checked = checkedActions(actions);
-    const py::ssize_t n = numEnvs();
-    py::array_t<float> observations(shape());
-    py::array_t<double> rewards(n);
-    py::array_t<bool> terminated(n), truncated(n);
-    env_.step(checked.data(), observations.mutable_data(), rewards.mutable_data(),
-              reinterpret_cast<std::uint8_t*>(terminated.mutable_data()),
-              reinterpret_cast<std::uint8_t*>(truncated.mutable_data()));
-    return py::make_tuple(observations, rewards, terminated, truncated, infos());
+    const py::tuple stepped = stepOf(env_, numEnvs(), checked.data());
+    return py::make_tuple(stepped[0], stepped[1], stepped[2], stepped[3], infos());
   }
 
  private:
-  std::vector<py::ssize_t> shape() const { return {numEnvs(), observationSize()}; }
-
   py::array_t<std::int64_t> checkedActions(const py::array& actions) const {
     const char kind = actions.dtype().kind();
     if (kind != 'i' && kind != 'u')
@@ -115,9 +137,8 @@ class PythonVectorEnv {
     return infos;
   }
 
-  std::unique_ptr<Scenario> scenario_;
-  std::unique_ptr<ChannelModel> model_;
-  std::unique_ptr<RadioMap> radio_;
+  LoadedScenario loaded_;
+  const Scenario& scenario_;
   VectorEnv env_;
   std::unique_ptr<EnvFigure> figure_;  // made on the first render()
 };
@@ -126,10 +147,7 @@ class PythonVectorEnv {
 class PythonFleetEnv {
  public:
   PythonFleetEnv(const std::string& scenario_path, std::uint64_t seed)
-      : scenario_(std::make_unique<Scenario>(loadScenario(scenario_path))),
-        radio_(
-            std::make_unique<RadioMap>(buildRadioMap(*scenario_, *makeChannelModel(*scenario_)))),
-        env_(*scenario_, *radio_, seed) {}
+      : loaded_(scenario_path), env_(*loaded_.scenario, *loaded_.radio, seed) {}
 
   std::vector<std::string> agentIds() const {
     std::vector<std::string> ids;
@@ -138,27 +156,14 @@ class PythonFleetEnv {
   }
   int observationSize() const { return env_.observationSize(); }
   int actionCount() const { return env_.actionCount(); }
-  py::tuple bounds() const {
-    py::array_t<float> low(observationSize()), high(observationSize());
-    env_.observationBounds(low.mutable_data(), high.mutable_data());
-    return py::make_tuple(low, high);
-  }
+  py::tuple bounds() const { return boundsOf(env_); }
   py::array_t<float> reset(std::optional<std::uint64_t> seed) {
-    py::array_t<float> observations(shape());
-    env_.reset(seed, observations.mutable_data());
-    return observations;
+    return resetOf(env_, env_.agents(), seed);
   }
   // actions: one per agent (those of agents no longer flying are ignored).
   py::tuple step(const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& a) {
-    const py::ssize_t n = env_.agents();
-    if (a.ndim() != 1 || a.shape(0) != n) throw py::value_error("one action per agent");
-    py::array_t<float> observations(shape());
-    py::array_t<double> rewards(n);
-    py::array_t<bool> terminated(n), truncated(n);
-    env_.step(a.data(), observations.mutable_data(), rewards.mutable_data(),
-              reinterpret_cast<std::uint8_t*>(terminated.mutable_data()),
-              reinterpret_cast<std::uint8_t*>(truncated.mutable_data()));
-    return py::make_tuple(observations, rewards, terminated, truncated);
+    if (a.ndim() != 1 || a.shape(0) != env_.agents()) throw py::value_error("one action per agent");
+    return stepOf(env_, env_.agents(), a.data());
   }
   std::vector<int> cells() const {
     std::vector<int> cells;
@@ -168,19 +173,16 @@ class PythonFleetEnv {
   std::vector<std::pair<int, int>> conflicts() const { return env_.conflicts(); }
 
  private:
-  std::vector<py::ssize_t> shape() const { return {env_.agents(), observationSize()}; }
-
-  std::unique_ptr<Scenario> scenario_;
-  std::unique_ptr<RadioMap> radio_;
+  LoadedScenario loaded_;
   FleetEnv env_;
 };
 
 // The exact optimum of a scenario (planner/exact_optimum.h) as plain Python: its route
 // flown once from the take-off, the actions that fly it, its metrics and V(s).
 py::dict optimum(const std::string& scenario_path) {
-  const Scenario scenario = loadScenario(scenario_path);
-  const RadioMap radio = buildRadioMap(scenario, *makeChannelModel(scenario));
-  GridWorld world(scenario, radio);
+  const LoadedScenario loaded(scenario_path);
+  const Scenario& scenario = *loaded.scenario;
+  GridWorld world(scenario, *loaded.radio);
   const OptimalPlan plan = exactPlan(world, scenario.learning.gamma);
   py::list actions;
   const Rollout route = rollout(
@@ -209,10 +211,10 @@ py::dict optimum(const std::string& scenario_path) {
 // Table II's metrics of a route given as actions from the take-off (the paths the
 // tables measure: energy, outage, handovers and the rest, as `train` reports them).
 py::dict evaluate(const std::vector<int>& actions, const std::string& scenario_path) {
-  const Scenario scenario = loadScenario(scenario_path);
-  const std::unique_ptr<ChannelModel> model = makeChannelModel(scenario);
-  const RadioMap radio = buildRadioMap(scenario, *model);
-  GridWorld world(scenario, radio);
+  const LoadedScenario loaded(scenario_path);
+  const Scenario& scenario = *loaded.scenario;
+  const ChannelModel* model = loaded.model.get();
+  GridWorld world(scenario, *loaded.radio);
   Experiment experiment;
   experiment.channel_model = scenario.channel.model;
   experiment.optimum = planOptimal(scenario, world, 0);
