@@ -80,6 +80,9 @@ if(SKYROUTE_PYTHON)
     COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/dqn_torch.py --seed 1)
   set_tests_properties(python.TheDqnExampleReachesTheOptimum PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  add_test(NAME python.TheInstalledPackageImportsAndSteps
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/installed_package.sh ${CMAKE_BINARY_DIR}
+            ${Python_EXECUTABLE})
   add_test(NAME python.TheRandomAgentExampleRuns
     COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/random_agent.py
             --steps 200 --png ${CMAKE_CURRENT_BINARY_DIR}/random_agent.png)
