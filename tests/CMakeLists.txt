@@ -66,7 +66,7 @@ if(SKYROUTE_TORCH)
 endif()
 
 skyroute_test(gym_env_test
-  SOURCES gym_env/vector_env_test.cc
+  SOURCES gym_env/vector_env_test.cc gym_env/fleet_env_test.cc
   LIBS skyroute_gym_env)
 
 # The Python module (python/) through Python's unittest, with Debian's Python.
