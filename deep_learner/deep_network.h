@@ -22,8 +22,8 @@
 #include <vector>
 
 #include "common/rng.h"
-#include "learner/deep_inputs.h"
 #include "deep_learner/deep_spec.h"
+#include "learner/deep_inputs.h"
 #include "learner/shaping.h"
 
 namespace skyroute {

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "learner/deep_inputs.h"
 #include "deep_learner/deep_network.h"
+#include "learner/deep_inputs.h"
 #include "learner/shaping.h"
 
 namespace skyroute {

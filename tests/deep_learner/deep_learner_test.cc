@@ -6,10 +6,10 @@
 #include <cmath>
 #include <fstream>
 
-#include "learner/deep_inputs.h"
 #include "deep_learner/dqn_learner.h"
 #include "deep_learner/ppo_learner.h"
 #include "learner/algorithms.h"
+#include "learner/deep_inputs.h"
 #include "learner/training.h"
 #include "tests/apps/process_test_util.h"
 #include "tests/test_scenarios.h"
