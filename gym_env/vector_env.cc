@@ -2,10 +2,21 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "cellular_channel/link_responder.h"
 
 namespace skyroute {
+namespace {
+
+// Slot i's seed: seed + i.
+std::vector<std::uint64_t> slotSeedsFrom(std::uint64_t seed, int slots) {
+  std::vector<std::uint64_t> seeds;
+  for (int i = 0; i < slots; ++i) seeds.push_back(seed + static_cast<std::uint64_t>(i));
+  return seeds;
+}
+
+}  // namespace
 
 VectorEnv::VectorEnv(const Scenario& scenario, const RadioMap& radio, int num_envs,
                      std::uint64_t seed, bool autoreset)
@@ -16,20 +27,14 @@ VectorEnv::VectorEnv(const Scenario& scenario, const RadioMap& radio, int num_en
       num_envs_(num_envs),
       autoreset_(autoreset) {
   if (num_envs < 1) throw std::invalid_argument("num_envs must be at least 1");
-  std::vector<std::uint64_t> seeds;
-  for (int i = 0; i < num_envs; ++i) seeds.push_back(seed + static_cast<std::uint64_t>(i));
-  worlds_.emplace(prototype_, seeds);
+  worlds_.emplace(prototype_, slotSeedsFrom(seed, num_envs));
 }
 
 void VectorEnv::reset(std::optional<std::uint64_t> seed, float* observations) {
-  if (seed) {
-    std::vector<std::uint64_t> seeds;
-    for (int i = 0; i < num_envs_; ++i) seeds.push_back(*seed + static_cast<std::uint64_t>(i));
-    worlds_.emplace(prototype_, seeds);
-  }
+  if (seed) worlds_->reseed(slotSeedsFrom(*seed, num_envs_));  // the worlds reset below
   ActionBatch batch;
   batch.actions.assign(static_cast<std::size_t>(num_envs_), kActionReset);
-  exchange(batch, observations);
+  exchange(std::move(batch), observations);
   ended_.assign(static_cast<std::size_t>(num_envs_), 0);
 }
 
@@ -50,8 +55,8 @@ void VectorEnv::step(const std::int64_t* actions, float* observations, double* r
       batch.actions[i] = static_cast<std::int32_t>(a);
     }
   }
-  exchange(batch, observations);
-  for (std::size_t i = 0; i < batch.actions.size(); ++i) {
+  exchange(std::move(batch), observations);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(num_envs_); ++i) {
     const std::uint8_t flags = last_.flags[i];
     rewards[i] = last_.reward[i];
     terminated[i] = (flags & kTerminated) ? 1 : 0;
@@ -60,8 +65,7 @@ void VectorEnv::step(const std::int64_t* actions, float* observations, double* r
   }
 }
 
-void VectorEnv::exchange(const ActionBatch& actions, float* observations) {
-  ActionBatch batch = actions;
+void VectorEnv::exchange(ActionBatch batch, float* observations) {
   batch.tick = ++tick_;
   try {
     last_ = worlds_->finish(answerLinkQuery(worlds_->begin(batch), radio_));

@@ -58,7 +58,7 @@ class VectorEnv {
   const std::vector<Trail>& trails() const { return trails_; }
 
  private:
-  void exchange(const ActionBatch& actions, float* observations);
+  void exchange(ActionBatch batch, float* observations);
 
   const Scenario& scenario_;
   const RadioMap& radio_;

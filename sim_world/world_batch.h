@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "common/lockstep.h"
@@ -17,6 +18,8 @@ class WorldBatch {
   WorldBatch(const GridWorld& prototype, std::vector<std::uint64_t> seeds);
 
   std::size_t slots() const { return worlds_.size(); }
+  // The seeds the slots reset with from now on (one per slot).
+  void reseed(std::vector<std::uint64_t> seeds) { seeds_ = std::move(seeds); }
 
   // Throws std::invalid_argument for a batch of the wrong size or an action outside
   // the action set (the process counts and drops such messages before this).
