@@ -77,6 +77,10 @@ void addDistributedOptions(CLI::App& command, TrainOptions& options) {
   command.add_option("--channel-exe", run.channel_exe,
                      "Channel process to run instead of skyroute-channel (any program that "
                      "speaks the topics)");
+  command.add_option("--learner-exe", run.learner_exe,
+                     "Learner process to run instead of skyroute-learner, as words, e.g. "
+                     "'python3 my_learner.py' (a skyroute.LearnerNode, docs/python.md); --algo "
+                     "may then name the learners it serves");
 }
 
 // Outputs are checked before any work, so a bad path never costs a training.
@@ -98,16 +102,13 @@ void refuseDistributedOnlyOptions(const LaunchOptions& run) {
   const std::pair<const char*, bool> given[] = {{"--security", !run.security.empty()},
                                                 {"--record", !run.record.empty()},
                                                 {"--via", !run.via.empty()},
-                                                {"--channel-exe", !run.channel_exe.empty()}};
+                                                {"--channel-exe", !run.channel_exe.empty()},
+                                                {"--learner-exe", !run.learner_exe.empty()}};
   for (const auto& [name, set] : given) {
     if (set)
       throw UsageError(std::string(name) + " is for the DDS processes of a distributed run; " +
                        "--inproc has none");
   }
-}
-
-RunAsked runAsked(const LaunchOptions& run) {
-  return {run.scenario, run.algorithms, run.seeds, run.parallel_envs};
 }
 
 int runInProcess(const TrainOptions& options, std::ostream& out, std::ostream& err) {

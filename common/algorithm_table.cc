@@ -42,7 +42,15 @@ std::vector<std::string> learnerNames() {
   return names;
 }
 
-void checkAlgorithmNames(const std::vector<std::string>& names) {
+bool isResultKey(const std::string& name) {
+  if (name.empty() || name[0] < 'a' || name[0] > 'z') return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+  });
+}
+
+void checkAlgorithmNames(const std::vector<std::string>& names,
+                         const std::function<bool(const std::string&)>& known_elsewhere) {
   for (std::size_t i = 0; i < names.size(); ++i) {
     // Two runs under one name would share their results' keys.
     if (std::find(names.begin(), names.begin() + static_cast<long>(i), names[i]) !=
@@ -51,7 +59,7 @@ void checkAlgorithmNames(const std::vector<std::string>& names) {
     }
   }
   for (const auto& name : names) {
-    if (findAlgorithm(name)) continue;
+    if (findAlgorithm(name) || (known_elsewhere && known_elsewhere(name))) continue;
     std::string list;
     for (const auto& known : algorithmNames()) list += (list.empty() ? "" : ", ") + known;
     throw UsageError("unknown algorithm '" + name + "' (known: " + list + ")");
@@ -65,7 +73,7 @@ std::string displayName(const std::string& name) {
 
 int colourOf(const std::string& name) {
   const AlgorithmRow* a = findAlgorithm(name);
-  return a ? a->colour : -1;
+  return a ? a->colour : kOtherLearnerColour;
 }
 
 }  // namespace skyroute

@@ -7,6 +7,7 @@
 // row here and its factory there.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -33,11 +34,17 @@ const AlgorithmRow* findAlgorithm(const std::string& name);
 std::vector<std::string> algorithmNames();  // all, as --algo accepts them
 std::vector<std::string> learnerNames();    // all but the planner
 // Throws UsageError for a name given twice, or naming the first unknown one and listing
-// the known.
-void checkAlgorithmNames(const std::vector<std::string>& names);
+// the known; `known_elsewhere` may accept a name the table has not (a learner defined at
+// run time, learner/algorithms.h).
+void checkAlgorithmNames(const std::vector<std::string>& names,
+                         const std::function<bool(const std::string&)>& known_elsewhere = nullptr);
+// A name that can key results and files: a-z, 0-9 and _, from a letter.
+bool isResultKey(const std::string& name);
 // The name a figure or table shows ("qlearning" -> "Q-learning"); an unknown name as is.
 std::string displayName(const std::string& name);
-// The palette slot of an algorithm; -1 (black) for the optimum and unknown names.
+// The palette slot of an algorithm; -1 (black) for the optimum; kOtherLearnerColour
+// (grey, a slot no row takes) for a name not in the table: a learner of the user's own.
+constexpr int kOtherLearnerColour = 7;
 int colourOf(const std::string& name);
 
 }  // namespace skyroute

@@ -50,6 +50,14 @@ class UsageError : public InputError {
   using InputError::InputError;
 };
 
+// A component's own code failed (a learner written in Python raised): not a bad
+// message from a peer, so it is never counted and dropped; it ends the process, which
+// reports it.
+class ComponentFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // Runs `body`; bad input becomes one "error: ..." line on `err` and kExitBadInput.
 // Other exceptions pass through.
 template <class Body>

@@ -4,3 +4,4 @@ add_library(skyroute_experiment experiment.cc in_process_run.cc lockstep_runner.
 target_link_libraries(skyroute_experiment
   PUBLIC skyroute_results skyroute_run_request skyroute_learner skyroute_planner skyroute_common
   PRIVATE skyroute_channel skyroute_world Threads::Threads)
+skyroute_module_ready(skyroute_experiment)

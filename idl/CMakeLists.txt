@@ -22,6 +22,7 @@ add_library(skyroute_idl ${generated_sources})
 target_compile_options(skyroute_idl PRIVATE -w)
 target_include_directories(skyroute_idl SYSTEM PUBLIC ${generated_dir})
 target_link_libraries(skyroute_idl PUBLIC fastrtps fastcdr)
+skyroute_module_ready(skyroute_idl)
 
 # The IDL texts themselves, for the exports that describe the topics to other tools (the
 # MCAP schemas Foxglove decodes with): one generated source, rewritten when an IDL changes.

@@ -32,7 +32,7 @@ constexpr auto kPoll = std::chrono::milliseconds(20);
 constexpr auto kStopGrace = std::chrono::milliseconds(2000);
 
 // The full path of `program` as the shell would find it on $PATH.
-std::string findProgram(const std::string& program) {
+std::string findProgram(const std::string& program, const char* option = "--via") {
   if (program.find('/') != std::string::npos) return program;
   const char* path = std::getenv("PATH");
   std::istringstream dirs(path ? path : "/usr/bin:/bin");
@@ -40,15 +40,17 @@ std::string findProgram(const std::string& program) {
     const fs::path candidate = fs::path(dir) / program;
     if (::access(candidate.c_str(), X_OK) == 0) return candidate.string();
   }
-  throw UsageError("--via: cannot find '" + program + "' on PATH");
+  throw UsageError(std::string(option) + ": cannot find '" + program + "' on PATH");
 }
 
 }  // namespace
 
-Launch::Launch(const LaunchOptions& options)
-    : Launch(requestRun(RunAsked{options.scenario, options.algorithms, options.seeds,
-                                 options.parallel_envs}),
-             options) {}
+RunAsked runAsked(const LaunchOptions& options) {
+  return {options.scenario, options.algorithms, options.seeds, options.parallel_envs,
+          !options.learner_exe.empty()};
+}
+
+Launch::Launch(const LaunchOptions& options) : Launch(requestRun(runAsked(options)), options) {}
 
 Launch::Launch(RunRequest request, const LaunchOptions& options)
     : options_(options), request_(std::move(request)) {
@@ -67,6 +69,14 @@ Launch::Launch(RunRequest request, const LaunchOptions& options)
     std::istringstream words(item.substr(eq + 1));
     for (std::string word; words >> word;) via_[process].push_back(word);
     if (via_[process].empty()) throw UsageError("--via '" + item + "': no command");
+  }
+  if (!options.learner_exe.empty()) {
+    std::istringstream words(options.learner_exe);
+    for (std::string word; words >> word;) learner_command_.push_back(word);
+    if (learner_command_.empty()) throw UsageError("--learner-exe: no command");
+    learner_command_[0] = findProgram(learner_command_[0], "--learner-exe");
+    if (::access(learner_command_[0].c_str(), X_OK) != 0)
+      throw UsageError("--learner-exe: '" + learner_command_[0] + "' is not an executable");
   }
   if (options_.peer_timeout_s <= 0.0) {
     options_.peer_timeout_s =
@@ -178,7 +188,13 @@ void Launch::startProcesses(std::vector<std::unique_ptr<ChildProcess>>& children
                                                                  : options_.channel_exe,
                                     false));
   start("world", processArguments(bin + "/skyroute-world", true));
-  start("learner", processArguments(bin + "/skyroute-learner", true));
+  if (learner_command_.empty()) {
+    start("learner", processArguments(bin + "/skyroute-learner", true));
+  } else {
+    std::vector<std::string> argv = processArguments(learner_command_[0], true);
+    argv.insert(argv.begin() + 1, learner_command_.begin() + 1, learner_command_.end());
+    start("learner", argv);
+  }
 }
 
 void Launch::announce(std::ostream& progress_out) const {

@@ -24,6 +24,10 @@ namespace skyroute {
 
 class ChildProcess;
 
+struct LaunchOptions;
+// The run the options ask for, as requestRun reads it.
+RunAsked runAsked(const LaunchOptions& options);
+
 struct LaunchOptions {
   // The run, as requestRun reads it (run_request/run_request.h).
   std::string scenario;  // path of the scenario YAML
@@ -39,6 +43,10 @@ struct LaunchOptions {
   // one host, kDefaultHostsPeerTimeout when a process runs --via another.
   double peer_timeout_s = 0.0;
   std::string channel_exe;  // empty: skyroute-channel beside this binary
+  // The learner process as words ("python3 my_learner.py", the first found on PATH);
+  // empty: skyroute-learner beside this binary. The algorithms may then name learners
+  // it serves beyond the table's (RunAsked::learner_exe).
+  std::string learner_exe;
   // "world=ssh host2" / "channel=ip netns exec ns1": run that process through the
   // command (on another host, in another namespace); the binary path stays the same.
   std::vector<std::string> via;
@@ -95,6 +103,7 @@ class Launch {
   std::filesystem::path log_dir_;
   std::filesystem::path record_dir_;  // where the run file goes (created when inside --out)
   std::map<std::string, std::vector<std::string>> via_;  // process -> command prefix
+  std::vector<std::string> learner_command_;  // --learner-exe's words; empty: skyroute-learner
 };
 
 }  // namespace skyroute

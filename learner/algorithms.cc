@@ -1,5 +1,7 @@
 #include "learner/algorithms.h"
 
+#include <map>
+#include <mutex>
 #include <optional>
 
 #include "common/error.h"
@@ -64,11 +66,30 @@ std::string neededBy(const std::string& name) {
   return "--algo " + name;
 }
 
+// The learners registered at run time, by name.
+struct Registered {
+  std::mutex mutex;
+  std::map<std::string, LearnerMaker> makers;
+};
+Registered& registered() {
+  static Registered r;
+  return r;
+}
+
+std::optional<LearnerMaker> registeredMaker(const std::string& name) {
+  Registered& r = registered();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  const auto it = r.makers.find(name);
+  if (it == r.makers.end()) return std::nullopt;
+  return it->second;
+}
+
 }  // namespace
 
 std::unique_ptr<Learner> makeLearner(const std::string& name, const Scenario& scenario,
                                      const GridWorld& world, std::uint64_t seed, int envs) {
   const LearnerSetup setup{scenario, world, seed, envs};
+  if (const std::optional<LearnerMaker> make = registeredMaker(name)) return (*make)(setup);
   if (kindOf(name) == AlgorithmKind::kDeep) {
     if (std::unique_ptr<Learner> learner = deepModule(neededBy(name)).make(name, setup))
       return learner;
@@ -86,8 +107,28 @@ std::uint64_t learnerModelBytes(const std::string& name, const Scenario& scenari
   return f && f->model_bytes ? f->model_bytes(states, actions) : 0;
 }
 
-void checkLearners(const std::vector<std::string>& names, const Scenario& scenario) {
-  checkAlgorithmNames(names);
+void registerLearner(const std::string& name, LearnerMaker make) {
+  if (findAlgorithm(name))
+    throw UsageError("learner '" + name + "': a name of skyroute's own algorithms");
+  if (!isResultKey(name))
+    throw UsageError("learner '" + name + "': a name is a-z, 0-9 and _, from a letter");
+  Registered& r = registered();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  r.makers[name] = std::move(make);
+}
+
+void clearRegisteredLearners() {
+  Registered& r = registered();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  r.makers.clear();
+}
+
+void checkLearners(const std::vector<std::string>& names, const Scenario& scenario,
+                   OtherLearners others) {
+  checkAlgorithmNames(names, [&](const std::string& name) {
+    if (registeredMaker(name)) return true;
+    return others == OtherLearners::kServedByLearnerExe && isResultKey(name);
+  });
   for (const std::string& name : names)
     if (kindOf(name) == AlgorithmKind::kDeep) deepModule(neededBy(name)).check(scenario);
 }

@@ -1,5 +1,6 @@
 // The compiled half of the Python module `skyroute` (python/skyroute/__init__.py is the
-// other): the environments of gym_env/vector_env.h over numpy arrays. Observations,
+// other): the environments of gym_env/vector_env.h over numpy arrays, and learners
+// written in Python (python/python_learner.h). Observations,
 // rewards and flags are written by C++ straight into the arrays returned, no copy
 // after. Bad input raises ValueError (TypeError for a wrong dtype) with the message the
 // command line prints.
@@ -20,6 +21,7 @@
 #include "gym_env/fleet_env.h"
 #include "gym_env/vector_env.h"
 #include "planner/exact_optimum.h"
+#include "python/python_learner.h"
 #include "results/table.h"
 #include "sim_world/rollout.h"
 
@@ -284,4 +286,5 @@ PYBIND11_MODULE(_skyroute, m) {
       .def("conflicts", &skyroute::PythonFleetEnv::conflicts);
   m.def("optimum", &skyroute::optimum, py::arg("scenario"));
   m.def("evaluate", &skyroute::evaluate, py::arg("actions"), py::arg("scenario"));
+  skyroute::addLearnerBindings(m);
 }

@@ -14,12 +14,13 @@ using SeedsOf = std::function<std::vector<std::uint64_t>(const Scenario&)>;
 
 // The checks in the order a user meets them: the scenario's channel model, the
 // algorithms and what they need, the seeds, then the memory of them all.
-RunRequest checked(Scenario scenario, const NamesOf& names_of, const SeedsOf& seeds_of) {
+RunRequest checked(Scenario scenario, const NamesOf& names_of, const SeedsOf& seeds_of,
+                   OtherLearners others = OtherLearners::kRefused) {
   RunRequest request;
   request.model = makeChannelModel(scenario);  // checks the model's parameters
   request.scenario = std::move(scenario);
   request.algorithms = names_of();
-  checkLearners(request.algorithms, request.scenario);
+  checkLearners(request.algorithms, request.scenario, others);
   request.seeds = seeds_of(request.scenario);
   request.training_bytes = checkTrainingFits(request.scenario, request.learners());
   return request;
@@ -40,9 +41,8 @@ RunRequest requestRun(const RunAsked& asked) {
   if (asked.parallel_envs > 0) scenario.parallel_envs = asked.parallel_envs;
   return checked(
       std::move(scenario), [&] { return parseNameList(asked.algorithms); },
-      [&](const Scenario& s) {
-        return asked.seeds.empty() ? s.seeds : parseSeedList(asked.seeds);
-      });
+      [&](const Scenario& s) { return asked.seeds.empty() ? s.seeds : parseSeedList(asked.seeds); },
+      asked.learner_exe ? OtherLearners::kServedByLearnerExe : OtherLearners::kRefused);
 }
 
 RunRequest requestRun(Scenario scenario, std::vector<std::string> algorithms,

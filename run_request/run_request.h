@@ -23,6 +23,9 @@ struct RunAsked {
   std::string algorithms;  // comma-separated names
   std::string seeds;       // empty: the scenario's
   int parallel_envs = 0;   // 0: the scenario's
+  // launch --learner-exe: names beyond the algorithm table are learners that process
+  // serves (it refuses those it does not).
+  bool learner_exe = false;
 };
 
 struct RunRequest {

@@ -71,10 +71,16 @@ skyroute_test(gym_env_test
 
 # The Python module (python/) through Python's unittest, with Debian's Python.
 if(SKYROUTE_PYTHON)
-  add_test(NAME python.Environments
-    COMMAND ${Python_EXECUTABLE} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python -v)
-  set_tests_properties(python.Environments PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SKYROUTE_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  # test_environments.py and test_learners.py (which launches DDS runs) apart, so they
+  # run side by side.
+  foreach(suite Environments Learners)
+    string(TOLOWER ${suite} file)
+    add_test(NAME python.${suite}
+      COMMAND ${Python_EXECUTABLE} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python
+              -p test_${file}.py -v)
+    set_tests_properties(python.${suite} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SKYROUTE_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  endforeach()
   # The PyTorch example reaches the optimum's return for its seed (exit 0), else exit 1.
   add_test(NAME python.TheDqnExampleReachesTheOptimum
     COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/dqn_torch.py --seed 1)

@@ -17,6 +17,7 @@ add_library(skyroute_transport
   topic_selection.cc
 )
 target_link_libraries(skyroute_transport PUBLIC skyroute_idl skyroute_common)
+skyroute_module_ready(skyroute_transport)
 target_compile_definitions(skyroute_transport PRIVATE
   SKYROUTE_QOS_INSTALLED="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/skyroute_qos.xml")
 # The profile file travels with the binaries.

@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/error.h"
 #include "common/exit_status.h"
 #include "idl/skyroute_runPubSubTypes.h"
 #include "idl/skyroute_stepPubSubTypes.h"
@@ -57,7 +58,8 @@ class ProcessNode {
   // Every valid sample of this run on `topic_name` goes to `on_sample(message)`; a sample
   // of another run (dropped by the run id filter before it takes a place in the reader's
   // history), or one whose handler throws (BadMessage for a failed check), is counted as
-  // bad, logged once per kind with its writer, and dropped.
+  // bad, logged once per kind with its writer, and dropped. A ComponentFailure passes:
+  // the process ends.
   template <class PubSubType, class Handler>
   eprosima::fastdds::dds::DataReader* subscribe(const char* topic_name, const char* profile_name,
                                                 Handler on_sample) {
@@ -68,6 +70,8 @@ class ProcessNode {
       takeAll<Message>(reader, [&](const Message& m, const auto& info) {
         try {
           on_sample(m);
+        } catch (const ComponentFailure&) {
+          throw;  // this process's own failure, not the sample's
         } catch (const std::exception& e) {
           bad_.record(topic_name, e.what(), guidText(info));
         }

@@ -78,10 +78,8 @@ class Features:
 
     def __call__(self, obs):
         obs = np.atleast_2d(obs)
-        x = np.rint((obs[:, 0] + 1.0) * self.cols / 2.0 - 0.5).astype(np.int64)
-        y = np.rint((obs[:, 1] + 1.0) * self.rows / 2.0 - 0.5).astype(np.int64)
         one_hot = np.zeros((len(obs), self.cols * self.rows), np.float32)
-        one_hot[np.arange(len(obs)), y * self.cols + x] = 1.0
+        one_hot[np.arange(len(obs)), skyroute.state_of(obs, (self.cols, self.rows))] = 1.0
         return np.concatenate([obs, one_hot], axis=1)
 
 

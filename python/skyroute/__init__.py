@@ -186,3 +186,4 @@ def _register():
 _register()
 
 from .fleet import FleetEnv, make_fleet  # noqa: E402 (after _scenario_path, which it uses)
+from .learners import LearnerNode, state_of, train  # noqa: E402

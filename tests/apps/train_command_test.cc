@@ -125,13 +125,13 @@ TEST_F(TrainCommand, BadArgumentsExitTwo) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-// --security, --record, --via and --channel-exe are about DDS processes: in process they
-// are refused by name, not silently ignored.
+// --security, --record, --via, --channel-exe and --learner-exe are about DDS processes: in process
+// they are refused by name, not silently ignored.
 TEST_F(TrainCommand, DistributedOnlyOptionsAreRefusedInProcess) {
   const fs::path out = dir_ / "out";
   for (const std::string& option : std::vector<std::string>{
            "--security " + dir_.string(), "--record " + (dir_ / "r.db").string(), "--via world=env",
-           "--channel-exe /bin/true"}) {
+           "--channel-exe /bin/true", "--learner-exe /bin/true"}) {
     const Outcome o = run("train " + scenario_ + " --inproc --out " + out.string() + " " + option);
     EXPECT_EQ(o.status, 2) << option << ": " << o.output;
     EXPECT_THAT(o.output, HasSubstr("error: " + option.substr(0, option.find(' ')) +
@@ -148,6 +148,25 @@ TEST_F(TrainCommand, AnAlgorithmGivenTwiceIsRefused) {
     EXPECT_EQ(o.status, 2) << o.output;
     EXPECT_THAT(o.output, HasSubstr("error: algorithm 'sarsa' is given twice"));
     EXPECT_THAT(o.output, ::testing::Not(HasSubstr("Table II")));
+  }
+}
+
+// A learner process of the user's own (--learner-exe) may serve names the table has
+// not; without one, or with a name that cannot key results, they are refused before
+// anything starts, as is a learner program that is not there.
+TEST_F(TrainCommand, OnlyALearnerExeServesNamesBeyondTheTable) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"--algo my_learner", "error: unknown algorithm 'my_learner' (known: qlearning, "},
+      {"--algo My-Learner --learner-exe /bin/true", "error: unknown algorithm 'My-Learner'"},
+      {"--algo my_learner --learner-exe '/nonexistent/learner --fast'",
+       "error: --learner-exe: '/nonexistent/learner' is not an executable"},
+      {"--algo my_learner --learner-exe no_such_program_here",
+       "error: --learner-exe: cannot find 'no_such_program_here' on PATH"},
+  };
+  for (const auto& [options, message] : cases) {
+    const Outcome o = run("launch " + scenario_ + " " + options);
+    EXPECT_EQ(o.status, 2) << options << ": " << o.output;
+    EXPECT_THAT(o.output, HasSubstr(message)) << options;
   }
 }
 

@@ -10,15 +10,8 @@ import unittest
 import numpy as np
 
 import skyroute
+from corridor import CORRIDOR, write_corridor
 
-CORRIDOR = """name: corridor
-area: {width_m: 500, height_m: 300, cell_size_m: 100}
-sites: [{name: A, x_m: 250, y_m: 250}]
-start: [0, 1]
-goal: [4, 1]
-channel: {reliable_zone: {max_distance_m: 100}}
-episode: {max_steps: %d}
-"""
 EAST, WEST = 0, 2
 SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 PAPER = os.path.join(SOURCE, "scenarios", "paper.yaml")
@@ -34,10 +27,7 @@ class Corridor(unittest.TestCase):
         self.dir.cleanup()
 
     def scenario(self, max_steps, name="corridor.yaml"):
-        path = os.path.join(self.dir.name, name)
-        with open(path, "w") as f:
-            f.write(CORRIDOR % max_steps)
-        return path
+        return write_corridor(os.path.join(self.dir.name, name), max_steps)
 
 
 class SingleEnvironment(Corridor):
