@@ -13,6 +13,18 @@
 
 namespace skyroute {
 
+// One environment's part of a tick, for a learner that answers its environments
+// together: the first observation of its episode `episode` (begins), or the outcome of
+// its last action as observe() takes it.
+struct EnvTick {
+  bool begins = false;
+  int episode = -1;
+  double reward = 0.0;
+  Observation observation;
+  bool terminated = false;
+  bool truncated = false;
+};
+
 class Learner {
  public:
   virtual ~Learner() = default;
@@ -29,6 +41,16 @@ class Learner {
   // its episode is over (terminated or truncated).
   virtual int observe(int env, double reward, const Observation& next, bool terminated,
                       bool truncated) = 0;
+
+  // A learner may instead answer all its environments of a tick in one call (a Python
+  // learner's batch callback): `ticks` has one entry per environment, nullptr for one
+  // idle this tick; the answers are what beginEpisode / observe would return (ignored
+  // for the idle). LearnerBatch then calls only this, never beginEpisode or observe.
+  virtual bool answersTogether() const { return false; }
+  virtual std::vector<int> answerTogether(const std::vector<const EnvTick*>& ticks) {
+    (void)ticks;
+    return {};
+  }
 
   // The action of the learned greedy policy (no exploration, no learning).
   virtual int greedyAction(const Observation& observation) const = 0;

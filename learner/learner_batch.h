@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,14 @@ class LearnerBatch {
     EpisodeStats stats;
   };
   std::int32_t nextEpisodeOrIdle(std::size_t slot);
+  // What slot's observation asks of its learner (its statistics counted); nullopt when
+  // the slot is idle.
+  std::optional<EnvTick> tickOf(const ObservationBatch& batch, std::size_t slot);
+  // The slot's next action from the learner's answer: it, or at the episode's end (-1)
+  // the episode recorded and the next one's reset, or idle.
+  std::int32_t answered(std::size_t slot, const EnvTick& tick, int answer);
+  // Run r's environments' next actions, one call each or all in one (answersTogether).
+  void stepRun(std::size_t r, const ObservationBatch& batch, ActionBatch& next);
   Observation observationOf(const ObservationBatch& batch, std::size_t slot) const;
 
   const Scenario& scenario_;

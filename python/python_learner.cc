@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -53,7 +54,9 @@ py::object setupOf(const std::string& name, const LearnerSetup& s, const DeepInp
       py::arg("scenario") = s.scenario.source_file);
 }
 
-constexpr const char* kRequiredMethods[] = {"begin_episode", "observe", "greedy_action"};
+// A learner answers its environments one call each, or all of a tick in one (act).
+const std::vector<const char*> kEachMethods = {"begin_episode", "observe", "greedy_action"};
+const std::vector<const char*> kTogetherMethods = {"act", "greedy_action"};
 
 class PythonLearner : public Learner {
  public:
@@ -66,9 +69,38 @@ class PythonLearner : public Learner {
     const py::gil_scoped_acquire gil;
     learner_ =
         share(guarded("its constructor", [&] { return factory(setupOf(name_, s, inputs_)); }));
-    for (const char* method : kRequiredMethods)
+    together_ = py::hasattr(*learner_, "act");
+    for (const char* method : together_ ? kTogetherMethods : kEachMethods)
       if (!py::hasattr(*learner_, method))
         throw UsageError("learner '" + name_ + "': the Python object has no method " + method);
+  }
+
+  bool answersTogether() const override { return together_; }
+
+  // act(observations, rewards, terminations, truncations, starts, episodes): one row per
+  // environment; an idle one's row is zeros with episode -1.
+  std::vector<int> answerTogether(const std::vector<const EnvTick*>& ticks) override {
+    const py::gil_scoped_acquire gil;
+    const auto rows = static_cast<py::ssize_t>(ticks.size());
+    py::array_t<float> observations({rows, static_cast<py::ssize_t>(inputs_.size())});
+    py::array_t<double> rewards(rows);
+    py::array_t<bool> terminations(rows), truncations(rows), starts(rows);
+    py::array_t<std::int64_t> episodes(rows);
+    std::fill_n(observations.mutable_data(), observations.size(), 0.0f);
+    for (py::ssize_t i = 0; i < rows; ++i) {
+      const EnvTick* t = ticks[static_cast<std::size_t>(i)];
+      if (t) inputs_.encode(t->observation, observations.mutable_data(i, 0));
+      rewards.mutable_at(i) = t ? t->reward : 0.0;
+      terminations.mutable_at(i) = t && t->terminated;
+      truncations.mutable_at(i) = t && t->truncated;
+      starts.mutable_at(i) = t && t->begins;
+      episodes.mutable_at(i) = t ? t->episode : -1;
+    }
+    const py::object answer = guarded("act", [&] {
+      return learner_->attr("act")(observations, rewards, terminations, truncations, starts,
+                                   episodes);
+    });
+    return checkedActions(answer, ticks);
   }
 
   int envs() const override { return envs_; }
@@ -141,6 +173,36 @@ class PythonLearner : public Learner {
     return checkedAction(what, guarded(what, call));
   }
 
+  // act's answers: an action for every environment whose episode goes on, -1 where it
+  // ended, 0 for the idle (not used).
+  std::vector<int> checkedActions(const py::object& answer,
+                                  const std::vector<const EnvTick*>& ticks) const {
+    const py::array actions = py::array::ensure(answer);
+    const char kind = actions ? actions.dtype().kind() : '?';
+    if (!actions || (kind != 'i' && kind != 'u') || actions.ndim() != 1 ||
+        actions.shape(0) != static_cast<py::ssize_t>(ticks.size()))
+      throw ComponentFailure("learner '" + name_ + "': act returned " +
+                             quotedExcerpt(std::string(py::repr(answer))) + ", not " +
+                             std::to_string(ticks.size()) + " integer actions");
+    const auto values = py::array_t<long long>::ensure(actions);
+    std::vector<int> out(ticks.size(), 0);
+    for (std::size_t i = 0; i < ticks.size(); ++i) {
+      const EnvTick* t = ticks[i];
+      if (!t) continue;
+      if (!t->begins && (t->terminated || t->truncated)) {
+        out[i] = -1;
+        continue;
+      }
+      const long long a = values.at(static_cast<py::ssize_t>(i));
+      if (a < 0 || a >= actions_)
+        throw ComponentFailure("learner '" + name_ + "': act returned " + std::to_string(a) +
+                               " for environment " + std::to_string(i) + ", not an action in 0.." +
+                               std::to_string(actions_ - 1));
+      out[i] = static_cast<int>(a);
+    }
+    return out;
+  }
+
   int checkedAction(const char* what, const py::object& answer) const {
     const py::object index = py::module_::import("operator").attr("index");
     long long a = -1;
@@ -161,6 +223,7 @@ class PythonLearner : public Learner {
   int envs_;
   int actions_;
   int world_states_;
+  bool together_ = false;
   SharedObject learner_;
 };
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """A learner written in Python on skyroute's runs (docs/python.md, "A learner in
 Python"): tabular Q-learning (the paper's eq. 1) in numpy, epsilon-greedy with the
-scenario's exponential schedule, served under the name py_qlearning.
+scenario's exponential schedule, served under the name py_qlearning (called once per
+environment) and py_qlearning_batch (once per tick for all its environments).
 
 As the learner process of a distributed run, beside the world and channel processes:
     skyroute launch scenarios/paper.yaml --algo py_qlearning,qlearning,optimal \\
@@ -67,7 +68,25 @@ class PyQLearning:
         return self.q.max(axis=1)
 
 
-LEARNERS = {"py_qlearning": PyQLearning}
+class PyQLearningBatch(PyQLearning):
+    """The same learner answering all its environments of a tick in one call (act), as
+    a batched policy (a network evaluated on the whole batch) would: the rows are the
+    environments, `starts` marks a first observation, `episodes` is -1 for an idle one.
+    Taken row by row in order, it gives py_qlearning's bits."""
+
+    def act(self, observations, rewards, terminations, truncations, starts, episodes):
+        actions = np.zeros(len(observations), dtype=np.int64)
+        for env in np.flatnonzero(episodes >= 0):
+            if starts[env]:
+                actions[env] = self.begin_episode(env, int(episodes[env]), observations[env])
+            else:
+                answer = self.observe(env, rewards[env], observations[env], terminations[env],
+                                      truncations[env])
+                actions[env] = -1 if answer is None else answer
+        return actions
+
+
+LEARNERS = {"py_qlearning": PyQLearning, "py_qlearning_batch": PyQLearningBatch}
 
 
 def main(argv):

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "cellular_channel/link_responder.h"
+#include "learner/algorithms.h"
 #include "learner/training.h"
 #include "sim_world/world_batch.h"
 #include "tests/test_world.h"
@@ -54,6 +55,60 @@ TEST(LockstepRunner, ParallelEnvironmentsShareATableAndAreReproducible) {
   const GridWorld world(scenario, radio);
   const RunResult single = trainLearner("qlearning", scenario, world, 3);
   EXPECT_NE(a[0].state_values, single.state_values);  // interleaved updates differ from N = 1
+}
+
+// A learner answering all its environments of a tick in one call (as a Python batch
+// callback does): here Q-learning's own calls, made env by env inside that one call.
+class AnsweringTogether : public Learner {
+ public:
+  explicit AnsweringTogether(const LearnerSetup& s)
+      : inner_(makeLearner("qlearning", s.scenario, s.world, s.seed, s.envs)) {}
+  bool answersTogether() const override { return true; }
+  std::vector<int> answerTogether(const std::vector<const EnvTick*>& ticks) override {
+    ++calls_;
+    std::vector<int> answers(ticks.size(), 0);
+    for (std::size_t env = 0; env < ticks.size(); ++env) {
+      const EnvTick* t = ticks[env];
+      if (!t) {
+        ++idle_rows_;
+        continue;
+      }
+      const int e = static_cast<int>(env);
+      answers[env] =
+          t->begins ? inner_->beginEpisode(e, t->episode, t->observation)
+                    : inner_->observe(e, t->reward, t->observation, t->terminated, t->truncated);
+    }
+    return answers;
+  }
+  int envs() const override { return inner_->envs(); }
+  int beginEpisode(int, int, const Observation&) override { throw std::logic_error("not called"); }
+  int observe(int, double, const Observation&, bool, bool) override {
+    throw std::logic_error("not called");
+  }
+  int greedyAction(const Observation& o) const override { return inner_->greedyAction(o); }
+  double explorationRate(int env) const override { return inner_->explorationRate(env); }
+  std::vector<double> stateValues() const override { return inner_->stateValues(); }
+  std::uint64_t memoryBytes() const override { return inner_->memoryBytes(); }
+
+  static inline long long calls_ = 0, idle_rows_ = 0;
+
+ private:
+  std::unique_ptr<Learner> inner_;
+};
+
+TEST(LockstepRunner, ALearnerAnsweringATickInOneCallGivesTheBitsOfOneCallPerEnvironment) {
+  Scenario scenario = loadScenario(kPaper);
+  scenario.learning.episodes = 203;  // 203 = 4 x 50 + 3: the last tick leaves slots idle
+  const RadioMap radio = buildRadioMap(scenario, *makeChannelModel(scenario));
+  registerLearner("together",
+                  [](const LearnerSetup& s) { return std::make_unique<AnsweringTogether>(s); });
+  const auto each = runLockstepInProcess(scenario, radio, {{"qlearning", 5}}, 4);
+  const auto together = runLockstepInProcess(scenario, radio, {{"together", 5}}, 4);
+  clearRegisteredLearners();
+  expectSameRun(each[0], together[0]);
+  EXPECT_EQ(together[0].algorithm, "together");
+  EXPECT_GT(AnsweringTogether::calls_, 0);
+  EXPECT_GT(AnsweringTogether::idle_rows_, 0);  // the slots done before the others
 }
 
 TEST(WorldBatch, RefusesActionsOutsideTheSetAndBatchesOfTheWrongSize) {

@@ -68,6 +68,31 @@ class OutOfRange(AlwaysEast):
         return 9
 
 
+class EastTogether:
+    """AlwaysEast answering a tick at once; keeps what each act() was given."""
+
+    def __init__(self, setup):
+        self.setup = setup
+        TOGETHER_CALLS.append(self)
+        self.ticks = []
+
+    def act(self, observations, rewards, terminations, truncations, starts, episodes):
+        self.ticks.append((observations.copy(), rewards.copy(), terminations.copy(),
+                           truncations.copy(), starts.copy(), episodes.copy()))
+        return np.zeros(len(observations), dtype=np.int64) + EAST
+
+    def greedy_action(self, observation):
+        return EAST
+
+
+TOGETHER_CALLS = []
+
+
+class WrongShape(EastTogether):
+    def act(self, *args):
+        return np.zeros(5, dtype=np.int64)
+
+
 class NoGreedy:
     def __init__(self, setup):
         pass
@@ -117,6 +142,44 @@ class InProcess(unittest.TestCase):
         self.assertEqual([run["return"] for run in east["per_seed"]],
                          [run["return"] for run in optimal["per_seed"]])
 
+    def test_a_learner_answering_a_tick_at_once_gets_the_rows_by_hand(self):
+        TOGETHER_CALLS.clear()
+        results = skyroute.train(self.corridor, "east", learners={"east": EastTogether},
+                                 seeds=[1], parallel_envs=2, out=self.out())
+        np.testing.assert_allclose(results["curves"][("east", 1)]["return"], [7.7] * 3,
+                                   rtol=0, atol=1e-12)
+        (learner,) = TOGETHER_CALLS
+        # Episodes 0 and 1 side by side, then 2 in env 0 while env 1 is idle: 5 ticks
+        # each (a start, then 4 moves).
+        self.assertEqual(len(learner.ticks), 10)
+        obs, rewards, terminations, truncations, starts, episodes = learner.ticks[0]
+        self.assertEqual(obs.shape, (2, learner.setup.observation_size))
+        self.assertEqual(obs.dtype, np.float32)
+        np.testing.assert_array_equal(starts, [True, True])
+        np.testing.assert_array_equal(episodes, [0, 1])
+        np.testing.assert_array_equal(learner.ticks[1][1], [-1.0, -1.0])
+        np.testing.assert_array_equal(learner.ticks[2][1], [-0.3, -0.3])
+        np.testing.assert_array_equal(learner.ticks[4][1], [10.0, 10.0])
+        np.testing.assert_array_equal(learner.ticks[4][2], [True, True])
+        np.testing.assert_array_equal(learner.ticks[5][5], [2, -1])  # env 1 idle
+        np.testing.assert_array_equal(learner.ticks[5][0][1], 0.0)  # and its row zeros
+        np.testing.assert_array_equal(learner.ticks[9][2], [True, False])
+        self.assertFalse(truncations.any())
+
+    def test_the_batch_form_of_the_example_gives_the_per_environment_bits(self):
+        sys.path.insert(0, os.path.dirname(EXAMPLE))
+        import learner_node
+        results = skyroute.train(SMALL, "py_qlearning,py_qlearning_batch",
+                                 learners=learner_node.LEARNERS, seeds="1-2",
+                                 parallel_envs=3, out=self.out())
+        for seed in (1, 2):
+            each = results["curves"][("py_qlearning", seed)]
+            together = results["curves"][("py_qlearning_batch", seed)]
+            for key in each:
+                np.testing.assert_array_equal(each[key], together[key])
+            self.assertEqual(results["paths"][("py_qlearning", seed)],
+                             results["paths"][("py_qlearning_batch", seed)])
+
     def test_bad_learners_are_named(self):
         with self.assertRaisesRegex(RuntimeError,
                                     r"learner 'bad': observe returned 9, not an action in 0\.\.3"):
@@ -125,6 +188,11 @@ class InProcess(unittest.TestCase):
                                     "learner 'nogreedy': the Python object has no method "
                                     "greedy_action"):
             skyroute.train(self.corridor, "nogreedy", learners={"nogreedy": NoGreedy}, seeds=[1])
+        with self.assertRaisesRegex(RuntimeError,
+                                    r"learner 'wrong': act returned 'array\(\[0, 0, 0, 0, 0\]\)', "
+                                    "not 2 integer actions"):
+            skyroute.train(self.corridor, "wrong", learners={"wrong": WrongShape}, seeds=[1],
+                           parallel_envs=2)
         with self.assertRaisesRegex(ValueError, "a name of skyroute's own algorithms"):
             skyroute.train(self.corridor, "qlearning", learners={"qlearning": AlwaysEast})
         with self.assertRaisesRegex(ValueError, "a name is a-z, 0-9 and _"):
@@ -157,7 +225,7 @@ class OverDds(unittest.TestCase):
                    learner_exe(exe), *args)
 
     def test_the_launched_python_learner_gives_the_in_process_bits_recorded_and_drawn(self):
-        common = ["--algo", "py_qlearning,qlearning,optimal", "--seeds", "1-2",
+        common = ["--algo", "py_qlearning,py_qlearning_batch,qlearning,optimal", "--seeds", "1-2",
                   "--parallel-envs", "2"]
         dist = self.launch(*common, "--out", self.path("dist"), "--record", self.path("run.db"))
         self.assertEqual(dist.returncode, 0, dist.stdout + dist.stderr)
