@@ -77,6 +77,11 @@ void addDistributedOptions(CLI::App& command, TrainOptions& options) {
   command.add_option("--channel-exe", run.channel_exe,
                      "Channel process to run instead of skyroute-channel (any program that "
                      "speaks the topics)");
+  command.add_flag("--answer-every-query", run.answer_every_query,
+                   "The channel process answers every step's link queries (link_query / "
+                   "link_report each tick, recorded with --record-topics) instead of the world "
+                   "answering them from the radio map the channel says they are: slower, the "
+                   "same bits");
   command.add_option("--learner-exe", run.learner_exe,
                      "Learner process to run instead of skyroute-learner, as words, e.g. "
                      "'python3 my_learner.py' (a skyroute.LearnerNode, docs/python.md); --algo "
@@ -103,7 +108,8 @@ void refuseDistributedOnlyOptions(const LaunchOptions& run) {
                                                 {"--record", !run.record.empty()},
                                                 {"--via", !run.via.empty()},
                                                 {"--channel-exe", !run.channel_exe.empty()},
-                                                {"--learner-exe", !run.learner_exe.empty()}};
+                                                {"--learner-exe", !run.learner_exe.empty()},
+                                                {"--answer-every-query", run.answer_every_query}};
   for (const auto& [name, set] : given) {
     if (set)
       throw UsageError(std::string(name) + " is for the DDS processes of a distributed run; " +

@@ -1,9 +1,11 @@
 // Whole-process benchmark of the distributed runtime, all figures from one run:
 //   1. the raw Fast DDS round trip of a small message between two processes (an echo
 //      child), with the same QoS profile and waiting as the skyroute processes;
-//   2. the lockstep step (action -> world -> link_query -> channel -> link_report ->
-//      world -> observation) with real skyroute-world and skyroute-channel processes,
-//      at batch 1, 64 and 1024: time per step (median, p99) and environment steps/s.
+//   2. the lockstep step with real skyroute-world and skyroute-channel processes, at
+//      batch 1, 64 and 1024, both ways in turn: action -> world -> observation with the
+//      world answering the link queries from the channel's radio map (the default), and
+//      action -> world -> link_query -> channel -> link_report -> world -> observation
+//      (--answer-every-query): time per step (median, p99) and environment steps/s.
 //   3. with --secure, the lockstep step at batch 1 and 1024 with DDS Security on (a
 //      fresh deployment of `security init`, every process as its role) against off,
 //      alternately in the same run.
@@ -99,8 +101,10 @@ struct StepFigures {
 };
 
 // `security`: a deployment the three processes join as their roles; empty: off.
+// `every_query`: the channel answers every tick's link queries (two round trips a tick)
+// instead of the world answering them from the radio map (one).
 StepFigures lockstep(int domain, int batch, int steps, const std::string& scenario,
-                     const std::string& security = "") {
+                     const std::string& security = "", bool every_query = false) {
   const std::string bin = executableDirectory();
   const std::string run_id = "bench" + std::to_string(batch);
   std::vector<std::string> common = {scenario, "--run-id", run_id, "--domain",
@@ -108,6 +112,7 @@ StepFigures lockstep(int domain, int batch, int steps, const std::string& scenar
   if (!security.empty()) common.insert(common.end(), {"--security", security});
   std::vector<std::string> channel_args = {bin + "/skyroute-channel"};
   channel_args.insert(channel_args.end(), common.begin(), common.end());
+  if (every_query) channel_args.push_back("--answer-every-query");
   std::vector<std::string> world_args = {bin + "/skyroute-world"};
   world_args.insert(world_args.end(), common.begin(), common.end());
   world_args.insert(world_args.end(), {"--algo", "qlearning", "--seeds", "1", "--parallel-envs",
@@ -225,12 +230,20 @@ int main(int argc, char** argv) {
   const auto raw = skyroute::rawRoundTrip(domain, steps);
   std::printf("raw DDS round trip (2 processes, small message): median %.1f us, p99 %.1f us\n",
               raw.median_us, raw.p99_us);
+  // Each batch both ways in turn: the world answering the link queries from the radio
+  // map (the default), and the channel asked each step (--answer-every-query).
   for (int batch : {1, 64, 1024}) {
-    const auto f = skyroute::lockstep(domain, batch, batch == 1 ? steps : steps / 3, scenario);
-    std::printf("lockstep step, batch %4d: median %.1f us, p99 %.1f us, %.3g environment steps/s",
-                batch, f.step.median_us, f.step.p99_us, f.env_steps_per_s);
-    if (batch == 1) std::printf("  (%.2f x the raw round trip)", f.step.median_us / raw.median_us);
-    std::printf("\n");
+    for (const bool every_query : {false, true}) {
+      const auto f = skyroute::lockstep(domain, batch, batch == 1 ? steps : steps / 3, scenario,
+                                        "", every_query);
+      std::printf(
+          "lockstep step, batch %4d, %s: median %.1f us, p99 %.1f us, %.3g environment steps/s",
+          batch, every_query ? "channel asked each step" : "answered from the map  ",
+          f.step.median_us, f.step.p99_us, f.env_steps_per_s);
+      if (batch == 1)
+        std::printf("  (%.2f x the raw round trip)", f.step.median_us / raw.median_us);
+      std::printf("\n");
+    }
   }
   if (secure) {
     const auto deployment =

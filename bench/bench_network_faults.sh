@@ -44,7 +44,7 @@ run() {
   start=$(date +%s.%N)
   SKYROUTE_QOS="$qos" ROS_DISCOVERY_SERVER="$server:11811" \
     ip netns exec "${ns[l]}" "$bin/skyroute" launch "$scenario" --algo qlearning,optimal \
-    --seeds 1 --quiet --out "$work/$name" --peer-timeout "$peer" \
+    --seeds 1 --quiet --out "$work/$name" --peer-timeout "$peer" --answer-every-query \
     --via "world=ip netns exec ${ns[w]}" --via "channel=ip netns exec ${ns[c]}" \
     > "$work/$name.out" 2>&1 || status=$?
   end=$(date +%s.%N)
@@ -89,7 +89,7 @@ for cut in 3 8 12; do
   start=$(date +%s.%N)
   SKYROUTE_QOS="$work/udp_qos.xml" ROS_DISCOVERY_SERVER="$server:11811" \
     ip netns exec "${ns[l]}" "$bin/skyroute" launch "$full" --algo qlearning,optimal --seeds 1 \
-    --quiet --out "$work/cut-$cut" --peer-timeout 10 \
+    --quiet --out "$work/cut-$cut" --peer-timeout 10 --answer-every-query \
     --via "world=ip netns exec ${ns[w]}" --via "channel=ip netns exec ${ns[c]}" \
     > "$work/cut-$cut.out" 2>&1 &
   launch=$!

@@ -184,9 +184,10 @@ void Launch::startProcesses(std::vector<std::unique_ptr<ChildProcess>>& children
     }
     start("recorder", argv);
   }
-  start("channel", processArguments(options_.channel_exe.empty() ? bin + "/skyroute-channel"
-                                                                 : options_.channel_exe,
-                                    false));
+  std::vector<std::string> channel = processArguments(
+      options_.channel_exe.empty() ? bin + "/skyroute-channel" : options_.channel_exe, false);
+  if (options_.answer_every_query) channel.push_back("--answer-every-query");
+  start("channel", channel);
   start("world", processArguments(bin + "/skyroute-world", true));
   if (learner_command_.empty()) {
     start("learner", processArguments(bin + "/skyroute-learner", true));

@@ -43,6 +43,8 @@ struct LaunchOptions {
   // one host, kDefaultHostsPeerTimeout when a process runs --via another.
   double peer_timeout_s = 0.0;
   std::string channel_exe;  // empty: skyroute-channel beside this binary
+  // skyroute-channel --answer-every-query: the link queries go to the channel each tick.
+  bool answer_every_query = false;
   // The learner process as words ("python3 my_learner.py", the first found on PATH);
   // empty: skyroute-learner beside this binary. The algorithms may then name learners
   // it serves beyond the table's (RunAsked::learner_exe).

@@ -150,7 +150,9 @@ void ProcessNode::subscribeRadioMap(const Grid& grid) {
                                      [this, grid](const msg::RadioMap& m) {
                                        if (radio_) return;
                                        radio_ = fromMsg(m, grid);
-                                       log("radio map from channel model " + m.model());
+                                       radio_answers_ = m.answers_from_map();
+                                       log("radio map from channel model " + m.model() +
+                                           (radio_answers_ ? ", its answers the map's" : ""));
                                      });
 }
 

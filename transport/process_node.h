@@ -132,6 +132,7 @@ class ProcessNode {
   // Keeps the channel's radio map for `grid` in radio_ once it comes (latched topic).
   void subscribeRadioMap(const Grid& grid);
   std::optional<RadioMap> radio_;
+  bool radio_answers_ = false;  // the channel's answers are radio_'s (RadioMap.answers_from_map)
   void log(const std::string& line) const { logLine(name_, line); }
   // The bad messages so far, samples of other runs included, in one line.
   std::string badSummary();

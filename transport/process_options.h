@@ -26,6 +26,9 @@ struct ProcessOptions {
   double peer_timeout_s = 3.0;   // this participant's DDS lease (launch --peer-timeout)
   int parallel_envs = 0;         // 0: the scenario's
   bool expect_recorder = false;  // lockstep writers wait for the recorder's readers too
+  // The channel says its answers are its radio map's unless told to be asked each step
+  // (skyroute-channel --answer-every-query, launch --answer-every-query).
+  bool answer_every_query = false;
   // What that recorder records (transport/topic_selection.h): its topics only wait.
   std::vector<std::string> record_topics;
   std::string record_exclude;

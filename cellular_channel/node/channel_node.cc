@@ -25,22 +25,32 @@ void ChannelNode::onLinkQuery(const msg::LinkQuery& m) {
 
 int ChannelNode::serve() {
   msg::RadioMap radio_message = toMsg(options_.run_id, model_->name(), radio_map_);
+  // Every built-in model's answers are answerLinkQuery over this map.
+  const bool from_map = !options_.answer_every_query;
+  radio_message.answers_from_map(from_map);
   if (!send(radio_writer_, radio_message)) return writeFailed();
   log("model " + model_->name() + ", radio map of " + std::to_string(radio_map_.grid.cellCount()) +
-      " cells published on domain " + std::to_string(options_.domain));
+      " cells published on domain " + std::to_string(options_.domain) +
+      (from_map ? "; its answers are the map's (the world answers link queries)"
+                : "; answering every link query"));
   if (const Wait w = matched(report_writer_, options_.lockstepReaders(topic::kLinkReport));
       w != Wait::kDone)
     return notDone(w, "skyroute-world: no world subscribed to link reports within the timeout");
   sendControl(command::kReady);
 
-  const Wait end = serveUntil([&] { return endOfRun().has_value(); });
+  Wait end = serveUntil([&] { return endOfRun().has_value(); });
+  // Answering from the map, no query comes: silence is the run going on (the launcher
+  // watches the world and the learner), not a lost world.
+  while (from_map && end == Wait::kTimedOut)
+    end = serveUntil([&] { return endOfRun().has_value(); });
   int status = endOfRun().value_or(kExitInterrupted);
   if (end == Wait::kTimedOut) {
     status =
         lostPeer("skyroute-world: no link query for " + std::to_string(options_.timeout_s) + " s");
   }
   if (status == kExitOk) awaitAcknowledgments({report_writer_});
-  log(std::to_string(answered_) + " link queries answered; " + badSummary());
+  log(std::to_string(answered_) + " link queries answered" +
+      (from_map ? " (the world answered the run's from the map)" : "") + "; " + badSummary());
   return status;
 }
 

@@ -1,6 +1,8 @@
 // The channel process (skyroute-channel): builds the scenario's channel model, publishes
-// its radio map (transient-local, so late joiners get it) and answers every link query
-// of the lockstep cycle until the run's shutdown.
+// its radio map (transient-local, so late joiners get it), saying that its answers are
+// the map's (the world then answers the link queries itself: one round trip a tick
+// instead of two), or with --answer-every-query answers every link query of the
+// lockstep cycle, until the run's shutdown.
 #pragma once
 
 #include <memory>

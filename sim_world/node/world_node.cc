@@ -1,5 +1,6 @@
 #include "sim_world/node/world_node.h"
 
+#include "cellular_channel/link_responder.h"
 #include "idl/skyroute_stepPubSubTypes.h"
 
 namespace skyroute {
@@ -19,22 +20,32 @@ WorldNode::WorldNode(const ProcessOptions& options)
 void WorldNode::onAction(const msg::ActionBatch& m) {
   if (!worlds_ || query_pending_ || m.tick() != next_action_tick_)
     throw BadMessage("step number out of order");
-  msg::LinkQuery query = toMsg(options_.run_id, worlds_->begin(fromMsg(m)));
+  const LinkQuery asked = worlds_->begin(fromMsg(m));
+  if (radio_answers_) {  // the channel's answers are its map's: one round trip a tick
+    pending_tick_ = m.tick();
+    sendObservations(answerLinkQuery(asked, *radio_));
+    return;
+  }
+  msg::LinkQuery query = toMsg(options_.run_id, asked);
   if (!send(query_writer_, query)) return;  // every wait now ends (ProcessNode::send)
   query_pending_ = true;
   pending_tick_ = m.tick();
 }
 
-void WorldNode::onLinkReport(const msg::LinkReport& m) {
-  if (!query_pending_ || m.tick() != pending_tick_) throw BadMessage("step number out of order");
-  const LinkReport report = fromMsg(m);
-  if (report.serving_site.size() != worlds_->slots()) throw BadMessage("wrong batch size");
+void WorldNode::sendObservations(const LinkReport& report) {
   msg::ObservationBatch out = toMsg(options_.run_id, worlds_->finish(report));
   if (!send(observation_writer_, out)) return;
   query_pending_ = false;
   next_action_tick_ = pending_tick_ + 1;
   heartbeat_.tick(next_action_tick_);
   steps_ += static_cast<long long>(worlds_->slots());
+}
+
+void WorldNode::onLinkReport(const msg::LinkReport& m) {
+  if (!query_pending_ || m.tick() != pending_tick_) throw BadMessage("step number out of order");
+  const LinkReport report = fromMsg(m);
+  if (report.serving_site.size() != worlds_->slots()) throw BadMessage("wrong batch size");
+  sendObservations(report);
 }
 
 int WorldNode::serve() {

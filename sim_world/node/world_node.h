@@ -1,6 +1,7 @@
 // The world process (skyroute-world): takes the radio map from the channel, then for
-// every action batch asks the channel about the cells the moves lead to and answers
-// with the batch of observations, until the run's shutdown.
+// every action batch asks the channel about the cells the moves lead to (or, when the
+// channel says its answers are the map's, answers that itself) and answers with the
+// batch of observations, until the run's shutdown.
 #pragma once
 
 #include <optional>
@@ -18,6 +19,8 @@ class WorldNode : public ProcessNode {
   int serve() override;
   void onAction(const msg::ActionBatch& m);
   void onLinkReport(const msg::LinkReport& m);
+  // The tick's observations from the links `report` gives (the channel's, or the map's).
+  void sendObservations(const LinkReport& report);
 
   const RunSpec run_;
   std::optional<WorldBatch> worlds_;  // once the radio map is here

@@ -38,7 +38,7 @@ class RunExport : public ::testing::Test {
     const auto launch =
         runCommand(skyroute("launch " + test::smallScenario(dir_, 100) +
                             " --algo qlearning,optimal --seeds 1 --record " + run().string() +
-                            " --record-topics all --out " + out().string()));
+                            " --record-topics all --answer-every-query --out " + out().string()));
     ASSERT_EQ(launch.status, 0) << launch.output;
     const auto info = runCommand(skyroute("info " + run().string() + " --json"));
     ASSERT_EQ(info.status, 0) << info.output;

@@ -21,6 +21,10 @@ scenario="$work/small.yaml"
 sed -e 's/^  episodes: 200$/  episodes: 60/' "$src/tests/data/small.yaml" > "$scenario"
 grep -q "episodes: 60" "$scenario"
 args=(--algo qlearning,optimal --seeds 1 --quiet)
+# The channel asked every step, so the lockstep's link queries cross the faulty link
+# (by default the world answers them from the radio map and the channel's link carries
+# only its radio map and heartbeats).
+launch_args=(--answer-every-query)
 "$bin/skyroute" train "$scenario" "${args[@]}" --inproc --out "$work/single"
 
 # launch_through NAME RELAY_ARGS...: a distributed run with the channel behind the relay.
@@ -30,7 +34,7 @@ launch_through() {
   netns_fault_link c "$@"
   SKYROUTE_QOS="$work/udp_qos.xml" ROS_DISCOVERY_SERVER="$server:11811" \
     timeout 300 ip netns exec "${ns[l]}" "$bin/skyroute" launch "$scenario" "${args[@]}" \
-    --out "$work/$name" --peer-timeout 20 \
+    "${launch_args[@]}" --out "$work/$name" --peer-timeout 20 \
     --via "world=ip netns exec ${ns[w]}" --via "channel=ip netns exec ${ns[c]}" \
     > "$work/$name.out" 2>&1 &
 }

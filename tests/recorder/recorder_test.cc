@@ -8,6 +8,7 @@
 #include <future>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include <gmock/gmock.h>
@@ -46,9 +47,9 @@ TEST_F(Recording, NothingIsLostAtBatch1AndBatch1024) {
   for (const char* envs : {"1", "256"}) {
     const fs::path out = dir_ / (std::string("out") + envs);
     const std::string db = (dir_ / (std::string("run") + envs + ".db")).string();
-    const auto o = runCommand(
-        skyroute("launch " + kSmall + " --algo qlearning,sarsa --seeds 1-2 --parallel-envs " +
-                 envs + " --record " + db + " --record-topics all --out " + out.string()));
+    const auto o = runCommand(skyroute(
+        "launch " + kSmall + " --algo qlearning,sarsa --seeds 1-2 --parallel-envs " + envs +
+        " --record " + db + " --record-topics all --answer-every-query --out " + out.string()));
     ASSERT_EQ(o.status, 0) << o.output;
     const std::string learner_log = readFile(out / "logs" / "skyroute-learner.log");
     const long long actions = sentBy(learner_log, "skyroute_action");
@@ -81,6 +82,58 @@ TEST_F(Recording, NothingIsLostAtBatch1AndBatch1024) {
   }
 }
 
+// By default the channel says its answers are its radio map's and the world answers the
+// link queries itself: no link_query or link_report sample flows, the run file's radio
+// map says so, and the run resimulates to the bit as a run asked each step does.
+TEST_F(Recording, ARunAnsweredFromTheMapRecordsNoLinkTopicsAndSaysSo) {
+  const std::string scenario = test::smallScenario(dir_, 50);
+  const std::string db = (dir_ / "map.db").string();
+  const auto o =
+      runCommand(skyroute("launch " + scenario + " --algo qlearning --seeds 1 " + "--record " + db +
+                          " --record-topics all --out " + (dir_ / "map").string()));
+  ASSERT_EQ(o.status, 0) << o.output;
+  const auto info = runCommand(skyroute("info --json " + db));
+  ASSERT_EQ(info.status, 0) << info.output;
+  const auto j = nlohmann::json::parse(info.output);
+  std::map<std::string, long long> recorded;
+  for (const auto& t : j["topics"]) recorded[t["name"]] = t["count"];
+  EXPECT_EQ(recorded.count("skyroute_link_query"), 0u);
+  EXPECT_EQ(recorded.count("skyroute_link_report"), 0u);
+  EXPECT_GT(recorded["skyroute_observation"], 0);
+  EXPECT_EQ(recorded["skyroute_observation"], recorded["skyroute_action"]);
+  const auto radio =
+      runCommand(skyroute("export " + db + " --format csv --topics " + "skyroute_radio_map --out " +
+                          (dir_ / "radio.csv").string()));
+  ASSERT_EQ(radio.status, 0) << radio.output;
+  // The run file says which way the run went: the radio map's answers_from_map column.
+  std::istringstream csv(readFile(dir_ / "radio.csv"));
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  const auto columnOf = [](const std::string& line, std::size_t index) {
+    std::istringstream cells(line);
+    std::string cell;
+    for (std::size_t i = 0; i <= index; ++i) std::getline(cells, cell, ',');
+    return cell;
+  };
+  const std::string before = header.substr(0, header.find("answers_from_map"));
+  ASSERT_NE(before.size(), header.size()) << header;
+  EXPECT_EQ(columnOf(row, static_cast<std::size_t>(std::count(before.begin(), before.end(), ','))),
+            "true");
+  const auto resimulate = runCommand(skyroute("replay --resimulate " + db));
+  EXPECT_EQ(resimulate.status, 0) << resimulate.output;
+  const auto asked =
+      runCommand(skyroute("launch " + scenario + " --algo qlearning --seeds 1 " +
+                          "--answer-every-query --out " + (dir_ / "asked").string()));
+  ASSERT_EQ(asked.status, 0) << asked.output;
+  for (const char* file : {"curves.csv", "paths.csv", "summary.json"})
+    EXPECT_EQ(readFile(dir_ / "map" / file), readFile(dir_ / "asked" / file)) << file;
+  EXPECT_THAT(readFile(dir_ / "map" / "logs" / "skyroute-channel.log"),
+              HasSubstr("its answers are the map's"));
+  EXPECT_THAT(readFile(dir_ / "asked" / "logs" / "skyroute-channel.log"),
+              HasSubstr("answering every link query"));
+}
+
 // --record-exclude and --record-topics choose what the file holds, as `ros2 bag record`'s
 // --exclude and topic list do; control is always recorded; the run is the same run, and
 // the processes wait only for the recorder's readers of what it records.
@@ -102,8 +155,7 @@ TEST_F(Recording, RecordTopicsAndRecordExcludeChooseWhatIsRecorded) {
   ASSERT_EQ(a.status, 0) << a.output;
   EXPECT_EQ(topicsOf(excluded),
             (std::set<std::string>{"skyroute_action", "skyroute_control", "skyroute_episode_stats",
-                                   "skyroute_link_query", "skyroute_policy", "skyroute_radio_map",
-                                   "skyroute_scenario"}));
+                                   "skyroute_policy", "skyroute_radio_map", "skyroute_scenario"}));
   const std::string policies = (dir_ / "policies.db").string();
   const auto b = runCommand(
       skyroute("launch " + scenario + " --algo qlearning --seeds 1 --record " + policies +
