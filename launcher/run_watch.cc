@@ -6,6 +6,7 @@
 
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
+#include "common/exit_status.h"
 #include "common/file_io.h"
 #include "idl/skyroute_runPubSubTypes.h"
 #include "idl/skyroute_stepPubSubTypes.h"
@@ -254,9 +255,12 @@ bool RunWatch::allExited() {
     } else if (!exitedCleanly(*status) && child->name() == kRecorder) {
       recorderFailed(child->name() + " " + describeWaitStatus(*status) + ". " + lastLines(*child));
     } else if (!exitedCleanly(*status)) {
+      // A process that refused its input (a --learner-exe that does not serve an --algo
+      // name, say) makes the run's exit status that of bad input too.
+      const bool bad_input = exitedWith(*status, kExitBadInput);
       throw RunFailed(child->name() + " " + describeWaitStatus(*status) +
                           "; stopped the other processes. " + lastLines(*child),
-                      1);
+                      bad_input ? kExitBadInput : kExitFailed);
     }
   }
   return all;

@@ -80,7 +80,11 @@ std::string describeWaitStatus(int status) {
 }
 
 bool exitedCleanly(int status) {
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  return exitedWith(status, 0);
+}
+
+bool exitedWith(int status, int code) {
+  return WIFEXITED(status) && WEXITSTATUS(status) == code;
 }
 
 namespace {

@@ -51,6 +51,8 @@ struct StopChildren {
 // "exited with status 3", "killed by signal 9 (Killed)".
 std::string describeWaitStatus(int status);
 bool exitedCleanly(int status);
+// Whether the process exited (not killed) with status `code`.
+bool exitedWith(int status, int code);
 
 // The last `lines` lines of a text file as an error line shows them: terminal control
 // codes (Fast DDS colours its log) left out, each line cut to 300 bytes.

@@ -29,7 +29,8 @@ std::vector<std::uint8_t> encodePayload(const Message& message);
 
 // decodePayload for a payload recorded before up to `added_fields` 4-byte fields were
 // appended to its type's IDL (RadioMap's outage_probability sequence, then its mobility
-// legs' long and five sequences): it reads as one with them zero and empty. An empty
+// legs' long and five sequences, then answers_from_map): it reads as one with them zero
+// and empty. An empty
 // sequence is its 4-byte zero length, and the older payloads end 4-aligned (their last
 // member is a sequence of 4- or 8-byte numbers), so nothing pads before it. A padding
 // counts only if the message it decodes to encodes to exactly the padded bytes, so a

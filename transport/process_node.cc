@@ -150,7 +150,7 @@ void ProcessNode::subscribeRadioMap(const Grid& grid) {
                                      [this, grid](const msg::RadioMap& m) {
                                        if (radio_) return;
                                        radio_ = fromMsg(m, grid);
-                                       radio_answers_ = m.answers_from_map();
+                                       radio_answers_ = m.answers_from_map() != 0;
                                        log("radio map from channel model " + m.model() +
                                            (radio_answers_ ? ", its answers the map's" : ""));
                                      });

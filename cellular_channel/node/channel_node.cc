@@ -27,7 +27,7 @@ int ChannelNode::serve() {
   msg::RadioMap radio_message = toMsg(options_.run_id, model_->name(), radio_map_);
   // Every built-in model's answers are answerLinkQuery over this map.
   const bool from_map = !options_.answer_every_query;
-  radio_message.answers_from_map(from_map);
+  radio_message.answers_from_map(from_map ? 1 : 0);
   if (!send(radio_writer_, radio_message)) return writeFailed();
   log("model " + model_->name() + ", radio map of " + std::to_string(radio_map_.grid.cellCount()) +
       " cells published on domain " + std::to_string(options_.domain) +

@@ -21,9 +21,9 @@ bool accumulate(const StoredSample& s, RunAccumulator& records) {
     records.announce(fromMsg(m));
   } else if (s.topic == topic::kRadioMap) {
     msg::RadioMap m;
-    // Run files recorded before outage_probability (1 sequence) or the mobility legs
-    // (a long and 5 sequences) were added read too.
-    if (!decodeGrownPayload<msg::RadioMapPubSubType>(s.payload, m, 7)) return false;
+    // Run files recorded before outage_probability (1 sequence), the mobility legs (a
+    // long and 5 sequences) or answers_from_map (a long) were added read too.
+    if (!decodeGrownPayload<msg::RadioMapPubSubType>(s.payload, m, 8)) return false;
     records.radioMap(m.run_id(), m.model());
   } else {
     msg::Policy m;

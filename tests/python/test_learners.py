@@ -250,7 +250,7 @@ class OverDds(unittest.TestCase):
 
     def test_a_name_the_learner_process_does_not_serve_is_refused_by_it(self):
         o = self.launch("--algo", "nope", "--seeds", "1")
-        self.assertEqual(o.returncode, 1, o.stdout + o.stderr)
+        self.assertEqual(o.returncode, 2, o.stdout + o.stderr)  # bad input, as it is
         self.assertIn("skyroute-learner exited with status 2", o.stderr)
         self.assertIn("error: unknown learner 'nope'", o.stderr)
 

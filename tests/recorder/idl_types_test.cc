@@ -82,12 +82,13 @@ TEST(IdlTypes, AnOlderPayloadReadsItsNewFieldsAsEmpty) {
   m.reliable({1, 0});
   m.zone_layer({0});
   auto bytes = encodePayload<msg::RadioMapPubSubType>(m);
-  bytes.resize(bytes.size() - 28);  // outage_probability and the mobility legs' 6 fields
+  // outage_probability, the mobility legs' 6 fields and answers_from_map
+  bytes.resize(bytes.size() - 32);
   const IdlStruct& type = idlStructOf("skyroute::msg::RadioMap");
   const auto fields = decodeCdr(type, bytes);
-  const std::size_t zone_layer = type.fields.size() - 8;
+  const std::size_t zone_layer = type.fields.size() - 9;
   EXPECT_EQ(type.fields[zone_layer + 1].name, "outage_probability");
-  EXPECT_EQ(type.fields.back().name, "leg_failures");
+  EXPECT_EQ(type.fields.back().name, "answers_from_map");
   for (std::size_t f = zone_layer + 1; f < type.fields.size(); ++f)
     EXPECT_EQ(fields[f].values.size(), 0u) << type.fields[f].name;
   EXPECT_EQ(fields[zone_layer].values, std::vector<std::string>{"0"});

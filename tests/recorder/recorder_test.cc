@@ -119,7 +119,7 @@ TEST_F(Recording, ARunAnsweredFromTheMapRecordsNoLinkTopicsAndSaysSo) {
   const std::string before = header.substr(0, header.find("answers_from_map"));
   ASSERT_NE(before.size(), header.size()) << header;
   EXPECT_EQ(columnOf(row, static_cast<std::size_t>(std::count(before.begin(), before.end(), ','))),
-            "true");
+            "1");
   const auto resimulate = runCommand(skyroute("replay --resimulate " + db));
   EXPECT_EQ(resimulate.status, 0) << resimulate.output;
   const auto asked =

@@ -79,26 +79,28 @@ TEST(OutageMessages, TheLinkReportCarriesItsProbabilities) {
   EXPECT_THROW(fromMsg(m), BadMessage);
 }
 
-// The older payloads are today's without their last 4 bytes (outage_probability's
-// empty length) and 24 more (the mobility legs' long and five empty sequences): they no
-// longer decode as they are, and decode whole, the same map, as grown payloads.
+// The older payloads are today's without their last 4 bytes (answers_from_map), 24 more
+// (the mobility legs' long and five empty sequences) and 4 more (outage_probability's
+// empty length): they no longer decode as they are, and decode whole, the same map, as
+// grown payloads.
 TEST(OutageMessages, ARadioMapRecordedBeforeTheFieldStillDecodes) {
   const RadioMap radio = twoCellMap();
   const std::vector<std::uint8_t> today =
       encodePayload<msg::RadioMapPubSubType>(toMsg("run-1", "ideal_disc", radio));
-  for (std::size_t cut : {24u, 28u}) {
+  for (std::size_t cut : {4u, 28u, 32u}) {
     std::vector<std::uint8_t> bytes(today.begin(), today.end() - static_cast<long>(cut));
     msg::RadioMap m;
     EXPECT_FALSE(decodePayload<msg::RadioMapPubSubType>(bytes, m));
-    ASSERT_TRUE(decodeGrownPayload<msg::RadioMapPubSubType>(bytes, m, 7)) << cut;
+    ASSERT_TRUE(decodeGrownPayload<msg::RadioMapPubSubType>(bytes, m, 8)) << cut;
     EXPECT_EQ(m.run_id(), "run-1");
     EXPECT_EQ(m.model(), "ideal_disc");
     EXPECT_EQ(m.reliable(), (std::vector<std::uint8_t>{1, 0}));
     EXPECT_TRUE(m.outage_probability().empty());
     EXPECT_TRUE(m.leg_state().empty());
+    EXPECT_EQ(m.answers_from_map(), 0);
     // A payload cut anywhere else stays refused.
     bytes.resize(bytes.size() - 3);
-    EXPECT_FALSE(decodeGrownPayload<msg::RadioMapPubSubType>(bytes, m, 7)) << cut;
+    EXPECT_FALSE(decodeGrownPayload<msg::RadioMapPubSubType>(bytes, m, 8)) << cut;
   }
 }
 
