@@ -155,7 +155,8 @@ TEST_F(SecuredProcess, LaunchChecksEveryLocalRoleFolderBeforeStartingAnything) {
   const auto via = test::runCommand(test::skyroute(
       "launch " + scenario + " --security " + deployment_ +
       " --via 'learner=env' --algo optimal --seeds 1 --quiet --out " + (dir_ / "via").string()));
-  EXPECT_EQ(via.status, 1) << via.output;  // the learner finds no folder of its own
+  // The learner finds no folder of its own: its bad input (exit 2) is the run's.
+  EXPECT_EQ(via.status, 2) << via.output;
   EXPECT_THAT(via.output, HasSubstr("learner"));
 }
 
