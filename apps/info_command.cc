@@ -64,6 +64,7 @@ void printJson(const RunFileContents& run, const RunResults& results, std::ostre
   for (const auto& [k, v] : run.metadata.values)
     if (k != "scenario_yaml") j["metadata"][k] = v;
   j["duration_s"] = duration;
+  if (run.links_from_map) j["link_queries_answered_by"] = *run.links_from_map ? "world" : "channel";
   j["topics"] = nlohmann::json::array();
   for (const TopicSummary& t : run.topics) {
     j["topics"].push_back(
@@ -101,6 +102,10 @@ void printRunAndScenario(const RunFileContents& run, std::ostream& out) {
       << s.goal.y << "], " << actionSetName(s.actions) << " moves, channel "
       << (run.channel_model.empty() ? s.channel.model : run.channel_model) << ", parallel_envs "
       << s.parallel_envs << "\n";
+  if (run.links_from_map)
+    out << (*run.links_from_map
+                ? "link queries: answered by the world from the channel's radio map\n"
+                : "link queries: answered by the channel every step (--answer-every-query)\n");
 }
 
 void printText(const RunFileContents& run, const RunResults& results, std::ostream& out) {

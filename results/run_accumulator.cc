@@ -24,8 +24,11 @@ void RunAccumulator::announce(const RunAnnouncement& a) {
   early_.clear();
 }
 
-void RunAccumulator::radioMap(const std::string& run_id, const std::string& model) {
-  if (ours(run_id)) run_.channel_model = model;
+void RunAccumulator::radioMap(const std::string& run_id, const std::string& model,
+                              bool answers_from_map) {
+  if (!ours(run_id)) return;
+  run_.channel_model = model;
+  run_.links_from_map = answers_from_map;
 }
 
 void RunAccumulator::policy(const std::string& run_id, RunResult policy) {

@@ -32,7 +32,9 @@ class RunAccumulator {
   // Throws ConfigError when the announced scenario does not parse (only when the
   // scenario is taken from the announcement).
   void announce(const RunAnnouncement& announcement);
-  void radioMap(const std::string& run_id, const std::string& model);
+  // `answers_from_map`: the run's world answered the link queries from this map
+  // (RadioMap.answers_from_map), not the channel each step.
+  void radioMap(const std::string& run_id, const std::string& model, bool answers_from_map = false);
   void policy(const std::string& run_id, RunResult policy);
 
   // Whether a record of `run_id` may belong to the run (so is worth decoding).

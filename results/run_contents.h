@@ -43,6 +43,9 @@ struct RunContents {
   std::vector<std::uint64_t> seeds;
   int parallel_envs = 0;  // as run
   std::string channel_model;
+  // Which way the run's link queries went, once its radio map is read: answered by the
+  // world from the map (true) or by the channel each step (false).
+  std::optional<bool> links_from_map;
   PolicyMap policies;
   std::optional<RunResult> optimum;
 

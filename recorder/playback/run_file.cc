@@ -24,7 +24,7 @@ bool accumulate(const StoredSample& s, RunAccumulator& records) {
     // Run files recorded before outage_probability (1 sequence), the mobility legs (a
     // long and 5 sequences) or answers_from_map (a long) were added read too.
     if (!decodeGrownPayload<msg::RadioMapPubSubType>(s.payload, m, 8)) return false;
-    records.radioMap(m.run_id(), m.model());
+    records.radioMap(m.run_id(), m.model(), m.answers_from_map() != 0);
   } else {
     msg::Policy m;
     if (!decodePayload<msg::PolicyPubSubType>(s.payload, m)) return false;

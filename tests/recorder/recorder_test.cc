@@ -59,6 +59,7 @@ TEST_F(Recording, NothingIsLostAtBatch1AndBatch1024) {
     ASSERT_EQ(info.status, 0) << info.output;
     const auto j = nlohmann::json::parse(info.output);
     EXPECT_TRUE(j["complete"].get<bool>());
+    EXPECT_EQ(j["link_queries_answered_by"], "channel");  // --answer-every-query
     std::map<std::string, long long> recorded;
     for (const auto& t : j["topics"]) recorded[t["name"]] = t["count"];
     // Every action gets exactly one query, one report and one observation.
@@ -95,6 +96,9 @@ TEST_F(Recording, ARunAnsweredFromTheMapRecordsNoLinkTopicsAndSaysSo) {
   const auto info = runCommand(skyroute("info --json " + db));
   ASSERT_EQ(info.status, 0) << info.output;
   const auto j = nlohmann::json::parse(info.output);
+  EXPECT_EQ(j["link_queries_answered_by"], "world");
+  EXPECT_THAT(runCommand(skyroute("info " + db)).output,
+              HasSubstr("link queries: answered by the world from the channel's radio map"));
   std::map<std::string, long long> recorded;
   for (const auto& t : j["topics"]) recorded[t["name"]] = t["count"];
   EXPECT_EQ(recorded.count("skyroute_link_query"), 0u);
