@@ -234,8 +234,8 @@ int main(int argc, char** argv) {
   // map (the default), and the channel asked each step (--answer-every-query).
   for (int batch : {1, 64, 1024}) {
     for (const bool every_query : {false, true}) {
-      const auto f = skyroute::lockstep(domain, batch, batch == 1 ? steps : steps / 3, scenario,
-                                        "", every_query);
+      const auto f = skyroute::lockstep(domain, batch, batch == 1 ? steps : steps / 3, scenario, "",
+                                        every_query);
       std::printf(
           "lockstep step, batch %4d, %s: median %.1f us, p99 %.1f us, %.3g environment steps/s",
           batch, every_query ? "channel asked each step" : "answered from the map  ",
