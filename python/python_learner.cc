@@ -204,11 +204,15 @@ class PythonLearner : public Learner {
   }
 
   int checkedAction(const char* what, const py::object& answer) const {
-    const py::object index = py::module_::import("operator").attr("index");
+    // operator.index's rule (ints and numpy integers, not floats), without a module
+    // lookup on every step.
     long long a = -1;
-    try {
-      a = index(answer).cast<long long>();
-    } catch (py::error_already_set&) {
+    if (PyObject* index = PyNumber_Index(answer.ptr())) {
+      a = PyLong_AsLongLong(index);
+      Py_DECREF(index);
+    }
+    if (PyErr_Occurred()) {
+      PyErr_Clear();
       a = -1;
     }
     if (a < 0 || a >= actions_)
