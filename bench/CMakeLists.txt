@@ -28,6 +28,10 @@ add_executable(bench_city_scale bench_city_scale.cc)
 target_link_libraries(bench_city_scale PRIVATE skyroute_planner skyroute_results skyroute_render skyroute_learner skyroute_channel CLI11::CLI11)
 add_dependencies(bench_city_scale skyroute)
 
+add_executable(bench_federated bench_federated.cc)
+target_link_libraries(bench_federated PRIVATE skyroute_federated skyroute_planner skyroute_channel CLI11::CLI11)
+target_compile_definitions(bench_federated PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 add_executable(bench_learners bench_learners.cc)
 target_link_libraries(bench_learners PRIVATE skyroute_planner skyroute_learner skyroute_channel CLI11::CLI11)
 target_compile_definitions(bench_learners PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -66,6 +66,13 @@ class Learner {
   // A deep learner's network parameters as a state dict in torch.save's format
   // (deep_learner/deep_network.h); empty for the tabular learners.
   virtual std::string weights() const { return {}; }
+
+  // Federated learning (federated/): what the learner shares of what it learned (a
+  // tabular learner's Q-table, state-major), and the fleet's values it takes up in its
+  // place between episodes. Empty, and nothing taken up, for a learner that cannot
+  // federate its values (the deep learners federate their weights instead, not yet).
+  virtual std::vector<double> sharedValues() const { return {}; }
+  virtual void adoptValues(const std::vector<double>& values) { (void)values; }
 };
 
 // What building a learner may read.

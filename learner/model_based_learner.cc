@@ -31,6 +31,13 @@ std::uint64_t ModelBasedLearner::memoryBytes() const {
          context_.size() * sizeof(EnvContext);
 }
 
+void ModelBasedLearner::adoptValues(const std::vector<double>& values) {
+  if (values == q_.values()) return;
+  TabularLearner::adoptValues(values);
+  if (planning_ != Planning::kPrioritizedSweeping) return;
+  for (int pair : model_.tried()) queue(pair);
+}
+
 int ModelBasedLearner::beginEpisode(int env, int episode, const Observation& first) {
   EnvContext& c = context_[static_cast<std::size_t>(env)];
   c.epsilon = epsilonAt(spec_.epsilon, episode);

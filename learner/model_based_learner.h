@@ -47,6 +47,10 @@ class ModelBasedLearner final : public TabularLearner {
     return context_[static_cast<std::size_t>(env)].epsilon;
   }
   std::uint64_t memoryBytes() const override;
+  // Prioritised sweeping then queues every pair of its own model whose TD error the new
+  // values changed, so its flights' outcomes flow into the fleet's values; unchanged
+  // values change nothing (a federation of one trains as the learner alone).
+  void adoptValues(const std::vector<double>& values) override;
   // What the model (and the queue) of `states` x `actions` hold at least.
   template <Planning planning>
   static std::uint64_t bytesFor(std::uint64_t states, int actions) {

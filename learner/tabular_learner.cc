@@ -1,6 +1,8 @@
 #include "learner/tabular_learner.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace skyroute {
 
@@ -13,6 +15,15 @@ std::vector<double> TabularLearner::stateValues() const {
     values[static_cast<std::size_t>(s)] = best + shaping_.atState(s);
   }
   return values;
+}
+
+void TabularLearner::adoptValues(const std::vector<double>& values) {
+  if (values.size() != q_.values().size()) {
+    throw std::invalid_argument("a table of " + std::to_string(values.size()) +
+                                " values taken up by a learner of " +
+                                std::to_string(q_.values().size()));
+  }
+  q_.assign(values);
 }
 
 }  // namespace skyroute

@@ -11,6 +11,32 @@
 
 namespace skyroute {
 
+EpisodeRecord flyEpisode(Learner& learner, GridWorld& world, std::uint64_t seed, int episode,
+                         const StepObserver& on_step) {
+  Observation obs = world.reset(seed);
+  int action = learner.beginEpisode(0, episode, obs);
+  while (action >= 0) {
+    if (on_step) on_step(obs, action);
+    const StepResult step = world.step(action);
+    obs = step.observation;
+    action = learner.observe(0, step.reward, step.observation, step.terminated, step.truncated);
+  }
+  const EpisodeStats& stats = world.stats();
+  return {episode,
+          stats.episode_return,
+          stats.steps,
+          stats.coverageReliability(),
+          learner.explorationRate(0),
+          stats.reached_goal};
+}
+
+void finishRun(RunResult& result, const Learner& learner, GridWorld& world) {
+  result.greedy = rollout(
+      world, [&](const Observation& o) { return learner.greedyAction(o); }, result.seed);
+  result.state_values = learner.stateValues();
+  result.weights = learner.weights();
+}
+
 RunResult trainLearner(const std::string& algorithm, const Scenario& scenario, GridWorld world,
                        std::uint64_t seed, std::atomic<long long>* episodes_done,
                        const EpisodeObserver& on_episode) {
@@ -19,25 +45,12 @@ RunResult trainLearner(const std::string& algorithm, const Scenario& scenario, G
   result.algorithm = algorithm;
   result.seed = seed;
   result.curve.reserve(static_cast<std::size_t>(scenario.learning.episodes));
-
   for (int episode = 0; episode < scenario.learning.episodes; ++episode) {
-    Observation obs = world.reset(seed);
-    int action = learner->beginEpisode(0, episode, obs);
-    while (action >= 0) {
-      const StepResult step = world.step(action);
-      action = learner->observe(0, step.reward, step.observation, step.terminated, step.truncated);
-    }
-    const EpisodeStats& stats = world.stats();
-    result.curve.push_back({episode, stats.episode_return, stats.steps, stats.coverageReliability(),
-                            learner->explorationRate(0), stats.reached_goal});
+    result.curve.push_back(flyEpisode(*learner, world, seed, episode));
     if (episodes_done) episodes_done->fetch_add(1, std::memory_order_relaxed);
     if (on_episode) on_episode(result.curve.back(), *learner);
   }
-
-  result.greedy = rollout(
-      world, [&](const Observation& o) { return learner->greedyAction(o); }, seed);
-  result.state_values = learner->stateValues();
-  result.weights = learner->weights();
+  finishRun(result, *learner, world);
   return result;
 }
 

@@ -20,6 +20,15 @@ class Learner;
 // Called after every episode with its record and the learner (for benchmarks).
 using EpisodeObserver = std::function<void(const EpisodeRecord&, const Learner&)>;
 
+// Flies episode `episode` of `learner`'s environment 0 in `world` (reset with `seed`),
+// calling on_step(observation, action) before each move when given; its record.
+using StepObserver = std::function<void(const Observation&, int action)>;
+EpisodeRecord flyEpisode(Learner& learner, GridWorld& world, std::uint64_t seed, int episode,
+                         const StepObserver& on_step = {});
+// The end of a run: the learner's greedy route flown in `world`, its state values and
+// weights, into `result`.
+void finishRun(RunResult& result, const Learner& learner, GridWorld& world);
+
 // Trains learner `algorithm` for scenario.learning.episodes episodes. Adds one to
 // `episodes_done` after every episode when given (for progress displays).
 RunResult trainLearner(const std::string& algorithm, const Scenario& scenario, GridWorld world,

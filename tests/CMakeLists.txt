@@ -57,6 +57,11 @@ skyroute_test(learner_test
           learner/model_based_learner_test.cc learner/deep_module_test.cc
   LIBS skyroute_learner skyroute_planner skyroute_channel)
 
+skyroute_test(federated_test
+  SOURCES federated/model_update_test.cc federated/aggregation_test.cc
+          federated/federation_test.cc
+  LIBS skyroute_federated skyroute_planner skyroute_channel)
+
 # The deep learners' own code, linked in; and through the module (deep_module_test).
 if(SKYROUTE_TORCH)
   skyroute_test(deep_learner_test

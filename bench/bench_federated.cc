@@ -1,0 +1,204 @@
+// Federated training against the exact optimum (issue 34): K learners of one algorithm on
+// one map and mission (homogeneous), exchanging their tables every --round-episodes
+// episodes by --rules, for K in --learners and seeds 1..--seeds. For each: the episodes
+// each learner flew until every learner's greedy route (before the exchange) reaches the
+// goal within 5 % of the optimum's return (median over the seeds, and how many got
+// there), the speedup against K = 1 of the same rule (the ratio of those medians, the
+// goal being at least 0.7 K), the rounds, the bytes a round's updates took against whole
+// tables, and the wall time (median). With --poisoned P, the last P learners publish
+// garbage (federated/poisoning.h) and only the others count. Writes a Markdown table
+// (--out).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+
+#include "bench/city_scale_maps.h"
+#include "cellular_channel/channel_model.h"
+#include "common/error.h"
+#include "common/rng.h"
+#include "federated/federation.h"
+#include "federated/poisoning.h"
+#include "planner/exact_optimum.h"
+
+namespace {
+
+using skyroute::bench::Clock;
+
+struct SeedRun {
+  std::optional<int> episodes;  // per learner, to every honest route within 5 %
+  int rounds = 0;
+  double update_bytes = 0.0, whole_bytes = 0.0;  // per round, all learners together
+  double worst_gap_percent = 0.0;                // of the honest learners at the end
+  int honest_within = 0;                         // honest learners within 5 % at the end
+  double seconds = 0.0;
+};
+
+constexpr double kWithin = 0.05;
+
+bool within(const skyroute::Rollout& r, double optimum) {
+  return r.stats.reached_goal && r.stats.episode_return >= optimum - kWithin * std::fabs(optimum);
+}
+
+SeedRun runSeed(const std::string& algorithm, const skyroute::Scenario& scenario,
+                const skyroute::GridWorld& world, std::uint64_t seed, double optimum,
+                const skyroute::FederationSpec& spec, int poisoned, bool keep_going) {
+  SeedRun run;
+  const int honest = spec.learners - poisoned;
+  skyroute::Rng liar(seed, "bench.poison");
+  const auto tamper = [&](std::uint32_t learner, std::string& update) {
+    if (static_cast<int>(learner) >= honest)
+      skyroute::poisonUpdate(update, skyroute::Poison::kGarbage, liar);
+  };
+  const auto on_round = [&](const skyroute::FederatedRound& round) {
+    ++run.rounds;
+    run.update_bytes += static_cast<double>(round.update_bytes);
+    run.whole_bytes += static_cast<double>(round.whole_table_bytes);
+    const bool all = std::all_of(round.greedy.begin(), round.greedy.begin() + honest,
+                                 [&](const skyroute::Rollout& r) { return within(r, optimum); });
+    if (all && !run.episodes) run.episodes = round.episodes;
+    return all && !keep_going;
+  };
+  const auto start = Clock::now();
+  const skyroute::FederatedResult result =
+      skyroute::trainFederated(algorithm, scenario, world, seed, spec, on_round, tamper);
+  run.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  run.update_bytes /= std::max(1, run.rounds);
+  run.whole_bytes /= std::max(1, run.rounds);
+  run.worst_gap_percent = INFINITY;
+  for (int k = 0; k < honest; ++k) {
+    const skyroute::Rollout& greedy = result.learners[static_cast<std::size_t>(k)].greedy;
+    const double gap = greedy.stats.reached_goal
+                           ? 100.0 * (greedy.stats.episode_return - optimum) / std::fabs(optimum)
+                           : -INFINITY;
+    run.worst_gap_percent = std::min(run.worst_gap_percent, gap);
+    run.honest_within += within(greedy, optimum) ? 1 : 0;
+  }
+  return run;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+std::string bytesText(double b) {
+  char text[32];
+  std::snprintf(text, sizeof text, b < 1e6 ? "%.0f kB" : "%.1f MB", b < 1e6 ? b / 1e3 : b / 1e6);
+  return text;
+}
+
+skyroute::Scenario mapScenario(const std::string& map, const std::string& learning) {
+  if (map == "paper")
+    return skyroute::loadScenario(std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/paper.yaml");
+  const std::size_t colon = map.find(':');
+  if (colon == std::string::npos)
+    throw skyroute::UsageError("map '" + map + "': expected paper or SIDE_M:CELL_M");
+  int sites = 0;
+  const std::string yaml = skyroute::bench::hexagonalScenario(
+      std::stod(map.substr(0, colon)), std::stod(map.substr(colon + 1)), 0.0, sites);
+  return skyroute::parseScenario(yaml + "learning: " + learning + "\n", "hex.yaml");
+}
+
+struct Options {
+  std::string map = "20000:100", algorithm = "prioritized_sweeping", out;
+  std::vector<int> learners = {1, 2, 4, 8};
+  std::vector<std::string> rules = {"visit_weighted"};
+  int seeds = 3, round_episodes = 10, poisoned = 0;
+  std::string learning =
+      "{shaping: distance, planning_steps: 50, episodes: 1000, alpha: 1.0, "
+      "epsilon: {start: 0.1, end: 0.001, schedule: exponential, decay_episodes: 200}}";
+};
+
+int run(const Options& o) {
+  const bool progress = isatty(STDERR_FILENO) != 0;
+  const skyroute::Scenario scenario = mapScenario(o.map, o.learning);
+  const skyroute::RadioMap radio =
+      skyroute::buildRadioMap(scenario, *skyroute::makeChannelModel(scenario));
+  const skyroute::GridWorld world(scenario, radio);
+  const double optimum = skyroute::planOptimal(scenario, world, 1).greedy.stats.episode_return;
+  std::string table =
+      "| rule | K | poisoned | episodes per learner to 5 % | speedup | rounds | bytes a round "
+      "(whole tables) | honest within 5 % at the end | worst honest gap | time |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n";
+  std::printf("map %s: %d states, optimum %.3f\n%s", o.map.c_str(), world.stateCount(), optimum,
+              table.c_str());
+  for (const std::string& rule : o.rules) {
+    double single = NAN;
+    for (int k : o.learners) {
+      const skyroute::FederationSpec spec{k, o.round_episodes, rule, 0.2};
+      const int poisoned = std::min(o.poisoned, k - 1);
+      std::vector<double> episodes, rounds, bytes, whole, gaps, seconds;
+      int reached = 0, within_end = 0;
+      for (int seed = 1; seed <= o.seeds; ++seed) {
+        if (progress)
+          std::fprintf(stderr, "\r\033[K%s K=%d seed %d/%d", rule.c_str(), k, seed, o.seeds);
+        const SeedRun r = runSeed(o.algorithm, scenario, world, static_cast<std::uint64_t>(seed),
+                                  optimum, spec, poisoned, poisoned > 0);
+        if (r.episodes) episodes.push_back(*r.episodes);
+        reached += r.episodes ? 1 : 0;
+        within_end += r.honest_within;
+        rounds.push_back(r.rounds);
+        bytes.push_back(r.update_bytes);
+        whole.push_back(r.whole_bytes);
+        gaps.push_back(r.worst_gap_percent);
+        seconds.push_back(r.seconds);
+      }
+      const double e = median(episodes);
+      if (k == 1) single = e;
+      char row[512];
+      std::snprintf(
+          row, sizeof row,
+          "| %s | %d | %d | %s (%d/%d) | %s | %.0f | %s (%s) | %d/%d | %+.2f %% | %.1f s |\n",
+          rule.c_str(), k, poisoned,
+          episodes.empty() ? "never" : std::to_string(static_cast<int>(e)).c_str(), reached,
+          o.seeds,
+          std::isnan(single) || episodes.empty()
+              ? "-"
+              : (std::to_string(single / e).substr(0, 4) + " x").c_str(),
+          median(rounds), bytesText(median(bytes)).c_str(), bytesText(median(whole)).c_str(),
+          within_end, o.seeds * (k - poisoned), median(gaps), median(seconds));
+      if (progress) std::fprintf(stderr, "\r\033[K");
+      std::printf("%s", row);
+      std::fflush(stdout);
+      table += row;
+    }
+  }
+  if (!o.out.empty()) std::ofstream(o.out) << table;
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Federated training of K learners against the exact optimum"};
+  Options o;
+  app.add_option("--map", o.map, "paper, or a generated map SIDE_M:CELL_M")->capture_default_str();
+  app.add_option("--algo", o.algorithm, "The tabular learner")->capture_default_str();
+  app.add_option("--learners", o.learners, "K values")->delimiter(',')->capture_default_str();
+  app.add_option("--rules", o.rules, "Aggregation rules")->delimiter(',')->capture_default_str();
+  app.add_option("--seeds", o.seeds, "Seeds 1..N")->capture_default_str();
+  app.add_option("--round-episodes", o.round_episodes, "Episodes between exchanges")
+      ->capture_default_str();
+  app.add_option("--poisoned", o.poisoned, "Learners publishing garbage (then run to the end)")
+      ->capture_default_str();
+  app.add_option("--learning", o.learning, "The generated map's learning block (YAML)")
+      ->capture_default_str();
+  app.add_option("--out", o.out, "Also write the table to this Markdown file");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return run(o);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_federated: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,133 @@
+// Federated training (issue 34): K learners of one algorithm, each flying environments of
+// its own with a seed of its own, share what they learned every `round_episodes`
+// episodes without sharing their flights. Each round every learner publishes its table's
+// update (federated/model_update.h: its values of the pairs it took itself, those
+// changed since the fleet values it last took up, with its visit counts); the aggregator checks
+// each (an update of the wrong shape, round or with a value that is not finite is counted and
+// dropped, never applied), combines the learners' latest tables by its rule
+// (federated/aggregation.h) and publishes the fleet's values, which every learner takes up
+// (Learner::adoptValues) wherever some learner took the pair, keeping its own elsewhere. Here the K
+// learners run on threads and the updates pass by hand as the bytes the DDS run carries on its
+// topics, so both give the same bits.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/run_result.h"
+#include "federated/aggregation.h"
+#include "federated/model_update.h"
+#include "sim_world/grid_world.h"
+
+namespace skyroute {
+
+class Learner;
+
+struct FederationSpec {
+  int learners = 1;         // K
+  int round_episodes = 10;  // E: episodes each learner flies between two exchanges
+  std::string rule = "visit_weighted";
+  double trim = 0.2;  // trimmed_mean's share cut from each end
+};
+
+// The seed of learner k of a federation seeded `seed`: `seed` itself for learner 0 (a
+// federation of one is the learner alone), the stream "federation.learner.k" beyond.
+std::uint64_t federatedLearnerSeed(std::uint64_t seed, int learner);
+
+// One learner of a federation with its world: flies its episodes, counting how often it
+// takes each (state, action) pair, and makes and takes up the updates.
+class FederatedLearner {
+ public:
+  FederatedLearner(const std::string& algorithm, const Scenario& scenario, GridWorld world,
+                   std::uint64_t seed, std::uint32_t id);
+  ~FederatedLearner();
+
+  // The next `count` episodes (fewer when the scenario's episodes run out).
+  void flyEpisodes(int count);
+  bool done() const;
+  int episodesFlown() const { return static_cast<int>(result_.curve.size()); }
+  // Its update for `round`, encoded.
+  std::string update(std::uint32_t round);
+  // Takes up the fleet's values (an encoded fleet update against the last one).
+  void adopt(const std::string& fleet_update);
+  // Its greedy route now.
+  Rollout greedy();
+  // Its run as a result: curve, greedy route, state values.
+  RunResult result();
+
+  std::uint32_t pairs() const { return static_cast<std::uint32_t>(visits_.size()); }
+
+ private:
+  Scenario scenario_;  // its own: a learner may explore by a schedule of its own
+  GridWorld world_;
+  std::uint64_t seed_;
+  std::uint32_t id_;
+  std::unique_ptr<Learner> learner_;
+  int actions_;
+  std::vector<std::uint32_t> visits_, sent_visits_;
+  std::vector<double> fleet_values_;  // the fleet's values as last taken up
+  std::vector<std::uint32_t> fleet_visits_;
+  std::uint64_t steps_ = 0;
+  RunResult result_;
+};
+
+// The aggregator: the latest table of every learner heard from, and the fleet's values.
+class Aggregator {
+ public:
+  Aggregator(std::uint32_t pairs, std::unique_ptr<AggregationRule> rule);
+  // Takes learner's update for the current round; false when it was dropped (counted,
+  // the reason in lastDropReason()).
+  bool receive(const std::string& bytes);
+  // Combines the tables heard of, publishes the fleet's values for this round (encoded
+  // against the last ones) and opens the next round. Empty when nobody was heard of yet.
+  std::string publish();
+  std::uint32_t round() const { return round_; }
+  long long dropped() const { return dropped_; }
+  const std::string& lastDropReason() const { return drop_reason_; }
+  const std::vector<double>& fleetValues() const { return fleet_; }
+
+ private:
+  std::uint32_t pairs_;
+  std::unique_ptr<AggregationRule> rule_;
+  std::vector<std::uint32_t> heard_;  // learner ids, in the order first heard
+  std::vector<LearnerTable> tables_;  // by position in heard_
+  std::vector<double> fleet_;
+  std::vector<std::uint32_t> visits_;  // the fleet's: every learner's together
+  std::uint32_t round_ = 0;
+  long long dropped_ = 0;
+  std::string drop_reason_;
+};
+
+// What a round did: each learner's greedy route before the exchange, the bytes the
+// updates took (and would take as whole tables), the updates dropped.
+struct FederatedRound {
+  std::uint32_t round = 0;
+  int episodes = 0;  // each learner's episodes so far
+  std::vector<Rollout> greedy;
+  Rollout fleet_greedy;  // the fleet's values' greedy route (learner 0's after taking them up)
+  long long update_bytes = 0, whole_table_bytes = 0, fleet_bytes = 0;
+  long long dropped = 0;
+};
+
+// Called after every round; returning true ends the training there.
+using RoundObserver = std::function<bool(const FederatedRound&)>;
+// May rewrite learner k's encoded update before the aggregator gets it (the robustness
+// tests' poisoned learners, federated/poisoning.h).
+using UpdateTamper = std::function<void(std::uint32_t learner, std::string& update)>;
+
+struct FederatedResult {
+  std::vector<RunResult> learners;  // by learner, seeds federatedLearnerSeed(seed, k)
+  std::vector<FederatedRound> rounds;
+  long long dropped = 0;
+};
+
+// Throws UsageError for a bad spec or a learner that cannot federate its values.
+FederatedResult trainFederated(const std::string& algorithm, const Scenario& scenario,
+                               const GridWorld& world, std::uint64_t seed,
+                               const FederationSpec& spec, const RoundObserver& on_round = {},
+                               const UpdateTamper& tamper = {});
+
+}  // namespace skyroute

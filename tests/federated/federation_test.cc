@@ -1,0 +1,152 @@
+// Federated training in one process: a federation of one is the learner alone, the same
+// seed gives the same bits, every learner ends on the fleet's values, bad updates are
+// dropped and counted, and the robust rules resist a learner sending garbage.
+#include "federated/federation.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "cellular_channel/channel_model.h"
+
+#include "common/error.h"
+#include "federated/poisoning.h"
+#include "learner/training.h"
+#include "planner/exact_optimum.h"
+#include "tests/test_scenarios.h"
+#include "tests/test_world.h"
+
+namespace skyroute {
+namespace {
+
+void expectSameRun(const RunResult& a, const RunResult& b) {
+  ASSERT_EQ(a.curve.size(), b.curve.size());
+  for (std::size_t e = 0; e < a.curve.size(); ++e) {
+    EXPECT_EQ(a.curve[e].episode_return, b.curve[e].episode_return) << e;
+    EXPECT_EQ(a.curve[e].steps, b.curve[e].steps) << e;
+  }
+  EXPECT_EQ(a.greedy.path, b.greedy.path);
+  EXPECT_EQ(a.state_values, b.state_values);
+}
+
+class FederationOfOne : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(FederationOfOne, TrainsBitForBitAsTheLearnerAlone) {
+  const test::TestWorld t(test::kCorridorYaml);
+  const RunResult alone = trainLearner(GetParam(), t.scenario, t.world, 7);
+  for (const std::string& rule : aggregationRuleNames()) {
+    const FederatedResult one =
+        trainFederated(GetParam(), t.scenario, t.world, 7, FederationSpec{1, 7, rule, 0.2});
+    ASSERT_EQ(one.learners.size(), 1u);
+    expectSameRun(one.learners[0], alone);
+    EXPECT_EQ(one.rounds.size(), 58u);  // 400 episodes in rounds of 7
+    EXPECT_EQ(one.rounds.back().episodes, 400);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Tabular, FederationOfOne,
+                         ::testing::Values("qlearning", "sarsa_lambda", "dyna_q",
+                                           "prioritized_sweeping"));
+
+TEST(Federation, TheSameSeedGivesTheSameBitsAndEveryLearnerEndsOnTheFleetsValues) {
+  const test::TestWorld t(test::kCorridorYaml);
+  const FederationSpec spec{3, 10, "visit_weighted", 0.2};
+  const FederatedResult a = trainFederated("prioritized_sweeping", t.scenario, t.world, 5, spec);
+  const FederatedResult b = trainFederated("prioritized_sweeping", t.scenario, t.world, 5, spec);
+  ASSERT_EQ(a.learners.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    expectSameRun(a.learners[k], b.learners[k]);
+    EXPECT_EQ(a.learners[k].seed, federatedLearnerSeed(5, static_cast<int>(k)));
+    // The last round's fleet values were taken up by all.
+    EXPECT_EQ(a.learners[k].state_values, a.learners[0].state_values);
+  }
+  EXPECT_EQ(federatedLearnerSeed(5, 0), 5u);
+  EXPECT_NE(a.learners[1].seed, a.learners[2].seed);
+  // Their own flights differ: each explored with its own seed.
+  EXPECT_NE(a.learners[1].curve[0].episode_return + a.learners[1].curve[1].episode_return,
+            a.learners[2].curve[0].episode_return + a.learners[2].curve[1].episode_return);
+  EXPECT_EQ(a.dropped, 0);
+  // The corridor's optimum, 7.7, for every learner.
+  for (const RunResult& r : a.learners) EXPECT_NEAR(r.greedy.stats.episode_return, 7.7, 1e-9);
+}
+
+TEST(Federation, AnUpdateOfTheWrongShapeOrNotFiniteIsCountedAndDroppedNeverApplied) {
+  const test::TestWorld t(test::kCorridorYaml);
+  const FederatedResult honest =
+      trainFederated("prioritized_sweeping", t.scenario, t.world, 3, {2, 50, "fedavg", 0.2});
+  for (Poison poison : {Poison::kWrongShape, Poison::kNotFinite}) {
+    Rng rng(1);
+    const auto tamper = [&](std::uint32_t learner, std::string& update) {
+      if (learner == 2) poisonUpdate(update, poison, rng);
+    };
+    const FederatedResult r = trainFederated("prioritized_sweeping", t.scenario, t.world, 3,
+                                             {3, 50, "fedavg", 0.2}, {}, tamper);
+    // Every one of learner 2's 8 updates dropped; learners 0 and 1 fly and share as a
+    // federation of two: their flights, and the fleet's values, are the honest pair's.
+    EXPECT_EQ(r.dropped, 8);
+    for (std::size_t k = 0; k < 2; ++k) expectSameRun(r.learners[k], honest.learners[k]);
+  }
+}
+
+// Five learners on the paper's map, the fifth publishing garbage every round: with the
+// robust rules every honest learner ends within 5 % of the optimum, with plain or
+// visit-weighted averaging (whose weights the liar inflates) and the minimum none does.
+TEST(Federation, TheRobustRulesKeepEveryHonestLearnerNearTheOptimumDespiteALiar) {
+  Scenario scenario = loadScenario(std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/paper.yaml");
+  scenario.learning.episodes = 200;
+  const RadioMap radio = buildRadioMap(scenario, *makeChannelModel(scenario));
+  const GridWorld world(scenario, radio);
+  const double optimum = planOptimal(scenario, world, 1).greedy.stats.episode_return;
+  const auto honestWithin = [&](const std::string& rule) {
+    Rng liar(9, "test.poison");
+    const auto tamper = [&](std::uint32_t learner, std::string& update) {
+      if (learner == 4) poisonUpdate(update, Poison::kGarbage, liar);
+    };
+    const FederatedResult r =
+        trainFederated("prioritized_sweeping", scenario, world, 1, {5, 10, rule, 0.2}, {}, tamper);
+    int within = 0;
+    for (int k = 0; k < 4; ++k) {
+      const EpisodeStats& s = r.learners[static_cast<std::size_t>(k)].greedy.stats;
+      within += s.reached_goal && s.episode_return >= optimum - 0.05 * std::fabs(optimum);
+    }
+    EXPECT_EQ(r.dropped, 0) << rule;  // garbage, but well formed
+    return within;
+  };
+  EXPECT_EQ(honestWithin("median"), 4);
+  EXPECT_EQ(honestWithin("trimmed_mean"), 4);
+  EXPECT_EQ(honestWithin("fedavg"), 0);
+  EXPECT_EQ(honestWithin("visit_weighted"), 0);
+  EXPECT_EQ(honestWithin("minimum"), 0);
+}
+
+TEST(Aggregator, RefusesAnUpdateOfAnotherRoundAndChangedEntriesFromAStranger) {
+  Aggregator aggregator(2, makeAggregationRule("fedavg"));
+  const std::vector<std::uint32_t> visits = {1, 1};
+  EXPECT_FALSE(aggregator.receive(encodeUpdate(updateOf(0, 1, 5, {1.0, 2.0}, visits, {}, {}))));
+  EXPECT_NE(aggregator.lastDropReason().find("an update of round 1 in round 0"), std::string::npos);
+  EXPECT_FALSE(
+      aggregator.receive(encodeUpdate(updateOf(0, 0, 5, {1.0, 2.0}, visits, {1.0, 0.0}, visits))));
+  EXPECT_NE(aggregator.lastDropReason().find("not heard of before"), std::string::npos);
+  EXPECT_EQ(aggregator.dropped(), 2);
+  EXPECT_TRUE(aggregator.publish().empty());
+  EXPECT_TRUE(aggregator.receive(encodeUpdate(updateOf(0, 0, 5, {1.0, 2.0}, visits, {}, {}))));
+  EXPECT_TRUE(aggregator.receive(encodeUpdate(updateOf(1, 0, 15, {5.0, 6.0}, visits, {}, {}))));
+  const ModelUpdate fleet = decodeUpdate(aggregator.publish(), 2);
+  EXPECT_EQ(fleet.learner, kFleet);
+  // (5 x 1 + 15 x 5) / 20 = 4, (5 x 2 + 15 x 6) / 20 = 5.
+  EXPECT_EQ(fleet.values, (std::vector<double>{4.0, 5.0}));
+  EXPECT_EQ(fleet.visits, (std::vector<std::uint32_t>{2, 2}));  // the learners' together
+  EXPECT_EQ(aggregator.round(), 1u);
+}
+
+TEST(Federation, ALearnerThatCannotShareItsValuesIsRefused) {
+  const test::TestWorld t(test::kCorridorYaml);
+  EXPECT_THROW(
+      trainFederated("prioritized_sweeping", t.scenario, t.world, 1, {0, 10, "fedavg", 0.2}),
+      UsageError);
+  EXPECT_THROW(trainFederated("prioritized_sweeping", t.scenario, t.world, 1, {2, 10, "mean", 0.2}),
+               UsageError);
+}
+
+}  // namespace
+}  // namespace skyroute
