@@ -129,7 +129,7 @@ int runInProcess(const TrainOptions& options, std::ostream& out, std::ostream& e
   const Experiment experiment = run.run(err);
   const RunRequest& request = run.request();
   return reportExperiment(request.scenario, *request.model, experiment, request.algorithms,
-                          request.seeds, reportOptions(options), out, err);
+                          request.runSeeds(), reportOptions(options), out, err);
 }
 
 int runDistributed(const TrainOptions& options, std::ostream& out, std::ostream& err) {

@@ -6,8 +6,9 @@
 // there), the speedup against K = 1 of the same rule (the ratio of those medians, the
 // goal being at least 0.7 K), the rounds, the bytes a round's updates took against whole
 // tables, and the wall time (median). With --poisoned P, the last P learners publish
-// garbage (federated/poisoning.h) and only the others count. Writes a Markdown table
-// (--out).
+// garbage (federated/poisoning.h) and only the others count. With --spread each learner
+// but the first takes off from a cell of its own (the heterogeneous case) and is held to
+// its own mission's optimum. Writes a Markdown table (--out).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -32,6 +33,7 @@
 namespace {
 
 using skyroute::bench::Clock;
+using skyroute::bench::median;
 
 struct SeedRun {
   std::optional<int> episodes;  // per learner, to every honest route within 5 %
@@ -48,8 +50,40 @@ bool within(const skyroute::Rollout& r, double optimum) {
   return r.stats.reached_goal && r.stats.episode_return >= optimum - kWithin * std::fabs(optimum);
 }
 
+// The learners' missions: with takeoffs, learner k's take-off and its optimum.
+struct Missions {
+  std::vector<skyroute::Cell> takeoffs;  // empty: every learner the scenario's
+  std::vector<double> optimum;           // by learner
+};
+
+// Learner 0 the scenario's take-off; learner k > 0 the k-th of K points spread over the
+// west (odd k) and south (even k) edges of the map, from its corner towards the middle.
+Missions missionsOf(const skyroute::Scenario& scenario, const skyroute::GridWorld& world, int k,
+                    bool spread) {
+  Missions m;
+  const double single = skyroute::planOptimal(scenario, world, 1).greedy.stats.episode_return;
+  if (!spread) {
+    m.optimum.assign(static_cast<std::size_t>(k), single);
+    return m;
+  }
+  const int side = scenario.grid.cols();
+  for (int i = 0; i < k; ++i) {
+    const int along = (side - 1) * ((i + 1) / 2) / k;
+    const skyroute::Cell takeoff = i == 0  ? scenario.start
+                                   : i % 2 ? skyroute::Cell{0, along}
+                                           : skyroute::Cell{along, 0};
+    skyroute::Scenario own = scenario;
+    own.start = takeoff;
+    const skyroute::GridWorld own_world =
+        world.forMission(takeoff, scenario.start_layer, scenario.goal);
+    m.takeoffs.push_back(takeoff);
+    m.optimum.push_back(skyroute::planOptimal(own, own_world, 1).greedy.stats.episode_return);
+  }
+  return m;
+}
+
 SeedRun runSeed(const std::string& algorithm, const skyroute::Scenario& scenario,
-                const skyroute::GridWorld& world, std::uint64_t seed, double optimum,
+                const skyroute::GridWorld& world, std::uint64_t seed, const Missions& missions,
                 const skyroute::FederationSpec& spec, int poisoned, bool keep_going) {
   SeedRun run;
   const int honest = spec.learners - poisoned;
@@ -62,20 +96,23 @@ SeedRun runSeed(const std::string& algorithm, const skyroute::Scenario& scenario
     ++run.rounds;
     run.update_bytes += static_cast<double>(round.update_bytes);
     run.whole_bytes += static_cast<double>(round.whole_table_bytes);
-    const bool all = std::all_of(round.greedy.begin(), round.greedy.begin() + honest,
-                                 [&](const skyroute::Rollout& r) { return within(r, optimum); });
+    bool all = true;
+    for (int k = 0; k < honest; ++k)
+      all = all && within(round.greedy[static_cast<std::size_t>(k)],
+                          missions.optimum[static_cast<std::size_t>(k)]);
     if (all && !run.episodes) run.episodes = round.episodes;
     return all && !keep_going;
   };
   const auto start = Clock::now();
-  const skyroute::FederatedResult result =
-      skyroute::trainFederated(algorithm, scenario, world, seed, spec, on_round, tamper);
+  const skyroute::FederatedResult result = skyroute::trainFederated(
+      algorithm, scenario, world, seed, spec, on_round, tamper, missions.takeoffs);
   run.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   run.update_bytes /= std::max(1, run.rounds);
   run.whole_bytes /= std::max(1, run.rounds);
   run.worst_gap_percent = INFINITY;
   for (int k = 0; k < honest; ++k) {
     const skyroute::Rollout& greedy = result.learners[static_cast<std::size_t>(k)].greedy;
+    const double optimum = missions.optimum[static_cast<std::size_t>(k)];
     const double gap = greedy.stats.reached_goal
                            ? 100.0 * (greedy.stats.episode_return - optimum) / std::fabs(optimum)
                            : -INFINITY;
@@ -85,28 +122,10 @@ SeedRun runSeed(const std::string& algorithm, const skyroute::Scenario& scenario
   return run;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 std::string bytesText(double b) {
   char text[32];
   std::snprintf(text, sizeof text, b < 1e6 ? "%.0f kB" : "%.1f MB", b < 1e6 ? b / 1e3 : b / 1e6);
   return text;
-}
-
-skyroute::Scenario mapScenario(const std::string& map, const std::string& learning) {
-  if (map == "paper")
-    return skyroute::loadScenario(std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/paper.yaml");
-  const std::size_t colon = map.find(':');
-  if (colon == std::string::npos)
-    throw skyroute::UsageError("map '" + map + "': expected paper or SIDE_M:CELL_M");
-  int sites = 0;
-  const std::string yaml = skyroute::bench::hexagonalScenario(
-      std::stod(map.substr(0, colon)), std::stod(map.substr(colon + 1)), 0.0, sites);
-  return skyroute::parseScenario(yaml + "learning: " + learning + "\n", "hex.yaml");
 }
 
 struct Options {
@@ -114,6 +133,7 @@ struct Options {
   std::vector<int> learners = {1, 2, 4, 8};
   std::vector<std::string> rules = {"visit_weighted"};
   int seeds = 3, round_episodes = 10, poisoned = 0;
+  bool spread = false;  // learner k > 0 takes off elsewhere on the map's edges
   std::string learning =
       "{shaping: distance, planning_steps: 50, episodes: 1000, alpha: 1.0, "
       "epsilon: {start: 0.1, end: 0.001, schedule: exponential, decay_episodes: 200}}";
@@ -121,7 +141,9 @@ struct Options {
 
 int run(const Options& o) {
   const bool progress = isatty(STDERR_FILENO) != 0;
-  const skyroute::Scenario scenario = mapScenario(o.map, o.learning);
+  int sites = 0;
+  const skyroute::Scenario scenario =
+      skyroute::bench::learningMap(o.map, o.learning, SKYROUTE_SOURCE_DIR, sites);
   const skyroute::RadioMap radio =
       skyroute::buildRadioMap(scenario, *skyroute::makeChannelModel(scenario));
   const skyroute::GridWorld world(scenario, radio);
@@ -135,15 +157,20 @@ int run(const Options& o) {
   for (const std::string& rule : o.rules) {
     double single = NAN;
     for (int k : o.learners) {
-      const skyroute::FederationSpec spec{k, o.round_episodes, rule, 0.2};
+      skyroute::makeAggregationRule(rule);  // refuses an unknown name, listing them
+      const skyroute::FederationSpec spec{k, o.round_episodes,
+                                          skyroute::valueNamed(skyroute::kAggregationNames, rule,
+                                                               skyroute::AggregationKind::kFedAvg),
+                                          0.2};
       const int poisoned = std::min(o.poisoned, k - 1);
+      const Missions missions = missionsOf(scenario, world, k, o.spread);
       std::vector<double> episodes, rounds, bytes, whole, gaps, seconds;
       int reached = 0, within_end = 0;
       for (int seed = 1; seed <= o.seeds; ++seed) {
         if (progress)
           std::fprintf(stderr, "\r\033[K%s K=%d seed %d/%d", rule.c_str(), k, seed, o.seeds);
         const SeedRun r = runSeed(o.algorithm, scenario, world, static_cast<std::uint64_t>(seed),
-                                  optimum, spec, poisoned, poisoned > 0);
+                                  missions, spec, poisoned, poisoned > 0);
         if (r.episodes) episodes.push_back(*r.episodes);
         reached += r.episodes ? 1 : 0;
         within_end += r.honest_within;
@@ -191,6 +218,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--poisoned", o.poisoned, "Learners publishing garbage (then run to the end)")
       ->capture_default_str();
+  app.add_flag("--spread", o.spread,
+               "Heterogeneous: learner k > 0 takes off from its own cell on the west and south "
+               "edges (learner 0 from the scenario's take-off), to the same destination");
   app.add_option("--learning", o.learning, "The generated map's learning block (YAML)")
       ->capture_default_str();
   app.add_option("--out", o.out, "Also write the table to this Markdown file");

@@ -32,6 +32,7 @@
 namespace {
 
 using skyroute::bench::Clock;
+using skyroute::bench::median;
 
 struct SeedRun {
   bool reached = false;
@@ -66,12 +67,6 @@ SeedRun runSeed(const std::string& algorithm, const skyroute::Scenario& scenario
   run.reached = result.greedy.stats.reached_goal;
   run.gap_percent = 100.0 * (result.greedy.stats.episode_return - optimum) / std::fabs(optimum);
   return run;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 // 1234 -> "1234", 56789 -> "56.8 k", 1.2e7 -> "12.0 M".
@@ -109,26 +104,6 @@ std::string firstWithin(const std::vector<SeedRun>& runs, int k) {
   return text;
 }
 
-skyroute::Scenario mapScenario(const std::string& map, const std::string& learning, int& sites) {
-  if (map == "paper") {
-    skyroute::Scenario s =
-        skyroute::loadScenario(std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/paper.yaml");
-    sites = static_cast<int>(s.sites.size());
-    return s;
-  }
-  const std::size_t colon = map.find(':');
-  double side_m = 0.0, cell_m = 0.0;
-  try {
-    if (colon == std::string::npos) throw std::invalid_argument(map);
-    side_m = std::stod(map.substr(0, colon));
-    cell_m = std::stod(map.substr(colon + 1));
-  } catch (const std::logic_error&) {
-    throw skyroute::UsageError("map '" + map + "': expected paper or SIDE_M:CELL_M");
-  }
-  const std::string yaml = skyroute::bench::hexagonalScenario(side_m, cell_m, 0.0, sites);
-  return skyroute::parseScenario(yaml + "learning: " + learning + "\n", "hex.yaml");
-}
-
 int run(const std::vector<std::string>& maps, const std::vector<std::string>& learners, int seeds,
         const std::string& learning, const std::string& out) {
   const bool progress = isatty(STDERR_FILENO) != 0;
@@ -139,7 +114,8 @@ int run(const std::vector<std::string>& maps, const std::vector<std::string>& le
   std::printf("%s", table.c_str());
   for (const std::string& map : maps) {
     int sites = 0;
-    const skyroute::Scenario scenario = mapScenario(map, learning, sites);
+    const skyroute::Scenario scenario =
+        skyroute::bench::learningMap(map, learning, SKYROUTE_SOURCE_DIR, sites);
     const skyroute::RadioMap radio =
         skyroute::buildRadioMap(scenario, *skyroute::makeChannelModel(scenario));
     const skyroute::GridWorld world(scenario, radio);

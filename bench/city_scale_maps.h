@@ -9,8 +9,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "common/error.h"
+#include "common/scenario.h"
 
 namespace skyroute::bench {
 
@@ -29,8 +33,41 @@ double medianSeconds(int repetitions, Body body) {
   return seconds[seconds.size() / 2];
 }
 
+// The median of `values` (the upper one of an even count); NaN for none.
+inline double median(std::vector<double> values) {
+  if (values.empty()) return NAN;
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
 inline std::string hexagonalScenario(double side_m, double cell_m, double exact_within_m,
-                                     int& sites, int layers = 1) {
+                                     int& sites, int layers = 1);
+
+// A benchmark's map by name: "paper" (scenarios/paper.yaml as it is, from `source_dir`) or
+// SIDE_M:CELL_M, the hexagonal map below with `learning` as its learning block; `sites`
+// gets its site count. Throws UsageError for another name.
+inline Scenario learningMap(const std::string& map, const std::string& learning,
+                            const std::string& source_dir, int& sites) {
+  if (map == "paper") {
+    Scenario s = loadScenario(source_dir + "/scenarios/paper.yaml");
+    sites = static_cast<int>(s.sites.size());
+    return s;
+  }
+  const std::size_t colon = map.find(':');
+  double side_m = 0.0, cell_m = 0.0;
+  try {
+    if (colon == std::string::npos) throw std::invalid_argument(map);
+    side_m = std::stod(map.substr(0, colon));
+    cell_m = std::stod(map.substr(colon + 1));
+  } catch (const std::logic_error&) {
+    throw UsageError("map '" + map + "': expected paper or SIDE_M:CELL_M");
+  }
+  const std::string yaml = hexagonalScenario(side_m, cell_m, 0.0, sites, 1);
+  return parseScenario(yaml + "learning: " + learning + "\n", "hex.yaml");
+}
+
+inline std::string hexagonalScenario(double side_m, double cell_m, double exact_within_m,
+                                     int& sites, int layers) {
   std::string yaml = "name: hex\narea: {width_m: " + std::to_string(side_m) +
                      ", height_m: " + std::to_string(side_m) +
                      ", cell_size_m: " + std::to_string(cell_m) + "}\nsites:\n";

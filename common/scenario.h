@@ -138,6 +138,24 @@ enum class Shaping { kNone, kDistance };
 inline constexpr Named<Shaping> kShapingNames[] = {{"none", Shaping::kNone},
                                                    {"distance", Shaping::kDistance}};
 
+// How a federation combines its learners' tables (federated/aggregation.h).
+enum class AggregationKind { kFedAvg, kVisitWeighted, kTrimmedMean, kMedian, kMinimum };
+inline constexpr Named<AggregationKind> kAggregationNames[] = {
+    {"fedavg", AggregationKind::kFedAvg},
+    {"visit_weighted", AggregationKind::kVisitWeighted},
+    {"trimmed_mean", AggregationKind::kTrimmedMean},
+    {"median", AggregationKind::kMedian},
+    {"minimum", AggregationKind::kMinimum}};
+
+// learning.federation (federated/federation.h): K learners of each algorithm and seed,
+// exchanging their tables every round_episodes episodes; one learner is no federation.
+struct FederationSpec {
+  int learners = 1;
+  int round_episodes = 10;
+  AggregationKind rule = AggregationKind::kVisitWeighted;
+  double trim = 0.2;  // trimmed_mean's share cut from each end
+};
+
 // What a path over the battery's usable energy is: flagged in the tables, or counted as
 // not reaching the destination.
 enum class OverBattery { kFlag, kFail };
@@ -198,6 +216,7 @@ struct LearningSpec {
   double q_init = 0.0;
   StateEncoding state = StateEncoding::kCell;
   EpsilonSpec epsilon;
+  FederationSpec federation;
   // learning.deep, as written: the deep learners' module reads it (deep_learner/deep_spec.h),
   // as a channel model reads channel.parameters; null when not given.
   std::shared_ptr<const ConfigNode> deep;

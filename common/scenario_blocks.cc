@@ -125,6 +125,20 @@ EpsilonSpec readEpsilon(const ConfigNode& learning) {
   return e;
 }
 
+FederationSpec readFederation(const ConfigNode& learning) {
+  FederationSpec f;
+  const auto node = learning.optionalChild("federation");
+  if (!node) return f;
+  using F = FederationSpec;
+  readBlock<F>(
+      *node, f,
+      {integerKey("learners", &F::learners, 1, 1024),
+       integerKey("round_episodes", &F::round_episodes, 1, 100'000'000),
+       choiceKey("rule", &F::rule, kAggregationNames), numberKey("trim", &F::trim, 0.0, 0.5)});
+  if (f.trim >= 0.5) node->child("trim").fail("must be below 0.5 (half cut from each end)");
+  return f;
+}
+
 }  // namespace
 
 RewardTable readRewards(const ConfigNode& root) {
@@ -228,6 +242,8 @@ LearningSpec readLearning(const ConfigNode& root) {
        numberKey("q_init", &L::q_init, -1e6, 1e6),
        choiceKey("state", &L::state, kStateEncodingNames),
        {"epsilon", [](const ConfigNode& b, const char*, L& out) { out.epsilon = readEpsilon(b); }},
+       {"federation",
+        [](const ConfigNode& b, const char*, L& out) { out.federation = readFederation(b); }},
        integerKey("planning_steps", &L::planning_steps, 0, 1'000'000),
        numberKey("priority_threshold", &L::priority_threshold, 0.0, 1e6),
        choiceKey("shaping", &L::shaping, kShapingNames),

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "common/error.h"
+#include "common/rng.h"
 
 namespace skyroute {
 namespace {
@@ -71,6 +72,18 @@ std::string joinNames(const std::vector<std::string>& names, const char* separat
   std::string text;
   for (const std::string& name : names) text += (text.empty() ? "" : separator) + name;
   return text;
+}
+
+std::uint64_t federatedLearnerSeed(std::uint64_t seed, int learner) {
+  if (learner == 0) return seed;
+  return Rng(seed, "federation.learner." + std::to_string(learner)).next();
+}
+
+std::vector<std::uint64_t> federationSeeds(const std::vector<std::uint64_t>& seeds, int learners) {
+  std::vector<std::uint64_t> all;
+  for (std::uint64_t seed : seeds)
+    for (int k = 0; k < learners; ++k) all.push_back(federatedLearnerSeed(seed, k));
+  return all;
 }
 
 }  // namespace skyroute

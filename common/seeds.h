@@ -13,6 +13,14 @@ std::vector<std::uint64_t> parseSeedList(const std::string& text);
 
 inline constexpr std::size_t kMaxSeeds = 100000;
 
+// The seed of learner k of a federation seeded `seed` (learning.federation): `seed`
+// itself for learner 0, so a federation of one is the learner alone; the stream
+// "federation.learner.k" of it beyond.
+std::uint64_t federatedLearnerSeed(std::uint64_t seed, int learner);
+// Every learner's seed of federations of `learners` seeded `seeds`, each seed's K in a
+// row: what a federated run's results list.
+std::vector<std::uint64_t> federationSeeds(const std::vector<std::uint64_t>& seeds, int learners);
+
 // Comma-separated names ("qlearning,sarsa"); throws UsageError on an empty item.
 std::vector<std::string> parseNameList(const std::string& text);
 

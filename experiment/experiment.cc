@@ -12,7 +12,9 @@
 #include "common/error.h"
 #include "common/lockstep.h"
 #include "common/progress_line.h"
+#include "common/seeds.h"
 #include "experiment/lockstep_runner.h"
+#include "federated/federation.h"
 #include "learner/training.h"
 #include "planner/exact_optimum.h"
 
@@ -55,14 +57,17 @@ Experiment runExperiment(const Scenario& scenario, const RadioMap& radio,
   Experiment experiment;
   experiment.channel_model = channel_model;
   experiment.optimum = planOptimal(scenario, world, 0);
-  // The runs in the order of the result: algorithm-major, seeds as given.
+  // The runs in the order of the result: algorithm-major, seeds as given; a
+  // federation's K learners of a seed in a row.
   std::vector<LearnerSlot> jobs;
   for (const auto& algorithm : options.algorithms)
     for (std::uint64_t seed : options.seeds) jobs.push_back({algorithm, seed});
-  experiment.runs.resize(jobs.size());
+  const FederationSpec& federation = scenario.learning.federation;
+  const int per_job = federation.learners;
+  std::vector<std::vector<RunResult>> runs(jobs.size());
   experiment.episodes =
       static_cast<long long>(learnerSlots(options.algorithms, options.seeds).size()) *
-      scenario.learning.episodes;
+      scenario.learning.episodes * per_job;
 
   std::atomic<long long> episodes_done{0};
   std::optional<ProgressLine> progress;
@@ -72,17 +77,29 @@ Experiment runExperiment(const Scenario& scenario, const RadioMap& radio,
   forEachOnThreads(jobs.size(), threads, [&](std::size_t i) {
     const LearnerSlot& job = jobs[i];
     if (job.algorithm == kOptimalName) {
-      experiment.runs[i] = experiment.optimum;
-      experiment.runs[i].seed = job.seed;
+      for (std::uint64_t seed : federationSeeds({job.seed}, per_job)) {
+        runs[i].push_back(experiment.optimum);
+        runs[i].back().seed = seed;
+      }
+    } else if (per_job > 1) {
+      int flown = 0;
+      const auto count = [&](const FederatedRound& round) {
+        episodes_done += static_cast<long long>(round.episodes - flown) * per_job;
+        flown = round.episodes;
+        return false;
+      };
+      runs[i] =
+          trainFederated(job.algorithm, scenario, world, job.seed, federation, count).learners;
     } else if (scenario.parallel_envs == 1) {
-      experiment.runs[i] = trainLearner(job.algorithm, scenario, world, job.seed, &episodes_done);
+      runs[i].push_back(trainLearner(job.algorithm, scenario, world, job.seed, &episodes_done));
     } else {
-      experiment.runs[i] =
-          runLockstepInProcess(scenario, radio, {job}, scenario.parallel_envs, &episodes_done)
-              .front();
+      runs[i] =
+          runLockstepInProcess(scenario, radio, {job}, scenario.parallel_envs, &episodes_done);
     }
   });
   progress.reset();
+  for (std::vector<RunResult>& job_runs : runs)
+    for (RunResult& run : job_runs) experiment.runs.push_back(std::move(run));
 
   for (const RunResult& run : experiment.runs)
     for (const EpisodeRecord& e : run.curve) experiment.learner_steps += e.steps;

@@ -102,28 +102,31 @@ class OrderStatistic final : public AggregationRule {
 
 }  // namespace
 
-const std::vector<std::string>& aggregationRuleNames() {
-  static const std::vector<std::string> names = {"fedavg", "visit_weighted", "trimmed_mean",
-                                                 "median", "minimum"};
-  return names;
+std::unique_ptr<AggregationRule> makeAggregationRule(AggregationKind kind, double trim) {
+  if (!(trim >= 0.0 && trim < 0.5))
+    throw UsageError("federation.trim must be in [0, 0.5), not " + std::to_string(trim));
+  switch (kind) {
+    case AggregationKind::kFedAvg:
+      return std::make_unique<FedAvg>();
+    case AggregationKind::kVisitWeighted:
+      return std::make_unique<VisitWeighted>();
+    case AggregationKind::kTrimmedMean:
+      return std::make_unique<OrderStatistic>([trim](std::size_t k) {
+        return std::min(static_cast<std::size_t>(trim * static_cast<double>(k)), (k - 1) / 2);
+      });
+    case AggregationKind::kMedian:
+      return std::make_unique<OrderStatistic>([](std::size_t k) { return (k - 1) / 2; });
+    case AggregationKind::kMinimum:
+      return std::make_unique<Minimum>();
+  }
+  throw UsageError("no such aggregation rule");
 }
 
 std::unique_ptr<AggregationRule> makeAggregationRule(const std::string& name, double trim) {
-  if (name == "fedavg") return std::make_unique<FedAvg>();
-  if (name == "visit_weighted") return std::make_unique<VisitWeighted>();
-  if (name == "trimmed_mean") {
-    if (!(trim >= 0.0 && trim < 0.5))
-      throw UsageError("federation.trim must be in [0, 0.5), not " + std::to_string(trim));
-    return std::make_unique<OrderStatistic>([trim](std::size_t k) {
-      return std::min(static_cast<std::size_t>(trim * static_cast<double>(k)), (k - 1) / 2);
-    });
-  }
-  if (name == "median") {
-    return std::make_unique<OrderStatistic>([](std::size_t k) { return (k - 1) / 2; });
-  }
-  if (name == "minimum") return std::make_unique<Minimum>();
+  for (const Named<AggregationKind>& rule : kAggregationNames)
+    if (name == rule.name) return makeAggregationRule(rule.value, trim);
   throw UsageError("no aggregation rule '" + name + "' (" +
-                   joinNames(aggregationRuleNames(), ", ") + ")");
+                   joinNames(namesOf(kAggregationNames), ", ") + ")");
 }
 
 }  // namespace skyroute

@@ -27,6 +27,8 @@
 #include <string>
 #include <vector>
 
+#include "common/scenario.h"
+
 namespace skyroute {
 
 // What the aggregator holds of one learner: its latest values, its visit counts and its
@@ -44,9 +46,10 @@ class AggregationRule {
   virtual std::vector<double> combine(const std::vector<const LearnerTable*>& tables) const = 0;
 };
 
-// The rule of that name; `trim` is trimmed_mean's share cut from each end (below 0.5).
-// Throws UsageError for another name, listing them.
+// The rule of that kind (common/scenario.h names them); `trim` is trimmed_mean's share
+// cut from each end, in [0, 0.5).
+std::unique_ptr<AggregationRule> makeAggregationRule(AggregationKind kind, double trim = 0.2);
+// By name; throws UsageError for another name, listing them, or a trim outside [0, 0.5).
 std::unique_ptr<AggregationRule> makeAggregationRule(const std::string& name, double trim = 0.2);
-const std::vector<std::string>& aggregationRuleNames();
 
 }  // namespace skyroute

@@ -6,17 +6,13 @@
 #include "common/error.h"
 #include "common/parallel.h"
 #include "common/rng.h"
+#include "common/seeds.h"
 #include "learner/algorithms.h"
 #include "learner/learner.h"
 #include "learner/training.h"
 #include "sim_world/rollout.h"
 
 namespace skyroute {
-
-std::uint64_t federatedLearnerSeed(std::uint64_t seed, int learner) {
-  if (learner == 0) return seed;
-  return Rng(seed, "federation.learner." + std::to_string(learner)).next();
-}
 
 FederatedLearner::FederatedLearner(const std::string& algorithm, const Scenario& scenario,
                                    GridWorld world, std::uint64_t seed, std::uint32_t id)
@@ -135,13 +131,22 @@ std::string Aggregator::publish() {
 FederatedResult trainFederated(const std::string& algorithm, const Scenario& scenario,
                                const GridWorld& world, std::uint64_t seed,
                                const FederationSpec& spec, const RoundObserver& on_round,
-                               const UpdateTamper& tamper) {
+                               const UpdateTamper& tamper, const std::vector<Cell>& takeoffs) {
   if (spec.learners < 1) throw UsageError("a federation needs at least one learner");
+  if (!takeoffs.empty() && takeoffs.size() != static_cast<std::size_t>(spec.learners))
+    throw UsageError("a take-off per learner, or none");
   if (spec.round_episodes < 1) throw UsageError("federation.round_episodes must be at least 1");
   std::vector<std::unique_ptr<FederatedLearner>> learners;
   for (int k = 0; k < spec.learners; ++k) {
-    learners.push_back(std::make_unique<FederatedLearner>(
-        algorithm, scenario, world, federatedLearnerSeed(seed, k), static_cast<std::uint32_t>(k)));
+    const std::uint64_t learner_seed = federatedLearnerSeed(seed, k);
+    const auto id = static_cast<std::uint32_t>(k);
+    learners.push_back(
+        takeoffs.empty()
+            ? std::make_unique<FederatedLearner>(algorithm, scenario, world, learner_seed, id)
+            : std::make_unique<FederatedLearner>(
+                  algorithm, scenario,
+                  world.forMission(takeoffs[id], scenario.start_layer, scenario.goal), learner_seed,
+                  id));
   }
   Aggregator aggregator(learners.front()->pairs(), makeAggregationRule(spec.rule, spec.trim));
   FederatedResult out;

@@ -26,16 +26,7 @@ namespace skyroute {
 
 class Learner;
 
-struct FederationSpec {
-  int learners = 1;         // K
-  int round_episodes = 10;  // E: episodes each learner flies between two exchanges
-  std::string rule = "visit_weighted";
-  double trim = 0.2;  // trimmed_mean's share cut from each end
-};
-
-// The seed of learner k of a federation seeded `seed`: `seed` itself for learner 0 (a
-// federation of one is the learner alone), the stream "federation.learner.k" beyond.
-std::uint64_t federatedLearnerSeed(std::uint64_t seed, int learner);
+// The learners' seeds: federatedLearnerSeed (common/seeds.h).
 
 // One learner of a federation with its world: flies its episodes, counting how often it
 // takes each (state, action) pair, and makes and takes up the updates.
@@ -124,10 +115,16 @@ struct FederatedResult {
   long long dropped = 0;
 };
 
-// Throws UsageError for a bad spec or a learner that cannot federate its values.
+// The federation `spec` (a run's: scenario.learning.federation) of `algorithm` seeded
+// `seed`. With `takeoffs` (one per learner) learner k takes off from takeoffs[k] to the
+// scenario's destination, a mission of its own (the heterogeneous case: one destination,
+// so the learners' values are of one task and can be shared; learners of different
+// destinations learn different values). Throws UsageError for a bad spec or a learner
+// that cannot federate its values.
 FederatedResult trainFederated(const std::string& algorithm, const Scenario& scenario,
                                const GridWorld& world, std::uint64_t seed,
                                const FederationSpec& spec, const RoundObserver& on_round = {},
-                               const UpdateTamper& tamper = {});
+                               const UpdateTamper& tamper = {},
+                               const std::vector<Cell>& takeoffs = {});
 
 }  // namespace skyroute

@@ -54,6 +54,13 @@ Launch::Launch(const LaunchOptions& options) : Launch(requestRun(runAsked(option
 
 Launch::Launch(RunRequest request, const LaunchOptions& options)
     : options_(options), request_(std::move(request)) {
+  if (request_.scenario.learning.federation.learners > 1) {
+    throw UsageError(
+        "learning.federation: a federation of " +
+        std::to_string(request_.scenario.learning.federation.learners) +
+        " learners trains in one process only so far (train --inproc); its learners and "
+        "aggregator as DDS processes are not built yet");
+  }
   run_id_ = options.run_id.empty() ? newRunId() : options.run_id;
   // A domain per run keeps concurrent runs apart (reserved in run()); the run id
   // filters anything that still crosses.

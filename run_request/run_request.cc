@@ -2,6 +2,7 @@
 
 #include <functional>
 
+#include "common/error.h"
 #include "common/seeds.h"
 #include "learner/algorithms.h"
 #include "learner/training.h"
@@ -22,11 +23,20 @@ RunRequest checked(Scenario scenario, const NamesOf& names_of, const SeedsOf& se
   request.algorithms = names_of();
   checkLearners(request.algorithms, request.scenario, others);
   request.seeds = seeds_of(request.scenario);
+  if (request.scenario.learning.federation.learners > 1 && request.scenario.parallel_envs > 1) {
+    throw UsageError(
+        "learning.federation.learners > 1 and parallel_envs > 1 together: a federation's "
+        "learners fly one environment each (give one or the other)");
+  }
   request.training_bytes = checkTrainingFits(request.scenario, request.learners());
   return request;
 }
 
 }  // namespace
+
+std::vector<std::uint64_t> RunRequest::runSeeds() const {
+  return federationSeeds(seeds, scenario.learning.federation.learners);
+}
 
 std::string RunRequest::memoryNote() const {
   return trainingMemoryNote(training_bytes, learners().size(), scenario.learning.episodes);

@@ -32,11 +32,14 @@ struct RunRequest {
   Scenario scenario;
   std::shared_ptr<const ChannelModel> model;  // made from the scenario (parameters checked)
   std::vector<std::string> algorithms;
-  std::vector<std::uint64_t> seeds;
+  std::vector<std::uint64_t> seeds;  // as asked
   std::uint64_t training_bytes = 0;  // learner/training.h's trainingBytes, checked to fit
 
-  // The learner runs, algorithm-major, seeds as given (the optimum is none).
-  std::vector<LearnerSlot> learners() const { return learnerSlots(algorithms, seeds); }
+  // Every learner's seed: the seeds as asked, or with learning.federation each seed's K
+  // learners' in a row (common/seeds.h); what the results list.
+  std::vector<std::uint64_t> runSeeds() const;
+  // The learner runs, algorithm-major, seeds as runSeeds (the optimum is none).
+  std::vector<LearnerSlot> learners() const { return learnerSlots(algorithms, runSeeds()); }
   // "about 1.9 MB for 4 learner runs of 200 episodes (...)".
   std::string memoryNote() const;
   // Whether the memory is worth saying even without a progress display.

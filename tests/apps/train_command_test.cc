@@ -106,6 +106,54 @@ TEST_F(TrainCommand, SameSeedsGiveIdenticalFilesWhateverTheThreadCount) {
   }
 }
 
+// learning.federation: each seed's K learners are runs of their own (seed k > 0 a stream
+// of the seed), so the table, curves and paths list 3 x 2 runs; a federation of one is
+// the learner alone, file for file; the distributed run refuses a federation for now.
+TEST_F(TrainCommand, AFederationsLearnersAreRunsOfTheirOwnAndAFederationOfOneIsNone) {
+  const auto train = [&](const std::string& federation, const std::string& name) {
+    const std::string scenario = (dir_ / (name + ".yaml")).string();
+    std::string text = readFile(scenario_);
+    text.replace(text.find("learning: {episodes: 50, alpha: 0.5}"), std::string::npos,
+                 "learning:\n  episodes: 50\n  alpha: 0.5\n" + federation);
+    std::ofstream(scenario) << text;
+    const fs::path out = dir_ / name;
+    const Outcome o = run("train " + scenario +
+                          " --algo prioritized_sweeping,optimal --seeds 1-2 "
+                          "--inproc --out " +
+                          out.string());
+    EXPECT_EQ(o.status, 0) << o.output;
+    return out;
+  };
+  const fs::path three =
+      train("  federation: {learners: 3, round_episodes: 5, rule: minimum}\n", "three");
+  const auto summary = nlohmann::json::parse(readFile(three / "summary.json"));
+  EXPECT_EQ(summary["algorithms"]["prioritized_sweeping"]["per_seed"].size(), 6u);
+  const std::string curves = readFile(three / "curves.csv");
+  EXPECT_EQ(std::count(curves.begin(), curves.end(), '\n'), 1 + 6 * 50);
+  EXPECT_THAT(curves, HasSubstr("\nprioritized_sweeping,2,49,"));
+  EXPECT_THAT(readFile(three / "paths.csv"), HasSubstr("optimal,1,5,3,2,0\n"));
+
+  const fs::path one = train("  federation: {learners: 1, rule: median}\n", "one");
+  const fs::path none = train("", "none");
+  for (const char* file : {"curves.csv", "paths.csv"})
+    EXPECT_EQ(readFile(one / file), readFile(none / file)) << file;
+
+  const std::string bad_scenario = (dir_ / "bad.yaml").string();
+  std::string text = readFile(scenario_);
+  text.replace(text.find("learning: {episodes: 50, alpha: 0.5}"), std::string::npos,
+               "learning:\n  federation: {learners: 2, rule: krum}\n");
+  std::ofstream(bad_scenario) << text;
+  const Outcome bad = run("train " + bad_scenario + " --inproc --out " + (dir_ / "bad").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_THAT(bad.output, HasSubstr("learning.federation.rule"));
+  // Not yet as DDS processes: refused before any starts.
+  const std::string two = (dir_ / "two.yaml").string();
+  std::ofstream(two) << readFile(dir_ / "three.yaml");
+  const Outcome distributed = run("launch " + two + " --out " + (dir_ / "dds").string());
+  EXPECT_EQ(distributed.status, 2);
+  EXPECT_THAT(distributed.output, HasSubstr("trains in one process only so far"));
+}
+
 TEST_F(TrainCommand, BadScenarioExitsTwoNamingTheKeyAndWritesNothing) {
   std::ofstream(scenario_, std::ios::app) << "rewards:\n  gaol: 3\n";
   const fs::path out = dir_ / "out";

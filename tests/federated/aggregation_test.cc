@@ -52,8 +52,8 @@ TEST(Aggregation, TheMinimumTakesTheTightestBound) {
 
 TEST(Aggregation, OneLearnersTableIsTheFleetsUnderEveryRule) {
   const LearnerTable one{{0.1, -1.7, 1.0 / 3.0}, {3, 0, 7}, 13};
-  for (const std::string& rule : aggregationRuleNames())
-    EXPECT_EQ(makeAggregationRule(rule)->combine({&one}), one.values) << rule;
+  for (const Named<AggregationKind>& rule : kAggregationNames)
+    EXPECT_EQ(makeAggregationRule(rule.value)->combine({&one}), one.values) << rule.name;
 }
 
 TEST(Aggregation, AnUnknownRuleOrTrimIsRefused) {

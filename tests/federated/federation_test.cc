@@ -10,6 +10,7 @@
 #include "cellular_channel/channel_model.h"
 
 #include "common/error.h"
+#include "common/seeds.h"
 #include "federated/poisoning.h"
 #include "learner/training.h"
 #include "planner/exact_optimum.h"
@@ -34,9 +35,9 @@ class FederationOfOne : public ::testing::TestWithParam<const char*> {};
 TEST_P(FederationOfOne, TrainsBitForBitAsTheLearnerAlone) {
   const test::TestWorld t(test::kCorridorYaml);
   const RunResult alone = trainLearner(GetParam(), t.scenario, t.world, 7);
-  for (const std::string& rule : aggregationRuleNames()) {
+  for (const Named<AggregationKind>& rule : kAggregationNames) {
     const FederatedResult one =
-        trainFederated(GetParam(), t.scenario, t.world, 7, FederationSpec{1, 7, rule, 0.2});
+        trainFederated(GetParam(), t.scenario, t.world, 7, FederationSpec{1, 7, rule.value, 0.2});
     ASSERT_EQ(one.learners.size(), 1u);
     expectSameRun(one.learners[0], alone);
     EXPECT_EQ(one.rounds.size(), 58u);  // 400 episodes in rounds of 7
@@ -50,7 +51,7 @@ INSTANTIATE_TEST_SUITE_P(Tabular, FederationOfOne,
 
 TEST(Federation, TheSameSeedGivesTheSameBitsAndEveryLearnerEndsOnTheFleetsValues) {
   const test::TestWorld t(test::kCorridorYaml);
-  const FederationSpec spec{3, 10, "visit_weighted", 0.2};
+  const FederationSpec spec{3, 10, AggregationKind::kVisitWeighted, 0.2};
   const FederatedResult a = trainFederated("prioritized_sweeping", t.scenario, t.world, 5, spec);
   const FederatedResult b = trainFederated("prioritized_sweeping", t.scenario, t.world, 5, spec);
   ASSERT_EQ(a.learners.size(), 3u);
@@ -70,17 +71,38 @@ TEST(Federation, TheSameSeedGivesTheSameBitsAndEveryLearnerEndsOnTheFleetsValues
   for (const RunResult& r : a.learners) EXPECT_NEAR(r.greedy.stats.episode_return, 7.7, 1e-9);
 }
 
+// The heterogeneous case: learner 1 takes off from (0, 2), learner 0 from the scenario's
+// (0, 1), both to (4, 1); each ends on its own mission's optimum, which the planner gives.
+TEST(Federation, LearnersOfTheirOwnTakeOffsEachLearnTheirOwnMission) {
+  const test::TestWorld t(test::kCorridorYaml);
+  const std::vector<Cell> takeoffs = {t.scenario.start, Cell{0, 2}};
+  const FederatedResult r =
+      trainFederated("prioritized_sweeping", t.scenario, t.world, 2,
+                     {2, 10, AggregationKind::kMinimum, 0.2}, {}, {}, takeoffs);
+  for (std::size_t k = 0; k < 2; ++k) {
+    Scenario own = t.scenario;
+    own.start = takeoffs[k];
+    const GridWorld world = t.world.forMission(takeoffs[k], 0, t.scenario.goal);
+    const Rollout optimum = planOptimal(own, world, 1).greedy;
+    EXPECT_EQ(r.learners[k].greedy.path.front(), optimum.path.front()) << k;
+    EXPECT_EQ(r.learners[k].greedy.stats.episode_return, optimum.stats.episode_return) << k;
+  }
+  EXPECT_THROW(trainFederated("prioritized_sweeping", t.scenario, t.world, 2,
+                              {3, 10, AggregationKind::kMinimum, 0.2}, {}, {}, takeoffs),
+               UsageError);
+}
+
 TEST(Federation, AnUpdateOfTheWrongShapeOrNotFiniteIsCountedAndDroppedNeverApplied) {
   const test::TestWorld t(test::kCorridorYaml);
-  const FederatedResult honest =
-      trainFederated("prioritized_sweeping", t.scenario, t.world, 3, {2, 50, "fedavg", 0.2});
+  const FederatedResult honest = trainFederated("prioritized_sweeping", t.scenario, t.world, 3,
+                                                {2, 50, AggregationKind::kFedAvg, 0.2});
   for (Poison poison : {Poison::kWrongShape, Poison::kNotFinite}) {
     Rng rng(1);
     const auto tamper = [&](std::uint32_t learner, std::string& update) {
       if (learner == 2) poisonUpdate(update, poison, rng);
     };
     const FederatedResult r = trainFederated("prioritized_sweeping", t.scenario, t.world, 3,
-                                             {3, 50, "fedavg", 0.2}, {}, tamper);
+                                             {3, 50, AggregationKind::kFedAvg, 0.2}, {}, tamper);
     // Every one of learner 2's 8 updates dropped; learners 0 and 1 fly and share as a
     // federation of two: their flights, and the fleet's values, are the honest pair's.
     EXPECT_EQ(r.dropped, 8);
@@ -97,7 +119,7 @@ TEST(Federation, TheRobustRulesKeepEveryHonestLearnerNearTheOptimumDespiteALiar)
   const RadioMap radio = buildRadioMap(scenario, *makeChannelModel(scenario));
   const GridWorld world(scenario, radio);
   const double optimum = planOptimal(scenario, world, 1).greedy.stats.episode_return;
-  const auto honestWithin = [&](const std::string& rule) {
+  const auto honestWithin = [&](AggregationKind rule) {
     Rng liar(9, "test.poison");
     const auto tamper = [&](std::uint32_t learner, std::string& update) {
       if (learner == 4) poisonUpdate(update, Poison::kGarbage, liar);
@@ -109,14 +131,14 @@ TEST(Federation, TheRobustRulesKeepEveryHonestLearnerNearTheOptimumDespiteALiar)
       const EpisodeStats& s = r.learners[static_cast<std::size_t>(k)].greedy.stats;
       within += s.reached_goal && s.episode_return >= optimum - 0.05 * std::fabs(optimum);
     }
-    EXPECT_EQ(r.dropped, 0) << rule;  // garbage, but well formed
+    EXPECT_EQ(r.dropped, 0) << nameOf(kAggregationNames, rule);  // garbage, but well formed
     return within;
   };
-  EXPECT_EQ(honestWithin("median"), 4);
-  EXPECT_EQ(honestWithin("trimmed_mean"), 4);
-  EXPECT_EQ(honestWithin("fedavg"), 0);
-  EXPECT_EQ(honestWithin("visit_weighted"), 0);
-  EXPECT_EQ(honestWithin("minimum"), 0);
+  EXPECT_EQ(honestWithin(AggregationKind::kMedian), 4);
+  EXPECT_EQ(honestWithin(AggregationKind::kTrimmedMean), 4);
+  EXPECT_EQ(honestWithin(AggregationKind::kFedAvg), 0);
+  EXPECT_EQ(honestWithin(AggregationKind::kVisitWeighted), 0);
+  EXPECT_EQ(honestWithin(AggregationKind::kMinimum), 0);
 }
 
 TEST(Aggregator, RefusesAnUpdateOfAnotherRoundAndChangedEntriesFromAStranger) {
@@ -141,10 +163,11 @@ TEST(Aggregator, RefusesAnUpdateOfAnotherRoundAndChangedEntriesFromAStranger) {
 
 TEST(Federation, ALearnerThatCannotShareItsValuesIsRefused) {
   const test::TestWorld t(test::kCorridorYaml);
-  EXPECT_THROW(
-      trainFederated("prioritized_sweeping", t.scenario, t.world, 1, {0, 10, "fedavg", 0.2}),
-      UsageError);
-  EXPECT_THROW(trainFederated("prioritized_sweeping", t.scenario, t.world, 1, {2, 10, "mean", 0.2}),
+  EXPECT_THROW(trainFederated("prioritized_sweeping", t.scenario, t.world, 1,
+                              {0, 10, AggregationKind::kFedAvg, 0.2}),
+               UsageError);
+  EXPECT_THROW(trainFederated("prioritized_sweeping", t.scenario, t.world, 1,
+                              {2, 10, AggregationKind::kTrimmedMean, 0.5}),
                UsageError);
 }
 
