@@ -73,7 +73,8 @@ bench: build
 	$(BUILD)/bin/bench_city_scale
 	$(BUILD)/bin/bench_learners
 	$(BUILD)/bin/bench_federated --rules minimum,visit_weighted --learners 1,2,4,8
-	$(BUILD)/bin/bench_federated --rules minimum --learners 1,2,4,8 --round-episodes 1
+	$(BUILD)/bin/bench_federated --rules minimum,visit_weighted --learners 1,2,4,8 --round-steps 50
+	$(BUILD)/bin/bench_federated --rules minimum --learners 1,2,4,8 --round-steps 50 --spread
 	$(BUILD)/bin/bench_federated --map paper --learners 5 --poisoned 1 \
 	  --rules fedavg,visit_weighted,trimmed_mean,median,minimum
 	$(BUILD)/bin/bench_fleet --map 20000:100 --uavs 10 --header

@@ -5,10 +5,11 @@
 // goal within 5 % of the optimum's return (median over the seeds, and how many got
 // there), the speedup against K = 1 of the same rule (the ratio of those medians, the
 // goal being at least 0.7 K), the rounds, the bytes a round's updates took against whole
-// tables, and the wall time (median). With --poisoned P, the last P learners publish
-// garbage (federated/poisoning.h) and only the others count. With --spread each learner
-// but the first takes off from a cell of its own (the heterogeneous case) and is held to
-// its own mission's optimum. Writes a Markdown table (--out).
+// tables, and the wall time (median). With --round-steps the learners exchange every that
+// many steps instead, and their routes are judged every --round-episodes episodes. With --poisoned
+// P, the last P learners publish garbage (federated/poisoning.h) and only the others count. With
+// --spread each learner but the first takes off from a cell of its own (the heterogeneous case) and
+// is held to its own mission's optimum. Writes a Markdown table (--out).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -96,6 +97,7 @@ SeedRun runSeed(const std::string& algorithm, const skyroute::Scenario& scenario
     ++run.rounds;
     run.update_bytes += static_cast<double>(round.update_bytes);
     run.whole_bytes += static_cast<double>(round.whole_table_bytes);
+    if (round.greedy.empty()) return false;
     bool all = true;
     for (int k = 0; k < honest; ++k)
       all = all && within(round.greedy[static_cast<std::size_t>(k)],
@@ -104,8 +106,9 @@ SeedRun runSeed(const std::string& algorithm, const skyroute::Scenario& scenario
     return all && !keep_going;
   };
   const auto start = Clock::now();
-  const skyroute::FederatedResult result = skyroute::trainFederated(
-      algorithm, scenario, world, seed, spec, on_round, tamper, missions.takeoffs);
+  const skyroute::FederatedResult result =
+      skyroute::trainFederated(algorithm, scenario, world, seed, spec,
+                               {on_round, spec.round_episodes, tamper, missions.takeoffs});
   run.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   run.update_bytes /= std::max(1, run.rounds);
   run.whole_bytes /= std::max(1, run.rounds);
@@ -132,7 +135,7 @@ struct Options {
   std::string map = "20000:100", algorithm = "prioritized_sweeping", out;
   std::vector<int> learners = {1, 2, 4, 8};
   std::vector<std::string> rules = {"visit_weighted"};
-  int seeds = 3, round_episodes = 10, poisoned = 0;
+  int seeds = 3, round_episodes = 10, round_steps = 0, poisoned = 0;
   bool spread = false;  // learner k > 0 takes off elsewhere on the map's edges
   std::string learning =
       "{shaping: distance, planning_steps: 50, episodes: 1000, alpha: 1.0, "
@@ -158,10 +161,12 @@ int run(const Options& o) {
     double single = NAN;
     for (int k : o.learners) {
       skyroute::makeAggregationRule(rule);  // refuses an unknown name, listing them
-      const skyroute::FederationSpec spec{k, o.round_episodes,
-                                          skyroute::valueNamed(skyroute::kAggregationNames, rule,
-                                                               skyroute::AggregationKind::kFedAvg),
-                                          0.2};
+      skyroute::FederationSpec spec;
+      spec.learners = k;
+      spec.round_episodes = o.round_episodes;
+      spec.round_steps = o.round_steps;
+      spec.rule = skyroute::valueNamed(skyroute::kAggregationNames, rule,
+                                       skyroute::AggregationKind::kFedAvg);
       const int poisoned = std::min(o.poisoned, k - 1);
       const Missions missions = missionsOf(scenario, world, k, o.spread);
       std::vector<double> episodes, rounds, bytes, whole, gaps, seconds;
@@ -215,6 +220,10 @@ int main(int argc, char** argv) {
   app.add_option("--rules", o.rules, "Aggregation rules")->delimiter(',')->capture_default_str();
   app.add_option("--seeds", o.seeds, "Seeds 1..N")->capture_default_str();
   app.add_option("--round-episodes", o.round_episodes, "Episodes between exchanges")
+      ->capture_default_str();
+  app.add_option("--round-steps", o.round_steps,
+                 "Exchange every this many steps of each learner instead (0: by episodes; "
+                 "the routes are then judged every --round-episodes episodes)")
       ->capture_default_str();
   app.add_option("--poisoned", o.poisoned, "Learners publishing garbage (then run to the end)")
       ->capture_default_str();

@@ -148,10 +148,12 @@ inline constexpr Named<AggregationKind> kAggregationNames[] = {
     {"minimum", AggregationKind::kMinimum}};
 
 // learning.federation (federated/federation.h): K learners of each algorithm and seed,
-// exchanging their tables every round_episodes episodes; one learner is no federation.
+// exchanging their tables every round_episodes episodes, or with round_steps > 0 every
+// round_steps steps of each (within its episodes); one learner is no federation.
 struct FederationSpec {
   int learners = 1;
   int round_episodes = 10;
+  int round_steps = 0;
   AggregationKind rule = AggregationKind::kVisitWeighted;
   double trim = 0.2;  // trimmed_mean's share cut from each end
 };

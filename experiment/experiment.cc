@@ -88,8 +88,10 @@ Experiment runExperiment(const Scenario& scenario, const RadioMap& radio,
         flown = round.episodes;
         return false;
       };
+      FederationHooks hooks;
+      hooks.on_round = count;
       runs[i] =
-          trainFederated(job.algorithm, scenario, world, job.seed, federation, count).learners;
+          trainFederated(job.algorithm, scenario, world, job.seed, federation, hooks).learners;
     } else if (scenario.parallel_envs == 1) {
       runs[i].push_back(trainLearner(job.algorithm, scenario, world, job.seed, &episodes_done));
     } else {

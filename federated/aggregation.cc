@@ -7,17 +7,22 @@
 #include "common/seeds.h"
 
 namespace skyroute {
-namespace {
 
-std::size_t entriesOf(const std::vector<const LearnerTable*>& tables) {
-  return tables.front()->values.size();
+std::vector<double> AggregationRule::combineAll(
+    const std::vector<const LearnerTable*>& tables) const {
+  std::vector<double> fleet(tables.front()->values.size());
+  for (std::size_t i = 0; i < fleet.size(); ++i) fleet[i] = combine(tables, i);
+  return fleet;
 }
+
+namespace {
 
 // sum_k w_k Q_k / sum_k w_k at entry i, uniform weights when they sum to 0. The one
 // learner of positive weight gives its value exactly (w Q / w need not be Q in doubles),
 // so a federation of one learns as the learner alone.
+template <class Weight>
 double weightedMean(const std::vector<const LearnerTable*>& tables, std::size_t i,
-                    const std::function<double(const LearnerTable&)>& weight) {
+                    const Weight& weight) {
   double sum = 0.0, weights = 0.0;
   int weighted = 0;
   const LearnerTable* only = nullptr;
@@ -42,39 +47,28 @@ double stepsOf(const LearnerTable& t) {
 
 class FedAvg final : public AggregationRule {
  public:
-  std::vector<double> combine(const std::vector<const LearnerTable*>& tables) const override {
-    std::vector<double> fleet(entriesOf(tables));
-    for (std::size_t i = 0; i < fleet.size(); ++i) {
-      fleet[i] = weightedMean(tables, i, stepsOf);
-    }
-    return fleet;
+  double combine(const std::vector<const LearnerTable*>& tables, std::size_t i) const override {
+    return weightedMean(tables, i, stepsOf);
   }
 };
 
 class VisitWeighted final : public AggregationRule {
  public:
-  std::vector<double> combine(const std::vector<const LearnerTable*>& tables) const override {
-    std::vector<double> fleet(entriesOf(tables));
-    for (std::size_t i = 0; i < fleet.size(); ++i) {
-      const bool tried = std::any_of(tables.begin(), tables.end(),
-                                     [i](const LearnerTable* t) { return t->visits[i] > 0; });
-      fleet[i] = tried ? weightedMean(tables, i,
-                                      [i](const LearnerTable& t) {
-                                        return static_cast<double>(t.visits[i]);
-                                      })
-                       : weightedMean(tables, i, stepsOf);
-    }
-    return fleet;
+  double combine(const std::vector<const LearnerTable*>& tables, std::size_t i) const override {
+    const bool tried = std::any_of(tables.begin(), tables.end(),
+                                   [i](const LearnerTable* t) { return t->visits[i] > 0; });
+    if (!tried) return weightedMean(tables, i, stepsOf);
+    return weightedMean(tables, i,
+                        [i](const LearnerTable& t) { return static_cast<double>(t.visits[i]); });
   }
 };
 
 class Minimum final : public AggregationRule {
  public:
-  std::vector<double> combine(const std::vector<const LearnerTable*>& tables) const override {
-    std::vector<double> fleet = tables.front()->values;
-    for (const LearnerTable* t : tables)
-      for (std::size_t i = 0; i < fleet.size(); ++i) fleet[i] = std::min(fleet[i], t->values[i]);
-    return fleet;
+  double combine(const std::vector<const LearnerTable*>& tables, std::size_t i) const override {
+    double least = tables.front()->values[i];
+    for (const LearnerTable* t : tables) least = std::min(least, t->values[i]);
+    return least;
   }
 };
 
@@ -83,17 +77,14 @@ class OrderStatistic final : public AggregationRule {
  public:
   // cut(K): how many values each end drops; the median keeps the middle one or two.
   explicit OrderStatistic(std::function<std::size_t(std::size_t)> cut) : cut_(std::move(cut)) {}
-  std::vector<double> combine(const std::vector<const LearnerTable*>& tables) const override {
-    std::vector<double> fleet(entriesOf(tables)), column(tables.size());
+  double combine(const std::vector<const LearnerTable*>& tables, std::size_t i) const override {
+    std::vector<double> column(tables.size());
+    for (std::size_t k = 0; k < tables.size(); ++k) column[k] = tables[k]->values[i];
+    std::sort(column.begin(), column.end());
     const std::size_t cut = cut_(tables.size());
-    for (std::size_t i = 0; i < fleet.size(); ++i) {
-      for (std::size_t k = 0; k < tables.size(); ++k) column[k] = tables[k]->values[i];
-      std::sort(column.begin(), column.end());
-      double sum = 0.0;
-      for (std::size_t k = cut; k < column.size() - cut; ++k) sum += column[k];
-      fleet[i] = sum / static_cast<double>(column.size() - 2 * cut);
-    }
-    return fleet;
+    double sum = 0.0;
+    for (std::size_t k = cut; k < column.size() - cut; ++k) sum += column[k];
+    return sum / static_cast<double>(column.size() - 2 * cut);
   }
 
  private:

@@ -42,8 +42,11 @@ struct LearnerTable {
 class AggregationRule {
  public:
   virtual ~AggregationRule() = default;
-  // The fleet's values from `tables` (at least one, all of one size).
-  virtual std::vector<double> combine(const std::vector<const LearnerTable*>& tables) const = 0;
+  // The fleet's value of entry `entry` from `tables` (at least one, all of one size).
+  virtual double combine(const std::vector<const LearnerTable*>& tables,
+                         std::size_t entry) const = 0;
+  // Every entry's.
+  std::vector<double> combineAll(const std::vector<const LearnerTable*>& tables) const;
 };
 
 // The rule of that kind (common/scenario.h names them); `trim` is trimmed_mean's share

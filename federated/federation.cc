@@ -22,8 +22,10 @@ FederatedLearner::FederatedLearner(const std::string& algorithm, const Scenario&
       id_(id),
       learner_(makeLearner(algorithm, scenario_, world_, seed)),
       actions_(world_.actionCount()) {
-  const std::size_t pairs = learner_->sharedValues().size();
-  if (pairs == 0) throw UsageError("learner '" + algorithm + "' cannot federate its values");
+  const std::vector<double>* values = learner_->sharedValues();
+  if (!values || values->empty())
+    throw UsageError("learner '" + algorithm + "' cannot federate its values");
+  const std::size_t pairs = values->size();
   visits_.assign(pairs, 0);
   result_.algorithm = algorithm;
   result_.seed = seed;
@@ -45,18 +47,46 @@ void FederatedLearner::flyEpisodes(int count) {
     result_.curve.push_back(flyEpisode(*learner_, world_, seed_, episodesFlown(), count_visit));
 }
 
-std::string FederatedLearner::update(std::uint32_t round) {
-  // What it learned from its own flights: the pairs it took. The others it holds as the
-  // fleet gave them (or as it started, before the first exchange).
-  std::vector<double> shared = learner_->sharedValues();
-  if (!fleet_values_.empty()) {
-    for (std::size_t i = 0; i < shared.size(); ++i)
-      if (visits_[i] == 0) shared[i] = fleet_values_[i];
+void FederatedLearner::flySteps(int count) {
+  const StateEncoder encoder(scenario_.learning.state, world_.stateCount(), actions_);
+  for (int taken = 0; taken < count && !done(); ++taken) {
+    if (!in_episode_) {
+      obs_ = world_.reset(seed_);
+      action_ = learner_->beginEpisode(0, episodesFlown(), obs_);
+      in_episode_ = true;
+    }
+    ++visits_[static_cast<std::size_t>(encoder.encode(obs_) * actions_ + action_)];
+    ++steps_;
+    const StepResult step = world_.step(action_);
+    obs_ = step.observation;
+    action_ = learner_->observe(0, step.reward, step.observation, step.terminated, step.truncated);
+    if (action_ < 0) {
+      const EpisodeStats& stats = world_.stats();
+      result_.curve.push_back({episodesFlown(), stats.episode_return, stats.steps,
+                               stats.coverageReliability(), learner_->explorationRate(0),
+                               stats.reached_goal});
+      in_episode_ = false;
+    }
   }
-  const std::string bytes =
-      encodeUpdate(updateOf(id_, round, steps_, shared, visits_, fleet_values_, sent_visits_));
-  sent_visits_ = visits_;
-  return bytes;
+}
+
+std::string FederatedLearner::update(std::uint32_t round) {
+  const std::vector<double>& own = *learner_->sharedValues();
+  if (fleet_values_.empty()) {
+    sent_visits_ = visits_;
+    return encodeUpdate(updateOf(id_, round, steps_, own, visits_, {}, {}));
+  }
+  // What it learned from its own flights: the pairs it took, where they differ from what
+  // the aggregator holds (the fleet's values, and the visits it sent last).
+  ModelUpdate u{id_, round, steps_, pairs(), true, {}, {}, {}};
+  for (std::size_t i = 0; i < own.size(); ++i) {
+    if (visits_[i] == 0 || (own[i] == fleet_values_[i] && visits_[i] == sent_visits_[i])) continue;
+    u.index.push_back(static_cast<std::uint32_t>(i));
+    u.values.push_back(own[i]);
+    u.visits.push_back(visits_[i]);
+    sent_visits_[i] = visits_[i];
+  }
+  return encodeUpdate(u);
 }
 
 void FederatedLearner::adopt(const std::string& fleet_update) {
@@ -64,15 +94,21 @@ void FederatedLearner::adopt(const std::string& fleet_update) {
   applyUpdate(fleet, fleet_values_, fleet_visits_);
   // The fleet's values where some learner took the pair; its own where none did (the
   // fleet knows nothing there).
-  std::vector<double> values = learner_->sharedValues();
-  for (std::size_t i = 0; i < values.size(); ++i)
-    if (fleet_visits_[i] > 0) values[i] = fleet_values_[i];
-  learner_->adoptValues(values);
+  std::vector<std::uint32_t> entries;
+  std::vector<double> values;
+  for (std::size_t k = 0; k < fleet.values.size(); ++k) {
+    const std::uint32_t i = fleet.changed_only ? fleet.index[k] : static_cast<std::uint32_t>(k);
+    if (fleet_visits_[i] == 0) continue;
+    entries.push_back(i);
+    values.push_back(fleet_values_[i]);
+  }
+  learner_->adoptValues(entries, values);
 }
 
-Rollout FederatedLearner::greedy() {
+Rollout FederatedLearner::greedy() const {
+  GridWorld probe = world_;  // an episode may be in flight in world_
   return rollout(
-      world_, [&](const Observation& o) { return learner_->greedyAction(o); }, seed_);
+      probe, [&](const Observation& o) { return learner_->greedyAction(o); }, seed_);
 }
 
 RunResult FederatedLearner::result() {
@@ -101,6 +137,10 @@ bool Aggregator::receive(const std::string& bytes) {
     LearnerTable& table = tables_[at];
     applyUpdate(u, table.values, table.visits);
     table.steps = u.steps;
+    if (u.changed_only)
+      changed_.insert(changed_.end(), u.index.begin(), u.index.end());
+    else
+      everything_changed_ = true;
     return true;
   } catch (const std::invalid_argument& e) {
     ++dropped_;
@@ -113,59 +153,93 @@ std::string Aggregator::publish() {
   if (tables_.empty()) return {};
   std::vector<const LearnerTable*> tables;
   for (const LearnerTable& t : tables_) tables.push_back(&t);
-  const std::vector<double> previous = fleet_;
-  const std::vector<std::uint32_t> previous_visits = visits_;
-  fleet_ = rule_->combine(tables);
-  // The fleet's visits: every learner's together.
-  visits_.assign(pairs_, 0);
-  for (const LearnerTable& t : tables_)
-    for (std::size_t i = 0; i < visits_.size(); ++i) visits_[i] += t.visits[i];
-  const std::string bytes =
-      encodeUpdate(updateOf(kFleet, round_, 0, fleet_, visits_, previous, previous_visits));
+  ModelUpdate fleet{kFleet, round_, 0, pairs_, !everything_changed_ && !fleet_.empty(), {}, {}, {}};
+  if (!fleet.changed_only) {
+    fleet_ = rule_->combineAll(tables);
+    visits_.assign(pairs_, 0);
+    for (const LearnerTable& t : tables_)
+      for (std::size_t i = 0; i < visits_.size(); ++i) visits_[i] += t.visits[i];
+    fleet.values = fleet_;
+    fleet.visits = visits_;
+  } else {
+    // Only what some update changed: everywhere else every table holds the fleet's value
+    // already, and any rule gives it back.
+    std::sort(changed_.begin(), changed_.end());
+    changed_.erase(std::unique(changed_.begin(), changed_.end()), changed_.end());
+    for (std::uint32_t i : changed_) {
+      const double value = rule_->combine(tables, i);
+      std::uint32_t visits = 0;
+      for (const LearnerTable& t : tables_) visits += t.visits[i];
+      if (value == fleet_[i] && visits == visits_[i]) continue;
+      fleet_[i] = value;
+      visits_[i] = visits;
+      fleet.index.push_back(i);
+      fleet.values.push_back(value);
+      fleet.visits.push_back(visits);
+    }
+  }
   // Every learner takes the fleet's values up: its next update is against them.
-  for (LearnerTable& t : tables_) t.values = fleet_;
+  if (fleet.changed_only) {
+    for (LearnerTable& t : tables_)
+      for (std::uint32_t i : changed_) t.values[i] = fleet_[i];
+  } else {
+    for (LearnerTable& t : tables_) t.values = fleet_;
+  }
+  changed_.clear();
+  everything_changed_ = false;
   ++round_;
-  return bytes;
+  return encodeUpdate(fleet);
 }
 
 FederatedResult trainFederated(const std::string& algorithm, const Scenario& scenario,
                                const GridWorld& world, std::uint64_t seed,
-                               const FederationSpec& spec, const RoundObserver& on_round,
-                               const UpdateTamper& tamper, const std::vector<Cell>& takeoffs) {
+                               const FederationSpec& spec, const FederationHooks& hooks) {
   if (spec.learners < 1) throw UsageError("a federation needs at least one learner");
-  if (!takeoffs.empty() && takeoffs.size() != static_cast<std::size_t>(spec.learners))
+  if (!hooks.takeoffs.empty() && hooks.takeoffs.size() != static_cast<std::size_t>(spec.learners))
     throw UsageError("a take-off per learner, or none");
   if (spec.round_episodes < 1) throw UsageError("federation.round_episodes must be at least 1");
   std::vector<std::unique_ptr<FederatedLearner>> learners;
   for (int k = 0; k < spec.learners; ++k) {
     const std::uint64_t learner_seed = federatedLearnerSeed(seed, k);
     const auto id = static_cast<std::uint32_t>(k);
-    learners.push_back(
-        takeoffs.empty()
-            ? std::make_unique<FederatedLearner>(algorithm, scenario, world, learner_seed, id)
-            : std::make_unique<FederatedLearner>(
-                  algorithm, scenario,
-                  world.forMission(takeoffs[id], scenario.start_layer, scenario.goal), learner_seed,
-                  id));
+    learners.push_back(std::make_unique<FederatedLearner>(
+        algorithm, scenario,
+        hooks.takeoffs.empty()
+            ? world
+            : world.forMission(hooks.takeoffs[id], scenario.start_layer, scenario.goal),
+        learner_seed, id));
   }
   Aggregator aggregator(learners.front()->pairs(), makeAggregationRule(spec.rule, spec.trim));
   FederatedResult out;
   bool stop = false;
-  while (!stop && !learners.front()->done()) {
+  int next_greedy = 0;
+  const auto all_done = [&] {
+    return std::all_of(learners.begin(), learners.end(), [](const auto& l) { return l->done(); });
+  };
+  // Rounds of steps end the learners' episodes at different times: until every one is done.
+  while (!stop && !all_done()) {
     parallelBlocks(
         spec.learners,
         [&](int begin, int end) {
-          for (int k = begin; k < end; ++k)
-            learners[static_cast<std::size_t>(k)]->flyEpisodes(spec.round_episodes);
+          for (int k = begin; k < end; ++k) {
+            FederatedLearner& learner = *learners[static_cast<std::size_t>(k)];
+            if (spec.round_steps > 0)
+              learner.flySteps(spec.round_steps);
+            else
+              learner.flyEpisodes(spec.round_episodes);
+          }
         },
         1);
     FederatedRound round;
     round.round = aggregator.round();
     round.episodes = learners.front()->episodesFlown();
+    const bool greedy = hooks.greedy_every_episodes > 0 && round.episodes >= next_greedy;
+    if (greedy) next_greedy = round.episodes + hooks.greedy_every_episodes;
     for (auto& learner : learners) {
-      round.greedy.push_back(learner->greedy());
+      if (greedy) round.greedy.push_back(learner->greedy());
       std::string update = learner->update(aggregator.round());
-      if (tamper) tamper(static_cast<std::uint32_t>(&learner - learners.data()), update);
+      if (hooks.tamper)
+        hooks.tamper(static_cast<std::uint32_t>(&learner - learners.data()), update);
       round.update_bytes += static_cast<long long>(update.size());
       aggregator.receive(update);
     }
@@ -176,8 +250,8 @@ FederatedResult trainFederated(const std::string& algorithm, const Scenario& sce
     round.dropped = aggregator.dropped();
     if (!fleet.empty())
       for (auto& learner : learners) learner->adopt(fleet);
-    round.fleet_greedy = learners.front()->greedy();
-    stop = on_round && on_round(round);
+    if (greedy) round.fleet_greedy = learners.front()->greedy();
+    stop = hooks.on_round && hooks.on_round(round);
     out.rounds.push_back(std::move(round));
   }
   for (auto& learner : learners) out.learners.push_back(learner->result());

@@ -38,6 +38,8 @@ class FederatedLearner {
 
   // The next `count` episodes (fewer when the scenario's episodes run out).
   void flyEpisodes(int count);
+  // The next `count` steps, an episode carried over from one call to the next.
+  void flySteps(int count);
   bool done() const;
   int episodesFlown() const { return static_cast<int>(result_.curve.size()); }
   // Its update for `round`, encoded.
@@ -45,7 +47,7 @@ class FederatedLearner {
   // Takes up the fleet's values (an encoded fleet update against the last one).
   void adopt(const std::string& fleet_update);
   // Its greedy route now.
-  Rollout greedy();
+  Rollout greedy() const;
   // Its run as a result: curve, greedy route, state values.
   RunResult result();
 
@@ -63,6 +65,9 @@ class FederatedLearner {
   std::vector<std::uint32_t> fleet_visits_;
   std::uint64_t steps_ = 0;
   RunResult result_;
+  bool in_episode_ = false;
+  Observation obs_;
+  int action_ = -1;
 };
 
 // The aggregator: the latest table of every learner heard from, and the fleet's values.
@@ -87,13 +92,17 @@ class Aggregator {
   std::vector<LearnerTable> tables_;  // by position in heard_
   std::vector<double> fleet_;
   std::vector<std::uint32_t> visits_;  // the fleet's: every learner's together
+  // The entries this round's updates changed, or all of them.
+  std::vector<std::uint32_t> changed_;
+  bool everything_changed_ = false;
   std::uint32_t round_ = 0;
   long long dropped_ = 0;
   std::string drop_reason_;
 };
 
-// What a round did: each learner's greedy route before the exchange, the bytes the
-// updates took (and would take as whole tables), the updates dropped.
+// What a round did: each learner's greedy route before the exchange (when flown:
+// FederationHooks::greedy_every_episodes), the bytes the updates took (and would take as
+// whole tables), the updates dropped.
 struct FederatedRound {
   std::uint32_t round = 0;
   int episodes = 0;  // each learner's episodes so far
@@ -109,6 +118,20 @@ using RoundObserver = std::function<bool(const FederatedRound&)>;
 // tests' poisoned learners, federated/poisoning.h).
 using UpdateTamper = std::function<void(std::uint32_t learner, std::string& update)>;
 
+// What a caller may add to a federation's training.
+struct FederationHooks {
+  RoundObserver on_round;
+  // > 0: the round's greedy routes (FederatedRound::greedy, fleet_greedy) are flown at
+  // the first round end after every this many episodes of learner 0 (K + 1 rollouts).
+  int greedy_every_episodes = 0;
+  UpdateTamper tamper;
+  // One per learner, or none: learner k takes off from takeoffs[k] to the scenario's
+  // destination, a mission of its own (the heterogeneous case: one destination, so the
+  // learners' values are of one task and can be shared; learners of different
+  // destinations would learn different values).
+  std::vector<Cell> takeoffs;
+};
+
 struct FederatedResult {
   std::vector<RunResult> learners;  // by learner, seeds federatedLearnerSeed(seed, k)
   std::vector<FederatedRound> rounds;
@@ -116,15 +139,9 @@ struct FederatedResult {
 };
 
 // The federation `spec` (a run's: scenario.learning.federation) of `algorithm` seeded
-// `seed`. With `takeoffs` (one per learner) learner k takes off from takeoffs[k] to the
-// scenario's destination, a mission of its own (the heterogeneous case: one destination,
-// so the learners' values are of one task and can be shared; learners of different
-// destinations learn different values). Throws UsageError for a bad spec or a learner
-// that cannot federate its values.
+// `seed`. Throws UsageError for a bad spec or a learner that cannot federate its values.
 FederatedResult trainFederated(const std::string& algorithm, const Scenario& scenario,
                                const GridWorld& world, std::uint64_t seed,
-                               const FederationSpec& spec, const RoundObserver& on_round = {},
-                               const UpdateTamper& tamper = {},
-                               const std::vector<Cell>& takeoffs = {});
+                               const FederationSpec& spec, const FederationHooks& hooks = {});
 
 }  // namespace skyroute

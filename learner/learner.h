@@ -67,12 +67,17 @@ class Learner {
   // (deep_learner/deep_network.h); empty for the tabular learners.
   virtual std::string weights() const { return {}; }
 
-  // Federated learning (federated/): what the learner shares of what it learned (a
-  // tabular learner's Q-table, state-major), and the fleet's values it takes up in its
-  // place between episodes. Empty, and nothing taken up, for a learner that cannot
-  // federate its values (the deep learners federate their weights instead, not yet).
-  virtual std::vector<double> sharedValues() const { return {}; }
-  virtual void adoptValues(const std::vector<double>& values) { (void)values; }
+  // Federated learning (federated/): the learner's table as it shares it (a tabular
+  // learner's Q-values, state-major), read in place; nullptr for a learner that cannot
+  // federate its values (the deep learners would federate their weights instead: not
+  // yet). adoptValues takes the fleet's values of `entries` (ascending indices) up in
+  // its own's place, between two steps.
+  virtual const std::vector<double>* sharedValues() const { return nullptr; }
+  virtual void adoptValues(const std::vector<std::uint32_t>& entries,
+                           const std::vector<double>& values) {
+    (void)entries;
+    (void)values;
+  }
 };
 
 // What building a learner may read.

@@ -31,11 +31,24 @@ std::uint64_t ModelBasedLearner::memoryBytes() const {
          context_.size() * sizeof(EnvContext);
 }
 
-void ModelBasedLearner::adoptValues(const std::vector<double>& values) {
-  if (values == q_.values()) return;
-  TabularLearner::adoptValues(values);
+void ModelBasedLearner::adoptValues(const std::vector<std::uint32_t>& entries,
+                                    const std::vector<double>& values) {
+  std::vector<int> changed, states;  // the pairs whose value, the states whose best changed
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    const auto pair = static_cast<int>(entries[k]);
+    double& q = q_.at(model_.stateOf(pair), model_.actionOf(pair));
+    if (q == values[k]) continue;
+    const double best = q_.maxValue(model_.stateOf(pair));
+    q = values[k];
+    changed.push_back(pair);
+    if (q_.maxValue(model_.stateOf(pair)) != best &&
+        (states.empty() || states.back() != model_.stateOf(pair)))
+      states.push_back(model_.stateOf(pair));
+  }
   if (planning_ != Planning::kPrioritizedSweeping) return;
-  for (int pair : model_.tried()) queue(pair);
+  for (int pair : changed)
+    if (model_.known(pair) || predicted_) queue(pair);
+  for (int state : states) queuePredecessors(state);
 }
 
 int ModelBasedLearner::beginEpisode(int env, int episode, const Observation& first) {

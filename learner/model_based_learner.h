@@ -47,10 +47,12 @@ class ModelBasedLearner final : public TabularLearner {
     return context_[static_cast<std::size_t>(env)].epsilon;
   }
   std::uint64_t memoryBytes() const override;
-  // Prioritised sweeping then queues every pair of its own model whose TD error the new
-  // values changed, so its flights' outcomes flow into the fleet's values; unchanged
-  // values change nothing (a federation of one trains as the learner alone).
-  void adoptValues(const std::vector<double>& values) override;
+  // Prioritised sweeping then queues the pairs of its own model whose TD error the new
+  // values changed (a changed pair itself, and the pairs into a state whose best value
+  // changed), so its flights' outcomes flow on from the fleet's values; values equal to
+  // its own change nothing (a federation of one trains as the learner alone).
+  void adoptValues(const std::vector<std::uint32_t>& entries,
+                   const std::vector<double>& values) override;
   // What the model (and the queue) of `states` x `actions` hold at least.
   template <Planning planning>
   static std::uint64_t bytesFor(std::uint64_t states, int actions) {

@@ -35,8 +35,6 @@ class QTable {
   }
 
   const std::vector<double>& values() const { return values_; }
-  // Every value at once (a fleet's table taken up); `values` has states x actions entries.
-  void assign(const std::vector<double>& values) { values_ = values; }
   std::size_t bytes() const { return values_.size() * sizeof(double); }
   friend bool operator==(const QTable& a, const QTable& b) {
     return a.states_ == b.states_ && a.actions_ == b.actions_ && a.values_ == b.values_;

@@ -1,8 +1,6 @@
 #include "learner/tabular_learner.h"
 
 #include <algorithm>
-#include <stdexcept>
-#include <string>
 
 namespace skyroute {
 
@@ -17,13 +15,11 @@ std::vector<double> TabularLearner::stateValues() const {
   return values;
 }
 
-void TabularLearner::adoptValues(const std::vector<double>& values) {
-  if (values.size() != q_.values().size()) {
-    throw std::invalid_argument("a table of " + std::to_string(values.size()) +
-                                " values taken up by a learner of " +
-                                std::to_string(q_.values().size()));
-  }
-  q_.assign(values);
+void TabularLearner::adoptValues(const std::vector<std::uint32_t>& entries,
+                                 const std::vector<double>& values) {
+  for (std::size_t k = 0; k < entries.size(); ++k)
+    q_.at(static_cast<int>(entries[k] / static_cast<std::uint32_t>(actions_)),
+          static_cast<int>(entries[k] % static_cast<std::uint32_t>(actions_))) = values[k];
 }
 
 }  // namespace skyroute

@@ -23,9 +23,9 @@ class TabularLearner : public Learner {
   }
   std::vector<double> stateValues() const override;
   const QTable& qTable() const { return q_; }
-  std::vector<double> sharedValues() const override { return q_.values(); }
-  // Throws std::invalid_argument for values of another table's size.
-  void adoptValues(const std::vector<double>& values) override;
+  const std::vector<double>* sharedValues() const override { return &q_.values(); }
+  void adoptValues(const std::vector<std::uint32_t>& entries,
+                   const std::vector<double>& values) override;
 
  protected:
   TabularLearner(const LearningSpec& spec, StateEncoder encoder, int actions, std::uint64_t seed,

@@ -125,7 +125,7 @@ TEST_F(TrainCommand, AFederationsLearnersAreRunsOfTheirOwnAndAFederationOfOneIsN
     return out;
   };
   const fs::path three =
-      train("  federation: {learners: 3, round_episodes: 5, rule: minimum}\n", "three");
+      train("  federation: {learners: 3, round_steps: 7, rule: minimum}\n", "three");
   const auto summary = nlohmann::json::parse(readFile(three / "summary.json"));
   EXPECT_EQ(summary["algorithms"]["prioritized_sweeping"]["per_seed"].size(), 6u);
   const std::string curves = readFile(three / "curves.csv");

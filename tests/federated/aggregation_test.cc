@@ -15,7 +15,7 @@ struct Three {
   LearnerTable c{{0.0, 30.0, 0.0}, {0, 1, 0}, 70};
   std::vector<const LearnerTable*> all{&a, &b, &c};
   std::vector<double> by(const std::string& rule) const {
-    return makeAggregationRule(rule)->combine(all);
+    return makeAggregationRule(rule)->combineAll(all);
   }
 };
 
@@ -35,14 +35,14 @@ TEST(Aggregation, TheMedianAndTheTrimmedMeanIgnoreOneOutlier) {
   LearnerTable t[5] = {
       {{1.0}, {1}, 1}, {{2.0}, {1}, 1}, {{4.0}, {1}, 1}, {{-100.0}, {1}, 1}, {{1e9}, {1}, 1}};
   const std::vector<const LearnerTable*> five{&t[0], &t[1], &t[2], &t[3], &t[4]};
-  EXPECT_EQ(makeAggregationRule("trimmed_mean", 0.2)->combine(five),
+  EXPECT_EQ(makeAggregationRule("trimmed_mean", 0.2)->combineAll(five),
             std::vector<double>{7.0 / 3.0});
-  EXPECT_EQ(makeAggregationRule("median")->combine(five), std::vector<double>{2.0});
+  EXPECT_EQ(makeAggregationRule("median")->combineAll(five), std::vector<double>{2.0});
   // Four: the median is the mean of the middle two.
   const std::vector<const LearnerTable*> four{&t[0], &t[1], &t[2], &t[3]};
-  EXPECT_EQ(makeAggregationRule("median")->combine(four), std::vector<double>{1.5});
+  EXPECT_EQ(makeAggregationRule("median")->combineAll(four), std::vector<double>{1.5});
   // trim 0 is the plain mean.
-  EXPECT_EQ(makeAggregationRule("trimmed_mean", 0.0)->combine(four),
+  EXPECT_EQ(makeAggregationRule("trimmed_mean", 0.0)->combineAll(four),
             std::vector<double>{-93.0 / 4.0});
 }
 
@@ -53,7 +53,7 @@ TEST(Aggregation, TheMinimumTakesTheTightestBound) {
 TEST(Aggregation, OneLearnersTableIsTheFleetsUnderEveryRule) {
   const LearnerTable one{{0.1, -1.7, 1.0 / 3.0}, {3, 0, 7}, 13};
   for (const Named<AggregationKind>& rule : kAggregationNames)
-    EXPECT_EQ(makeAggregationRule(rule.value)->combine({&one}), one.values) << rule.name;
+    EXPECT_EQ(makeAggregationRule(rule.value)->combineAll({&one}), one.values) << rule.name;
 }
 
 TEST(Aggregation, AnUnknownRuleOrTrimIsRefused) {

@@ -20,6 +20,17 @@
 namespace skyroute {
 namespace {
 
+FederationSpec spec(int learners, int round_episodes, AggregationKind rule, double trim = 0.2,
+                    int round_steps = 0) {
+  FederationSpec s;
+  s.learners = learners;
+  s.round_episodes = round_episodes;
+  s.round_steps = round_steps;
+  s.rule = rule;
+  s.trim = trim;
+  return s;
+}
+
 void expectSameRun(const RunResult& a, const RunResult& b) {
   ASSERT_EQ(a.curve.size(), b.curve.size());
   for (std::size_t e = 0; e < a.curve.size(); ++e) {
@@ -37,11 +48,18 @@ TEST_P(FederationOfOne, TrainsBitForBitAsTheLearnerAlone) {
   const RunResult alone = trainLearner(GetParam(), t.scenario, t.world, 7);
   for (const Named<AggregationKind>& rule : kAggregationNames) {
     const FederatedResult one =
-        trainFederated(GetParam(), t.scenario, t.world, 7, FederationSpec{1, 7, rule.value, 0.2});
+        trainFederated(GetParam(), t.scenario, t.world, 7, spec(1, 7, rule.value));
     ASSERT_EQ(one.learners.size(), 1u);
     expectSameRun(one.learners[0], alone);
     EXPECT_EQ(one.rounds.size(), 58u);  // 400 episodes in rounds of 7
     EXPECT_EQ(one.rounds.back().episodes, 400);
+    // Rounds of 13 steps, episodes carried from one round into the next.
+    const FederatedResult steps =
+        trainFederated(GetParam(), t.scenario, t.world, 7, spec(1, 7, rule.value, 0.2, 13));
+    expectSameRun(steps.learners[0], alone);
+    long long flown = 0;
+    for (const EpisodeRecord& e : alone.curve) flown += e.steps;
+    EXPECT_EQ(static_cast<long long>(steps.rounds.size()), (flown + 12) / 13);
   }
 }
 
@@ -51,9 +69,9 @@ INSTANTIATE_TEST_SUITE_P(Tabular, FederationOfOne,
 
 TEST(Federation, TheSameSeedGivesTheSameBitsAndEveryLearnerEndsOnTheFleetsValues) {
   const test::TestWorld t(test::kCorridorYaml);
-  const FederationSpec spec{3, 10, AggregationKind::kVisitWeighted, 0.2};
-  const FederatedResult a = trainFederated("prioritized_sweeping", t.scenario, t.world, 5, spec);
-  const FederatedResult b = trainFederated("prioritized_sweeping", t.scenario, t.world, 5, spec);
+  const FederationSpec three = spec(3, 10, AggregationKind::kVisitWeighted);
+  const FederatedResult a = trainFederated("prioritized_sweeping", t.scenario, t.world, 5, three);
+  const FederatedResult b = trainFederated("prioritized_sweeping", t.scenario, t.world, 5, three);
   ASSERT_EQ(a.learners.size(), 3u);
   for (std::size_t k = 0; k < 3; ++k) {
     expectSameRun(a.learners[k], b.learners[k]);
@@ -69,6 +87,14 @@ TEST(Federation, TheSameSeedGivesTheSameBitsAndEveryLearnerEndsOnTheFleetsValues
   EXPECT_EQ(a.dropped, 0);
   // The corridor's optimum, 7.7, for every learner.
   for (const RunResult& r : a.learners) EXPECT_NEAR(r.greedy.stats.episode_return, 7.7, 1e-9);
+  // Exchanging every 5 steps, within episodes, as well.
+  const FederationSpec often = spec(3, 10, AggregationKind::kMinimum, 0.2, 5);
+  const FederatedResult c = trainFederated("prioritized_sweeping", t.scenario, t.world, 5, often);
+  const FederatedResult d = trainFederated("prioritized_sweeping", t.scenario, t.world, 5, often);
+  for (std::size_t k = 0; k < 3; ++k) {
+    expectSameRun(c.learners[k], d.learners[k]);
+    EXPECT_NEAR(c.learners[k].greedy.stats.episode_return, 7.7, 1e-9);
+  }
 }
 
 // The heterogeneous case: learner 1 takes off from (0, 2), learner 0 from the scenario's
@@ -78,7 +104,7 @@ TEST(Federation, LearnersOfTheirOwnTakeOffsEachLearnTheirOwnMission) {
   const std::vector<Cell> takeoffs = {t.scenario.start, Cell{0, 2}};
   const FederatedResult r =
       trainFederated("prioritized_sweeping", t.scenario, t.world, 2,
-                     {2, 10, AggregationKind::kMinimum, 0.2}, {}, {}, takeoffs);
+                     spec(2, 10, AggregationKind::kMinimum), {{}, 0, {}, takeoffs});
   for (std::size_t k = 0; k < 2; ++k) {
     Scenario own = t.scenario;
     own.start = takeoffs[k];
@@ -88,21 +114,22 @@ TEST(Federation, LearnersOfTheirOwnTakeOffsEachLearnTheirOwnMission) {
     EXPECT_EQ(r.learners[k].greedy.stats.episode_return, optimum.stats.episode_return) << k;
   }
   EXPECT_THROW(trainFederated("prioritized_sweeping", t.scenario, t.world, 2,
-                              {3, 10, AggregationKind::kMinimum, 0.2}, {}, {}, takeoffs),
+                              spec(3, 10, AggregationKind::kMinimum), {{}, 0, {}, takeoffs}),
                UsageError);
 }
 
 TEST(Federation, AnUpdateOfTheWrongShapeOrNotFiniteIsCountedAndDroppedNeverApplied) {
   const test::TestWorld t(test::kCorridorYaml);
   const FederatedResult honest = trainFederated("prioritized_sweeping", t.scenario, t.world, 3,
-                                                {2, 50, AggregationKind::kFedAvg, 0.2});
+                                                spec(2, 50, AggregationKind::kFedAvg));
   for (Poison poison : {Poison::kWrongShape, Poison::kNotFinite}) {
     Rng rng(1);
     const auto tamper = [&](std::uint32_t learner, std::string& update) {
       if (learner == 2) poisonUpdate(update, poison, rng);
     };
-    const FederatedResult r = trainFederated("prioritized_sweeping", t.scenario, t.world, 3,
-                                             {3, 50, AggregationKind::kFedAvg, 0.2}, {}, tamper);
+    const FederatedResult r =
+        trainFederated("prioritized_sweeping", t.scenario, t.world, 3,
+                       spec(3, 50, AggregationKind::kFedAvg), {{}, 0, tamper, {}});
     // Every one of learner 2's 8 updates dropped; learners 0 and 1 fly and share as a
     // federation of two: their flights, and the fleet's values, are the honest pair's.
     EXPECT_EQ(r.dropped, 8);
@@ -124,8 +151,8 @@ TEST(Federation, TheRobustRulesKeepEveryHonestLearnerNearTheOptimumDespiteALiar)
     const auto tamper = [&](std::uint32_t learner, std::string& update) {
       if (learner == 4) poisonUpdate(update, Poison::kGarbage, liar);
     };
-    const FederatedResult r =
-        trainFederated("prioritized_sweeping", scenario, world, 1, {5, 10, rule, 0.2}, {}, tamper);
+    const FederatedResult r = trainFederated("prioritized_sweeping", scenario, world, 1,
+                                             spec(5, 10, rule), {{}, 0, tamper, {}});
     int within = 0;
     for (int k = 0; k < 4; ++k) {
       const EpisodeStats& s = r.learners[static_cast<std::size_t>(k)].greedy.stats;
@@ -164,10 +191,10 @@ TEST(Aggregator, RefusesAnUpdateOfAnotherRoundAndChangedEntriesFromAStranger) {
 TEST(Federation, ALearnerThatCannotShareItsValuesIsRefused) {
   const test::TestWorld t(test::kCorridorYaml);
   EXPECT_THROW(trainFederated("prioritized_sweeping", t.scenario, t.world, 1,
-                              {0, 10, AggregationKind::kFedAvg, 0.2}),
+                              spec(0, 10, AggregationKind::kFedAvg)),
                UsageError);
   EXPECT_THROW(trainFederated("prioritized_sweeping", t.scenario, t.world, 1,
-                              {2, 10, AggregationKind::kTrimmedMean, 0.5}),
+                              spec(2, 10, AggregationKind::kTrimmedMean, 0.5)),
                UsageError);
 }
 
