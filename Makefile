@@ -16,13 +16,13 @@ RECORD ?= $(DEMO_OUT)/run.db
 
 # The in-process unit tests under AddressSanitizer and UndefinedBehaviorSanitizer (CI).
 UNIT_TESTS = common_test cellular_channel_test sim_world_test planner_test learner_test results_test \
-             experiment_test mission_test \
+             experiment_test mission_test federated_test \
              recorder_test viz_render_test architecture_test gym_env_test
 
 # The threaded parts under ThreadSanitizer: the experiment runner's worker threads, the
 # recorder's DDS threads and main loop and its storing thread, the launcher's watch fed by
-# DDS threads (CI).
-THREAD_TESTS = experiment_test recorder_node_test launcher_test recorder_test
+# DDS threads, a federation's learners on threads (CI).
+THREAD_TESTS = experiment_test recorder_node_test launcher_test recorder_test federated_test
 
 # The libFuzzer targets (fuzz/), built with clang in a tree of their own.
 FUZZ_BUILD = build-fuzz
