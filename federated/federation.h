@@ -1,14 +1,15 @@
 // Federated training (issue 34): K learners of one algorithm, each flying environments of
-// its own with a seed of its own, share what they learned every `round_episodes`
-// episodes without sharing their flights. Each round every learner publishes its table's
-// update (federated/model_update.h: its values of the pairs it took itself, those
-// changed since the fleet values it last took up, with its visit counts); the aggregator checks
-// each (an update of the wrong shape, round or with a value that is not finite is counted and
-// dropped, never applied), combines the learners' latest tables by its rule
-// (federated/aggregation.h) and publishes the fleet's values, which every learner takes up
-// (Learner::adoptValues) wherever some learner took the pair, keeping its own elsewhere. Here the K
-// learners run on threads and the updates pass by hand as the bytes the DDS run carries on its
-// topics, so both give the same bits.
+// its own with a seed of its own, share what they learned without sharing their flights,
+// every `round_episodes` episodes or every `round_steps` steps of each (within episodes).
+// Each round every learner publishes its table's update (federated/model_update.h: its
+// values of the pairs it took itself that changed since the fleet values it last took up,
+// with its visit counts); the aggregator checks each (an update of the wrong shape or
+// round, or with a value that is not finite, is counted and dropped, never applied),
+// combines the learners' latest tables by its rule (federated/aggregation.h) and publishes
+// the fleet's values, which every learner takes up (Learner::adoptValues) wherever some
+// learner took the pair, keeping its own elsewhere. Here the K learners run on threads and
+// the updates pass by hand as bytes, the form a topic would carry them in (the learners
+// and the aggregator as DDS processes are not built yet).
 #pragma once
 
 #include <cstdint>

@@ -347,6 +347,29 @@ TEST(ScenarioErrors, EpsilonEndAboveStart) {
             "bad.yaml:11:30: learning.epsilon.end: must not exceed epsilon.start");
 }
 
+TEST(Scenario, LearningFederationBlock) {
+  const Scenario s = parseScenario(
+      std::string(test::kTinyYaml) +
+          "learning:\n  federation: {learners: 4, round_steps: 50, rule: median, trim: 0.25}\n",
+      "tiny.yaml");
+  EXPECT_EQ(s.learning.federation.learners, 4);
+  EXPECT_EQ(s.learning.federation.round_episodes, 10);  // the default
+  EXPECT_EQ(s.learning.federation.round_steps, 50);
+  EXPECT_EQ(s.learning.federation.rule, AggregationKind::kMedian);
+  EXPECT_EQ(s.learning.federation.trim, 0.25);
+  EXPECT_EQ(test::tinyScenario().learning.federation.learners, 1);  // no federation
+  EXPECT_EQ(errorOf(tinyWith("learning:\n  federation: {trim: 0.5}\n")),
+            "bad.yaml:11:22: learning.federation.trim: must be below 0.5 (half cut from each "
+            "end)");
+  EXPECT_EQ(errorOf(tinyWith("learning:\n  federation: {learners: 0}\n")),
+            "bad.yaml:11:26: learning.federation.learners: must be in [1, 1024], got 0");
+  EXPECT_EQ(errorOf(tinyWith("learning:\n  federation: {round_steps: -1}\n")),
+            "bad.yaml:11:29: learning.federation.round_steps: must be in [0, 100000000], got -1");
+  EXPECT_EQ(errorOf(tinyWith("learning:\n  federation: {rule: krum}\n")),
+            "bad.yaml:11:22: learning.federation.rule: unknown value 'krum' (expected one of: "
+            "fedavg, visit_weighted, trimmed_mean, median, minimum)");
+}
+
 TEST(ScenarioErrors, BadSeedList) {
   EXPECT_EQ(errorOf(tinyWith("seeds: 5-2\n")),
             "bad.yaml:10:8: seeds: bad seed list '5-2': range '5-2' is reversed");
