@@ -61,10 +61,8 @@ void FederatedLearner::flySteps(int count) {
     obs_ = step.observation;
     action_ = learner_->observe(0, step.reward, step.observation, step.terminated, step.truncated);
     if (action_ < 0) {
-      const EpisodeStats& stats = world_.stats();
-      result_.curve.push_back({episodesFlown(), stats.episode_return, stats.steps,
-                               stats.coverageReliability(), learner_->explorationRate(0),
-                               stats.reached_goal});
+      result_.curve.push_back(
+          episodeRecord(episodesFlown(), world_.stats(), learner_->explorationRate(0)));
       in_episode_ = false;
     }
   }

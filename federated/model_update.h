@@ -2,7 +2,8 @@
 // tabular learner's Q-values with its visit counts (how often it took each pair in its
 // own flights), as bytes a topic carries. An update holds only the entries that changed
 // since the fleet values the learner last took up (its own visits since the last round
-// too), or every entry when that is smaller ("compressed where it pays"). Layout, little
+// too), or every entry (updateOf gives the smaller of the two; a learner's and the
+// fleet's first updates are whole: "compressed where it pays"). Layout, little
 // endian: "SRFU", version 1, kind (0 every entry, 1 changed entries), 2 bytes zero;
 // learner u32, round u32, steps u64 (its real steps so far, FedAvg's weight), pairs u32
 // (the table's size), entries u32; for kind 1 the entries' indices u32 x entries, then

@@ -11,6 +11,11 @@
 
 namespace skyroute {
 
+EpisodeRecord episodeRecord(int episode, const EpisodeStats& stats, double epsilon) {
+  return {episode, stats.episode_return, stats.steps, stats.coverageReliability(),
+          epsilon, stats.reached_goal};
+}
+
 EpisodeRecord flyEpisode(Learner& learner, GridWorld& world, std::uint64_t seed, int episode,
                          const StepObserver& on_step) {
   Observation obs = world.reset(seed);
@@ -21,13 +26,7 @@ EpisodeRecord flyEpisode(Learner& learner, GridWorld& world, std::uint64_t seed,
     obs = step.observation;
     action = learner.observe(0, step.reward, step.observation, step.terminated, step.truncated);
   }
-  const EpisodeStats& stats = world.stats();
-  return {episode,
-          stats.episode_return,
-          stats.steps,
-          stats.coverageReliability(),
-          learner.explorationRate(0),
-          stats.reached_goal};
+  return episodeRecord(episode, world.stats(), learner.explorationRate(0));
 }
 
 void finishRun(RunResult& result, const Learner& learner, GridWorld& world) {

@@ -20,6 +20,9 @@ class Learner;
 // Called after every episode with its record and the learner (for benchmarks).
 using EpisodeObserver = std::function<void(const EpisodeRecord&, const Learner&)>;
 
+// The learning curve's point of an episode that ended with `stats`, explored at `epsilon`.
+EpisodeRecord episodeRecord(int episode, const EpisodeStats& stats, double epsilon);
+
 // Flies episode `episode` of `learner`'s environment 0 in `world` (reset with `seed`),
 // calling on_step(observation, action) before each move when given; its record.
 using StepObserver = std::function<void(const Observation&, int action)>;
