@@ -33,6 +33,11 @@ foreach(role world channel learner)
   # `skyroute launch` starts these, so building skyroute builds them.
   add_dependencies(skyroute skyroute-${role})
 endforeach()
+# A federation's learners are skyroute-learner --learner-index; its aggregator is its own.
+target_link_libraries(skyroute-learner PRIVATE skyroute_federated_node)
+add_executable(skyroute-aggregator aggregator_main.cc process_cli.cc cli_checks.cc)
+target_link_libraries(skyroute-aggregator PRIVATE skyroute_federated_node CLI11::CLI11)
+add_dependencies(skyroute skyroute-aggregator)
 add_executable(skyroute-recorder recorder_main.cc process_cli.cc cli_checks.cc)
 target_link_libraries(skyroute-recorder PRIVATE skyroute_recorder_node skyroute_run_storage CLI11::CLI11)
 target_compile_definitions(skyroute-recorder PRIVATE SKYROUTE_VERSION="${SKYROUTE_VERSION}")

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   skyroute::ProcessOptions options;
   skyroute::addProcessOptions(app, options, false);
   skyroute::addFleetProcessOptions(app, options, false);
+  skyroute::addFederationProcessOptions(app, options, false);
   app.add_flag("--answer-every-query", options.answer_every_query,
                "Be asked about every step (link_query / link_report each lockstep tick) "
                "instead of saying that the answers are the radio map's, which the world then "

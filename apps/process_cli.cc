@@ -60,6 +60,18 @@ void addFleetProcessOptions(CLI::App& app, ProcessOptions& options, bool world) 
   }
 }
 
+void addFederationProcessOptions(CLI::App& app, ProcessOptions& options, bool learner) {
+  app.add_option("--learners", options.learners,
+                 "The federation's learners (default: the scenario's learning.federation.learners)")
+      ->check(CLI::Range(1, 1024));
+  if (learner) {
+    app.add_option("--learner-index", options.learner_index,
+                   "Be learner INDEX (from 0) of a federation: fly its own environments and "
+                   "exchange models with skyroute-aggregator instead of stepping with the world")
+        ->check(CLI::Range(0, 1023));
+  }
+}
+
 void addPeerTimeoutOption(CLI::App& app, double& seconds) {
   app.add_option("--peer-timeout", seconds,
                  "Seconds this process's peers keep it while they hear nothing of it (its DDS "

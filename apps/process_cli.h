@@ -19,6 +19,10 @@ void addProcessOptions(CLI::App& app, ProcessOptions& options, bool with_learner
 // processes (docs/fleet.md, "Distributed"), as `skyroute fleet --worlds` starts them.
 void addFleetProcessOptions(CLI::App& app, ProcessOptions& options, bool world);
 
+// --learners K (and, for a learner process, --learner-index): federated training's
+// processes, as `launch --learners K` starts them (README, "Learning as a federation").
+void addFederationProcessOptions(CLI::App& app, ProcessOptions& options, bool learner);
+
 // --security DIR: the deployment of `skyroute security init` whose role folder the
 // process presents (DDS Security on); every DDS command takes it.
 void addSecurityOption(CLI::App& app, std::string& directory);

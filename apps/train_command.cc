@@ -46,6 +46,12 @@ void addDistributedOptions(CLI::App& command, TrainOptions& options) {
                   "Environments per learner (default: the scenario's parallel_envs)")
       ->check(CLI::Range(1, 4096));
   command
+      .add_option("--learners", run.learners,
+                  "Train each algorithm and seed as a federation of this many learners "
+                  "(default: the scenario's learning.federation.learners); distributed, each "
+                  "a skyroute-learner process with skyroute-aggregator combining their models")
+      ->check(CLI::Range(1, 1024));
+  command
       .add_option("--domain", run.domain, "DDS domain of a distributed run (default: one per run)")
       ->check(CLI::Range(0, 232));
   command.add_option("--run-id", run.run_id, "Run id of a distributed run (default: generated)");
@@ -73,10 +79,14 @@ void addDistributedOptions(CLI::App& command, TrainOptions& options) {
   addSecurityOption(command, run.security);
   command.add_option("--via", run.via,
                      "PROCESS=COMMAND: start world, channel or learner through COMMAND, e.g. "
-                     "'world=ssh host2' or 'channel=ip netns exec ns1' (repeatable)");
+                     "'world=ssh host2' or 'channel=ip netns exec ns1' (repeatable); a "
+                     "federation's: channel, aggregator, learner (every one) or learner-N");
   command.add_option("--channel-exe", run.channel_exe,
                      "Channel process to run instead of skyroute-channel (any program that "
                      "speaks the topics)");
+  command.add_option("--aggregator-exe", run.aggregator_exe,
+                     "A federation's aggregator process to run instead of skyroute-aggregator "
+                     "(any program that speaks the federation's topics)");
   command.add_flag("--answer-every-query", run.answer_every_query,
                    "The channel process answers every step's link queries (link_query / "
                    "link_report each tick, recorded with --record-topics) instead of the world "
@@ -109,6 +119,7 @@ void refuseDistributedOnlyOptions(const LaunchOptions& run) {
                                                 {"--via", !run.via.empty()},
                                                 {"--channel-exe", !run.channel_exe.empty()},
                                                 {"--learner-exe", !run.learner_exe.empty()},
+                                                {"--aggregator-exe", !run.aggregator_exe.empty()},
                                                 {"--answer-every-query", run.answer_every_query}};
   for (const auto& [name, set] : given) {
     if (set)

@@ -3,3 +3,4 @@
 add_library(skyroute_federated model_update.cc aggregation.cc federation.cc poisoning.cc)
 target_link_libraries(skyroute_federated PUBLIC skyroute_learner skyroute_world skyroute_common)
 skyroute_module_ready(skyroute_federated)
+add_subdirectory(node)

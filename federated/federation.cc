@@ -189,6 +189,18 @@ std::string Aggregator::publish() {
   return encodeUpdate(fleet);
 }
 
+std::uint32_t federatedPairs(const std::string& algorithm, const Scenario& scenario,
+                             const GridWorld& world) {
+  return FederatedLearner(algorithm, scenario, world, 0, 0).pairs();
+}
+
+void flyRound(FederatedLearner& learner, const FederationSpec& spec) {
+  if (spec.round_steps > 0)
+    learner.flySteps(spec.round_steps);
+  else
+    learner.flyEpisodes(spec.round_episodes);
+}
+
 FederatedResult trainFederated(const std::string& algorithm, const Scenario& scenario,
                                const GridWorld& world, std::uint64_t seed,
                                const FederationSpec& spec, const FederationHooks& hooks) {
@@ -219,13 +231,7 @@ FederatedResult trainFederated(const std::string& algorithm, const Scenario& sce
     parallelBlocks(
         spec.learners,
         [&](int begin, int end) {
-          for (int k = begin; k < end; ++k) {
-            FederatedLearner& learner = *learners[static_cast<std::size_t>(k)];
-            if (spec.round_steps > 0)
-              learner.flySteps(spec.round_steps);
-            else
-              learner.flyEpisodes(spec.round_episodes);
-          }
+          for (int k = begin; k < end; ++k) flyRound(*learners[static_cast<std::size_t>(k)], spec);
         },
         1);
     FederatedRound round;

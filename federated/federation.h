@@ -8,8 +8,9 @@
 // combines the learners' latest tables by its rule (federated/aggregation.h) and publishes
 // the fleet's values, which every learner takes up (Learner::adoptValues) wherever some
 // learner took the pair, keeping its own elsewhere. Here the K learners run on threads and
-// the updates pass by hand as bytes, the form a topic would carry them in (the learners
-// and the aggregator as DDS processes are not built yet).
+// the updates pass by hand as bytes, the form the topics carry them in; the learners and
+// the aggregator as DDS processes (federated/node/) make the same calls in the same order
+// (the aggregator takes a round's updates in learner order), so they give the same bits.
 #pragma once
 
 #include <cstdint>
@@ -43,6 +44,8 @@ class FederatedLearner {
   void flySteps(int count);
   bool done() const;
   int episodesFlown() const { return static_cast<int>(result_.curve.size()); }
+  // Its learning curve so far.
+  const std::vector<EpisodeRecord>& curve() const { return result_.curve; }
   // Its update for `round`, encoded.
   std::string update(std::uint32_t round);
   // Takes up the fleet's values (an encoded fleet update against the last one).
@@ -138,6 +141,14 @@ struct FederatedResult {
   std::vector<FederatedRound> rounds;
   long long dropped = 0;
 };
+
+// The entries of the table `algorithm`'s learners share in `world` (what an aggregator
+// of its federation expects of every update). Throws UsageError when it cannot federate.
+std::uint32_t federatedPairs(const std::string& algorithm, const Scenario& scenario,
+                             const GridWorld& world);
+
+// One round's flight of `learner`: spec.round_steps steps, or spec.round_episodes episodes.
+void flyRound(FederatedLearner& learner, const FederationSpec& spec);
 
 // The federation `spec` (a run's: scenario.learning.federation) of `algorithm` seeded
 // `seed`. Throws UsageError for a bad spec or a learner that cannot federate its values.

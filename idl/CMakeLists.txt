@@ -1,6 +1,6 @@
 # The DDS topic types: fastddsgen runs at build time into the build tree; the generated
 # code is never committed.
-set(SKYROUTE_IDL_FILES skyroute_step skyroute_run skyroute_fleet)
+set(SKYROUTE_IDL_FILES skyroute_step skyroute_run skyroute_fleet skyroute_federation)
 set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(generated_sources "")
 foreach(name ${SKYROUTE_IDL_FILES})

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <memory>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -19,6 +20,7 @@
 #include "launcher/run_watch.h"
 #include "launcher/supervisor.h"
 #include "transport/participant_security.h"
+#include "transport/process_options.h"
 #include "transport/process_support.h"
 #include "transport/topic_selection.h"
 
@@ -43,23 +45,29 @@ std::string findProgram(const std::string& program, const char* option = "--via"
   throw UsageError(std::string(option) + ": cannot find '" + program + "' on PATH");
 }
 
+// What --via may name: the processes of the run as their names without "skyroute-".
+std::set<std::string> viaNames(int federation_learners) {
+  if (federation_learners <= 1) return {"world", "channel", "learner"};
+  std::set<std::string> names = {"channel", "aggregator", "learner"};
+  for (int k = 0; k < federation_learners; ++k)
+    names.insert(learnerProcessName(k).substr(std::string("skyroute-").size()));
+  return names;
+}
+
 }  // namespace
 
 RunAsked runAsked(const LaunchOptions& options) {
   return {options.scenario, options.algorithms, options.seeds, options.parallel_envs,
-          !options.learner_exe.empty()};
+          !options.learner_exe.empty(), options.learners};
 }
 
 Launch::Launch(const LaunchOptions& options) : Launch(requestRun(runAsked(options)), options) {}
 
 Launch::Launch(RunRequest request, const LaunchOptions& options)
     : options_(options), request_(std::move(request)) {
-  if (request_.scenario.learning.federation.learners > 1) {
-    throw UsageError(
-        "learning.federation: a federation of " +
-        std::to_string(request_.scenario.learning.federation.learners) +
-        " learners trains in one process only so far (train --inproc); its learners and "
-        "aggregator as DDS processes are not built yet");
+  if (federationLearners() > 1 && !options.learner_exe.empty()) {
+    throw UsageError("--learner-exe serves the lockstep learner; a federation's learners are "
+                     "skyroute-learner --learner-index");
   }
   run_id_ = options.run_id.empty() ? newRunId() : options.run_id;
   // A domain per run keeps concurrent runs apart (reserved in run()); the run id
@@ -68,10 +76,12 @@ Launch::Launch(RunRequest request, const LaunchOptions& options)
   for (const std::string& item : options.via) {
     const auto eq = item.find('=');
     const std::string process = item.substr(0, eq);
-    if (eq == std::string::npos ||
-        (process != "world" && process != "channel" && process != "learner")) {
-      throw UsageError("--via '" + item +
-                       "': expected world=COMMAND, channel=COMMAND or learner=COMMAND");
+    if (eq == std::string::npos || !viaNames(federationLearners()).count(process)) {
+      throw UsageError("--via '" + item + "': expected " +
+                       (federationLearners() > 1
+                            ? "channel=, aggregator=, learner= or learner-N= (N from 1 to " +
+                                  std::to_string(federationLearners()) + ") COMMAND"
+                            : std::string("world=COMMAND, channel=COMMAND or learner=COMMAND")));
     }
     std::istringstream words(item.substr(eq + 1));
     for (std::string word; words >> word;) via_[process].push_back(word);
@@ -103,7 +113,8 @@ void Launch::checkSecurity() {
   // Absolute, as the binaries' paths: a process started --via another host finds its
   // role's folder at the same path there.
   options_.security = fs::absolute(options_.security).lexically_normal().string();
-  std::vector<std::string> roles = {"launcher", "channel", "world", "learner"};
+  std::vector<std::string> roles = {"launcher", "channel", "learner"};
+  roles.push_back(federationLearners() > 1 ? "aggregator" : "world");
   if (!options_.record.empty()) roles.push_back("recorder");
   // Every local role folder must be of the launcher's deployment: one copied from
   // another deployment starts, but no peer lets it in (found by the second hostile
@@ -111,7 +122,7 @@ void Launch::checkSecurity() {
   const RoleFiles launcher = checkedRoleFiles({options_.security, "launcher"});
   const std::optional<std::string> ca = readFile(launcher.identity_ca);
   for (const std::string& role : roles) {
-    if (via_.count(role) > 0) continue;
+    if (everyProcessVia(role)) continue;
     const RoleFiles files = checkedRoleFiles({options_.security, role});
     if (readFile(files.identity_ca) != ca)
       throw UsageError("--security " + options_.security + ": " + files.identity_ca +
@@ -168,14 +179,44 @@ std::vector<std::string> Launch::processArguments(const std::string& exe,
   return args;
 }
 
+const std::vector<std::string>* Launch::viaOf(const std::string& name) const {
+  const std::string process = name.substr(std::string("skyroute-").size());
+  if (const auto it = via_.find(process); it != via_.end()) return &it->second;
+  // "learner=" for every learner of a federation not named on its own.
+  if (process.rfind("learner-", 0) == 0)
+    if (const auto it = via_.find("learner"); it != via_.end()) return &it->second;
+  return nullptr;
+}
+
+bool Launch::everyProcessVia(const std::string& role) const {
+  if (role != "learner" || federationLearners() <= 1) return viaOf("skyroute-" + role) != nullptr;
+  for (int k = 0; k < federationLearners(); ++k)
+    if (!viaOf(learnerProcessName(k))) return false;
+  return true;
+}
+
+void Launch::startFederation(const StartProcess& start) const {
+  const std::string bin = executableDirectory();
+  const std::string learners = std::to_string(federationLearners());
+  for (int k = 0; k < federationLearners(); ++k) {
+    std::vector<std::string> argv = processArguments(bin + "/skyroute-learner", true);
+    argv.insert(argv.end(), {"--learners", learners, "--learner-index", std::to_string(k)});
+    start(learnerProcessName(k), argv);
+  }
+  std::vector<std::string> aggregator = processArguments(
+      options_.aggregator_exe.empty() ? bin + "/skyroute-aggregator" : options_.aggregator_exe,
+      true);
+  aggregator.insert(aggregator.end(), {"--learners", learners});
+  start("skyroute-aggregator", aggregator);
+}
+
 void Launch::startProcesses(std::vector<std::unique_ptr<ChildProcess>>& children) const {
   const std::string bin = executableDirectory();
-  const auto start = [&](const std::string& role, std::vector<std::string> argv) {
-    if (const auto it = via_.find(role); it != via_.end()) {
-      argv.insert(argv.begin(), it->second.begin(), it->second.end());
+  const StartProcess start = [&](const std::string& name, std::vector<std::string> argv) {
+    if (const std::vector<std::string>* via = viaOf(name)) {
+      argv.insert(argv.begin(), via->begin(), via->end());
       argv[0] = findProgram(argv[0]);
     }
-    const std::string name = "skyroute-" + role;
     children.push_back(
         std::make_unique<ChildProcess>(name, argv, (log_dir_ / (name + ".log")).string()));
   };
@@ -189,19 +230,25 @@ void Launch::startProcesses(std::vector<std::unique_ptr<ChildProcess>>& children
       if (arg.rfind("--record-", 0) == 0) arg = "--" + arg.substr(9);
       argv.push_back(arg);
     }
-    start("recorder", argv);
+    start("skyroute-recorder", argv);
   }
   std::vector<std::string> channel = processArguments(
       options_.channel_exe.empty() ? bin + "/skyroute-channel" : options_.channel_exe, false);
   if (options_.answer_every_query) channel.push_back("--answer-every-query");
-  start("channel", channel);
-  start("world", processArguments(bin + "/skyroute-world", true));
+  if (federationLearners() > 1) {
+    channel.insert(channel.end(), {"--learners", std::to_string(federationLearners())});
+    start("skyroute-channel", channel);
+    startFederation(start);
+    return;
+  }
+  start("skyroute-channel", channel);
+  start("skyroute-world", processArguments(bin + "/skyroute-world", true));
   if (learner_command_.empty()) {
-    start("learner", processArguments(bin + "/skyroute-learner", true));
+    start("skyroute-learner", processArguments(bin + "/skyroute-learner", true));
   } else {
     std::vector<std::string> argv = processArguments(learner_command_[0], true);
     argv.insert(argv.begin() + 1, learner_command_.begin() + 1, learner_command_.end());
-    start("learner", argv);
+    start("skyroute-learner", argv);
   }
 }
 
@@ -232,7 +279,7 @@ Experiment Launch::run(std::ostream& progress_out) {
                  {millis(options_.timeout_s), millis(options_.peer_timeout_s)}, complete,
                  options_.security);
   watch.run().algorithms = request_.algorithms;
-  watch.run().seeds = request_.seeds;
+  watch.run().seeds = request_.runSeeds();
 
   announce(progress_out);
   startProcesses(children);
@@ -267,7 +314,7 @@ Experiment Launch::run(std::ostream& progress_out) {
   recording_failure_ = watch.recordingFailure();
   const RunContents& run = watch.run();
   Experiment experiment =
-      experimentFromPolicies(request_.algorithms, request_.seeds, run.policies, *run.optimum,
+      experimentFromPolicies(request_.algorithms, request_.runSeeds(), run.policies, *run.optimum,
                              run.channel_model.empty() ? "?" : run.channel_model);
   experiment.seconds = std::chrono::duration<double>(SteadyClock::now() - started).count();
   return experiment;

@@ -1,11 +1,14 @@
 // `skyroute launch`: starts skyroute-channel, skyroute-world and skyroute-learner (and
 // skyroute-recorder with --record) for one run on a DDS domain of its own, supervises
 // them, and collects the learners' policies from the policy topic into the same
-// Experiment an in-process run gives. A process that exits badly, stops answering or
+// Experiment an in-process run gives. A federation (learning.federation.learners or
+// --learners K above 1) is skyroute-channel, K skyroute-learner --learner-index (each
+// flying its own environments) and skyroute-aggregator instead (federated/node/). A process that exits badly, stops answering or
 // aborts the run stops every other one, and is named.
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <map>
 #include <memory>
@@ -34,6 +37,7 @@ struct LaunchOptions {
   std::string algorithms = kDefaultAlgorithms;
   std::string seeds;        // empty: the scenario's
   int parallel_envs = 0;    // 0: the scenario's
+  int learners = 0;         // a federation's learners; 0: the scenario's
   std::string out;          // where the logs go (out/logs); empty: a temporary folder
   int domain = -1;          // -1: reserved per run on this machine
   std::string run_id;       // empty: chosen per run
@@ -43,6 +47,7 @@ struct LaunchOptions {
   // one host, kDefaultHostsPeerTimeout when a process runs --via another.
   double peer_timeout_s = 0.0;
   std::string channel_exe;  // empty: skyroute-channel beside this binary
+  std::string aggregator_exe;  // a federation's; empty: skyroute-aggregator beside this binary
   // skyroute-channel --answer-every-query: the link queries go to the channel each tick.
   bool answer_every_query = false;
   // The learner process as words ("python3 my_learner.py", the first found on PATH);
@@ -51,6 +56,8 @@ struct LaunchOptions {
   std::string learner_exe;
   // "world=ssh host2" / "channel=ip netns exec ns1": run that process through the
   // command (on another host, in another namespace); the binary path stays the same.
+  // A federation's: "aggregator=...", "learner-2=..." (one learner, from 1), "learner=..."
+  // (every learner not named on its own).
   std::vector<std::string> via;
   std::string record;  // run file to record into (empty: no recording)
   // A deployment of `skyroute security init`: every process (and the launcher itself)
@@ -92,8 +99,17 @@ class Launch {
   // --record-topics / --record-exclude as the processes take them (none for all).
   std::vector<std::string> recorderSelection() const;
   std::vector<std::string> processArguments(const std::string& exe, bool with_learners) const;
-  // The recorder first (with --record), then the channel, the world and the learner.
+  // The recorder first (with --record), then the channel, the world and the learner (or
+  // a federation's learners and aggregator).
   void startProcesses(std::vector<std::unique_ptr<ChildProcess>>& children) const;
+  // Starts the process named so (skyroute-ROLE) with that command line.
+  using StartProcess = std::function<void(const std::string&, std::vector<std::string>)>;
+  void startFederation(const StartProcess& start) const;
+  int federationLearners() const { return request_.scenario.learning.federation.learners; }
+  // The --via prefix of the process `name` (skyroute-ROLE), or none.
+  const std::vector<std::string>* viaOf(const std::string& name) const;
+  // Whether every process of the role runs --via a command (its role folder is not here).
+  bool everyProcessVia(const std::string& role) const;
   // The placement notes and the memory the run will hold, before anything starts.
   void announce(std::ostream& progress_out) const;
 

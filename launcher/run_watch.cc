@@ -161,7 +161,8 @@ void RunWatch::takeRecords(std::atomic<long long>& episodes_done) {
 
 bool RunWatch::learnerEnded() {
   for (auto& child : children_) {
-    if (child->name() != "skyroute-learner") continue;
+    // The lockstep learner ends a run, a federation's aggregator ends its.
+    if (child->name() != "skyroute-learner" && child->name() != "skyroute-aggregator") continue;
     const auto status = child->poll();
     return status && exitedCleanly(*status);
   }

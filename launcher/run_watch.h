@@ -66,7 +66,8 @@ class RunWatch {
   // A recorder that fails (aborts, exits badly, stops answering) fails the run, unless
   // the learner had ended it with every result: then only the recording is lost.
   void recorderFailed(const std::string& what);
-  bool learnerEnded();  // the learner exited cleanly: it ended the run
+  // The learner (a federation's aggregator) exited cleanly: it ended the run.
+  bool learnerEnded();
 
   std::function<bool(const RunContents&)> complete_;
   std::unique_ptr<PeerWatch> peers_;  // before node_: it hears node_'s discovery

@@ -49,6 +49,7 @@ bool RunRequest::memoryWorthStating() const {
 RunRequest requestRun(const RunAsked& asked) {
   Scenario scenario = loadScenario(asked.scenario);
   if (asked.parallel_envs > 0) scenario.parallel_envs = asked.parallel_envs;
+  if (asked.learners > 0) scenario.learning.federation.learners = asked.learners;
   return checked(
       std::move(scenario), [&] { return parseNameList(asked.algorithms); },
       [&](const Scenario& s) { return asked.seeds.empty() ? s.seeds : parseSeedList(asked.seeds); },

@@ -1,9 +1,9 @@
 // What a run is asked for, loaded and checked once before anything starts, so that the
 // in-process run (experiment/in_process_run.h), the distributed one (launcher/launch.h)
-// and every point of a sweep take the same thing: the scenario (with --parallel-envs
-// applied), its channel model, the algorithms and the seeds, and the memory the run will
-// hold. Each check throws before any work: ConfigError for the scenario or a model's or
-// learner's block, UsageError for names, the deep learners' module or memory.
+// and every point of a sweep take the same thing: the scenario (with --parallel-envs and
+// --learners applied), its channel model, the algorithms and the seeds, and the memory
+// the run will hold. Each check throws before any work: ConfigError for the scenario or
+// a model's or learner's block, UsageError for names, the deep learners' module or memory.
 #pragma once
 
 #include <cstdint>
@@ -26,6 +26,7 @@ struct RunAsked {
   // launch --learner-exe: names beyond the algorithm table are learners that process
   // serves (it refuses those it does not).
   bool learner_exe = false;
+  int learners = 0;  // --learners: a federation's learners; 0: the scenario's
 };
 
 struct RunRequest {

@@ -165,6 +165,11 @@ set_tests_properties(netns.ARunThroughALossyDelayedOrCutLinkGivesTheSameBits PRO
   COST 1000 RUN_SERIAL TRUE)
 add_dependencies(fault_relay skyroute)
 
+# Federated training across hosts: three learner hosts and an aggregator host, secured.
+add_test(NAME netns.AFederationOnThreeLearnerHostsAndAnAggregatorHostSecuredEqualsOneProcess
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns/netns_federation_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
+set_tests_properties(netns.AFederationOnThreeLearnerHostsAndAnAggregatorHostSecuredEqualsOneProcess PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # DDS Security across namespaces: a stranger, an unpermitted writer, a traffic capture.
 add_executable(netns_probe security/netns_probe.cc)
 target_link_libraries(netns_probe PRIVATE skyroute_transport)

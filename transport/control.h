@@ -1,5 +1,6 @@
-// The control topic: processes say they are ready, the learner says the run is over,
-// anyone says it failed.
+// The control topic: processes say they are ready, a federation's learner says its part
+// is done (its results acknowledged), the learner (or a federation's aggregator) says the
+// run is over, anyone says it failed.
 #pragma once
 
 #include <string>
@@ -11,6 +12,7 @@ namespace skyroute {
 
 namespace command {
 inline constexpr const char* kReady = "ready";
+inline constexpr const char* kFinished = "finished";
 inline constexpr const char* kShutdown = "shutdown";
 inline constexpr const char* kAbort = "abort";
 }  // namespace command

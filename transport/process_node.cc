@@ -22,6 +22,7 @@ ProcessNode::ProcessNode(const std::string& name, const char* role, const Proces
   takers_.push_back([this, control_reader] {
     takeAll<msg::Control>(control_reader, [&](const msg::Control& m, const auto&) {
       if (m.command() == command::kReady) ready_.insert(m.sender());
+      if (m.command() == command::kFinished) finished_.insert(m.sender());
       if (m.command() == command::kShutdown && !end_of_run_) end_of_run_ = kExitOk;
       if (m.command() == command::kAbort && !end_of_run_) end_of_run_ = kExitFailed;
     });

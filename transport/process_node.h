@@ -140,6 +140,8 @@ class ProcessNode {
   // Who said "ready" on the control topic, and how the run ended when it did:
   // kExitOk on shutdown, kExitFailed on abort.
   const std::set<std::string>& readyPeers() const { return ready_; }
+  // Who said "finished" (a federation's learners, to the aggregator).
+  const std::set<std::string>& finishedPeers() const { return finished_; }
   std::optional<int> endOfRun() const { return end_of_run_; }
 
   const std::string name_;
@@ -159,7 +161,7 @@ class ProcessNode {
   std::map<std::string, std::uint64_t> foreign_counted_;  // per topic
   std::chrono::steady_clock::time_point foreign_checked_;
   eprosima::fastdds::dds::DataWriter* control_writer_ = nullptr;
-  std::set<std::string> ready_;
+  std::set<std::string> ready_, finished_;
   std::optional<int> end_of_run_;
 };
 

@@ -37,6 +37,11 @@ struct ProcessOptions {
   bool fleet = false;
   int worlds = 1;
   int world_index = 0;
+  // Federated training (README, "Learning as a federation"): the federation's learners
+  // (0: the scenario's learning.federation.learners), and which of them a learner process
+  // is (-1: none, the lockstep learner of an ordinary run).
+  int learners = 0;
+  int learner_index = -1;
 
   // The readers a lockstep writer of `topic` waits for: the peer, and the recorder when
   // it records the topic.
@@ -54,7 +59,10 @@ struct ProcessOptions {
 // several (the launcher names the process it starts so, and the process itself).
 std::string worldProcessName(int worlds, int index);
 
-// The resolved run: scenario, algorithms, seeds. Throws ConfigError / UsageError.
+// A federation's learner process's name: skyroute-learner-<index + 1>.
+std::string learnerProcessName(int index);
+
+// The resolved run: scenario (with --parallel-envs and --learners applied), algorithms, seeds. Throws ConfigError / UsageError.
 struct RunSpec {
   Scenario scenario;
   std::vector<std::string> algorithms;

@@ -17,9 +17,12 @@ const std::vector<ProcessRole>& processRoles() {
         {"world",
          {kRadioMap, kAction, kLinkReport, kControl, kFleetPlan, kFleetSites},
          {kLinkQuery, kObservation, kControl, kHeartbeat, kFleetState}},
+        // A federation's learners (skyroute-learner --learner-index) also exchange
+        // models with the aggregator.
         {"learner",
-         {kRadioMap, kObservation, kControl},
-         {kScenario, kAction, kEpisodeStats, kPolicy, kControl, kHeartbeat}},
+         {kRadioMap, kObservation, kControl, kFleetModel},
+         {kScenario, kAction, kEpisodeStats, kPolicy, kControl, kHeartbeat, kModelUpdate}},
+        {"aggregator", {kRadioMap, kModelUpdate, kControl}, {kFleetModel, kControl, kHeartbeat}},
         // The recorder reads every topic but the heartbeat, and aborts through control.
         {"recorder", recordable, {kControl, kHeartbeat}},
         {"launcher",

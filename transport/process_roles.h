@@ -11,7 +11,7 @@
 namespace skyroute {
 
 struct ProcessRole {
-  std::string name;                // world, channel, learner, recorder, launcher, renderer, replay
+  std::string name;  // world, channel, learner, aggregator, recorder, launcher, renderer, replay
   std::vector<std::string> reads;  // topic names (skyroute_...)
   std::vector<std::string> writes;
 };

@@ -22,6 +22,10 @@ inline constexpr const char* kFleetPlan = "skyroute_fleet_plan";
 inline constexpr const char* kFleetState = "skyroute_fleet_state";  // keyed by UAV
 inline constexpr const char* kFleetLink = "skyroute_fleet_link";    // keyed by UAV
 inline constexpr const char* kFleetSites = "skyroute_fleet_sites";
+// Federated training (idl/skyroute_federation.idl): each learner's update of a round, and
+// the aggregator's fleet model of it. Not recordable: the learners' results are.
+inline constexpr const char* kModelUpdate = "skyroute_model_update";
+inline constexpr const char* kFleetModel = "skyroute_fleet_model";
 // Every topic a recorder can record (all but the heartbeat).
 inline constexpr const char* kRecordable[] = {
     kScenario, kRadioMap, kAction,    kLinkQuery,  kLinkReport, kObservation, kEpisodeStats,
@@ -36,6 +40,7 @@ inline constexpr const char* kRecords = "records";
 inline constexpr const char* kHeartbeat = "heartbeat";
 inline constexpr const char* kFleetLockstep = "fleet_lockstep";  // keyed: one instance per UAV
 inline constexpr const char* kFleetRecords = "fleet_records";
+inline constexpr const char* kFederation = "federation";  // model_update, fleet_model
 }  // namespace profile
 
 }  // namespace skyroute

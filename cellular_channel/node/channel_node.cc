@@ -33,15 +33,21 @@ int ChannelNode::serve() {
       " cells published on domain " + std::to_string(options_.domain) +
       (from_map ? "; its answers are the map's (the world answers link queries)"
                 : "; answering every link query"));
-  if (const Wait w = matched(report_writer_, options_.lockstepReaders(topic::kLinkReport));
-      w != Wait::kDone)
-    return notDone(w, "skyroute-world: no world subscribed to link reports within the timeout");
+  // A federation's learners fly their environments on the map itself: no world comes.
+  const int learners =
+      options_.learners > 0 ? options_.learners : scenario_.learning.federation.learners;
+  const bool federation = learners > 1;
+  if (!federation) {
+    if (const Wait w = matched(report_writer_, options_.lockstepReaders(topic::kLinkReport));
+        w != Wait::kDone)
+      return notDone(w, "skyroute-world: no world subscribed to link reports within the timeout");
+  }
   sendControl(command::kReady);
 
   Wait end = serveUntil([&] { return endOfRun().has_value(); });
-  // Answering from the map, no query comes: silence is the run going on (the launcher
-  // watches the world and the learner), not a lost world.
-  while (from_map && end == Wait::kTimedOut)
+  // Answering from the map (or to a federation), no query comes: silence is the run going
+  // on (the launcher watches the others), not a lost world.
+  while ((from_map || federation) && end == Wait::kTimedOut)
     end = serveUntil([&] { return endOfRun().has_value(); });
   int status = endOfRun().value_or(kExitInterrupted);
   if (end == Wait::kTimedOut) {
@@ -50,7 +56,10 @@ int ChannelNode::serve() {
   }
   if (status == kExitOk) awaitAcknowledgments({report_writer_});
   log(std::to_string(answered_) + " link queries answered" +
-      (from_map ? " (the world answered the run's from the map)" : "") + "; " + badSummary());
+      (federation ? " (a federation's learners flew on the map)"
+                  : from_map ? " (the world answered the run's from the map)"
+                             : "") +
+      "; " + badSummary());
   return status;
 }
 
