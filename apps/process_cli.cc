@@ -69,6 +69,10 @@ void addFederationProcessOptions(CLI::App& app, ProcessOptions& options, bool le
                    "Be learner INDEX (from 0) of a federation: fly its own environments and "
                    "exchange models with skyroute-aggregator instead of stepping with the world")
         ->check(CLI::Range(0, 1023));
+    app.add_option("--poison", options.poison,
+                   "A test helper for the robustness tests: with --learner-index, publish every "
+                   "update poisoned (garbage, not_finite or wrong_shape: federated/poisoning.h)")
+        ->check(CLI::IsMember({"garbage", "not_finite", "wrong_shape"}));
   }
 }
 

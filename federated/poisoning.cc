@@ -3,10 +3,18 @@
 #include <cmath>
 #include <cstring>
 
+#include "common/error.h"
 #include "common/little_endian.h"
 #include "federated/model_update.h"
 
 namespace skyroute {
+
+Poison poisonNamed(const std::string& name) {
+  if (name == "garbage") return Poison::kGarbage;
+  if (name == "not_finite") return Poison::kNotFinite;
+  if (name == "wrong_shape") return Poison::kWrongShape;
+  throw UsageError("--poison '" + name + "': garbage, not_finite or wrong_shape");
+}
 
 void poisonUpdate(std::string& update, Poison poison, Rng& rng, double scale) {
   // The header's pairs field (model_update.h): what the honest table holds.

@@ -18,6 +18,9 @@ namespace skyroute {
 
 enum class Poison { kGarbage, kNotFinite, kWrongShape };
 
+// "garbage", "not_finite", "wrong_shape" (skyroute-learner --poison); UsageError otherwise.
+Poison poisonNamed(const std::string& name);
+
 void poisonUpdate(std::string& update, Poison poison, Rng& rng, double scale = 1e4);
 
 }  // namespace skyroute

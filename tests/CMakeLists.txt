@@ -120,6 +120,12 @@ skyroute_test(apps_test
   LIBS skyroute_app skyroute_render nlohmann_json::nlohmann_json ${OPENCV_IMGCODECS_LIBRARY})
 add_dependencies(apps_test skyroute)
 
+# Federated training's processes, launched (the netns test below runs them across hosts).
+skyroute_test(federated_launch_test
+  SOURCES federated/federated_launch_test.cc
+  LIBS Threads::Threads)
+add_dependencies(federated_launch_test skyroute)
+
 skyroute_test(launch_test
   SOURCES apps/launch_test.cc
   LIBS skyroute_launcher Threads::Threads nlohmann_json::nlohmann_json)

@@ -42,6 +42,9 @@ struct ProcessOptions {
   // is (-1: none, the lockstep learner of an ordinary run).
   int learners = 0;
   int learner_index = -1;
+  // A test helper (the robustness tests): a federation's learner that lies in every
+  // update, as federated/poisoning.h names it; empty: honest.
+  std::string poison;
 
   // The readers a lockstep writer of `topic` waits for: the peer, and the recorder when
   // it records the topic.

@@ -3,6 +3,7 @@
 #include "common/file_io.h"
 #include "common/seeds.h"
 #include "federated/federation.h"
+#include "federated/poisoning.h"
 #include "idl/skyroute_federationPubSubTypes.h"
 #include "planner/exact_optimum.h"
 
@@ -12,7 +13,9 @@ FederatedLearnerNode::FederatedLearnerNode(const ProcessOptions& options)
     : ProcessNode(learnerProcessName(options.learner_index), "learner", options),
       run_(resolveRun(options)),
       index_(static_cast<std::uint32_t>(options.learner_index)),
-      federations_(learnerSlots(run_.algorithms, run_.seeds)) {
+      federations_(learnerSlots(run_.algorithms, run_.seeds)),
+      poison_rng_(federatedLearnerSeed(run_.seeds.front(), options.learner_index), "poison") {
+  if (!options.poison.empty()) poison_ = poisonNamed(options.poison);
   const int learners = run_.scenario.learning.federation.learners;
   if (options.learner_index < 0 || options.learner_index >= learners) {
     throw UsageError("--learner-index " + std::to_string(options.learner_index) +
@@ -81,6 +84,7 @@ int FederatedLearnerNode::exchange(std::uint32_t federation, std::uint32_t round
   awaited_round_ = round;
   fleet_.reset();
   FederationMessage update{federation, index_, round, learner.done(), learner.update(round)};
+  if (poison_) poisonUpdate(update.update, *poison_, poison_rng_);
   msg::FederatedUpdate out = toMsg(options_.run_id, update);
   if (!send(update_writer_, out)) return writeFailed();
   ++updates_sent_;

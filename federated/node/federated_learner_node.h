@@ -5,12 +5,15 @@
 // its update on skyroute_model_update and takes up the aggregator's fleet model from
 // skyroute_fleet_model, the same calls trainFederated makes, so a run gives the in-process
 // bits whatever the hosts. Its runs go out on the policy topic (learner 1 adds the exact
-// optimum); then it says "finished" and waits for the aggregator's shutdown.
+// optimum); then it says "finished" and waits for the aggregator's shutdown. With
+// --poison (a test helper) it lies in every update (federated/poisoning.h).
 #pragma once
 
 #include <optional>
 
 #include "common/lockstep.h"
+#include "common/rng.h"
+#include "federated/poisoning.h"
 #include "federated/node/federation_messages.h"
 #include "sim_world/grid_world.h"
 #include "transport/process_node.h"
@@ -40,6 +43,8 @@ class FederatedLearnerNode : public ProcessNode {
   const RunSpec run_;
   const std::uint32_t index_;
   const std::vector<LearnerSlot> federations_;
+  std::optional<Poison> poison_;  // --poison: a liar, for the robustness tests
+  Rng poison_rng_;
   std::optional<FederationMessage> fleet_;  // the fleet model of the round awaited
   std::uint32_t awaited_federation_ = 0, awaited_round_ = 0;
   eprosima::fastdds::dds::DataWriter* scenario_writer_ = nullptr;  // learner 1's

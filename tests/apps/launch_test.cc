@@ -367,7 +367,8 @@ TEST_F(Launch, BadScenarioExitsTwoBeforeStartingAnything) {
 TEST_F(Launch, EveryProcessHasHelpAndRefusesABadScenario) {
   const std::string bad = (dir_ / "bad.yaml").string();
   std::ofstream(bad) << "name: x\n";
-  for (const char* process : {"skyroute-world", "skyroute-channel", "skyroute-learner"}) {
+  for (const char* process :
+       {"skyroute-world", "skyroute-channel", "skyroute-learner", "skyroute-aggregator"}) {
     const std::string exe = std::string(SKYROUTE_BIN_DIR) + "/" + process;
     EXPECT_EQ(runCommand(exe + " --help").status, 0) << process;
     const auto o = runCommand(exe + " " + bad + " --timeout 1");
