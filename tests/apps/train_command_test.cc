@@ -108,7 +108,8 @@ TEST_F(TrainCommand, SameSeedsGiveIdenticalFilesWhateverTheThreadCount) {
 
 // learning.federation: each seed's K learners are runs of their own (seed k > 0 a stream
 // of the seed), so the table, curves and paths list 3 x 2 runs; a federation of one is
-// the learner alone, file for file; the distributed run refuses a federation for now.
+// the learner alone, file for file; --learners overrides the scenario's (the distributed
+// federation: tests/federated/federated_launch_test.cc).
 TEST_F(TrainCommand, AFederationsLearnersAreRunsOfTheirOwnAndAFederationOfOneIsNone) {
   const auto train = [&](const std::string& federation, const std::string& name) {
     const std::string scenario = (dir_ / (name + ".yaml")).string();
@@ -146,12 +147,22 @@ TEST_F(TrainCommand, AFederationsLearnersAreRunsOfTheirOwnAndAFederationOfOneIsN
   const Outcome bad = run("train " + bad_scenario + " --inproc --out " + (dir_ / "bad").string());
   EXPECT_EQ(bad.status, 2);
   EXPECT_THAT(bad.output, HasSubstr("learning.federation.rule"));
-  // Not yet as DDS processes: refused before any starts.
-  const std::string two = (dir_ / "two.yaml").string();
-  std::ofstream(two) << readFile(dir_ / "three.yaml");
-  const Outcome distributed = run("launch " + two + " --out " + (dir_ / "dds").string());
-  EXPECT_EQ(distributed.status, 2);
-  EXPECT_THAT(distributed.output, HasSubstr("trains in one process only so far"));
+  // --learners K overrides the scenario's K: the three-learner federation again.
+  const std::string overridden = (dir_ / "overridden.yaml").string();
+  text = readFile(dir_ / "three.yaml");
+  text.replace(text.find("learners: 3"), 11, "learners: 2");
+  std::ofstream(overridden) << text;
+  const Outcome o = run("train " + overridden +
+                        " --algo prioritized_sweeping,optimal --seeds 1-2 --learners 3 --inproc "
+                        "--out " +
+                        (dir_ / "overridden").string());
+  ASSERT_EQ(o.status, 0) << o.output;
+  for (const char* file : {"curves.csv", "paths.csv"})
+    EXPECT_EQ(readFile(dir_ / "overridden" / file), readFile(three / file)) << file;
+  // In process only: a federation with options of the DDS processes is refused.
+  const Outcome refused = run("train " + overridden + " --inproc --aggregator-exe /bin/true");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_THAT(refused.output, HasSubstr("--aggregator-exe is for the DDS processes"));
 }
 
 TEST_F(TrainCommand, BadScenarioExitsTwoNamingTheKeyAndWritesNothing) {
