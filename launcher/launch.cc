@@ -57,8 +57,8 @@ std::set<std::string> viaNames(int federation_learners) {
 }  // namespace
 
 RunAsked runAsked(const LaunchOptions& options) {
-  return {options.scenario, options.algorithms, options.seeds, options.parallel_envs,
-          !options.learner_exe.empty(), options.learners};
+  return {options.scenario,      options.algorithms,           options.seeds,
+          options.parallel_envs, !options.learner_exe.empty(), options.learners};
 }
 
 Launch::Launch(const LaunchOptions& options) : Launch(requestRun(runAsked(options)), options) {}
@@ -66,8 +66,9 @@ Launch::Launch(const LaunchOptions& options) : Launch(requestRun(runAsked(option
 Launch::Launch(RunRequest request, const LaunchOptions& options)
     : options_(options), request_(std::move(request)) {
   if (federationLearners() > 1 && !options.learner_exe.empty()) {
-    throw UsageError("--learner-exe serves the lockstep learner; a federation's learners are "
-                     "skyroute-learner --learner-index");
+    throw UsageError(
+        "--learner-exe serves the lockstep learner; a federation's learners are "
+        "skyroute-learner --learner-index");
   }
   run_id_ = options.run_id.empty() ? newRunId() : options.run_id;
   // A domain per run keeps concurrent runs apart (reserved in run()); the run id

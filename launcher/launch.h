@@ -3,8 +3,8 @@
 // them, and collects the learners' policies from the policy topic into the same
 // Experiment an in-process run gives. A federation (learning.federation.learners or
 // --learners K above 1) is skyroute-channel, K skyroute-learner --learner-index (each
-// flying its own environments) and skyroute-aggregator instead (federated/node/). A process that exits badly, stops answering or
-// aborts the run stops every other one, and is named.
+// flying its own environments) and skyroute-aggregator instead (federated/node/). A process that
+// exits badly, stops answering or aborts the run stops every other one, and is named.
 #pragma once
 
 #include <filesystem>
@@ -46,7 +46,7 @@ struct LaunchOptions {
   // launcher's heartbeat limit) before it is named as lost; 0: kDefaultPeerTimeout on
   // one host, kDefaultHostsPeerTimeout when a process runs --via another.
   double peer_timeout_s = 0.0;
-  std::string channel_exe;  // empty: skyroute-channel beside this binary
+  std::string channel_exe;     // empty: skyroute-channel beside this binary
   std::string aggregator_exe;  // a federation's; empty: skyroute-aggregator beside this binary
   // skyroute-channel --answer-every-query: the link queries go to the channel each tick.
   bool answer_every_query = false;

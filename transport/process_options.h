@@ -65,7 +65,8 @@ std::string worldProcessName(int worlds, int index);
 // A federation's learner process's name: skyroute-learner-<index + 1>.
 std::string learnerProcessName(int index);
 
-// The resolved run: scenario (with --parallel-envs and --learners applied), algorithms, seeds. Throws ConfigError / UsageError.
+// The resolved run: scenario (with --parallel-envs and --learners applied), algorithms, seeds.
+// Throws ConfigError / UsageError.
 struct RunSpec {
   Scenario scenario;
   std::vector<std::string> algorithms;

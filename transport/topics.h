@@ -23,13 +23,14 @@ inline constexpr const char* kFleetState = "skyroute_fleet_state";  // keyed by 
 inline constexpr const char* kFleetLink = "skyroute_fleet_link";    // keyed by UAV
 inline constexpr const char* kFleetSites = "skyroute_fleet_sites";
 // Federated training (idl/skyroute_federation.idl): each learner's update of a round, and
-// the aggregator's fleet model of it. Not recordable: the learners' results are.
+// the aggregator's fleet model of it.
 inline constexpr const char* kModelUpdate = "skyroute_model_update";
 inline constexpr const char* kFleetModel = "skyroute_fleet_model";
 // Every topic a recorder can record (all but the heartbeat).
-inline constexpr const char* kRecordable[] = {
-    kScenario, kRadioMap, kAction,    kLinkQuery,  kLinkReport, kObservation, kEpisodeStats,
-    kPolicy,   kControl,  kFleetPlan, kFleetState, kFleetLink,  kFleetSites};
+inline constexpr const char* kRecordable[] = {kScenario,   kRadioMap,    kAction,       kLinkQuery,
+                                              kLinkReport, kObservation, kEpisodeStats, kPolicy,
+                                              kControl,    kFleetPlan,   kFleetState,   kFleetLink,
+                                              kFleetSites, kModelUpdate, kFleetModel};
 }  // namespace topic
 
 // QoS profile names in skyroute_qos.xml.

@@ -57,8 +57,8 @@ int ChannelNode::serve() {
   if (status == kExitOk) awaitAcknowledgments({report_writer_});
   log(std::to_string(answered_) + " link queries answered" +
       (federation ? " (a federation's learners flew on the map)"
-                  : from_map ? " (the world answered the run's from the map)"
-                             : "") +
+       : from_map ? " (the world answered the run's from the map)"
+                  : "") +
       "; " + badSummary());
   return status;
 }

@@ -25,7 +25,8 @@ FederatedLearnerNode::FederatedLearnerNode(const ProcessOptions& options)
   if (index_ == 0)
     scenario_writer_ = publish<msg::ScenarioTextPubSubType>(topic::kScenario, profile::kLatched);
   subscribeRadioMap(run_.scenario.grid);
-  update_writer_ = publish<msg::FederatedUpdatePubSubType>(topic::kModelUpdate, profile::kFederation);
+  update_writer_ =
+      publish<msg::FederatedUpdatePubSubType>(topic::kModelUpdate, profile::kFederation);
   fleet_reader_ = subscribe<msg::FederatedUpdatePubSubType>(
       topic::kFleetModel, profile::kFederation, [this](const auto& m) { onFleetModel(m); });
   stats_writer_ = publish<msg::EpisodeStatsPubSubType>(topic::kEpisodeStats, profile::kRecords);
@@ -44,19 +45,19 @@ void FederatedLearnerNode::onFleetModel(const msg::FederatedUpdate& m) {
                                           static_cast<std::uint32_t>(federations_.size()),
                                           /*from_fleet=*/true);
   if (fleet.federation != awaited_federation_ || fleet.round != awaited_round_ || fleet_) {
-    throw BadMessage("a fleet model of federation " + std::to_string(fleet.federation) +
-                     " round " + std::to_string(fleet.round) + " unasked for");
+    throw BadMessage("a fleet model of federation " + std::to_string(fleet.federation) + " round " +
+                     std::to_string(fleet.round) + " unasked for");
   }
   fleet_ = fleet;
 }
 
 int FederatedLearnerNode::waitForPeers() {
   if (scenario_writer_) {
-    msg::ScenarioText scenario = toMsg(RunAnnouncement{
-        options_.run_id, options_.scenario_file, readFile(options_.scenario_file).value_or(""),
-        options_.algorithms,
-        federationSeeds(run_.seeds, run_.scenario.learning.federation.learners),
-        run_.scenario.parallel_envs});
+    msg::ScenarioText scenario = toMsg(
+        RunAnnouncement{options_.run_id, options_.scenario_file,
+                        readFile(options_.scenario_file).value_or(""), options_.algorithms,
+                        federationSeeds(run_.seeds, run_.scenario.learning.federation.learners),
+                        run_.scenario.parallel_envs});
     if (!send(scenario_writer_, scenario)) return writeFailed();
   }
   if (const Wait w = serveUntil([&] { return radio_.has_value(); }); w != Wait::kDone)

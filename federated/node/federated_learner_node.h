@@ -13,8 +13,8 @@
 
 #include "common/lockstep.h"
 #include "common/rng.h"
-#include "federated/poisoning.h"
 #include "federated/node/federation_messages.h"
+#include "federated/poisoning.h"
 #include "sim_world/grid_world.h"
 #include "transport/process_node.h"
 

@@ -63,13 +63,12 @@ TEST_F(FederatedLaunch, KLearnerProcessesAndTheAggregatorGiveTheInProcessBits) {
     EXPECT_THAT(learner, HasSubstr("4 federations; sent: skyroute_model_update=24 ")) << learner;
   }
   // 2 algorithms x 2 seeds, each 6 rounds of 10 episodes.
-  EXPECT_THAT(log("episodes", "skyroute-aggregator"),
-              HasSubstr("24 rounds of 3 learners; "));
+  EXPECT_THAT(log("episodes", "skyroute-aggregator"), HasSubstr("24 rounds of 3 learners; "));
   expectSameBitsBothWays("steps", scenario(40, "{learners: 2, round_steps: 25, rule: median}") +
                                       " --algo prioritized_sweeping,qlearning --seeds 3");
   // --learners overrides the scenario's, as it does in process.
-  expectSameBitsBothWays("override", scenario(30, "{learners: 2}") +
-                                         " --algo qlearning --seeds 1 --learners 4");
+  expectSameBitsBothWays(
+      "override", scenario(30, "{learners: 2}") + " --algo qlearning --seeds 1 --learners 4");
   EXPECT_TRUE(fs::exists(dir_ / "override_dist" / "logs" / "skyroute-learner-4.log"));
 }
 
@@ -90,8 +89,7 @@ TEST_F(FederatedLaunch, AnUpdateNotFiniteOrOfTheWrongShapeIsCountedAndDroppedNev
     EXPECT_THAT(aggregator, HasSubstr("4 rounds of 3 learners; ")) << aggregator;
     EXPECT_THAT(aggregator, HasSubstr(" 4 updates dropped")) << aggregator;
     EXPECT_THAT(aggregator, HasSubstr("dropped the update of skyroute-learner-3 in round 0: "));
-    EXPECT_THAT(aggregator, HasSubstr(std::string(kind) == "not_finite" ? "not finite"
-                                                                         : "entries"))
+    EXPECT_THAT(aggregator, HasSubstr(std::string(kind) == "not_finite" ? "not finite" : "entries"))
         << aggregator;
   }
   // The fleet was the honest two's alone: the same values whatever the lie.
@@ -103,17 +101,17 @@ TEST_F(FederatedLaunch, KillingALearnerStopsTheRunNamingIt) {
   const std::string run_id = "fedkill" + std::to_string(::getpid());
   const std::string common = scenario(200000, "{learners: 3}") + " --algo qlearning --seeds 1";
   auto launched = std::async(std::launch::async, [&] {
-    return runCommand(skyroute("launch " + common + " --run-id " + run_id + " --out " +
-                               (dir_ / "o").string()));
+    return runCommand(
+        skyroute("launch " + common + " --run-id " + run_id + " --out " + (dir_ / "o").string()));
   });
   ASSERT_TRUE(test::waitForLogLine(dir_ / "o" / "logs" / "skyroute-learner-2.log",
                                    "radio map from channel model"));
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  ASSERT_EQ(runCommand("pkill -KILL -f -- '" +
-                       test::pgrepPattern("skyroute-learner .*" + run_id + ".*--learner-index 1") +
-                       "'")
-                .status,
-            0);
+  ASSERT_EQ(
+      runCommand("pkill -KILL -f -- '" +
+                 test::pgrepPattern("skyroute-learner .*" + run_id + ".*--learner-index 1") + "'")
+          .status,
+      0);
   const auto result = launched.get();
   EXPECT_NE(result.status, 0);
   EXPECT_THAT(result.output, HasSubstr("skyroute-learner-2 was killed by signal 9"));
@@ -129,8 +127,8 @@ TEST_F(FederatedLaunch, BadRequestsAreRefusedBeforeAnythingStarts) {
       {" --parallel-envs 2", "learning.federation.learners > 1 and parallel_envs > 1"},
   };
   for (const auto& [arguments, message] : cases) {
-    const auto o = runCommand(skyroute("launch " + common + arguments + " --out " +
-                                       (dir_ / "o").string()));
+    const auto o =
+        runCommand(skyroute("launch " + common + arguments + " --out " + (dir_ / "o").string()));
     EXPECT_EQ(o.status, 2) << arguments << ": " << o.output;
     EXPECT_THAT(o.output, HasSubstr(message)) << arguments;
     EXPECT_FALSE(fs::exists(dir_ / "o")) << arguments;

@@ -6,7 +6,8 @@
 # permissions grant exactly its topics: tests/security/). The federation's results must
 # equal the single-host in-process federation bit for bit, the learners' models must
 # have crossed the network (each learner's log counts its updates; the aggregator's its
-# rounds), and the traffic must hold no run id in clear. Exits 77 (skipped) where
+# rounds), the secured recorder must have recorded the exchange with the results, and
+# the traffic must hold no run id in clear. Exits 77 (skipped) where
 # namespaces cannot be created.
 #   usage: netns_federation_test.sh BIN_DIR SOURCE_DIR
 set -euo pipefail
@@ -28,7 +29,7 @@ run_id="netns-federation-$$"
 scenario="$src/tests/data/small.yaml"
 args=(--algo qlearning,optimal --seeds 1-2 --learners 3 --quiet)
 ip netns exec "${ns[l]}" "$bin/skyroute" launch "$scenario" "${args[@]}" --out "$work/multi" \
-  --run-id "$run_id" --security "$work/deployment" \
+  --run-id "$run_id" --security "$work/deployment" --record "$work/multi/run.db" \
   --via "learner-1=ip netns exec ${ns[a1]}" --via "learner-2=ip netns exec ${ns[a2]}" \
   --via "learner-3=ip netns exec ${ns[a3]}" --via "aggregator=ip netns exec ${ns[g]}"
 "$bin/skyroute" train "$scenario" "${args[@]}" --inproc --out "$work/single"
@@ -43,6 +44,12 @@ for k in 1 2 3; do
 done
 grep -q -E "[1-9][0-9]* rounds of 3 learners; .* 0 updates dropped" \
   "$work/multi/logs/skyroute-aggregator.log" || { cat "$work/multi/logs/skyroute-aggregator.log"; exit 1; }
+# The secured recorder may read the exchange, and kept it with the results.
+"$bin/skyroute" info "$work/multi/run.db" > "$work/info.txt"
+grep -q -E "skyroute_model_update +skyroute::msg::FederatedUpdate +[1-9]" "$work/info.txt" || {
+  cat "$work/info.txt"; exit 1; }
+# 2 seeds x 3 learners, and the optimum.
+grep -q -E "skyroute_policy +skyroute::msg::Policy +7 " "$work/info.txt" || { cat "$work/info.txt"; exit 1; }
 
 kill "$capture"
 wait "$capture" || true

@@ -21,14 +21,15 @@ std::vector<std::string> recorded(const std::vector<std::string>& topics,
   return kept;
 }
 
-// A fleet's flight keeps all four fleet topics.
+// A fleet's flight keeps all four fleet topics, a federation its exchange.
 TEST(TopicSelection, TheDefaultLeavesOutTheTwoDerivedAnswers) {
   EXPECT_EQ(
       recorded({}, ""),
       (std::vector<std::string>{"skyroute_scenario", "skyroute_radio_map", "skyroute_action",
                                 "skyroute_link_query", "skyroute_episode_stats", "skyroute_policy",
                                 "skyroute_control", "skyroute_fleet_plan", "skyroute_fleet_state",
-                                "skyroute_fleet_link", "skyroute_fleet_sites"}));
+                                "skyroute_fleet_link", "skyroute_fleet_sites",
+                                "skyroute_model_update", "skyroute_fleet_model"}));
   EXPECT_EQ(effectiveExclude({}, ""), "link_report|observation");
 }
 
@@ -41,12 +42,13 @@ TEST(TopicSelection, AllIsEveryTopicButTheHeartbeat) {
 TEST(TopicSelection, AListOrAnExpressionReplacesTheDefault) {
   EXPECT_EQ(recorded({"skyroute_observation"}, ""),
             (std::vector<std::string>{"skyroute_observation", "skyroute_control"}));
-  EXPECT_EQ(recorded({}, "policy|fleet"),
+  EXPECT_EQ(recorded({}, "policy|fleet|model"),
             (std::vector<std::string>{"skyroute_scenario", "skyroute_radio_map", "skyroute_action",
                                       "skyroute_link_query", "skyroute_link_report",
                                       "skyroute_observation", "skyroute_episode_stats",
                                       "skyroute_control"}));
-  EXPECT_EQ(recorded({"all"}, "radio|query|report|observation|action|episode|scenario|fleet"),
+  EXPECT_EQ(recorded({"all"},
+                     "radio|query|report|observation|action|episode|scenario|fleet|model_update"),
             (std::vector<std::string>{"skyroute_policy", "skyroute_control"}));
 }
 
