@@ -139,6 +139,10 @@ void ProcessNode::awaitAcknowledgments(
 
 int ProcessNode::lostPeer(const std::string& why) {
   log("lost peer " + why);
+  if (aborts_on_lost_peer_) {
+    sendControl(command::kAbort, "lost peer " + why);
+    awaitAcknowledgments({}, /*limit_s=*/1.0);
+  }
   return kExitLostPeer;
 }
 

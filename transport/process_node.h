@@ -123,8 +123,12 @@ class ProcessNode {
   // for `writers` and the control writer, each up to `limit_s` (default --timeout).
   void awaitAcknowledgments(std::initializer_list<eprosima::fastdds::dds::DataWriter*> writers,
                             double limit_s = 0.0);
-  // Names the peer that did not answer in the log; returns kExitLostPeer.
-  virtual int lostPeer(const std::string& why);
+  // Names the peer that did not answer in the log (and aborts the run on the control
+  // topic when abortsOnLostPeer(), so the others stop at once); returns kExitLostPeer.
+  int lostPeer(const std::string& why);
+  // The processes that drive a run (the learner, a federation's learners and aggregator)
+  // abort it when they lose a peer; the others only leave.
+  void abortsOnLostPeer() { aborts_on_lost_peer_ = true; }
   // The status for a wait that did not get what it waited for: kExitInterrupted when
   // stopped, else lostPeer(why).
   int notDone(Wait wait, const std::string& why);
@@ -153,6 +157,7 @@ class ProcessNode {
  private:
   void failedWrite(eprosima::fastdds::dds::DataWriter* writer, Wait why);
   std::optional<Wait> unsent_;  // the first write that failed, and why
+  bool aborts_on_lost_peer_ = false;
   // Counts what the run id filters dropped since the last call as bad messages.
   void countForeignSamples();
 

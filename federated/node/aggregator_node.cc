@@ -10,19 +10,13 @@ AggregatorNode::AggregatorNode(const ProcessOptions& options)
       run_(resolveRun(options)),
       learners_(static_cast<std::uint32_t>(run_.scenario.learning.federation.learners)),
       federations_(learnerSlots(run_.algorithms, run_.seeds)) {
+  abortsOnLostPeer();
   if (learners_ < 2)
     throw UsageError("skyroute-aggregator: a federation of at least 2 learners (--learners)");
   subscribeRadioMap(run_.scenario.grid);
   subscribe<msg::FederatedUpdatePubSubType>(topic::kModelUpdate, profile::kFederation,
                                             [this](const auto& m) { onUpdate(m); });
   fleet_writer_ = publish<msg::FederatedUpdatePubSubType>(topic::kFleetModel, profile::kFederation);
-}
-
-int AggregatorNode::lostPeer(const std::string& why) {
-  ProcessNode::lostPeer(why);
-  sendControl(command::kAbort, "lost peer " + why);
-  awaitAcknowledgments({}, /*limit_s=*/1.0);
-  return kExitLostPeer;
 }
 
 void AggregatorNode::onUpdate(const msg::FederatedUpdate& m) {

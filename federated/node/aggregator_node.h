@@ -29,7 +29,6 @@ class AggregatorNode : public ProcessNode {
   void onUpdate(const msg::FederatedUpdate& m);
   // The learners of `federation` whose update of `round` has not come.
   std::string missing(std::uint32_t federation, std::uint32_t round) const;
-  int lostPeer(const std::string& why) override;
 
   const RunSpec run_;
   const std::uint32_t learners_;

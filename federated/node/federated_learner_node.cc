@@ -15,6 +15,7 @@ FederatedLearnerNode::FederatedLearnerNode(const ProcessOptions& options)
       index_(static_cast<std::uint32_t>(options.learner_index)),
       federations_(learnerSlots(run_.algorithms, run_.seeds)),
       poison_rng_(federatedLearnerSeed(run_.seeds.front(), options.learner_index), "poison") {
+  abortsOnLostPeer();
   if (!options.poison.empty()) poison_ = poisonNamed(options.poison);
   const int learners = run_.scenario.learning.federation.learners;
   if (options.learner_index < 0 || options.learner_index >= learners) {
@@ -31,13 +32,6 @@ FederatedLearnerNode::FederatedLearnerNode(const ProcessOptions& options)
       topic::kFleetModel, profile::kFederation, [this](const auto& m) { onFleetModel(m); });
   stats_writer_ = publish<msg::EpisodeStatsPubSubType>(topic::kEpisodeStats, profile::kRecords);
   policy_writer_ = publish<msg::PolicyPubSubType>(topic::kPolicy, profile::kRecords);
-}
-
-int FederatedLearnerNode::lostPeer(const std::string& why) {
-  ProcessNode::lostPeer(why);
-  sendControl(command::kAbort, "lost peer " + why);
-  awaitAcknowledgments({}, /*limit_s=*/1.0);
-  return kExitLostPeer;
 }
 
 void FederatedLearnerNode::onFleetModel(const msg::FederatedUpdate& m) {

@@ -37,8 +37,6 @@ class FederatedLearnerNode : public ProcessNode {
   void publishCurve(const LearnerSlot& slot, const FederatedLearner& learner, int& published);
   int publishResults(const std::vector<RunResult>& results);
   void onFleetModel(const msg::FederatedUpdate& m);
-  // A lost peer also aborts the run, so the others stop at once.
-  int lostPeer(const std::string& why) override;
 
   const RunSpec run_;
   const std::uint32_t index_;

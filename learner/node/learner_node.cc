@@ -13,6 +13,7 @@ constexpr auto kStatsInterval = std::chrono::milliseconds(200);
 
 LearnerNode::LearnerNode(const ProcessOptions& options)
     : ProcessNode("skyroute-learner", "learner", options), run_(resolveRun(options)) {
+  abortsOnLostPeer();
   scenario_writer_ = publish<msg::ScenarioTextPubSubType>(topic::kScenario, profile::kLatched);
   subscribeRadioMap(run_.scenario.grid);
   action_writer_ = publish<msg::ActionBatchPubSubType>(topic::kAction, profile::kLockstep);
@@ -20,13 +21,6 @@ LearnerNode::LearnerNode(const ProcessOptions& options)
       topic::kObservation, profile::kLockstep, [this](const auto& m) { onObservation(m); });
   stats_writer_ = publish<msg::EpisodeStatsPubSubType>(topic::kEpisodeStats, profile::kRecords);
   policy_writer_ = publish<msg::PolicyPubSubType>(topic::kPolicy, profile::kRecords);
-}
-
-int LearnerNode::lostPeer(const std::string& why) {
-  ProcessNode::lostPeer(why);
-  sendControl(command::kAbort, "lost peer " + why);
-  awaitAcknowledgments({}, /*limit_s=*/1.0);
-  return kExitLostPeer;
 }
 
 int LearnerNode::waitForPeers() {

@@ -24,8 +24,6 @@ class LearnerNode : public ProcessNode {
   void publishResults(const GridWorld& world_model);
   void onObservation(const msg::ObservationBatch& m);
   void publishEpisodeStats(bool now);
-  // A lost peer also aborts the run, so the others stop at once.
-  int lostPeer(const std::string& why) override;
 
   const RunSpec run_;
   std::optional<LearnerBatch> batch_;  // once the radio map is here

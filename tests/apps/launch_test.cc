@@ -40,13 +40,7 @@ class Launch : public test::TempDirTest {
   void expectSameBitsBothWays(const std::string& tag, const std::string& common,
                               std::string* launch_output = nullptr);
 
-  void expectSameFiles(const fs::path& a, const fs::path& b) {
-    for (const char* file : {"curves.csv", "paths.csv", "summary.json"}) {
-      const std::string left = readFile(a / file);
-      EXPECT_FALSE(left.empty()) << file;
-      EXPECT_TRUE(left == readFile(b / file)) << file << " differs between " << a << " and " << b;
-    }
-  }
+  void expectSameFiles(const fs::path& a, const fs::path& b) { test::expectSameResultFiles(a, b); }
 
   // Waits until the run's world process is stepping.
   void waitForWorld() {

@@ -110,6 +110,15 @@ inline std::string smallScenario(const std::filesystem::path& dir, int episodes)
   return path;
 }
 
+// A run's result files in `a` and `b` are there and the same, byte for byte.
+inline void expectSameResultFiles(const std::filesystem::path& a, const std::filesystem::path& b) {
+  for (const char* file : {"curves.csv", "paths.csv", "summary.json"}) {
+    const std::string left = readFile(a / file);
+    EXPECT_FALSE(left.empty()) << file;
+    EXPECT_TRUE(left == readFile(b / file)) << file << " differs between " << a << " and " << b;
+  }
+}
+
 // Polls (up to 60 s) until the file at `log` holds `line`; false if it never does. A
 // minute: a run of the small map takes seconds alone, and several times that
 // when the suite's other runs share the cores (15 s was too little under `ctest -j2`

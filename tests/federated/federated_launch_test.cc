@@ -41,11 +41,7 @@ class FederatedLaunch : public test::TempDirTest {
     ASSERT_EQ(d.status, 0) << d.output;
     const auto i = runCommand(skyroute("train " + common + " --inproc --out " + inproc.string()));
     ASSERT_EQ(i.status, 0) << i.output;
-    for (const char* file : {"curves.csv", "paths.csv", "summary.json"}) {
-      const std::string left = readFile(dist / file);
-      EXPECT_FALSE(left.empty()) << file;
-      EXPECT_TRUE(left == readFile(inproc / file)) << tag << ": " << file << " differs";
-    }
+    test::expectSameResultFiles(dist, inproc);
   }
 
   std::string log(const std::string& tag, const std::string& process) {
