@@ -16,7 +16,7 @@ RECORD ?= $(DEMO_OUT)/run.db
 
 # The in-process unit tests under AddressSanitizer and UndefinedBehaviorSanitizer (CI).
 UNIT_TESTS = common_test cellular_channel_test sim_world_test planner_test learner_test results_test \
-             experiment_test mission_test federated_test \
+             experiment_test mission_test federated_test fleet_learning_test \
              recorder_test viz_render_test architecture_test gym_env_test
 
 # The threaded parts under ThreadSanitizer: the experiment runner's worker threads, the

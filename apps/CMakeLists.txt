@@ -17,7 +17,7 @@ add_library(skyroute_app
 # PUBLIC: what the commands' headers show (their options); the rest is private.
 target_link_libraries(skyroute_app
   PUBLIC skyroute_launcher skyroute_playback skyroute_results skyroute_transport skyroute_common
-  PRIVATE skyroute_mission skyroute_run_export skyroute_experiment skyroute_run_request skyroute_channel
+  PRIVATE skyroute_mission skyroute_fleet_learning skyroute_run_export skyroute_experiment skyroute_run_request skyroute_channel
           skyroute_run_storage skyroute_planner
           skyroute_security CLI11::CLI11
           Threads::Threads)

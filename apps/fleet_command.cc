@@ -11,6 +11,7 @@
 #include "common/error.h"
 #include "common/exit_status.h"
 #include "common/file_io.h"
+#include "fleet_learning/fleet_learning.h"
 #include "launcher/fleet_launch.h"
 #include "launcher/run_failed.h"
 #include "mission/fleet_plans.h"
@@ -30,7 +31,8 @@ CLI::App* addFleetCommand(CLI::App& app, FleetOptions& options) {
   fleet
       ->add_option("--algo", options.algorithms,
                    "Comma-separated fleet planners: fleet_independent, fleet_prioritised, "
-                   "fleet_cbs, fleet_interference")
+                   "fleet_cbs, fleet_interference, and fleet_learned (every UAV a learner, by "
+                   "best responses in the others' sky)")
       ->capture_default_str();
   fleet
       ->add_option("--out", options.out,
@@ -51,6 +53,17 @@ CLI::App* addFleetCommand(CLI::App& app, FleetOptions& options) {
                    "fleet_cbs: stop after this many seconds with its best plan and bound")
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
+  fleet
+      ->add_option("--learner", options.learner,
+                   "fleet_learned: every UAV's learner (a tabular one of --algo's table)")
+      ->capture_default_str();
+  fleet->add_option("--learner-seed", options.learner_seed, "fleet_learned: the learners' seed")
+      ->capture_default_str();
+  fleet
+      ->add_option("--episodes-per-turn", options.episodes_per_turn,
+                   "fleet_learned: each UAV's episodes in each of its turns (default: the "
+                   "scenario's learning.episodes)")
+      ->check(CLI::Range(1, 100'000'000));
   fleet
       ->add_option("--worlds", options.worlds,
                    "Fly every plan through the shared network in processes: skyroute-channel and "
@@ -77,10 +90,10 @@ std::vector<std::string> plannerNames(const std::string& list) {
   std::stringstream in(list);
   for (std::string name; std::getline(in, name, ',');) {
     if (name != kFleetIndependentName && name != kFleetPrioritisedName && name != kFleetCbsName &&
-        name != kFleetInterferenceName) {
+        name != kFleetInterferenceName && name != kFleetLearnedName) {
       throw UsageError("--algo: unknown fleet planner '" + name +
-                       "' (expected fleet_independent, fleet_prioritised, fleet_cbs or "
-                       "fleet_interference)");
+                       "' (expected fleet_independent, fleet_prioritised, fleet_cbs, "
+                       "fleet_interference or fleet_learned)");
     }
     names.push_back(name);
   }
@@ -110,6 +123,10 @@ int planFleet(const FleetOptions& options, std::ostream& out, std::ostream& err)
       plans.push_back(planFleetPrioritised(scenario, radio));
     } else if (name == kFleetInterferenceName) {
       plans.push_back(planFleetInterference(scenario, radio, network));
+    } else if (name == kFleetLearnedName) {
+      plans.push_back(
+          learnFleet(scenario, radio, network,
+                     {options.learner, options.learner_seed, options.episodes_per_turn}));
     } else {
       plans.push_back(
           planFleetCbs(scenario, radio, {options.cbs_max_nodes, options.cbs_time_limit_s}));

@@ -7,6 +7,7 @@
 // placed on the earth.
 #pragma once
 
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 
@@ -23,6 +24,11 @@ struct FleetOptions {
   std::string start_time;  // the fleet's time 0, ISO 8601 UTC
   long long cbs_max_nodes = 100'000;
   double cbs_time_limit_s = 60.0;
+  // fleet_learned (fleet_learning/fleet_learning.h): every UAV's learner, its seed, and
+  // the episodes of each turn (0: the scenario's learning.episodes).
+  std::string learner = "qlearning";
+  std::uint64_t learner_seed = 1;
+  int episodes_per_turn = 0;
   // 0: every plan flown through the shared network in this process; K: by processes,
   // skyroute-channel and K skyroute-world (launcher/fleet_launch.h), the same bits.
   int worlds = 0;

@@ -79,6 +79,10 @@ std::uint64_t federatedLearnerSeed(std::uint64_t seed, int learner) {
   return Rng(seed, "federation.learner." + std::to_string(learner)).next();
 }
 
+std::uint64_t fleetLearnerSeed(std::uint64_t seed, int uav) {
+  return Rng(seed, "fleet.learner." + std::to_string(uav)).next();
+}
+
 std::vector<std::uint64_t> federationSeeds(const std::vector<std::uint64_t>& seeds, int learners) {
   std::vector<std::uint64_t> all;
   for (std::uint64_t seed : seeds)

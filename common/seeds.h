@@ -17,6 +17,9 @@ inline constexpr std::size_t kMaxSeeds = 100000;
 // itself for learner 0, so a federation of one is the learner alone; the stream
 // "federation.learner.k" of it beyond.
 std::uint64_t federatedLearnerSeed(std::uint64_t seed, int learner);
+// The seed of UAV `uav`'s learner in a fleet learned by best responses seeded `seed`
+// (fleet_learning/): the stream "fleet.learner.uav" of it.
+std::uint64_t fleetLearnerSeed(std::uint64_t seed, int uav);
 // Every learner's seed of federations of `learners` seeded `seeds`, each seed's K in a
 // row: what a federated run's results list.
 std::vector<std::uint64_t> federationSeeds(const std::vector<std::uint64_t>& seeds, int learners);

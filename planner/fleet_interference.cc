@@ -258,6 +258,25 @@ class Turns {
 
 }  // namespace
 
+std::vector<double> networkPriceRates(const Scenario& scenario, const NetworkMap& network,
+                                      const std::vector<TimedRoute>& routes, int uav) {
+  FleetInstants fleet(network);
+  return NetworkPrice(scenario, network, routes, uav, fleet).ratesBesideTheMean();
+}
+
+double networkPriceOf(const Scenario& scenario, const NetworkMap& network,
+                      const std::vector<TimedRoute>& routes, int uav) {
+  FleetInstants fleet(network);
+  return NetworkPrice(scenario, network, routes, uav, fleet)
+      .priceOf(routes[static_cast<std::size_t>(uav)]);
+}
+
+double priceFleet(const Scenario& scenario, const NetworkMap& network,
+                  std::vector<TimedRoute>& routes) {
+  FleetInstants fleet(network);
+  return priceAll(scenario, network, routes, fleet);
+}
+
 FleetPlan planFleetInterference(const Scenario& scenario, const RadioMap& radio,
                                 const NetworkMap& network) {
   FleetPlan plan = planFleetPrioritised(scenario, radio);

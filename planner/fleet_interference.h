@@ -27,6 +27,20 @@ namespace skyroute {
 
 inline constexpr const char* kFleetInterferenceName = "fleet_interference";
 
+// What the shared network charges UAV `uav` beside the others' `routes` (routes[uav] is
+// its own, possibly empty: not yet flown), as the best responses above price it: per
+// state, a second in the air there beside the others' network averaged over their
+// flights (what the learned fleet's rewards add, fleet_learning/); and the route
+// routes[uav]'s price in time.
+std::vector<double> networkPriceRates(const Scenario& scenario, const NetworkMap& network,
+                                      const std::vector<TimedRoute>& routes, int uav);
+double networkPriceOf(const Scenario& scenario, const NetworkMap& network,
+                      const std::vector<TimedRoute>& routes, int uav);
+// Every route's network price under the others as they are (into its network_cost), and
+// the fleet's summed price: MDP costs and network prices.
+double priceFleet(const Scenario& scenario, const NetworkMap& network,
+                  std::vector<TimedRoute>& routes);
+
 FleetPlan planFleetInterference(const Scenario& scenario, const RadioMap& radio,
                                 const NetworkMap& network);
 

@@ -32,17 +32,20 @@ Motion landingMotion(const Scenario& scenario, Cell cell, double arrival_s) {
   return {p, p, arrival_s, arrival_s + h / scenario.vehicle.descent_mps, 0.0, h};
 }
 
+Motion cellMotion(const Scenario& scenario, Cell from, Cell to, double t0, double t1) {
+  const double za = heightOf(scenario, from), zb = heightOf(scenario, to);
+  return {scenario.grid.center(from), scenario.grid.center(to), t0, t1,
+          std::min(za, zb),           std::max(za, zb)};
+}
+
 std::vector<Motion> motionsOf(const TimedRoute& route, const Scenario& scenario) {
   std::vector<Motion> motions;
   if (route.steps.empty()) return motions;
-  const auto height = [&](const Cell& c) { return heightOf(scenario, c); };
   motions.push_back(takeOffMotion(scenario, route.steps.front().cell, route.departure_s));
   for (std::size_t i = 1; i < route.steps.size(); ++i) {
     const TimedCell& a = route.steps[i - 1];
     const TimedCell& b = route.steps[i];
-    const double za = height(a.cell), zb = height(b.cell);
-    motions.push_back({scenario.grid.center(a.cell), scenario.grid.center(b.cell), a.time_s,
-                       b.time_s, std::min(za, zb), std::max(za, zb)});
+    motions.push_back(cellMotion(scenario, a.cell, b.cell, a.time_s, b.time_s));
   }
   if (route.arrived)
     motions.push_back(landingMotion(scenario, route.steps.back().cell, route.steps.back().time_s));

@@ -49,6 +49,9 @@ std::vector<Motion> motionsOf(const TimedRoute& route, const Scenario& scenario)
 // The take-off climb and the landing over `cell`: from the ground to its layer's height
 // and back, at the vehicle's vertical speeds.
 Motion takeOffMotion(const Scenario& scenario, Cell cell, double departure_s);
+// The straight motion between two cells' centres (at their layers' heights) over [t0, t1]:
+// a route's step, or a hover when from == to.
+Motion cellMotion(const Scenario& scenario, Cell from, Cell to, double t0, double t1);
 Motion landingMotion(const Scenario& scenario, Cell cell, double arrival_s);
 
 // The closest approach of every pair of flights (a < b, in pair order), each flight its

@@ -20,6 +20,25 @@ Cell cellOf(const Scenario& s, int state) {
   return cellOfState(s.grid, state);
 }
 
+}  // namespace
+
+double hoverCost(const Scenario& s, const RadioMap& radio, int state) {
+  const double wait_s = s.grid.cellSize() / s.speed_mps;
+  const CellLink link = radio.cellLink(state);
+  const RewardTable& r = s.rewards;
+  double reward = link.reliable ? r.reliable_move : r.move;
+  if (r.energy_per_kj != 0.0)
+    reward += r.energy_per_kj * FlightEnergy(s).hoverJoules(wait_s) / 1000.0;
+  if (r.outage_per_s != 0.0) reward += r.outage_per_s * link.outage_probability * wait_s;
+  return -reward;
+}
+
+double groundHoldCost(const Scenario& s) {
+  return s.fleet.ground_hold_cost.value_or(-s.rewards.reliable_move);
+}
+
+namespace {
+
 // One UAV by A* over (state, time).
 class SpaceTimeSearch {
  public:
@@ -33,8 +52,7 @@ class SpaceTimeSearch {
         airspace_(airspace),
         extra_(extra),
         wait_s_(s.grid.cellSize() / s.speed_mps),
-        ground_hold_cost_(s.fleet.ground_hold_cost.value_or(-s.rewards.reliable_move)),
-        hover_kj_(FlightEnergy(s).hoverJoules(wait_s_) / 1000.0) {}
+        ground_hold_cost_(groundHoldCost(s)) {}
 
   TimedRoute plan(const Mission& m, long long& expansions) {
     const double horizon = m.departure_s + world_.maxSteps() * std::sqrt(2.0) * wait_s_;
@@ -108,15 +126,7 @@ class SpaceTimeSearch {
     return s_.altitudes_m[static_cast<std::size_t>(state / s_.grid.cellCount())];
   }
 
-  // A hover for wait_s_ in `state`'s cell: a move into it, its hover energy and outage.
-  double waitCost(int state) const {
-    const CellLink link = radio_.cellLink(state);
-    const RewardTable& r = s_.rewards;
-    double reward = link.reliable ? r.reliable_move : r.move;
-    if (r.energy_per_kj != 0.0) reward += r.energy_per_kj * hover_kj_;
-    if (r.outage_per_s != 0.0) reward += r.outage_per_s * link.outage_probability * wait_s_;
-    return -reward;
-  }
+  double waitCost(int state) const { return hoverCost(s_, radio_, state); }
 
   double priced(const MotionStep& step, double t1) const {
     return extra_ ? extra_->cost(step, t1) : 0.0;
@@ -198,7 +208,7 @@ class SpaceTimeSearch {
   const std::function<double(int)> value_;  // the exact single-UAV values
   const Airspace& airspace_;
   const MotionCost* extra_;
-  const double wait_s_, ground_hold_cost_, hover_kj_;
+  const double wait_s_, ground_hold_cost_;
   double ground_h_ = 0.0;
   std::vector<Node> nodes_;
   std::map<std::pair<int, long long>, int> index_;

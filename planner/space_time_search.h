@@ -90,6 +90,12 @@ TimedRoute planInSpaceTime(const Scenario& s, const GridWorld& world, const Radi
                            ResumableValues& values, const Mission& m, const Airspace& airspace,
                            long long& expansions);
 
+// The MDP cost of a hover of one straight move's time in `state`'s cell, as the search
+// prices a wait: a move into the cell, its hover energy and its outage time.
+double hoverCost(const Scenario& s, const RadioMap& radio, int state);
+// What a hold on the ground before the take-off costs (fleet.ground_hold_cost).
+double groundHoldCost(const Scenario& s);
+
 // The steps of a route, one per motion of motionsOf(route).
 std::vector<MotionStep> motionStepsOf(const TimedRoute& route, const Scenario& scenario);
 

@@ -116,7 +116,8 @@ FleetTable fleetTable(const Scenario& scenario, const std::vector<FleetPlan>& pl
     }
     totals.closest = closestApproach(plan.routes, scenario);
     totals.conflicts = conflicts(plan.routes, scenario);
-    if (plan.algorithm == kFleetInterferenceName) totals.search = plan.note;
+    // The best responses' notes: planned (fleet_interference) or learned (fleet_learned).
+    if (plan.algorithm != kFleetCbsName && !plan.note.empty()) totals.search = plan.note;
     addNetwork(totals, networks[p]);
     table.totals.push_back(totals);
   }

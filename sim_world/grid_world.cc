@@ -235,6 +235,14 @@ int GridWorld::propose(int action) {
   return cell_;
 }
 
+StepResult GridWorld::refuse() {
+  if (done_) throw std::logic_error("GridWorld::refuse after the episode ended; call reset");
+  refused_ = invalidTransition(cell_);
+  pending_ = &refused_;
+  pending_leg_reward_ = 0.0;
+  return complete(radio_.cellLink(cell_));
+}
+
 StepResult GridWorld::complete(const CellLink& link) {
   if (!pending_) throw std::logic_error("GridWorld::complete without a proposed move");
   const Transition& t = *pending_;

@@ -118,6 +118,10 @@ class GridWorld {
 
   Observation reset(std::uint64_t seed);
   StepResult step(int action) { return complete(radio_.cellLink(propose(action))); }
+  // The step's move refused (another UAV holds the airspace it would fly through,
+  // fleet_learning/): the UAV stays where it is and pays as for a move into a no-fly
+  // cell (rewards.invalid); the step counts towards max_steps.
+  StepResult refuse();
 
   // The two halves of a step, for when the channel is another process: propose()
   // checks and applies the move and returns the cell the channel must report on;
@@ -205,6 +209,7 @@ class GridWorld {
   int heading_ = -1;
   const Transition* pending_ = nullptr;  // proposed, not yet completed
   const Transition* last_ = nullptr;
+  Transition refused_;  // refuse()'s: an invalid move where the UAV is
   bool done_ = true;
   EpisodeStats stats_;
 };

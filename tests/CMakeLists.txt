@@ -57,6 +57,10 @@ skyroute_test(learner_test
           learner/model_based_learner_test.cc learner/deep_module_test.cc
   LIBS skyroute_learner skyroute_planner skyroute_channel)
 
+skyroute_test(fleet_learning_test
+  SOURCES fleet_learning/fleet_learning_test.cc
+  LIBS skyroute_fleet_learning skyroute_planner skyroute_channel)
+
 skyroute_test(federated_test
   SOURCES federated/model_update_test.cc federated/aggregation_test.cc
           federated/federation_test.cc

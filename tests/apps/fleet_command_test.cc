@@ -114,6 +114,32 @@ TEST(FleetCommand, TheInterferenceAwarePlanRaisesTheGroundSitesLessThanShortestP
   fs::remove_all(dir);
 }
 
+// The learned fleet (fleet_learned) beside the interference-aware plan: every UAV lands,
+// the routes read back keep the separation in continuous time, and the table says how the
+// best responses settled; a deep learner is refused.
+TEST(FleetCommand, TheLearnedFleetLandsEveryUavClearOfTheOthers) {
+  const fs::path dir = freshDir("learned");
+  std::ostringstream out, err;
+  FleetOptions options = fleetInto("challita_fleet", dir);
+  options.algorithms = "fleet_interference,fleet_learned";
+  ASSERT_EQ(runFleetCommand(options, out, err), kExitOk) << err.str();
+  const auto summary = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
+  const auto& learned = summary["planners"]["fleet_learned"];
+  EXPECT_EQ(learned["conflicts"].size(), 0u);
+  EXPECT_EQ(learned["rounds"].back()["changed"], 0);
+  EXPECT_THAT(learned["search"].get<std::string>(),
+              HasSubstr("learned by qlearning in turns: no route changed in round"));
+  EXPECT_THAT(learned["search"].get<std::string>(), HasSubstr("5 of 5 UAVs landed"));
+  EXPECT_GE(learned["summed_cost"].get<double>(),
+            summary["planners"]["fleet_interference"]["lower_bound"].get<double>());
+  EXPECT_THAT(evaluatedFolder(options.scenario, dir / "fleet_learned"),
+              HasSubstr(", no pair closer\n"));
+  fs::remove_all(dir);
+  options.learner = "dqn";
+  EXPECT_EQ(runFleetCommand(options, out, err), kExitBadInput);
+  EXPECT_THAT(err.str(), HasSubstr("a fleet learns with a tabular learner"));
+}
+
 // The planned fleet's folders of plans evaluated back, as plans made elsewhere would be:
 // the prioritised ones keep the separation, the independent ones are named pair by pair.
 TEST(FleetCommand, EvaluateOfAFolderOfPlansChecksThemTogether) {

@@ -80,6 +80,26 @@ TEST(GridWorld, RewardTableOnAHandBuiltEpisode) {
   EXPECT_THROW(w.step(kE), std::logic_error);
 }
 
+// A move refused because another UAV holds the airspace (fleet_learning/): the UAV
+// stays, pays rewards.invalid as for a no-fly move, and the step counts.
+TEST(GridWorld, ARefusedMoveStaysAndPaysAsANoFlyMove) {
+  HandWorld h("episode: {max_steps: 2}\n");
+  GridWorld& w = h.world;
+  w.reset(1);
+  StepResult r = w.refuse();
+  EXPECT_EQ(r.reward, -10.0);
+  EXPECT_TRUE(r.invalid);
+  EXPECT_FALSE(r.truncated);
+  EXPECT_EQ(r.observation.position, (Cell{0, 0}));
+  EXPECT_EQ(r.observation.speed_mps, 0.0);
+  EXPECT_TRUE(w.lastTransition().invalid);
+  EXPECT_EQ(w.stats().steps, 1);
+  r = w.step(kE);  // the world goes on from where it stayed
+  EXPECT_EQ(r.observation.position, (Cell{1, 0}));
+  EXPECT_TRUE(r.truncated);
+  EXPECT_THROW(w.refuse(), std::logic_error);
+}
+
 TEST(GridWorld, TruncatesAtTheStepLimit) {
   HandWorld h("episode: {max_steps: 3}\n");
   h.world.reset(1);
