@@ -31,8 +31,9 @@ CLI::App* addFleetCommand(CLI::App& app, FleetOptions& options) {
   fleet
       ->add_option("--algo", options.algorithms,
                    "Comma-separated fleet planners: fleet_independent, fleet_prioritised, "
-                   "fleet_cbs, fleet_interference, and fleet_learned (every UAV a learner, by "
-                   "best responses in the others' sky)")
+                   "fleet_cbs, fleet_interference, fleet_learned (every UAV a learner, by "
+                   "best responses in the others' sky) and fleet_learned_together (all "
+                   "learning at once)")
       ->capture_default_str();
   fleet
       ->add_option("--out", options.out,
@@ -61,8 +62,9 @@ CLI::App* addFleetCommand(CLI::App& app, FleetOptions& options) {
       ->capture_default_str();
   fleet
       ->add_option("--episodes-per-turn", options.episodes_per_turn,
-                   "fleet_learned: each UAV's episodes in each of its turns (default: the "
-                   "scenario's learning.episodes)")
+                   "fleet_learned: each UAV's episodes in each of its turns; "
+                   "fleet_learned_together: every UAV's episodes (default: the scenario's "
+                   "learning.episodes)")
       ->check(CLI::Range(1, 100'000'000));
   fleet
       ->add_option("--worlds", options.worlds,
@@ -90,10 +92,11 @@ std::vector<std::string> plannerNames(const std::string& list) {
   std::stringstream in(list);
   for (std::string name; std::getline(in, name, ',');) {
     if (name != kFleetIndependentName && name != kFleetPrioritisedName && name != kFleetCbsName &&
-        name != kFleetInterferenceName && name != kFleetLearnedName) {
+        name != kFleetInterferenceName && name != kFleetLearnedName &&
+        name != kFleetLearnedTogetherName) {
       throw UsageError("--algo: unknown fleet planner '" + name +
                        "' (expected fleet_independent, fleet_prioritised, fleet_cbs, "
-                       "fleet_interference or fleet_learned)");
+                       "fleet_interference, fleet_learned or fleet_learned_together)");
     }
     names.push_back(name);
   }
@@ -123,10 +126,12 @@ int planFleet(const FleetOptions& options, std::ostream& out, std::ostream& err)
       plans.push_back(planFleetPrioritised(scenario, radio));
     } else if (name == kFleetInterferenceName) {
       plans.push_back(planFleetInterference(scenario, radio, network));
-    } else if (name == kFleetLearnedName) {
-      plans.push_back(
-          learnFleet(scenario, radio, network,
-                     {options.learner, options.learner_seed, options.episodes_per_turn}));
+    } else if (name == kFleetLearnedName || name == kFleetLearnedTogetherName) {
+      const FleetLearningSpec spec{options.learner, options.learner_seed,
+                                   options.episodes_per_turn};
+      plans.push_back(name == kFleetLearnedName
+                          ? learnFleet(scenario, radio, network, spec)
+                          : learnFleetTogether(scenario, radio, network, spec));
     } else {
       plans.push_back(
           planFleetCbs(scenario, radio, {options.cbs_max_nodes, options.cbs_time_limit_s}));

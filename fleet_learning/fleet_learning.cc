@@ -6,21 +6,13 @@
 #include "common/error.h"
 #include "common/seeds.h"
 #include "fleet_learning/shared_sky.h"
+#include "fleet_learning/uav_learner.h"
 #include "learner/algorithms.h"
 #include "learner/learner.h"
 #include "planner/fleet_interference.h"
 
 namespace skyroute {
 namespace {
-
-// One UAV: its mission's scenario and world, and its learner, kept from turn to turn.
-struct UavLearner {
-  Scenario scenario;
-  GridWorld world;
-  std::uint64_t seed;
-  std::unique_ptr<Learner> learner;
-  int episodes = 0;  // flown so far, over all its turns
-};
 
 // The airspace the others' current routes hold.
 Reservations othersOf(const Scenario& scenario, const std::vector<TimedRoute>& routes,
@@ -53,6 +45,12 @@ TimedRoute greedyRoute(const UavLearner& uav, SharedSky& sky) {
   return sky.route().arrived && !sky.conflicted() ? sky.route() : TimedRoute{};
 }
 
+std::size_t landed(const std::vector<TimedRoute>& routes) {
+  std::size_t count = 0;
+  for (const TimedRoute& route : routes) count += route.arrived ? 1 : 0;
+  return count;
+}
+
 // UAV u's turn; true when its route changed.
 bool turn(const Scenario& scenario, const NetworkMap& network, std::vector<UavLearner>& uavs,
           std::size_t u, int episodes, std::vector<TimedRoute>& routes) {
@@ -80,17 +78,15 @@ bool turn(const Scenario& scenario, const NetworkMap& network, std::vector<UavLe
 
 }  // namespace
 
-FleetPlan learnFleet(const Scenario& scenario, const RadioMap& radio, const NetworkMap& network,
-                     const FleetLearningSpec& spec) {
+std::vector<UavLearner> makeUavLearners(const Scenario& scenario, const RadioMap& radio,
+                                        const FleetLearningSpec& spec) {
   const AlgorithmRow* row = findAlgorithm(spec.algorithm);
   if (!row || row->kind != AlgorithmKind::kTabular)
     throw UsageError("--learner '" + spec.algorithm + "': a fleet learns with a tabular learner");
-  FleetPlan plan;
-  plan.algorithm = kFleetLearnedName;
   const std::vector<Mission>& missions = scenario.fleet.missions;
-  if (missions.empty()) return plan;
-  const GridWorld base(missionScenario(scenario, missions.front()), radio);
   std::vector<UavLearner> uavs;
+  if (missions.empty()) return uavs;
+  const GridWorld base(missionScenario(scenario, missions.front()), radio);
   uavs.reserve(missions.size());  // each learner holds its UAV's scenario and world
   for (std::size_t u = 0; u < missions.size(); ++u) {
     const std::uint64_t seed = fleetLearnerSeed(spec.seed, static_cast<int>(u));
@@ -99,6 +95,16 @@ FleetPlan learnFleet(const Scenario& scenario, const RadioMap& radio, const Netw
     uavs.back().learner =
         makeLearner(spec.algorithm, uavs.back().scenario, uavs.back().world, seed);
   }
+  return uavs;
+}
+
+FleetPlan learnFleet(const Scenario& scenario, const RadioMap& radio, const NetworkMap& network,
+                     const FleetLearningSpec& spec) {
+  std::vector<UavLearner> uavs = makeUavLearners(scenario, radio, spec);
+  FleetPlan plan;
+  plan.algorithm = kFleetLearnedName;
+  const std::vector<Mission>& missions = scenario.fleet.missions;
+  if (missions.empty()) return plan;
   const int episodes =
       spec.episodes_per_turn > 0 ? spec.episodes_per_turn : scenario.learning.episodes;
   plan.routes.assign(missions.size(), TimedRoute{});
@@ -109,16 +115,23 @@ FleetPlan learnFleet(const Scenario& scenario, const RadioMap& radio, const Netw
       if (turn(scenario, network, uavs, u, episodes, plan.routes)) ++r.changed;
     r.summed_price = priceFleet(scenario, network, plan.routes);
     plan.rounds.push_back(r);
-    if (r.changed == 0) break;
+    if (r.changed == 0 && landed(plan.routes) == missions.size()) break;
   }
-  int landed = 0;
-  for (const TimedRoute& route : plan.routes) landed += route.arrived ? 1 : 0;
+  const std::size_t count = landed(plan.routes);
   plan.note = "learned by " + spec.algorithm + " in turns: " +
-              (plan.rounds.back().changed == 0
+              (plan.rounds.back().changed == 0 && count == missions.size()
                    ? "no route changed in round " + std::to_string(plan.rounds.size())
-                   : "routes still changing at fleet.interference.max_rounds") +
-              "; " + std::to_string(landed) + " of " + std::to_string(missions.size()) +
+                   : "routes still changing or missing at fleet.interference.max_rounds") +
+              "; " + std::to_string(count) + " of " + std::to_string(missions.size()) +
               " UAVs landed";
+  for (std::size_t u = 0; u < missions.size(); ++u) {
+    if (!plan.routes[u].arrived) {
+      throw InputError(std::string(kFleetLearnedName) + ": mission " + missions[u].id +
+                       " found no route that lands clear of the others in " +
+                       std::to_string(plan.rounds.size()) + " rounds of " +
+                       std::to_string(episodes) + " episodes (" + plan.note + ")");
+    }
+  }
   return plan;
 }
 

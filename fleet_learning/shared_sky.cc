@@ -18,6 +18,7 @@ Observation SharedSky::begin(std::uint64_t seed) {
   state_ = world_.startCell();
   route_ = TimedRoute{};
   route_.id = m_.id;
+  motions_.clear();
   conflicted_ = false;
   refusals_ = 0;
   const Cell start = cellOfState(s_.grid, state_);
@@ -30,6 +31,7 @@ Observation SharedSky::begin(std::uint64_t seed) {
   }
   route_.departure_s = departure;
   const Motion climb = takeOffMotion(s_, start, departure);
+  motions_.push_back(climb);
   t_ = climb.t1;
   route_.steps.push_back({start, t_});
   return first;
@@ -38,7 +40,8 @@ Observation SharedSky::begin(std::uint64_t seed) {
 void SharedSky::hover(int state) {
   const Cell cell = cellOfState(s_.grid, state);
   const MotionStep step{state, state, t_};
-  if (others_.blocked(step, cellMotion(s_, cell, cell, t_, t_ + wait_s_))) conflicted_ = true;
+  motions_.push_back(cellMotion(s_, cell, cell, t_, t_ + wait_s_));
+  if (others_.blocked(step, motions_.back())) conflicted_ = true;
   t_ += wait_s_;
   route_.cost += hoverCost(s_, world_.radio(), state);
   route_.steps.push_back({cell, t_});
@@ -49,6 +52,7 @@ void SharedSky::land() {
   const Cell goal = cellOfState(s_.grid, state_);
   for (int waits = 0; waits <= world_.maxSteps(); ++waits) {
     if (!others_.blocked({state_, kLanded, t_}, landingMotion(s_, goal, t_))) {
+      motions_.push_back(landingMotion(s_, goal, t_));
       route_.arrived = true;
       return;
     }
@@ -60,10 +64,9 @@ StepResult SharedSky::step(int action) {
   const Transition& t = world_.transition(state_, action);
   const int from = state_;
   const double t1 = t_ + world_.flightSeconds(t);
-  const bool blocked =
-      !t.invalid &&
-      others_.blocked({from, t.next, t_}, cellMotion(s_, cellOfState(s_.grid, from),
-                                                     cellOfState(s_.grid, t.next), t_, t1));
+  const Motion move =
+      cellMotion(s_, cellOfState(s_.grid, from), cellOfState(s_.grid, t.next), t_, t1);
+  const bool blocked = !t.invalid && others_.blocked({from, t.next, t_}, move);
   StepResult result;
   if (t.invalid || blocked) {
     refusals_ += blocked ? 1 : 0;
@@ -75,6 +78,7 @@ StepResult SharedSky::step(int action) {
   result = world_.step(action);
   result.reward -= 0.5 * (t1 - t_) * (rate(from) + rate(t.next));
   route_.cost += -t.reward;
+  motions_.push_back(move);
   state_ = t.next;
   t_ = t1;
   route_.steps.push_back({cellOfState(s_.grid, state_), t_});

@@ -35,6 +35,10 @@ class SharedSky {
   StepResult step(int action);
   // The route flown since begin(): arrived once it landed.
   const TimedRoute& route() const { return route_; }
+  // Its motions flown since begin() (planner/fleet_separation.h's motionsOf of route()),
+  // and the time it has reached (its next step begins then).
+  const std::vector<Motion>& motions() const { return motions_; }
+  double time() const { return t_; }
   bool conflicted() const { return conflicted_; }
   int refusals() const { return refusals_; }
 
@@ -53,6 +57,7 @@ class SharedSky {
   int state_ = 0;
   double t_ = 0.0;
   TimedRoute route_;
+  std::vector<Motion> motions_;
   bool conflicted_ = false;
   int refusals_ = 0;
 };

@@ -241,23 +241,31 @@ void Reservations::forEachKey(const Motion& m, double margin_m, Visit&& visit) c
 }
 
 void Reservations::add(const TimedRoute& route) {
-  for (const Motion& m : motionsOf(route, scenario_)) {
-    motions_.push_back(m);
-    forEachKey(m, scenario_.fleet.separation_m, [&](long long key) {
-      buckets_[key].push_back(motions_.size() - 1);
-      return false;
-    });
-  }
+  for (const Motion& m : motionsOf(route, scenario_)) add(m, -1);
+}
+
+void Reservations::add(const Motion& m, int owner) {
+  motions_.push_back(m);
+  owners_.push_back(owner);
+  forEachKey(m, scenario_.fleet.separation_m, [&](long long key) {
+    buckets_[key].push_back(motions_.size() - 1);
+    return false;
+  });
 }
 
 bool Reservations::blocked(const MotionStep&, const Motion& motion) const {
+  return blockedExcept(-2, motion);
+}
+
+bool Reservations::blockedExcept(int owner, const Motion& motion) const {
   const double separation = scenario_.fleet.separation_m;
   bool found = false;
   forEachKey(motion, 0.0, [&](long long key) {
     const auto it = buckets_.find(key);
     if (it == buckets_.end()) return false;
     for (std::size_t k : it->second) {
-      if (closestDistance(motion, motions_[k], scenario_.fleet.vertical_separation_m) < separation)
+      if (owners_[k] != owner &&
+          closestDistance(motion, motions_[k], scenario_.fleet.vertical_separation_m) < separation)
         return found = true;
     }
     return false;

@@ -56,7 +56,11 @@ class Reservations : public Airspace {
  public:
   Reservations(const Scenario& s, double bucket_s);
   void add(const TimedRoute& route);
+  // One motion of UAV `owner` (a fleet learning at once reserves each as it is flown).
+  void add(const Motion& motion, int owner);
   bool blocked(const MotionStep& step, const Motion& motion) const override;
+  // Whether a motion of another UAV than `owner` blocks `motion`.
+  bool blockedExcept(int owner, const Motion& motion) const;
 
  private:
   long long bucket(double t) const;
@@ -67,6 +71,7 @@ class Reservations : public Airspace {
   const Scenario& scenario_;
   double bucket_s_, tile_m_;
   std::vector<Motion> motions_;
+  std::vector<int> owners_;  // by motion; -1 for a whole route's
   std::unordered_map<long long, std::vector<std::size_t>> buckets_;
 };
 

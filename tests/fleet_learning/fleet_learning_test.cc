@@ -1,4 +1,4 @@
-// A fleet learned by best responses (fleet_learning/): a move into another UAV's
+// A fleet learned by best responses and at once (fleet_learning/): a move into another UAV's
 // airspace is refused as a no-fly move is, so the learned fleet that lands is
 // conflict-free by construction; on the paper's map its 8 UAVs land, none closer than
 // the separation, each no cheaper than its own optimum, the same bits for the same seed.
@@ -16,13 +16,11 @@ namespace skyroute {
 namespace {
 
 struct PaperFleet {
-  PaperFleet()
-      : scenario(loadScenario(SKYROUTE_SOURCE_DIR "/scenarios/paper_fleet.yaml")),
+  explicit PaperFleet(const char* path = SKYROUTE_SOURCE_DIR "/scenarios/paper_fleet.yaml")
+      : scenario(loadScenario(path)),
         model(makeChannelModel(scenario)),
         radio(buildRadioMap(scenario, *model)),
-        network(buildNetworkMap(scenario, *model)) {
-    scenario.learning.episodes = 600;
-  }
+        network(buildNetworkMap(scenario, *model)) {}
   Scenario scenario;
   std::unique_ptr<ChannelModel> model;
   RadioMap radio;
@@ -71,7 +69,7 @@ TEST(SharedSky, AMoveIntoAnotherUavsAirspaceIsRefusedAsANoFlyMove) {
 
 TEST(FleetLearning, BestResponsesLandEveryUavConflictFreeOnThePapersMap) {
   const PaperFleet p;
-  const FleetPlan learned = learnFleet(p.scenario, p.radio, p.network, {"qlearning", 1, 0});
+  const FleetPlan learned = learnFleet(p.scenario, p.radio, p.network, {"qlearning", 1, 600});
   const FleetPlan independent = planFleetIndependent(p.scenario, p.radio);
   ASSERT_EQ(learned.routes.size(), 8u);
   for (std::size_t u = 0; u < learned.routes.size(); ++u) {
@@ -92,7 +90,7 @@ TEST(FleetLearning, BestResponsesLandEveryUavConflictFreeOnThePapersMap) {
   EXPECT_EQ(learned.rounds.back().changed, 0);  // settled
   EXPECT_NE(learned.note.find("8 of 8 UAVs landed"), std::string::npos) << learned.note;
   // The same seed, the same fleet; the summed price the last round reports is the plan's.
-  const FleetPlan again = learnFleet(p.scenario, p.radio, p.network, {"qlearning", 1, 0});
+  const FleetPlan again = learnFleet(p.scenario, p.radio, p.network, {"qlearning", 1, 600});
   for (std::size_t u = 0; u < learned.routes.size(); ++u) {
     ASSERT_EQ(again.routes[u].steps.size(), learned.routes[u].steps.size());
     for (std::size_t i = 0; i < learned.routes[u].steps.size(); ++i) {
@@ -102,6 +100,35 @@ TEST(FleetLearning, BestResponsesLandEveryUavConflictFreeOnThePapersMap) {
   }
   std::vector<TimedRoute> routes = learned.routes;
   EXPECT_EQ(priceFleet(p.scenario, p.network, routes), learned.rounds.back().summed_price);
+}
+
+struct ChallitaFleet : PaperFleet {
+  ChallitaFleet() : PaperFleet(SKYROUTE_SOURCE_DIR "/scenarios/challita_fleet.yaml") {}
+};
+
+// All learning at once, first come first served in the sky (a UAV in the air holds its
+// cell until it leaves it): on the Challita-like fleet, 8 of the 20 greedy fleets flown
+// during the learning landed conflict-free with learner seed 2; the plan is the cheapest
+// of them, conflict-free, every UAV landed; too little learning finds none, and says so.
+TEST(FleetLearning, LearningAtOnceCountsItsConflictFreeFleetsAndKeepsTheCheapest) {
+  const ChallitaFleet c;
+  const FleetPlan plan = learnFleetTogether(c.scenario, c.radio, c.network, {"qlearning", 2, 0});
+  EXPECT_EQ(plan.algorithm, kFleetLearnedTogetherName);
+  EXPECT_NE(plan.note.find("8 of 20 greedy fleets landed conflict-free (every 150 episodes)"),
+            std::string::npos)
+      << plan.note;
+  ASSERT_EQ(plan.rounds.size(), 20u);
+  ASSERT_EQ(plan.routes.size(), 5u);
+  for (const TimedRoute& r : plan.routes) EXPECT_TRUE(r.arrived) << r.id;
+  EXPECT_TRUE(conflicts(plan.routes, c.scenario).empty());
+  try {
+    learnFleetTogether(c.scenario, c.radio, c.network, {"qlearning", 2, 5});
+    ADD_FAILURE() << "five episodes found a fleet";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("0 of 5 greedy fleets landed conflict-free"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(FleetLearning, OnlyATabularLearnerLearnsAFleet) {
