@@ -11,20 +11,13 @@
 #include "common/state_moves.h"
 #include "fleet_learning/shared_sky.h"
 #include "planner/fleet_interference.h"
+#include "tests/test_fleet.h"
 
 namespace skyroute {
 namespace {
 
-struct PaperFleet {
-  explicit PaperFleet(const char* path = SKYROUTE_SOURCE_DIR "/scenarios/paper_fleet.yaml")
-      : scenario(loadScenario(path)),
-        model(makeChannelModel(scenario)),
-        radio(buildRadioMap(scenario, *model)),
-        network(buildNetworkMap(scenario, *model)) {}
-  Scenario scenario;
-  std::unique_ptr<ChannelModel> model;
-  RadioMap radio;
-  NetworkMap network;
+struct PaperFleet : test::FleetScenario {
+  PaperFleet() : FleetScenario("paper_fleet") {}
 };
 
 // The move of `world` from `from` to `to`, by its action index.
@@ -102,8 +95,8 @@ TEST(FleetLearning, BestResponsesLandEveryUavConflictFreeOnThePapersMap) {
   EXPECT_EQ(priceFleet(p.scenario, p.network, routes), learned.rounds.back().summed_price);
 }
 
-struct ChallitaFleet : PaperFleet {
-  ChallitaFleet() : PaperFleet(SKYROUTE_SOURCE_DIR "/scenarios/challita_fleet.yaml") {}
+struct ChallitaFleet : test::FleetScenario {
+  ChallitaFleet() : FleetScenario("challita_fleet") {}
 };
 
 // All learning at once, first come first served in the sky (a UAV in the air holds its

@@ -8,20 +8,13 @@
 #include "cellular_channel/channel_model.h"
 #include "common/state_moves.h"
 #include "planner/fleet_network.h"
+#include "tests/test_fleet.h"
 
 namespace skyroute {
 namespace {
 
-struct Challita {
-  Challita()
-      : scenario(loadScenario(SKYROUTE_SOURCE_DIR "/scenarios/challita_fleet.yaml")),
-        model(makeChannelModel(scenario)),
-        radio(buildRadioMap(scenario, *model)),
-        network(buildNetworkMap(scenario, *model)) {}
-  Scenario scenario;
-  std::unique_ptr<ChannelModel> model;
-  RadioMap radio;
-  NetworkMap network;
+struct Challita : test::FleetScenario {
+  Challita() : FleetScenario("challita_fleet") {}
 };
 
 TEST(FleetNetwork, AUavIsOverItsTakeOffClimbingTheNearerCellMovingAndItsDestinationLanding) {
