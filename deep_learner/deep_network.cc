@@ -107,6 +107,31 @@ void copyParameters(const torch::nn::Module& from, torch::nn::Module& to) {
   for (std::size_t i = 0; i < source.size(); ++i) target[i].copy_(source[i]);
 }
 
+std::vector<double> flatParameters(const torch::nn::Module& module) {
+  std::vector<double> flat;
+  for (const torch::Tensor& p : module.parameters()) {
+    const torch::Tensor values = p.detach().contiguous().to(torch::kFloat);
+    const float* data = values.data_ptr<float>();
+    flat.insert(flat.end(), data, data + values.numel());
+  }
+  return flat;
+}
+
+void setFlatParameters(torch::nn::Module& module, const std::vector<std::uint32_t>& entries,
+                       const std::vector<double>& values) {
+  const torch::NoGradGuard no_grad;
+  std::vector<torch::Tensor> parameters = module.parameters();
+  std::vector<std::int64_t> first(parameters.size() + 1, 0);  // each one's first entry
+  for (std::size_t i = 0; i < parameters.size(); ++i)
+    first[i + 1] = first[i] + parameters[i].numel();
+  std::size_t p = 0;
+  for (std::size_t k = 0; k < entries.size(); ++k) {  // entries ascend
+    while (first[p + 1] <= static_cast<std::int64_t>(entries[k])) ++p;
+    float* data = parameters[p].data_ptr<float>();
+    data[static_cast<std::int64_t>(entries[k]) - first[p]] = static_cast<float>(values[k]);
+  }
+}
+
 }  // namespace skyroute
 
 namespace skyroute {

@@ -106,5 +106,11 @@ std::vector<double> valuesOfStates(const DeepInputs& inputs, const ShapingPotent
                                    const std::function<torch::Tensor(const torch::Tensor&)>& value);
 // Copies the parameters of `from` into `to` (same architecture).
 void copyParameters(const torch::nn::Module& from, torch::nn::Module& to);
+// Every parameter of `module` as one vector (its parameters() in order, each flattened),
+// as a federation shares it (Learner::sharedValues); and entries of that vector written
+// back (Learner::adoptValues; a value rounds to the parameter's float).
+std::vector<double> flatParameters(const torch::nn::Module& module);
+void setFlatParameters(torch::nn::Module& module, const std::vector<std::uint32_t>& entries,
+                       const std::vector<double>& values);
 
 }  // namespace skyroute

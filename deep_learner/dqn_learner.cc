@@ -90,6 +90,7 @@ struct DqnLearner::Impl : DeepBasis {
   Rng sampling;
   std::vector<EnvContext> context;
   long long steps = 0, updates = 0;
+  mutable std::vector<double> shared;  // sharedValues(), as last read
 
   std::vector<double> qValues(const std::vector<float>& x) {
     const torch::NoGradGuard no_grad;
@@ -240,6 +241,17 @@ std::uint64_t DqnLearner::plannedMemoryBytes(const Scenario& scenario, int world
 
 std::string DqnLearner::weights() const {
   return stateDictBytes(*impl_->online);
+}
+
+const std::vector<double>* DqnLearner::sharedValues() const {
+  impl_->shared = flatParameters(*impl_->online);
+  return &impl_->shared;
+}
+
+void DqnLearner::adoptValues(const std::vector<std::uint32_t>& entries,
+                             const std::vector<double>& values) {
+  setFlatParameters(*impl_->online, entries, values);
+  copyParameters(*impl_->online, *impl_->target);
 }
 
 long long DqnLearner::updates() const {

@@ -9,6 +9,8 @@
 // Exploration is the tabular learners' epsilon-greedy schedule (learning.epsilon).
 // Rewards are divided by the reward table's largest magnitude, and shaped as the
 // tabular learners' are when learning.shaping is on. Inputs: learner/deep_inputs.h.
+// In a federation it shares its online network's parameters (FedAvg's model averaging,
+// McMahan et al. 2017); its replay memory and Adam's moments stay its own.
 #pragma once
 
 #include <memory>
@@ -32,6 +34,12 @@ class DqnLearner final : public Learner {
   std::vector<double> stateValues() const override;
   std::uint64_t memoryBytes() const override;
   std::string weights() const override;
+  // Federated (federated/): the online network's parameters; the fleet's taken up into
+  // the online network and copied to the target network.
+  const std::vector<double>* sharedValues() const override;
+  bool sharesNetwork() const override { return true; }
+  void adoptValues(const std::vector<std::uint32_t>& entries,
+                   const std::vector<double>& values) override;
 
   // Gradient steps taken so far.
   long long updates() const;

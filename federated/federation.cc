@@ -15,20 +15,29 @@
 namespace skyroute {
 
 FederatedLearner::FederatedLearner(const std::string& algorithm, const Scenario& scenario,
-                                   GridWorld world, std::uint64_t seed, std::uint32_t id)
+                                   GridWorld world, std::uint64_t federation_seed, std::uint32_t id)
     : scenario_(scenario),
       world_(std::move(world)),
-      seed_(seed),
+      seed_(federatedLearnerSeed(federation_seed, static_cast<int>(id))),
       id_(id),
-      learner_(makeLearner(algorithm, scenario_, world_, seed)),
-      actions_(world_.actionCount()) {
+      learner_(makeLearner(algorithm, scenario_, world_, seed_)),
+      actions_(world_.actionCount()),
+      network_(learner_->sharesNetwork()) {
   const std::vector<double>* values = learner_->sharedValues();
   if (!values || values->empty())
     throw UsageError("learner '" + algorithm + "' cannot federate its values");
   const std::size_t pairs = values->size();
   visits_.assign(pairs, 0);
   result_.algorithm = algorithm;
-  result_.seed = seed;
+  result_.seed = seed_;
+  if (network_ && id > 0) {
+    // Learner 0's initial network (federatedLearnerSeed(seed, 0) is the seed itself).
+    const std::vector<double> common =
+        *makeLearner(algorithm, scenario_, world_, federation_seed)->sharedValues();
+    std::vector<std::uint32_t> all(common.size());
+    for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+    learner_->adoptValues(all, common);
+  }
 }
 
 FederatedLearner::~FederatedLearner() = default;
@@ -40,7 +49,7 @@ bool FederatedLearner::done() const {
 void FederatedLearner::flyEpisodes(int count) {
   const StateEncoder encoder(scenario_.learning.state, world_.stateCount(), actions_);
   const auto count_visit = [&](const Observation& o, int action) {
-    ++visits_[static_cast<std::size_t>(encoder.encode(o) * actions_ + action)];
+    if (!network_) ++visits_[static_cast<std::size_t>(encoder.encode(o) * actions_ + action)];
     ++steps_;
   };
   for (int i = 0; i < count && !done(); ++i)
@@ -55,7 +64,7 @@ void FederatedLearner::flySteps(int count) {
       action_ = learner_->beginEpisode(0, episodesFlown(), obs_);
       in_episode_ = true;
     }
-    ++visits_[static_cast<std::size_t>(encoder.encode(obs_) * actions_ + action_)];
+    if (!network_) ++visits_[static_cast<std::size_t>(encoder.encode(obs_) * actions_ + action_)];
     ++steps_;
     const StepResult step = world_.step(action_);
     obs_ = step.observation;
@@ -70,6 +79,10 @@ void FederatedLearner::flySteps(int count) {
 
 std::string FederatedLearner::update(std::uint32_t round) {
   const std::vector<double>& own = *learner_->sharedValues();
+  // A network's every parameter is its flights' (each weighs as its steps so far).
+  if (network_)
+    std::fill(visits_.begin(), visits_.end(),
+              static_cast<std::uint32_t>(std::min<std::uint64_t>(steps_, 0xffffffffu)));
   if (fleet_values_.empty()) {
     sent_visits_ = visits_;
     return encodeUpdate(updateOf(id_, round, steps_, own, visits_, {}, {}));
@@ -210,14 +223,13 @@ FederatedResult trainFederated(const std::string& algorithm, const Scenario& sce
   if (spec.round_episodes < 1) throw UsageError("federation.round_episodes must be at least 1");
   std::vector<std::unique_ptr<FederatedLearner>> learners;
   for (int k = 0; k < spec.learners; ++k) {
-    const std::uint64_t learner_seed = federatedLearnerSeed(seed, k);
     const auto id = static_cast<std::uint32_t>(k);
     learners.push_back(std::make_unique<FederatedLearner>(
         algorithm, scenario,
         hooks.takeoffs.empty()
             ? world
             : world.forMission(hooks.takeoffs[id], scenario.start_layer, scenario.goal),
-        learner_seed, id));
+        seed, id));
   }
   Aggregator aggregator(learners.front()->pairs(), makeAggregationRule(spec.rule, spec.trim));
   FederatedResult out;

@@ -7,7 +7,11 @@
 // round, or with a value that is not finite, is counted and dropped, never applied),
 // combines the learners' latest tables by its rule (federated/aggregation.h) and publishes
 // the fleet's values, which every learner takes up (Learner::adoptValues) wherever some
-// learner took the pair, keeping its own elsewhere. Here the K learners run on threads and
+// learner took the pair, keeping its own elsewhere. DQN shares its online network's
+// parameters instead (Learner::sharesNetwork): every parameter weighs as the learner's
+// steps so far, so fedavg and visit_weighted are FedAvg's step-weighted mean (McMahan et
+// al. 2017) and median / trimmed_mean are coordinate-wise; the learners start from
+// learner 0's network. Here the K learners run on threads and
 // the updates pass by hand as bytes, the form the topics carry them in; the learners and
 // the aggregator as DDS processes (federated/node/) make the same calls in the same order
 // (the aggregator takes a round's updates in learner order), so they give the same bits.
@@ -34,8 +38,11 @@ class Learner;
 // takes each (state, action) pair, and makes and takes up the updates.
 class FederatedLearner {
  public:
+  // Learner `id` of the federation seeded `federation_seed`: its own seed is
+  // federatedLearnerSeed(federation_seed, id). A network starts as learner 0's (FedAvg's
+  // common initial model), so that averaging the learners' parameters means something.
   FederatedLearner(const std::string& algorithm, const Scenario& scenario, GridWorld world,
-                   std::uint64_t seed, std::uint32_t id);
+                   std::uint64_t federation_seed, std::uint32_t id);
   ~FederatedLearner();
 
   // The next `count` episodes (fewer when the scenario's episodes run out).
@@ -64,6 +71,7 @@ class FederatedLearner {
   std::uint32_t id_;
   std::unique_ptr<Learner> learner_;
   int actions_;
+  bool network_;  // it shares a network's parameters, not a table of pairs
   std::vector<std::uint32_t> visits_, sent_visits_;
   std::vector<double> fleet_values_;  // the fleet's values as last taken up
   std::vector<std::uint32_t> fleet_visits_;

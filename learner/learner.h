@@ -67,12 +67,13 @@ class Learner {
   // (deep_learner/deep_network.h); empty for the tabular learners.
   virtual std::string weights() const { return {}; }
 
-  // Federated learning (federated/): the learner's table as it shares it (a tabular
-  // learner's Q-values, state-major), read in place; nullptr for a learner that cannot
-  // federate its values (the deep learners would federate their weights instead: not
-  // yet). adoptValues takes the fleet's values of `entries` (ascending indices) up in
-  // its own's place, between two steps.
+  // Federated learning (federated/): what the learner shares, read in place: a tabular
+  // learner's Q-values (state-major), or with sharesNetwork() a deep learner's network
+  // parameters (DQN's online network); nullptr for a learner that cannot federate.
+  // adoptValues takes the fleet's values of `entries` (ascending indices) up in its own's
+  // place, between two steps.
   virtual const std::vector<double>* sharedValues() const { return nullptr; }
+  virtual bool sharesNetwork() const { return false; }
   virtual void adoptValues(const std::vector<std::uint32_t>& entries,
                            const std::vector<double>& values) {
     (void)entries;

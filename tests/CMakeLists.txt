@@ -70,7 +70,7 @@ skyroute_test(federated_test
 if(SKYROUTE_TORCH)
   skyroute_test(deep_learner_test
     SOURCES deep_learner/deep_learner_test.cc deep_learner/deep_spec_test.cc
-    LIBS skyroute_deep_learners skyroute_planner skyroute_channel)
+    LIBS skyroute_deep_learners skyroute_federated skyroute_planner skyroute_channel)
   add_dependencies(learner_test skyroute_deep)
 endif()
 
@@ -178,7 +178,9 @@ add_dependencies(fault_relay skyroute)
 # Federated training across hosts: three learner hosts and an aggregator host, secured.
 add_test(NAME netns.AFederationOnThreeLearnerHostsAndAnAggregatorHostSecuredEqualsOneProcess
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns/netns_federation_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
-set_tests_properties(netns.AFederationOnThreeLearnerHostsAndAnAggregatorHostSecuredEqualsOneProcess PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# Alone: secured handshakes beside the other secured test starved one (issue 30).
+set_tests_properties(netns.AFederationOnThreeLearnerHostsAndAnAggregatorHostSecuredEqualsOneProcess PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+  RUN_SERIAL TRUE)
 
 # DDS Security across namespaces: a stranger, an unpermitted writer, a traffic capture.
 add_executable(netns_probe security/netns_probe.cc)

@@ -99,7 +99,7 @@ int FederatedLearnerNode::train(std::uint32_t federation, const LearnerSlot& job
                                 const GridWorld& world, RunResult& out) {
   const FederationSpec& spec = run_.scenario.learning.federation;
   const LearnerSlot slot{job.algorithm, federatedLearnerSeed(job.seed, static_cast<int>(index_))};
-  FederatedLearner learner(job.algorithm, run_.scenario, world, slot.seed, index_);
+  FederatedLearner learner(job.algorithm, run_.scenario, world, job.seed, index_);
   int published = 0;
   bool done = false;
   for (std::uint32_t round = 0; !done; ++round) {
@@ -118,6 +118,12 @@ int FederatedLearnerNode::train(std::uint32_t federation, const LearnerSlot& job
 }
 
 int FederatedLearnerNode::publishResults(const std::vector<RunResult>& results) {
+  // The launcher (and the recorder) must hear them before this process leaves: a secured
+  // launcher may still be authenticating with a learner whose training was quick (found
+  // by the netns test under load: "the processes ended without every policy arriving").
+  if (const Wait w = matched(policy_writer_, options_.lockstepReaders(topic::kPolicy));
+      w != Wait::kDone)
+    return notDone(w, "skyroute-launch: not subscribed to the policies within the timeout");
   for (const RunResult& result : results) {
     msg::Policy m = toPolicyMsg(options_.run_id, result);
     if (!send(policy_writer_, m)) return writeFailed();

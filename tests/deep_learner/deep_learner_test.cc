@@ -8,6 +8,7 @@
 
 #include "deep_learner/dqn_learner.h"
 #include "deep_learner/ppo_learner.h"
+#include "federated/federation.h"
 #include "learner/algorithms.h"
 #include "learner/deep_inputs.h"
 #include "learner/training.h"
@@ -163,6 +164,47 @@ TEST(DeepLearners, TheSameSeedGivesTheSameBits) {
     EXPECT_TRUE(a.weights == b.weights) << algorithm;
     EXPECT_FALSE(a.weights == c.weights) << algorithm;
   }
+}
+
+// DQN federates its online network (federated/): what it shares is every parameter, as
+// the floats they are; taking values up writes them (rounded to float). Two DQNs on the
+// corridor exchanging every 50 episodes end holding the fleet's network, the same bytes
+// in both, which a lone DQN's are not; both fly the corridor's optimum; the same bits
+// again.
+TEST(DeepLearners, DqnFederatesItsNetwork) {
+  test::TestWorld t(test::kCorridorYaml);
+  DqnLearner dqn(t.scenario, t.world.stateCount(), t.world.actionCount(), 1);
+  EXPECT_TRUE(dqn.sharesNetwork());
+  const std::vector<double> own = *dqn.sharedValues();
+  ASSERT_GT(own.size(), 100u);
+  std::vector<std::uint32_t> entries;
+  std::vector<double> shifted;
+  for (std::uint32_t i = 0; i < own.size(); i += 7) {
+    entries.push_back(i);
+    shifted.push_back(own[i] + 0.1);
+  }
+  dqn.adoptValues(entries, shifted);
+  const std::vector<double> after = *dqn.sharedValues();
+  for (std::size_t k = 0; k < entries.size(); ++k)
+    EXPECT_EQ(after[entries[k]], static_cast<double>(static_cast<float>(shifted[k])));
+  EXPECT_EQ(after[1], own[1]);  // not among the entries
+
+  FederationSpec spec;
+  spec.learners = 2;
+  spec.round_episodes = 50;
+  spec.rule = AggregationKind::kFedAvg;
+  const FederatedResult a = trainFederated("dqn", t.scenario, t.world, 1, spec);
+  ASSERT_EQ(a.learners.size(), 2u);
+  EXPECT_FALSE(a.learners[0].weights.empty());
+  EXPECT_TRUE(a.learners[0].weights == a.learners[1].weights);
+  EXPECT_FALSE(a.learners[0].weights == trainLearner("dqn", t.scenario, t.world, 1).weights);
+  for (const RunResult& run : a.learners) {
+    EXPECT_EQ(run.greedy.path, kCorridorPath) << run.seed;
+    EXPECT_NEAR(run.greedy.stats.episode_return, 7.7, 1e-12) << run.seed;
+  }
+  const FederatedResult b = trainFederated("dqn", t.scenario, t.world, 1, spec);
+  EXPECT_TRUE(a.learners[1].weights == b.learners[1].weights);
+  EXPECT_EQ(a.rounds.size(), b.rounds.size());
 }
 
 class DeepWeights : public test::TempDirTest {};

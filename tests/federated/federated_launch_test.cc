@@ -68,6 +68,16 @@ TEST_F(FederatedLaunch, KLearnerProcessesAndTheAggregatorGiveTheInProcessBits) {
   EXPECT_TRUE(fs::exists(dir_ / "override_dist" / "logs" / "skyroute-learner-4.log"));
 }
 
+#ifdef SKYROUTE_HAVE_TORCH
+// DQN federates its network over DDS as in process: the same curves, paths and networks.
+TEST_F(FederatedLaunch, ADqnFederationOfProcessesGivesTheInProcessNetworks) {
+  expectSameBitsBothWays("dqn", scenario(40, "{learners: 2}") + " --algo dqn --seeds 1");
+  const std::string weights = readFile(dir_ / "dqn_dist" / "weights" / "dqn-seed1.pt");
+  EXPECT_FALSE(weights.empty());
+  EXPECT_TRUE(weights == readFile(dir_ / "dqn_inproc" / "weights" / "dqn-seed1.pt"));
+}
+#endif
+
 // A learner whose every update has a non-finite value, or one entry too few: the
 // aggregator drops each one (logged with the learner and the reason, counted), the
 // others' federation goes on, and no value of the liar's reaches the fleet.
