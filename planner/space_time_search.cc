@@ -237,7 +237,12 @@ void Reservations::forEachKey(const Motion& m, double margin_m, Visit&& visit) c
   for (long long b = bucket(m.t0); b <= bucket(m.t1); ++b)
     for (long long x = x0; x <= x1; ++x)
       for (long long y = y0; y <= y1; ++y)
-        if (visit((b << 32) | (x << 16) | y)) return;  // the visitor has its answer
+        // Shifted unsigned: a bucket before time 0 (a route reserved from before the
+        // fleet's time 0) is a key too, not undefined behaviour.
+        if (visit(static_cast<long long>((static_cast<unsigned long long>(b) << 32) |
+                                         (static_cast<unsigned long long>(x) << 16) |
+                                         static_cast<unsigned long long>(y))))
+          return;  // the visitor has its answer
 }
 
 void Reservations::add(const TimedRoute& route) {
