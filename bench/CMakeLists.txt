@@ -32,6 +32,10 @@ add_executable(bench_federated bench_federated.cc)
 target_link_libraries(bench_federated PRIVATE skyroute_federated skyroute_planner skyroute_channel CLI11::CLI11)
 target_compile_definitions(bench_federated PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+add_executable(bench_generalisation bench_generalisation.cc)
+target_link_libraries(bench_generalisation PRIVATE skyroute_federated skyroute_planner skyroute_channel CLI11::CLI11)
+target_compile_definitions(bench_generalisation PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 add_executable(bench_learners bench_learners.cc)
 target_link_libraries(bench_learners PRIVATE skyroute_planner skyroute_learner skyroute_channel CLI11::CLI11)
 target_compile_definitions(bench_learners PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -51,10 +51,10 @@ bool within(const skyroute::Rollout& r, double optimum) {
   return r.stats.reached_goal && r.stats.episode_return >= optimum - kWithin * std::fabs(optimum);
 }
 
-// The learners' missions: with takeoffs, learner k's take-off and its optimum.
+// The learners' missions: with takeoffs, learner k's own mission and its optimum.
 struct Missions {
-  std::vector<skyroute::Cell> takeoffs;  // empty: every learner the scenario's
-  std::vector<double> optimum;           // by learner
+  std::vector<std::vector<skyroute::Mission>> own;  // empty: every learner the scenario's
+  std::vector<double> optimum;                      // by learner
 };
 
 // Learner 0 the scenario's take-off; learner k > 0 the k-th of K points spread over the
@@ -77,7 +77,9 @@ Missions missionsOf(const skyroute::Scenario& scenario, const skyroute::GridWorl
     own.start = takeoff;
     const skyroute::GridWorld own_world =
         world.forMission(takeoff, scenario.start_layer, scenario.goal);
-    m.takeoffs.push_back(takeoff);
+    skyroute::Cell from = takeoff;
+    from.z = scenario.start_layer;
+    m.own.push_back({{"L" + std::to_string(i + 1), from, scenario.goal}});
     m.optimum.push_back(skyroute::planOptimal(own, own_world, 1).greedy.stats.episode_return);
   }
   return m;
@@ -108,7 +110,7 @@ SeedRun runSeed(const std::string& algorithm, const skyroute::Scenario& scenario
   const auto start = Clock::now();
   const skyroute::FederatedResult result =
       skyroute::trainFederated(algorithm, scenario, world, seed, spec,
-                               {on_round, spec.round_episodes, tamper, missions.takeoffs});
+                               {on_round, spec.round_episodes, tamper, missions.own, {}});
   run.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   run.update_bytes /= std::max(1, run.rounds);
   run.whole_bytes /= std::max(1, run.rounds);

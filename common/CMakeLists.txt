@@ -6,6 +6,7 @@ add_library(skyroute_common
   text_lines.cc
   file_io.cc
   fleet_reader.cc
+  mission_draw.cc
   geo.cc
   geometry.cc
   lockstep.cc

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "common/csv.h"
+#include "common/mission_draw.h"
 #include "common/rng.h"
 #include "common/state_moves.h"
 #include "common/text_lines.h"
@@ -24,15 +25,10 @@ struct MissionSource {
   }
 };
 
-bool isNoFly(const Scenario& s, Cell c) {
-  for (Cell n : s.no_fly)
-    if (n.x == c.x && n.y == c.y) return true;
-  return false;
-}
-
 void checkMission(const Scenario& s, const Mission& m, const MissionSource& where) {
-  if (isNoFly(s, m.start)) where.fail("mission " + m.id + ": the take-off cell is a no-fly cell");
-  if (isNoFly(s, m.goal)) where.fail("mission " + m.id + ": the destination is a no-fly cell");
+  if (isNoFlyCell(s, m.start))
+    where.fail("mission " + m.id + ": the take-off cell is a no-fly cell");
+  if (isNoFlyCell(s, m.goal)) where.fail("mission " + m.id + ": the destination is a no-fly cell");
   if (m.start.x == m.goal.x && m.start.y == m.goal.y)
     where.fail("mission " + m.id + ": the destination must differ from the take-off cell");
   if (!reachableOnTheMap(s, m.start, m.goal))
@@ -138,26 +134,13 @@ std::vector<Mission> generateMissions(const ConfigNode& node, const Scenario& s,
   node.allowOnlyKeys({"count", "seed", "min_trip_m"});
   const int count = static_cast<int>(node.integer("count", 8, 1, 100'000));
   Rng rng(static_cast<std::uint64_t>(node.integer("seed", 1, 0, 1LL << 62)), "fleet.generate");
-  const double min_trip = node.number("min_trip_m", 0.0, 0.0, 1e7);
-  std::vector<Mission> missions;
-  std::vector<Point> takeoffs;
-  const int cells = s.grid.cellCount();
-  for (long long tries = 0; static_cast<int>(missions.size()) < count; ++tries) {
-    if (tries > 1000LL * count) node.fail("cannot place that many missions on this map");
-    const Cell a = s.grid.cellAt(static_cast<int>(rng.below(static_cast<std::uint32_t>(cells))));
-    const Cell b = s.grid.cellAt(static_cast<int>(rng.below(static_cast<std::uint32_t>(cells))));
-    const Point pa = s.grid.center(a);
-    if (isNoFly(s, a) || isNoFly(s, b) || distance(pa, s.grid.center(b)) < min_trip ||
-        (a.x == b.x && a.y == b.y))
-      continue;
-    bool crowded = false;
-    for (Point p : takeoffs) crowded = crowded || distance(p, pa) < separation_m;
-    if (crowded || !reachableOnTheMap(s, a, b)) continue;
-    Mission m{"U" + std::to_string(missions.size() + 1), a, b, 0.0};
-    m.start.z = m.goal.z = s.start_layer;
-    missions.push_back(m);
-    takeoffs.push_back(pa);
-  }
+  MissionDraw draw;
+  draw.count = count;
+  draw.min_trip_m = node.number("min_trip_m", 0.0, 0.0, 1e7);
+  draw.separation_m = separation_m;
+  std::vector<Mission> missions = drawMissions(s, draw, rng);
+  if (static_cast<int>(missions.size()) < count)
+    node.fail("cannot place that many missions on this map");
   return missions;
 }
 

@@ -150,12 +150,18 @@ inline constexpr Named<AggregationKind> kAggregationNames[] = {
 // learning.federation (federated/federation.h): K learners of each algorithm and seed,
 // exchanging their tables every round_episodes episodes, or with round_steps > 0 every
 // round_steps steps of each (within its episodes); one learner is no federation.
+// `missions`: every learner flies the scenario's mission, or with `fleet` learner k flies
+// the fleet's missions k, k + K, k + 2K, ... in turn, one an episode.
+enum class FederationMissions { kScenario, kFleet };
+inline constexpr Named<FederationMissions> kFederationMissionNames[] = {
+    {"scenario", FederationMissions::kScenario}, {"fleet", FederationMissions::kFleet}};
 struct FederationSpec {
   int learners = 1;
   int round_episodes = 10;
   int round_steps = 0;
   AggregationKind rule = AggregationKind::kVisitWeighted;
   double trim = 0.2;  // trimmed_mean's share cut from each end
+  FederationMissions missions = FederationMissions::kScenario;
 };
 
 // What a path over the battery's usable energy is: flagged in the tables, or counted as

@@ -135,7 +135,8 @@ FederationSpec readFederation(const ConfigNode& learning) {
       {integerKey("learners", &F::learners, 1, 1024),
        integerKey("round_episodes", &F::round_episodes, 1, 100'000'000),
        integerKey("round_steps", &F::round_steps, 0, 100'000'000),
-       choiceKey("rule", &F::rule, kAggregationNames), numberKey("trim", &F::trim, 0.0, 0.5)});
+       choiceKey("rule", &F::rule, kAggregationNames), numberKey("trim", &F::trim, 0.0, 0.5),
+       choiceKey("missions", &F::missions, kFederationMissionNames)});
   if (f.trim >= 0.5) node->child("trim").fail("must be below 0.5 (half cut from each end)");
   return f;
 }

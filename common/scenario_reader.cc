@@ -246,6 +246,11 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
   s.seeds = readSeeds(root);
   s.parallel_envs = static_cast<int>(root.integer("parallel_envs", 1, 1, 4096));
 
+  if (s.learning.federation.missions == FederationMissions::kFleet && !root.has("fleet"))
+    root.child("learning")
+        .child("federation")
+        .child("missions")
+        .fail("fleet needs a fleet: block (its missions are the learners')");
   if (const auto fleet = root.optionalChild("fleet")) {
     s.fleet = readFleet(*fleet, s, places);
     // A fleet scenario may leave out the single UAV's ends: the first mission's.

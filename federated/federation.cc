@@ -7,6 +7,7 @@
 #include "common/parallel.h"
 #include "common/rng.h"
 #include "common/seeds.h"
+#include "federated/held_out.h"
 #include "learner/algorithms.h"
 #include "learner/learner.h"
 #include "learner/training.h"
@@ -15,9 +16,11 @@
 namespace skyroute {
 
 FederatedLearner::FederatedLearner(const std::string& algorithm, const Scenario& scenario,
-                                   GridWorld world, std::uint64_t federation_seed, std::uint32_t id)
+                                   GridWorld world, std::uint64_t federation_seed, std::uint32_t id,
+                                   std::vector<Mission> missions)
     : scenario_(scenario),
       world_(std::move(world)),
+      missions_(std::move(missions)),
       seed_(federatedLearnerSeed(federation_seed, static_cast<int>(id))),
       id_(id),
       learner_(makeLearner(algorithm, scenario_, world_, seed_)),
@@ -26,6 +29,14 @@ FederatedLearner::FederatedLearner(const std::string& algorithm, const Scenario&
   const std::vector<double>* values = learner_->sharedValues();
   if (!values || values->empty())
     throw UsageError("learner '" + algorithm + "' cannot federate its values");
+  if (!missions_.empty()) {
+    const Mission& first = missions_.front();
+    world_.retarget(first.start, first.start.z, first.goal);
+  }
+  for (const Mission& m : missions_)
+    if (!network_ && (m.goal.x != scenario.goal.x || m.goal.y != scenario.goal.y))
+      throw UsageError("learner '" + algorithm + "' does not see the destination: mission " + m.id +
+                       " must fly to the scenario's");
   const std::size_t pairs = values->size();
   visits_.assign(pairs, 0);
   result_.algorithm = algorithm;
@@ -52,14 +63,26 @@ void FederatedLearner::flyEpisodes(int count) {
     if (!network_) ++visits_[static_cast<std::size_t>(encoder.encode(o) * actions_ + action)];
     ++steps_;
   };
-  for (int i = 0; i < count && !done(); ++i)
+  for (int i = 0; i < count && !done(); ++i) {
+    beginMission();
     result_.curve.push_back(flyEpisode(*learner_, world_, seed_, episodesFlown(), count_visit));
+  }
+}
+
+void FederatedLearner::beginMission() {
+  if (missions_.empty()) return;
+  const std::size_t next = static_cast<std::size_t>(episodesFlown()) % missions_.size();
+  if (next == mission_) return;
+  const Mission& m = missions_[next];
+  world_.retarget(m.start, m.start.z, m.goal);
+  mission_ = next;
 }
 
 void FederatedLearner::flySteps(int count) {
   const StateEncoder encoder(scenario_.learning.state, world_.stateCount(), actions_);
   for (int taken = 0; taken < count && !done(); ++taken) {
     if (!in_episode_) {
+      beginMission();
       obs_ = world_.reset(seed_);
       action_ = learner_->beginEpisode(0, episodesFlown(), obs_);
       in_episode_ = true;
@@ -117,12 +140,24 @@ void FederatedLearner::adopt(const std::string& fleet_update) {
 }
 
 Rollout FederatedLearner::greedy() const {
+  if (!missions_.empty()) return greedyOn(missions_.front());
   GridWorld probe = world_;  // an episode may be in flight in world_
   return rollout(
       probe, [&](const Observation& o) { return learner_->greedyAction(o); }, seed_);
 }
 
+Rollout FederatedLearner::greedyOn(const Mission& mission) const {
+  GridWorld probe = world_.forMission(mission.start, mission.start.z, mission.goal);
+  return rollout(
+      probe, [&](const Observation& o) { return learner_->greedyAction(o); }, seed_);
+}
+
 RunResult FederatedLearner::result() {
+  if (!missions_.empty()) {
+    const Mission& first = missions_.front();
+    world_.retarget(first.start, first.start.z, first.goal);
+    mission_ = 0;
+  }
   finishRun(result_, *learner_, world_);
   return result_;
 }
@@ -207,6 +242,15 @@ std::uint32_t federatedPairs(const std::string& algorithm, const Scenario& scena
   return FederatedLearner(algorithm, scenario, world, 0, 0).pairs();
 }
 
+std::vector<std::vector<Mission>> federationMissions(const Scenario& scenario, int learners) {
+  if (scenario.learning.federation.missions != FederationMissions::kFleet) return {};
+  const std::vector<Mission>& fleet = scenario.fleet.missions;
+  if (fleet.size() < static_cast<std::size_t>(learners))
+    throw UsageError("learning.federation.missions: fleet has " + std::to_string(fleet.size()) +
+                     " missions for " + std::to_string(learners) + " learners");
+  return dealMissions(fleet, learners);
+}
+
 void flyRound(FederatedLearner& learner, const FederationSpec& spec) {
   if (spec.round_steps > 0)
     learner.flySteps(spec.round_steps);
@@ -218,18 +262,19 @@ FederatedResult trainFederated(const std::string& algorithm, const Scenario& sce
                                const GridWorld& world, std::uint64_t seed,
                                const FederationSpec& spec, const FederationHooks& hooks) {
   if (spec.learners < 1) throw UsageError("a federation needs at least one learner");
-  if (!hooks.takeoffs.empty() && hooks.takeoffs.size() != static_cast<std::size_t>(spec.learners))
-    throw UsageError("a take-off per learner, or none");
+  const std::vector<std::vector<Mission>> missions =
+      hooks.missions.empty() ? federationMissions(scenario, spec.learners) : hooks.missions;
+  if (!missions.empty() && missions.size() != static_cast<std::size_t>(spec.learners))
+    throw UsageError("a list of missions per learner, or none");
+  for (const std::vector<Mission>& own : missions)
+    if (own.empty()) throw UsageError("a learner's list of missions is empty");
   if (spec.round_episodes < 1) throw UsageError("federation.round_episodes must be at least 1");
   std::vector<std::unique_ptr<FederatedLearner>> learners;
   for (int k = 0; k < spec.learners; ++k) {
     const auto id = static_cast<std::uint32_t>(k);
     learners.push_back(std::make_unique<FederatedLearner>(
-        algorithm, scenario,
-        hooks.takeoffs.empty()
-            ? world
-            : world.forMission(hooks.takeoffs[id], scenario.start_layer, scenario.goal),
-        seed, id));
+        algorithm, scenario, world, seed, id,
+        missions.empty() ? std::vector<Mission>{} : missions[id]));
   }
   Aggregator aggregator(learners.front()->pairs(), makeAggregationRule(spec.rule, spec.trim));
   FederatedResult out;
@@ -270,7 +315,12 @@ FederatedResult trainFederated(const std::string& algorithm, const Scenario& sce
     stop = hooks.on_round && hooks.on_round(round);
     out.rounds.push_back(std::move(round));
   }
-  for (auto& learner : learners) out.learners.push_back(learner->result());
+  for (auto& learner : learners) {
+    out.learners.push_back(learner->result());
+    std::vector<Rollout>& flown = out.held_out.emplace_back();
+    for (const Mission& m : hooks.held_out) flown.push_back(learner->greedyOn(m));
+  }
+  if (hooks.held_out.empty()) out.held_out.clear();
   out.dropped = aggregator.dropped();
   return out;
 }

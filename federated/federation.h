@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "common/fleet_spec.h"
 #include "common/run_result.h"
 #include "federated/aggregation.h"
 #include "federated/model_update.h"
@@ -41,8 +42,13 @@ class FederatedLearner {
   // Learner `id` of the federation seeded `federation_seed`: its own seed is
   // federatedLearnerSeed(federation_seed, id). A network starts as learner 0's (FedAvg's
   // common initial model), so that averaging the learners' parameters means something.
+  // With `missions` it flies them in turn, episode e the (e mod size)-th (`world`, any
+  // mission's over the map, turned to each); a learner that does not see the destination (a table)
+  // refuses missions to another destination than the scenario's (UsageError): its values are of
+  // one.
   FederatedLearner(const std::string& algorithm, const Scenario& scenario, GridWorld world,
-                   std::uint64_t federation_seed, std::uint32_t id);
+                   std::uint64_t federation_seed, std::uint32_t id,
+                   std::vector<Mission> missions = {});
   ~FederatedLearner();
 
   // The next `count` episodes (fewer when the scenario's episodes run out).
@@ -57,16 +63,23 @@ class FederatedLearner {
   std::string update(std::uint32_t round);
   // Takes up the fleet's values (an encoded fleet update against the last one).
   void adopt(const std::string& fleet_update);
-  // Its greedy route now.
+  // Its greedy route now (on its first mission).
   Rollout greedy() const;
+  // Its greedy route on `mission`, one it may never have flown.
+  Rollout greedyOn(const Mission& mission) const;
   // Its run as a result: curve, greedy route, state values.
   RunResult result();
 
   std::uint32_t pairs() const { return static_cast<std::uint32_t>(visits_.size()); }
 
  private:
+  // Turns its world to the mission of the episode about to begin.
+  void beginMission();
+
   Scenario scenario_;  // its own: a learner may explore by a schedule of its own
   GridWorld world_;
+  std::vector<Mission> missions_;
+  std::size_t mission_ = 0;  // the one world_ flies
   std::uint64_t seed_;
   std::uint32_t id_;
   std::unique_ptr<Learner> learner_;
@@ -137,23 +150,33 @@ struct FederationHooks {
   // the first round end after every this many episodes of learner 0 (K + 1 rollouts).
   int greedy_every_episodes = 0;
   UpdateTamper tamper;
-  // One per learner, or none: learner k takes off from takeoffs[k] to the scenario's
-  // destination, a mission of its own (the heterogeneous case: one destination, so the
-  // learners' values are of one task and can be shared; learners of different
-  // destinations would learn different values).
-  std::vector<Cell> takeoffs;
+  // One list per learner, or none (then learning.federation.missions's, federationMissions):
+  // learner k flies missions[k] in turn, one an episode, its rounds' greedy routes on
+  // missions[k][0] (the heterogeneous case). A table's
+  // missions share the scenario's destination (its values are of one task); a network,
+  // which sees the destination (learner/deep_inputs.h), may fly to any.
+  std::vector<std::vector<Mission>> missions;
+  // Flown greedily by every learner at the end (FederatedResult::held_out): missions it
+  // may never have flown, to measure how it generalises.
+  std::vector<Mission> held_out;
 };
 
 struct FederatedResult {
   std::vector<RunResult> learners;  // by learner, seeds federatedLearnerSeed(seed, k)
   std::vector<FederatedRound> rounds;
   long long dropped = 0;
+  std::vector<std::vector<Rollout>> held_out;  // [learner][mission], with hooks.held_out
 };
 
 // The entries of the table `algorithm`'s learners share in `world` (what an aggregator
 // of its federation expects of every update). Throws UsageError when it cannot federate.
 std::uint32_t federatedPairs(const std::string& algorithm, const Scenario& scenario,
                              const GridWorld& world);
+
+// The learners' missions of learning.federation.missions: none (every learner the
+// scenario's), or with `fleet` learner k's the fleet's missions k, k + K, ... (UsageError
+// when the fleet has fewer missions than `learners`).
+std::vector<std::vector<Mission>> federationMissions(const Scenario& scenario, int learners);
 
 // One round's flight of `learner`: spec.round_steps steps, or spec.round_episodes episodes.
 void flyRound(FederatedLearner& learner, const FederationSpec& spec);

@@ -77,7 +77,7 @@ void VectorEnv::exchange(ActionBatch batch, float* observations) {
   const std::size_t size = static_cast<std::size_t>(observationSize());
   trails_.resize(last_.size());
   for (std::size_t i = 0; i < last_.size(); ++i) {
-    const Observation o = observationOf(last_, i, scenario_.grid);
+    const Observation o = observationOf(last_, i, scenario_.grid, scenario_.goal);
     inputs_.encode(o, observations + i * size);
     Trail& trail = trails_[i];
     if (last_.flags[i] & kAfterReset) trail = Trail{};

@@ -37,7 +37,7 @@ DeepInputs::DeepInputs(const Scenario& scenario, int world_states, int actions)
       headings_(scenario.learning.state == StateEncoding::kCellHeading ? actions + 1 : 0),
       size_(positionFeatures() + 1 + 2 * neighbours_ + headings_) {}
 
-void DeepInputs::encodePosition(Cell c, float* out) const {
+void DeepInputs::encodePosition(Cell c, Cell goal, float* out) const {
   out[0] = centred(c.x, grid_.cols());
   out[1] = centred(c.y, grid_.rows());
   out[2] = layers_ > 1 ? static_cast<float>(2.0 * c.z / (layers_ - 1) - 1.0) : 0.0f;
@@ -50,8 +50,8 @@ void DeepInputs::encodePosition(Cell c, float* out) const {
     }
   }
   const double side = std::max(grid_.cols(), grid_.rows());
-  out[i++] = static_cast<float>((goal_.x - c.x) / side);
-  out[i++] = static_cast<float>((goal_.y - c.y) / side);
+  out[i++] = static_cast<float>((goal.x - c.x) / side);
+  out[i++] = static_cast<float>((goal.y - c.y) / side);
 }
 
 void DeepInputs::encodeUnseenRadio(float* radio) const {
@@ -72,7 +72,7 @@ void DeepInputs::encodeRadio(const Observation& o, float* radio) const {
 }
 
 void DeepInputs::encode(const Observation& o, float* out) const {
-  encodePosition(o.position, out);
+  encodePosition(o.position, o.goal, out);
   float* radio = out + positionFeatures();
   encodeRadio(o, radio);
   float* heading = radio + 1 + 2 * neighbours_;
@@ -105,7 +105,7 @@ void DeepInputs::encodeState(int state, float* out) const {
   const int cells = grid_.cellCount();
   Cell c = grid_.cellAt(state % cells);
   c.z = state / cells;
-  encodePosition(c, out);
+  encodePosition(c, goal_, out);
   float* radio = out + positionFeatures();
   const int radio_size = 1 + 2 * neighbours_;
   if (seen_.empty()) {

@@ -4,7 +4,9 @@
 //   sin, cos(2^k pi x)    k = 0..3, and the same of y: a multi-frequency position
 //                         code (Mildenhall et al. 2020's, as NeRF), so a small network
 //                         can tell cells apart on a large map
-//   dx, dy                the destination's offset in cells, over the map's longer side
+//   dx, dy                the destination's offset in cells, over the map's longer side:
+//                         the observation's own (Observation::goal), so one network
+//                         can fly missions to many destinations
 //   reliable              +1 in the reliable zone, -1 outside
 //   per neighbour k       (rsrp + 100) / 40 and (rsrq + 12) / 7.5 of the k-th nearest
 //                         site's link, the reporting floors (-140 dBm, -19.5 dB) where
@@ -41,15 +43,15 @@ class DeepInputs {
   void bounds(float* low, float* high) const;
   // Keeps the reliable flag and links of `o` for its world state (a measurement flown).
   void remember(const Observation& o);
-  // Of world state `state` (layer * cells + cell) with the links last seen there and no
-  // heading.
+  // Of world state `state` (layer * cells + cell) with the links last seen there, no
+  // heading, and the scenario's destination.
   void encodeState(int state, float* out) const;
   std::uint64_t memoryBytes() const { return seen_.size() * sizeof(float); }
 
  private:
   static constexpr int kFrequencies = 4;
   int positionFeatures() const { return 3 + 4 * kFrequencies + 2; }
-  void encodePosition(Cell c, float* out) const;
+  void encodePosition(Cell c, Cell goal, float* out) const;
   void encodeRadio(const Observation& o, float* radio) const;
   void encodeUnseenRadio(float* radio) const;  // not reliable, every link at the floors
 

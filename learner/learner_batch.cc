@@ -56,7 +56,7 @@ ActionBatch LearnerBatch::start() {
 }
 
 Observation LearnerBatch::observationOf(const ObservationBatch& batch, std::size_t slot) const {
-  return skyroute::observationOf(batch, slot, grid_);
+  return skyroute::observationOf(batch, slot, grid_, scenario_.goal);
 }
 
 std::optional<EnvTick> LearnerBatch::tickOf(const ObservationBatch& batch, std::size_t slot) {

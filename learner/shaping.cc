@@ -18,13 +18,13 @@ ShapingPotential::ShapingPotential(const Scenario& scenario)
       grid_(scenario.grid) {}
 
 double ShapingPotential::atState(int state) const {
-  return enabled_ ? atCell(grid_.cellAt(state % grid_.cellCount())) : 0.0;
+  return enabled_ ? atCell(grid_.cellAt(state % grid_.cellCount()), goal_) : 0.0;
 }
 
-double ShapingPotential::atCell(Cell c) const {
+double ShapingPotential::atCell(Cell c, Cell goal) const {
   if (!enabled_) return 0.0;
-  const int dx = std::abs(c.x - goal_.x);
-  const int dy = std::abs(c.y - goal_.y);
+  const int dx = std::abs(c.x - goal.x);
+  const int dy = std::abs(c.y - goal.y);
   const double cells = diagonal_ ? std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy) : dx + dy;
   if (dx == 0 && dy == 0) return 0.0;
   return goal_reward_ - cost_per_cell_ * (cells - last_move_cells_);

@@ -30,8 +30,10 @@ class ShapingPotential {
   explicit ShapingPotential(const Scenario& scenario);
 
   bool enabled() const { return enabled_; }
-  double at(const Observation& o) const { return atCell(o.position); }
-  // Of world state `state` (layer * cells + cell).
+  // To the observation's own destination (a mission's, Observation::goal), so that the
+  // potential is of the state a learner that sees the destination is in.
+  double at(const Observation& o) const { return atCell(o.position, o.goal); }
+  // Of world state `state` (layer * cells + cell), to the scenario's destination.
   double atState(int state) const;
   // The shaped reward of a move from a state of potential `from` to `to`.
   double shape(double reward, double from, const Observation& to, bool terminated,
@@ -48,7 +50,7 @@ class ShapingPotential {
   double goal_reward_ = 0.0;
   Cell goal_;
   Grid grid_;
-  double atCell(Cell c) const;
+  double atCell(Cell c, Cell goal) const;
 };
 
 }  // namespace skyroute

@@ -63,6 +63,18 @@ GridWorld missionWorld(const GridWorld& base, const Mission& m) {
   return world;
 }
 
+std::vector<double> missionOptima(const Scenario& scenario, const GridWorld& base,
+                                  const std::vector<Mission>& missions) {
+  std::vector<double> optimum;
+  GridWorld world = base;
+  for (const Mission& m : missions) {
+    aimWorld(world, m);
+    optimum.push_back(
+        planOptimal(missionScenario(scenario, m), world, 1).greedy.stats.episode_return);
+  }
+  return optimum;
+}
+
 FleetPlan planFleetIndependent(const Scenario& scenario, const RadioMap& radio) {
   FleetPlan plan;
   plan.algorithm = kFleetIndependentName;

@@ -57,5 +57,8 @@ GridWorld missionWorld(const GridWorld& base, const Mission& m);
 // `world` (any mission's over the map) turned to mission `m` in place: a planner going
 // through the missions one by one holds one world, and so one transition table.
 void aimWorld(GridWorld& world, const Mission& m);
+// The exact optimum's return of each mission alone (planOptimal on its own world).
+std::vector<double> missionOptima(const Scenario& scenario, const GridWorld& base,
+                                  const std::vector<Mission>& missions);
 
 }  // namespace skyroute

@@ -188,6 +188,7 @@ Observation GridWorld::observe(int cell, int heading, double speed_mps,
   o.mdp_state = entry_;
   o.position = grid_.cellAt(cell % grid_.cellCount());
   o.position.z = cell / grid_.cellCount();
+  o.goal = grid_.cellAt(goal_);
   o.heading = heading;
   o.speed_mps = speed_mps;
   o.reliable = link.reliable;

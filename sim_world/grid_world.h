@@ -39,6 +39,7 @@ struct Observation {
   // (cell, serving cell) entry of the radio map's mobility legs (common/mobility_legs.h).
   int mdp_state = 0;
   Cell position;           // the same as column and row
+  Cell goal;               // the destination of the episode's mission (its layer 0)
   int heading = -1;        // the last move that changed the cell (kMoves index), -1 before any
   double speed_mps = 0.0;  // flight speed after a move, 0 while it has not moved
   bool reliable = false;   // the cell's centre is in the reliable zone
@@ -154,6 +155,7 @@ class GridWorld {
   int layerCount() const { return layers_; }
   // Over the destination, in any layer.
   bool isGoal(int state) const { return state % grid_.cellCount() == goal_; }
+  Cell goal() const { return grid_.cellAt(goal_); }
   int actionCount() const { return action_count_; }
   int startCell() const { return start_; }
   int maxSteps() const { return max_steps_; }

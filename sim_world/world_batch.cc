@@ -83,10 +83,12 @@ ObservationBatch WorldBatch::finish(const LinkReport& report) {
   return out;
 }
 
-Observation observationOf(const ObservationBatch& batch, std::size_t slot, const Grid& grid) {
+Observation observationOf(const ObservationBatch& batch, std::size_t slot, const Grid& grid,
+                          Cell goal) {
   Observation o;
   o.cell = batch.cell[slot];
   o.position = grid.cellAt(o.cell);
+  o.goal = goal;
   o.heading = batch.heading[slot];
   o.speed_mps = batch.speed_mps[slot];
   o.reliable = (batch.flags[slot] & kReliable) != 0;

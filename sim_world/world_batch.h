@@ -34,7 +34,8 @@ class WorldBatch {
 };
 
 // Slot `slot` of a batch as the Observation the world made (its links point into the
-// batch; no mdp_state).
-Observation observationOf(const ObservationBatch& batch, std::size_t slot, const Grid& grid);
+// batch; no mdp_state), the batch's worlds flying to `goal` (the scenario's).
+Observation observationOf(const ObservationBatch& batch, std::size_t slot, const Grid& grid,
+                          Cell goal);
 
 }  // namespace skyroute

@@ -28,7 +28,7 @@ endfunction()
 skyroute_test(common_test
   SOURCES common/scenario_test.cc common/geometry_test.cc common/rng_test.cc
           common/seeds_stats_test.cc common/geo_test.cc common/tower_list_test.cc
-          common/file_io_test.cc common/fleet_reader_test.cc
+          common/file_io_test.cc common/fleet_reader_test.cc common/mission_draw_test.cc
   LIBS skyroute_common ZLIB::ZLIB)
 
 skyroute_test(cellular_channel_test

@@ -99,7 +99,10 @@ int FederatedLearnerNode::train(std::uint32_t federation, const LearnerSlot& job
                                 const GridWorld& world, RunResult& out) {
   const FederationSpec& spec = run_.scenario.learning.federation;
   const LearnerSlot slot{job.algorithm, federatedLearnerSeed(job.seed, static_cast<int>(index_))};
-  FederatedLearner learner(job.algorithm, run_.scenario, world, job.seed, index_);
+  const std::vector<std::vector<Mission>> missions =
+      federationMissions(run_.scenario, spec.learners);
+  FederatedLearner learner(job.algorithm, run_.scenario, world, job.seed, index_,
+                           missions.empty() ? std::vector<Mission>{} : missions[index_]);
   int published = 0;
   bool done = false;
   for (std::uint32_t round = 0; !done; ++round) {

@@ -368,6 +368,14 @@ TEST(Scenario, LearningFederationBlock) {
   EXPECT_EQ(errorOf(tinyWith("learning:\n  federation: {rule: krum}\n")),
             "bad.yaml:11:22: learning.federation.rule: unknown value 'krum' (expected one of: "
             "fedavg, visit_weighted, trimmed_mean, median, minimum)");
+  EXPECT_EQ(s.learning.federation.missions, FederationMissions::kScenario);
+  EXPECT_EQ(errorOf(tinyWith("learning:\n  federation: {missions: fleet}\n")),
+            "bad.yaml:11:26: learning.federation.missions: fleet needs a fleet: block (its "
+            "missions are the learners')");
+  EXPECT_EQ(test::tinyScenario("learning:\n  federation: {missions: fleet}\n"
+                               "fleet:\n  generate: {count: 2}\n")
+                .learning.federation.missions,
+            FederationMissions::kFleet);
 }
 
 TEST(ScenarioErrors, BadSeedList) {

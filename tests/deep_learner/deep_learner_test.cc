@@ -50,12 +50,21 @@ TEST(DeepInputs, TheTakeOffCellByHand) {
   ASSERT_EQ(o.link_count, 1);
   EXPECT_FLOAT_EQ(x[22], static_cast<float>((o.links[0].rsrp_dbm + 100.0) / 40.0));
   EXPECT_FLOAT_EQ(x[23], static_cast<float>((o.links[0].rsrq_db + 12.0) / 7.5));
+  // The same cell in a world flying another mission, to (2, 0): the offsets are its.
+  const Observation other = t.world.forMission({0, 1}, 0, {2, 0}).reset(1);
+  EXPECT_EQ(other.goal, (Cell{2, 0}));
+  inputs.encode(other, x.data());
+  EXPECT_FLOAT_EQ(x[19], 0.4f);   // 2 cells east over 5
+  EXPECT_FLOAT_EQ(x[20], -0.2f);  // 1 cell south
+  EXPECT_FLOAT_EQ(x[0], -0.8f);
   // A state never flown has the reporting floors: (-140 + 100) / 40, (-19.5 + 12) / 7.5.
   inputs.encodeState(0, x.data());
   EXPECT_FLOAT_EQ(x[22], -1.0f);
   EXPECT_FLOAT_EQ(x[23], -1.0f);
   EXPECT_FLOAT_EQ(x[0], -0.8f);
   EXPECT_FLOAT_EQ(x[1], -2.0f / 3.0f);  // (0, 0): 2 (0.5) / 3 - 1
+  EXPECT_FLOAT_EQ(x[19], 0.8f);         // a state's offsets are to the scenario's destination
+  EXPECT_FLOAT_EQ(x[20], 0.2f);
   EXPECT_DOUBLE_EQ(deepRewardScale(t.scenario.rewards), 10.0);
 }
 

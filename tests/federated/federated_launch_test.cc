@@ -26,10 +26,11 @@ using ::testing::HasSubstr;
 
 class FederatedLaunch : public test::TempDirTest {
  protected:
-  // The small test map with `episodes` episodes and learning.federation `federation`.
-  std::string scenario(int episodes, const std::string& federation) {
+  // The small test map with `episodes` episodes and learning.federation `federation`,
+  // then `more` (blocks of its own).
+  std::string scenario(int episodes, const std::string& federation, const std::string& more = "") {
     std::string yaml = readFile(test::smallScenario(dir_, episodes));
-    yaml += "  federation: " + federation + "\n";
+    yaml += "  federation: " + federation + "\n" + more;
     const std::string path = (dir_ / "federated.yaml").string();
     std::ofstream(path) << yaml;
     return path;
@@ -75,6 +76,19 @@ TEST_F(FederatedLaunch, ADqnFederationOfProcessesGivesTheInProcessNetworks) {
   const std::string weights = readFile(dir_ / "dqn_dist" / "weights" / "dqn-seed1.pt");
   EXPECT_FALSE(weights.empty());
   EXPECT_TRUE(weights == readFile(dir_ / "dqn_inproc" / "weights" / "dqn-seed1.pt"));
+}
+
+// learning.federation.missions: fleet, a DQN federation of the fleet's four missions to
+// four destinations (learner 1 flying A and C, learner 2 B and D): the same bits over DDS.
+TEST_F(FederatedLaunch, ADqnFederationOfTheFleetsMissionsGivesTheInProcessNetworks) {
+  const std::string fleet =
+      "fleet:\n  missions:\n    - {id: A, start: [0, 1], goal: [11, 4]}\n"
+      "    - {id: B, start: [0, 5], goal: [11, 0]}\n    - {id: C, start: [11, 5], goal: [0, 0]}\n"
+      "    - {id: D, start: [2, 4], goal: [10, 2]}\n";
+  expectSameBitsBothWays(
+      "fleet", scenario(40, "{learners: 2, missions: fleet}", fleet) + " --algo dqn --seeds 2");
+  EXPECT_TRUE(readFile(dir_ / "fleet_dist" / "weights" / "dqn-seed2.pt") ==
+              readFile(dir_ / "fleet_inproc" / "weights" / "dqn-seed2.pt"));
 }
 #endif
 

@@ -11,6 +11,7 @@
 
 #include "common/error.h"
 #include "common/seeds.h"
+#include "federated/held_out.h"
 #include "federated/poisoning.h"
 #include "learner/training.h"
 #include "planner/exact_optimum.h"
@@ -102,9 +103,11 @@ TEST(Federation, TheSameSeedGivesTheSameBitsAndEveryLearnerEndsOnTheFleetsValues
 TEST(Federation, LearnersOfTheirOwnTakeOffsEachLearnTheirOwnMission) {
   const test::TestWorld t(test::kCorridorYaml);
   const std::vector<Cell> takeoffs = {t.scenario.start, Cell{0, 2}};
+  const std::vector<std::vector<Mission>> missions = {{{"A", takeoffs[0], t.scenario.goal}},
+                                                      {{"B", takeoffs[1], t.scenario.goal}}};
   const FederatedResult r =
       trainFederated("prioritized_sweeping", t.scenario, t.world, 2,
-                     spec(2, 10, AggregationKind::kMinimum), {{}, 0, {}, takeoffs});
+                     spec(2, 10, AggregationKind::kMinimum), {{}, 0, {}, missions, {}});
   for (std::size_t k = 0; k < 2; ++k) {
     Scenario own = t.scenario;
     own.start = takeoffs[k];
@@ -114,8 +117,81 @@ TEST(Federation, LearnersOfTheirOwnTakeOffsEachLearnTheirOwnMission) {
     EXPECT_EQ(r.learners[k].greedy.stats.episode_return, optimum.stats.episode_return) << k;
   }
   EXPECT_THROW(trainFederated("prioritized_sweeping", t.scenario, t.world, 2,
-                              spec(3, 10, AggregationKind::kMinimum), {{}, 0, {}, takeoffs}),
+                              spec(3, 10, AggregationKind::kMinimum), {{}, 0, {}, missions, {}}),
                UsageError);
+  // A table does not see the destination: a mission to another one is refused.
+  const std::vector<std::vector<Mission>> elsewhere = {missions[0],
+                                                       {{"C", takeoffs[1], Cell{3, 2}}}};
+  EXPECT_THROW(trainFederated("prioritized_sweeping", t.scenario, t.world, 2,
+                              spec(2, 10, AggregationKind::kMinimum), {{}, 0, {}, elsewhere, {}}),
+               UsageError);
+}
+
+// A learner of missions A, (0, 1) -> (4, 1), and B, (3, 1) -> (4, 1), flies A in its even
+// episodes and B in its odd ones, by steps as by episodes: an A episode takes at least 4
+// steps (the destination is 4 cells east), a B episode as few as 1, and the learned ones
+// do. Its held-out route is flown on the mission given, C from (1, 1): 3 steps east.
+TEST(Federation, ALearnerFliesItsMissionsInTurnAndAHeldOutOneOnDemand) {
+  const test::TestWorld t(test::kCorridorYaml);
+  const std::vector<std::vector<Mission>> missions = {
+      {{"A", t.scenario.start, t.scenario.goal}, {"B", Cell{3, 1}, t.scenario.goal}}};
+  const std::vector<Mission> held_out = {{"C", Cell{1, 1}, t.scenario.goal}};
+  for (const int round_steps : {0, 13}) {
+    const FederatedResult r = trainFederated(
+        "prioritized_sweeping", t.scenario, t.world, 3,
+        spec(1, 10, AggregationKind::kFedAvg, 0.2, round_steps), {{}, 0, {}, missions, held_out});
+    const std::vector<EpisodeRecord>& curve = r.learners[0].curve;
+    ASSERT_EQ(curve.size(), 400u);
+    int short_b = 0;
+    for (std::size_t e = 0; e < curve.size(); ++e) {
+      if (e % 2 == 0) {
+        EXPECT_GE(curve[e].steps, 4) << e;
+      }
+      short_b += e % 2 == 1 && curve[e].steps < 4 ? 1 : 0;
+    }
+    EXPECT_GT(short_b, 150) << round_steps;
+    EXPECT_EQ(curve.back().steps, 1) << round_steps;
+    EXPECT_EQ(r.learners[0].greedy.path.front(), t.scenario.start);  // its first mission's
+    ASSERT_EQ(r.held_out.size(), 1u);
+    ASSERT_EQ(r.held_out[0].size(), 1u);
+    EXPECT_EQ(r.held_out[0][0].path, (std::vector<Cell>{{1, 1}, {2, 1}, {3, 1}, {4, 1}}));
+  }
+}
+
+// learning.federation.missions: fleet deals the fleet's missions out to the learners in
+// turn: A, C to learner 0, B to learner 1; more learners than missions are refused.
+TEST(Federation, TheFleetsMissionsAreDealtToTheLearners) {
+  Scenario s = test::tinyScenario(
+      "fleet:\n  missions:\n    - {id: A, start: [0, 0], goal: [3, 2]}\n"
+      "    - {id: B, start: [3, 0], goal: [0, 2]}\n"
+      "    - {id: C, start: [0, 2], goal: [3, 0]}\n");
+  EXPECT_TRUE(federationMissions(s, 2).empty());  // missions: scenario, the default
+  s.learning.federation.missions = FederationMissions::kFleet;
+  const std::vector<std::vector<Mission>> dealt = federationMissions(s, 2);
+  ASSERT_EQ(dealt.size(), 2u);
+  ASSERT_EQ(dealt[0].size(), 2u);
+  EXPECT_EQ(dealt[0][0].id, "A");
+  EXPECT_EQ(dealt[0][1].id, "C");
+  ASSERT_EQ(dealt[1].size(), 1u);
+  EXPECT_EQ(dealt[1][0].id, "B");
+  EXPECT_THROW(federationMissions(s, 4), UsageError);
+}
+
+// Optima -10, -20, -5; routes of -11 (a gap of -10 %), one that does not arrive, and -5
+// (0 %): 2 of 3 reached, mean gap -5 %, worst -10 %, one within 5 %.
+TEST(HeldOut, ScoresByHand) {
+  std::vector<Rollout> flown(3);
+  flown[0].stats.reached_goal = flown[2].stats.reached_goal = true;
+  flown[0].stats.episode_return = -11.0;
+  flown[1].stats.episode_return = -1.0;  // not reached: not counted
+  flown[2].stats.episode_return = -5.0;
+  const HeldOutScore s = scoreHeldOut(flown, {-10.0, -20.0, -5.0});
+  EXPECT_EQ(s.missions, 3);
+  EXPECT_EQ(s.reached, 2);
+  EXPECT_DOUBLE_EQ(s.mean_gap_percent, -5.0);
+  EXPECT_DOUBLE_EQ(s.worst_gap_percent, -10.0);
+  EXPECT_EQ(s.within_5_percent, 1);
+  EXPECT_THROW(scoreHeldOut(flown, {-1.0}), std::invalid_argument);
 }
 
 TEST(Federation, AnUpdateOfTheWrongShapeOrNotFiniteIsCountedAndDroppedNeverApplied) {
@@ -129,7 +205,7 @@ TEST(Federation, AnUpdateOfTheWrongShapeOrNotFiniteIsCountedAndDroppedNeverAppli
     };
     const FederatedResult r =
         trainFederated("prioritized_sweeping", t.scenario, t.world, 3,
-                       spec(3, 50, AggregationKind::kFedAvg), {{}, 0, tamper, {}});
+                       spec(3, 50, AggregationKind::kFedAvg), {{}, 0, tamper, {}, {}});
     // Every one of learner 2's 8 updates dropped; learners 0 and 1 fly and share as a
     // federation of two: their flights, and the fleet's values, are the honest pair's.
     EXPECT_EQ(r.dropped, 8);
@@ -152,7 +228,7 @@ TEST(Federation, TheRobustRulesKeepEveryHonestLearnerNearTheOptimumDespiteALiar)
       if (learner == 4) poisonUpdate(update, Poison::kGarbage, liar);
     };
     const FederatedResult r = trainFederated("prioritized_sweeping", scenario, world, 1,
-                                             spec(5, 10, rule), {{}, 0, tamper, {}});
+                                             spec(5, 10, rule), {{}, 0, tamper, {}, {}});
     int within = 0;
     for (int k = 0; k < 4; ++k) {
       const EpisodeStats& s = r.learners[static_cast<std::size_t>(k)].greedy.stats;

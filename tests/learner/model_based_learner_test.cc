@@ -232,13 +232,20 @@ TEST(LearnedModel, HoldsOnlyTriedPairsAndTheirPredecessors) {
 // Potentials by hand on the corridor (tests/test_scenarios.h: goal (4, 1), rewards goal 10, move
 // -1, reliable -0.3): c = 0.3. Standard moves: from (0, 1), d = 4, L = 1: 10 - 0.3 x 3 = 9.1. Kings
 // moves from (0, 0) to (4, 1): d = 4 + (sqrt 2 - 1) = 3 + sqrt 2, L = sqrt 2: 10 - 0.3 x 3 = 9.1 as
-// well; over the goal 0.
+// well; over the goal 0. An observation flying to (2, 1) instead (a mission's own
+// destination): from (0, 1) d = 2, 10 - 0.3 x 1 = 9.7; the state's potential stays the
+// scenario's.
 TEST(Shaping, PotentialByHand) {
   Scenario s = parseScenario(test::kCorridorYaml, "corridor.yaml");
   s.learning.shaping = Shaping::kDistance;
   Observation o;
+  o.goal = s.goal;
   o.position = {0, 1};
   EXPECT_DOUBLE_EQ(ShapingPotential(s).at(o), 9.1);
+  o.goal = {2, 1};
+  EXPECT_DOUBLE_EQ(ShapingPotential(s).at(o), 9.7);
+  EXPECT_DOUBLE_EQ(ShapingPotential(s).atState(s.grid.index(o.position)), 9.1);
+  o.goal = s.goal;
   o.position = {4, 1, 0};
   EXPECT_EQ(ShapingPotential(s).at(o), 0.0);
   s.actions = ActionSet::kKings;
@@ -246,6 +253,7 @@ TEST(Shaping, PotentialByHand) {
   EXPECT_DOUBLE_EQ(ShapingPotential(s).at(o), 9.1);
   // shaped reward of a reliable step (1, 0) -> (2, 0) with gamma 1: -0.3 + Phi' - Phi
   Observation next;
+  next.goal = s.goal;
   next.position = {2, 0};
   o.position = {1, 0};
   const ShapingPotential p(s);
