@@ -152,9 +152,9 @@ inline constexpr Named<AggregationKind> kAggregationNames[] = {
 // round_steps steps of each (within its episodes); one learner is no federation.
 // `missions`: every learner flies the scenario's mission, or with `fleet` learner k flies
 // the fleet's missions k, k + K, k + 2K, ... in turn, one an episode.
-enum class FederationMissions { kScenario, kFleet };
+enum class FederationMissions { kScenario, kFromFleet };
 inline constexpr Named<FederationMissions> kFederationMissionNames[] = {
-    {"scenario", FederationMissions::kScenario}, {"fleet", FederationMissions::kFleet}};
+    {"scenario", FederationMissions::kScenario}, {"fleet", FederationMissions::kFromFleet}};
 struct FederationSpec {
   int learners = 1;
   int round_episodes = 10;

@@ -246,7 +246,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
   s.seeds = readSeeds(root);
   s.parallel_envs = static_cast<int>(root.integer("parallel_envs", 1, 1, 4096));
 
-  if (s.learning.federation.missions == FederationMissions::kFleet && !root.has("fleet"))
+  if (s.learning.federation.missions == FederationMissions::kFromFleet && !root.has("fleet"))
     root.child("learning")
         .child("federation")
         .child("missions")

@@ -37,6 +37,7 @@ struct LearnerTable {
   std::vector<double> values;
   std::vector<std::uint32_t> visits;
   std::uint64_t steps = 0;
+  bool network = false;  // its last update was a network's parameters (floats)
 };
 
 class AggregationRule {

@@ -102,10 +102,15 @@ void FederatedLearner::flySteps(int count) {
 
 std::string FederatedLearner::update(std::uint32_t round) {
   const std::vector<double>& own = *learner_->sharedValues();
-  // A network's every parameter is its flights' (each weighs as its steps so far).
-  if (network_)
+  // A network's every parameter is its flights' (each weighs as its steps so far), and
+  // changes every round: all of them, as the floats they are (model_update.h's kind 2).
+  if (network_) {
     std::fill(visits_.begin(), visits_.end(),
               static_cast<std::uint32_t>(std::min<std::uint64_t>(steps_, 0xffffffffu)));
+    ModelUpdate whole{id_, round, steps_, pairs(), false, {}, own, visits_};
+    whole.network = true;
+    return encodeUpdate(whole);
+  }
   if (fleet_values_.empty()) {
     sent_visits_ = visits_;
     return encodeUpdate(updateOf(id_, round, steps_, own, visits_, {}, {}));
@@ -183,6 +188,7 @@ bool Aggregator::receive(const std::string& bytes) {
     LearnerTable& table = tables_[at];
     applyUpdate(u, table.values, table.visits);
     table.steps = u.steps;
+    table.network = u.network;
     if (u.changed_only)
       changed_.insert(changed_.end(), u.index.begin(), u.index.end());
     else
@@ -205,6 +211,12 @@ std::string Aggregator::publish() {
     visits_.assign(pairs_, 0);
     for (const LearnerTable& t : tables_)
       for (std::size_t i = 0; i < visits_.size(); ++i) visits_[i] += t.visits[i];
+    // Networks' parameters are floats, and each learner rounds the fleet's to floats as it
+    // takes them up: rounded here instead, they travel as floats (kind 2), the same bits.
+    fleet.network = std::all_of(tables_.begin(), tables_.end(),
+                                [](const LearnerTable& t) { return t.network; });
+    if (fleet.network)
+      for (double& v : fleet_) v = static_cast<double>(static_cast<float>(v));
     fleet.values = fleet_;
     fleet.visits = visits_;
   } else {
@@ -243,7 +255,7 @@ std::uint32_t federatedPairs(const std::string& algorithm, const Scenario& scena
 }
 
 std::vector<std::vector<Mission>> federationMissions(const Scenario& scenario, int learners) {
-  if (scenario.learning.federation.missions != FederationMissions::kFleet) return {};
+  if (scenario.learning.federation.missions != FederationMissions::kFromFleet) return {};
   const std::vector<Mission>& fleet = scenario.fleet.missions;
   if (fleet.size() < static_cast<std::size_t>(learners))
     throw UsageError("learning.federation.missions: fleet has " + std::to_string(fleet.size()) +
@@ -304,8 +316,9 @@ FederatedResult trainFederated(const std::string& algorithm, const Scenario& sce
       round.update_bytes += static_cast<long long>(update.size());
       aggregator.receive(update);
     }
-    round.whole_table_bytes =
-        static_cast<long long>(learners.size() * wholeTableBytes(learners.front()->pairs()));
+    round.whole_table_bytes = static_cast<long long>(
+        learners.size() *
+        wholeTableBytes(learners.front()->pairs(), learners.front()->sharesNetwork()));
     const std::string fleet = aggregator.publish();
     round.fleet_bytes = static_cast<long long>(fleet.size());
     round.dropped = aggregator.dropped();

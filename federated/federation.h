@@ -71,6 +71,7 @@ class FederatedLearner {
   RunResult result();
 
   std::uint32_t pairs() const { return static_cast<std::uint32_t>(visits_.size()); }
+  bool sharesNetwork() const { return network_; }
 
  private:
   // Turns its world to the mission of the episode about to begin.

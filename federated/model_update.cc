@@ -1,5 +1,6 @@
 #include "federated/model_update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -17,6 +18,24 @@ void appendDouble(std::string& out, double v) {
   std::uint64_t bits = 0;
   std::memcpy(&bits, &v, sizeof bits);
   appendLittleEndian(out, bits, 8);
+}
+
+// Kind 2's values: a float's bits, and the check that the value is one (NaN is: the
+// receiver refuses it as for any kind).
+void appendFloat(std::string& out, double v) {
+  const auto f = static_cast<float>(v);
+  if (!std::isnan(v) && static_cast<double>(f) != v)
+    throw std::logic_error("a network update's value that is not a float");
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &f, sizeof bits);
+  appendLittleEndian(out, bits, 4);
+}
+
+double floatAt(const std::uint8_t* in) {
+  const auto bits = static_cast<std::uint32_t>(readLittleEndian(in, 4));
+  float f = 0.0f;
+  std::memcpy(&f, &bits, sizeof f);
+  return static_cast<double>(f);
 }
 
 double doubleAt(const std::uint8_t* in) {
@@ -59,7 +78,27 @@ ModelUpdate updateOf(std::uint32_t learner, std::uint32_t round, std::uint64_t s
   return update;
 }
 
+std::string encodeNetwork(const ModelUpdate& u) {
+  if (u.changed_only || u.visits.size() != u.values.size() ||
+      std::any_of(u.visits.begin(), u.visits.end(),
+                  [&](std::uint32_t n) { return n != u.visits.front(); }))
+    throw std::logic_error("a network update is every entry with one visit count");
+  std::string out(kMagic, 4);
+  out.push_back(static_cast<char>(kVersion));
+  out.push_back(2);
+  appendLittleEndian(out, 0, 2);
+  appendLittleEndian(out, u.learner, 4);
+  appendLittleEndian(out, u.round, 4);
+  appendLittleEndian(out, u.steps, 8);
+  appendLittleEndian(out, u.pairs, 4);
+  appendLittleEndian(out, u.values.size(), 4);
+  for (double v : u.values) appendFloat(out, v);
+  appendLittleEndian(out, u.visits.empty() ? 0 : u.visits.front(), 4);
+  return out;
+}
+
 std::string encodeUpdate(const ModelUpdate& u) {
+  if (u.network) return encodeNetwork(u);
   std::string out(kMagic, 4);
   out.push_back(static_cast<char>(kVersion));
   out.push_back(static_cast<char>(u.changed_only ? 1 : 0));
@@ -75,14 +114,15 @@ std::string encodeUpdate(const ModelUpdate& u) {
   return out;
 }
 
-std::size_t wholeTableBytes(std::uint32_t pairs) {
+std::size_t wholeTableBytes(std::uint32_t pairs, bool network) {
+  if (network) return kHeaderBytes + static_cast<std::size_t>(pairs) * 4 + 4;
   return kHeaderBytes + static_cast<std::size_t>(pairs) * (8 + 4);
 }
 
 ModelUpdate decodeUpdate(const std::string& bytes, std::uint32_t pairs) {
   const auto* in = reinterpret_cast<const std::uint8_t*>(bytes.data());
   if (bytes.size() < kHeaderBytes) throw std::invalid_argument("an update shorter than its header");
-  if (std::memcmp(in, kMagic, 4) != 0 || in[4] != kVersion || in[5] > 1)
+  if (std::memcmp(in, kMagic, 4) != 0 || in[4] != kVersion || in[5] > 2)
     throw std::invalid_argument("not a model update of version 1");
   ModelUpdate u;
   u.learner = static_cast<std::uint32_t>(readLittleEndian(in + 8, 4));
@@ -92,13 +132,15 @@ ModelUpdate decodeUpdate(const std::string& bytes, std::uint32_t pairs) {
   const auto entries = static_cast<std::size_t>(readLittleEndian(in + 28, 4));
   const bool sparse = in[5] == 1;
   u.changed_only = sparse;
+  u.network = in[5] == 2;
   if (u.pairs != pairs)
     throw std::invalid_argument("a table of " + std::to_string(u.pairs) + " entries, not " +
                                 std::to_string(pairs));
   if (entries > pairs || (!sparse && entries != pairs))
     throw std::invalid_argument("an update of " + std::to_string(entries) +
                                 " entries for a table of " + std::to_string(pairs));
-  const std::size_t expected = kHeaderBytes + entries * ((sparse ? 4 : 0) + 8 + 4);
+  const std::size_t expected =
+      u.network ? wholeTableBytes(pairs, true) : kHeaderBytes + entries * ((sparse ? 4 : 0) + 8 + 4);
   if (bytes.size() != expected)
     throw std::invalid_argument("an update of " + std::to_string(bytes.size()) + " bytes, not " +
                                 std::to_string(expected));
@@ -112,9 +154,14 @@ ModelUpdate decodeUpdate(const std::string& bytes, std::uint32_t pairs) {
     }
   }
   u.values.resize(entries);
-  for (std::size_t k = 0; k < entries; ++k, at += 8) {
-    u.values[k] = doubleAt(at);
+  const std::size_t value_bytes = u.network ? 4 : 8;
+  for (std::size_t k = 0; k < entries; ++k, at += value_bytes) {
+    u.values[k] = u.network ? floatAt(at) : doubleAt(at);
     if (!std::isfinite(u.values[k])) throw std::invalid_argument("a value that is not finite");
+  }
+  if (u.network) {
+    u.visits.assign(entries, static_cast<std::uint32_t>(readLittleEndian(at, 4)));
+    return u;
   }
   u.visits.resize(entries);
   for (std::size_t k = 0; k < entries; ++k, at += 4)

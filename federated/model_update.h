@@ -9,7 +9,10 @@
 // (the table's size), entries u32; for kind 1 the entries' indices u32 x entries, then
 // values f64 x entries and visits u32 x entries. The fleet's values travel the same way
 // (learner = kFleet, steps 0), with every learner's visits summed: an entry nobody took
-// (0) says nothing, and a learner keeps its own value there.
+// (0) says nothing, and a learner keeps its own value there. Kind 2 is a network's
+// parameters (ModelUpdate::network): every entry, values f32 x entries (each exactly a
+// float, as the parameters are), then one visits u32 for all (every parameter weighs as
+// the learner's steps): 4 bytes an entry instead of 12.
 #pragma once
 
 #include <cstdint>
@@ -28,6 +31,9 @@ struct ModelUpdate {
   std::vector<std::uint32_t> index;
   std::vector<double> values;
   std::vector<std::uint32_t> visits;
+  // A network's parameters (kind 2): every entry, each value a float, one visit count
+  // (visits all equal).
+  bool network = false;
 };
 
 inline constexpr std::uint32_t kFleet = 0xffffffffu;
@@ -39,9 +45,12 @@ ModelUpdate updateOf(std::uint32_t learner, std::uint32_t round, std::uint64_t s
                      const std::vector<double>& known_values,
                      const std::vector<std::uint32_t>& known_visits);
 
+// Throws std::logic_error for a network update that is not one (changed entries, a value
+// that is not a float, visits that differ).
 std::string encodeUpdate(const ModelUpdate& update);
-// The encoded size of an update of every entry of a table of `pairs` entries.
-std::size_t wholeTableBytes(std::uint32_t pairs);
+// The encoded size of an update of every entry of a table of `pairs` entries, of a
+// network's parameters with `network`.
+std::size_t wholeTableBytes(std::uint32_t pairs, bool network = false);
 // Throws std::invalid_argument saying what is wrong: a short or long buffer, another
 // magic or version, indices out of range or not ascending, a table of another size than
 // `pairs` (the receiver's), a value that is not finite.

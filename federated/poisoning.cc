@@ -23,6 +23,7 @@ void poisonUpdate(std::string& update, Poison poison, Rng& rng, double scale) {
   ModelUpdate lie = decodeUpdate(update, pairs);
   switch (poison) {
     case Poison::kGarbage:
+      lie.network = false;  // values that are not floats, as a table's
       lie.changed_only = false;
       lie.index.clear();
       lie.values.resize(pairs);
@@ -34,6 +35,7 @@ void poisonUpdate(std::string& update, Poison poison, Rng& rng, double scale) {
       if (!lie.values.empty()) lie.values.front() = std::nan("");
       break;
     case Poison::kWrongShape:
+      lie.network = false;
       lie.pairs = pairs - 1;
       lie.changed_only = false;
       lie.index.clear();

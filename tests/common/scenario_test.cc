@@ -375,7 +375,7 @@ TEST(Scenario, LearningFederationBlock) {
   EXPECT_EQ(test::tinyScenario("learning:\n  federation: {missions: fleet}\n"
                                "fleet:\n  generate: {count: 2}\n")
                 .learning.federation.missions,
-            FederationMissions::kFleet);
+            FederationMissions::kFromFleet);
 }
 
 TEST(ScenarioErrors, BadSeedList) {

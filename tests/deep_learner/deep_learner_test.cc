@@ -214,6 +214,12 @@ TEST(DeepLearners, DqnFederatesItsNetwork) {
   const FederatedResult b = trainFederated("dqn", t.scenario, t.world, 1, spec);
   EXPECT_TRUE(a.learners[1].weights == b.learners[1].weights);
   EXPECT_EQ(a.rounds.size(), b.rounds.size());
+  // Each round's updates and the fleet's network travel as floats, 4 bytes a parameter.
+  const auto parameters = static_cast<std::uint32_t>(own.size());
+  for (const FederatedRound& round : a.rounds) {
+    EXPECT_EQ(round.update_bytes, 2 * static_cast<long long>(wholeTableBytes(parameters, true)));
+    EXPECT_EQ(round.fleet_bytes, static_cast<long long>(wholeTableBytes(parameters, true)));
+  }
 }
 
 class DeepWeights : public test::TempDirTest {};

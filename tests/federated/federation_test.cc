@@ -166,7 +166,7 @@ TEST(Federation, TheFleetsMissionsAreDealtToTheLearners) {
       "    - {id: B, start: [3, 0], goal: [0, 2]}\n"
       "    - {id: C, start: [0, 2], goal: [3, 0]}\n");
   EXPECT_TRUE(federationMissions(s, 2).empty());  // missions: scenario, the default
-  s.learning.federation.missions = FederationMissions::kFleet;
+  s.learning.federation.missions = FederationMissions::kFromFleet;
   const std::vector<std::vector<Mission>> dealt = federationMissions(s, 2);
   ASSERT_EQ(dealt.size(), 2u);
   ASSERT_EQ(dealt[0].size(), 2u);

@@ -27,6 +27,39 @@ TEST(ModelUpdate, AFirstUpdateCarriesEveryEntryAndReadsBackBitForBit) {
   EXPECT_EQ(back.visits, visits);
 }
 
+// A network's parameters (kind 2): 32 bytes of header, 4 an entry, one visit count of 4;
+// the floats back bit for bit; a value that is not a float, changed entries or visits
+// that differ are not a network update; a NaN is refused by the reader; a wrong length too.
+TEST(ModelUpdate, ANetworksParametersTravelAsFloatsWithOneVisitCount) {
+  ModelUpdate u{1, 2, 300, 3, false, {}, {0.5, -0.1f, 1e-8f}, {300, 300, 300}};
+  u.network = true;
+  const std::string bytes = encodeUpdate(u);
+  EXPECT_EQ(bytes.size(), 32u + 3u * 4u + 4u);
+  EXPECT_EQ(bytes.size(), wholeTableBytes(3, true));
+  EXPECT_EQ(static_cast<int>(bytes[5]), 2);
+  const ModelUpdate back = decodeUpdate(bytes, 3);
+  EXPECT_TRUE(back.network);
+  EXPECT_FALSE(back.changed_only);
+  EXPECT_EQ(back.values, u.values);
+  EXPECT_EQ(back.visits, u.visits);
+  EXPECT_EQ(back.steps, 300u);
+  ModelUpdate not_float = u;
+  not_float.values[1] = 0.1;  // not a float
+  EXPECT_THROW(encodeUpdate(not_float), std::logic_error);
+  ModelUpdate uneven = u;
+  uneven.visits[2] = 1;
+  EXPECT_THROW(encodeUpdate(uneven), std::logic_error);
+  ModelUpdate nan = u;
+  nan.values[0] = std::nan("");
+  try {
+    decodeUpdate(encodeUpdate(nan), 3);
+    ADD_FAILURE() << "a NaN was read";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "a value that is not finite");
+  }
+  EXPECT_THROW(decodeUpdate(bytes.substr(0, bytes.size() - 1), 3), std::invalid_argument);
+}
+
 TEST(ModelUpdate, OnlyTheChangedEntriesTravelWhenThatIsSmaller) {
   std::vector<double> known(8, 0.0), values(8, 0.0);
   std::vector<std::uint32_t> known_visits(8, 1), visits(8, 1);
