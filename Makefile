@@ -77,6 +77,11 @@ bench: build
 	$(BUILD)/bin/bench_federated --rules minimum --learners 1,2,4,8 --round-steps 50 --spread
 	$(BUILD)/bin/bench_federated --map paper --learners 5 --poisoned 1 \
 	  --rules fedavg,visit_weighted,trimmed_mean,median,minimum
+	$(BUILD)/bin/bench_generalisation --scenario tests/data/small.yaml --missions-per-learner 6 \
+	  --held-out 8 --episodes 1000 --round-episodes 10 --min-trip-m 500
+	$(BUILD)/bin/bench_generalisation --scenario tests/data/small.yaml --missions-per-learner 2 \
+	  --held-out 10 --episodes 1000 --round-episodes 10 --min-trip-m 750
+	$(BUILD)/bin/bench_generalisation --seeds 1
 	$(BUILD)/bin/bench_fleet --map 20000:100 --uavs 10 --header
 	$(BUILD)/bin/bench_fleet --map 20000:100 --uavs 30
 	$(BUILD)/bin/bench_fleet --map 20000:100 --uavs 100

@@ -70,7 +70,8 @@ int run(const Options& o) {
        {training},
        o.learners * o.episodes}};
   std::string table =
-      "| learner | episodes per learner | held-out reached | mean gap (reached) | within 5 % "
+      "| learner | episodes per learner | held-out reached | mean gap (of the seeds reaching) | "
+      "within 5 % "
       "| own first mission reached | time |\n|---|---|---|---|---|---|---|\n";
   std::printf("%s: %zu training missions, %zu held out, %d seeds\n%s", scenario.name.c_str(),
               training.size(), held_out.size(), o.seeds, table.c_str());
@@ -95,16 +96,19 @@ int run(const Options& o) {
       s.seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
       const skyroute::HeldOutScore score = skyroute::scoreHeldOut(r.held_out[0], held_optimum);
       s.reached.push_back(score.reached);
-      s.mean_gap.push_back(score.mean_gap_percent);
+      if (score.reached > 0) s.mean_gap.push_back(score.mean_gap_percent);  // of seeds reaching
       s.within.push_back(score.within_5_percent);
       s.own_reached.push_back(r.learners[0].greedy.stats.reached_goal ? 1.0 : 0.0);
     }
     double own_reached = 0.0;
     for (double v : s.own_reached) own_reached += v;
+    char gap[64] = "-";
+    if (!s.mean_gap.empty())
+      std::snprintf(gap, sizeof gap, "%+.2f %% (%zu seeds)", median(s.mean_gap), s.mean_gap.size());
     char row[512];
-    std::snprintf(row, sizeof row, "| %s | %d | %.0f/%zu | %+.2f %% | %.0f | %.0f/%d | %.1f s |\n",
-                  arm.name.c_str(), arm.episodes, median(s.reached), held_out.size(),
-                  median(s.mean_gap), median(s.within), own_reached, o.seeds, median(s.seconds));
+    std::snprintf(row, sizeof row, "| %s | %d | %.0f/%zu | %s | %.0f | %.0f/%d | %.1f s |\n",
+                  arm.name.c_str(), arm.episodes, median(s.reached), held_out.size(), gap,
+                  median(s.within), own_reached, o.seeds, median(s.seconds));
     if (progress) std::fprintf(stderr, "\r\033[K");
     std::printf("%s", row);
     std::fflush(stdout);

@@ -78,36 +78,38 @@ ModelUpdate updateOf(std::uint32_t learner, std::uint32_t round, std::uint64_t s
   return update;
 }
 
+namespace {
+
+// The header of an update of `kind` (0 every entry, 1 changed entries, 2 a network).
+std::string headerOf(const ModelUpdate& u, std::uint8_t kind) {
+  std::string out(kMagic, 4);
+  out.push_back(static_cast<char>(kVersion));
+  out.push_back(static_cast<char>(kind));
+  appendLittleEndian(out, 0, 2);
+  appendLittleEndian(out, u.learner, 4);
+  appendLittleEndian(out, u.round, 4);
+  appendLittleEndian(out, u.steps, 8);
+  appendLittleEndian(out, u.pairs, 4);
+  appendLittleEndian(out, u.values.size(), 4);
+  return out;
+}
+
 std::string encodeNetwork(const ModelUpdate& u) {
   if (u.changed_only || u.visits.size() != u.values.size() ||
       std::any_of(u.visits.begin(), u.visits.end(),
                   [&](std::uint32_t n) { return n != u.visits.front(); }))
     throw std::logic_error("a network update is every entry with one visit count");
-  std::string out(kMagic, 4);
-  out.push_back(static_cast<char>(kVersion));
-  out.push_back(2);
-  appendLittleEndian(out, 0, 2);
-  appendLittleEndian(out, u.learner, 4);
-  appendLittleEndian(out, u.round, 4);
-  appendLittleEndian(out, u.steps, 8);
-  appendLittleEndian(out, u.pairs, 4);
-  appendLittleEndian(out, u.values.size(), 4);
+  std::string out = headerOf(u, 2);
   for (double v : u.values) appendFloat(out, v);
   appendLittleEndian(out, u.visits.empty() ? 0 : u.visits.front(), 4);
   return out;
 }
 
+}  // namespace
+
 std::string encodeUpdate(const ModelUpdate& u) {
   if (u.network) return encodeNetwork(u);
-  std::string out(kMagic, 4);
-  out.push_back(static_cast<char>(kVersion));
-  out.push_back(static_cast<char>(u.changed_only ? 1 : 0));
-  appendLittleEndian(out, 0, 2);
-  appendLittleEndian(out, u.learner, 4);
-  appendLittleEndian(out, u.round, 4);
-  appendLittleEndian(out, u.steps, 8);
-  appendLittleEndian(out, u.pairs, 4);
-  appendLittleEndian(out, u.values.size(), 4);
+  std::string out = headerOf(u, u.changed_only ? 1 : 0);
   for (std::uint32_t i : u.index) appendLittleEndian(out, i, 4);
   for (double v : u.values) appendDouble(out, v);
   for (std::uint32_t n : u.visits) appendLittleEndian(out, n, 4);
@@ -139,8 +141,8 @@ ModelUpdate decodeUpdate(const std::string& bytes, std::uint32_t pairs) {
   if (entries > pairs || (!sparse && entries != pairs))
     throw std::invalid_argument("an update of " + std::to_string(entries) +
                                 " entries for a table of " + std::to_string(pairs));
-  const std::size_t expected =
-      u.network ? wholeTableBytes(pairs, true) : kHeaderBytes + entries * ((sparse ? 4 : 0) + 8 + 4);
+  const std::size_t expected = u.network ? wholeTableBytes(pairs, true)
+                                         : kHeaderBytes + entries * ((sparse ? 4 : 0) + 8 + 4);
   if (bytes.size() != expected)
     throw std::invalid_argument("an update of " + std::to_string(bytes.size()) + " bytes, not " +
                                 std::to_string(expected));
