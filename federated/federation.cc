@@ -31,7 +31,13 @@ FederatedLearner::FederatedLearner(const std::string& algorithm, const Scenario&
     throw UsageError("learner '" + algorithm + "' cannot federate its values");
   if (!missions_.empty()) {
     const Mission& first = missions_.front();
-    world_.retarget(first.start, first.start.z, first.goal);
+    try {
+      world_.retarget(first.start, first.start.z, first.goal);
+    } catch (const std::logic_error&) {
+      throw UsageError(
+          "learners of missions of their own need a world without mobility legs "
+          "(rewards.handover and rewards.rlf are 0): the legs are one take-off's own");
+    }
   }
   for (const Mission& m : missions_)
     if (!network_ && (m.goal.x != scenario.goal.x || m.goal.y != scenario.goal.y))
