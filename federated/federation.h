@@ -11,7 +11,9 @@
 // parameters instead (Learner::sharesNetwork): every parameter weighs as the learner's
 // steps so far, so fedavg and visit_weighted are FedAvg's step-weighted mean (McMahan et
 // al. 2017) and median / trimmed_mean are coordinate-wise; the learners start from
-// learner 0's network. Here the K learners run on threads and
+// learner 0's network, and their parameters travel as floats. A learner flies the
+// scenario's mission, or missions of its own in turn (FederationHooks::missions,
+// learning.federation.missions: fleet). Here the K learners run on threads and
 // the updates pass by hand as bytes, the form the topics carry them in; the learners and
 // the aggregator as DDS processes (federated/node/) make the same calls in the same order
 // (the aggregator takes a round's updates in learner order), so they give the same bits.
