@@ -49,6 +49,31 @@ std::string HeartbeatWatch::silenceText() const {
   return seconds(limits_.silence);
 }
 
+std::optional<std::string> HeartbeatWatch::startStalled(
+    Clock::time_point now, const std::function<bool(const std::string&)>& running,
+    const std::set<std::string>& up_unheard) {
+  std::string unheard;
+  for (const auto& [name, w] : watched_) {
+    if (!running(name)) continue;
+    const bool waiting = w.last ? w.last->busy.empty() : up_unheard.count(name) > 0;
+    if (!waiting) {
+      all_waiting_since_.reset();
+      return std::nullopt;
+    }
+    if (!w.last) unheard += (unheard.empty() ? "" : ", ") + name;
+  }
+  if (!all_waiting_since_) all_waiting_since_ = now;
+  if (now - *all_waiting_since_ < kStartStallWindow) return std::nullopt;
+  return "the secured start stalled: every process has waited " + seconds(kStartStallWindow) +
+         " for its peers and the run has not begun (" +
+         (unheard.empty() ? std::string("every process answers the launcher, so two of them "
+                                        "did not finish their DDS Security handshake")
+                          : unheard +
+                                " is up but the launcher never heard it: their DDS "
+                                "Security handshake did not finish") +
+         "; Fast DDS 2.9 does not restart a stalled handshake)";
+}
+
 std::optional<Stall> HeartbeatWatch::stalled(
     Clock::time_point now, const std::function<bool(const std::string&)>& running) const {
   for (const auto& [name, w] : watched_) {

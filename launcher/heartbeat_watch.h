@@ -16,6 +16,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,16 @@ class HeartbeatWatch {
   std::vector<std::string> notices(Clock::time_point now,
                                    const std::function<bool(const std::string&)>& running);
   std::string silenceText() const;  // "3.0 s"
+  // Whether a secured run's start has stalled (issue 30): Fast DDS 2.9 does not restart
+  // a DDS Security handshake that stalls, so two processes can wait for each other for
+  // ever. The sign: for kStartStallWindow every running process has been waiting (its
+  // last beat in no long step) or is up but never heard (`up_unheard`: its log names its
+  // identity, so its participant exists), while the run has not begun (the caller asks
+  // only then). Returns the sentence to say; nothing while any process is busy.
+  static constexpr std::chrono::milliseconds kStartStallWindow{10000};
+  std::optional<std::string> startStalled(Clock::time_point now,
+                                          const std::function<bool(const std::string&)>& running,
+                                          const std::set<std::string>& up_unheard);
   // Whether a heartbeat of `name` has been heard since it was started.
   bool heardFrom(const std::string& name) const {
     const auto it = watched_.find(name);
@@ -80,6 +91,7 @@ class HeartbeatWatch {
   WatchLimits limits_;
   std::map<std::string, Watched> watched_;
   std::vector<std::string> notices_;
+  std::optional<Clock::time_point> all_waiting_since_;  // for startStalled
 };
 
 }  // namespace skyroute

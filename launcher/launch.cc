@@ -32,6 +32,8 @@ using SteadyClock = std::chrono::steady_clock;
 
 constexpr auto kPoll = std::chrono::milliseconds(20);
 constexpr auto kStopGrace = std::chrono::milliseconds(2000);
+// A secured start that stalls is tried again, up to this many starts in all.
+constexpr int kStartAttempts = 3;
 
 // The full path of `program` as the shell would find it on $PATH.
 std::string findProgram(const std::string& program, const char* option = "--via") {
@@ -265,11 +267,42 @@ Experiment Launch::run(std::ostream& progress_out) {
   installStopSignals();
   DomainLock domain_lock;
   if (domain_ < 0) domain_ = reserveDomain(domain_lock);
-  std::vector<std::unique_ptr<ChildProcess>> children;
-  const StopChildren stop_all{children, kStopGrace};
   fs::create_directories(log_dir_);
   if (!record_dir_.empty()) fs::create_directories(record_dir_);
   const auto started = SteadyClock::now();
+  announce(progress_out);
+  for (int attempt = 1;; ++attempt) {
+    // Only a secured lockstep run's start is known to stall so (issue 30); the last
+    // attempt fails as any run does.
+    const bool may_restart =
+        !options_.security.empty() && federationLearners() <= 1 && attempt < kStartAttempts;
+    try {
+      Experiment experiment = runOnce(progress_out, may_restart);
+      experiment.seconds = std::chrono::duration<double>(SteadyClock::now() - started).count();
+      return experiment;
+    } catch (const StartStalled& e) {
+      progress_out << e.what() << "; starting every process again (attempt " << attempt + 1
+                   << " of " << kStartAttempts << ")" << std::endl;
+      setAsideAttempt(attempt);
+    }
+  }
+}
+
+void Launch::setAsideAttempt(int attempt) const {
+  // The logs are kept (NAME.attempt-1.log); the run file held nothing of the run yet.
+  const std::string suffix = ".attempt-" + std::to_string(attempt) + ".log";
+  for (const auto& entry : fs::directory_iterator(log_dir_)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() == ".log" && name.find(".attempt-") == std::string::npos)
+      fs::rename(entry.path(), log_dir_ / (entry.path().stem().string() + suffix));
+  }
+  if (options_.record.empty()) return;
+  for (const char* tail : {"", "-wal", "-shm", "-journal"}) fs::remove(options_.record + tail);
+}
+
+Experiment Launch::runOnce(std::ostream& progress_out, bool restart_stalled_start) {
+  std::vector<std::unique_ptr<ChildProcess>> children;
+  const StopChildren stop_all{children, kStopGrace};
   const auto complete = [&](const RunContents& run) {
     return run.optimum && run.policies.size() == request_.learners().size();
   };
@@ -281,8 +314,8 @@ Experiment Launch::run(std::ostream& progress_out) {
                  options_.security);
   watch.run().algorithms = request_.algorithms;
   watch.run().seeds = request_.runSeeds();
+  if (restart_stalled_start) watch.restartStalledStart();
 
-  announce(progress_out);
   startProcesses(children);
   watch.watchStarted();
 
@@ -304,6 +337,9 @@ Experiment Launch::run(std::ostream& progress_out) {
       std::this_thread::sleep_for(kPoll);
     }
     if (!watch.shutdownSeen() || !complete(watch.run())) watch.awaitEveryPolicy();
+  } catch (const StartStalled&) {
+    progress.reset();
+    throw;
   } catch (const RunFailed& e) {
     // Named the moment it is known; stopping the others (up to 2 s for a frozen one)
     // comes after.
@@ -314,11 +350,8 @@ Experiment Launch::run(std::ostream& progress_out) {
   progress.reset();
   recording_failure_ = watch.recordingFailure();
   const RunContents& run = watch.run();
-  Experiment experiment =
-      experimentFromPolicies(request_.algorithms, request_.runSeeds(), run.policies, *run.optimum,
-                             run.channel_model.empty() ? "?" : run.channel_model);
-  experiment.seconds = std::chrono::duration<double>(SteadyClock::now() - started).count();
-  return experiment;
+  return experimentFromPolicies(request_.algorithms, request_.runSeeds(), run.policies,
+                                *run.optimum, run.channel_model.empty() ? "?" : run.channel_model);
 }
 
 }  // namespace skyroute

@@ -5,6 +5,8 @@
 // --learners K above 1) is skyroute-channel, K skyroute-learner --learner-index (each
 // flying its own environments) and skyroute-aggregator instead (federated/node/). A process that
 // exits badly, stops answering or aborts the run stops every other one, and is named.
+// A secured run's start that stalls (launcher/heartbeat_watch.h, startStalled) starts
+// every process again, up to three starts in all.
 #pragma once
 
 #include <filesystem>
@@ -110,6 +112,11 @@ class Launch {
   const std::vector<std::string>* viaOf(const std::string& name) const;
   // Whether every process of the role runs --via a command (its role folder is not here).
   bool everyProcessVia(const std::string& role) const;
+  // One start of every process and the run until it ends; a secured start that stalls
+  // throws StartStalled when `restart_stalled_start`.
+  Experiment runOnce(std::ostream& progress_out, bool restart_stalled_start);
+  // After a stalled start: its logs renamed NAME.attempt-N.log, its run file removed.
+  void setAsideAttempt(int attempt) const;
   // The placement notes and the memory the run will hold, before anything starts.
   void announce(std::ostream& progress_out) const;
 

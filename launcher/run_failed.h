@@ -21,4 +21,11 @@ class RunFailed : public std::runtime_error {
   bool reported_;
 };
 
+// A secured run whose start stalled before anything ran (HeartbeatWatch::startStalled):
+// the launcher may start every process again.
+class StartStalled : public RunFailed {
+ public:
+  explicit StartStalled(const std::string& what) : RunFailed(what, 1) {}
+};
+
 }  // namespace skyroute

@@ -147,6 +147,7 @@ void RunWatch::takeRecords(std::atomic<long long>& episodes_done) {
   takeAll<msg::Control>(control_reader_, [&](const msg::Control& m, const auto&) {
     if (m.run_id() != run_id_) return;
     if (m.command() == command::kShutdown) shutdown_seen_ = true;
+    if (m.command() == command::kReady && m.sender() == "skyroute-world") world_ready_ = true;
     if (m.command() == command::kAbort && !abort_reason_) {
       abort_reason_ = m.sender() + " aborted the run: " + m.reason();
       abort_sender_ = m.sender();
@@ -220,8 +221,20 @@ void RunWatch::checkDeployments() {
   }
 }
 
+void RunWatch::checkStart() {
+  if (!restart_stalled_start_ || world_ready_ || identity_.empty()) return;
+  std::set<std::string> up_unheard;
+  for (const std::string& name : same_deployment_)
+    if (!beats_.heardFrom(name)) up_unheard.insert(name);
+  const auto stalled = beats_.startStalled(
+      SteadyClock::now(), [&](const std::string& name) { return runningChild(name) != nullptr; },
+      up_unheard);
+  if (stalled) throw StartStalled(*stalled);
+}
+
 void RunWatch::checkPeers() {
   checkDeployments();
+  checkStart();
   for (const std::string& name : peers_->takeDropped()) {
     if (ChildProcess* child = runningChild(name)) {
       if (name == kRecorder) {

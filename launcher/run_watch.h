@@ -36,6 +36,9 @@ class RunWatch {
            const std::string& security = "");
   ~RunWatch();
 
+  // From now on a secured start that stalls (HeartbeatWatch::startStalled) throws
+  // StartStalled, until the world says it is ready (a lockstep run's start).
+  void restartStalledStart() { restart_stalled_start_ = true; }
   // Every child started so far is watched from now on.
   void watchStarted();
   // The lines to print since the last call: a process gone quiet, one heard again.
@@ -61,6 +64,7 @@ class RunWatch {
   // launcher's: its role folder is of another deployment (on its host), and it will
   // never authenticate. Named at once instead of after --timeout.
   void checkDeployments();
+  void checkStart();
   bool allExited();
   ChildProcess* runningChild(const std::string& name);
   // A recorder that fails (aborts, exits badly, stops answering) fails the run, unless
@@ -84,6 +88,8 @@ class RunWatch {
   std::string identity_;    // the launcher's identity CA fingerprint; empty: unsecured
   std::set<std::string> same_deployment_;  // processes whose log showed the launcher's
   bool shutdown_seen_ = false;
+  bool restart_stalled_start_ = false;
+  bool world_ready_ = false;                 // the lockstep run has begun
   std::optional<std::string> abort_reason_;  // the first process to give up, and why
   std::string abort_sender_;
   std::optional<std::string> recording_failure_;

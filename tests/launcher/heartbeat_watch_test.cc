@@ -114,5 +114,55 @@ TEST(HeartbeatNotices, AQuietProcessIsWaitedForUpToThePeerTimeoutAndItsReturnIsS
             "skyroute-channel stopped answering: no heartbeat for 10.0 s (at tick 41)");
 }
 
+// Issue 30: a secured start whose DDS Security handshake stalls waits for ever; the sign
+// is ten seconds in which every process only waits. A long step (building a map) is not
+// waiting, and resets the count.
+TEST_F(HeartbeatRules, TenSecondsInWhichEveryProcessOnlyWaitsIsAStalledStart) {
+  const auto stalledAt = [&](long long at_ms, const std::set<std::string>& up_unheard = {}) {
+    return watch_.startStalled(
+        t0_ + ms(at_ms), [&](const std::string& name) { return running_.count(name) > 0; },
+        up_unheard);
+  };
+  beat("skyroute-world", 1000, 0, 0, "starting");
+  EXPECT_FALSE(stalledAt(1000));  // the world is starting, the channel not heard
+  beat("skyroute-world", 2000, 0, 0);
+  beat("skyroute-channel", 2000, 0, 0, "building the radio map");
+  EXPECT_FALSE(stalledAt(2000));
+  beat("skyroute-channel", 3000, 0, 0);
+  EXPECT_FALSE(stalledAt(3000));  // both wait from here
+  EXPECT_FALSE(stalledAt(12999));
+  const auto said = stalledAt(13000);
+  ASSERT_TRUE(said);
+  EXPECT_EQ(*said,
+            "the secured start stalled: every process has waited 10.0 s for its peers and the "
+            "run has not begun (every process answers the launcher, so two of them did not "
+            "finish their DDS Security handshake; Fast DDS 2.9 does not restart a stalled "
+            "handshake)");
+  beat("skyroute-world", 13500, 0, 0, "building the environments");
+  EXPECT_FALSE(stalledAt(13500));  // busy: the count starts again
+  beat("skyroute-world", 14000, 0, 0);
+  EXPECT_FALSE(stalledAt(14000));
+  EXPECT_FALSE(stalledAt(23999));
+  EXPECT_TRUE(stalledAt(24000));
+}
+
+TEST_F(HeartbeatRules, AProcessUpButNeverHeardWaitsOnlyWhenItsLogSaysItIsUp) {
+  const auto stalledAt = [&](long long at_ms, const std::set<std::string>& up_unheard) {
+    return watch_.startStalled(
+        t0_ + ms(at_ms), [&](const std::string& name) { return running_.count(name) > 0; },
+        up_unheard);
+  };
+  beat("skyroute-world", 1000, 0, 0);
+  EXPECT_FALSE(stalledAt(1000, {}));
+  EXPECT_FALSE(stalledAt(20000, {}));  // the channel may not have started yet
+  EXPECT_FALSE(stalledAt(20000, {"skyroute-channel"}));
+  const auto said = stalledAt(30000, {"skyroute-channel"});
+  ASSERT_TRUE(said);
+  EXPECT_THAT(*said, HasSubstr("(skyroute-channel is up but the launcher never heard it: their "
+                               "DDS Security handshake did not finish;"));
+  running_.erase("skyroute-channel");  // one that has exited is not waited on
+  EXPECT_TRUE(stalledAt(40000, {}));
+}
+
 }  // namespace
 }  // namespace skyroute

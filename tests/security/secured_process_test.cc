@@ -179,5 +179,38 @@ TEST_F(SecuredProcess, AProcessOnAnotherHostWithAnotherDeploymentIsNamedAtOnce) 
   EXPECT_THAT(run.output, Not(HasSubstr("sent no heartbeat")));  // not after --timeout
 }
 
+// Issue 30 item 13: under load a secured launch could hang at its start, two processes
+// waiting for each other for ever (a DDS Security handshake that Fast DDS 2.9 does not
+// restart), until --timeout failed the run. Now ten seconds in which every process only
+// waits is a stalled start: every process is started again, saying so, and the run ends
+// with the in-process bits. The stall is played by a --via prefix that starts the
+// channel once under another run id (up on the domain, heard by no one).
+TEST_F(SecuredProcess, AStartThatStallsIsStartedAgainAndGivesTheInProcessResults) {
+  const std::string scenario = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml";
+  const std::string via = std::string(SKYROUTE_SOURCE_DIR) +
+                          "/tests/security/stalled_once_via.sh " + (dir_ / "stalled-once").string();
+  const std::string args = " --algo qlearning,optimal --seeds 1-2 --quiet";
+  const fs::path out = dir_ / "out";
+  const auto run = test::runCommand(test::skyroute(
+      "launch " + scenario + args + " --security " + deployment_ + " --via 'channel=" + via +
+      "' --record " + (out / "run.db").string() + " --out " + out.string()));
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_THAT(run.output,
+              HasSubstr("the secured start stalled: every process has waited 10.0 s for its "
+                        "peers and the run has not begun (skyroute-channel is up but the "
+                        "launcher never heard it: their DDS Security handshake did not finish; "
+                        "Fast DDS 2.9 does not restart a stalled handshake); starting every "
+                        "process again (attempt 2 of 3)"));
+  EXPECT_THAT(run.output, Not(HasSubstr("attempt 3")));
+  EXPECT_TRUE(fs::exists(out / "logs" / "skyroute-channel.attempt-1.log"));
+  EXPECT_TRUE(fs::exists(out / "logs" / "skyroute-channel.log"));
+  EXPECT_TRUE(fs::exists(out / "run.db"));
+  const auto single = test::runCommand(
+      test::skyroute("train " + scenario + args + " --inproc --out " + (dir_ / "single").string()));
+  ASSERT_EQ(single.status, 0) << single.output;
+  for (const char* file : {"summary.json", "curves.csv", "paths.csv"})
+    EXPECT_EQ(test::readFile(out / file), test::readFile(dir_ / "single" / file)) << file;
+}
+
 }  // namespace
 }  // namespace skyroute
