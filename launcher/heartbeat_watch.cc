@@ -51,7 +51,7 @@ std::string HeartbeatWatch::silenceText() const {
 
 std::optional<std::string> HeartbeatWatch::startStalled(
     Clock::time_point now, const std::function<bool(const std::string&)>& running,
-    const std::set<std::string>& up_unheard) {
+    const std::set<std::string>& up_unheard, std::chrono::milliseconds window) {
   std::string unheard;
   for (const auto& [name, w] : watched_) {
     if (!running(name)) continue;
@@ -63,8 +63,8 @@ std::optional<std::string> HeartbeatWatch::startStalled(
     if (!w.last) unheard += (unheard.empty() ? "" : ", ") + name;
   }
   if (!all_waiting_since_) all_waiting_since_ = now;
-  if (now - *all_waiting_since_ < kStartStallWindow) return std::nullopt;
-  return "the secured start stalled: every process has waited " + seconds(kStartStallWindow) +
+  if (now - *all_waiting_since_ < window) return std::nullopt;
+  return "the secured start stalled: every process has waited " + seconds(window) +
          " for its peers and the run has not begun (" +
          (unheard.empty() ? std::string("every process answers the launcher, so two of them "
                                         "did not finish their DDS Security handshake")
@@ -72,6 +72,10 @@ std::optional<std::string> HeartbeatWatch::startStalled(
                                 " is up but the launcher never heard it: their DDS "
                                 "Security handshake did not finish") +
          "; Fast DDS 2.9 does not restart a stalled handshake)";
+}
+
+std::chrono::milliseconds HeartbeatWatch::startStallWindow(long long radio_map_cells) {
+  return std::chrono::milliseconds(10000 + radio_map_cells / 100);  // 10 s per million
 }
 
 std::optional<Stall> HeartbeatWatch::stalled(

@@ -67,11 +67,16 @@ class HeartbeatWatch {
   // ever. The sign: for kStartStallWindow every running process has been waiting (its
   // last beat in no long step) or is up but never heard (`up_unheard`: its log names its
   // identity, so its participant exists), while the run has not begun (the caller asks
-  // only then). Returns the sentence to say; nothing while any process is busy.
-  static constexpr std::chrono::milliseconds kStartStallWindow{10000};
+  // only then). `window`: startStallWindow of the run's map. Returns the sentence to
+  // say; nothing while any process is busy.
   std::optional<std::string> startStalled(Clock::time_point now,
                                           const std::function<bool(const std::string&)>& running,
-                                          const std::set<std::string>& up_unheard);
+                                          const std::set<std::string>& up_unheard,
+                                          std::chrono::milliseconds window);
+  // 10 s, and 10 s more per million cells of the radio map (which travels while every
+  // process waits: 1.6 s for 625,000 cells secured here, under load). A normal secured
+  // start of the small map waits at most 1.5 s under load.
+  static std::chrono::milliseconds startStallWindow(long long radio_map_cells);
   // Whether a heartbeat of `name` has been heard since it was started.
   bool heardFrom(const std::string& name) const {
     const auto it = watched_.find(name);

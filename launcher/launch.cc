@@ -314,7 +314,11 @@ Experiment Launch::runOnce(std::ostream& progress_out, bool restart_stalled_star
                  options_.security);
   watch.run().algorithms = request_.algorithms;
   watch.run().seeds = request_.runSeeds();
-  if (restart_stalled_start) watch.restartStalledStart();
+  if (restart_stalled_start) {
+    const Scenario& s = request_.scenario;
+    watch.restartStalledStart(HeartbeatWatch::startStallWindow(
+        static_cast<long long>(s.grid.cellCount()) * static_cast<long long>(s.altitudes_m.size())));
+  }
 
   startProcesses(children);
   watch.watchStarted();

@@ -222,13 +222,13 @@ void RunWatch::checkDeployments() {
 }
 
 void RunWatch::checkStart() {
-  if (!restart_stalled_start_ || world_ready_ || identity_.empty()) return;
+  if (!start_stall_window_ || world_ready_ || identity_.empty()) return;
   std::set<std::string> up_unheard;
   for (const std::string& name : same_deployment_)
     if (!beats_.heardFrom(name)) up_unheard.insert(name);
   const auto stalled = beats_.startStalled(
       SteadyClock::now(), [&](const std::string& name) { return runningChild(name) != nullptr; },
-      up_unheard);
+      up_unheard, *start_stall_window_);
   if (stalled) throw StartStalled(*stalled);
 }
 

@@ -36,9 +36,9 @@ class RunWatch {
            const std::string& security = "");
   ~RunWatch();
 
-  // From now on a secured start that stalls (HeartbeatWatch::startStalled) throws
-  // StartStalled, until the world says it is ready (a lockstep run's start).
-  void restartStalledStart() { restart_stalled_start_ = true; }
+  // From now on a secured start that stalls for `window` (HeartbeatWatch::startStalled)
+  // throws StartStalled, until the world says it is ready (a lockstep run's start).
+  void restartStalledStart(std::chrono::milliseconds window) { start_stall_window_ = window; }
   // Every child started so far is watched from now on.
   void watchStarted();
   // The lines to print since the last call: a process gone quiet, one heard again.
@@ -88,8 +88,8 @@ class RunWatch {
   std::string identity_;    // the launcher's identity CA fingerprint; empty: unsecured
   std::set<std::string> same_deployment_;  // processes whose log showed the launcher's
   bool shutdown_seen_ = false;
-  bool restart_stalled_start_ = false;
-  bool world_ready_ = false;                 // the lockstep run has begun
+  std::optional<std::chrono::milliseconds> start_stall_window_;  // none: not watched
+  bool world_ready_ = false;                                     // the lockstep run has begun
   std::optional<std::string> abort_reason_;  // the first process to give up, and why
   std::string abort_sender_;
   std::optional<std::string> recording_failure_;

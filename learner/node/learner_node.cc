@@ -80,7 +80,7 @@ int LearnerNode::learn() {
   return kExitOk;
 }
 
-void LearnerNode::publishResults(const GridWorld& world_model) {
+int LearnerNode::publishResults(const GridWorld& world_model) {
   std::vector<RunResult> results;
   {
     const Heartbeat::Busy busy(heartbeat_, "computing the greedy paths and the optimum");
@@ -88,14 +88,22 @@ void LearnerNode::publishResults(const GridWorld& world_model) {
     // The exact optimum on the radio map received, so a swapped channel changes it too.
     results.push_back(planOptimal(run_.scenario, world_model, 0));
   }
+  // The launcher (and the recorder) must hear them before this process leaves: a secured
+  // launcher may still be authenticating with a learner whose training was quick (as a
+  // federation's learner, federated_learner_node.cc; seen here under load too).
+  if (const Wait w = matched(policy_writer_, options_.lockstepReaders(topic::kPolicy));
+      w != Wait::kDone)
+    return notDone(w, "skyroute-launch: not subscribed to the policies within the timeout");
   for (const RunResult& result : results) {
     msg::Policy m = toPolicyMsg(options_.run_id, result);
-    if (!send(policy_writer_, m)) return;  // run() reports it; no shutdown of a run unfinished
+    // run() reports a failed write; no shutdown of a run unfinished.
+    if (!send(policy_writer_, m)) return kExitOk;
     ++policies_sent_;
   }
   awaitAcknowledgments({stats_writer_, policy_writer_, action_writer_});
   sendControl(command::kShutdown);
   awaitAcknowledgments({});
+  return kExitOk;
 }
 
 int LearnerNode::serve() {
@@ -109,7 +117,7 @@ int LearnerNode::serve() {
   log(std::to_string(learners.size()) + " learners, " + std::to_string(batch_->slots()) +
       " environments per batch");
   if (const int status = learn(); status != kExitOk) return status;
-  publishResults(world_model);
+  if (const int status = publishResults(world_model); status != kExitOk) return status;
   log(std::to_string(batch_->episodesDone()) + " episodes in " + std::to_string(actions_.tick) +
       " ticks; " + badSummary());
   // What was written, so a recording can be checked against it.

@@ -21,7 +21,8 @@ class LearnerNode : public ProcessNode {
   int serve() override;
   int waitForPeers();
   int learn();
-  void publishResults(const GridWorld& world_model);
+  // The policies once the launcher (and a recorder of them) subscribe; a status.
+  int publishResults(const GridWorld& world_model);
   void onObservation(const msg::ObservationBatch& m);
   void publishEpisodeStats(bool now);
 

@@ -121,7 +121,7 @@ TEST_F(HeartbeatRules, TenSecondsInWhichEveryProcessOnlyWaitsIsAStalledStart) {
   const auto stalledAt = [&](long long at_ms, const std::set<std::string>& up_unheard = {}) {
     return watch_.startStalled(
         t0_ + ms(at_ms), [&](const std::string& name) { return running_.count(name) > 0; },
-        up_unheard);
+        up_unheard, HeartbeatWatch::startStallWindow(640));
   };
   beat("skyroute-world", 1000, 0, 0, "starting");
   EXPECT_FALSE(stalledAt(1000));  // the world is starting, the channel not heard
@@ -129,9 +129,11 @@ TEST_F(HeartbeatRules, TenSecondsInWhichEveryProcessOnlyWaitsIsAStalledStart) {
   beat("skyroute-channel", 2000, 0, 0, "building the radio map");
   EXPECT_FALSE(stalledAt(2000));
   beat("skyroute-channel", 3000, 0, 0);
-  EXPECT_FALSE(stalledAt(3000));  // both wait from here
-  EXPECT_FALSE(stalledAt(12999));
-  const auto said = stalledAt(13000);
+  EXPECT_FALSE(stalledAt(3000));                                // both wait from here
+  EXPECT_EQ(HeartbeatWatch::startStallWindow(640), ms(10006));  // the paper's map
+  EXPECT_EQ(HeartbeatWatch::startStallWindow(1000000), ms(20000));
+  EXPECT_FALSE(stalledAt(13005));
+  const auto said = stalledAt(13006);
   ASSERT_TRUE(said);
   EXPECT_EQ(*said,
             "the secured start stalled: every process has waited 10.0 s for its peers and the "
@@ -142,21 +144,21 @@ TEST_F(HeartbeatRules, TenSecondsInWhichEveryProcessOnlyWaitsIsAStalledStart) {
   EXPECT_FALSE(stalledAt(13500));  // busy: the count starts again
   beat("skyroute-world", 14000, 0, 0);
   EXPECT_FALSE(stalledAt(14000));
-  EXPECT_FALSE(stalledAt(23999));
-  EXPECT_TRUE(stalledAt(24000));
+  EXPECT_FALSE(stalledAt(24005));
+  EXPECT_TRUE(stalledAt(24006));
 }
 
 TEST_F(HeartbeatRules, AProcessUpButNeverHeardWaitsOnlyWhenItsLogSaysItIsUp) {
   const auto stalledAt = [&](long long at_ms, const std::set<std::string>& up_unheard) {
     return watch_.startStalled(
         t0_ + ms(at_ms), [&](const std::string& name) { return running_.count(name) > 0; },
-        up_unheard);
+        up_unheard, HeartbeatWatch::startStallWindow(640));
   };
   beat("skyroute-world", 1000, 0, 0);
   EXPECT_FALSE(stalledAt(1000, {}));
   EXPECT_FALSE(stalledAt(20000, {}));  // the channel may not have started yet
   EXPECT_FALSE(stalledAt(20000, {"skyroute-channel"}));
-  const auto said = stalledAt(30000, {"skyroute-channel"});
+  const auto said = stalledAt(30006, {"skyroute-channel"});
   ASSERT_TRUE(said);
   EXPECT_THAT(*said, HasSubstr("(skyroute-channel is up but the launcher never heard it: their "
                                "DDS Security handshake did not finish;"));

@@ -184,7 +184,8 @@ TEST_F(SecuredProcess, AProcessOnAnotherHostWithAnotherDeploymentIsNamedAtOnce) 
 // restart), until --timeout failed the run. Now ten seconds in which every process only
 // waits is a stalled start: every process is started again, saying so, and the run ends
 // with the in-process bits. The stall is played by a --via prefix that starts the
-// channel once under another run id (up on the domain, heard by no one).
+// channel once under another run id (up on the domain, heard by no one). A real stall
+// of the second start under load would make a third; that is allowed.
 TEST_F(SecuredProcess, AStartThatStallsIsStartedAgainAndGivesTheInProcessResults) {
   const std::string scenario = std::string(SKYROUTE_SOURCE_DIR) + "/tests/data/small.yaml";
   const std::string via = std::string(SKYROUTE_SOURCE_DIR) +
@@ -201,7 +202,6 @@ TEST_F(SecuredProcess, AStartThatStallsIsStartedAgainAndGivesTheInProcessResults
                         "launcher never heard it: their DDS Security handshake did not finish; "
                         "Fast DDS 2.9 does not restart a stalled handshake); starting every "
                         "process again (attempt 2 of 3)"));
-  EXPECT_THAT(run.output, Not(HasSubstr("attempt 3")));
   EXPECT_TRUE(fs::exists(out / "logs" / "skyroute-channel.attempt-1.log"));
   EXPECT_TRUE(fs::exists(out / "logs" / "skyroute-channel.log"));
   EXPECT_TRUE(fs::exists(out / "run.db"));
