@@ -98,16 +98,21 @@ void BM_StepTheWorldPayingHandovers(benchmark::State& state) {
   stepBenchmark(state, paperPayingHandovers());
 }
 
+// /0: quiet legs skip the state machine (as runs build them); /1: every leg through it.
 void BM_BuildMobilityLegs(benchmark::State& state) {
   const Scenario scenario = paperScenario(-1.0);
   const auto model = makeChannelModel(scenario);
   int entries = 0;
+  LegBuildStats stats;
   for (auto _ : state) {
-    const MobilityLegs legs = buildMobilityLegs(scenario, *model);
+    stats = {};
+    const MobilityLegs legs = buildMobilityLegs(scenario, *model, &stats, state.range(0) == 1);
     entries = legs.entryCount();
     benchmark::DoNotOptimize(legs.next.data());
   }
   state.counters["entries"] = entries;
+  state.counters["legs_flown"] = static_cast<double>(stats.flown);
+  state.counters["quiet"] = static_cast<double>(stats.quiet);
 }
 
 // The same algorithm written as one tight loop over the precomputed transitions, with
@@ -163,7 +168,7 @@ void BM_FlyTheOptimumsPathThroughTheMobility(benchmark::State& state) {
 
 BENCHMARK(BM_TrainQLearning)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TrainQLearningPayingHandovers)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_BuildMobilityLegs)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BuildMobilityLegs)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepTheWorld)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepTheWorldPayingHandovers)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FlyTheOptimumsPathThroughTheMobility)->Unit(benchmark::kMillisecond);

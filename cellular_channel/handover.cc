@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <set>
 #include <thread>
@@ -127,6 +128,41 @@ class PathRadioView : public RadioView {
     return near_.links[static_cast<std::size_t>(strongestIndex())].site;
   }
   double altitudeM(double t_s) override { return linksAt(t_s), altitudeNow(); }
+
+  // Whether a flight of `duration_s` from `serving`, filters and timers fresh, can have
+  // no event at all under A3, so the state machine need not run (LegFlier::fly). Radio
+  // link monitoring compares each frame's SINR with Qout, and the frames' SINR is that
+  // of the points where the links are taken: at least Qout at every point, no frame is
+  // out of sync. Layer 1 and layer 3 average in dB (mobility.cc), so a filtered RSRP is
+  // a weighted mean of its cell's values at those points: when the serving cell's least
+  // value leads every other site's greatest by more than hysteresis plus offset (less a
+  // margin far above rounding), no neighbour can enter A3.
+  bool quietFrom(int serving, double duration_s, const MobilitySpec& spec) {
+    constexpr double kMarginDb = 1e-6;
+    double least_serving_dbm = std::numeric_limits<double>::infinity();
+    double greatest_other_dbm = -std::numeric_limits<double>::infinity();
+    const long long last = static_cast<long long>(std::floor(duration_s / kRadioFrameS + 1e-9));
+    for (long long frame = 0; frame <= last; ++frame) {
+      const double before_m = at_m_;
+      const std::size_t before_leg = at_leg_;
+      linksAt(static_cast<double>(frame) * kRadioFrameS);
+      if (frame > 0 && at_m_ == before_m && at_leg_ == before_leg) continue;  // same links
+      if (sinrDb(static_cast<double>(frame) * kRadioFrameS, serving) < spec.qout_db) return false;
+      bool serving_near = false;
+      for (const LinkMeasurement& l : near_.links) {
+        if (l.site == serving) {
+          least_serving_dbm = std::min(least_serving_dbm, l.rsrp_dbm), serving_near = true;
+        } else {
+          greatest_other_dbm = std::max(greatest_other_dbm, l.rsrp_dbm);
+        }
+      }
+      if (!serving_near) least_serving_dbm = std::min(least_serving_dbm, farLink(serving).rsrp_dbm);
+      const A3Spec& a3 = spec.a3At(altitudeNow());
+      if (greatest_other_dbm - least_serving_dbm >= a3.hysteresis_db + a3.offset_db - kMarginDb)
+        return false;
+    }
+    return true;
+  }
   double flownM(double t_s) override { return std::min(t_s * scenario_.speed_mps, lengthM()); }
 
  private:
@@ -201,11 +237,25 @@ LegFlier::LegFlier(const Scenario& scenario, const ChannelModel& model)
   for (double altitude : scenario.altitudes_m) searches_.at(altitude);
 }
 
-MobilityTrace LegFlier::fly(Point from, Point to, double altitude_m, int first_serving) const {
+MobilityTrace LegFlier::fly(Point from, Point to, double altitude_m, int first_serving,
+                            bool* quiet) const {
   const std::vector<Point> vertices{from, to};
   PathRadioView view(searches_, vertices, {altitude_m, altitude_m});
-  return flyMobility(view, view.lengthM() / searches_.scenario().speed_mps,
-                     searches_.scenario().channel.mobility, first_serving);
+  const double duration_s = view.lengthM() / searches_.scenario().speed_mps;
+  const MobilitySpec& spec = searches_.scenario().channel.mobility;
+  const bool may_skip = quiet && first_serving >= 0 &&
+                        spec.algorithm == HandoverAlgorithm::kA3Rsrp && spec.triggering_cells >= 1;
+  if (quiet) *quiet = may_skip && view.quietFrom(first_serving, duration_s, spec);
+  if (!quiet || !*quiet) return flyMobility(view, duration_s, spec, first_serving);
+  // What the state machine gives for such a flight: the serving cell at every report.
+  MobilityTrace trace;
+  const long long last = static_cast<long long>(std::floor(duration_s / kRadioFrameS + 1e-9));
+  const long long measure_every =
+      std::max(1LL, std::llround(spec.measurement_period_s / kRadioFrameS));
+  trace.serving.assign(static_cast<std::size_t>(last / measure_every + 1), first_serving);
+  trace.metrics.flown_m = view.flownM(duration_s);
+  trace.final_serving = first_serving;
+  return trace;
 }
 
 int LegFlier::strongestAt(Point p, double altitude_m) const {

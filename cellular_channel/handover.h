@@ -61,7 +61,12 @@ std::vector<Point> samplesAlong(const std::vector<Point>& vertices, double sampl
 class LegFlier {
  public:
   LegFlier(const Scenario& scenario, const ChannelModel& model);
-  MobilityTrace fly(Point from, Point to, double altitude_m, int first_serving) const;
+  // With `quiet`, a leg on which nothing can happen (under A3: the serving cell's SINR
+  // at least Qout throughout, its RSRP leading every other site's by more than
+  // hysteresis plus offset) is not flown through the state machine; *quiet says whether
+  // it was such a leg, and the trace is the machine's: the same serving cell, no event.
+  MobilityTrace fly(Point from, Point to, double altitude_m, int first_serving,
+                    bool* quiet = nullptr) const;
   // The strongest site at `p`: the take-off's first serving cell.
   int strongestAt(Point p, double altitude_m) const;
 

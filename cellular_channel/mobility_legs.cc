@@ -18,6 +18,8 @@ struct Flown {
   int next_serving = -1;
   int handovers = 0;
   int failures = 0;
+  bool flown = false;
+  bool quiet = false;  // flown without the state machine
 };
 
 std::uint8_t count8(int n) {
@@ -26,12 +28,15 @@ std::uint8_t count8(int n) {
 
 class LegBuilder {
  public:
-  LegBuilder(const Scenario& scenario, const ChannelModel& model)
-      : scenario_(scenario), flier_(scenario, model), no_fly_(noFlyStates(scenario)) {
+  LegBuilder(const Scenario& scenario, const ChannelModel& model, bool every_leg)
+      : scenario_(scenario),
+        flier_(scenario, model),
+        no_fly_(noFlyStates(scenario)),
+        every_leg_(every_leg) {
     legs_.actions = actionCount(scenario.actions);
   }
 
-  MobilityLegs build() {
+  MobilityLegs build(LegBuildStats* stats) {
     const int start =
         scenario_.start_layer * scenario_.grid.cellCount() + scenario_.grid.index(scenario_.start);
     entryOf(start, flier_.strongestAt(centre(start), altitudeOf(start)));
@@ -49,8 +54,11 @@ class LegBuilder {
       legs_.next.resize(static_cast<std::size_t>(end) * actions, 0);
       legs_.handovers.resize(legs_.next.size(), 0);
       legs_.failures.resize(legs_.next.size(), 0);
-      for (int k = 0; k < (end - begin) * actions; ++k)
-        record(begin + k / actions, k % actions, flown[static_cast<std::size_t>(k)]);
+      for (int k = 0; k < (end - begin) * actions; ++k) {
+        const Flown& f = flown[static_cast<std::size_t>(k)];
+        record(begin + k / actions, k % actions, f);
+        if (stats) stats->flown += f.flown ? 1 : 0, stats->quiet += f.quiet ? 1 : 0;
+      }
     }
     legs_.next.resize(static_cast<std::size_t>(legs_.entryCount()) * legs_.actions, 0);
     legs_.handovers.resize(legs_.next.size(), 0);
@@ -83,8 +91,9 @@ class LegBuilder {
     if (f.next_state < 0) return f;
     f.next_serving = serving;
     if (verticalMove(scenario_.actions, action) != Vertical::kNone) return f;
-    const MobilityTrace trace =
-        flier_.fly(centre(state), centre(f.next_state), altitudeOf(state), serving);
+    f.flown = true;
+    const MobilityTrace trace = flier_.fly(centre(state), centre(f.next_state), altitudeOf(state),
+                                           serving, every_leg_ ? nullptr : &f.quiet);
     const MobilityMetrics& m = trace.metrics;
     f.handovers = m.handovers + (trace.ended_executing ? 1 : 0);
     f.failures = m.radio_link_failures + m.handover_failures;
@@ -112,15 +121,17 @@ class LegBuilder {
   const Scenario& scenario_;
   const LegFlier flier_;
   const std::vector<char> no_fly_;
+  const bool every_leg_;
   MobilityLegs legs_;
   std::map<std::pair<int, int>, int> index_;
 };
 
 }  // namespace
 
-MobilityLegs buildMobilityLegs(const Scenario& scenario, const ChannelModel& model) {
+MobilityLegs buildMobilityLegs(const Scenario& scenario, const ChannelModel& model,
+                               LegBuildStats* stats, bool every_leg_through_the_machine) {
   if (scenario.sites.empty()) return {};
-  return LegBuilder(scenario, model).build();
+  return LegBuilder(scenario, model, every_leg_through_the_machine).build(stats);
 }
 
 }  // namespace skyroute

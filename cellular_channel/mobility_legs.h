@@ -10,6 +10,16 @@
 
 namespace skyroute {
 
-MobilityLegs buildMobilityLegs(const Scenario& scenario, const ChannelModel& model);
+// How the legs were flown: `quiet` of `flown` skipped the state machine (LegFlier::fly:
+// nothing can happen on them).
+struct LegBuildStats {
+  long long flown = 0;
+  long long quiet = 0;
+};
+
+// `every_leg_through_the_machine`: no leg skipped (the tests' reference; the same table).
+MobilityLegs buildMobilityLegs(const Scenario& scenario, const ChannelModel& model,
+                               LegBuildStats* stats = nullptr,
+                               bool every_leg_through_the_machine = false);
 
 }  // namespace skyroute
