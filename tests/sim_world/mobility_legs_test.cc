@@ -2,6 +2,8 @@
 // worked by hand, and the world paying rewards.handover from them.
 #include "cellular_channel/mobility_legs.h"
 
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "cellular_channel/handover.h"
@@ -129,9 +131,17 @@ TEST(MobilityLegs, ALegOnWhichNothingCanHappenSkipsTheStateMachine) {
 // Skipping the quiet legs gives the same table as flying every leg through the state
 // machine, bit for bit, on the shipped maps with the handover reward; most legs are quiet.
 TEST(MobilityLegs, SkippingQuietLegsGivesTheSameTableOnTheShippedMaps) {
-  // tr36777_uma_av too, by hand on 2026-12-24 (720 of 2,814 legs quiet; 25 s, too long
-  // for the sanitizer run of these tests).
-  for (const char* name : {"paper", "tower_list"}) {
+  struct Map {
+    const char* name;
+    double least_quiet_share;  // paper 2,894 of 3,353 legs, tower list 6,350 of 7,359
+  };
+  std::vector<Map> maps = {{"paper", 0.8}, {"tower_list", 0.8}};
+#if !defined(__SANITIZE_ADDRESS__)
+  // TR 36.777's many cells of similar power leave the fewest legs quiet (720 of 2,814),
+  // the bound's hardest case: 17 s here, minutes in the sanitizer build, left out there.
+  maps.push_back({"tr36777_uma_av", 0.2});
+#endif
+  for (const auto& [name, least_quiet_share] : maps) {
     Scenario scenario =
         loadScenario(std::string(SKYROUTE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
     scenario.rewards.handover = -1.0;
@@ -139,7 +149,9 @@ TEST(MobilityLegs, SkippingQuietLegsGivesTheSameTableOnTheShippedMaps) {
     LegBuildStats stats;
     const MobilityLegs fast = buildMobilityLegs(scenario, *model, &stats);
     const MobilityLegs every = buildMobilityLegs(scenario, *model, nullptr, true);
-    EXPECT_GT(stats.quiet, stats.flown * 4 / 5) << name;  // paper 2,894 of 3,353
+    EXPECT_GT(static_cast<double>(stats.quiet),
+              least_quiet_share * static_cast<double>(stats.flown))
+        << name;
     EXPECT_LT(stats.quiet, stats.flown) << name;
     EXPECT_EQ(fast.state, every.state) << name;
     EXPECT_EQ(fast.serving, every.serving) << name;
