@@ -141,7 +141,7 @@ class PathRadioView : public RadioView {
     constexpr double kMarginDb = 1e-6;
     double least_serving_dbm = std::numeric_limits<double>::infinity();
     double greatest_other_dbm = -std::numeric_limits<double>::infinity();
-    const long long last = static_cast<long long>(std::floor(duration_s / kRadioFrameS + 1e-9));
+    const long long last = lastRadioFrame(duration_s);
     for (long long frame = 0; frame <= last; ++frame) {
       const double before_m = at_m_;
       const std::size_t before_leg = at_leg_;
@@ -249,10 +249,9 @@ MobilityTrace LegFlier::fly(Point from, Point to, double altitude_m, int first_s
   if (!quiet || !*quiet) return flyMobility(view, duration_s, spec, first_serving);
   // What the state machine gives for such a flight: the serving cell at every report.
   MobilityTrace trace;
-  const long long last = static_cast<long long>(std::floor(duration_s / kRadioFrameS + 1e-9));
-  const long long measure_every =
-      std::max(1LL, std::llround(spec.measurement_period_s / kRadioFrameS));
-  trace.serving.assign(static_cast<std::size_t>(last / measure_every + 1), first_serving);
+  trace.serving.assign(
+      static_cast<std::size_t>(lastRadioFrame(duration_s) / framesPerMeasurement(spec) + 1),
+      first_serving);
   trace.metrics.flown_m = view.flownM(duration_s);
   trace.final_serving = first_serving;
   return trace;

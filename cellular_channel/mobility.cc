@@ -1,5 +1,6 @@
 #include "cellular_channel/mobility.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -79,9 +80,8 @@ class MobilityMachine {
       : view_(view), spec_(spec), a_(std::pow(0.5, spec.filter_k / 4.0)) {}
 
   MobilityTrace fly(double duration_s, int first_serving) {
-    const long long last = static_cast<long long>(std::floor(duration_s / kRadioFrameS + 1e-9));
-    const long long measure_every =
-        std::max(1LL, std::llround(spec_.measurement_period_s / kRadioFrameS));
+    const long long last = lastRadioFrame(duration_s);
+    const long long measure_every = framesPerMeasurement(spec_);
     serving_ = first_serving >= 0 ? first_serving : view_.strongest(0.0);
     for (frame_ = 0; frame_ <= last; ++frame_) {
       t_ = static_cast<double>(frame_) * kRadioFrameS;
@@ -340,6 +340,14 @@ class MobilityMachine {
 };
 
 }  // namespace
+
+long long lastRadioFrame(double duration_s) {
+  return static_cast<long long>(std::floor(duration_s / kRadioFrameS + 1e-9));
+}
+
+long long framesPerMeasurement(const MobilitySpec& spec) {
+  return std::max(1LL, std::llround(spec.measurement_period_s / kRadioFrameS));
+}
 
 MobilityTrace flyMobility(RadioView& view, double duration_s, const MobilitySpec& spec,
                           int first_serving) {

@@ -94,6 +94,11 @@ std::string describeMobility(const MobilitySpec& spec);
 // 0.35 s interrupted": the metrics in the text of `evaluate` and `mission`.
 std::string mobilityText(const MobilityMetrics& m);
 
+// The state machine's clock: a flight of `duration_s` has frames 0..lastRadioFrame of
+// kRadioFrameS each, and a measurement every framesPerMeasurement of them.
+long long lastRadioFrame(double duration_s);
+long long framesPerMeasurement(const MobilitySpec& spec);
+
 // Flies `duration_s` of `view` through the state machine; `first_serving` serves first,
 // or the strongest cell at t = 0 when it is -1.
 MobilityTrace flyMobility(RadioView& view, double duration_s, const MobilitySpec& spec,
