@@ -1,5 +1,5 @@
 add_executable(bench_training bench_training.cc)
-target_link_libraries(bench_training PRIVATE skyroute_planner skyroute_learner skyroute_channel benchmark::benchmark)
+target_link_libraries(bench_training PRIVATE skyroute_experiment skyroute_planner skyroute_learner skyroute_channel benchmark::benchmark)
 target_compile_definitions(bench_training PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_lockstep bench_lockstep.cc)

@@ -5,15 +5,20 @@
 // flight of one greedy path (the optimum's, 13 km) through it, as every table flies each
 // distinct greedy path once; and with rewards.handover (-1) on, what building the
 // (cell, serving cell) legs costs (cellular_channel/mobility_legs.h) and training on the
-// world that pays them.
+// world that pays them; and the paper's whole experiment in this process (the radio map,
+// with the legs when paid, and 30 seeds of Q-learning, SARSA and the optimum) with the
+// mobility reward off and on: the "within 1.2 times".
 #include <benchmark/benchmark.h>
 
+#include <sstream>
 #include <string>
+#include <thread>
 
 #include "cellular_channel/channel_model.h"
 #include "cellular_channel/handover.h"
 #include "cellular_channel/mobility_legs.h"
 #include "common/rng.h"
+#include "experiment/experiment.h"
 #include "learner/exploration.h"
 #include "learner/training.h"
 #include "planner/exact_optimum.h"
@@ -113,6 +118,24 @@ void BM_BuildMobilityLegs(benchmark::State& state) {
   state.counters["entries"] = entries;
   state.counters["legs_flown"] = static_cast<double>(stats.flown);
   state.counters["quiet"] = static_cast<double>(stats.quiet);
+  state.counters["quiet_by_bounds"] = static_cast<double>(stats.quiet_by_bounds);
+}
+
+// /0: rewards.handover off; /1: -1 (the legs built with the radio map). On every core,
+// as `skyroute train scenarios/paper.yaml --inproc` runs it.
+void BM_PaperExperiment(benchmark::State& state) {
+  const Scenario scenario = paperScenario(state.range(0) == 1 ? -1.0 : 0.0);
+  ExperimentOptions options;
+  options.algorithms = {"qlearning", "sarsa", "optimal"};
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) options.seeds.push_back(seed);
+  options.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  for (auto _ : state) {
+    const auto model = makeChannelModel(scenario);
+    const RadioMap radio = buildRadioMap(scenario, *model);
+    std::ostringstream progress;
+    const Experiment experiment = runExperiment(scenario, radio, model->name(), options, progress);
+    benchmark::DoNotOptimize(experiment.runs.data());
+  }
 }
 
 // The same algorithm written as one tight loop over the precomputed transitions, with
@@ -169,6 +192,7 @@ void BM_FlyTheOptimumsPathThroughTheMobility(benchmark::State& state) {
 BENCHMARK(BM_TrainQLearning)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TrainQLearningPayingHandovers)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildMobilityLegs)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperExperiment)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_StepTheWorld)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepTheWorldPayingHandovers)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FlyTheOptimumsPathThroughTheMobility)->Unit(benchmark::kMillisecond);

@@ -7,6 +7,7 @@ add_library(skyroute_channel
   empirical_fit_model.cc
   empirical_model.cc
   handover.cc
+  leg_bounds.cc
   mobility.cc
   mobility_legs.cc
   link_profile.cc

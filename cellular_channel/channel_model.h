@@ -34,6 +34,12 @@ class ChannelModel {
   // describes a loaded network (a fit to measurements).
   virtual bool rsrqFromInterference() const { return false; }
 
+  // True when link()'s RSRP from a site, at a given altitude, depends only on the UAV's
+  // horizontal distance to it and never rises with it (no shadowing, no LoS draw): its
+  // least and greatest over a straight leg are then at the leg's farthest and nearest
+  // points, which shows most legs quiet without sampling them (leg_bounds.h).
+  virtual bool rsrpFallsWithDistance() const { return false; }
+
   // An upper bound on the RSRP any of `sites` gives a UAV at `altitude_m` that is
   // `distance_2d_m` or farther from it, non-increasing in the distance: the radio map
   // asks sites nearest first and stops where no farther one can be the strongest

@@ -73,6 +73,8 @@ class EmpiricalModel final : public ChannelModel {
   std::string name() const override { return name_; }
   LinkMeasurement link(const std::vector<Site>& sites, int site, Point uav,
                        double altitude_m) const override;
+  // The fit falls with log distance (log_distance_db < 0), the site's offset is constant.
+  bool rsrpFallsWithDistance() const override { return true; }
   std::vector<Disc> reliableZone(const std::vector<Site>& sites, double altitude_m,
                                  const ReliableZoneSpec& spec) const override;
 

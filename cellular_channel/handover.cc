@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "cellular_channel/interference.h"
+#include "cellular_channel/leg_bounds.h"
 #include "cellular_channel/site_search.h"
 
 namespace skyroute {
@@ -237,16 +238,34 @@ LegFlier::LegFlier(const Scenario& scenario, const ChannelModel& model)
   for (double altitude : scenario.altitudes_m) searches_.at(altitude);
 }
 
+namespace {
+// Whether the leg of `view` is quiet (LegFlier::fly): by the bounds where the model
+// allows them and every site is summed, else by the samples. A leg the bounds do not
+// show quiet is not sampled: it almost never is (8 of the paper's 3,353 legs), and the
+// state machine gives the same outcome either way.
+LegQuiet quietness(AltitudeSearches& searches, PathRadioView& view, Point from, Point to,
+                   double altitude_m, int serving, double duration_s) {
+  const MobilitySpec& spec = searches.scenario().channel.mobility;
+  if (serving < 0 || spec.algorithm != HandoverAlgorithm::kA3Rsrp || spec.triggering_cells < 1)
+    return LegQuiet::kNo;
+  const AltitudeSearches::Layer& layer = searches.at(altitude_m);
+  if (!layer.search.aggregates() && searches.model().rsrpFallsWithDistance()) {
+    return quietByBounds(layer.scenario, searches.model(), from, to, serving, spec)
+               ? LegQuiet::kByBounds
+               : LegQuiet::kNo;
+  }
+  return view.quietFrom(serving, duration_s, spec) ? LegQuiet::kBySamples : LegQuiet::kNo;
+}
+}  // namespace
+
 MobilityTrace LegFlier::fly(Point from, Point to, double altitude_m, int first_serving,
-                            bool* quiet) const {
+                            LegQuiet* quiet) const {
   const std::vector<Point> vertices{from, to};
   PathRadioView view(searches_, vertices, {altitude_m, altitude_m});
   const double duration_s = view.lengthM() / searches_.scenario().speed_mps;
   const MobilitySpec& spec = searches_.scenario().channel.mobility;
-  const bool may_skip = quiet && first_serving >= 0 &&
-                        spec.algorithm == HandoverAlgorithm::kA3Rsrp && spec.triggering_cells >= 1;
-  if (quiet) *quiet = may_skip && view.quietFrom(first_serving, duration_s, spec);
-  if (!quiet || !*quiet) return flyMobility(view, duration_s, spec, first_serving);
+  if (quiet) *quiet = quietness(searches_, view, from, to, altitude_m, first_serving, duration_s);
+  if (!quiet || *quiet == LegQuiet::kNo) return flyMobility(view, duration_s, spec, first_serving);
   // What the state machine gives for such a flight: the serving cell at every report.
   MobilityTrace trace;
   trace.serving.assign(

@@ -55,6 +55,10 @@ MobilityTrace flyPath(const Scenario& scenario, const ChannelModel& model,
 // last vertex. Collinear vertices change nothing.
 std::vector<Point> samplesAlong(const std::vector<Point>& vertices, double sample_m);
 
+// Whether LegFlier::fly found a leg quiet, and how: from the model's values at a few of
+// its points (leg_bounds.h) or at every point where the links are taken.
+enum class LegQuiet { kNo, kByBounds, kBySamples };
+
 // Single straight legs flown from a given serving cell, as the legs of the (cell, serving
 // cell) MDP (common/mobility_legs.h) are: filters and timers fresh at the leg's start.
 // The scenario's altitudes are searched at construction, so threads may share it.
@@ -66,7 +70,7 @@ class LegFlier {
   // hysteresis plus offset) is not flown through the state machine; *quiet says whether
   // it was such a leg, and the trace is the machine's: the same serving cell, no event.
   MobilityTrace fly(Point from, Point to, double altitude_m, int first_serving,
-                    bool* quiet = nullptr) const;
+                    LegQuiet* quiet = nullptr) const;
   // The strongest site at `p`: the take-off's first serving cell.
   int strongestAt(Point p, double altitude_m) const;
 

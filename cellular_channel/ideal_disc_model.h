@@ -33,6 +33,8 @@ class IdealDiscModel final : public ChannelModel {
   std::string name() const override { return "ideal_disc"; }
   LinkMeasurement link(const std::vector<Site>& sites, int site, Point uav,
                        double altitude_m) const override;
+  // Free space over the 3D distance, which grows with the horizontal one.
+  bool rsrpFallsWithDistance() const override { return true; }
   std::vector<Disc> reliableZone(const std::vector<Site>& sites, double altitude_m,
                                  const ReliableZoneSpec& spec) const override;
   Budget budget(const Site& site, double distance_2d_m, double altitude_m) const override;

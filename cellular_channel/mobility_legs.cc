@@ -19,7 +19,7 @@ struct Flown {
   int handovers = 0;
   int failures = 0;
   bool flown = false;
-  bool quiet = false;  // flown without the state machine
+  LegQuiet quiet = LegQuiet::kNo;  // kBy...: flown without the state machine
 };
 
 std::uint8_t count8(int n) {
@@ -45,19 +45,18 @@ class LegBuilder {
          begin = end, end = legs_.entryCount()) {
       const int actions = legs_.actions;
       std::vector<Flown> flown(static_cast<std::size_t>(end - begin) * actions);
-      parallelBlocks((end - begin) * actions,
-                     [&](int from, int to) {
-                       for (int k = from; k < to; ++k)
-                         flown[static_cast<std::size_t>(k)] = fly(begin + k / actions, k % actions);
-                     },
-                     /*min_per_thread=*/2);  // a leg takes about a millisecond
+      // A leg through the state machine takes about a millisecond, a quiet one
+      // microseconds: taken one by one.
+      parallelItems((end - begin) * actions, [&](int k) {
+        flown[static_cast<std::size_t>(k)] = fly(begin + k / actions, k % actions);
+      });
       legs_.next.resize(static_cast<std::size_t>(end) * actions, 0);
       legs_.handovers.resize(legs_.next.size(), 0);
       legs_.failures.resize(legs_.next.size(), 0);
       for (int k = 0; k < (end - begin) * actions; ++k) {
         const Flown& f = flown[static_cast<std::size_t>(k)];
         record(begin + k / actions, k % actions, f);
-        if (stats) stats->flown += f.flown ? 1 : 0, stats->quiet += f.quiet ? 1 : 0;
+        if (stats) stats->add(f.flown, f.quiet);
       }
     }
     legs_.next.resize(static_cast<std::size_t>(legs_.entryCount()) * legs_.actions, 0);

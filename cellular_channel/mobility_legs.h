@@ -6,15 +6,22 @@
 #pragma once
 
 #include "cellular_channel/channel_model.h"
+#include "cellular_channel/handover.h"
 #include "common/mobility_legs.h"
 
 namespace skyroute {
 
 // How the legs were flown: `quiet` of `flown` skipped the state machine (LegFlier::fly:
-// nothing can happen on them).
+// nothing can happen on them), `quiet_by_bounds` of those shown so without sampling them.
 struct LegBuildStats {
   long long flown = 0;
   long long quiet = 0;
+  long long quiet_by_bounds = 0;
+  void add(bool was_flown, LegQuiet how) {
+    flown += was_flown ? 1 : 0;
+    quiet += how != LegQuiet::kNo ? 1 : 0;
+    quiet_by_bounds += how == LegQuiet::kByBounds ? 1 : 0;
+  }
 };
 
 // `every_leg_through_the_machine`: no leg skipped (the tests' reference; the same table).

@@ -36,7 +36,7 @@ skyroute_test(cellular_channel_test
           cellular_channel/channel_models_test.cc cellular_channel/channel_fit_test.cc
           cellular_channel/site_search_test.cc cellular_channel/link_profile_test.cc
           cellular_channel/outage_probability_test.cc cellular_channel/mobility_test.cc
-          cellular_channel/shared_network_test.cc
+          cellular_channel/shared_network_test.cc cellular_channel/leg_bounds_test.cc
   LIBS skyroute_channel)
 
 skyroute_test(sim_world_test

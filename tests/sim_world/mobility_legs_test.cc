@@ -115,17 +115,35 @@ TEST(MobilityLegs, ALegOnWhichNothingCanHappenSkipsTheStateMachine) {
   const auto model = makeChannelModel(t.scenario);
   const LegFlier flier(t.scenario, *model);
   const auto quiet = [&](int from, int to, int serving) {
-    bool skipped = false;
+    LegQuiet how = LegQuiet::kNo;
     const Grid& g = t.scenario.grid;
-    flier.fly(g.center(g.cellAt(from)), g.center(g.cellAt(to)), 80.0, serving, &skipped);
-    return skipped;
+    flier.fly(g.center(g.cellAt(from)), g.center(g.cellAt(to)), 80.0, serving, &how);
+    return how;
   };
-  EXPECT_TRUE(quiet(0, 1, kA));
-  EXPECT_TRUE(quiet(6, 7, kA));
-  EXPECT_TRUE(quiet(7, 6, kA));
-  EXPECT_FALSE(quiet(7, 8, kA));
-  EXPECT_FALSE(quiet(0, 1, kB));  // A leads B there: B does not keep the UE
-  EXPECT_TRUE(quiet(9, 10, kB));
+  // The empirical model falls with distance: on a row, each site's extremes on a leg are
+  // at its ends, so the bounds show every quiet leg here (leg_bounds.h).
+  EXPECT_EQ(quiet(0, 1, kA), LegQuiet::kByBounds);
+  EXPECT_EQ(quiet(6, 7, kA), LegQuiet::kByBounds);
+  EXPECT_EQ(quiet(7, 6, kA), LegQuiet::kByBounds);
+  EXPECT_EQ(quiet(7, 8, kA), LegQuiet::kNo);
+  EXPECT_EQ(quiet(0, 1, kB), LegQuiet::kNo);  // A leads B there: B does not keep the UE
+  EXPECT_EQ(quiet(9, 10, kB), LegQuiet::kByBounds);
+}
+
+// Where far sites are summed in aggregate the bounds do not apply (their SINR is not the
+// sum over every site), and the samples show the same legs quiet.
+TEST(MobilityLegs, WithFarSitesInAggregateQuietLegsAreShownByTheSamples) {
+  std::string yaml = kRow;
+  yaml.replace(yaml.find("  mobility:"), 0, "  interference: {exact_within_m: 500}\n");
+  const test::TestWorld t(yaml);
+  const auto model = makeChannelModel(t.scenario);
+  const LegFlier flier(t.scenario, *model);
+  const Grid& g = t.scenario.grid;
+  LegQuiet how = LegQuiet::kNo;
+  flier.fly(g.center(g.cellAt(0)), g.center(g.cellAt(1)), 80.0, kA, &how);
+  EXPECT_EQ(how, LegQuiet::kBySamples);
+  flier.fly(g.center(g.cellAt(7)), g.center(g.cellAt(8)), 80.0, kA, &how);
+  EXPECT_EQ(how, LegQuiet::kNo);
 }
 
 // Skipping the quiet legs gives the same table as flying every leg through the state
