@@ -20,7 +20,7 @@ LogDistanceFit readLogDistanceFit(const ConfigNode& parameters, const char* key,
 }
 
 double LogDistanceFit::at(double distance_m, double height_m) const {
-  return intercept_db + log_distance_db * std::log10(distance_m) + height_db_per_m * height_m;
+  return atLog10(std::log10(distance_m), height_m);
 }
 
 double LogDistanceFit::distanceAtLevel(double level_db, double height_m) const {
@@ -45,8 +45,11 @@ EmpiricalParameters EmpiricalModel::readParameters(const ChannelSpec& spec) {
 
 double siteRsrpOffsetDb(const Site& site, double reference_tx_power_dbm,
                         double reference_frequency_mhz) {
-  return site.tx_power_dbm - reference_tx_power_dbm -
-         20.0 * std::log10(site.frequency_mhz / reference_frequency_mhz);
+  // On the reference carrier the logarithm is 0 exactly: the same bits without it.
+  const double carrier_db = site.frequency_mhz == reference_frequency_mhz
+                                ? 0.0
+                                : 20.0 * std::log10(site.frequency_mhz / reference_frequency_mhz);
+  return site.tx_power_dbm - reference_tx_power_dbm - carrier_db;
 }
 
 double largestRsrpOffsetDb(const std::vector<Site>& sites, double reference_tx_power_dbm,
@@ -93,8 +96,9 @@ LinkMeasurement EmpiricalModel::link(const std::vector<Site>& sites, int site, P
   LinkMeasurement m;
   m.site = site;
   m.distance_m = d;
-  m.rsrp_dbm = p_.rsrp.at(d_fit, altitude_m) + rsrpOffset(s);
-  m.rsrq_db = p_.rsrq.at(d_fit, altitude_m);
+  const double log10_d = std::log10(d_fit);
+  m.rsrp_dbm = p_.rsrp.atLog10(log10_d, altitude_m) + rsrpOffset(s);
+  m.rsrq_db = p_.rsrq.atLog10(log10_d, altitude_m);
   return m;
 }
 

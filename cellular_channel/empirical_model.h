@@ -35,6 +35,10 @@ struct LogDistanceFit {
   double height_db_per_m = 0.0;
 
   double at(double distance_m, double height_m) const;
+  // The same from log10 of the distance, so that two fits at one distance take it once.
+  double atLog10(double log10_distance, double height_m) const {
+    return intercept_db + log_distance_db * log10_distance + height_db_per_m * height_m;
+  }
   // Distance at which the fit falls to `level_db` at `height_m` (log_distance_db < 0).
   double distanceAtLevel(double level_db, double height_m) const;
 };

@@ -170,6 +170,8 @@ class PathRadioView : public RadioView {
   // The links where the UAV is at t, taken every link_step_m of flown distance (the
   // nearest such point; every frame's own point with 0) and kept while it stays there.
   void linksAt(double t_s) {
+    if (t_s == linked_t_s_) return;  // a frame asks several times
+    linked_t_s_ = t_s;
     const double step = scenario_.channel.mobility.link_step_m;
     const double flown =
         step > 0.0 ? std::min(std::round(flownM(t_s) / step) * step, lengthM()) : flownM(t_s);
@@ -212,6 +214,7 @@ class PathRadioView : public RadioView {
   std::size_t leg_ = 0, at_leg_ = 0;
   std::vector<double> starts_m_;      // flown distance at each vertex
   double at_m_ = -1.0;                // the flown distance of near_ (on at_leg_)
+  double linked_t_s_ = -1.0;          // the last time linksAt was asked for
   std::vector<CellSample> measured_;  // measure()'s answer at measured_at_m_
   double measured_at_m_ = -1.0;
   int measured_serving_ = -2;

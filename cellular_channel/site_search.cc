@@ -111,29 +111,39 @@ void SiteSearch::linksAt(Point p, int nearest, bool need_power, NearbyLinks& out
   out.far_mid_mw = out.far_low_mw = 0.0;
   const bool aggregate = need_power && exact_rings_ && index_.covers(p);
   double strongest = -std::numeric_limits<double>::infinity();
-  const int last = index_.lastRing(p);
-  // Rings that must be asked whatever the ceilings say: all for an exact sum.
-  const int min_ring = !need_power ? 0 : aggregate ? *exact_rings_ : last;
-  for (int ring = 0; ring <= last; ++ring) {
-    ring_sites.clear();
-    index_.appendRing(p, ring, ring_sites);
-    for (const int s : ring_sites) {
+  if (need_power && !aggregate) {
+    // An exact sum asks every ring, so every site: asked in site order, nothing to sort.
+    for (int s = 0; s < static_cast<int>(scenario_.sites.size()); ++s)
       out.links.push_back(model_.link(scenario_.sites, s, p, scenario_.altitude_m));
-      strongest = std::max(strongest, out.links.back().rsrp_dbm);
+  } else {
+    const int last = index_.lastRing(p);
+    // Rings that must be asked whatever the ceilings say.
+    const int min_ring = !need_power ? 0 : *exact_rings_;
+    for (int ring = 0; ring <= last; ++ring) {
+      ring_sites.clear();
+      index_.appendRing(p, ring, ring_sites);
+      for (const int s : ring_sites) {
+        out.links.push_back(model_.link(scenario_.sites, s, p, scenario_.altitude_m));
+        strongest = std::max(strongest, out.links.back().rsrp_dbm);
+      }
+      if (ring == last || enough(p, ring, nearest, min_ring, out, strongest)) break;
     }
-    if (ring == last || enough(p, ring, nearest, min_ring, out, strongest)) break;
+    std::sort(out.links.begin(), out.links.end(),
+              [](const LinkMeasurement& a, const LinkMeasurement& b) { return a.site < b.site; });
   }
-  std::sort(out.links.begin(), out.links.end(),
-            [](const LinkMeasurement& a, const LinkMeasurement& b) { return a.site < b.site; });
   out.rsrp_dbm.resize(out.links.size());
   out.summed.resize(out.links.size());
   const int bx = index_.bucketX(p.x), by = index_.bucketY(p.y);
   for (std::size_t i = 0; i < out.links.size(); ++i) {
     out.rsrp_dbm[i] = out.links[i].rsrp_dbm;
+    if (!aggregate) {
+      out.summed[i] = 1;
+      continue;
+    }
     const Point q = scenario_.sites[static_cast<std::size_t>(out.links[i].site)].position;
     const int ring =
         std::max(std::abs(index_.bucketX(q.x) - bx), std::abs(index_.bucketY(q.y) - by));
-    out.summed[i] = !aggregate || ring <= *exact_rings_ ? 1 : 0;
+    out.summed[i] = ring <= *exact_rings_ ? 1 : 0;
   }
   if (aggregate) addFarPower(p, out);
   if (model_.rsrqFromInterference()) {
