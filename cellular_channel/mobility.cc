@@ -155,6 +155,13 @@ class MobilityMachine {
   void sampleCells() {
     view_.measure(t_, serving_, samples_);
     if (!spec_.l1_averaging) frame_sums_.clear();
+    if (sameCellsAsSummed()) {  // most frames: added in place, the same sums
+      for (std::size_t i = 0; i < samples_.size(); ++i) {
+        FrameSum& sum = frame_sums_[i];
+        sum.rsrp_db += samples_[i].rsrp_dbm, sum.rsrq_db += samples_[i].rsrq_db, ++sum.frames;
+      }
+      return;
+    }
     kept_sums_.clear();
     std::size_t next_old = 0;  // both lists come mostly in ascending site order
     for (const CellSample& s : samples_) {
@@ -169,6 +176,13 @@ class MobilityMachine {
       kept_sums_.push_back(sum);
     }
     std::swap(frame_sums_, kept_sums_);
+  }
+
+  bool sameCellsAsSummed() const {
+    if (samples_.size() != frame_sums_.size()) return false;
+    for (std::size_t i = 0; i < samples_.size(); ++i)
+      if (samples_[i].site != frame_sums_[i].site) return false;
+    return true;
   }
 
   void measureCells() {
