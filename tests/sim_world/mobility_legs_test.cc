@@ -151,12 +151,12 @@ TEST(MobilityLegs, WithFarSitesInAggregateQuietLegsAreShownByTheSamples) {
 TEST(MobilityLegs, SkippingQuietLegsGivesTheSameTableOnTheShippedMaps) {
   struct Map {
     const char* name;
-    double least_quiet_share;  // paper 2,894 of 3,353 legs, tower list 6,350 of 7,359
+    double least_quiet_share;  // paper 2,886 of 3,353 legs, tower list 6,342 of 7,359
   };
   std::vector<Map> maps = {{"paper", 0.8}, {"tower_list", 0.8}};
 #if !defined(__SANITIZE_ADDRESS__)
   // TR 36.777's many cells of similar power leave the fewest legs quiet (720 of 2,814),
-  // the bound's hardest case: 17 s here, minutes in the sanitizer build, left out there.
+  // the bound's hardest case: 10 s here, minutes in the sanitizer build, left out there.
   maps.push_back({"tr36777_uma_av", 0.2});
 #endif
   for (const auto& [name, least_quiet_share] : maps) {
@@ -171,6 +171,8 @@ TEST(MobilityLegs, SkippingQuietLegsGivesTheSameTableOnTheShippedMaps) {
               least_quiet_share * static_cast<double>(stats.flown))
         << name;
     EXPECT_LT(stats.quiet, stats.flown) << name;
+    // The empirical maps' quiet legs all by the bounds, TR 36.777's all by the samples.
+    EXPECT_EQ(stats.quiet_by_bounds, model->rsrpFallsWithDistance() ? stats.quiet : 0) << name;
     EXPECT_EQ(fast.state, every.state) << name;
     EXPECT_EQ(fast.serving, every.serving) << name;
     EXPECT_EQ(fast.next, every.next) << name;
