@@ -13,7 +13,7 @@ namespace {
 // there; the nearest points' rounding moves an RSRP by far less.
 constexpr double kBoundMarginDb = 2e-6;
 // A piece is halved at most this often (8 pieces of a 250 m leg, 31 m each) before the
-// leg is left to the sampled check.
+// leg is left to the state machine.
 constexpr int kMaxHalvings = 3;
 
 Point nearestOnSegment(Point p, Point q, Point c) {
@@ -37,33 +37,42 @@ class LegBounds {
                   nearestOnSegment(p, q, layer_.sites[static_cast<std::size_t>(site)].position));
   }
 
-  // Every other site's greatest RSRP on the leg under the serving cell's least by more
-  // than hysteresis plus offset.
-  bool servingLeads(Point from, Point to, const A3Spec& a3) const {
-    const double least = std::min(rsrpAt(serving_, from), rsrpAt(serving_, to));
-    for (int j = 0; j < static_cast<int>(layer_.sites.size()); ++j) {
-      if (j != serving_ &&
-          greatestOn(j, from, to) - least >= a3.hysteresis_db + a3.offset_db - kBoundMarginDb)
+  // Every site's greatest RSRP on [p, q] (the serving cell's too, unused).
+  std::vector<double> greatestOn(Point p, Point q) const {
+    std::vector<double> greatest(layer_.sites.size());
+    for (std::size_t j = 0; j < greatest.size(); ++j)
+      greatest[j] = rsrpAt(static_cast<int>(j), nearestOnSegment(p, q, layer_.sites[j].position));
+    return greatest;
+  }
+
+  // Every other site's greatest RSRP under the serving cell's least by more than
+  // hysteresis plus offset.
+  bool servingLeads(const std::vector<double>& greatest, double least, const A3Spec& a3) const {
+    for (int j = 0; j < static_cast<int>(greatest.size()); ++j) {
+      if (j != serving_ && greatest[static_cast<std::size_t>(j)] - least >=
+                               a3.hysteresis_db + a3.offset_db - kBoundMarginDb)
         return false;
     }
     return true;
   }
 
   // The SINR's lower bound on [p, q] at least Qout, halving the piece where it is not;
-  // `serving_p`, `serving_q`: the serving cell's RSRP at its ends.
-  bool sinrHolds(Point p, Point q, double serving_p, double serving_q, double qout_db,
-                 int halvings) const {
+  // `serving_p`, `serving_q`: the serving cell's RSRP at its ends; `greatest`: every
+  // site's greatest RSRP on the piece (greatestOn).
+  bool sinrHolds(Point p, Point q, double serving_p, double serving_q,
+                 const std::vector<double>& greatest, double qout_db, int halvings) const {
     const InterferenceSpec& spec = layer_.channel.interference;
     double interference_mw = milliwatts(spec.noisePerResourceElementDbm());
-    for (int j = 0; j < static_cast<int>(layer_.sites.size()); ++j)
-      if (j != serving_) interference_mw += spec.load * milliwatts(greatestOn(j, p, q));
+    for (int j = 0; j < static_cast<int>(greatest.size()); ++j)
+      if (j != serving_)
+        interference_mw += spec.load * milliwatts(greatest[static_cast<std::size_t>(j)]);
     const double least_sinr = std::min(serving_p, serving_q) - 10.0 * std::log10(interference_mw);
     if (least_sinr >= qout_db + kBoundMarginDb) return true;
     if (halvings == kMaxHalvings) return false;
     const Point mid{0.5 * (p.x + q.x), 0.5 * (p.y + q.y)};
     const double serving_mid = rsrpAt(serving_, mid);
-    return sinrHolds(p, mid, serving_p, serving_mid, qout_db, halvings + 1) &&
-           sinrHolds(mid, q, serving_mid, serving_q, qout_db, halvings + 1);
+    return sinrHolds(p, mid, serving_p, serving_mid, greatestOn(p, mid), qout_db, halvings + 1) &&
+           sinrHolds(mid, q, serving_mid, serving_q, greatestOn(mid, q), qout_db, halvings + 1);
   }
 
  private:
@@ -80,9 +89,13 @@ bool quietByBounds(const Scenario& layer, const ChannelModel& model, Point from,
       serving >= static_cast<int>(layer.sites.size()))
     return false;
   const LegBounds bounds(layer, model, serving);
-  if (!bounds.servingLeads(from, to, spec.a3At(layer.altitude_m))) return false;
-  return bounds.sinrHolds(from, to, bounds.rsrpAt(serving, from), bounds.rsrpAt(serving, to),
-                          spec.qout_db, 0);
+  // The whole leg's greatest and the serving cell's ends, taken once for both checks.
+  const std::vector<double> greatest = bounds.greatestOn(from, to);
+  const double serving_from = bounds.rsrpAt(serving, from), serving_to = bounds.rsrpAt(serving, to);
+  if (!bounds.servingLeads(greatest, std::min(serving_from, serving_to),
+                           spec.a3At(layer.altitude_m)))
+    return false;
+  return bounds.sinrHolds(from, to, serving_from, serving_to, greatest, spec.qout_db, 0);
 }
 
 }  // namespace skyroute

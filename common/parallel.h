@@ -12,10 +12,16 @@ namespace skyroute {
 
 // `min_per_thread` items make a thread worth starting (64 cheap radio-map cells; 1 for
 // items of milliseconds).
+// The threads worth starting for `count` items: one per hardware thread, at most one
+// per `min_per_thread` items.
+inline int threadsFor(int count, int min_per_thread) {
+  return std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1,
+                    std::max(1, count / min_per_thread));
+}
+
 template <class Body>
 void parallelBlocks(int count, Body body, int min_per_thread = 64) {
-  const int threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1,
-                                 std::max(1, count / min_per_thread));
+  const int threads = threadsFor(count, min_per_thread);
   if (threads == 1) return body(0, count);
   std::vector<std::thread> workers;
   for (int t = 0; t < threads; ++t) {
@@ -33,8 +39,7 @@ void parallelBlocks(int count, Body body, int min_per_thread = 64) {
 // result, so the result is the same for any number of threads.
 template <class Body>
 void parallelItems(int count, Body body, int min_per_thread = 1) {
-  const int threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1,
-                                 std::max(1, count / min_per_thread));
+  const int threads = threadsFor(count, min_per_thread);
   std::atomic<int> next{0};
   const auto work = [&] {
     for (int i = next.fetch_add(1); i < count; i = next.fetch_add(1)) body(i);
