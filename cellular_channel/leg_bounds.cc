@@ -32,11 +32,6 @@ class LegBounds {
   double rsrpAt(int site, Point p) const {
     return model_.link(layer_.sites, site, p, layer_.altitude_m).rsrp_dbm;
   }
-  double greatestOn(int site, Point p, Point q) const {
-    return rsrpAt(site,
-                  nearestOnSegment(p, q, layer_.sites[static_cast<std::size_t>(site)].position));
-  }
-
   // Every site's greatest RSRP on [p, q] (the serving cell's too, unused).
   std::vector<double> greatestOn(Point p, Point q) const {
     std::vector<double> greatest(layer_.sites.size());
