@@ -65,6 +65,7 @@ demo: build
 bench: build
 	$(BUILD)/bin/bench_training --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
 	  --benchmark_enable_random_interleaving=true
+	bash bench/bench_handover_reward.sh $(BUILD) 5
 	$(BUILD)/bin/bench_codec
 	$(BUILD)/bin/bench_lockstep --steps 5000 --secure
 	$(BUILD)/bin/bench_render --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
