@@ -25,13 +25,14 @@ struct MissionSource {
   }
 };
 
-void checkMission(const Scenario& s, const Mission& m, const MissionSource& where) {
+void checkMission(const Scenario& s, const MapRegions& regions, const Mission& m,
+                  const MissionSource& where) {
   if (isNoFlyCell(s, m.start))
     where.fail("mission " + m.id + ": the take-off cell is a no-fly cell");
   if (isNoFlyCell(s, m.goal)) where.fail("mission " + m.id + ": the destination is a no-fly cell");
   if (m.start.x == m.goal.x && m.start.y == m.goal.y)
     where.fail("mission " + m.id + ": the destination must differ from the take-off cell");
-  if (!reachableOnTheMap(s, m.start, m.goal))
+  if (!regions.connected(m.start, m.goal))
     where.fail("mission " + m.id + ": the destination is unreachable from the take-off");
 }
 
@@ -198,9 +199,10 @@ FleetSpec readFleet(const ConfigNode& node, const Scenario& s, const PlaceContex
   }
   if (missions.empty()) node.fail("a fleet needs at least one mission");
   std::set<std::string> ids;
+  const MapRegions regions(s);
   for (const auto& [m, where] : missions) {
     if (!ids.insert(m.id).second) where.fail("mission id '" + m.id + "' is used twice");
-    checkMission(s, m, where);
+    checkMission(s, regions, m, where);
     for (const Mission& other : fleet.missions) {
       const double apart = distance(s.grid.center(m.start), s.grid.center(other.start));
       if (other.departure_s == m.departure_s && apart < fleet.separation_m) {

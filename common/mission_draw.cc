@@ -24,6 +24,7 @@ bool isNoFlyCell(const Scenario& s, Cell c) {
 std::vector<Mission> drawMissions(const Scenario& s, const MissionDraw& draw, Rng& rng) {
   std::vector<Mission> missions;
   std::vector<Point> takeoffs;
+  const MapRegions regions(s);
   const auto cells = static_cast<std::uint32_t>(s.grid.cellCount());
   for (long long tries = 0; static_cast<int>(missions.size()) < draw.count; ++tries) {
     if (tries > 1000LL * draw.count) break;
@@ -35,7 +36,7 @@ std::vector<Mission> drawMissions(const Scenario& s, const MissionDraw& draw, Rn
       continue;
     bool crowded = false;
     for (Point p : takeoffs) crowded = crowded || distance(p, pa) < draw.separation_m;
-    if (crowded || among(draw.avoid, a) || among(draw.avoid, b) || !reachableOnTheMap(s, a, b))
+    if (crowded || among(draw.avoid, a) || among(draw.avoid, b) || !regions.connected(a, b))
       continue;
     Mission m{draw.id_prefix + std::to_string(missions.size() + 1), a, b, 0.0};
     m.start.z = m.goal.z = s.start_layer;

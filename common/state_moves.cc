@@ -1,6 +1,5 @@
 #include "common/state_moves.h"
 
-#include <deque>
 
 #include "common/actions.h"
 
@@ -39,29 +38,39 @@ int moveTarget(const Scenario& scenario, const std::vector<char>& no_fly, int st
   return next >= 0 && !no_fly[static_cast<std::size_t>(next)] ? next : -1;
 }
 
-bool reachableOnTheMap(const Scenario& s, Cell from, Cell to) {
-  const Grid& grid = s.grid;
-  std::vector<char> blocked(static_cast<std::size_t>(grid.cellCount()), 0);
-  for (Cell c : s.no_fly) blocked[static_cast<std::size_t>(grid.index(c))] = 1;
-  std::vector<char> seen(blocked.size(), 0);
-  std::deque<Cell> frontier = {from};
-  seen[static_cast<std::size_t>(grid.index(from))] = 1;
-  const int moves = planarMoveCount(s.actions);  // layers share the no-fly cells
-  while (!frontier.empty()) {
-    const Cell c = frontier.front();
-    frontier.pop_front();
-    if (c.x == to.x && c.y == to.y) return true;
-    for (int a = 0; a < moves; ++a) {
-      const Cell n{c.x + kMoves[static_cast<std::size_t>(a)].dx,
-                   c.y + kMoves[static_cast<std::size_t>(a)].dy};
-      if (!grid.contains(n)) continue;
-      const auto i = static_cast<std::size_t>(grid.index(n));
-      if (blocked[i] || seen[i]) continue;
-      seen[i] = 1;
-      frontier.push_back(n);
+MapRegions::MapRegions(const Scenario& s)
+    : grid_(s.grid), region_(static_cast<std::size_t>(s.grid.cellCount()), 0) {
+  for (Cell c : s.no_fly) region_[static_cast<std::size_t>(grid_.index(c))] = -1;
+  const int moves = planarMoveCount(s.actions);
+  std::vector<int> frontier;
+  int regions = 0;
+  for (int start = 0; start < grid_.cellCount(); ++start) {
+    if (region_[static_cast<std::size_t>(start)] != 0) continue;  // no-fly, or labelled
+    region_[static_cast<std::size_t>(start)] = ++regions;
+    frontier.assign(1, start);
+    while (!frontier.empty()) {
+      const Cell c = grid_.cellAt(frontier.back());
+      frontier.pop_back();
+      for (int a = 0; a < moves; ++a) {
+        const Cell n{c.x + kMoves[static_cast<std::size_t>(a)].dx,
+                     c.y + kMoves[static_cast<std::size_t>(a)].dy};
+        if (!grid_.contains(n)) continue;
+        int& r = region_[static_cast<std::size_t>(grid_.index(n))];
+        if (r != 0) continue;
+        r = regions;
+        frontier.push_back(grid_.index(n));
+      }
     }
   }
-  return false;
+}
+
+bool MapRegions::connected(Cell from, Cell to) const {
+  const int a = region_[static_cast<std::size_t>(grid_.index(from))];
+  return a > 0 && a == region_[static_cast<std::size_t>(grid_.index(to))];
+}
+
+bool reachableOnTheMap(const Scenario& s, Cell from, Cell to) {
+  return MapRegions(s).connected(from, to);
 }
 
 }  // namespace skyroute

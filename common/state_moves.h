@@ -26,8 +26,22 @@ std::vector<char> noFlyStates(const Scenario& scenario);
 // a no-fly state, a climb from the top layer or a descent from the lowest.
 int moveTarget(const Scenario& scenario, const std::vector<char>& no_fly, int state, int action);
 
+// The map's regions: the cells that are not no-fly, grouped into those the scenario's
+// planar moves connect (breadth-first once; the move sets are symmetric, so a cell reaches
+// another exactly when they share a region; layers share the no-fly cells). For many
+// missions over one map: one pass, then each question is a lookup.
+class MapRegions {
+ public:
+  explicit MapRegions(const Scenario& scenario);
+  bool connected(Cell from, Cell to) const;
+
+ private:
+  const Grid& grid_;
+  std::vector<int> region_;  // per planar cell, -1 for a no-fly cell
+};
+
 // Whether `to` can be reached from `from` over cells that are not no-fly, with the
-// scenario's planar moves (breadth-first; layers share the no-fly cells).
+// scenario's planar moves (MapRegions, for one question).
 bool reachableOnTheMap(const Scenario& scenario, Cell from, Cell to);
 
 }  // namespace skyroute

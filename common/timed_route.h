@@ -26,6 +26,10 @@ struct TimedRoute {
   double cost = 0.0;
   double network_cost = 0.0;  // fleet_interference: the network's prices it paid besides
   bool arrived = false;
+  // 1 for a route searched exactly; w > 1 where the search ran out of its exact budget
+  // and went on weighted: the route costs at most w times the cheapest clear one
+  // (planner/space_time_search.h, SpaceTimeBudget).
+  double search_weight = 1.0;
 };
 
 }  // namespace skyroute

@@ -164,13 +164,10 @@ PlanCheck checkPlans(const std::vector<FlightPlan>& plans, const Scenario& scena
   PlanCheck check;
   for (const FlightPlan& plan : plans)
     check.flights.push_back(flownInTime(plan, projection, scenario));
-  const std::vector<ClosestApproach> pairs =
-      closestApproaches(check.flights, scenario.fleet.vertical_separation_m);
-  check.closest = {std::numeric_limits<double>::infinity(), 0.0, -1, -1};
-  for (const ClosestApproach& pair : pairs) {
-    if (pair.distance_m < scenario.fleet.separation_m) check.conflicts.push_back(pair);
-    if (pair.distance_m < check.closest.distance_m) check.closest = pair;
-  }
+  SeparationCheck separation = checkSeparation(check.flights, scenario.fleet.separation_m,
+                                               scenario.fleet.vertical_separation_m);
+  check.closest = separation.closest;
+  check.conflicts = std::move(separation.conflicts);
   return check;
 }
 

@@ -12,6 +12,12 @@
 namespace skyroute {
 namespace {
 
+// Each UAV's search exact for its first 100,000 expansions (about 0.4 s here), then
+// weighted 1.5: on a crowded sky a few UAVs meet plateaus of equal routes an exact search
+// must exhaust (docs/fleet.md); their routes cost at most 1.5 times their cheapest clear
+// one and say so (TimedRoute::search_weight).
+constexpr SpaceTimeBudget kPrioritisedBudget{100'000, 1.5};
+
 // A path flown from `departure_s`, each move taking the world's flight time.
 TimedRoute timedPath(const Scenario& s, const GridWorld& world, const Mission& m,
                      const Rollout& rollout) {
@@ -100,13 +106,15 @@ FleetPlan planFleetPrioritised(const Scenario& scenario, const RadioMap& radio) 
     aimWorld(world, m);
     // The heuristic's values as far as the search asks (a fraction of a big map).
     TimedRoute route = values.aim()
-                           ? planInSpaceTime(s, world, radio, values, m, reserved, plan.expansions)
+                           ? planInSpaceTime(s, world, radio, values, m, reserved, plan.expansions,
+                                             kPrioritisedBudget)
                            : planInSpaceTime(s, world, radio, solveExactOptimum(world, 1.0).values,
                                              m, reserved, plan.expansions);
     if (!route.arrived) {
       throw InputError("fleet_prioritised: mission " + m.id +
                        " finds no route clear of the UAVs planned before it within its step "
-                       "limit and 2,000,000 expansions");
+                       "limit and 2,000,000 expansions (exact for the first 100,000, then "
+                       "weighted)");
     }
     reserved.add(route);
     plan.routes.push_back(std::move(route));

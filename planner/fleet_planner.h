@@ -7,7 +7,9 @@
 //                       baseline, and every UAV's lower bound; its conflicts are reported
 //   fleet_prioritised   the UAVs in mission order, each by the space-time A* of
 //                       planner/space_time_search.h avoiding the motions of the UAVs
-//                       planned before it (their take-off climbs and landings too).
+//                       planned before it (their take-off climbs and landings too);
+//                       exact for a UAV's first 100,000 expansions, then weighted 1.5
+//                       (TimedRoute::search_weight says which).
 //
 // A route's cost is minus its return in its own MDP, waits included.
 #pragma once

@@ -69,32 +69,95 @@ double closestDistance(const Motion& a, const Motion& b, double vertical_m, doub
   return std::hypot(dx + vx * s, dy + vy * s);
 }
 
-std::vector<ClosestApproach> closestApproaches(const std::vector<std::vector<Motion>>& flights,
-                                               double vertical_m) {
-  std::vector<ClosestApproach> pairs;
-  for (std::size_t i = 0; i < flights.size(); ++i) {
-    for (std::size_t j = i + 1; j < flights.size(); ++j) {
-      ClosestApproach closest{kInfinity, 0.0, static_cast<int>(i), static_cast<int>(j)};
-      for (const Motion& a : flights[i]) {
-        for (const Motion& b : flights[j]) {
-          if (b.t0 > a.t1) break;  // a flight's motions are in time order
+namespace {
+
+// A run of a flight's motions and the box they fly in: horizontal extent and time.
+struct MotionBlock {
+  double x0, x1, y0, y1, t0, t1;
+  std::size_t begin, end;
+};
+
+constexpr std::size_t kBlockMotions = 16;
+
+std::vector<MotionBlock> blocksOf(const std::vector<Motion>& flight) {
+  std::vector<MotionBlock> blocks;
+  for (std::size_t begin = 0; begin < flight.size(); begin += kBlockMotions) {
+    MotionBlock b{kInfinity, -kInfinity, kInfinity, -kInfinity, flight[begin].t0, 0.0,
+                  begin,     std::min(flight.size(), begin + kBlockMotions)};
+    for (std::size_t k = b.begin; k < b.end; ++k) {
+      const Motion& m = flight[k];
+      b.x0 = std::min({b.x0, m.from.x, m.to.x});
+      b.x1 = std::max({b.x1, m.from.x, m.to.x});
+      b.y0 = std::min({b.y0, m.from.y, m.to.y});
+      b.y1 = std::max({b.y1, m.from.y, m.to.y});
+      b.t1 = std::max(b.t1, m.t1);
+    }
+    blocks.push_back(b);
+  }
+  return blocks;
+}
+
+// The horizontal gap between two blocks' boxes: no two of their points are closer.
+double gapBetween(const MotionBlock& a, const MotionBlock& b) {
+  return std::hypot(std::max(0.0, std::max(a.x0, b.x0) - std::min(a.x1, b.x1)),
+                    std::max(0.0, std::max(a.y0, b.y0) - std::min(a.y1, b.y1)));
+}
+
+// Flights i and j (i < j): their closest approach over the motion pairs of blocks nearer
+// than `*threshold`, in the order every motion pair would be asked (a motion of i, then
+// j's in time), so ties keep the first; `*threshold` is lowered to the fleet's closest.
+ClosestApproach closestOfPair(const std::vector<Motion>& fi, const std::vector<MotionBlock>& bi,
+                              const std::vector<Motion>& fj, const std::vector<MotionBlock>& bj,
+                              double vertical_m, double separation_m, double& fleet_closest) {
+  ClosestApproach closest{kInfinity, 0.0, -1, -1};
+  std::vector<const MotionBlock*> near;
+  std::size_t first = 0;  // j's first block not over before the current block of i
+  for (const MotionBlock& a : bi) {
+    while (first < bj.size() && bj[first].t1 < a.t0) ++first;
+    near.clear();
+    // A nanometre over: a motion's interpolated points may round closer than its box.
+    const double threshold = std::max(separation_m, fleet_closest) + 1e-9;
+    for (std::size_t k = first; k < bj.size() && bj[k].t0 <= a.t1; ++k)
+      if (gapBetween(a, bj[k]) <= threshold) near.push_back(&bj[k]);
+    for (std::size_t m = a.begin; m < a.end && !near.empty(); ++m) {
+      const Motion& ma = fi[m];
+      for (const MotionBlock* b : near) {
+        if (b->t0 > ma.t1) break;
+        for (std::size_t k = b->begin; k < b->end; ++k) {
+          const Motion& mb = fj[k];
+          if (mb.t0 > ma.t1) break;  // a flight's motions are in time order
+          if (mb.t1 < ma.t0) continue;
           double when = 0.0;
-          const double d = closestDistance(a, b, vertical_m, &when);
+          const double d = closestDistance(ma, mb, vertical_m, &when);
           if (d < closest.distance_m) closest.distance_m = d, closest.time_s = when;
         }
       }
-      pairs.push_back(closest);
     }
+    fleet_closest = std::min(fleet_closest, closest.distance_m);
   }
-  return pairs;
+  return closest;
 }
 
-std::vector<ClosestApproach> conflictsAmong(const std::vector<std::vector<Motion>>& flights,
-                                            double separation_m, double vertical_m) {
-  std::vector<ClosestApproach> found;
-  for (const ClosestApproach& pair : closestApproaches(flights, vertical_m))
-    if (pair.distance_m < separation_m) found.push_back(pair);
-  return found;
+}  // namespace
+
+SeparationCheck checkSeparation(const std::vector<std::vector<Motion>>& flights,
+                                double separation_m, double vertical_m) {
+  SeparationCheck check;
+  check.closest = {kInfinity, 0.0, -1, -1};
+  std::vector<std::vector<MotionBlock>> blocks;
+  for (const auto& flight : flights) blocks.push_back(blocksOf(flight));
+  double fleet_closest = kInfinity;
+  for (std::size_t i = 0; i < flights.size(); ++i) {
+    for (std::size_t j = i + 1; j < flights.size(); ++j) {
+      ClosestApproach pair = closestOfPair(flights[i], blocks[i], flights[j], blocks[j],
+                                           vertical_m, separation_m, fleet_closest);
+      pair.a = static_cast<int>(i);
+      pair.b = static_cast<int>(j);
+      if (pair.distance_m < separation_m) check.conflicts.push_back(pair);
+      if (pair.distance_m < check.closest.distance_m) check.closest = pair;
+    }
+  }
+  return check;
 }
 
 const Motion* motionAt(const std::vector<Motion>& flight, double time_s) {
@@ -130,17 +193,16 @@ std::vector<std::vector<Motion>> motionsOfAll(const std::vector<TimedRoute>& rou
 }
 
 ClosestApproach closestApproach(const std::vector<TimedRoute>& routes, const Scenario& scenario) {
-  ClosestApproach closest{kInfinity, 0.0, -1, -1};
-  for (const ClosestApproach& pair :
-       closestApproaches(motionsOfAll(routes, scenario), scenario.fleet.vertical_separation_m))
-    if (pair.distance_m < closest.distance_m) closest = pair;
-  return closest;
+  return checkSeparation(motionsOfAll(routes, scenario), scenario.fleet.separation_m,
+                         scenario.fleet.vertical_separation_m)
+      .closest;
 }
 
 std::vector<ClosestApproach> conflicts(const std::vector<TimedRoute>& routes,
                                        const Scenario& scenario) {
-  return conflictsAmong(motionsOfAll(routes, scenario), scenario.fleet.separation_m,
-                        scenario.fleet.vertical_separation_m);
+  return checkSeparation(motionsOfAll(routes, scenario), scenario.fleet.separation_m,
+                         scenario.fleet.vertical_separation_m)
+      .conflicts;
 }
 
 }  // namespace skyroute

@@ -54,12 +54,18 @@ Motion takeOffMotion(const Scenario& scenario, Cell cell, double departure_s);
 Motion cellMotion(const Scenario& scenario, Cell from, Cell to, double t0, double t1);
 Motion landingMotion(const Scenario& scenario, Cell cell, double arrival_s);
 
-// The closest approach of every pair of flights (a < b, in pair order), each flight its
-// motions in time order; and the pairs among them closer than `separation_m`.
-std::vector<ClosestApproach> closestApproaches(const std::vector<std::vector<Motion>>& flights,
-                                               double vertical_m);
-std::vector<ClosestApproach> conflictsAmong(const std::vector<std::vector<Motion>>& flights,
-                                            double separation_m, double vertical_m);
+// Flights (each its motions in time order): the closest approach of the fleet (the first
+// pair, a < b in pair order, at its smallest distance; a = -1 when no two are ever in the
+// air together unseparated), and every pair closer than `separation_m` with its own
+// closest approach. Exact, as asking every pair of motions: runs of 16 motions whose
+// boxes are farther apart than both the separation and the closest found so far are not
+// asked (a thousand flights of hundreds of motions in a second, not minutes).
+struct SeparationCheck {
+  ClosestApproach closest;
+  std::vector<ClosestApproach> conflicts;
+};
+SeparationCheck checkSeparation(const std::vector<std::vector<Motion>>& flights,
+                                double separation_m, double vertical_m);
 
 // The motion of `flight` (in time order) under way at `time_s`, or null when it is not in
 // the air then.

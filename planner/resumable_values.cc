@@ -1,6 +1,8 @@
 #include "planner/resumable_values.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <cstddef>
 #include <limits>
 
@@ -29,7 +31,9 @@ void ResumableValues::refreshRewardsInto(int state) {
   const std::size_t row = static_cast<std::size_t>(state);
   for (int k = reversed_.index[row]; k < reversed_.index[row + 1]; ++k) {
     const auto [from, action] = reversed_.from[static_cast<std::size_t>(k)];
-    reward_[static_cast<std::size_t>(k)] = world_.transition(from, action).reward;
+    const Transition& t = world_.transition(from, action);
+    reward_[static_cast<std::size_t>(k)] = t.reward;
+    if (!t.reaches_goal) least_cost_ = std::min(least_cost_, std::max(0.0, -t.reward));
   }
 }
 
@@ -64,6 +68,9 @@ bool ResumableValues::aim() {
   settled_.assign(static_cast<std::size_t>(cells), 0);
   settled_count_ = 0;
   frontier_.clear();
+  const Cell take_off = world_.grid().cellAt(world_.startCell() % plane);
+  take_off_x_ = take_off.x;
+  take_off_y_ = take_off.y;
   // The destination is 0, a no-fly cell is never entered (0, as value iteration has it),
   // a state with a move into the destination starts at its best such move's reward.
   for (int s = goal_; s < cells; s += plane) {
@@ -90,15 +97,21 @@ bool ResumableValues::aim() {
   return true;
 }
 
+double ResumableValues::costFromTakeOffAtLeast(int state) const {
+  const Cell c = world_.grid().cellAt(state % world_.grid().cellCount());
+  const double step = std::isfinite(least_cost_) ? least_cost_ : 0.0;
+  return step * std::max(std::abs(c.x - take_off_x_), std::abs(c.y - take_off_y_));
+}
+
 void ResumableValues::push(double value, int state) {
-  frontier_.emplace_back(value, state);
+  frontier_.emplace_back(value - costFromTakeOffAtLeast(state), value, state);
   std::push_heap(frontier_.begin(), frontier_.end());
 }
 
 void ResumableValues::settleUntil(int state) {
   while (!settled_[static_cast<std::size_t>(state)] && !frontier_.empty()) {
     std::pop_heap(frontier_.begin(), frontier_.end());
-    const auto [value, cell] = frontier_.back();
+    const auto [priority, value, cell] = frontier_.back();
     frontier_.pop_back();
     const std::size_t c = static_cast<std::size_t>(cell);
     if (settled_[c] || value != values_[c]) continue;

@@ -16,6 +16,8 @@
 // there, and the space-time search keeps its own step limit.
 #pragma once
 
+#include <limits>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -41,6 +43,9 @@ class ResumableValues {
  private:
   bool movesIntoCostNothingPositive(int state) const;
   void refreshRewardsInto(int state);
+  // The heuristic of the reverse A*: at least the cheapest move's cost per king's step
+  // from the take-off (consistent: a move changes it by at most one cheapest move).
+  double costFromTakeOffAtLeast(int state) const;
   void push(double value, int state);
   void settleUntil(int state);
 
@@ -52,9 +57,12 @@ class ResumableValues {
   std::vector<double> values_;
   std::vector<char> settled_;
   long long settled_count_ = 0;
-  // Max-heap on the value (min on the cost), ties by state for a fixed order; a vector
-  // of its own (std::push_heap, std::pop_heap) so that aim() keeps its capacity.
-  std::vector<std::pair<double, int>> frontier_;
+  double least_cost_ = std::numeric_limits<double>::infinity();  // of a move not into a goal
+  int take_off_x_ = 0, take_off_y_ = 0;
+  // Max-heap on minus the estimate (the cost so far plus costFromTakeOffAtLeast), ties by
+  // the value (the nearer to the destination first) and by state for a fixed order; a
+  // vector of its own (std::push_heap, std::pop_heap) so that aim() keeps its capacity.
+  std::vector<std::tuple<double, double, int>> frontier_;
 };
 
 }  // namespace skyroute

@@ -44,13 +44,14 @@ class SpaceTimeSearch {
  public:
   SpaceTimeSearch(const Scenario& s, const GridWorld& world, const RadioMap& radio,
                   std::function<double(int)> value, const Airspace& airspace,
-                  const MotionCost* extra)
+                  const MotionCost* extra, SpaceTimeBudget budget = {})
       : s_(s),
         world_(world),
         radio_(radio),
         value_(std::move(value)),
         airspace_(airspace),
         extra_(extra),
+        budget_(budget),
         wait_s_(s.grid.cellSize() / s.speed_mps),
         ground_hold_cost_(groundHoldCost(s)) {}
 
@@ -71,6 +72,7 @@ class SpaceTimeSearch {
       nodes_[static_cast<std::size_t>(index)].closed = true;
       ++expansions;
       if (++expanded > kMaxSpaceTimeExpansions) break;  // this search's own limit
+      if (expanded == budget_.exact_expansions && budget_.then_weight > 1.0) weigh();
       if (node.time_s > horizon) continue;
       if (node.state == kLanded) return routeTo(node.parent, m, node.g);
       if (node.state == kOnTheGround) {
@@ -121,6 +123,32 @@ class SpaceTimeSearch {
     if (state == kOnTheGround) return ground_h_;
     return -value_(state);
   }
+  // The order's estimate: g + h, or past the exact budget g + w h on costs without the
+  // goal's reward (every route takes it once, on its move into the destination; those
+  // costs are >= 0, so the route found costs at most w times the cheapest's).
+  double estimate(int state, double g) const {
+    if (weight_ == 1.0) return g + heuristic(state);
+    const bool entered = state == kLanded || (state >= 0 && world_.isGoal(state));
+    const double goal = s_.rewards.goal;
+    return (entered ? g + goal : g) + weight_ * (entered ? 0.0 : heuristic(state) + goal);
+  }
+  // From exact to bounded: the open nodes ordered again by the weighted estimate.
+  void weigh() {
+    weight_ = budget_.then_weight;
+    std::vector<Entry> open;
+    for (const auto& [key, index] : index_) {
+      const Node& n = nodes_[static_cast<std::size_t>(index)];
+      if (!n.closed) open.push_back(entry(n.state, n.g.total(), index));
+    }
+    open_ = decltype(open_)(std::greater<Entry>(), std::move(open));
+  }
+  Entry entry(int state, double g, int index) const {
+    const double f = estimate(state, g);
+    // With extra prices, sums of equal routes' prices in other orders differ in their
+    // last bits: f to a millionth, so that they tie and the deepest is taken first
+    // rather than the whole plateau of equal routes.
+    return {extra_ ? std::round(f * 1e6) / 1e6 : f, -g, index};
+  }
   Point centre(int state) const { return s_.grid.center(cellOf(s_, state)); }
   double height(int state) const {
     return s_.altitudes_m[static_cast<std::size_t>(state / s_.grid.cellCount())];
@@ -148,11 +176,7 @@ class SpaceTimeSearch {
     nodes_.push_back({state, time_s, g, parent});
     const int index = static_cast<int>(nodes_.size() - 1);
     index_[key] = index;
-    const double f = g.total() + heuristic(state);
-    // With extra prices, sums of equal routes' prices in other orders differ in their
-    // last bits: f to a millionth, so that they tie and the deepest is taken first
-    // rather than the whole plateau of equal routes.
-    open_.push({extra_ ? std::round(f * 1e6) / 1e6 : f, -g.total(), index});
+    open_.push(entry(state, g.total(), index));
   }
 
   bool free(const Node& node, int next, double t1) const {
@@ -189,6 +213,7 @@ class SpaceTimeSearch {
     TimedRoute r;
     r.id = m.id;
     r.arrived = true;
+    r.search_weight = weight_;
     r.cost = cost.mdp;
     r.network_cost = cost.extra;
     for (int k = index; k >= 0; k = nodes_[static_cast<std::size_t>(k)].parent) {
@@ -208,6 +233,8 @@ class SpaceTimeSearch {
   const std::function<double(int)> value_;  // the exact single-UAV values
   const Airspace& airspace_;
   const MotionCost* extra_;
+  const SpaceTimeBudget budget_;
+  double weight_ = 1.0;  // the heuristic's, budget_.then_weight past the exact budget
   const double wait_s_, ground_hold_cost_;
   double ground_h_ = 0.0;
   std::vector<Node> nodes_;
@@ -292,9 +319,9 @@ TimedRoute planInSpaceTime(const Scenario& s, const GridWorld& world, const Radi
 
 TimedRoute planInSpaceTime(const Scenario& s, const GridWorld& world, const RadioMap& radio,
                            ResumableValues& values, const Mission& m, const Airspace& airspace,
-                           long long& expansions) {
+                           long long& expansions, SpaceTimeBudget budget) {
   const auto value = [&values](int state) { return values.value(state); };
-  return SpaceTimeSearch(s, world, radio, value, airspace, nullptr).plan(m, expansions);
+  return SpaceTimeSearch(s, world, radio, value, airspace, nullptr, budget).plan(m, expansions);
 }
 
 std::vector<MotionStep> motionStepsOf(const TimedRoute& route, const Scenario& scenario) {

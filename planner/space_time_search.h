@@ -90,10 +90,22 @@ TimedRoute planInSpaceTime(const Scenario& s, const GridWorld& world, const Radi
                            const std::vector<double>& values, const Mission& m,
                            const Airspace& airspace, long long& expansions,
                            const MotionCost* extra = nullptr);
+// How far the search stays exact: past `exact_expansions` it goes on as weighted A*
+// (Pohl 1970) with the heuristic times `then_weight` on the costs without the goal's
+// reward, the open nodes ordered again, nothing searched lost; the route it then finds
+// costs at most then_weight times the cheapest clear one (goal reward aside), and says so
+// in TimedRoute::search_weight. Where many routes of equal cost arrive at many times
+// (kings moves: a diagonal costs a straight move's reward and takes sqrt 2 its time), an
+// exact search must try each before it may pay one more hover; the weighted one need not.
+struct SpaceTimeBudget {
+  long long exact_expansions = kMaxSpaceTimeExpansions;
+  double then_weight = 1.0;
+};
+
 // The same with the values computed as the search asks for them (the same route).
 TimedRoute planInSpaceTime(const Scenario& s, const GridWorld& world, const RadioMap& radio,
                            ResumableValues& values, const Mission& m, const Airspace& airspace,
-                           long long& expansions);
+                           long long& expansions, SpaceTimeBudget budget = {});
 
 // The MDP cost of a hover of one straight move's time in `state`'s cell, as the search
 // prices a wait: a move into the cell, its hover energy and its outage time.

@@ -34,6 +34,21 @@ int waitsOf(const TimedRoute& r) {
   return waits;
 }
 
+// Where a prioritised plan's UAVs went on weighted past their exact budget, how many and
+// the bound (planner/space_time_search.h); "" when every route was searched exactly.
+std::string weightedNote(const std::vector<TimedRoute>& routes) {
+  int weighted = 0;
+  double weight = 1.0;
+  for (const TimedRoute& r : routes) {
+    weighted += r.search_weight > 1.0;
+    weight = std::max(weight, r.search_weight);
+  }
+  if (weighted == 0) return "";
+  return std::to_string(weighted) + " of " + std::to_string(routes.size()) +
+         " UAVs searched weighted past their exact budget: each within " + fixed(weight, 2) +
+         " of its cheapest clear route";
+}
+
 // Level flight along the cells, the hovers, the climb from the ground and the descent.
 double energyKj(const Scenario& s, const TimedRoute& r) {
   if (r.steps.empty()) return 0.0;
@@ -96,6 +111,7 @@ FleetTable fleetTable(const Scenario& scenario, const std::vector<FleetPlan>& pl
       row.cost = r.cost;
       row.own_optimum_cost = independent.routes[i].cost;
       row.waits = waitsOf(r);
+      row.search_weight = r.search_weight;
       row.energy_kj = energyKj(scenario, r);
       row.network = networks[p].uavs[i];
       totals.summed_energy_kj += row.energy_kj;
@@ -118,6 +134,7 @@ FleetTable fleetTable(const Scenario& scenario, const std::vector<FleetPlan>& pl
     totals.conflicts = conflicts(plan.routes, scenario);
     // The best responses' notes: planned (fleet_interference) or learned (fleet_learned).
     if (plan.algorithm != kFleetCbsName && !plan.note.empty()) totals.search = plan.note;
+    if (plan.algorithm == kFleetPrioritisedName) totals.search = weightedNote(plan.routes);
     addNetwork(totals, networks[p]);
     table.totals.push_back(totals);
   }
@@ -208,6 +225,7 @@ std::string fleetJson(const FleetTable& t, const std::string& scenario_name) {
                       {"length_km", r.length_km},
                       {"waits", r.waits},
                       {"cost", r.cost},
+                      {"search_weight", r.search_weight},
                       {"own_optimum_cost", r.own_optimum_cost},
                       {"energy_kj", r.energy_kj},
                       {"airborne_s", r.network.airborne_s},
