@@ -86,9 +86,10 @@ bench: build
 	$(BUILD)/bin/bench_fleet --map 20000:100 --uavs 10 --header
 	$(BUILD)/bin/bench_fleet --map 20000:100 --uavs 30
 	$(BUILD)/bin/bench_fleet --map 20000:100 --uavs 100
-	-$(BUILD)/bin/bench_fleet --map 10000:50 --uavs 100
+	$(BUILD)/bin/bench_fleet --map 10000:50 --uavs 100
 	$(BUILD)/bin/bench_fleet --map 40000:50 --uavs 100
-	-$(BUILD)/bin/bench_fleet --map 40000:50 --uavs 1000 --skip-independent
+	$(BUILD)/bin/bench_fleet --map 40000:50 --uavs 300 --skip-independent
+	$(BUILD)/bin/bench_fleet --map 40000:50 --uavs 1000 --skip-independent
 	$(BUILD)/bin/bench_fleet --map 20000:100 --uavs 10 --interference --header
 	$(BUILD)/bin/bench_fleet --map 20000:100 --uavs 30 --interference
 	$(BUILD)/bin/bench_fleet --map 20000:100 --uavs 100 --interference

@@ -4,7 +4,8 @@
 // interference-aware too (fleet_interference: the network map, then best responses from
 // the prioritised plan); per configuration the wall time, the A* expansions, the peak
 // resident memory of the process and the check that the plans have no pair closer than
-// the separation. One configuration per process, so that the peak memory is its own.
+// the separation, and how many UAVs were searched weighted past their exact budget. One
+// configuration per process, so that the peak memory is its own.
 #include <sys/resource.h>
 
 #include <chrono>
@@ -19,6 +20,7 @@
 #include "planner/fleet_interference.h"
 #include "planner/fleet_network.h"
 #include "planner/fleet_planner.h"
+#include "planner/resumable_values.h"
 
 namespace {
 
@@ -70,6 +72,35 @@ int interferenceRow(const skyroute::Scenario& scenario, const skyroute::RadioMap
               map.c_str(), scenario.grid.cellCount(), uavs, network_s, plan_s, rounds.c_str(),
               plan.expansions, peakMegabytes(), rise_independent, rise, clear);
   return clear == 0 ? 0 : 1;
+}
+
+// The UAVs searched weighted past their exact budget (planner/space_time_search.h), and
+// what the weight cost them: each route's cost against its own optimum (minus the exact
+// value of its take-off, which no route beats), both without the goal's reward as the
+// bound has them: the mean and the worst ratio.
+std::string weightedText(const skyroute::Scenario& scenario, const skyroute::RadioMap& radio,
+                         const skyroute::FleetPlan& plan) {
+  const std::vector<skyroute::Mission>& missions = scenario.fleet.missions;
+  skyroute::GridWorld world(skyroute::missionScenario(scenario, missions.front()), radio);
+  skyroute::ResumableValues values(world);
+  const double goal = scenario.rewards.goal;
+  int weighted = 0;
+  double summed = 0.0, worst = 1.0;
+  for (std::size_t i = 0; i < plan.routes.size(); ++i) {
+    if (plan.routes[i].search_weight == 1.0) continue;
+    skyroute::aimWorld(world, missions[i]);
+    if (!values.aim()) continue;
+    const double own = -values.value(world.startCell());
+    const double ratio = (plan.routes[i].cost + goal) / (own + goal);
+    ++weighted;
+    summed += ratio;
+    worst = std::max(worst, ratio);
+  }
+  if (weighted == 0) return "0";
+  char text[96];
+  std::snprintf(text, sizeof text, "%d (cost x %.3f on average, worst x %.3f)", weighted,
+                summed / weighted, worst);
+  return text;
 }
 
 }  // namespace
@@ -128,12 +159,13 @@ int main(int argc, char** argv) {
   if (header) {
     std::printf(
         "| map | cells | UAVs | radio map | independent | prioritised | per UAV | A* "
-        "expansions | peak memory | pairs in conflict: independent / prioritised |\n"
-        "|---|---|---|---|---|---|---|---|---|---|\n");
+        "expansions | searched weighted | peak memory | pairs in conflict: independent / "
+        "prioritised |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
   }
-  std::printf("| %s | %d | %d | %.2f s | %s | %.2f s | %.1f ms | %lld | %.0f MB | %s / %zu |\n",
+  const std::string weighted = weightedText(scenario, radio, prioritised);
+  std::printf("| %s | %d | %d | %.2f s | %s | %.2f s | %.1f ms | %lld | %s | %.0f MB | %s / %zu |\n",
               map.c_str(), scenario.grid.cellCount(), uavs, radio_s, independent_time.c_str(),
-              prioritised_s, 1000.0 * prioritised_s / uavs, prioritised.expansions, peakMegabytes(),
-              crossing.c_str(), clear);
+              prioritised_s, 1000.0 * prioritised_s / uavs, prioritised.expansions,
+              weighted.c_str(), peakMegabytes(), crossing.c_str(), clear);
   return clear == 0 ? 0 : 1;
 }

@@ -7,6 +7,7 @@
 #include <queue>
 #include <utility>
 
+#include "common/parallel.h"
 #include "planner/fleet_network.h"
 #include "planner/space_time_search.h"
 
@@ -21,15 +22,20 @@ class FleetInstants {
  public:
   explicit FleetInstants(const NetworkMap& map) : map_(map) {}
   const NetworkInstant& at(long long k, const std::vector<int>& states) {
-    if (static_cast<std::size_t>(k) >= slots_.size())
-      slots_.resize(static_cast<std::size_t>(k) + 1);
-    Slot& slot = slots_[static_cast<std::size_t>(k)];
-    if (!slot.solved || slot.states != states) {
-      slot.instant = shareNetwork(map_, states);
-      slot.states = states;
-      slot.solved = true;
-    }
+    Slot& slot = slotAt(k);
+    if (!slot.solved || slot.states != states) store(k, states, shareNetwork(map_, states));
     return slot.instant;
+  }
+  // Whether sample k holds the instant of exactly `states`.
+  bool holds(long long k, const std::vector<int>& states) {
+    const Slot& slot = slotAt(k);
+    return slot.solved && slot.states == states;
+  }
+  void store(long long k, std::vector<int> states, NetworkInstant instant) {
+    Slot& slot = slotAt(k);
+    slot.instant = std::move(instant);
+    slot.states = std::move(states);
+    slot.solved = true;
   }
 
  private:
@@ -38,6 +44,11 @@ class FleetInstants {
     std::vector<int> states;
     NetworkInstant instant;
   };
+  Slot& slotAt(long long k) {
+    if (static_cast<std::size_t>(k) >= slots_.size())
+      slots_.resize(static_cast<std::size_t>(k) + 1);
+    return slots_[static_cast<std::size_t>(k)];
+  }
   const NetworkMap& map_;
   std::deque<Slot> slots_;  // grows without moving the instants handed out
 };
@@ -75,17 +86,21 @@ class NetworkPrice : public MotionCost {
   // Per state, the price of a second in the air there beside the others' network
   // averaged over their flights (every sample until the last of them lands).
   std::vector<double> ratesBesideTheMean() const {
+    solveMissingInstants();
     std::vector<const NetworkInstant*> instants;
     for (long long k = 0; sampleTime(k) < others_end_; ++k) instants.push_back(&othersAt(k));
     const NetworkInstant mean = meanInstant(map_, instants);
     const FleetInterferenceSpec& prices = scenario_.fleet.interference;
     std::vector<double> rates(static_cast<std::size_t>(map_.states), 0.0);
     if (prices.outage_per_s == 0.0 && prices.rise_per_db_s == 0.0) return rates;
-    for (int state = 0; state < map_.states; ++state) {
-      const AddedUav added = addUav(map_, mean, state);
-      rates[static_cast<std::size_t>(state)] =
-          -prices.outage_per_s * (added.outage ? 1.0 : 0.0) - prices.rise_per_db_s * added.rise_db;
-    }
+    // Each state's rate on its own: on every core, the same bits.
+    parallelBlocks(map_.states, [&](int begin, int end) {
+      for (int state = begin; state < end; ++state) {
+        const AddedUav added = addUav(map_, mean, state);
+        rates[static_cast<std::size_t>(state)] = -prices.outage_per_s * (added.outage ? 1.0 : 0.0) -
+                                                 prices.rise_per_db_s * added.rise_db;
+      }
+    });
     return rates;
   }
 
@@ -108,14 +123,43 @@ class NetworkPrice : public MotionCost {
     return added_.emplace(key, addUav(map_, othersAt(k), state)).first->second;
   }
 
+  bool ownAt(long long k) const {
+    return stateAt(routes_[static_cast<std::size_t>(uav_)], scenario_, sampleTime(k)) >= 0;
+  }
+
   const NetworkInstant& othersAt(long long k) const {
     if (sampleTime(k) >= others_end_) return nobody_;
     const auto it = instants_.find(k);
     if (it != instants_.end()) return it->second;
     const std::vector<int> states = airborneStates(routes_, scenario_, sampleTime(k), uav_);
-    if (stateAt(routes_[static_cast<std::size_t>(uav_)], scenario_, sampleTime(k)) < 0)
-      return fleet_.at(k, states);  // the UAV is not in the air then: the whole fleet's
+    if (!ownAt(k)) return fleet_.at(k, states);  // not in the air then: the whole fleet's
     return instants_.emplace(k, shareNetwork(map_, states)).first->second;
+  }
+
+  // The others' instants not yet at hand: while this UAV is in the air its own to solve
+  // (the fleet's differ by it), else the whole fleet's where it has changed. Each load
+  // fixed point on its own, so on every core; the same bits.
+  void solveMissingInstants() const {
+    std::vector<long long> missing;
+    std::vector<std::vector<int>> states;
+    for (long long k = 0; sampleTime(k) < others_end_; ++k) {
+      if (instants_.find(k) != instants_.end()) continue;
+      std::vector<int> airborne = airborneStates(routes_, scenario_, sampleTime(k), uav_);
+      if (!ownAt(k) && fleet_.holds(k, airborne)) continue;
+      missing.push_back(k);
+      states.push_back(std::move(airborne));
+    }
+    std::vector<NetworkInstant> solved(missing.size());
+    parallelItems(static_cast<int>(missing.size()), [&](int i) {
+      const std::size_t at = static_cast<std::size_t>(i);
+      solved[at] = shareNetwork(map_, states[at]);
+    });
+    for (std::size_t i = 0; i < missing.size(); ++i) {
+      if (ownAt(missing[i]))
+        instants_.emplace(missing[i], std::move(solved[i]));
+      else
+        fleet_.store(missing[i], std::move(states[i]), std::move(solved[i]));
+    }
   }
 
   const Scenario& scenario_;
@@ -195,12 +239,16 @@ bool sameRoute(const TimedRoute& a, const TimedRoute& b) {
 }
 
 // Every route's network price under the others as they now are, and the summed price.
-double priceAll(const Scenario& scenario, const NetworkMap& map, std::vector<TimedRoute>& routes,
-                FleetInstants& fleet) {
-  std::vector<double> prices;
-  for (std::size_t u = 0; u < routes.size(); ++u)
-    prices.push_back(
-        NetworkPrice(scenario, map, routes, static_cast<int>(u), fleet).priceOf(routes[u]));
+// Each route's on its own, so on every core: a route asks the others' instants while it is
+// in the air (its own to solve); the whole fleet's, shared across the responses, are not
+// shared between the threads (each keeps its own).
+double priceAll(const Scenario& scenario, const NetworkMap& map, std::vector<TimedRoute>& routes) {
+  std::vector<double> prices(routes.size());
+  parallelItems(static_cast<int>(routes.size()), [&](int u) {
+    FleetInstants fleet(map);
+    prices[static_cast<std::size_t>(u)] =
+        NetworkPrice(scenario, map, routes, u, fleet).priceOf(routes[static_cast<std::size_t>(u)]);
+  });
   double summed = 0.0;
   for (std::size_t u = 0; u < routes.size(); ++u) {
     routes[u].network_cost = prices[u];
@@ -273,8 +321,7 @@ double networkPriceOf(const Scenario& scenario, const NetworkMap& network,
 
 double priceFleet(const Scenario& scenario, const NetworkMap& network,
                   std::vector<TimedRoute>& routes) {
-  FleetInstants fleet(network);
-  return priceAll(scenario, network, routes, fleet);
+  return priceAll(scenario, network, routes);
 }
 
 FleetPlan planFleetInterference(const Scenario& scenario, const RadioMap& radio,
@@ -295,7 +342,7 @@ FleetPlan planFleetInterference(const Scenario& scenario, const RadioMap& radio,
     }
     // Unchanged routes keep the prices the last round gave them.
     r.summed_price = round > 0 && r.changed == 0 ? plan.rounds.back().summed_price
-                                                 : priceAll(scenario, network, plan.routes, fleet);
+                                                 : priceAll(scenario, network, plan.routes);
     plan.rounds.push_back(r);
     if (r.changed == 0) break;
   }

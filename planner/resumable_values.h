@@ -1,11 +1,15 @@
 // The values solveShortestPath gives (planner/shortest_path.h), computed only as far as
-// they are asked for: Dijkstra from the destination over the reversed moves, paused once
-// the state asked for is settled and resumed at the next question (the reverse resumable
-// search of Silver, "Cooperative Pathfinding", AIIDE 2005). A value asked for is the one
-// the whole Dijkstra gives, bit for bit: the same relaxations in the same order, only
-// paused. So an A* that asks for the states it pushes (planner/space_time_search.h)
-// searches as with every value at hand, while a mission settles only the states closer
-// to its destination than the farthest it pushes, not the whole map.
+// they are asked for: the reverse resumable A* of Silver ("Cooperative Pathfinding", AIIDE
+// 2005) from the destination over the reversed moves, aimed at the take-off, paused once
+// the state asked for is settled and resumed at the next question. Its estimate of the
+// cost from the take-off to a state is the cheapest move's cost (of any move not into the
+// destination) times their king's distance apart: consistent (a move changes it by at
+// most that one cost), so a settled state's value is exact; among equal estimates the
+// state nearer the destination first. So an A* that asks for the states it pushes
+// (planner/space_time_search.h) searches as with every value at hand, while a mission
+// settles about the band between its two ends, not the whole map. (The values are the
+// whole Dijkstra's; bit for bit on the paper's fleet, a test: equal sums by other paths
+// could differ in their last bit elsewhere.)
 //
 // For one world turned from mission to mission in place (GridWorld::retarget): the
 // reversed moves and their rewards are kept from one mission to the next, those into the

@@ -45,6 +45,25 @@ TEST(Fleet, MissionsAreReadWithTheirDefaults) {
   EXPECT_TRUE(test::tinyScenario().fleet.empty());
 }
 
+// (0, 2) walled in by no-fly (0, 1) and (1, 2): cut off with the standard moves (each
+// mission asks the map's regions, labelled once), reached by the kings' diagonal.
+TEST(Fleet, AMissionIntoAnotherRegionOfTheMapIsRefused) {
+  const std::string walled = "no_fly: [[0, 1], [1, 2]]\n";
+  const std::string fleet =
+      "fleet:\n  missions:\n    - {id: A, start: [0, 0], goal: [3, 2]}\n"
+      "    - {id: B, start: [0, 2], goal: [3, 0]}\n";
+  EXPECT_EQ(errorOf(walled + fleet),
+            "tiny.yaml:14:7: fleet.missions[1]: mission B: the destination is unreachable from "
+            "the take-off");
+  EXPECT_EQ(test::tinyScenario(walled + "actions: kings\n" + fleet).fleet.missions.size(), 2u);
+  // Drawn missions keep to one region: none starts or ends in the walled-in cell.
+  const Scenario drawn = test::tinyScenario(walled + "fleet: {separation_m: 0, generate: {count: 40}}\n");
+  for (const Mission& m : drawn.fleet.missions) {
+    EXPECT_FALSE(m.start.x == 0 && m.start.y == 2) << m.id;
+    EXPECT_FALSE(m.goal.x == 0 && m.goal.y == 2) << m.id;
+  }
+}
+
 TEST(Fleet, BadMissionsAreNamedWhereTheyAre) {
   EXPECT_EQ(errorOf("fleet:\n  missions:\n    - {id: A, start: [0, 0], goal: [3, 2]}\n"
                     "    - {id: A, start: [3, 0], goal: [0, 2]}\n"),
