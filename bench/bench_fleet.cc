@@ -163,9 +163,10 @@ int main(int argc, char** argv) {
         "prioritised |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
   }
   const std::string weighted = weightedText(scenario, radio, prioritised);
-  std::printf("| %s | %d | %d | %.2f s | %s | %.2f s | %.1f ms | %lld | %s | %.0f MB | %s / %zu |\n",
-              map.c_str(), scenario.grid.cellCount(), uavs, radio_s, independent_time.c_str(),
-              prioritised_s, 1000.0 * prioritised_s / uavs, prioritised.expansions,
-              weighted.c_str(), peakMegabytes(), crossing.c_str(), clear);
+  std::printf(
+      "| %s | %d | %d | %.2f s | %s | %.2f s | %.1f ms | %lld | %s | %.0f MB | %s / %zu |\n",
+      map.c_str(), scenario.grid.cellCount(), uavs, radio_s, independent_time.c_str(),
+      prioritised_s, 1000.0 * prioritised_s / uavs, prioritised.expansions, weighted.c_str(),
+      peakMegabytes(), crossing.c_str(), clear);
   return clear == 0 ? 0 : 1;
 }

@@ -1,6 +1,5 @@
 #include "common/state_moves.h"
 
-
 #include "common/actions.h"
 
 namespace skyroute {

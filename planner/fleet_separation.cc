@@ -82,8 +82,9 @@ constexpr std::size_t kBlockMotions = 16;
 std::vector<MotionBlock> blocksOf(const std::vector<Motion>& flight) {
   std::vector<MotionBlock> blocks;
   for (std::size_t begin = 0; begin < flight.size(); begin += kBlockMotions) {
-    MotionBlock b{kInfinity, -kInfinity, kInfinity, -kInfinity, flight[begin].t0, 0.0,
-                  begin,     std::min(flight.size(), begin + kBlockMotions)};
+    MotionBlock b{
+        kInfinity,        -kInfinity, kInfinity, -kInfinity,
+        flight[begin].t0, 0.0,        begin,     std::min(flight.size(), begin + kBlockMotions)};
     for (std::size_t k = b.begin; k < b.end; ++k) {
       const Motion& m = flight[k];
       b.x0 = std::min({b.x0, m.from.x, m.to.x});
@@ -149,8 +150,8 @@ SeparationCheck checkSeparation(const std::vector<std::vector<Motion>>& flights,
   double fleet_closest = kInfinity;
   for (std::size_t i = 0; i < flights.size(); ++i) {
     for (std::size_t j = i + 1; j < flights.size(); ++j) {
-      ClosestApproach pair = closestOfPair(flights[i], blocks[i], flights[j], blocks[j],
-                                           vertical_m, separation_m, fleet_closest);
+      ClosestApproach pair = closestOfPair(flights[i], blocks[i], flights[j], blocks[j], vertical_m,
+                                           separation_m, fleet_closest);
       pair.a = static_cast<int>(i);
       pair.b = static_cast<int>(j);
       if (pair.distance_m < separation_m) check.conflicts.push_back(pair);

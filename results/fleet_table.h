@@ -23,8 +23,8 @@ struct FleetRow {
   int waits = 0;
   bool arrived = false;
   double search_weight = 1.0;  // TimedRoute::search_weight: 1 where searched exactly
-  double energy_kj = 0.0;   // propulsion, take-off climb, hovers and landing included
-  UavNetworkStats network;  // under the shared network, the others in the air too
+  double energy_kj = 0.0;      // propulsion, take-off climb, hovers and landing included
+  UavNetworkStats network;     // under the shared network, the others in the air too
 };
 
 struct FleetTotals {

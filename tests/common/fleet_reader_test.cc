@@ -57,7 +57,8 @@ TEST(Fleet, AMissionIntoAnotherRegionOfTheMapIsRefused) {
             "the take-off");
   EXPECT_EQ(test::tinyScenario(walled + "actions: kings\n" + fleet).fleet.missions.size(), 2u);
   // Drawn missions keep to one region: none starts or ends in the walled-in cell.
-  const Scenario drawn = test::tinyScenario(walled + "fleet: {separation_m: 0, generate: {count: 40}}\n");
+  const Scenario drawn =
+      test::tinyScenario(walled + "fleet: {separation_m: 0, generate: {count: 40}}\n");
   for (const Mission& m : drawn.fleet.missions) {
     EXPECT_FALSE(m.start.x == 0 && m.start.y == 2) << m.id;
     EXPECT_FALSE(m.goal.x == 0 && m.goal.y == 2) << m.id;

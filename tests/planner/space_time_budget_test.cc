@@ -43,8 +43,7 @@ TEST(SpaceTimeBudget, PastItsExactBudgetTheRouteCostsAtMostTheWeightTimesTheChea
     aimWorld(world, m);
     ASSERT_TRUE(values.aim());
     long long exact_expanded = 0, weighted_expanded = 0;
-    const TimedRoute exact =
-        planInSpaceTime(s, world, radio, values, m, reserved, exact_expanded);
+    const TimedRoute exact = planInSpaceTime(s, world, radio, values, m, reserved, exact_expanded);
     const TimedRoute weighted = planInSpaceTime(s, world, radio, values, m, reserved,
                                                 weighted_expanded, SpaceTimeBudget{1, 1.5});
     ASSERT_TRUE(exact.arrived && weighted.arrived) << m.id;
