@@ -50,6 +50,11 @@ SecurityCommands addSecurityCommand(CLI::App& app, SecurityCommandOptions& optio
   commands.init->add_option("--days", options.days, "Validity of certificates and permissions")
       ->check(CLI::Range(1, 36500))
       ->capture_default_str();
+  commands.init->add_flag(
+      "--encrypt-per-tick", options.encrypt_per_tick,
+      "Encrypt the lockstep's per-tick topics' data and metadata with each writer's own keys "
+      "too, not only their RTPS messages (docs/security.md: about doubles a secured tick at "
+      "batch 1,024)");
   return commands;
 }
 
@@ -59,6 +64,7 @@ int runSecurityInit(const SecurityCommandOptions& options, std::ostream& out, st
     init.directory = options.directory;
     init.domains = parseDomains(options.domains);
     init.days = options.days;
+    init.encrypt_per_tick = options.encrypt_per_tick;
     try {
       initSecurity(init, out);
     } catch (const UsageError&) {

@@ -1,4 +1,4 @@
-// `skyroute security init DIR [--domains MIN-MAX] [--days N]`: the certificate
+// `skyroute security init DIR [--domains MIN-MAX] [--days N] [--encrypt-per-tick]`: the certificate
 // authorities, identities and signed governance and permissions documents of one
 // secured deployment (security/deployment.h).
 #pragma once
@@ -16,6 +16,7 @@ struct SecurityCommandOptions {
   std::string directory;
   std::string domains = "0-232";
   int days = 365;
+  bool encrypt_per_tick = false;
 };
 
 struct SecurityCommands {

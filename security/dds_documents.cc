@@ -1,5 +1,7 @@
 #include "security/dds_documents.h"
 
+#include "transport/topics.h"
+
 namespace skyroute {
 namespace {
 
@@ -17,7 +19,24 @@ std::string topicsXml(const char* element, const std::vector<std::string>& topic
 
 }  // namespace
 
-std::string governanceXml(const DomainRange& domains) {
+std::string governanceXml(const DomainRange& domains, bool encrypt_per_tick) {
+  const auto rule = [](const std::string& expression, const char* payload) {
+    return "        <topic_rule>\n          <topic_expression>" + expression +
+           "</topic_expression>\n"
+           R"(          <enable_discovery_protection>true</enable_discovery_protection>
+          <enable_liveliness_protection>true</enable_liveliness_protection>
+          <enable_read_access_control>true</enable_read_access_control>
+          <enable_write_access_control>true</enable_write_access_control>
+          <metadata_protection_kind>)" +
+           payload + "</metadata_protection_kind>\n          <data_protection_kind>" + payload +
+           "</data_protection_kind>\n        </topic_rule>\n";
+  };
+  // The first rule a topic matches is its own (OMG DDS Security 9.4.1.2.7): the per-tick
+  // topics before the rest.
+  std::string rules;
+  if (!encrypt_per_tick)
+    for (const char* topic : topic::kPerTick) rules += rule(topic, "NONE");
+  rules += rule("skyroute_*", "ENCRYPT");
   return R"(<?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
@@ -30,16 +49,8 @@ std::string governanceXml(const DomainRange& domains) {
       <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
       <rtps_protection_kind>ENCRYPT</rtps_protection_kind>
       <topic_access_rules>
-        <topic_rule>
-          <topic_expression>skyroute_*</topic_expression>
-          <enable_discovery_protection>true</enable_discovery_protection>
-          <enable_liveliness_protection>true</enable_liveliness_protection>
-          <enable_read_access_control>true</enable_read_access_control>
-          <enable_write_access_control>true</enable_write_access_control>
-          <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
-          <data_protection_kind>ENCRYPT</data_protection_kind>
-        </topic_rule>
-      </topic_access_rules>
+)" + rules +
+         R"(      </topic_access_rules>
     </domain_rule>
   </domain_access_rules>
 </dds>

@@ -77,7 +77,7 @@ void initSecurity(const SecurityInitOptions& options, std::ostream& progress) {
   writeSecret(dir / "ca" / "identity_ca_key.pem", identity_ca.key_pem);
   writePublic(dir / "ca" / "permissions_ca.pem", permissions_ca.certificate_pem);
   writeSecret(dir / "ca" / "permissions_ca_key.pem", permissions_ca.key_pem);
-  const std::string governance = governanceXml(options.domains);
+  const std::string governance = governanceXml(options.domains, options.encrypt_per_tick);
   writePublic(dir / "governance.xml", governance);
   const std::string governance_signed = signSmime(governance, permissions_ca);
   const std::string not_before = utcInDays(0), not_after = utcInDays(options.days);

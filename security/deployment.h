@@ -28,6 +28,9 @@ struct SecurityInitOptions {
   std::string directory;
   DomainRange domains;
   int days = 365;  // validity of every certificate and permission
+  // The per-tick topics' data and metadata encrypted too, not only their RTPS messages
+  // (security/dds_documents.h).
+  bool encrypt_per_tick = false;
 };
 
 // Throws UsageError when DIR exists and is not empty (nothing is overwritten), and

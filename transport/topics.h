@@ -26,6 +26,10 @@ inline constexpr const char* kFleetSites = "skyroute_fleet_sites";
 // the aggregator's fleet model of it.
 inline constexpr const char* kModelUpdate = "skyroute_model_update";
 inline constexpr const char* kFleetModel = "skyroute_fleet_model";
+// The topics every tick of a lockstep run carries (a single UAV's batches and a fleet's
+// samples): the traffic whose protection the governance may lighten (security/).
+inline constexpr const char* kPerTick[] = {kAction,     kObservation, kLinkQuery,
+                                           kLinkReport, kFleetState,  kFleetLink};
 // Every topic a recorder can record (all but the heartbeat).
 inline constexpr const char* kRecordable[] = {kScenario,   kRadioMap,    kAction,       kLinkQuery,
                                               kLinkReport, kObservation, kEpisodeStats, kPolicy,

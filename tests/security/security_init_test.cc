@@ -3,6 +3,7 @@
 // signed document against the permissions CA and says what its readable copy says, a
 // changed byte fails the check; keys are owner-only; each role is granted exactly its
 // topics; an existing folder is never overwritten.
+#include "security/dds_documents.h"
 #include "security/deployment.h"
 
 #include <sys/stat.h>
@@ -13,6 +14,7 @@
 #include <regex>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -121,6 +123,32 @@ TEST_F(SecurityInit, EachRoleIsGrantedExactlyItsTopics) {
   EXPECT_THAT(governance, HasSubstr("<allow_unauthenticated_participants>false<"));
   EXPECT_THAT(governance, HasSubstr("<discovery_protection_kind>ENCRYPT<"));
   EXPECT_THAT(governance, HasSubstr("<data_protection_kind>ENCRYPT<"));
+}
+
+// The governance's topic rules: each per-tick topic of the lockstep first, its data and
+// metadata left to the RTPS message's encryption, read and write access still controlled;
+// then every skyroute_* topic encrypted; with encrypt_per_tick only the second.
+TEST(Governance, ThePerTickTopicsComeFirstWithTheirPayloadsLeftToTheMessage) {
+  const std::regex rule(
+      "<topic_expression>([^<]+)</topic_expression>[\\s\\S]*?<enable_read_access_control>("
+      "true)<[\\s\\S]*?<enable_write_access_control>(true)<[\\s\\S]*?<metadata_protection_kind>"
+      "([A-Z]+)<[\\s\\S]*?<data_protection_kind>([A-Z]+)<");
+  const auto rulesOf = [&](const std::string& xml) {
+    std::vector<std::string> rules;
+    for (auto r = std::sregex_iterator(xml.begin(), xml.end(), rule); r != std::sregex_iterator();
+         ++r)
+      rules.push_back((*r)[1].str() + " " + (*r)[4].str() + " " + (*r)[5].str());
+    return rules;
+  };
+  const std::string light = governanceXml({0, 232});
+  EXPECT_EQ(rulesOf(light), (std::vector<std::string>{
+                                "skyroute_action NONE NONE", "skyroute_observation NONE NONE",
+                                "skyroute_link_query NONE NONE", "skyroute_link_report NONE NONE",
+                                "skyroute_fleet_state NONE NONE", "skyroute_fleet_link NONE NONE",
+                                "skyroute_* ENCRYPT ENCRYPT"}));
+  EXPECT_THAT(light, HasSubstr("<rtps_protection_kind>ENCRYPT<"));
+  EXPECT_EQ(rulesOf(governanceXml({0, 232}, true)),
+            (std::vector<std::string>{"skyroute_* ENCRYPT ENCRYPT"}));
 }
 
 TEST_F(SecurityInit, AnExistingFolderIsNeverOverwritten) {
