@@ -8,7 +8,8 @@
 //      (--answer-every-query): time per step (median, p99) and environment steps/s.
 //   3. with --secure, the lockstep step at batch 1 and 1024 with DDS Security on (a
 //      fresh deployment of `security init`, every process as its role) against off,
-//      alternately in the same run.
+//      alternately in the same run; then batch 1024 again with a deployment of `security
+//      init --encrypt-per-tick` (the per-tick topics' payloads encrypted too).
 // This program plays the learner (uniformly random moves) so that only transport and
 // the world/channel work are measured. Usage: bench_lockstep [--steps N] [--secure]
 #include <unistd.h>
@@ -188,7 +189,7 @@ StepFigures lockstep(int domain, int batch, int steps, const std::string& scenar
 // Security on against off at `batch`, alternately (off, on, on, off) so that a drift of
 // the machine weighs on both; the figures are the means of the two runs' medians.
 void securityFigures(int domain, int batch, int steps, const std::string& scenario,
-                     const std::string& deployment) {
+                     const std::string& deployment, const char* label) {
   double off_us = 0, on_us = 0, off_rate = 0, on_rate = 0;
   for (const bool secured : {false, true, true, false}) {
     const StepFigures f = lockstep(domain, batch, steps, scenario, secured ? deployment : "");
@@ -196,9 +197,9 @@ void securityFigures(int domain, int batch, int steps, const std::string& scenar
     (secured ? on_rate : off_rate) += f.env_steps_per_s / 2;
   }
   std::printf(
-      "security, batch %4d: step median %.1f us off, %.1f us on (%.2f x); %.3g vs %.3g "
+      "security%s, batch %4d: step median %.1f us off, %.1f us on (%.2f x); %.3g vs %.3g "
       "environment steps/s (%.2f x)\n",
-      batch, off_us, on_us, on_us / off_us, off_rate, on_rate, on_rate / off_rate);
+      label, batch, off_us, on_us, on_us / off_us, off_rate, on_rate, on_rate / off_rate);
 }
 
 }  // namespace
@@ -248,13 +249,18 @@ int main(int argc, char** argv) {
   if (secure) {
     const auto deployment =
         std::filesystem::temp_directory_path() / ("bench-security-" + std::to_string(getpid()));
-    skyroute::SecurityInitOptions init;
-    init.directory = deployment.string();
     std::ostringstream progress;
-    skyroute::initSecurity(init, progress);
+    for (const bool encrypt_per_tick : {false, true}) {
+      skyroute::SecurityInitOptions init;
+      init.directory = (deployment / (encrypt_per_tick ? "full" : "default")).string();
+      init.encrypt_per_tick = encrypt_per_tick;
+      skyroute::initSecurity(init, progress);
+    }
     for (int batch : {1, 1024})
       skyroute::securityFigures(domain, batch, batch == 1 ? steps : steps / 3, scenario,
-                                deployment.string());
+                                (deployment / "default").string(), "");
+    skyroute::securityFigures(domain, 1024, steps / 3, scenario, (deployment / "full").string(),
+                              " with --encrypt-per-tick");
     std::filesystem::remove_all(deployment);
   }
   return 0;
