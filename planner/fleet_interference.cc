@@ -26,16 +26,17 @@ class FleetInstants {
     if (!slot.solved || slot.states != states) store(k, states, shareNetwork(map_, states));
     return slot.instant;
   }
-  // Whether sample k holds the instant of exactly `states`.
-  bool holds(long long k, const std::vector<int>& states) {
+  // Sample k's instant if it is of exactly `states`, else null.
+  const NetworkInstant* find(long long k, const std::vector<int>& states) {
     const Slot& slot = slotAt(k);
-    return slot.solved && slot.states == states;
+    return slot.solved && slot.states == states ? &slot.instant : nullptr;
   }
-  void store(long long k, std::vector<int> states, NetworkInstant instant) {
+  const NetworkInstant& store(long long k, std::vector<int> states, NetworkInstant instant) {
     Slot& slot = slotAt(k);
     slot.instant = std::move(instant);
     slot.states = std::move(states);
     slot.solved = true;
+    return slot.instant;
   }
 
  private:
@@ -86,10 +87,7 @@ class NetworkPrice : public MotionCost {
   // Per state, the price of a second in the air there beside the others' network
   // averaged over their flights (every sample until the last of them lands).
   std::vector<double> ratesBesideTheMean() const {
-    solveMissingInstants();
-    std::vector<const NetworkInstant*> instants;
-    for (long long k = 0; sampleTime(k) < others_end_; ++k) instants.push_back(&othersAt(k));
-    const NetworkInstant mean = meanInstant(map_, instants);
+    const NetworkInstant mean = meanInstant(map_, othersOverTheirFlights());
     const FleetInterferenceSpec& prices = scenario_.fleet.interference;
     std::vector<double> rates(static_cast<std::size_t>(map_.states), 0.0);
     if (prices.outage_per_s == 0.0 && prices.rise_per_db_s == 0.0) return rates;
@@ -136,18 +134,26 @@ class NetworkPrice : public MotionCost {
     return instants_.emplace(k, shareNetwork(map_, states)).first->second;
   }
 
-  // The others' instants not yet at hand: while this UAV is in the air its own to solve
-  // (the fleet's differ by it), else the whole fleet's where it has changed. Each load
-  // fixed point on its own, so on every core; the same bits.
-  void solveMissingInstants() const {
+  // The others' instant at every sample of their flights, as othersAt gives each, in one
+  // pass: those not yet at hand (while this UAV is in the air its own to solve, the
+  // fleet's differ by it; else the whole fleet's where it has changed) solved on every
+  // core, each load fixed point on its own; the same bits.
+  std::vector<const NetworkInstant*> othersOverTheirFlights() const {
+    std::vector<const NetworkInstant*> instants;
     std::vector<long long> missing;
     std::vector<std::vector<int>> states;
     for (long long k = 0; sampleTime(k) < others_end_; ++k) {
-      if (instants_.find(k) != instants_.end()) continue;
-      std::vector<int> airborne = airborneStates(routes_, scenario_, sampleTime(k), uav_);
-      if (!ownAt(k) && fleet_.holds(k, airborne)) continue;
-      missing.push_back(k);
-      states.push_back(std::move(airborne));
+      const auto it = instants_.find(k);
+      const NetworkInstant* at = it != instants_.end() ? &it->second : nullptr;
+      if (!at) {
+        std::vector<int> airborne = airborneStates(routes_, scenario_, sampleTime(k), uav_);
+        if (!ownAt(k)) at = fleet_.find(k, airborne);
+        if (!at) {
+          missing.push_back(k);
+          states.push_back(std::move(airborne));
+        }
+      }
+      instants.push_back(at);  // null: solved below
     }
     std::vector<NetworkInstant> solved(missing.size());
     parallelItems(static_cast<int>(missing.size()), [&](int i) {
@@ -155,11 +161,12 @@ class NetworkPrice : public MotionCost {
       solved[at] = shareNetwork(map_, states[at]);
     });
     for (std::size_t i = 0; i < missing.size(); ++i) {
-      if (ownAt(missing[i]))
-        instants_.emplace(missing[i], std::move(solved[i]));
-      else
-        fleet_.store(missing[i], std::move(states[i]), std::move(solved[i]));
+      const long long k = missing[i];
+      instants[static_cast<std::size_t>(k)] =
+          ownAt(k) ? &instants_.emplace(k, std::move(solved[i])).first->second
+                   : &fleet_.store(k, std::move(states[i]), std::move(solved[i]));
     }
+    return instants;
   }
 
   const Scenario& scenario_;
