@@ -13,9 +13,9 @@ constexpr double kResourceBlockHz = 180e3;
 constexpr int kMaxLoadIterations = 200;
 constexpr double kLoadTolerance = 1e-12;
 
-// The share of the band UAV needs at `sinr_db` to carry the demand (may exceed 1).
-double neededShare(const NetworkMap& map, double sinr_db) {
-  return map.demand_bps / (map.bandwidth_hz * std::log2(1.0 + milliwatts(sinr_db)));
+// The share of the band a UAV needs at `sinr` (linear) to carry the demand (may exceed 1).
+double neededShare(const NetworkMap& map, double sinr) {
+  return map.demand_bps / (map.bandwidth_hz * std::log2(1.0 + sinr));
 }
 
 // Uplink power per resource block on a share of the band, towards a site `pl_db` away.
@@ -39,80 +39,96 @@ double heardMw(const NetworkMap& map, int state, int site) {
              : 0.0;
 }
 
-// SINR at `state` served by its strongest site, every other heard site at the ground load
-// and those of `loaded` (the only ones above it) at `load`:
-//   N + g sum_{j != s} P_j + sum_{j in loaded, j != s} (L_j - g) P_j.
-double sinrAt(const NetworkMap& map, int state, const std::vector<double>& load,
-              const std::vector<int>& loaded) {
-  const int serving = map.serving[static_cast<std::size_t>(state)];
-  double interference_mw =
-      map.ue_noise_mw + map.ground_load * map.others_mw[static_cast<std::size_t>(state)];
-  for (const int site : loaded) {
-    if (site != serving)
-      interference_mw +=
-          (load[static_cast<std::size_t>(site)] - map.ground_load) * heardMw(map, state, site);
-  }
-  return 10.0 * std::log10(heardMw(map, state, serving) / interference_mw);
-}
-
 double servingPathLossDb(const NetworkMap& map, int state) {
   const int serving = map.serving[static_cast<std::size_t>(state)];
-  for (std::size_t i = map.firstHeard(state), end = i + map.heard; i < end; ++i)
-    if (map.heard_site[i] == serving)
-      return map.rs_power_dbm[static_cast<std::size_t>(serving)] - map.heard_rsrp_dbm[i];
+  const std::size_t first = map.firstHeard(state);
+  const double rs_dbm = map.rs_power_dbm[static_cast<std::size_t>(serving)];
+  if (map.heard == map.sites) return rs_dbm - map.heard_rsrp_dbm[first + serving];
+  for (std::size_t i = first, end = i + map.heard; i < end; ++i)
+    if (map.heard_site[i] == serving) return rs_dbm - map.heard_rsrp_dbm[i];
   return 0.0;  // not reached: the serving site is the strongest heard
 }
 
 // The UAV's uplink at every site it does not use, each received share x P_RB / PL (mW),
-// PL = P_RS / RSRP in mW.
-template <typename Visit>
-void visitUplink(const NetworkMap& map, int state, double share, double rb_dbm, Visit visit) {
+// PL = P_RS / RSRP in mW, added into `interference_mw` (per site), with the sites'
+// 1 / P_RS (`rs_inverse_mw`) for the division; when every site is heard, in two runs
+// around the serving site that the compiler vectorises.
+void addUplink(const NetworkMap& map, int state, double share, double rb_dbm,
+               const double* rs_inverse_mw, double* interference_mw) {
   const int serving = map.serving[static_cast<std::size_t>(state)];
   const double sent_mw = share * milliwatts(rb_dbm);
-  for (std::size_t i = map.firstHeard(state), end = i + map.heard; i < end; ++i) {
-    const int site = map.heard_site[i];
-    if (site == serving) continue;
-    visit(site, sent_mw * map.heard_rsrp_mw[i] / map.rs_power_mw[static_cast<std::size_t>(site)]);
+  const std::size_t first = map.firstHeard(state);
+  const double* rsrp_mw = map.heard_rsrp_mw.data() + first;
+  if (map.heard != map.sites) {
+    const int* sites = map.heard_site.data() + first;
+    for (int i = 0; i < map.heard; ++i)
+      if (sites[i] != serving)
+        interference_mw[sites[i]] += sent_mw * rsrp_mw[i] * rs_inverse_mw[sites[i]];
+    return;
   }
+  const auto run = [&](int begin, int end) {
+    for (int j = begin; j < end; ++j) interference_mw[j] += sent_mw * rsrp_mw[j] * rs_inverse_mw[j];
+  };
+  run(0, serving);
+  run(serving + 1, map.sites);
 }
 
-// Sums rises in dB as one product of the ratios (N + I + added) / (N + I), a logarithm
-// taken whenever the product grows large.
-class RiseSum {
- public:
-  void add(double ratio) {
-    product_ *= ratio;
-    if (product_ > 1e100) fold();
+// What each UAV of an instant hears of the sites serving UAVs, gathered once for the
+// iterations: gain[j x uavs + u] = P_uj of loaded site j (0 for u's own, so that adding
+// its term adds nothing), and the rest of its SINR's terms,
+//   N + g sum_{j != s} P_j + sum_{j loaded, j != s} (L_j - g) P_j,
+// every other heard site at the ground load; the loop over UAVs vectorised.
+struct LoadedGains {
+  LoadedGains(const NetworkMap& map, const std::vector<int>& states,
+              const std::vector<int>& serving, const std::vector<int>& loaded)
+      : uavs(states.size()), gain(loaded.size() * uavs), floor(uavs), signal(uavs) {
+    for (std::size_t u = 0; u < uavs; ++u) {
+      const std::size_t state = static_cast<std::size_t>(states[u]);
+      floor[u] = map.ue_noise_mw + map.ground_load * map.others_mw[state];
+      signal[u] = heardMw(map, states[u], serving[u]);
+    }
+    for (std::size_t u = 0; u < uavs; ++u) {
+      const double* row =
+          map.heard == map.sites ? map.heard_rsrp_mw.data() + map.firstHeard(states[u]) : nullptr;
+      for (std::size_t j = 0; j < loaded.size(); ++j)
+        gain[j * uavs + u] = loaded[j] == serving[u] ? 0.0
+                             : row                   ? row[loaded[j]]
+                                                     : heardMw(map, states[u], loaded[j]);
+    }
   }
-  double db() {
-    fold();
-    return db_;
+  // Every UAV's SINR (linear) at the sites' `load`.
+  void sinr(const NetworkMap& map, const std::vector<double>& load, const std::vector<int>& loaded,
+            std::vector<double>& sinr, std::vector<double>& interference_mw) const {
+    interference_mw = floor;
+    for (std::size_t j = 0; j < loaded.size(); ++j) {
+      const double above = load[static_cast<std::size_t>(loaded[j])] - map.ground_load;
+      const double* row = gain.data() + j * uavs;
+      for (std::size_t u = 0; u < uavs; ++u) interference_mw[u] += above * row[u];
+    }
+    for (std::size_t u = 0; u < uavs; ++u) sinr[u] = signal[u] / interference_mw[u];
   }
-
- private:
-  void fold() {
-    db_ += 10.0 * std::log10(product_);
-    product_ = 1.0;
-  }
-  double product_ = 1.0, db_ = 0.0;
+  std::size_t uavs;
+  std::vector<double> gain, floor, signal;
 };
 
-// The downlink's least fixed point of the loads, and every UAV's SINR at it.
-void solveLoads(const NetworkMap& map, const std::vector<int>& states, NetworkInstant& n) {
+// The downlink's least fixed point of the loads, and every UAV's SINR (linear) at it.
+std::vector<double> solveLoads(const NetworkMap& map, const std::vector<int>& states,
+                               NetworkInstant& n) {
   const std::size_t sites = static_cast<std::size_t>(map.sites);
   n.site_load.assign(sites, map.ground_load);
-  n.sinr_db.assign(states.size(), 0.0);
   n.loaded_sites = n.serving;
   std::sort(n.loaded_sites.begin(), n.loaded_sites.end());
   n.loaded_sites.erase(std::unique(n.loaded_sites.begin(), n.loaded_sites.end()),
                        n.loaded_sites.end());
-  std::vector<double> next(sites, map.ground_load);
-  for (int iteration = 0; iteration < kMaxLoadIterations && !states.empty(); ++iteration) {
+  std::vector<double> sinr(states.size());
+  if (states.empty()) return sinr;
+  const LoadedGains gains(map, states, n.serving, n.loaded_sites);
+  std::vector<double> next(sites, map.ground_load), interference(states.size());
+  for (int iteration = 0; iteration < kMaxLoadIterations; ++iteration) {
     for (const int j : n.loaded_sites) next[static_cast<std::size_t>(j)] = map.ground_load;
-    for (std::size_t u = 0; u < states.size(); ++u) {
-      n.sinr_db[u] = sinrAt(map, states[u], n.site_load, n.loaded_sites);
-      next[static_cast<std::size_t>(n.serving[u])] += neededShare(map, n.sinr_db[u]);
-    }
+    gains.sinr(map, n.site_load, n.loaded_sites, sinr, interference);
+    for (std::size_t u = 0; u < states.size(); ++u)
+      next[static_cast<std::size_t>(n.serving[u])] += neededShare(map, sinr[u]);
     double change = 0.0;
     for (const int s : n.serving) {  // only the serving sites' loads move
       const std::size_t j = static_cast<std::size_t>(s);
@@ -122,8 +138,8 @@ void solveLoads(const NetworkMap& map, const std::vector<int>& states, NetworkIn
     n.site_load.swap(next);
     if (change < kLoadTolerance) break;
   }
-  for (std::size_t u = 0; u < states.size(); ++u)  // at the loads reached
-    n.sinr_db[u] = sinrAt(map, states[u], n.site_load, n.loaded_sites);
+  gains.sinr(map, n.site_load, n.loaded_sites, sinr, interference);  // at the loads reached
+  return sinr;
 }
 
 }  // namespace
@@ -212,79 +228,166 @@ NetworkMap buildNetworkMap(const Scenario& scenario, const ChannelModel& model) 
   return map;
 }
 
-NetworkInstant shareNetwork(const NetworkMap& map, const std::vector<int>& states) {
+NetworkInstant shareNetwork(const NetworkMap& map, const std::vector<int>& states,
+                            InstantParts parts) {
   NetworkInstant n;
   const std::size_t sites = static_cast<std::size_t>(map.sites);
   for (const int state : states) n.serving.push_back(map.serving[static_cast<std::size_t>(state)]);
-  solveLoads(map, states, n);
+  const std::vector<double> sinr = solveLoads(map, states, n);
   n.uav_need.assign(sites, 0.0);
   std::vector<double> need(states.size());
   for (std::size_t u = 0; u < states.size(); ++u) {
-    need[u] = neededShare(map, n.sinr_db[u]);
+    n.sinr_db.push_back(10.0 * std::log10(sinr[u]));
+    need[u] = neededShare(map, sinr[u]);
     n.uav_need[static_cast<std::size_t>(n.serving[u])] += need[u];
   }
   n.interference_mw.assign(sites, 0.0);
+  std::vector<double> rs_inverse_mw(sites);
+  for (std::size_t j = 0; j < sites; ++j) rs_inverse_mw[j] = 1.0 / map.rs_power_mw[j];
   const double room = 1.0 - map.ground_load;
   for (std::size_t u = 0; u < states.size(); ++u) {
     const std::size_t s = static_cast<std::size_t>(n.serving[u]);
     const double scale = n.uav_need[s] > room ? room / n.uav_need[s] : 1.0;
     n.share.push_back(need[u] * scale);
-    n.rate_kbps.push_back(n.share.back() * map.bandwidth_hz *
-                          std::log2(1.0 + milliwatts(n.sinr_db[u])) / 1e3);
+    n.rate_kbps.push_back(n.share.back() * map.bandwidth_hz * std::log2(1.0 + sinr[u]) / 1e3);
     n.outage.push_back(scale < 1.0 ? 1 : 0);
     n.rb_power_dbm.push_back(rbPowerDbm(map, n.share.back(), servingPathLossDb(map, states[u])));
-    visitUplink(map, states[u], n.share.back(), n.rb_power_dbm.back(), [&](int site, double mw) {
-      n.interference_mw[static_cast<std::size_t>(site)] += mw;
-    });
+    addUplink(map, states[u], n.share.back(), n.rb_power_dbm.back(), rs_inverse_mw.data(),
+              n.interference_mw.data());
   }
-  for (std::size_t j = 0; j < sites; ++j) n.rise_db.push_back(riseDb(map, n.interference_mw[j]));
+  if (parts == InstantParts::kAll)
+    for (std::size_t j = 0; j < sites; ++j) n.rise_db.push_back(riseDb(map, n.interference_mw[j]));
   return n;
 }
 
-AddedUav addUav(const NetworkMap& map, const NetworkInstant& others, int state) {
-  const int serving = map.serving[static_cast<std::size_t>(state)];
-  const double need = neededShare(map, sinrAt(map, state, others.site_load, others.loaded_sites));
-  const double room = 1.0 - map.ground_load;
-  const double total = others.uav_need[static_cast<std::size_t>(serving)] + need;
+PricingInstant::PricingInstant(const NetworkInstant& n)
+    : loaded_sites(n.loaded_sites), interference_mw(n.interference_mw) {
+  for (const int site : loaded_sites) {
+    load.push_back(n.site_load[static_cast<std::size_t>(site)]);
+    need.push_back(n.uav_need[static_cast<std::size_t>(site)]);
+  }
+}
+
+AddedUavs::AddedUavs(const NetworkMap& map, const PricingInstant& others)
+    : map_(map),
+      need_(static_cast<std::size_t>(map.sites), 0.0),
+      uplink_weight_(static_cast<std::size_t>(map.sites)) {
+  for (std::size_t i = 0; i < others.loaded_sites.size(); ++i) {
+    const int site = others.loaded_sites[i];
+    need_[static_cast<std::size_t>(site)] = others.need[i];
+    const double above = others.load[i] - map.ground_load;
+    if (above == 0.0) continue;  // adds nothing
+    loaded_.push_back(site);
+    above_.push_back(above);
+  }
+  for (std::size_t j = 0; j < uplink_weight_.size(); ++j)
+    uplink_weight_[j] =
+        1.0 / (map.rs_power_mw[j] * (map.site_noise_mw + others.interference_mw[j]));
+}
+
+// N + g sum_{j != s} P_j + sum_{j loaded, j != s} (L_j - g) P_j at `state`, in four
+// running sums when the state hears every site.
+double AddedUavs::interferenceAt(int state, int serving) const {
+  const double base =
+      map_.ue_noise_mw + map_.ground_load * map_.others_mw[static_cast<std::size_t>(state)];
+  const std::size_t n = loaded_.size();
+  if (map_.heard != map_.sites) {
+    double sum = base;
+    for (std::size_t k = 0; k < n; ++k)
+      if (loaded_[k] != serving) sum += above_[k] * heardMw(map_, state, loaded_[k]);
+    return sum;
+  }
+  const double* row = map_.heard_rsrp_mw.data() + map_.firstHeard(state);
+  const auto term = [&](std::size_t k) {
+    return loaded_[k] == serving ? 0.0 : above_[k] * row[loaded_[k]];
+  };
+  double sum[4] = {base, 0.0, 0.0, 0.0};
+  std::size_t k = 0;
+  for (; k + 4 <= n; k += 4)
+    for (std::size_t lane = 0; lane < 4; ++lane) sum[lane] += term(k + lane);
+  for (; k < n; ++k) sum[0] += term(k);
+  return (sum[0] + sum[1]) + (sum[2] + sum[3]);
+}
+
+// 10 log10 prod_j (1 + sent P_uj / (P_RS,j (N_RB0 + I_j))) over the heard sites j but the
+// serving one: the rises summed in dB, as four running products kept in range by exact
+// powers of two (each factor is below 2^50: at most 23 dBm over the thermal floor).
+double AddedUavs::riseDbAt(int state, int serving, double sent_mw) const {
+  const std::size_t first = map_.firstHeard(state);
+  const int* sites = map_.heard_site.data() + first;
+  const double* rsrp_mw = map_.heard_rsrp_mw.data() + first;
+  const double* weight = uplink_weight_.data();
+  const auto factor = [&](int i) {
+    return sites[i] == serving ? 1.0 : 1.0 + sent_mw * rsrp_mw[i] * weight[sites[i]];
+  };
+  constexpr double kLarge = 0x1p512, kRescale = 0x1p-512;
+  double product[4] = {1.0, 1.0, 1.0, 1.0};
+  long long exponent = 0;  // of 2
+  int i = 0;
+  for (; i + 4 <= map_.heard; i += 4) {
+    for (int lane = 0; lane < 4; ++lane) product[lane] *= factor(i + lane);
+    for (double& p : product)
+      if (p > kLarge) {
+        p *= kRescale;
+        exponent += 512;
+      }
+  }
+  for (; i < map_.heard; ++i) product[0] *= factor(i);
+  double mantissa = 1.0;
+  for (const double p : product) {
+    int e = 0;
+    mantissa *= std::frexp(p, &e);
+    exponent += e;
+  }
+  return 10.0 * (std::log10(mantissa) + static_cast<double>(exponent) * std::log10(2.0));
+}
+
+AddedUav AddedUavs::at(int state) const {
+  const int serving = map_.serving[static_cast<std::size_t>(state)];
+  const double sinr = heardMw(map_, state, serving) / interferenceAt(state, serving);
+  const double need = neededShare(map_, sinr);
+  const double room = 1.0 - map_.ground_load;
+  const double total = need_[static_cast<std::size_t>(serving)] + need;
   AddedUav added;
   added.outage = total > room;
   const double share = added.outage ? need * room / total : need;
-  const double rb_dbm = rbPowerDbm(map, share, servingPathLossDb(map, state));
-  RiseSum rise;
-  visitUplink(map, state, share, rb_dbm, [&](int site, double mw) {
-    const double floor_mw =
-        map.site_noise_mw + others.interference_mw[static_cast<std::size_t>(site)];
-    rise.add((floor_mw + mw) / floor_mw);
-  });
-  added.rise_db = rise.db();
+  const double rb_dbm = rbPowerDbm(map_, share, servingPathLossDb(map_, state));
+  added.rise_db = riseDbAt(state, serving, share * milliwatts(rb_dbm));
   return added;
 }
 
-NetworkInstant meanInstant(const NetworkMap& map,
-                           const std::vector<const NetworkInstant*>& instants) {
-  NetworkInstant mean = shareNetwork(map, {});
-  if (instants.empty()) return mean;
+AddedUav addUav(const NetworkMap& map, const NetworkInstant& others, int state) {
+  return AddedUavs(map, PricingInstant(others)).at(state);
+}
+
+PricingInstant meanInstant(const NetworkMap& map,
+                           const std::vector<const PricingInstant*>& instants) {
   const std::size_t sites = static_cast<std::size_t>(map.sites);
-  std::fill(mean.site_load.begin(), mean.site_load.end(), 0.0);
-  for (const NetworkInstant* i : instants) {
+  PricingInstant mean;
+  mean.interference_mw.assign(sites, 0.0);
+  if (instants.empty()) return mean;
+  // Sums of what the loaded sites add above the ground load and need, densely.
+  std::vector<double> above(sites, 0.0), need(sites, 0.0);
+  for (const PricingInstant* i : instants) {
+    for (std::size_t k = 0; k < i->loaded_sites.size(); ++k) {
+      const std::size_t site = static_cast<std::size_t>(i->loaded_sites[k]);
+      above[site] += i->load[k] - map.ground_load;
+      need[site] += i->need[k];
+    }
+    for (std::size_t j = 0; j < sites; ++j) mean.interference_mw[j] += i->interference_mw[j];
     mean.loaded_sites.insert(mean.loaded_sites.end(), i->loaded_sites.begin(),
                              i->loaded_sites.end());
-    for (std::size_t j = 0; j < sites; ++j) {
-      mean.site_load[j] += i->site_load[j];
-      mean.interference_mw[j] += i->interference_mw[j];
-      mean.uav_need[j] += i->uav_need[j];
-    }
   }
   std::sort(mean.loaded_sites.begin(), mean.loaded_sites.end());
   mean.loaded_sites.erase(std::unique(mean.loaded_sites.begin(), mean.loaded_sites.end()),
                           mean.loaded_sites.end());
   const double count = static_cast<double>(instants.size());
-  for (std::size_t j = 0; j < sites; ++j) {
-    mean.site_load[j] /= count;
-    mean.interference_mw[j] /= count;
-    mean.uav_need[j] /= count;
-    mean.rise_db[j] = riseDb(map, mean.interference_mw[j]);
+  for (const int site : mean.loaded_sites) {
+    const std::size_t j = static_cast<std::size_t>(site);
+    mean.load.push_back(map.ground_load + above[j] / count);
+    mean.need.push_back(need[j] / count);
   }
+  for (double& mw : mean.interference_mw) mw /= count;
   return mean;
 }
 

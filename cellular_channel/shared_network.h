@@ -87,7 +87,24 @@ struct NetworkInstant {
 };
 
 // The network with UAVs at `states` (each a state index). No UAV: the ground load alone.
-NetworkInstant shareNetwork(const NetworkMap& map, const std::vector<int>& states);
+// kForPricing leaves rise_db empty (what addUav and meanInstant do not read; meanInstant
+// gives its own).
+enum class InstantParts { kAll, kForPricing };
+NetworkInstant shareNetwork(const NetworkMap& map, const std::vector<int>& states,
+                            InstantParts parts = InstantParts::kAll);
+
+// An instant as the pricing reads it (AddedUavs): the loads and the UAVs' needs at the
+// sites serving UAVs (the others are at the ground load and need nothing) and every
+// site's uplink interference; a third of the whole, what the interference-aware planner
+// keeps of each of the many it solves.
+struct PricingInstant {
+  std::vector<int> loaded_sites;
+  std::vector<double> load, need;  // per loaded site
+  std::vector<double> interference_mw;
+
+  PricingInstant() = default;
+  explicit PricingInstant(const NetworkInstant& n);
+};
 
 // What one more UAV at `state` would get and cost, with the others' instant fixed: its
 // outage (its share at its serving site beside theirs) and the rise over thermal it adds,
@@ -97,11 +114,26 @@ struct AddedUav {
   double rise_db = 0.0;
 };
 AddedUav addUav(const NetworkMap& map, const NetworkInstant& others, int state);
+// addUav at many states against one instant, its per-site terms taken once.
+class AddedUavs {
+ public:
+  AddedUavs(const NetworkMap& map, const PricingInstant& others);
+  AddedUav at(int state) const;
 
-// The mean of instants, site by site (load, interference, need): what a UAV planned
+ private:
+  double interferenceAt(int state, int serving) const;
+  double riseDbAt(int state, int serving, double sent_mw) const;
+  const NetworkMap& map_;
+  std::vector<int> loaded_;            // the others' sites above the ground load
+  std::vector<double> above_;          // and by how much
+  std::vector<double> need_;           // per site: the others' needs
+  std::vector<double> uplink_weight_;  // per site: 1 / (P_RS (N_RB0 + I))
+};
+
+// The mean of instants, site by site (load, need, interference): what a UAV planned
 // against the others' time-averaged network sees (planner/fleet_interference.h).
 // No instants: the ground load alone.
-NetworkInstant meanInstant(const NetworkMap& map,
-                           const std::vector<const NetworkInstant*>& instants);
+PricingInstant meanInstant(const NetworkMap& map,
+                           const std::vector<const PricingInstant*>& instants);
 
 }  // namespace skyroute

@@ -8,6 +8,7 @@ add_library(skyroute_planner
   fleet_planner.cc
   fleet_separation.cc
   leg_mdp.cc
+  network_instants.cc
   optimal_planner.cc
   resumable_values.cc
   shortest_path.cc

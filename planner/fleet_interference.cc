@@ -1,6 +1,5 @@
 #include "planner/fleet_interference.h"
 
-#include <deque>
 #include <functional>
 #include <limits>
 #include <map>
@@ -9,63 +8,28 @@
 
 #include "common/parallel.h"
 #include "planner/fleet_network.h"
+#include "planner/network_instants.h"
 #include "planner/space_time_search.h"
 
 namespace skyroute {
 namespace {
 
-// The whole fleet's network sample by sample, kept across responses and rounds: the
-// others' instant of a UAV not in the air at a sample is the whole fleet's there, the
-// same for every UAV that asks. Each sample keeps the last one solved with the exact
-// states it was solved for, so a route changed since only misses.
-class FleetInstants {
- public:
-  explicit FleetInstants(const NetworkMap& map) : map_(map) {}
-  const NetworkInstant& at(long long k, const std::vector<int>& states) {
-    Slot& slot = slotAt(k);
-    if (!slot.solved || slot.states != states) store(k, states, shareNetwork(map_, states));
-    return slot.instant;
-  }
-  // Sample k's instant if it is of exactly `states`, else null.
-  const NetworkInstant* find(long long k, const std::vector<int>& states) {
-    const Slot& slot = slotAt(k);
-    return slot.solved && slot.states == states ? &slot.instant : nullptr;
-  }
-  const NetworkInstant& store(long long k, std::vector<int> states, NetworkInstant instant) {
-    Slot& slot = slotAt(k);
-    slot.instant = std::move(instant);
-    slot.states = std::move(states);
-    slot.solved = true;
-    return slot.instant;
-  }
-
- private:
-  struct Slot {
-    bool solved = false;
-    std::vector<int> states;
-    NetworkInstant instant;
-  };
-  Slot& slotAt(long long k) {
-    if (static_cast<std::size_t>(k) >= slots_.size())
-      slots_.resize(static_cast<std::size_t>(k) + 1);
-    return slots_[static_cast<std::size_t>(k)];
-  }
-  const NetworkMap& map_;
-  std::deque<Slot> slots_;  // grows without moving the instants handed out
-};
-
 // What the shared network charges one UAV for its motions, the others' routes fixed.
 class NetworkPrice : public MotionCost {
  public:
+  // `sampled`: the routes' states; `own`: the instants of the others while `uav` is in
+  // the air; `fleet`: the whole fleet's (planner/network_instants.h).
   NetworkPrice(const Scenario& scenario, const NetworkMap& map,
-               const std::vector<TimedRoute>& routes, int uav, FleetInstants& fleet)
+               const std::vector<TimedRoute>& routes, int uav, const SampledStates& sampled,
+               SampleInstants& own, SampleInstants& fleet)
       : scenario_(scenario),
         map_(map),
-        routes_(routes),
+        sampled_(sampled),
         uav_(uav),
+        own_(own),
         fleet_(fleet),
         sample_s_(scenario.fleet.network.sample_s),
-        nobody_(shareNetwork(map, {})) {
+        nobody_(shareNetwork(map, {})) {  // the ground load alone
     for (std::size_t v = 0; v < routes.size(); ++v) {
       if (static_cast<int>(v) == uav || routes[v].steps.empty()) continue;
       const std::vector<Motion> motions = motionsOf(routes[v], scenario);
@@ -87,14 +51,15 @@ class NetworkPrice : public MotionCost {
   // Per state, the price of a second in the air there beside the others' network
   // averaged over their flights (every sample until the last of them lands).
   std::vector<double> ratesBesideTheMean() const {
-    const NetworkInstant mean = meanInstant(map_, othersOverTheirFlights());
+    const PricingInstant mean = meanInstant(map_, othersOverTheirFlights());
     const FleetInterferenceSpec& prices = scenario_.fleet.interference;
     std::vector<double> rates(static_cast<std::size_t>(map_.states), 0.0);
     if (prices.outage_per_s == 0.0 && prices.rise_per_db_s == 0.0) return rates;
     // Each state's rate on its own: on every core, the same bits.
+    const AddedUavs beside(map_, mean);
     parallelBlocks(map_.states, [&](int begin, int end) {
       for (int state = begin; state < end; ++state) {
-        const AddedUav added = addUav(map_, mean, state);
+        const AddedUav added = beside.at(state);
         rates[static_cast<std::size_t>(state)] = -prices.outage_per_s * (added.outage ? 1.0 : 0.0) -
                                                  prices.rise_per_db_s * added.rise_db;
       }
@@ -118,66 +83,73 @@ class NetworkPrice : public MotionCost {
     const auto key = std::make_pair(k, state);
     const auto it = added_.find(key);
     if (it != added_.end()) return it->second;
-    return added_.emplace(key, addUav(map_, othersAt(k), state)).first->second;
+    return added_.emplace(key, AddedUavs(map_, othersAt(k)).at(state)).first->second;
   }
 
-  bool ownAt(long long k) const {
-    return stateAt(routes_[static_cast<std::size_t>(uav_)], scenario_, sampleTime(k)) >= 0;
-  }
+  bool ownAt(long long k) const { return sampled_.at(static_cast<std::size_t>(uav_), k) >= 0; }
 
-  const NetworkInstant& othersAt(long long k) const {
+  SampleInstants& storeAt(long long k) const { return ownAt(k) ? own_ : fleet_; }
+
+  // The others' instant at sample k: kept from when it was last asked with the same
+  // states, else solved (and kept).
+  const PricingInstant& othersAt(long long k) const {
     if (sampleTime(k) >= others_end_) return nobody_;
     const auto it = instants_.find(k);
-    if (it != instants_.end()) return it->second;
-    const std::vector<int> states = airborneStates(routes_, scenario_, sampleTime(k), uav_);
-    if (!ownAt(k)) return fleet_.at(k, states);  // not in the air then: the whole fleet's
-    return instants_.emplace(k, shareNetwork(map_, states)).first->second;
+    if (it != instants_.end()) return *it->second;
+    std::vector<int> states = sampled_.airborneAt(k, uav_);
+    SampleInstants& store = storeAt(k);
+    const PricingInstant* kept = store.find(k, states);
+    if (!kept) kept = &store.store(k, states, solve(states));
+    instants_.emplace(k, kept);
+    return *kept;
+  }
+
+  PricingInstant solve(const std::vector<int>& states) const {
+    return PricingInstant(shareNetwork(map_, states, InstantParts::kForPricing));
   }
 
   // The others' instant at every sample of their flights, as othersAt gives each, in one
-  // pass: those not yet at hand (while this UAV is in the air its own to solve, the
-  // fleet's differ by it; else the whole fleet's where it has changed) solved on every
-  // core, each load fixed point on its own; the same bits.
-  std::vector<const NetworkInstant*> othersOverTheirFlights() const {
-    std::vector<const NetworkInstant*> instants;
+  // pass: those not kept solved on every core, each load fixed point on its own; the
+  // same bits.
+  std::vector<const PricingInstant*> othersOverTheirFlights() const {
     std::vector<long long> missing;
     std::vector<std::vector<int>> states;
-    for (long long k = 0; sampleTime(k) < others_end_; ++k) {
-      const auto it = instants_.find(k);
-      const NetworkInstant* at = it != instants_.end() ? &it->second : nullptr;
-      if (!at) {
-        std::vector<int> airborne = airborneStates(routes_, scenario_, sampleTime(k), uav_);
-        if (!ownAt(k)) at = fleet_.find(k, airborne);
-        if (!at) {
-          missing.push_back(k);
-          states.push_back(std::move(airborne));
-        }
+    long long samples = 0;
+    for (; sampleTime(samples) < others_end_; ++samples) {
+      const long long k = samples;
+      if (instants_.count(k) != 0) continue;
+      std::vector<int> airborne = sampled_.airborneAt(k, uav_);
+      if (const PricingInstant* kept = storeAt(k).find(k, airborne)) {
+        instants_.emplace(k, kept);
+        continue;
       }
-      instants.push_back(at);  // null: solved below
+      missing.push_back(k);
+      states.push_back(std::move(airborne));
     }
-    std::vector<NetworkInstant> solved(missing.size());
+    std::vector<PricingInstant> solved(missing.size());
     parallelItems(static_cast<int>(missing.size()), [&](int i) {
       const std::size_t at = static_cast<std::size_t>(i);
-      solved[at] = shareNetwork(map_, states[at]);
+      solved[at] = solve(states[at]);
     });
     for (std::size_t i = 0; i < missing.size(); ++i) {
       const long long k = missing[i];
-      instants[static_cast<std::size_t>(k)] =
-          ownAt(k) ? &instants_.emplace(k, std::move(solved[i])).first->second
-                   : &fleet_.store(k, std::move(states[i]), std::move(solved[i]));
+      instants_.emplace(k, &storeAt(k).store(k, std::move(states[i]), std::move(solved[i])));
     }
+    std::vector<const PricingInstant*> instants;
+    for (long long k = 0; k < samples; ++k) instants.push_back(instants_.at(k));
     return instants;
   }
 
   const Scenario& scenario_;
   const NetworkMap& map_;
-  const std::vector<TimedRoute>& routes_;
+  const SampledStates& sampled_;
   const int uav_;
-  FleetInstants& fleet_;
+  SampleInstants& own_;
+  SampleInstants& fleet_;
   const double sample_s_;
-  const NetworkInstant nobody_;
+  const PricingInstant nobody_;
   double others_end_ = 0.0;
-  mutable std::map<long long, NetworkInstant> instants_;
+  mutable std::map<long long, const PricingInstant*> instants_;  // in own_ and fleet_
   mutable std::map<std::pair<long long, int>, AddedUav> added_;
 };
 
@@ -187,18 +159,27 @@ class NetworkPrice : public MotionCost {
 std::vector<double> pricedValues(const GridWorld& world, const std::vector<double>& rates,
                                  double landing_s) {
   const int states = world.stateCount();
-  std::vector<std::vector<std::pair<int, double>>> into(static_cast<std::size_t>(states));
-  for (int from = 0; from < states; ++from) {
-    if (world.isGoal(from)) continue;
-    for (int a = 0; a < world.actionCount(); ++a) {
-      const Transition& t = world.transition(from, a);
-      if (t.invalid) continue;
-      const double price =
-          0.5 * world.flightSeconds(t) *
-          (rates[static_cast<std::size_t>(from)] + rates[static_cast<std::size_t>(t.next)]);
-      into[static_cast<std::size_t>(t.next)].push_back({from, -t.reward + price});
+  // The moves into each state, as one array in state order (first[s] .. first[s + 1]).
+  std::vector<std::size_t> first(static_cast<std::size_t>(states) + 1, 0);
+  const auto eachMove = [&](auto visit) {
+    for (int from = 0; from < states; ++from) {
+      if (world.isGoal(from)) continue;
+      for (int a = 0; a < world.actionCount(); ++a) {
+        const Transition& t = world.transition(from, a);
+        if (!t.invalid) visit(from, t);
+      }
     }
-  }
+  };
+  eachMove([&](int, const Transition& t) { ++first[static_cast<std::size_t>(t.next) + 1]; });
+  for (std::size_t s = 0; s < static_cast<std::size_t>(states); ++s) first[s + 1] += first[s];
+  std::vector<std::pair<int, double>> into(first.back());
+  std::vector<std::size_t> filled(first.begin(), first.end() - 1);
+  eachMove([&](int from, const Transition& t) {
+    const double price =
+        0.5 * world.flightSeconds(t) *
+        (rates[static_cast<std::size_t>(from)] + rates[static_cast<std::size_t>(t.next)]);
+    into[filled[static_cast<std::size_t>(t.next)]++] = {from, -t.reward + price};
+  });
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> cost(static_cast<std::size_t>(states), inf);
   using Entry = std::pair<double, int>;
@@ -211,7 +192,9 @@ std::vector<double> pricedValues(const GridWorld& world, const std::vector<doubl
     const auto [c, s] = open.top();
     open.pop();
     if (c > cost[static_cast<std::size_t>(s)]) continue;
-    for (const auto& [from, edge] : into[static_cast<std::size_t>(s)]) {
+    for (std::size_t e = first[static_cast<std::size_t>(s)];
+         e < first[static_cast<std::size_t>(s) + 1]; ++e) {
+      const auto [from, edge] = into[e];
       if (world.isGoal(from) || c + edge >= cost[static_cast<std::size_t>(from)]) continue;
       open.push({cost[static_cast<std::size_t>(from)] = c + edge, from});
     }
@@ -249,12 +232,14 @@ bool sameRoute(const TimedRoute& a, const TimedRoute& b) {
 // Each route's on its own, so on every core: a route asks the others' instants while it is
 // in the air (its own to solve); the whole fleet's, shared across the responses, are not
 // shared between the threads (each keeps its own).
-double priceAll(const Scenario& scenario, const NetworkMap& map, std::vector<TimedRoute>& routes) {
+double priceAll(const Scenario& scenario, const NetworkMap& map, std::vector<TimedRoute>& routes,
+                FleetInstants& instants) {
   std::vector<double> prices(routes.size());
   parallelItems(static_cast<int>(routes.size()), [&](int u) {
-    FleetInstants fleet(map);
-    prices[static_cast<std::size_t>(u)] =
-        NetworkPrice(scenario, map, routes, u, fleet).priceOf(routes[static_cast<std::size_t>(u)]);
+    const std::size_t at = static_cast<std::size_t>(u);
+    SampleInstants fleet;
+    prices[at] = NetworkPrice(scenario, map, routes, u, instants.sampled, instants.own[at], fleet)
+                     .priceOf(routes[at]);
   });
   double summed = 0.0;
   for (std::size_t u = 0; u < routes.size(); ++u) {
@@ -264,16 +249,47 @@ double priceAll(const Scenario& scenario, const NetworkMap& map, std::vector<Tim
   return summed;
 }
 
+// The airspace of every route but one UAV's: `fleet` holds each route's motions as its
+// UAV's own.
+class OthersThan : public Airspace {
+ public:
+  OthersThan(const Reservations& fleet, int uav) : fleet_(fleet), uav_(uav) {}
+  bool blocked(const MotionStep&, const Motion& motion) const override {
+    return fleet_.blockedExcept(uav_, motion);
+  }
+
+ private:
+  const Reservations& fleet_;
+  const int uav_;
+};
+
+// What the rounds keep between the responses: the pricing's states and instants, every
+// route's reservations.
+struct RoundsMemory {
+  RoundsMemory(const Scenario& scenario, const std::vector<TimedRoute>& routes)
+      : instants(scenario, routes),
+        airspace(scenario, scenario.grid.cellSize() / scenario.speed_mps) {
+    for (std::size_t u = 0; u < routes.size(); ++u) airspace.add(routes[u], static_cast<int>(u));
+  }
+  void changed(std::size_t u, const TimedRoute& route) {
+    instants.sampled.update(u, route);
+    airspace.remove(static_cast<int>(u));
+    airspace.add(route, static_cast<int>(u));
+  }
+  FleetInstants instants;
+  Reservations airspace;
+};
+
 // One UAV's best response to the others; true when it took a cheaper route.
 bool respond(const Scenario& scenario, const RadioMap& radio, const NetworkMap& map,
-             GridWorld& world, std::size_t u, FleetPlan& plan, FleetInstants& fleet) {
+             GridWorld& world, std::size_t u, FleetPlan& plan, RoundsMemory& memory) {
   const Mission& m = scenario.fleet.missions[u];
   const Scenario s = missionScenario(scenario, m);
   aimWorld(world, m);
-  Reservations others(scenario, scenario.grid.cellSize() / scenario.speed_mps);
-  for (std::size_t v = 0; v < plan.routes.size(); ++v)
-    if (v != u) others.add(plan.routes[v]);
-  const NetworkPrice price(scenario, map, plan.routes, static_cast<int>(u), fleet);
+  FleetInstants& instants = memory.instants;
+  const OthersThan others(memory.airspace, static_cast<int>(u));
+  const NetworkPrice price(scenario, map, plan.routes, static_cast<int>(u), instants.sampled,
+                           instants.own[u], instants.fleet);
   const std::vector<double> rates = price.ratesBesideTheMean();
   const Motion landing = landingMotion(scenario, m.goal, 0.0);
   const std::vector<double> values = pricedValues(world, rates, landing.t1 - landing.t0);
@@ -286,6 +302,7 @@ bool respond(const Scenario& scenario, const RadioMap& radio, const NetworkMap& 
   candidate.network_cost = price.priceOf(candidate);  // in time, as the current one's
   if (!(candidate.cost + candidate.network_cost < current_price)) return false;
   current = std::move(candidate);
+  memory.changed(u, current);
   return true;
 }
 
@@ -315,20 +332,24 @@ class Turns {
 
 std::vector<double> networkPriceRates(const Scenario& scenario, const NetworkMap& network,
                                       const std::vector<TimedRoute>& routes, int uav) {
-  FleetInstants fleet(network);
-  return NetworkPrice(scenario, network, routes, uav, fleet).ratesBesideTheMean();
+  FleetInstants instants(scenario, routes);
+  return NetworkPrice(scenario, network, routes, uav, instants.sampled,
+                      instants.own[static_cast<std::size_t>(uav)], instants.fleet)
+      .ratesBesideTheMean();
 }
 
 double networkPriceOf(const Scenario& scenario, const NetworkMap& network,
                       const std::vector<TimedRoute>& routes, int uav) {
-  FleetInstants fleet(network);
-  return NetworkPrice(scenario, network, routes, uav, fleet)
+  FleetInstants instants(scenario, routes);
+  return NetworkPrice(scenario, network, routes, uav, instants.sampled,
+                      instants.own[static_cast<std::size_t>(uav)], instants.fleet)
       .priceOf(routes[static_cast<std::size_t>(uav)]);
 }
 
 double priceFleet(const Scenario& scenario, const NetworkMap& network,
                   std::vector<TimedRoute>& routes) {
-  return priceAll(scenario, network, routes);
+  FleetInstants instants(scenario, routes);
+  return priceAll(scenario, network, routes, instants);
 }
 
 FleetPlan planFleetInterference(const Scenario& scenario, const RadioMap& radio,
@@ -337,19 +358,20 @@ FleetPlan planFleetInterference(const Scenario& scenario, const RadioMap& radio,
   plan.algorithm = kFleetInterferenceName;
   if (plan.routes.empty()) return plan;
   GridWorld world(missionScenario(scenario, scenario.fleet.missions.front()), radio);
-  FleetInstants fleet(network);
+  RoundsMemory memory(scenario, plan.routes);
   Turns turns(plan.routes.size());
   for (int round = 0; round < scenario.fleet.interference.max_rounds; ++round) {
     FleetPlan::Round r;
     for (std::size_t u = 0; u < plan.routes.size(); ++u) {
       if (!turns.due(u)) continue;
-      const bool changed = respond(scenario, radio, network, world, u, plan, fleet);
+      const bool changed = respond(scenario, radio, network, world, u, plan, memory);
       turns.responded(u, changed);
       if (changed) ++r.changed;
     }
     // Unchanged routes keep the prices the last round gave them.
-    r.summed_price = round > 0 && r.changed == 0 ? plan.rounds.back().summed_price
-                                                 : priceAll(scenario, network, plan.routes);
+    r.summed_price = round > 0 && r.changed == 0
+                         ? plan.rounds.back().summed_price
+                         : priceAll(scenario, network, plan.routes, memory.instants);
     plan.rounds.push_back(r);
     if (r.changed == 0) break;
   }

@@ -272,8 +272,21 @@ void Reservations::forEachKey(const Motion& m, double margin_m, Visit&& visit) c
           return;  // the visitor has its answer
 }
 
-void Reservations::add(const TimedRoute& route) {
-  for (const Motion& m : motionsOf(route, scenario_)) add(m, -1);
+void Reservations::add(const TimedRoute& route, int owner) {
+  for (const Motion& m : motionsOf(route, scenario_)) add(m, owner);
+}
+
+void Reservations::remove(int owner) {
+  constexpr int kRemoved = -3;  // no asker's own: but the motion is in no bucket any more
+  for (std::size_t k = 0; k < motions_.size(); ++k) {
+    if (owners_[k] != owner) continue;
+    forEachKey(motions_[k], scenario_.fleet.separation_m, [&](long long key) {
+      std::vector<std::size_t>& filed = buckets_[key];
+      filed.erase(std::remove(filed.begin(), filed.end(), k), filed.end());
+      return false;
+    });
+    owners_[k] = kRemoved;
+  }
 }
 
 void Reservations::add(const Motion& m, int owner) {

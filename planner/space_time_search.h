@@ -55,9 +55,11 @@ class Airspace {
 class Reservations : public Airspace {
  public:
   Reservations(const Scenario& s, double bucket_s);
-  void add(const TimedRoute& route);
+  void add(const TimedRoute& route, int owner = -1);
   // One motion of UAV `owner` (a fleet learning at once reserves each as it is flown).
   void add(const Motion& motion, int owner);
+  // Takes UAV `owner`'s motions out (its route planned again): they block nothing after.
+  void remove(int owner);
   bool blocked(const MotionStep& step, const Motion& motion) const override;
   // Whether a motion of another UAV than `owner` blocks `motion`.
   bool blockedExcept(int owner, const Motion& motion) const;
