@@ -368,6 +368,7 @@ PricingInstant meanInstant(const NetworkMap& map,
   if (instants.empty()) return mean;
   // Sums of what the loaded sites add above the ground load and need, densely.
   std::vector<double> above(sites, 0.0), need(sites, 0.0);
+  std::vector<char> loaded(sites, 0);
   for (const PricingInstant* i : instants) {
     for (std::size_t k = 0; k < i->loaded_sites.size(); ++k) {
       const std::size_t site = static_cast<std::size_t>(i->loaded_sites[k]);
@@ -375,12 +376,10 @@ PricingInstant meanInstant(const NetworkMap& map,
       need[site] += i->need[k];
     }
     for (std::size_t j = 0; j < sites; ++j) mean.interference_mw[j] += i->interference_mw[j];
-    mean.loaded_sites.insert(mean.loaded_sites.end(), i->loaded_sites.begin(),
-                             i->loaded_sites.end());
+    for (const int site : i->loaded_sites) loaded[static_cast<std::size_t>(site)] = 1;
   }
-  std::sort(mean.loaded_sites.begin(), mean.loaded_sites.end());
-  mean.loaded_sites.erase(std::unique(mean.loaded_sites.begin(), mean.loaded_sites.end()),
-                          mean.loaded_sites.end());
+  for (std::size_t j = 0; j < sites; ++j)
+    if (loaded[j]) mean.loaded_sites.push_back(static_cast<int>(j));
   const double count = static_cast<double>(instants.size());
   for (const int site : mean.loaded_sites) {
     const std::size_t j = static_cast<std::size_t>(site);

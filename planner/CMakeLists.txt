@@ -10,6 +10,7 @@ add_library(skyroute_planner
   leg_mdp.cc
   network_instants.cc
   optimal_planner.cc
+  priced_values.cc
   resumable_values.cc
   shortest_path.cc
   space_time_search.cc

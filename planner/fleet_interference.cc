@@ -1,14 +1,12 @@
 #include "planner/fleet_interference.h"
 
-#include <functional>
-#include <limits>
 #include <map>
-#include <queue>
 #include <utility>
 
 #include "common/parallel.h"
 #include "planner/fleet_network.h"
 #include "planner/network_instants.h"
+#include "planner/priced_values.h"
 #include "planner/space_time_search.h"
 
 namespace skyroute {
@@ -153,59 +151,9 @@ class NetworkPrice : public MotionCost {
   mutable std::map<std::pair<long long, int>, AddedUav> added_;
 };
 
-// Minus the cheapest cost to the destination, each move paying its MDP cost and its
-// StaticPrice, the landing (`landing_s`) too: the A*'s heuristic, exact in free airspace
-// and consistent.
-std::vector<double> pricedValues(const GridWorld& world, const std::vector<double>& rates,
-                                 double landing_s) {
-  const int states = world.stateCount();
-  // The moves into each state, as one array in state order (first[s] .. first[s + 1]).
-  std::vector<std::size_t> first(static_cast<std::size_t>(states) + 1, 0);
-  const auto eachMove = [&](auto visit) {
-    for (int from = 0; from < states; ++from) {
-      if (world.isGoal(from)) continue;
-      for (int a = 0; a < world.actionCount(); ++a) {
-        const Transition& t = world.transition(from, a);
-        if (!t.invalid) visit(from, t);
-      }
-    }
-  };
-  eachMove([&](int, const Transition& t) { ++first[static_cast<std::size_t>(t.next) + 1]; });
-  for (std::size_t s = 0; s < static_cast<std::size_t>(states); ++s) first[s + 1] += first[s];
-  std::vector<std::pair<int, double>> into(first.back());
-  std::vector<std::size_t> filled(first.begin(), first.end() - 1);
-  eachMove([&](int from, const Transition& t) {
-    const double price =
-        0.5 * world.flightSeconds(t) *
-        (rates[static_cast<std::size_t>(from)] + rates[static_cast<std::size_t>(t.next)]);
-    into[filled[static_cast<std::size_t>(t.next)]++] = {from, -t.reward + price};
-  });
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> cost(static_cast<std::size_t>(states), inf);
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-  for (int s = 0; s < states; ++s)
-    if (world.isGoal(s))
-      open.push(
-          {cost[static_cast<std::size_t>(s)] = landing_s * rates[static_cast<std::size_t>(s)], s});
-  while (!open.empty()) {
-    const auto [c, s] = open.top();
-    open.pop();
-    if (c > cost[static_cast<std::size_t>(s)]) continue;
-    for (std::size_t e = first[static_cast<std::size_t>(s)];
-         e < first[static_cast<std::size_t>(s) + 1]; ++e) {
-      const auto [from, edge] = into[e];
-      if (world.isGoal(from) || c + edge >= cost[static_cast<std::size_t>(from)]) continue;
-      open.push({cost[static_cast<std::size_t>(from)] = c + edge, from});
-    }
-  }
-  std::vector<double> values(cost.size());
-  for (std::size_t s = 0; s < cost.size(); ++s) values[s] = -cost[s];
-  return values;
-}
-
 // The planning price: each second in the air at its state's rate (a move's time half at
-// each end), so that pricedValues below is its exact cost-to-go in free airspace.
+// each end), so that PricedValues (planner/priced_values.h) is its exact cost-to-go in
+// free airspace.
 class StaticPrice : public MotionCost {
  public:
   explicit StaticPrice(const std::vector<double>& rates) : rates_(rates) {}
@@ -282,7 +230,8 @@ struct RoundsMemory {
 
 // One UAV's best response to the others; true when it took a cheaper route.
 bool respond(const Scenario& scenario, const RadioMap& radio, const NetworkMap& map,
-             GridWorld& world, std::size_t u, FleetPlan& plan, RoundsMemory& memory) {
+             GridWorld& world, PricedValues& priced, std::size_t u, FleetPlan& plan,
+             RoundsMemory& memory) {
   const Mission& m = scenario.fleet.missions[u];
   const Scenario s = missionScenario(scenario, m);
   aimWorld(world, m);
@@ -292,7 +241,7 @@ bool respond(const Scenario& scenario, const RadioMap& radio, const NetworkMap& 
                            instants.own[u], instants.fleet);
   const std::vector<double> rates = price.ratesBesideTheMean();
   const Motion landing = landingMotion(scenario, m.goal, 0.0);
-  const std::vector<double> values = pricedValues(world, rates, landing.t1 - landing.t0);
+  const std::vector<double> values = priced.solve(rates, landing.t1 - landing.t0);
   const StaticPrice planning(rates);
   TimedRoute& current = plan.routes[u];
   const double current_price = current.cost + price.priceOf(current);
@@ -358,13 +307,14 @@ FleetPlan planFleetInterference(const Scenario& scenario, const RadioMap& radio,
   plan.algorithm = kFleetInterferenceName;
   if (plan.routes.empty()) return plan;
   GridWorld world(missionScenario(scenario, scenario.fleet.missions.front()), radio);
+  PricedValues priced(world);
   RoundsMemory memory(scenario, plan.routes);
   Turns turns(plan.routes.size());
   for (int round = 0; round < scenario.fleet.interference.max_rounds; ++round) {
     FleetPlan::Round r;
     for (std::size_t u = 0; u < plan.routes.size(); ++u) {
       if (!turns.due(u)) continue;
-      const bool changed = respond(scenario, radio, network, world, u, plan, memory);
+      const bool changed = respond(scenario, radio, network, world, priced, u, plan, memory);
       turns.responded(u, changed);
       if (changed) ++r.changed;
     }
