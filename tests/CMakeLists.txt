@@ -50,6 +50,7 @@ skyroute_test(planner_test
           planner/mobility_optimum_test.cc planner/fleet_planner_test.cc
           planner/fleet_cbs_test.cc planner/fleet_interference_test.cc
           planner/resumable_values_test.cc planner/space_time_budget_test.cc
+          planner/network_instants_test.cc
   LIBS skyroute_planner skyroute_channel)
 
 skyroute_test(learner_test

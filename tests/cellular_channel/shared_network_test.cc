@@ -1,9 +1,13 @@
 // The shared network worked by hand on a map of two sites and two states: the load's
 // fixed point (checked against a bisection of its scalar equation), the overloaded site,
-// the uplink power and rise over thermal, and one UAV alone seeing interference.h's SINR.
+// the uplink power and rise over thermal, one UAV alone seeing interference.h's SINR, and
+// a UAV added beside others (addUav) against the formulas summed term by term on a map of
+// 301 sites, where the product of its rises leaves a double's range.
 #include "cellular_channel/shared_network.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include <gtest/gtest.h>
 
@@ -123,6 +127,105 @@ TEST(SharedNetwork, OneUavAloneSeesTheUniformLoadsSinr) {
   const AddedUav added = addUav(m, shareNetwork(m, {}), 1);
   EXPECT_FALSE(added.outage);
   EXPECT_NEAR(added.rise_db, n.rise_db[0], 1e-12);
+}
+
+// One state hearing `sites` sites (the strongest `heard` of them), site s at -10 - s % 7
+// dBm but site 3 at -5 (the serving one), every site's reference signal at 0 dBm: a path
+// loss of 10 dB or so, so that an uplink rises hundreds of sites 20 dB and more each.
+NetworkMap oneStateHearing(int sites, int heard) {
+  std::vector<double> rsrp(static_cast<std::size_t>(sites));
+  for (int j = 0; j < sites; ++j) rsrp[static_cast<std::size_t>(j)] = -10.0 - j % 7;
+  rsrp[3] = -5.0;
+  NetworkMap m = NetworkMap::everySite(sites, rsrp);
+  if (heard < sites) {
+    std::vector<int> order(static_cast<std::size_t>(sites));
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return rsrp[static_cast<std::size_t>(a)] > rsrp[static_cast<std::size_t>(b)];
+    });
+    std::sort(order.begin(), order.begin() + heard);
+    m.heard = heard;
+    m.heard_site.assign(order.begin(), order.begin() + heard);
+    m.heard_rsrp_dbm.clear();
+    m.heard_rsrp_mw.clear();
+    m.others_mw = {0.0};
+    for (const int j : m.heard_site) {
+      m.heard_rsrp_dbm.push_back(rsrp[static_cast<std::size_t>(j)]);
+      m.heard_rsrp_mw.push_back(milliwatts(rsrp[static_cast<std::size_t>(j)]));
+      if (j != 3) m.others_mw[0] += m.heard_rsrp_mw.back();
+    }
+  }
+  m.ue_noise_mw = 1e-9;
+  m.site_noise_mw = 1e-12;
+  m.bandwidth_hz = 1e6;
+  m.resource_blocks = 5;
+  m.demand_bps = 1e5;
+  return m;
+}
+
+TEST(SharedNetwork, AUavAddedBesideOthersGetsTheirLoadsAndAddsItsRiseAtEachSiteItHears) {
+  for (const int heard : {301, 150}) {
+    const NetworkMap m = oneStateHearing(301, heard);
+    ASSERT_EQ(m.serving[0], 3);
+    // The others load sites 3 (its own) and 10, and interfere at every site.
+    PricingInstant others;
+    others.loaded_sites = {3, 10};
+    others.load = {0.9, 0.7};
+    others.need = {0.35, 0.2};
+    for (int j = 0; j < 301; ++j) others.interference_mw.push_back(1e-12 * (1 + j % 5));
+    const auto heardMw = [&](int site) {
+      for (int i = 0; i < m.heard; ++i)
+        if (m.heard_site[static_cast<std::size_t>(i)] == site)
+          return m.heard_rsrp_mw[static_cast<std::size_t>(i)];
+      return 0.0;
+    };
+    // By the formulas (shared_network.h), term by term.
+    double interference = m.ue_noise_mw;
+    for (int i = 0; i < m.heard; ++i)
+      if (m.heard_site[static_cast<std::size_t>(i)] != 3)
+        interference += m.ground_load * m.heard_rsrp_mw[static_cast<std::size_t>(i)];
+    interference += (0.7 - m.ground_load) * heardMw(10);  // site 3 is its own
+    const double sinr = heardMw(3) / interference;
+    const double need = m.demand_bps / (m.bandwidth_hz * std::log2(1.0 + sinr));
+    const bool outage = 0.35 + need > 1.0 - m.ground_load;
+    const double share = outage ? need * (1.0 - m.ground_load) / (0.35 + need) : need;
+    const double blocks = std::max(share * m.resource_blocks, 1.0);
+    const double rb_dbm = std::min(m.ue_max_power_dbm - 10.0 * std::log10(blocks),
+                                   m.p0_dbm + m.alpha * (0.0 - (-5.0)));
+    double rise_db = 0.0;
+    for (int i = 0; i < m.heard; ++i) {
+      const int j = m.heard_site[static_cast<std::size_t>(i)];
+      if (j == 3) continue;
+      const double mw = share * milliwatts(rb_dbm) * m.heard_rsrp_mw[static_cast<std::size_t>(i)];
+      rise_db += 10.0 * std::log10(1.0 + mw / (m.site_noise_mw + others.interference_mw[j]));
+    }
+    ASSERT_GT(rise_db, 3100.0) << heard;  // a product of 10^310 and more: past a double
+    const AddedUav added = AddedUavs(m, others).at(0);
+    EXPECT_EQ(added.outage, outage) << heard;
+    EXPECT_NEAR(added.rise_db, rise_db, 1e-9 * rise_db) << heard;
+  }
+}
+
+TEST(SharedNetwork, TheMeanInstantIsTheSiteBySiteMean) {
+  const NetworkMap m = twoSites();  // ground load 0.5
+  PricingInstant a, b;
+  a.loaded_sites = {0};
+  a.load = {0.9};
+  a.need = {0.4};
+  a.interference_mw = {1e-12, 3e-12};
+  b.loaded_sites = {0, 1};
+  b.load = {0.7, 0.6};
+  b.need = {0.2, 0.1};
+  b.interference_mw = {3e-12, 5e-12};
+  const PricingInstant mean = meanInstant(m, {&a, &b});
+  EXPECT_EQ(mean.loaded_sites, (std::vector<int>{0, 1}));
+  EXPECT_NEAR(mean.load[0], 0.8, 1e-15);
+  EXPECT_NEAR(mean.load[1], 0.55, 1e-15);  // at the ground load in a
+  EXPECT_NEAR(mean.need[0], 0.3, 1e-15);
+  EXPECT_NEAR(mean.need[1], 0.05, 1e-15);
+  EXPECT_NEAR(mean.interference_mw[0], 2e-12, 1e-27);
+  EXPECT_NEAR(mean.interference_mw[1], 4e-12, 1e-27);
+  EXPECT_TRUE(meanInstant(m, {}).loaded_sites.empty());  // nobody: the ground load alone
 }
 
 }  // namespace

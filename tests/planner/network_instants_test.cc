@@ -1,0 +1,145 @@
+// What the interference-aware planner keeps between its best responses (planner/
+// network_instants.h, planner/priced_values.h, Reservations::remove), each against what
+// it stands for: the sampled states against stateAt at every sample, a kept instant only
+// for exactly its states, a reservation set with an owner taken out against asking every
+// other reserved motion, and the priced values with no price against the whole Dijkstra
+// of the exact planner, mission after mission on one world.
+#include "planner/network_instants.h"
+
+#include <algorithm>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "planner/fleet_network.h"
+#include "planner/fleet_planner.h"
+#include "planner/priced_values.h"
+#include "planner/shortest_path.h"
+#include "planner/space_time_search.h"
+#include "tests/test_fleet.h"
+
+namespace skyroute {
+namespace {
+
+struct Challita : test::FleetScenario {
+  Challita() : FleetScenario("challita_fleet") {}
+};
+
+TEST(SampledStates, EverySampleIsStateAtThereAndFollowsAChangedRoute) {
+  const Challita c;
+  const Scenario& s = c.scenario;
+  std::vector<TimedRoute> routes = planFleetIndependent(s, c.radio).routes;
+  SampledStates sampled(s, routes);
+  const auto expectStateAt = [&](const std::string& when) {
+    const double end = flightEnd(s, routes) + 30.0;  // past the last landing too
+    for (long long k = 0; static_cast<double>(k) * s.fleet.network.sample_s < end; ++k) {
+      const double t = static_cast<double>(k) * s.fleet.network.sample_s;
+      for (std::size_t u = 0; u < routes.size(); ++u)
+        ASSERT_EQ(sampled.at(u, k), stateAt(routes[u], s, t)) << when << ", UAV " << u << ", " << k;
+      ASSERT_EQ(sampled.airborneAt(k, 1), airborneStates(routes, s, t, 1)) << when << ", " << k;
+    }
+  };
+  expectStateAt("planned");
+  routes[1] = routes[0];  // UAV 1 flies UAV 0's route, an hour later
+  routes[1].departure_s += 3600.0;
+  for (TimedCell& step : routes[1].steps) step.time_s += 3600.0;
+  sampled.update(1, routes[1]);
+  expectStateAt("changed");
+}
+
+TEST(SampleInstants, AKeptInstantIsFoundOnlyForTheStatesItWasSolvedFor) {
+  const Challita c;
+  SampleInstants kept;
+  EXPECT_EQ(kept.find(3, {5, 9}), nullptr);
+  const NetworkInstant solved = shareNetwork(c.network, {5, 9});
+  const PricingInstant& stored = kept.store(3, {5, 9}, PricingInstant(solved));
+  EXPECT_EQ(kept.find(3, {5, 9}), &stored);
+  EXPECT_EQ(stored.interference_mw, solved.interference_mw);
+  EXPECT_EQ(kept.find(3, {9, 5}), nullptr);  // the same UAVs in another order: other sums
+  EXPECT_EQ(kept.find(3, {5}), nullptr);
+  EXPECT_EQ(kept.find(2, {5, 9}), nullptr);
+  EXPECT_EQ(kept.find(40, {5, 9}), nullptr);
+  kept.store(3, {5}, PricingInstant(shareNetwork(c.network, {5})));
+  EXPECT_EQ(kept.find(3, {5, 9}), nullptr);  // replaced
+  EXPECT_NE(kept.find(3, {5}), nullptr);
+}
+
+TEST(Reservations, AnOwnerTakenOutBlocksNothingAndTheOthersBlockAsBefore) {
+  const Challita c;
+  Scenario s = c.scenario;
+  s.fleet.separation_m = 60.0;
+  std::mt19937 random(5);
+  std::uniform_int_distribution<int> col(0, s.grid.cols() - 1), row(0, s.grid.rows() - 1);
+  std::vector<TimedRoute> routes(12);
+  for (std::size_t r = 0; r < routes.size(); ++r) {
+    routes[r].arrived = true;
+    routes[r].departure_s = 5.0 * static_cast<double>(r);
+    Cell at{col(random), row(random), 0};
+    double t = routes[r].departure_s + 10.0;
+    for (int k = 0; k < 25; ++k) {
+      routes[r].steps.push_back({at, t});
+      at.x = std::clamp(at.x + static_cast<int>(random() % 3) - 1, 0, s.grid.cols() - 1);
+      at.y = std::clamp(at.y + static_cast<int>(random() % 3) - 1, 0, s.grid.rows() - 1);
+      t += s.grid.cellSize() / s.speed_mps;
+    }
+  }
+  Reservations reserved(s, s.grid.cellSize() / s.speed_mps);
+  for (std::size_t r = 0; r < routes.size(); ++r) reserved.add(routes[r], static_cast<int>(r));
+  reserved.remove(4);
+  reserved.remove(7);
+  reserved.add(routes[7], 7);  // planned again: the same route back
+  std::uniform_real_distribution<double> x(0.0, 800.0), offset(-40.0, 40.0), t0(0.0, 150.0);
+  int blocked = 0;
+  for (int q = 0; q < 5000; ++q) {
+    const double start = t0(random);
+    const Point from{x(random), x(random)};
+    const Motion asked{from,         {from.x + offset(random), from.y + offset(random)},
+                       start,        start + 5.0,
+                       s.altitude_m, s.altitude_m};
+    const int asker = q % 12;
+    bool brute = false;
+    for (std::size_t r = 0; r < routes.size(); ++r) {
+      if (r == 4 || static_cast<int>(r) == asker) continue;
+      for (const Motion& m : motionsOf(routes[r], s))
+        brute = brute || closestDistance(asked, m, s.fleet.vertical_separation_m) < 60.0;
+    }
+    ASSERT_EQ(reserved.blockedExcept(asker, asked), brute) << "query " << q;
+    blocked += brute;
+  }
+  EXPECT_GT(blocked, 200);  // both answers common enough to mean something
+  EXPECT_LT(blocked, 4800);
+}
+
+TEST(PricedValues, WithNoPriceTheyAreTheWholeDijkstrasMissionAfterMission) {
+  const Challita c;
+  const std::vector<Mission>& missions = c.scenario.fleet.missions;
+  GridWorld world(missionScenario(c.scenario, missions.front()), c.radio);
+  PricedValues priced(world);
+  const std::vector<double> free(static_cast<std::size_t>(world.stateCount()), 0.0);
+  for (const Mission& m : missions) {
+    aimWorld(world, m);
+    const std::vector<double> values = priced.solve(free, 30.0);
+    const std::optional<OptimalPlan> whole = solveShortestPath(world, 1.0);
+    ASSERT_TRUE(whole.has_value()) << m.id;
+    for (int s = 0; s < world.stateCount(); ++s) {
+      if (world.isNoFly(s)) continue;  // the exact planner's 0; never entered
+      ASSERT_NEAR(values[static_cast<std::size_t>(s)], whole->values[static_cast<std::size_t>(s)],
+                  1e-9)
+          << m.id << ", state " << s;
+    }
+  }
+  // A price of 1 a second in every state: a state's value falls by its route's time in
+  // the air, the landing's 30 s at least.
+  aimWorld(world, missions.front());
+  const std::vector<double> unpriced = priced.solve(free, 30.0);
+  const std::vector<double> one(free.size(), 1.0);
+  const std::vector<double> priced_values = priced.solve(one, 30.0);
+  const int take_off = world.startCell();
+  EXPECT_LT(priced_values[static_cast<std::size_t>(take_off)],
+            unpriced[static_cast<std::size_t>(take_off)] - 30.0);
+}
+
+}  // namespace
+}  // namespace skyroute
