@@ -40,13 +40,8 @@ double heardMw(const NetworkMap& map, int state, int site) {
 }
 
 double servingPathLossDb(const NetworkMap& map, int state) {
-  const int serving = map.serving[static_cast<std::size_t>(state)];
-  const std::size_t first = map.firstHeard(state);
-  const double rs_dbm = map.rs_power_dbm[static_cast<std::size_t>(serving)];
-  if (map.heard == map.sites) return rs_dbm - map.heard_rsrp_dbm[first + serving];
-  for (std::size_t i = first, end = i + map.heard; i < end; ++i)
-    if (map.heard_site[i] == serving) return rs_dbm - map.heard_rsrp_dbm[i];
-  return 0.0;  // not reached: the serving site is the strongest heard
+  const std::size_t s = static_cast<std::size_t>(state);
+  return map.rs_power_dbm[static_cast<std::size_t>(map.serving[s])] - map.serving_rsrp_dbm[s];
 }
 
 // The UAV's uplink at every site it does not use, each received share x P_RB / PL (mW),
@@ -172,6 +167,7 @@ NetworkMap NetworkMap::everySite(int sites, const std::vector<double>& rsrp_dbm)
         best = site;
     }
     map.serving.push_back(best);
+    map.serving_rsrp_dbm.push_back(rsrp_dbm[map.firstHeard(state) + best]);
   }
   map.others_mw = othersOf(map);
   return map;
@@ -197,6 +193,7 @@ NetworkMap buildNetworkMap(const Scenario& scenario, const ChannelModel& model) 
     for (int cell = 0; cell < cells; ++cell) {
       linksAt(at, model, scenario.grid.center(scenario.grid.cellAt(cell)), links, rsrp);
       map.serving.push_back(strongestSite(rsrp));
+      map.serving_rsrp_dbm.push_back(rsrp[static_cast<std::size_t>(map.serving.back())]);
       std::iota(order.begin(), order.end(), 0);
       std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
         return rsrp[static_cast<std::size_t>(a)] > rsrp[static_cast<std::size_t>(b)];

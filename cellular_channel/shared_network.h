@@ -44,14 +44,15 @@ namespace skyroute {
 struct NetworkMap {
   int sites = 0;
   int states = 0;
-  int heard = 0;                       // sites per state
-  std::vector<int> heard_site;         // states x heard, in site order
-  std::vector<double> heard_rsrp_dbm;  // the same, their RSRP
-  std::vector<double> heard_rsrp_mw;   // and in mW
-  std::vector<double> others_mw;       // per state: the heard sites' but the serving's, summed
-  std::vector<int> serving;            // per state: the strongest site (the radio map's)
-  std::vector<double> rs_power_dbm;    // per site: reference-signal power per resource element
-  std::vector<double> rs_power_mw;     // and in mW
+  int heard = 0;                         // sites per state
+  std::vector<int> heard_site;           // states x heard, in site order
+  std::vector<double> heard_rsrp_dbm;    // the same, their RSRP
+  std::vector<double> heard_rsrp_mw;     // and in mW
+  std::vector<double> others_mw;         // per state: the heard sites' but the serving's, summed
+  std::vector<int> serving;              // per state: the strongest site (the radio map's)
+  std::vector<double> serving_rsrp_dbm;  // and its RSRP (for the path loss: off the rows)
+  std::vector<double> rs_power_dbm;      // per site: reference-signal power per resource element
+  std::vector<double> rs_power_mw;       // and in mW
   double ground_load = 0.5;
   double ue_noise_mw = 0.0;    // N_RE at the UAV
   double site_noise_mw = 0.0;  // N_RB0 at a site
