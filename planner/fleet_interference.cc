@@ -28,11 +28,13 @@ class NetworkPrice : public MotionCost {
         fleet_(fleet),
         sample_s_(scenario.fleet.network.sample_s),
         nobody_(shareNetwork(map, {})) {  // the ground load alone
+    double others_end = 0.0;
     for (std::size_t v = 0; v < routes.size(); ++v) {
       if (static_cast<int>(v) == uav || routes[v].steps.empty()) continue;
       const std::vector<Motion> motions = motionsOf(routes[v], scenario);
-      others_end_ = std::max(others_end_, motions.back().t1);
+      others_end = std::max(others_end, motions.back().t1);
     }
+    instants_.assign(flightSamples(sample_s_, others_end), nullptr);
   }
 
   double cost(const MotionStep& step, double t1) const override {
@@ -91,15 +93,14 @@ class NetworkPrice : public MotionCost {
   // The others' instant at sample k: kept from when it was last asked with the same
   // states, else solved (and kept).
   const PricingInstant& othersAt(long long k) const {
-    if (sampleTime(k) >= others_end_) return nobody_;
-    const auto it = instants_.find(k);
-    if (it != instants_.end()) return *it->second;
+    if (static_cast<std::size_t>(k) >= instants_.size()) return nobody_;
+    const PricingInstant*& at = instants_[static_cast<std::size_t>(k)];
+    if (at) return *at;
     std::vector<int> states = sampled_.airborneAt(k, uav_);
     SampleInstants& store = storeAt(k);
-    const PricingInstant* kept = store.find(k, states);
-    if (!kept) kept = &store.store(k, states, solve(states));
-    instants_.emplace(k, kept);
-    return *kept;
+    at = store.find(k, states);
+    if (!at) at = &store.store(k, states, solve(states));
+    return *at;
   }
 
   PricingInstant solve(const std::vector<int>& states) const {
@@ -112,15 +113,12 @@ class NetworkPrice : public MotionCost {
   std::vector<const PricingInstant*> othersOverTheirFlights() const {
     std::vector<long long> missing;
     std::vector<std::vector<int>> states;
-    long long samples = 0;
-    for (; sampleTime(samples) < others_end_; ++samples) {
-      const long long k = samples;
-      if (instants_.count(k) != 0) continue;
+    for (long long k = 0; static_cast<std::size_t>(k) < instants_.size(); ++k) {
+      const PricingInstant*& at = instants_[static_cast<std::size_t>(k)];
+      if (at) continue;
       std::vector<int> airborne = sampled_.airborneAt(k, uav_);
-      if (const PricingInstant* kept = storeAt(k).find(k, airborne)) {
-        instants_.emplace(k, kept);
-        continue;
-      }
+      at = storeAt(k).find(k, airborne);
+      if (at) continue;
       missing.push_back(k);
       states.push_back(std::move(airborne));
     }
@@ -131,11 +129,10 @@ class NetworkPrice : public MotionCost {
     });
     for (std::size_t i = 0; i < missing.size(); ++i) {
       const long long k = missing[i];
-      instants_.emplace(k, &storeAt(k).store(k, std::move(states[i]), std::move(solved[i])));
+      instants_[static_cast<std::size_t>(k)] =
+          &storeAt(k).store(k, std::move(states[i]), std::move(solved[i]));
     }
-    std::vector<const PricingInstant*> instants;
-    for (long long k = 0; k < samples; ++k) instants.push_back(instants_.at(k));
-    return instants;
+    return instants_;
   }
 
   const Scenario& scenario_;
@@ -146,8 +143,8 @@ class NetworkPrice : public MotionCost {
   SampleInstants& fleet_;
   const double sample_s_;
   const PricingInstant nobody_;
-  double others_end_ = 0.0;
-  mutable std::map<long long, const PricingInstant*> instants_;  // in own_ and fleet_
+  // Per sample of the others' flights, its instant (in own_ or fleet_) once asked.
+  mutable std::vector<const PricingInstant*> instants_;
   mutable std::map<std::pair<long long, int>, AddedUav> added_;
 };
 
