@@ -1,6 +1,7 @@
 #include "planner/fleet_interference.h"
 
 #include <map>
+#include <optional>
 #include <utility>
 
 #include "common/parallel.h"
@@ -228,7 +229,7 @@ struct RoundsMemory {
 // One UAV's best response to the others; true when it took a cheaper route.
 bool respond(const Scenario& scenario, const RadioMap& radio, const NetworkMap& map,
              GridWorld& world, PricedValues& priced, std::size_t u, FleetPlan& plan,
-             RoundsMemory& memory) {
+             RoundsMemory& memory, int next) {
   const Mission& m = scenario.fleet.missions[u];
   const Scenario s = missionScenario(scenario, m);
   aimWorld(world, m);
@@ -237,6 +238,11 @@ bool respond(const Scenario& scenario, const RadioMap& radio, const NetworkMap& 
   const NetworkPrice price(scenario, map, plan.routes, static_cast<int>(u), instants.sampled,
                            instants.own[u], instants.fleet);
   const std::vector<double> rates = price.ratesBesideTheMean();
+  // What follows runs on one core: the next responder's instants solved on the other.
+  std::optional<SolvingAhead> ahead;
+  if (next >= 0 && static_cast<std::size_t>(next) != u)
+    ahead.emplace(map, instants.sampled, instants.own[static_cast<std::size_t>(next)],
+                  static_cast<std::size_t>(next));
   const Motion landing = landingMotion(scenario, m.goal, 0.0);
   const std::vector<double> values = priced.solve(rates, landing.t1 - landing.t0);
   const StaticPrice planning(rates);
@@ -248,6 +254,7 @@ bool respond(const Scenario& scenario, const RadioMap& radio, const NetworkMap& 
   candidate.network_cost = price.priceOf(candidate);  // in time, as the current one's
   if (!(candidate.cost + candidate.network_cost < current_price)) return false;
   current = std::move(candidate);
+  ahead.reset();  // before the states it reads change
   memory.changed(u, current);
   return true;
 }
@@ -263,6 +270,14 @@ class Turns {
     for (std::size_t v = 0; v < changed_at_.size(); ++v)
       if (v != u && changed_at_[v] > responded_at_[u]) return true;
     return false;
+  }
+  // The first UAV due after `u` (round after round), -1 for none.
+  int nextDue(std::size_t u) const {
+    for (std::size_t i = 1; i <= changed_at_.size(); ++i) {
+      const std::size_t v = (u + i) % changed_at_.size();
+      if (due(v)) return static_cast<int>(v);
+    }
+    return -1;
   }
   void responded(std::size_t u, bool changed) {
     responded_at_[u] = ++turn_;
@@ -311,7 +326,8 @@ FleetPlan planFleetInterference(const Scenario& scenario, const RadioMap& radio,
     FleetPlan::Round r;
     for (std::size_t u = 0; u < plan.routes.size(); ++u) {
       if (!turns.due(u)) continue;
-      const bool changed = respond(scenario, radio, network, world, priced, u, plan, memory);
+      const bool changed =
+          respond(scenario, radio, network, world, priced, u, plan, memory, turns.nextDue(u));
       turns.responded(u, changed);
       if (changed) ++r.changed;
     }

@@ -8,7 +8,9 @@
 // reads it (PricingInstant).
 #pragma once
 
+#include <atomic>
 #include <deque>
+#include <thread>
 #include <vector>
 
 #include "cellular_channel/shared_network.h"
@@ -44,6 +46,8 @@ class SampledStates {
     const std::vector<int>& row = rows_[uav];
     return static_cast<std::size_t>(k) < row.size() ? row[static_cast<std::size_t>(k)] : -1;
   }
+  // The samples until `uav` lands (at() is -1 from there on).
+  long long samples(std::size_t uav) const { return static_cast<long long>(rows_[uav].size()); }
   // airborneStates' at sample k: the states of the UAVs but `skip` in the air, in order.
   std::vector<int> airborneAt(long long k, int skip) const;
 
@@ -61,6 +65,26 @@ struct FleetInstants {
   SampledStates sampled;
   SampleInstants fleet;
   std::vector<SampleInstants> own;
+};
+
+// Solves, on a thread of its own until stopped, the instants that UAV `uav`'s response
+// will ask where it is in the air (the others' states there as `sampled` has them now),
+// into `own`: the next response's work done on the core the current one leaves idle
+// (its heuristic's Dijkstra and its search run on one). A store answers only for exactly
+// the states an instant was solved for, so one that a route changed meanwhile made stale
+// is never found, only solved again. Neither `sampled` nor `own` may be touched by
+// anything else until it stops.
+class SolvingAhead {
+ public:
+  SolvingAhead(const NetworkMap& map, const SampledStates& sampled, SampleInstants& own,
+               std::size_t uav);
+  ~SolvingAhead();  // stops after the instant being solved, and waits for it
+  SolvingAhead(const SolvingAhead&) = delete;
+  SolvingAhead& operator=(const SolvingAhead&) = delete;
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
 };
 
 }  // namespace skyroute
