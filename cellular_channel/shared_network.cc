@@ -280,63 +280,99 @@ AddedUavs::AddedUavs(const NetworkMap& map, const PricingInstant& others)
   for (std::size_t j = 0; j < uplink_weight_.size(); ++j)
     uplink_weight_[j] =
         1.0 / (map.rs_power_mw[j] * (map.site_noise_mw + others.interference_mw[j]));
+  if (map.heard == map.sites) {
+    dense_above_.assign(static_cast<std::size_t>(map.sites), 0.0);
+    for (std::size_t k = 0; k < loaded_.size(); ++k)
+      dense_above_[static_cast<std::size_t>(loaded_[k])] = above_[k];
+  }
 }
 
-// N + g sum_{j != s} P_j + sum_{j loaded, j != s} (L_j - g) P_j at `state`, in four
-// running sums when the state hears every site.
+// N + g sum_{j != s} P_j + sum_{j loaded, j != s} (L_j - g) P_j at `state`; when the
+// state hears every site, over the dense loads in four running sums, in two runs around
+// the serving site.
 double AddedUavs::interferenceAt(int state, int serving) const {
   const double base =
       map_.ue_noise_mw + map_.ground_load * map_.others_mw[static_cast<std::size_t>(state)];
-  const std::size_t n = loaded_.size();
   if (map_.heard != map_.sites) {
     double sum = base;
-    for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t k = 0; k < loaded_.size(); ++k)
       if (loaded_[k] != serving) sum += above_[k] * heardMw(map_, state, loaded_[k]);
     return sum;
   }
   const double* row = map_.heard_rsrp_mw.data() + map_.firstHeard(state);
-  const auto term = [&](std::size_t k) {
-    return loaded_[k] == serving ? 0.0 : above_[k] * row[loaded_[k]];
-  };
+  const double* above = dense_above_.data();
   double sum[4] = {base, 0.0, 0.0, 0.0};
-  std::size_t k = 0;
-  for (; k + 4 <= n; k += 4)
-    for (std::size_t lane = 0; lane < 4; ++lane) sum[lane] += term(k + lane);
-  for (; k < n; ++k) sum[0] += term(k);
+  const auto run = [&](int begin, int end) {
+    int j = begin;
+    for (; j + 4 <= end; j += 4)
+      for (int lane = 0; lane < 4; ++lane) sum[lane] += above[j + lane] * row[j + lane];
+    for (; j < end; ++j) sum[0] += above[j] * row[j];
+  };
+  run(0, serving);
+  run(serving + 1, map_.sites);
   return (sum[0] + sum[1]) + (sum[2] + sum[3]);
 }
 
-// 10 log10 prod_j (1 + sent P_uj / (P_RS,j (N_RB0 + I_j))) over the heard sites j but the
-// serving one: the rises summed in dB, as four running products kept in range by exact
-// powers of two (each factor is below 2^50: at most 23 dBm over the thermal floor).
-double AddedUavs::riseDbAt(int state, int serving, double sent_mw) const {
-  const std::size_t first = map_.firstHeard(state);
-  const int* sites = map_.heard_site.data() + first;
-  const double* rsrp_mw = map_.heard_rsrp_mw.data() + first;
-  const double* weight = uplink_weight_.data();
-  const auto factor = [&](int i) {
-    return sites[i] == serving ? 1.0 : 1.0 + sent_mw * rsrp_mw[i] * weight[sites[i]];
-  };
-  constexpr double kLarge = 0x1p512, kRescale = 0x1p-512;
-  double product[4] = {1.0, 1.0, 1.0, 1.0};
-  long long exponent = 0;  // of 2
-  int i = 0;
-  for (; i + 4 <= map_.heard; i += 4) {
-    for (int lane = 0; lane < 4; ++lane) product[lane] *= factor(i + lane);
-    for (double& p : product)
-      if (p > kLarge) {
-        p *= kRescale;
-        exponent += 512;
+namespace {
+
+// A product of factors each below 2^50 (an uplink's rise at one site: at most 23 dBm over
+// the thermal floor), in four running products kept in range by exact powers of two, and
+// its 10 log10.
+class LaneProduct {
+ public:
+  template <class Factor>
+  void run(int begin, int end, Factor factor) {
+    int i = begin, steps = 0;
+    for (; i + 4 <= end; i += 4) {
+      for (int lane = 0; lane < 4; ++lane) product_[lane] *= factor(i + lane);
+      if (++steps % 8 == 0) rescale();  // at most 400 bits more since the last
+    }
+    for (; i < end; ++i) product_[0] *= factor(i);
+    rescale();
+  }
+  double db() const {
+    long long exponent = exponent_;
+    double mantissa = 1.0;
+    for (const double p : product_) {
+      int e = 0;
+      mantissa *= std::frexp(p, &e);
+      exponent += e;
+    }
+    return 10.0 * (std::log10(mantissa) + static_cast<double>(exponent) * std::log10(2.0));
+  }
+
+ private:
+  void rescale() {
+    for (double& p : product_)
+      if (p > 0x1p512) {
+        p *= 0x1p-512;
+        exponent_ += 512;
       }
   }
-  for (; i < map_.heard; ++i) product[0] *= factor(i);
-  double mantissa = 1.0;
-  for (const double p : product) {
-    int e = 0;
-    mantissa *= std::frexp(p, &e);
-    exponent += e;
+  double product_[4] = {1.0, 1.0, 1.0, 1.0};
+  long long exponent_ = 0;  // of 2
+};
+
+}  // namespace
+
+// 10 log10 prod_j (1 + sent P_uj / (P_RS,j (N_RB0 + I_j))) over the heard sites j but the
+// serving one: the rises summed in dB.
+double AddedUavs::riseDbAt(int state, int serving, double sent_mw) const {
+  const std::size_t first = map_.firstHeard(state);
+  const double* rsrp_mw = map_.heard_rsrp_mw.data() + first;
+  const double* weight = uplink_weight_.data();
+  LaneProduct product;
+  if (map_.heard != map_.sites) {
+    const int* sites = map_.heard_site.data() + first;
+    product.run(0, map_.heard, [&](int i) {
+      return sites[i] == serving ? 1.0 : 1.0 + sent_mw * rsrp_mw[i] * weight[sites[i]];
+    });
+    return product.db();
   }
-  return 10.0 * (std::log10(mantissa) + static_cast<double>(exponent) * std::log10(2.0));
+  const auto factor = [&](int j) { return 1.0 + sent_mw * rsrp_mw[j] * weight[j]; };
+  product.run(0, serving, factor);
+  product.run(serving + 1, map_.sites, factor);
+  return product.db();
 }
 
 AddedUav AddedUavs::at(int state) const {

@@ -127,6 +127,7 @@ class AddedUavs {
   const NetworkMap& map_;
   std::vector<int> loaded_;            // the others' sites above the ground load
   std::vector<double> above_;          // and by how much
+  std::vector<double> dense_above_;    // the same per site (0 elsewhere), if every one heard
   std::vector<double> need_;           // per site: the others' needs
   std::vector<double> uplink_weight_;  // per site: 1 / (P_RS (N_RB0 + I))
 };
