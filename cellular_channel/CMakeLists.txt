@@ -18,6 +18,7 @@ add_library(skyroute_channel
   radio_map_builder.cc
   shadowing.cc
   shared_network.cc
+  added_uav.cc
   site_search.cc
   tr36777_model.cc
 )
