@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "common/parallel.h"
 #include "common/state_moves.h"
 #include "planner/exact_optimum.h"
 #include "planner/resumable_values.h"
@@ -84,13 +85,25 @@ std::vector<double> missionOptima(const Scenario& scenario, const GridWorld& bas
 FleetPlan planFleetIndependent(const Scenario& scenario, const RadioMap& radio) {
   FleetPlan plan;
   plan.algorithm = kFleetIndependentName;
-  if (scenario.fleet.missions.empty()) return plan;
-  GridWorld world(missionScenario(scenario, scenario.fleet.missions.front()), radio);
-  for (const Mission& m : scenario.fleet.missions) {
-    const Scenario s = missionScenario(scenario, m);
-    aimWorld(world, m);
-    plan.routes.push_back(timedPath(s, world, m, planOptimal(s, world, 1).greedy));
-  }
+  const std::vector<Mission>& missions = scenario.fleet.missions;
+  if (missions.empty()) return plan;
+  const GridWorld base(missionScenario(scenario, missions.front()), radio);
+  plan.routes.resize(missions.size());
+  // Each UAV's optimum on its own, so on every core (a world turned from mission to
+  // mission each): the same routes on any number of threads.
+  parallelBlocks(
+      static_cast<int>(missions.size()),
+      [&](int begin, int end) {
+        GridWorld world = base;
+        for (int i = begin; i < end; ++i) {
+          const Mission& m = missions[static_cast<std::size_t>(i)];
+          const Scenario s = missionScenario(scenario, m);
+          aimWorld(world, m);
+          plan.routes[static_cast<std::size_t>(i)] =
+              timedPath(s, world, m, planOptimal(s, world, 1).greedy);
+        }
+      },
+      16);
   return plan;
 }
 

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "cellular_channel/channel_model.h"
+#include "tests/test_fleet.h"
 
 namespace skyroute {
 namespace {
@@ -80,6 +81,37 @@ TEST(FleetPlanner, IndependentOptimaMeetOverTheMiddle) {
   const ClosestApproach closest = closestApproach(plan.routes, c.scenario);
   EXPECT_EQ(closest.distance_m, 0.0);
   EXPECT_NEAR(closest.time_s, 80.0 / 3.0 + 200.0 / 15.0, 1e-9);
+}
+
+// The independent plan solves its UAVs on every core, each on a world of its thread:
+// every route is the one its mission planned alone gives, on a fleet big enough for two
+// threads (40 missions: the Challita fleet's 5, eight times, 10 s apart).
+TEST(FleetPlanner, IndependentRoutesAreEachMissionsAloneOnAnyNumberOfThreads) {
+  const test::FleetScenario c("challita_fleet");
+  Scenario fleet = c.scenario;
+  fleet.fleet.missions.clear();
+  for (int copy = 0; copy < 8; ++copy) {
+    for (Mission m : c.scenario.fleet.missions) {
+      m.id += "-" + std::to_string(copy);
+      m.departure_s += 10.0 * copy;
+      fleet.fleet.missions.push_back(m);
+    }
+  }
+  const FleetPlan plan = planFleetIndependent(fleet, c.radio);
+  ASSERT_EQ(plan.routes.size(), 40u);
+  for (std::size_t i = 0; i < plan.routes.size(); ++i) {
+    Scenario alone = fleet;
+    alone.fleet.missions = {fleet.fleet.missions[i]};
+    const TimedRoute expected = planFleetIndependent(alone, c.radio).routes.front();
+    const TimedRoute& route = plan.routes[i];
+    EXPECT_EQ(route.cost, expected.cost) << i;
+    EXPECT_EQ(route.departure_s, expected.departure_s) << i;
+    ASSERT_EQ(route.steps.size(), expected.steps.size()) << i;
+    for (std::size_t k = 0; k < route.steps.size(); ++k) {
+      EXPECT_EQ(route.steps[k].cell, expected.steps[k].cell) << i << ", step " << k;
+      EXPECT_EQ(route.steps[k].time_s, expected.steps[k].time_s) << i << ", step " << k;
+    }
+  }
 }
 
 // The closest approach at an instant, by hand: two UAVs head-on along a row meet at
