@@ -88,8 +88,8 @@ struct NetworkInstant {
 };
 
 // The network with UAVs at `states` (each a state index). No UAV: the ground load alone.
-// kForPricing leaves rise_db empty (what addUav and meanInstant do not read; meanInstant
-// gives its own).
+// kForPricing leaves rise_db empty: the pricing (PricingInstant, AddedUavs, meanInstant)
+// does not read it.
 enum class InstantParts { kAll, kForPricing };
 NetworkInstant shareNetwork(const NetworkMap& map, const std::vector<int>& states,
                             InstantParts parts = InstantParts::kAll);

@@ -23,12 +23,8 @@
 namespace skyroute {
 namespace {
 
-struct Challita : test::FleetScenario {
-  Challita() : FleetScenario("challita_fleet") {}
-};
-
 TEST(SampledStates, EverySampleIsStateAtThereAndFollowsAChangedRoute) {
-  const Challita c;
+  const test::FleetScenario c("challita_fleet");
   const Scenario& s = c.scenario;
   std::vector<TimedRoute> routes = planFleetIndependent(s, c.radio).routes;
   SampledStates sampled(s, routes);
@@ -50,7 +46,7 @@ TEST(SampledStates, EverySampleIsStateAtThereAndFollowsAChangedRoute) {
 }
 
 TEST(SampleInstants, AKeptInstantIsFoundOnlyForTheStatesItWasSolvedFor) {
-  const Challita c;
+  const test::FleetScenario c("challita_fleet");
   SampleInstants kept;
   EXPECT_EQ(kept.find(3, {5, 9}), nullptr);
   const NetworkInstant solved = shareNetwork(c.network, {5, 9});
@@ -67,7 +63,7 @@ TEST(SampleInstants, AKeptInstantIsFoundOnlyForTheStatesItWasSolvedFor) {
 }
 
 TEST(Reservations, AnOwnerTakenOutBlocksNothingAndTheOthersBlockAsBefore) {
-  const Challita c;
+  const test::FleetScenario c("challita_fleet");
   Scenario s = c.scenario;
   s.fleet.separation_m = 60.0;
   std::mt19937 random(5);
@@ -113,7 +109,7 @@ TEST(Reservations, AnOwnerTakenOutBlocksNothingAndTheOthersBlockAsBefore) {
 }
 
 TEST(PricedValues, WithNoPriceTheyAreTheWholeDijkstrasMissionAfterMission) {
-  const Challita c;
+  const test::FleetScenario c("challita_fleet");
   const std::vector<Mission>& missions = c.scenario.fleet.missions;
   GridWorld world(missionScenario(c.scenario, missions.front()), c.radio);
   PricedValues priced(world);
