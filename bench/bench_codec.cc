@@ -43,9 +43,9 @@ void BM_TickWithoutTransport(benchmark::State& state) {
         roundTrip<msg::LinkQueryPubSubType>(toMsg("r", worlds.begin(fromMsg(action_msg))));
     const auto report_msg = roundTrip<msg::LinkReportPubSubType>(
         toMsg("r", answerLinkQuery(fromMsg(query_msg), radio)));
-    const auto obs_msg =
-        roundTrip<msg::ObservationBatchPubSubType>(toMsg("r", worlds.finish(fromMsg(report_msg))));
-    const ObservationBatch obs = fromMsg(obs_msg);
+    // Decoded as the learner does, the message's columns moved into the batch.
+    const ObservationBatch obs = fromMsg(
+        roundTrip<msg::ObservationBatchPubSubType>(toMsg("r", worlds.finish(fromMsg(report_msg)))));
     ++actions.tick;
     for (std::size_t s = 0; s < slots; ++s) {
       actions.actions[s] = (obs.flags[s] & (kTerminated | kTruncated))

@@ -17,6 +17,7 @@ GridWorld::GridWorld(const Scenario& scenario, const RadioMap& radio)
       start_(scenario.start_layer * scenario.grid.cellCount() +
              scenario.grid.index(scenario.start)),
       goal_(scenario.grid.index(scenario.goal)),
+      goal_cell_(scenario.grid.cellAt(goal_)),
       max_steps_(scenario.max_steps),
       speed_mps_(scenario.speed_mps),
       climb_mps_(scenario.vehicle.climb_mps),
@@ -76,6 +77,7 @@ void GridWorld::retarget(Cell start, int start_layer, Cell goal) {
   const int old_goal = goal_;
   start_ = start_layer * grid_.cellCount() + grid_.index(start);
   goal_ = grid_.index(goal);
+  goal_cell_ = grid_.cellAt(goal_);
   const int cells = grid_.cellCount();
   const int layers = stateCount() / cells;
   // A planar move goes one cell at most (common/actions.h), and a climb never reaches
@@ -181,21 +183,22 @@ Transition GridWorld::verticalTransition(int state, int next, bool up, double he
   return t;
 }
 
-Observation GridWorld::observe(int cell, int heading, double speed_mps,
-                               const CellLink& link) const {
-  Observation o;
+void GridWorld::observe(int cell, int heading, double speed_mps, const CellLink& link,
+                        Observation& o) const {
   o.cell = cell;
   o.mdp_state = entry_;
-  o.position = grid_.cellAt(cell % grid_.cellCount());
-  o.position.z = cell / grid_.cellCount();
-  o.goal = grid_.cellAt(goal_);
+  // No division for the layer on a map of one layer.
+  const int cells = grid_.cellCount();
+  const int layer = cell < cells ? 0 : cell / cells;
+  o.position = grid_.cellAt(cell - layer * cells);
+  o.position.z = layer;
+  o.goal = goal_cell_;
   o.heading = heading;
   o.speed_mps = speed_mps;
   o.reliable = link.reliable;
   o.serving_site = link.serving_site;
   o.links = link.links;
   o.link_count = link.link_count;
-  return o;
 }
 
 Observation GridWorld::reset(std::uint64_t seed) {
@@ -213,7 +216,9 @@ int GridWorld::beginReset(std::uint64_t /*seed: the paper's world is determinist
 }
 
 Observation GridWorld::observeReset(const CellLink& link) {
-  return observe(cell_, heading_, 0.0, link);
+  Observation o;
+  observe(cell_, heading_, 0.0, link, o);
+  return o;
 }
 
 int GridWorld::propose(int action) {
@@ -258,7 +263,7 @@ StepResult GridWorld::complete(const CellLink& link) {
   stats_.reliable_length_m += t.reliable_length_m;
   stats_.reached_goal = t.reaches_goal;
 
-  result.observation = observe(cell_, heading_, t.invalid ? 0.0 : speed_mps_, link);
+  observe(cell_, heading_, t.invalid ? 0.0 : speed_mps_, link, result.observation);
   result.terminated = t.reaches_goal;
   result.truncated = !t.reaches_goal && stats_.steps >= max_steps_;
   result.invalid = t.invalid;

@@ -155,7 +155,7 @@ class GridWorld {
   int layerCount() const { return layers_; }
   // Over the destination, in any layer.
   bool isGoal(int state) const { return state % grid_.cellCount() == goal_; }
-  Cell goal() const { return grid_.cellAt(goal_); }
+  Cell goal() const { return goal_cell_; }
   int actionCount() const { return action_count_; }
   int startCell() const { return start_; }
   int maxSteps() const { return max_steps_; }
@@ -176,6 +176,7 @@ class GridWorld {
   int layers_;
   int start_;
   int goal_;
+  Cell goal_cell_;  // goal_ as a cell: every observation carries it (no division a step)
   int max_steps_;
   double speed_mps_;
   double climb_mps_, descent_mps_;
@@ -195,8 +196,10 @@ class GridWorld {
   std::shared_ptr<const Model> model_;
   const LegStep* legs_ = nullptr;  // model_->legs, or null without mobility legs
   void addLegs(const MobilityLegs& legs, Model& model) const;
-  // The observation of the UAV in `cell` (the world's own, cell_), of MDP state entry_.
-  Observation observe(int cell, int heading, double speed_mps, const CellLink& link) const;
+  // The observation of the UAV in `cell` (the world's own, cell_), of MDP state entry_,
+  // written in place: built in a temporary and copied, its fields' stores stalled the
+  // copy's wide loads (a quarter of a batch's step).
+  void observe(int cell, int heading, double speed_mps, const CellLink& link, Observation& o) const;
   void checkLegs(const MobilityLegs& legs, const Model& model) const;
   // A refused move: the UAV stays in `state` and pays `invalid`.
   Transition invalidTransition(int state) const;

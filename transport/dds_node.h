@@ -158,7 +158,8 @@ std::string guidText(const eprosima::fastdds::dds::SampleInfo& info);
 
 namespace skyroute {
 
-// Takes every waiting valid sample of `reader` and hands it to fn(sample, info).
+// Takes every waiting valid sample of `reader` and hands it to fn(sample, info); the
+// sample is fn's to move from.
 template <class Message, class Fn>
 void takeAll(eprosima::fastdds::dds::DataReader* reader, Fn&& fn) {
   Message sample;

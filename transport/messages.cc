@@ -21,34 +21,42 @@ std::vector<double> requireProbabilities(const std::vector<double>& values, std:
   return values;
 }
 
+// The generated accessors are calls into another translation unit: each column is taken
+// once, not per element (they were a third of a batch's decoding).
 template <class M>
 void packLinks(const std::vector<LinkMeasurement>& links, M& m) {
-  m.link_site().resize(links.size());
-  m.link_rsrp_dbm().resize(links.size());
-  m.link_rsrq_db().resize(links.size());
-  m.link_distance_m().resize(links.size());
-  for (std::size_t i = 0; i < links.size(); ++i) {
-    m.link_site()[i] = links[i].site;
-    m.link_rsrp_dbm()[i] = links[i].rsrp_dbm;
-    m.link_rsrq_db()[i] = links[i].rsrq_db;
-    m.link_distance_m()[i] = links[i].distance_m;
+  const std::size_t n = links.size();
+  std::vector<std::int32_t>& site = m.link_site();
+  std::vector<double>& rsrp = m.link_rsrp_dbm();
+  std::vector<double>& rsrq = m.link_rsrq_db();
+  std::vector<double>& distance = m.link_distance_m();
+  site.resize(n);
+  rsrp.resize(n);
+  rsrq.resize(n);
+  distance.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    site[i] = links[i].site;
+    rsrp[i] = links[i].rsrp_dbm;
+    rsrq[i] = links[i].rsrq_db;
+    distance[i] = links[i].distance_m;
   }
 }
 
 template <class M>
 std::vector<LinkMeasurement> unpackLinks(const M& m, std::size_t expected) {
-  requireSize(m.link_site().size(), expected, "link_site");
-  requireSize(m.link_rsrp_dbm().size(), expected, "link_rsrp_dbm");
-  requireSize(m.link_rsrq_db().size(), expected, "link_rsrq_db");
-  requireSize(m.link_distance_m().size(), expected, "link_distance_m");
-  requireFinite(m.link_rsrp_dbm(), "link_rsrp_dbm");
-  requireFinite(m.link_rsrq_db(), "link_rsrq_db");
-  requireFinite(m.link_distance_m(), "link_distance_m");
+  const std::vector<std::int32_t>& site = m.link_site();
+  const std::vector<double>& rsrp = m.link_rsrp_dbm();
+  const std::vector<double>& rsrq = m.link_rsrq_db();
+  const std::vector<double>& distance = m.link_distance_m();
+  requireSize(site.size(), expected, "link_site");
+  requireSize(rsrp.size(), expected, "link_rsrp_dbm");
+  requireSize(rsrq.size(), expected, "link_rsrq_db");
+  requireSize(distance.size(), expected, "link_distance_m");
+  requireFinite(rsrp, "link_rsrp_dbm");
+  requireFinite(rsrq, "link_rsrq_db");
+  requireFinite(distance, "link_distance_m");
   std::vector<LinkMeasurement> links(expected);
-  for (std::size_t i = 0; i < expected; ++i) {
-    links[i] = {m.link_site()[i], m.link_rsrp_dbm()[i], m.link_rsrq_db()[i],
-                m.link_distance_m()[i]};
-  }
+  for (std::size_t i = 0; i < expected; ++i) links[i] = {site[i], rsrp[i], rsrq[i], distance[i]};
   return links;
 }
 
@@ -110,23 +118,31 @@ LinkReport fromMsg(const msg::LinkReport& m) {
 }
 
 msg::ObservationBatch toMsg(const std::string& run_id, const ObservationBatch& b) {
+  return toMsg(run_id, ObservationBatch(b));
+}
+
+msg::ObservationBatch toMsg(const std::string& run_id, ObservationBatch&& b) {
   msg::ObservationBatch m;
   m.run_id(run_id);
   m.tick(b.tick);
   m.neighbours(b.neighbours);
-  m.cell(b.cell);
-  m.heading(b.heading);
-  m.speed_mps(b.speed_mps);
-  m.reward(b.reward);
-  m.length_m(b.length_m);
-  m.reliable_length_m(b.reliable_length_m);
-  m.flags(b.flags);
-  m.serving_site(b.serving_site);
+  m.cell(std::move(b.cell));
+  m.heading(std::move(b.heading));
+  m.speed_mps(std::move(b.speed_mps));
+  m.reward(std::move(b.reward));
+  m.length_m(std::move(b.length_m));
+  m.reliable_length_m(std::move(b.reliable_length_m));
+  m.flags(std::move(b.flags));
+  m.serving_site(std::move(b.serving_site));
   packLinks(b.links, m);
   return m;
 }
 
 ObservationBatch fromMsg(const msg::ObservationBatch& m) {
+  return fromMsg(msg::ObservationBatch(m));
+}
+
+ObservationBatch fromMsg(msg::ObservationBatch&& m) {
   const std::size_t slots = m.cell().size();
   requireSize(m.heading().size(), slots, "heading");
   requireSize(m.speed_mps().size(), slots, "speed_mps");
@@ -142,15 +158,15 @@ ObservationBatch fromMsg(const msg::ObservationBatch& m) {
   ObservationBatch b;
   b.tick = m.tick();
   b.neighbours = m.neighbours();
-  b.cell = m.cell();
-  b.heading = m.heading();
-  b.speed_mps = m.speed_mps();
-  b.reward = m.reward();
-  b.length_m = m.length_m();
-  b.reliable_length_m = m.reliable_length_m();
-  b.flags = m.flags();
-  b.serving_site = m.serving_site();
   b.links = unpackLinks(m, slots * neighboursOf(m.neighbours()));
+  b.cell = std::move(m.cell());
+  b.heading = std::move(m.heading());
+  b.speed_mps = std::move(m.speed_mps());
+  b.reward = std::move(m.reward());
+  b.length_m = std::move(m.length_m());
+  b.reliable_length_m = std::move(m.reliable_length_m());
+  b.flags = std::move(m.flags());
+  b.serving_site = std::move(m.serving_site());
   return b;
 }
 

@@ -30,6 +30,10 @@ LinkReport fromMsg(const msg::LinkReport& m);
 
 msg::ObservationBatch toMsg(const std::string& run_id, const ObservationBatch& batch);
 ObservationBatch fromMsg(const msg::ObservationBatch& m);
+// The same, the batch's columns moved rather than copied (a lockstep tick's largest
+// message, about 130 kB at 1,024 slots).
+msg::ObservationBatch toMsg(const std::string& run_id, ObservationBatch&& batch);
+ObservationBatch fromMsg(msg::ObservationBatch&& m);
 
 msg::RadioMap toMsg(const std::string& run_id, const std::string& model, const RadioMap& radio);
 // Checks the map against the grid it must cover.

@@ -55,7 +55,8 @@ class ProcessNode {
     return dds_.makeWriter<PubSubType>(topic_name, profile_name);
   }
 
-  // Every valid sample of this run on `topic_name` goes to `on_sample(message)`; a sample
+  // Every valid sample of this run on `topic_name` goes to `on_sample(message)` (which
+  // may move from it); a sample
   // of another run (dropped by the run id filter before it takes a place in the reader's
   // history), or one whose handler throws (BadMessage for a failed check), is counted as
   // bad, logged once per kind with its writer, and dropped. A ComponentFailure passes:
@@ -67,7 +68,7 @@ class ProcessNode {
     auto* reader = dds_.makeRunReader<PubSubType>(topic_name, profile_name, options_.run_id);
     waiter_.attach(reader);
     takers_.push_back([this, reader, topic_name, on_sample] {
-      takeAll<Message>(reader, [&](const Message& m, const auto& info) {
+      takeAll<Message>(reader, [&](Message& m, const auto& info) {
         try {
           on_sample(m);
         } catch (const ComponentFailure&) {

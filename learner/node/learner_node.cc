@@ -18,7 +18,7 @@ LearnerNode::LearnerNode(const ProcessOptions& options)
   subscribeRadioMap(run_.scenario.grid);
   action_writer_ = publish<msg::ActionBatchPubSubType>(topic::kAction, profile::kLockstep);
   observation_reader_ = subscribe<msg::ObservationBatchPubSubType>(
-      topic::kObservation, profile::kLockstep, [this](const auto& m) { onObservation(m); });
+      topic::kObservation, profile::kLockstep, [this](auto& m) { onObservation(m); });
   stats_writer_ = publish<msg::EpisodeStatsPubSubType>(topic::kEpisodeStats, profile::kRecords);
   policy_writer_ = publish<msg::PolicyPubSubType>(topic::kPolicy, profile::kRecords);
 }
@@ -42,10 +42,10 @@ int LearnerNode::waitForPeers() {
   return kExitOk;
 }
 
-void LearnerNode::onObservation(const msg::ObservationBatch& m) {
+void LearnerNode::onObservation(msg::ObservationBatch& m) {
   if (!batch_ || m.tick() != actions_.tick || batch_->finished())
     throw BadMessage("step number out of order");
-  const ObservationBatch observations = fromMsg(m);
+  const ObservationBatch observations = fromMsg(std::move(m));
   if (observations.size() != batch_->slots()) throw BadMessage("wrong batch size");
   actions_ = batch_->step(observations);
   heartbeat_.tick(actions_.tick);

@@ -23,7 +23,7 @@ class LearnerNode : public ProcessNode {
   int learn();
   // The policies once the launcher (and a recorder of them) subscribe; a status.
   int publishResults(const GridWorld& world_model);
-  void onObservation(const msg::ObservationBatch& m);
+  void onObservation(msg::ObservationBatch& m);
   void publishEpisodeStats(bool now);
 
   const RunSpec run_;
