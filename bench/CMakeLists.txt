@@ -46,3 +46,7 @@ target_link_libraries(bench_fleet PRIVATE skyroute_planner skyroute_channel CLI1
 add_executable(bench_gym_env bench_gym_env.cc)
 target_link_libraries(bench_gym_env PRIVATE skyroute_gym_env CLI11::CLI11)
 target_compile_definitions(bench_gym_env PRIVATE SKYROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_fleet_flight bench_fleet_flight.cc)
+target_link_libraries(bench_fleet_flight PRIVATE skyroute_launcher skyroute_planner skyroute_channel CLI11::CLI11)
+add_dependencies(bench_fleet_flight skyroute-world skyroute-channel)

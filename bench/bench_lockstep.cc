@@ -159,8 +159,10 @@ StepFigures lockstep(int domain, int batch, int steps, const std::string& scenar
     std::optional<msg::ObservationBatch> obs;
     while (!obs && waiter.wait(std::chrono::seconds(10), kNever)) {
       takeAll<msg::ObservationBatch>(observation_reader,
-                                     [&](const msg::ObservationBatch& m, const auto&) {
-                                       if (m.tick() == static_cast<std::uint32_t>(tick)) obs = m;
+                                     [&](msg::ObservationBatch& m, const auto&) {
+                                       // Moved, as the learner's decoding does.
+                                       if (m.tick() == static_cast<std::uint32_t>(tick))
+                                         obs = std::move(m);
                                      });
     }
     if (!obs) {

@@ -4,7 +4,6 @@
 #include <map>
 #include <memory>
 #include <ostream>
-#include <thread>
 
 #include "common/error.h"
 #include "common/progress_line.h"
@@ -20,6 +19,9 @@ namespace skyroute {
 namespace {
 
 namespace fs = std::filesystem;
+// The longest wait between two looks at the processes; the channel's samples are taken
+// as soon as they arrive (a reader's history of samples not yet taken is searched
+// through at each arrival: a thousand UAVs' links of 20 ms made the flight quadratic).
 constexpr auto kPoll = std::chrono::milliseconds(20);
 constexpr auto kStopGrace = std::chrono::milliseconds(2000);
 
@@ -162,6 +164,9 @@ FleetNetworkTimeline flyFleet(const FleetLaunchOptions& options, const Scenario&
   startFleetProcesses(options, run, log_dir, children);
   watch.watchStarted();
   ChannelSamples samples(flight, map.sites);
+  DataWaiter arrivals;
+  arrivals.attach(link_reader);
+  arrivals.attach(sites_reader);
   std::atomic<long long> done{0}, ignored{0};
   std::optional<ProgressLine> progress;
   if (options.progress && flight.samples > 0)
@@ -181,7 +186,7 @@ FleetNetworkTimeline flyFleet(const FleetLaunchOptions& options, const Scenario&
         progress_out << notice << std::endl;
       }
       if (stopRequested()) throw RunFailed("interrupted; stopped every process", kExitInterrupted);
-      std::this_thread::sleep_for(kPoll);
+      arrivals.wait(kPoll, stopRequested());
     }
     samples.take(link_reader, sites_reader);  // the channel's last, acknowledged before it left
     progress.reset();

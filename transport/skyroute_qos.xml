@@ -3,11 +3,36 @@
      from one of these profiles by name (transport/dds_node.h). -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
+    <!-- The transports of every participant: Fast DDS's own two (shared memory on one
+         host, UDPv4 between hosts), the shared memory's queues larger. A port holds 512
+         messages by default; a fleet's channel writes a link per airborne UAV each sample,
+         and past about 250 UAVs a reader's port overflowed: the messages it dropped were
+         repaired by heartbeats and NACKs, the repairs overflowed it again, and a flight of
+         300 UAVs that takes 20 s did not end in 10 minutes (1,000 ran out of memory).
+         8,192 messages and an 8 MB segment a participant (512 kB by default) hold a sample
+         of 8,000 UAVs' links. -->
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>skyroute_shm</transport_id>
+        <type>SHM</type>
+        <segment_size>8388608</segment_size>
+        <port_queue_capacity>8192</port_queue_capacity>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>skyroute_udp</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
     <!-- A participant silent for 3 s is dropped by its peers, so the launcher can name a
          hung, stopped or cut-off process quickly (Fast DDS's default is 20 s). -->
     <participant profile_name="skyroute_participant" is_default_profile="true">
       <rtps>
         <name>skyroute</name>
+        <userTransports>
+          <transport_id>skyroute_shm</transport_id>
+          <transport_id>skyroute_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
           <discovery_config>
             <leaseDuration><sec>3</sec></leaseDuration>
@@ -71,6 +96,10 @@
           <max_samples>0</max_samples>
           <max_instances>0</max_instances>
           <max_samples_per_instance>0</max_samples_per_instance>
+          <!-- Room for this many samples not yet acknowledged before Fast DDS grows its
+               per-reader list of them, which it grows one entry at a time (copying it
+               whole): a channel's links of a thousand UAVs a sample went quadratic. -->
+          <allocated_samples>16384</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
