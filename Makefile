@@ -93,6 +93,9 @@ bench: build
 	$(BUILD)/bin/bench_fleet --map 20000:100 --uavs 10 --interference --header
 	$(BUILD)/bin/bench_fleet --map 20000:100 --uavs 30 --interference
 	$(BUILD)/bin/bench_fleet --map 20000:100 --uavs 100 --interference
+	$(BUILD)/bin/bench_fleet_flight --map 20000:100 --uavs 100 --worlds 1,2 --header
+	$(BUILD)/bin/bench_fleet_flight --map 40000:50 --uavs 1000 --heard-sites 32 --repetitions 1 \
+	  --worlds 1,2
 	PYTHONPATH=$(BUILD)/python /usr/bin/python3 bench/bench_python_envs.py --bin $(BUILD)/bin --header
 
 sanitize-unit: deps
