@@ -124,13 +124,8 @@ int main(int argc, char** argv) {
                "biggest fleets it takes longer than the prioritised one")
       ->excludes(with_interference);
   CLI11_PARSE(app, argc, argv);
-  const double side = std::stod(map.substr(0, map.find(':')));
-  const double cell = std::stod(map.substr(map.find(':') + 1));
-  int sites = 0;
-  std::string yaml = skyroute::bench::hexagonalScenario(side, cell, 0.0, sites);
-  yaml += "fleet: {separation_m: 100, generate: {count: " + std::to_string(uavs) +
-          ", seed: 1, min_trip_m: " + std::to_string(side / 4.0) + "}}\n";
-  const skyroute::Scenario scenario = skyroute::parseScenario(yaml, "fleet.yaml");
+  const skyroute::Scenario scenario =
+      skyroute::parseScenario(skyroute::bench::fleetScenario(map, uavs), "fleet.yaml");
   const auto model = skyroute::makeChannelModel(scenario);
   auto start = Clock::now();
   const skyroute::RadioMap radio = skyroute::buildRadioMap(scenario, *model);

@@ -1,13 +1,14 @@
 // A fleet's flight through the shared network, in this process against by processes
-// (issue 35's last figure): a fleet drawn by fleet.generate (seed 1, trips of at least a
-// quarter of the map's side) on a city-scale map (city_scale_maps.h), planned prioritised
-// once, then its flight sampled every fleet.network.sample_s: networkOver in process, and
-// flyFleet (launcher/fleet_launch.h: skyroute-channel --fleet and K skyroute-world --fleet
-// processes, started, supervised and stopped, as `skyroute fleet --worlds K` does) for each
-// K of --worlds, alternately, --repetitions times; the medians, their ratio, and whether
-// every timeline has the in-process one's bits. The planning, which both ways share, is
-// timed once: the last column is the ratio with it (what `skyroute fleet --worlds K`
-// against `skyroute fleet` can at most be, which plans the independent optima too). Usage: bench_fleet_flight [--map SIDE_M:CELL_M] [--uavs N] [--worlds 1,2]
+// (issue 35's last figure): a fleet drawn by fleet.generate (city_scale_maps.h's
+// fleetScenario) planned prioritised once, then its flight sampled every
+// fleet.network.sample_s: networkOver in process, and flyFleet (launcher/fleet_launch.h:
+// skyroute-channel --fleet and K skyroute-world --fleet processes, started, supervised and
+// stopped, as `skyroute fleet --worlds K` does) for each K of --worlds, alternately,
+// --repetitions times; the medians, their ratio, and whether every timeline has the
+// in-process one's bits. The planning, which both ways share, is timed once: the last
+// column is the ratio with it (what `skyroute fleet --worlds K` against `skyroute fleet`
+// can at most be, which plans the independent optima too).
+// Usage: bench_fleet_flight [--map SIDE_M:CELL_M] [--uavs N] [--worlds 1,2]
 //        [--repetitions R] [--heard-sites N] [--header]
 #include <unistd.h>
 
@@ -42,7 +43,8 @@ bool sameStats(const skyroute::UavNetworkStats& a, const skyroute::UavNetworkSta
 }
 
 // Every number of the two timelines equal, bit for bit.
-bool sameTimeline(const skyroute::FleetNetworkTimeline& a, const skyroute::FleetNetworkTimeline& b) {
+bool sameTimeline(const skyroute::FleetNetworkTimeline& a,
+                  const skyroute::FleetNetworkTimeline& b) {
   if (a.uavs.size() != b.uavs.size()) return false;
   for (std::size_t u = 0; u < a.uavs.size(); ++u)
     if (!sameStats(a.uavs[u], b.uavs[u])) return false;
@@ -69,8 +71,7 @@ int main(int argc, char** argv) {
   app.add_option("--map", map, "The map as SIDE_M:CELL_M (20000:100: 40,000 cells)")
       ->capture_default_str();
   app.add_option("--uavs", uavs, "Fleet size")->capture_default_str()->check(CLI::Range(1, 100000));
-  app.add_option("--worlds", worlds, "Comma-separated world process counts")
-      ->capture_default_str();
+  app.add_option("--worlds", worlds, "Comma-separated world process counts")->capture_default_str();
   app.add_option("--repetitions", repetitions, "Runs of each way, alternately (medians)")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
@@ -81,16 +82,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1'000'000));
   app.add_flag("--header", header, "Print the table's header first");
   CLI11_PARSE(app, argc, argv);
-  const double side = std::stod(map.substr(0, map.find(':')));
-  const double cell = std::stod(map.substr(map.find(':') + 1));
-  int sites = 0;
-  std::string yaml = skyroute::bench::hexagonalScenario(side, cell, 0.0, sites);
-  yaml += "fleet: {separation_m: 100, network: {heard_sites: " + std::to_string(heard_sites) +
-          "}, generate: {count: " + std::to_string(uavs) +
-          ", seed: 1, min_trip_m: " + std::to_string(side / 4.0) + "}}\n";
+  const std::string yaml = skyroute::bench::fleetScenario(map, uavs, heard_sites);
   // The world and channel processes read the scenario from a file, as under `skyroute fleet`.
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("bench_fleet_flight." + std::to_string(getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("bench_fleet_flight." + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const std::string scenario_file = (dir / "fleet.yaml").string();
   std::ofstream(scenario_file) << yaml;
@@ -137,11 +132,12 @@ int main(int argc, char** argv) {
   const double base = skyroute::bench::median(in_process);
   for (std::size_t i = 0; i < counts.size(); ++i) {
     const double flown = skyroute::bench::median(by_processes[i]);
-    std::printf("| %s | %d | %d | %u | %.2f s | %d | %.2f s | %.1f x | %.1f + %.2f s against "
-                "%.1f + %.2f s: %.2f x | %s |\n",
-                map.c_str(), scenario.grid.cellCount(), uavs, samples, base, counts[i], flown,
-                flown / base, planning_s, flown, planning_s, base,
-                (planning_s + flown) / (planning_s + base), same ? "yes" : "no");
+    std::printf(
+        "| %s | %d | %d | %u | %.2f s | %d | %.2f s | %.1f x | %.1f + %.2f s against "
+        "%.1f + %.2f s: %.2f x | %s |\n",
+        map.c_str(), scenario.grid.cellCount(), uavs, samples, base, counts[i], flown, flown / base,
+        planning_s, flown, planning_s, base, (planning_s + flown) / (planning_s + base),
+        same ? "yes" : "no");
   }
   return same ? 0 : 1;
 }

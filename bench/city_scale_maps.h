@@ -96,4 +96,17 @@ inline std::string hexagonalScenario(double side_m, double cell_m, double exact_
   return yaml;
 }
 
+// The fleet benchmarks' scenario: the hexagonal map SIDE_M:CELL_M above, 100 m separation,
+// `uavs` missions drawn by fleet.generate (seed 1, trips of at least a quarter of the
+// side), `heard_sites` as fleet.network.heard_sites (0: every site).
+inline std::string fleetScenario(const std::string& map, int uavs, int heard_sites = 0) {
+  const double side = std::stod(map.substr(0, map.find(':')));
+  const double cell = std::stod(map.substr(map.find(':') + 1));
+  int sites = 0;
+  return hexagonalScenario(side, cell, 0.0, sites) +
+         "fleet: {separation_m: 100, network: {heard_sites: " + std::to_string(heard_sites) +
+         "}, generate: {count: " + std::to_string(uavs) +
+         ", seed: 1, min_trip_m: " + std::to_string(side / 4.0) + "}}\n";
+}
+
 }  // namespace skyroute::bench
