@@ -68,9 +68,15 @@ netns_udp_qos() {
   for address in "$@"; do peers+="<locator><udpv4><address>${address}</address></udpv4></locator>"; done
   # Initial peers are tried at the ports of participant ids 0..maxInitialPeersRange-1: a
   # host runs up to five participants (launcher, learner, recorder's two, renderer).
-  sed -e 's|<name>skyroute</name>|<name>skyroute</name><userTransports><transport_id>udp_only</transport_id></userTransports><useBuiltinTransports>false</useBuiltinTransports>|' \
-      -e 's|<profiles>|<profiles><transport_descriptors><transport_descriptor><transport_id>udp_only</transport_id><type>UDPv4</type><maxInitialPeersRange>8</maxInitialPeersRange></transport_descriptor></transport_descriptors>|' \
+  # The shipped profile names its transports (shared memory and UDPv4): the participant's
+  # list keeps only udp_only, a UDPv4 descriptor of its own.
+  sed -e '/<userTransports>/,/<\/userTransports>/{/skyroute_shm/d;s|skyroute_udp|udp_only|}' \
+      -e 's|<transport_descriptors>|<transport_descriptors><transport_descriptor><transport_id>udp_only</transport_id><type>UDPv4</type><maxInitialPeersRange>8</maxInitialPeersRange></transport_descriptor>|' \
       "$in" > "$out"
+  if sed -n '/<userTransports>/,/<\/userTransports>/p' "$out" | grep -q skyroute_shm; then
+    echo "netns_udp_qos: $out still lists the shared-memory transport" >&2
+    return 1
+  fi
   if [ -n "$peers" ]; then
     sed -i -e "s|<builtin>|<builtin><initialPeersList>${peers}</initialPeersList>|" "$out"
     grep -q initialPeersList "$out"
