@@ -25,10 +25,7 @@
 namespace {
 
 using skyroute::bench::Clock;
-
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using skyroute::bench::secondsSince;
 
 std::string secondsText(double seconds) {
   char text[32];

@@ -31,10 +31,7 @@
 namespace {
 
 using skyroute::bench::Clock;
-
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using skyroute::bench::secondsSince;
 
 bool sameStats(const skyroute::UavNetworkStats& a, const skyroute::UavNetworkStats& b) {
   return a.airborne_s == b.airborne_s && a.outage_s == b.outage_s &&
@@ -54,24 +51,21 @@ bool sameTimeline(const skyroute::FleetNetworkTimeline& a,
          a.site_worst_rise_db == b.site_worst_rise_db;
 }
 
-std::vector<int> worldCounts(const std::string& list) {
-  std::vector<int> counts;
-  std::stringstream in(list);
-  for (std::string item; std::getline(in, item, ',');) counts.push_back(std::stoi(item));
-  return counts;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"A fleet's flight through the shared network: in process against by processes"};
-  std::string map = "20000:100", worlds = "1,2";
+  std::string map = "20000:100";
+  std::vector<int> counts = {1, 2};
   int uavs = 100, repetitions = 3, heard_sites = 0;
   bool header = false;
   app.add_option("--map", map, "The map as SIDE_M:CELL_M (20000:100: 40,000 cells)")
       ->capture_default_str();
   app.add_option("--uavs", uavs, "Fleet size")->capture_default_str()->check(CLI::Range(1, 100000));
-  app.add_option("--worlds", worlds, "Comma-separated world process counts")->capture_default_str();
+  app.add_option("--worlds", counts, "Comma-separated world process counts")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1024));
   app.add_option("--repetitions", repetitions, "Runs of each way, alternately (medians)")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
@@ -99,7 +93,6 @@ int main(int argc, char** argv) {
   const std::uint32_t samples = skyroute::flightSamples(scenario.fleet.network.sample_s,
                                                         skyroute::flightEnd(scenario, plan.routes));
 
-  const std::vector<int> counts = worldCounts(worlds);
   std::vector<double> in_process;
   std::vector<std::vector<double>> by_processes(counts.size());
   skyroute::FleetNetworkTimeline reference;

@@ -20,6 +20,10 @@ namespace skyroute::bench {
 
 using Clock = std::chrono::steady_clock;
 
+inline double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
 // The median wall time of `repetitions` runs of body().
 template <class Body>
 double medianSeconds(int repetitions, Body body) {

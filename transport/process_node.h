@@ -55,11 +55,11 @@ class ProcessNode {
     return dds_.makeWriter<PubSubType>(topic_name, profile_name);
   }
 
-  // Every valid sample of this run on `topic_name` goes to `on_sample(message)` (which
-  // may move from it); a sample
-  // of another run (dropped by the run id filter before it takes a place in the reader's
-  // history), or one whose handler throws (BadMessage for a failed check), is counted as
-  // bad, logged once per kind with its writer, and dropped. A ComponentFailure passes:
+  // Every valid sample of this run on `topic_name` goes to `on_sample(message)`, which
+  // may move from it; a sample of another run (dropped by the run id filter before it
+  // takes a place in the reader's history), or one whose handler throws (BadMessage for a
+  // failed check), is counted as bad, logged once per kind with its writer, and dropped.
+  // A ComponentFailure passes:
   // the process ends.
   template <class PubSubType, class Handler>
   eprosima::fastdds::dds::DataReader* subscribe(const char* topic_name, const char* profile_name,
