@@ -11,7 +11,7 @@
 //      alternately in the same run; then batch 1024 again with a deployment of `security
 //      init --encrypt-per-tick` (the per-tick topics' payloads encrypted too).
 // This program plays the learner (uniformly random moves) so that only transport and
-// the world/channel work are measured. Usage: bench_lockstep [--steps N] [--secure]
+// the world/channel work are measured. Usage: bench_lockstep [--steps N] [--batch B] [--secure]
 #include <unistd.h>
 
 #include <algorithm>
@@ -212,15 +212,23 @@ int main(int argc, char** argv) {
   if (argc == 3 && std::strcmp(argv[1], "--echo") == 0) return skyroute::echo(std::atoi(argv[2]));
   if (argc >= 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
     std::printf(
-        "bench_lockstep [--steps N] [--secure]: DDS round trip and lockstep step figures of "
-        "this machine; --secure adds batch 1 and 1024 with DDS Security on against off\n");
+        "bench_lockstep [--steps N] [--batch 1|64|1024] [--secure]: DDS round trip and lockstep "
+        "step figures of this machine; --batch measures that batch alone; --secure adds batch 1 "
+        "and 1024 with DDS Security on against off\n");
     return 0;
   }
   int steps = 3000;
+  int only_batch = 0;  // --batch B: that batch alone (to profile one size); 0: all
   bool secure = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--steps") == 0 && i + 1 < argc) {
       steps = std::atoi(argv[++i]);
+    } else if (std::strcmp(argv[i], "--batch") == 0 && i + 1 < argc) {
+      only_batch = std::atoi(argv[++i]);
+      if (only_batch != 1 && only_batch != 64 && only_batch != 1024) {
+        std::fprintf(stderr, "bench_lockstep: --batch is 1, 64 or 1024, not %s\n", argv[i]);
+        return 2;
+      }
     } else if (std::strcmp(argv[i], "--secure") == 0) {
       secure = true;
     } else {
@@ -236,6 +244,7 @@ int main(int argc, char** argv) {
   // Each batch both ways in turn: the world answering the link queries from the radio
   // map (the default), and the channel asked each step (--answer-every-query).
   for (int batch : {1, 64, 1024}) {
+    if (only_batch > 0 && batch != only_batch) continue;
     for (const bool every_query : {false, true}) {
       const auto f = skyroute::lockstep(domain, batch, batch == 1 ? steps : steps / 3, scenario, "",
                                         every_query);
