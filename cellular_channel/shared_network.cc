@@ -6,6 +6,7 @@
 
 #include "cellular_channel/interference.h"
 #include "cellular_channel/shared_network_terms.h"
+#include "common/parallel.h"
 
 namespace skyroute {
 namespace {
@@ -162,29 +163,40 @@ NetworkMap buildNetworkMap(const Scenario& scenario, const ChannelModel& model) 
   map.sites = sites;
   map.heard = heard;
   map.states = cells * layers;
-  std::vector<LinkMeasurement> links;
-  std::vector<double> rsrp;
-  std::vector<int> order(static_cast<std::size_t>(sites));
+  const std::size_t states = static_cast<std::size_t>(map.states);
+  const std::size_t row = static_cast<std::size_t>(heard);
+  map.serving.resize(states);
+  map.serving_rsrp_dbm.resize(states);
+  map.heard_site.resize(states * row);
+  map.heard_rsrp_dbm.resize(states * row);
+  map.heard_rsrp_mw.resize(states * row);
   for (int layer = 0; layer < layers; ++layer) {
     Scenario at = scenario;
     if (!scenario.altitudes_m.empty())
       at.altitude_m = scenario.altitudes_m[static_cast<std::size_t>(layer)];
-    for (int cell = 0; cell < cells; ++cell) {
-      linksAt(at, model, scenario.grid.center(scenario.grid.cellAt(cell)), links, rsrp);
-      map.serving.push_back(strongestSite(rsrp));
-      map.serving_rsrp_dbm.push_back(rsrp[static_cast<std::size_t>(map.serving.back())]);
-      std::iota(order.begin(), order.end(), 0);
-      std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-        return rsrp[static_cast<std::size_t>(a)] > rsrp[static_cast<std::size_t>(b)];
-      });
-      std::sort(order.begin(), order.begin() + heard);  // the strongest, in site order
-      for (int k = 0; k < heard; ++k) {
-        const std::size_t site = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
-        map.heard_site.push_back(static_cast<int>(site));
-        map.heard_rsrp_dbm.push_back(rsrp[site]);
-        map.heard_rsrp_mw.push_back(milliwatts(rsrp[site]));
+    // Each cell's row on its own, so on every core: the same bits.
+    parallelBlocks(cells, [&](int begin, int end) {
+      std::vector<LinkMeasurement> links;
+      std::vector<double> rsrp;
+      std::vector<int> order(static_cast<std::size_t>(sites));
+      for (int cell = begin; cell < end; ++cell) {
+        const std::size_t state = static_cast<std::size_t>(layer * cells + cell);
+        linksAt(at, model, scenario.grid.center(scenario.grid.cellAt(cell)), links, rsrp);
+        map.serving[state] = strongestSite(rsrp);
+        map.serving_rsrp_dbm[state] = rsrp[static_cast<std::size_t>(map.serving[state])];
+        std::iota(order.begin(), order.end(), 0);
+        std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+          return rsrp[static_cast<std::size_t>(a)] > rsrp[static_cast<std::size_t>(b)];
+        });
+        std::sort(order.begin(), order.begin() + heard);  // the strongest, in site order
+        for (std::size_t k = 0; k < row; ++k) {
+          const std::size_t site = static_cast<std::size_t>(order[k]);
+          map.heard_site[state * row + k] = static_cast<int>(site);
+          map.heard_rsrp_dbm[state * row + k] = rsrp[site];
+          map.heard_rsrp_mw[state * row + k] = milliwatts(rsrp[site]);
+        }
       }
-    }
+    });
   }
   map.others_mw = othersOf(map);
   map.resource_blocks = spec.resourceBlocks();

@@ -93,12 +93,18 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>0</max_samples>
-          <max_instances>0</max_instances>
-          <max_samples_per_instance>0</max_samples_per_instance>
-          <!-- Room for this many samples not yet acknowledged before Fast DDS grows its
-               per-reader list of them, which it grows one entry at a time (copying it
-               whole): a channel's links of a thousand UAVs a sample went quadratic. -->
+          <!-- At most this many samples not yet acknowledged by every reader: a write
+               past them waits (ProcessNode::send), so a reader that falls behind (the
+               launcher taking a fleet's links) slows the flight instead of letting the
+               writer run ahead. Unbounded, a thousand UAVs' flight went 163 s one day
+               and 291 s the next: past the allocated room Fast DDS grows its per-reader
+               list of unacknowledged samples one entry at a time (copying it whole), and
+               the lagging reader's history is scanned at each arrival, so once behind
+               it fell further behind. -->
+          <max_samples>16384</max_samples>
+          <!-- Finite, as Fast DDS requires beside a finite max_samples: a million UAVs. -->
+          <max_instances>1048576</max_instances>
+          <max_samples_per_instance>16384</max_samples_per_instance>
           <allocated_samples>16384</allocated_samples>
         </resourceLimitsQos>
       </topic>
