@@ -54,6 +54,14 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+        <!-- No heartbeat sent with the samples themselves (Fast DDS adds one to a sample
+             as its send buffer's worth of data goes out, each fragment of a 1,024-slot
+             batch included): each was answered by an acknowledgement, and each woke a
+             receive thread on both sides. The periodic heartbeat below (5 ms while a
+             sample is unacknowledged) still finds a loss within 5 ms, as it found a lost
+             sample's last message before (the next sample never comes). Measured: the demo's
+             launch 9.55-9.72 s -> 8.77-8.80 s, a 1,024 batch 252 -> 208 us. -->
+        <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
       </qos>
       <!-- A lost sample stops the lockstep until it is repaired, and a reader learns of
            the loss only from the writer's next heartbeat (the next sample never comes:
