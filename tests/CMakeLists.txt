@@ -133,7 +133,7 @@ add_dependencies(federated_launch_test skyroute)
 
 skyroute_test(launch_test
   SOURCES apps/launch_test.cc
-  LIBS skyroute_launcher Threads::Threads nlohmann_json::nlohmann_json)
+  LIBS skyroute_launcher skyroute_channel Threads::Threads nlohmann_json::nlohmann_json)
 # A participant of another run on the run's domain, for the stray-process test.
 add_executable(stray_participant apps/stray_participant.cc)
 target_link_libraries(stray_participant PRIVATE skyroute_transport)

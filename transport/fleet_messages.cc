@@ -93,6 +93,26 @@ FleetUavState fromMsg(const msg::FleetState& m, std::size_t uavs, std::size_t st
   return {m.uav(), m.tick(), m.state()};
 }
 
+msg::FleetStatesSent toMsg(const std::string& run_id, const FleetStatesSent& s) {
+  msg::FleetStatesSent m;
+  m.run_id(run_id);
+  m.world(s.world);
+  m.tick(s.tick);
+  m.changed(s.changed);
+  return m;
+}
+
+std::size_t uavsOfWorld(std::size_t world, std::size_t worlds, std::size_t uavs) {
+  return world < uavs ? (uavs - world + worlds - 1) / worlds : 0;
+}
+
+FleetStatesSent fromMsg(const msg::FleetStatesSent& m, std::size_t worlds, std::size_t uavs) {
+  indexIn(m.world(), worlds, "world");
+  if (m.changed() > uavsOfWorld(static_cast<std::size_t>(m.world()), worlds, uavs))
+    throw BadMessage("more states changed than the world has UAVs");
+  return {m.world(), m.tick(), m.changed()};
+}
+
 msg::FleetLink toMsg(const std::string& run_id, const FleetUavLink& link) {
   msg::FleetLink m;
   m.run_id(run_id);

@@ -40,6 +40,19 @@ msg::FleetState toMsg(const std::string& run_id, const FleetUavState& s);
 // Checks the UAV against `uavs` and the state against `states`.
 FleetUavState fromMsg(const msg::FleetState& m, std::size_t uavs, std::size_t states);
 
+// World process `world`'s states of sample `tick` are out: `changed` of them (UAV u flies
+// in world u mod K; a state is sent only at the samples where it changes).
+struct FleetStatesSent {
+  std::int32_t world = 0;
+  std::uint32_t tick = 0;
+  std::uint32_t changed = 0;
+};
+msg::FleetStatesSent toMsg(const std::string& run_id, const FleetStatesSent& s);
+// Checks the world against `worlds` and the count against that world's share of `uavs`.
+FleetStatesSent fromMsg(const msg::FleetStatesSent& m, std::size_t worlds, std::size_t uavs);
+// The UAVs of world process `world` among `worlds`: u = world, world + worlds, ...
+std::size_t uavsOfWorld(std::size_t world, std::size_t worlds, std::size_t uavs);
+
 // What the network gives one airborne UAV at one sample.
 struct FleetUavLink {
   std::int32_t uav = 0;

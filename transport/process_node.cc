@@ -124,17 +124,26 @@ void ProcessNode::awaitAcknowledgments(
       static_cast<long long>((limit_s > 0.0 ? limit_s : options_.timeout_s) * 1000.0));
   std::vector<eprosima::fastdds::dds::DataWriter*> all(writers);
   all.push_back(control_writer_);
-  for (auto* writer : all) {
-    inSlices(
-        [writer](std::chrono::milliseconds slice) {
-          const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(slice).count();
-          return writer->wait_for_acknowledgments(
-                     eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1000000000),
-                                                    static_cast<std::uint32_t>(ns % 1000000000))) ==
-                 eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
-        },
-        limit);
-  }
+  for (auto* writer : all) acknowledged(writer, limit);
+}
+
+ProcessNode::Wait ProcessNode::acknowledged(eprosima::fastdds::dds::DataWriter* writer,
+                                            std::chrono::milliseconds limit) {
+  return inSlices(
+      [writer](std::chrono::milliseconds slice) {
+        const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(slice).count();
+        return writer->wait_for_acknowledgments(
+                   eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1000000000),
+                                                  static_cast<std::uint32_t>(ns % 1000000000))) ==
+               eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+      },
+      limit);
+}
+
+bool ProcessNode::caughtUp(eprosima::fastdds::dds::DataWriter* writer) {
+  const Wait w = acknowledged(writer, options_.timeout());
+  if (w != Wait::kDone) failedWrite(writer, w);
+  return w == Wait::kDone;
 }
 
 int ProcessNode::lostPeer(const std::string& why) {

@@ -124,6 +124,12 @@ class ProcessNode {
   // for `writers` and the control writer, each up to `limit_s` (default --timeout).
   void awaitAcknowledgments(std::initializer_list<eprosima::fastdds::dds::DataWriter*> writers,
                             double limit_s = 0.0);
+  // Waits until every reader has acknowledged all that `writer` sent, up to `limit`, in
+  // heartbeat-period slices (inSlices).
+  Wait acknowledged(eprosima::fastdds::dds::DataWriter* writer, std::chrono::milliseconds limit);
+  // Waits up to --timeout for every reader to acknowledge all that `writer` sent, as a
+  // send does when the writer is full: false (the failure logged as a send's) otherwise.
+  [[nodiscard]] bool caughtUp(eprosima::fastdds::dds::DataWriter* writer);
   // Names the peer that did not answer in the log (and aborts the run on the control
   // topic when abortsOnLostPeer(), so the others stop at once); returns kExitLostPeer.
   int lostPeer(const std::string& why);

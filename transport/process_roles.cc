@@ -12,11 +12,11 @@ const std::vector<ProcessRole>& processRoles() {
     std::vector<std::string> recordable(std::begin(kRecordable), std::end(kRecordable));
     return std::vector<ProcessRole>{
         {"channel",
-         {kLinkQuery, kControl, kFleetPlan, kFleetState},
+         {kLinkQuery, kControl, kFleetPlan, kFleetState, kFleetStatesSent},
          {kRadioMap, kLinkReport, kControl, kHeartbeat, kFleetLink, kFleetSites}},
         {"world",
          {kRadioMap, kAction, kLinkReport, kControl, kFleetPlan, kFleetSites},
-         {kLinkQuery, kObservation, kControl, kHeartbeat, kFleetState}},
+         {kLinkQuery, kObservation, kControl, kHeartbeat, kFleetState, kFleetStatesSent}},
         // A federation's learners (skyroute-learner --learner-index) also exchange
         // models with the aggregator.
         {"learner",

@@ -35,6 +35,8 @@ eprosima::fastdds::dds::TypeSupport rawTypeFor(const std::string& type_name) {
   using eprosima::fastdds::dds::TypeSupport;
   if (type_name == msg::FleetStatePubSubType().getName())
     return TypeSupport(new KeyedRawType(type_name, new msg::FleetStatePubSubType()));
+  if (type_name == msg::FleetStatesSentPubSubType().getName())
+    return TypeSupport(new KeyedRawType(type_name, new msg::FleetStatesSentPubSubType()));
   if (type_name == msg::FleetLinkPubSubType().getName())
     return TypeSupport(new KeyedRawType(type_name, new msg::FleetLinkPubSubType()));
   return TypeSupport(new RawType(type_name));

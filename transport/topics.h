@@ -21,6 +21,8 @@ inline constexpr const char* kHeartbeat = "skyroute_heartbeat";  // to the launc
 inline constexpr const char* kFleetPlan = "skyroute_fleet_plan";
 inline constexpr const char* kFleetState = "skyroute_fleet_state";  // keyed by UAV
 inline constexpr const char* kFleetLink = "skyroute_fleet_link";    // keyed by UAV
+// A world's states of a sample are out (keyed by world): the states are sent as they change.
+inline constexpr const char* kFleetStatesSent = "skyroute_fleet_states_sent";
 inline constexpr const char* kFleetSites = "skyroute_fleet_sites";
 // Federated training (idl/skyroute_federation.idl): each learner's update of a round, and
 // the aggregator's fleet model of it.
@@ -28,13 +30,13 @@ inline constexpr const char* kModelUpdate = "skyroute_model_update";
 inline constexpr const char* kFleetModel = "skyroute_fleet_model";
 // The topics every tick of a lockstep run carries (a single UAV's batches and a fleet's
 // samples): the traffic whose protection the governance may lighten (security/).
-inline constexpr const char* kPerTick[] = {kAction,     kObservation, kLinkQuery,
-                                           kLinkReport, kFleetState,  kFleetLink};
+inline constexpr const char* kPerTick[] = {kAction,     kObservation, kLinkQuery,      kLinkReport,
+                                           kFleetState, kFleetLink,   kFleetStatesSent};
 // Every topic a recorder can record (all but the heartbeat).
-inline constexpr const char* kRecordable[] = {kScenario,   kRadioMap,    kAction,       kLinkQuery,
-                                              kLinkReport, kObservation, kEpisodeStats, kPolicy,
-                                              kControl,    kFleetPlan,   kFleetState,   kFleetLink,
-                                              kFleetSites, kModelUpdate, kFleetModel};
+inline constexpr const char* kRecordable[] = {
+    kScenario,     kRadioMap,        kAction,      kLinkQuery, kLinkReport, kObservation,
+    kEpisodeStats, kPolicy,          kControl,     kFleetPlan, kFleetState, kFleetLink,
+    kFleetSites,   kFleetStatesSent, kModelUpdate, kFleetModel};
 }  // namespace topic
 
 // QoS profile names in skyroute_qos.xml.

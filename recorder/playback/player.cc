@@ -21,7 +21,8 @@ const char* profileFor(const std::string& topic_name) {
     return profile::kLockstep;
   }
   if (topic_name == topic::kFleetPlan) return profile::kLatched;
-  if (topic_name == topic::kFleetState || topic_name == topic::kFleetLink)
+  if (topic_name == topic::kFleetState || topic_name == topic::kFleetLink ||
+      topic_name == topic::kFleetStatesSent)
     return profile::kFleetLockstep;
   if (topic_name == topic::kFleetSites) return profile::kLockstep;
   return profile::kRecords;

@@ -12,11 +12,14 @@ FleetWorldNode::FleetWorldNode(const ProcessOptions& options)
   subscribe<msg::FleetSitesPubSubType>(topic::kFleetSites, profile::kLockstep,
                                        [this](const auto& m) { onSites(m); });
   state_writer_ = publish<msg::FleetStatePubSubType>(topic::kFleetState, profile::kFleetLockstep);
+  sent_writer_ =
+      publish<msg::FleetStatesSentPubSubType>(topic::kFleetStatesSent, profile::kFleetLockstep);
 }
 
 void FleetWorldNode::onPlan(const msg::FleetPlan& m) {
   if (plan_) return;  // latched: the one plan of the run
   plan_ = fromMsg(m, scenario_.grid, static_cast<int>(scenario_.altitudes_m.size()));
+  sent_state_.assign(plan_->routes.size(), -1);
 }
 
 void FleetWorldNode::onSites(const msg::FleetSites& m) {
@@ -31,14 +34,22 @@ void FleetWorldNode::onSites(const msg::FleetSites& m) {
 bool FleetWorldNode::publishStates(std::uint32_t sample) {
   const double time_s = static_cast<double>(sample) * plan_->sample_s;
   const auto worlds = static_cast<std::size_t>(options_.worlds);
+  std::uint32_t changed = 0;
   for (auto u = static_cast<std::size_t>(options_.world_index); u < plan_->routes.size();
        u += worlds) {
     const int state = stateAt(plan_->routes[u], scenario_, time_s);
     flown_ += state >= 0;
+    if (state == sent_state_[u]) continue;  // the instance's last sample says it already
     msg::FleetState m =
         toMsg(options_.run_id, FleetUavState{static_cast<std::int32_t>(u), sample, state});
     if (!send(state_writer_, m)) return false;
+    sent_state_[u] = state;
+    ++changed;
   }
+  msg::FleetStatesSent done =
+      toMsg(options_.run_id, FleetStatesSent{options_.world_index, sample, changed});
+  if (!send(sent_writer_, done)) return false;
+  changes_ += changed;
   heartbeat_.tick(sample);
   return true;
 }
@@ -47,9 +58,10 @@ int FleetWorldNode::serve() {
   const std::string timeout = std::to_string(options_.timeout_s) + " s";
   if (const Wait w = serveUntil([&] { return plan_.has_value(); }); w != Wait::kDone)
     return notDone(w, "skyroute-launch: no fleet plan within " + timeout);
-  if (const Wait w = matched(state_writer_, options_.lockstepReaders(topic::kFleetState));
-      w != Wait::kDone)
-    return notDone(w, "skyroute-channel: did not subscribe within " + timeout);
+  for (const auto& [writer, topic_name] : {std::pair{state_writer_, topic::kFleetState},
+                                           std::pair{sent_writer_, topic::kFleetStatesSent}})
+    if (const Wait w = matched(writer, options_.lockstepReaders(topic_name)); w != Wait::kDone)
+      return notDone(w, "skyroute-channel: did not subscribe within " + timeout);
   sendControl(command::kReady);
   if (plan_->samples > 0) {
     flying_ = true;
@@ -61,9 +73,9 @@ int FleetWorldNode::serve() {
   if (end == Wait::kTimedOut)
     status = lostPeer("skyroute-channel: no network of sample " + std::to_string(sample_) +
                       " for " + timeout);
-  if (status == kExitOk) awaitAcknowledgments({state_writer_});
+  if (status == kExitOk) awaitAcknowledgments({state_writer_, sent_writer_});
   log(std::to_string(sample_ + (plan_->samples > 0)) + " samples, " + std::to_string(flown_) +
-      " UAV samples in the air; " + badSummary());
+      " UAV samples in the air, " + std::to_string(changes_) + " states sent; " + badSummary());
   return status;
 }
 

@@ -2,12 +2,13 @@
 // "Distributed"): takes the fleet's plan and flies its share of the UAVs (UAV u flies
 // in world process u mod --worlds), sample by sample at fleet.network.sample_s: it
 // publishes the state each of its UAVs is over (planner/fleet_network.h's stateAt, as
-// the in-process flight samples it) and goes on to the next sample once the channel has
-// solved the network of this one, until the channel ends the run.
+// the in-process flight samples it) where it changed, then how many changed, and goes on to the
+// next sample once the channel has solved the network of this one, until the channel ends the run.
 #pragma once
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/scenario.h"
 #include "idl/skyroute_fleetPubSubTypes.h"
@@ -32,8 +33,11 @@ class FleetWorldNode : public ProcessNode {
   std::uint32_t sample_ = 0;  // the sample whose states are out
   bool flying_ = false;
   bool send_failed_ = false;
-  std::size_t flown_ = 0;  // UAV samples in the air
+  std::size_t flown_ = 0;        // UAV samples in the air
+  std::size_t changes_ = 0;      // states sent
+  std::vector<int> sent_state_;  // per UAV, the state last sent (-1 before any)
   eprosima::fastdds::dds::DataWriter* state_writer_;
+  eprosima::fastdds::dds::DataWriter* sent_writer_;
 };
 
 }  // namespace skyroute

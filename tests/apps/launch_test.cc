@@ -13,6 +13,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cellular_channel/channel_model.h"
+#include "planner/fleet_network.h"
+#include "planner/fleet_planner.h"
 #include "tests/apps/process_test_util.h"
 #include "tests/cellular_channel/drive_test_log.h"
 #include "tests/test_domain.h"
@@ -403,6 +406,28 @@ TEST_F(Launch, TheFleetFlownByOneTwoOrFourWorldProcessesGivesTheInProcessBits) {
   }
 }
 
+// The states a fleet's world processes send for `scenario_file`'s prioritised plan (as
+// `skyroute fleet` plans it): each UAV's state at the samples where it differs from the
+// sample before, every UAV starting not in the air.
+long long stateChanges(const std::string& scenario_file) {
+  Scenario scenario = loadScenario(scenario_file);
+  scenario.rewards.handover = scenario.rewards.rlf = 0.0;
+  const auto model = makeChannelModel(scenario);
+  const FleetPlan plan = planFleetPrioritised(scenario, buildRadioMap(scenario, *model));
+  const double sample_s = scenario.fleet.network.sample_s;
+  const std::uint32_t samples = flightSamples(sample_s, flightEnd(scenario, plan.routes));
+  long long changes = 0;
+  for (const TimedRoute& route : plan.routes) {
+    int last = -1;
+    for (std::uint32_t k = 0; k < samples; ++k) {
+      const int state = stateAt(route, scenario, static_cast<double>(k) * sample_s);
+      changes += state != last;
+      last = state;
+    }
+  }
+  return changes;
+}
+
 // The flight recorded (--record): every fleet topic in the run file, a state per UAV and
 // sample, a link per airborne UAV sample, the sites per sample; and Foxglove's own reader
 // takes its MCAP export and decodes the keyed topics against their IDL.
@@ -420,15 +445,20 @@ TEST_F(Launch, AFleetFlightIsRecordedAndFoxgloveReadsItsExport) {
   EXPECT_TRUE(j["complete"].get<bool>());
   std::map<std::string, long long> count;
   for (const auto& t : j["topics"]) count[t["name"]] = t["count"].get<long long>();
-  // 8 UAVs over the plan's 947 samples of 1 s (the last lands at 946.67 s), every UAV's
-  // state at every sample, and a link at each of its samples in the air.
+  // 8 UAVs over the plan's 947 samples of 1 s (the last lands at 946.67 s), a UAV's state
+  // at each sample where it changed (counted here from the same plan), each world's count
+  // of them at every sample, and a link at each of a UAV's samples in the air.
   const nlohmann::json summary = nlohmann::json::parse(readFile(out / "summary.json"));
   double airborne_s = 0.0;
   for (const auto& uav : summary["planners"]["fleet_prioritised"]["uavs"])
     airborne_s += uav["airborne_s"].get<double>();
   EXPECT_EQ(count["skyroute_fleet_plan"], 1);
   EXPECT_EQ(count["skyroute_fleet_sites"], 947);
-  EXPECT_EQ(count["skyroute_fleet_state"], 8 * 947);
+  const long long changes = stateChanges(SKYROUTE_SOURCE_DIR "/scenarios/paper_fleet.yaml");
+  EXPECT_GT(changes, 8 * 2);  // more than each UAV's take-off and landing
+  EXPECT_LT(changes, 8 * 947 / 4);
+  EXPECT_EQ(count["skyroute_fleet_state"], changes);
+  EXPECT_EQ(count["skyroute_fleet_states_sent"], 2 * 947);
   EXPECT_EQ(count["skyroute_fleet_link"], static_cast<long long>(airborne_s));
 
   if (std::system("command -v node > /dev/null 2>&1") != 0 ||
@@ -442,7 +472,7 @@ TEST_F(Launch, AFleetFlightIsRecordedAndFoxgloveReadsItsExport) {
                                "/tests/node/read_mcap.js " + mcap.string() + " 2>/dev/null");
   ASSERT_EQ(read.status, 0) << read.output;
   const nlohmann::json m = nlohmann::json::parse(read.output);
-  EXPECT_EQ(m["counts"]["skyroute_fleet_state"], 8 * 947);
+  EXPECT_EQ(m["counts"]["skyroute_fleet_state"], changes);
   EXPECT_EQ(m["first"]["skyroute_fleet_state"]["tick"], 0);
   EXPECT_EQ(m["first"]["skyroute_fleet_plan"]["uav_id"].size(), 8u);
   EXPECT_EQ(m["first"]["skyroute_fleet_plan"]["samples"], 947);

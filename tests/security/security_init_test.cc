@@ -93,7 +93,7 @@ TEST_F(SecurityInit, KeysAreOwnerOnlyAndNeverPrinted) {
     EXPECT_THAT(file(role.name + "/key.pem"), HasSubstr("BEGIN PRIVATE KEY"));
   }
   EXPECT_THAT(progress_, ::testing::Not(HasSubstr("PRIVATE")));
-  EXPECT_THAT(progress_, HasSubstr("security: world (5 topics written, 6 read)"));
+  EXPECT_THAT(progress_, HasSubstr("security: world (6 topics written, 6 read)"));
   EXPECT_THAT(progress_, HasSubstr("security: launcher (1 topic written, 7 read)"));
 }
 
@@ -141,11 +141,12 @@ TEST(Governance, ThePerTickTopicsComeFirstWithTheirPayloadsLeftToTheMessage) {
     return rules;
   };
   const std::string light = governanceXml({0, 232});
-  EXPECT_EQ(rulesOf(light), (std::vector<std::string>{
-                                "skyroute_action NONE NONE", "skyroute_observation NONE NONE",
-                                "skyroute_link_query NONE NONE", "skyroute_link_report NONE NONE",
-                                "skyroute_fleet_state NONE NONE", "skyroute_fleet_link NONE NONE",
-                                "skyroute_* ENCRYPT ENCRYPT"}));
+  EXPECT_EQ(rulesOf(light),
+            (std::vector<std::string>{
+                "skyroute_action NONE NONE", "skyroute_observation NONE NONE",
+                "skyroute_link_query NONE NONE", "skyroute_link_report NONE NONE",
+                "skyroute_fleet_state NONE NONE", "skyroute_fleet_link NONE NONE",
+                "skyroute_fleet_states_sent NONE NONE", "skyroute_* ENCRYPT ENCRYPT"}));
   EXPECT_THAT(light, HasSubstr("<rtps_protection_kind>ENCRYPT<"));
   EXPECT_EQ(rulesOf(governanceXml({0, 232}, true)),
             (std::vector<std::string>{"skyroute_* ENCRYPT ENCRYPT"}));

@@ -122,6 +122,22 @@ TEST(FleetMessages, StatesLinksAndSitesAreChecked) {
   EXPECT_THROW(fromMsg(toMsg("r", FleetSiteSample{9, {0.5, 0.5}, {-1.0, 0.0}}), 2), BadMessage);
 }
 
+// A world's count of the states it sent: its index among the worlds, and at most as many
+// as it flies (UAV u in world u mod K: 5 UAVs over 2 worlds are 3 and 2).
+TEST(FleetMessages, AWorldsCountOfStatesIsChecked) {
+  EXPECT_EQ(uavsOfWorld(0, 2, 5), 3u);
+  EXPECT_EQ(uavsOfWorld(1, 2, 5), 2u);
+  EXPECT_EQ(uavsOfWorld(3, 4, 3), 0u);
+  const FleetStatesSent s = fromMsg(toMsg("r", FleetStatesSent{1, 7, 2}), 2, 5);
+  EXPECT_EQ(s.world, 1);
+  EXPECT_EQ(s.tick, 7u);
+  EXPECT_EQ(s.changed, 2u);
+  EXPECT_EQ(fromMsg(toMsg("r", FleetStatesSent{0, 7, 3}), 2, 5).changed, 3u);
+  EXPECT_THROW(fromMsg(toMsg("r", FleetStatesSent{1, 7, 3}), 2, 5), BadMessage);
+  EXPECT_THROW(fromMsg(toMsg("r", FleetStatesSent{2, 7, 0}), 2, 5), BadMessage);
+  EXPECT_THROW(fromMsg(toMsg("r", FleetStatesSent{-1, 7, 0}), 2, 5), BadMessage);
+}
+
 // Each UAV is a DDS instance of its own: the state and link types are keyed by the UAV.
 TEST(FleetMessages, EachUavIsAnInstanceOfItsOwn) {
   msg::FleetStatePubSubType states;
@@ -130,6 +146,7 @@ TEST(FleetMessages, EachUavIsAnInstanceOfItsOwn) {
   EXPECT_TRUE(states.m_isGetKeyDefined);
   EXPECT_TRUE(links.m_isGetKeyDefined);
   EXPECT_FALSE(plans.m_isGetKeyDefined);
+  EXPECT_TRUE(msg::FleetStatesSentPubSubType().m_isGetKeyDefined);  // one instance per world
   msg::FleetState a = toMsg("r", FleetUavState{0, 5, 1});
   msg::FleetState b = toMsg("r", FleetUavState{0, 6, 2});
   msg::FleetState c = toMsg("r", FleetUavState{1, 5, 1});
