@@ -51,9 +51,7 @@ bool sameTimeline(const skyroute::FleetNetworkTimeline& a,
          a.site_worst_rise_db == b.site_worst_rise_db;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int benchmark(int argc, char** argv) {
   CLI::App app{"A fleet's flight through the shared network: in process against by processes"};
   std::string map = "20000:100";
   std::vector<int> counts = {1, 2};
@@ -133,4 +131,17 @@ int main(int argc, char** argv) {
         same ? "yes" : "no");
   }
   return same ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return benchmark(argc, argv);
+  } catch (const std::exception& e) {
+    // Caught, so the stack unwinds and flyFleet stops the fleet's processes: uncaught, a
+    // failed flight left its channel and worlds running.
+    std::fprintf(stderr, "bench_fleet_flight: %s\n", e.what());
+    return 1;
+  }
 }
