@@ -10,6 +10,16 @@ constexpr int kNotHeard = -2;
 // flight of 6 s took 33 s to minutes, inside Fast DDS (the channel building GAP
 // messages at each heartbeat, the launcher's receive thread searching its history).
 constexpr std::size_t kLinksBeforeAcknowledgment = 2048;
+
+// Before the plan a world's sample is kept (at most a fleet's worth), to be handled once
+// the plan has come; true when `m` was kept.
+template <class Message>
+bool keptUntil(bool planned, std::vector<Message>& early, const Message& m) {
+  if (planned) return false;
+  if (early.size() >= kMaxFleetUavs) throw BadMessage("more samples before the fleet's plan");
+  early.push_back(m);
+  return true;
+}
 }  // namespace
 
 FleetChannelNode::FleetChannelNode(const ProcessOptions& options)
@@ -58,11 +68,7 @@ FleetChannelNode::Changes& FleetChannelNode::changesOf(std::uint32_t tick) {
 }
 
 void FleetChannelNode::onState(const msg::FleetState& m) {
-  if (!plan_) {
-    if (early_.size() >= kMaxFleetUavs) throw BadMessage("a state before the fleet's plan");
-    early_.push_back(m);
-    return;
-  }
+  if (keptUntil(plan_.has_value(), early_, m)) return;
   const FleetUavState s =
       fromMsg(m, plan_->routes.size(), static_cast<std::size_t>(network_.states));
   Changes& c = changesOf(s.tick);
@@ -77,11 +83,7 @@ void FleetChannelNode::onState(const msg::FleetState& m) {
 }
 
 void FleetChannelNode::onStatesSent(const msg::FleetStatesSent& m) {
-  if (!plan_) {
-    if (early_sent_.size() >= kMaxFleetUavs) throw BadMessage("a count before the fleet's plan");
-    early_sent_.push_back(m);
-    return;
-  }
+  if (keptUntil(plan_.has_value(), early_sent_, m)) return;
   const FleetStatesSent s =
       fromMsg(m, static_cast<std::size_t>(options_.worlds), plan_->routes.size());
   Changes& c = changesOf(s.tick);
