@@ -1,6 +1,8 @@
 #include "cellular_channel/interference.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace skyroute {
 
@@ -40,6 +42,21 @@ int strongestSite(const std::vector<double>& rsrp_dbm) {
     if (rsrp_dbm[s] > rsrp_dbm[static_cast<std::size_t>(best)]) best = static_cast<int>(s);
   }
   return best;
+}
+
+void strongestSites(const std::vector<double>& rsrp_dbm, int count, std::vector<int>& sites) {
+  sites.resize(rsrp_dbm.size());
+  std::iota(sites.begin(), sites.end(), 0);
+  // A total order, so the set is the stable sort's, picked in linear time (a full sort of
+  // 1,300 sites per cell was a third of a 640,000-cell network map).
+  const auto stronger = [&](int a, int b) {
+    const double ra = rsrp_dbm[static_cast<std::size_t>(a)];
+    const double rb = rsrp_dbm[static_cast<std::size_t>(b)];
+    return ra > rb || (ra == rb && a < b);
+  };
+  std::nth_element(sites.begin(), sites.begin() + count, sites.end(), stronger);
+  sites.resize(static_cast<std::size_t>(count));
+  std::sort(sites.begin(), sites.end());
 }
 
 }  // namespace skyroute

@@ -30,5 +30,8 @@ double rsrqDenominatorDb(const std::vector<double>& rsrp_dbm, const Interference
 
 // The strongest site (the lower index on a tie).
 int strongestSite(const std::vector<double>& rsrp_dbm);
+// The `count` strongest sites (a tie to the lower index: the first `count` of a stable
+// sort by descending RSRP), in site order, into `sites` (its room reused).
+void strongestSites(const std::vector<double>& rsrp_dbm, int count, std::vector<int>& sites);
 
 }  // namespace skyroute

@@ -184,11 +184,7 @@ NetworkMap buildNetworkMap(const Scenario& scenario, const ChannelModel& model) 
         linksAt(at, model, scenario.grid.center(scenario.grid.cellAt(cell)), links, rsrp);
         map.serving[state] = strongestSite(rsrp);
         map.serving_rsrp_dbm[state] = rsrp[static_cast<std::size_t>(map.serving[state])];
-        std::iota(order.begin(), order.end(), 0);
-        std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-          return rsrp[static_cast<std::size_t>(a)] > rsrp[static_cast<std::size_t>(b)];
-        });
-        std::sort(order.begin(), order.begin() + heard);  // the strongest, in site order
+        strongestSites(rsrp, heard, order);
         for (std::size_t k = 0; k < row; ++k) {
           const std::size_t site = static_cast<std::size_t>(order[k]);
           map.heard_site[state * row + k] = static_cast<int>(site);

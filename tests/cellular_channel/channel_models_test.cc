@@ -5,9 +5,11 @@
 // against synthetic measurements with known coefficients.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -173,6 +175,35 @@ TEST(Interference, RsrqAndSinrByHand) {
   // Two equal cells, full load: each gets 1/24.
   EXPECT_NEAR(rsrqDb({-30.0, -30.0}, 1, spec), -10 * std::log10(24.0), 1e-6);
   EXPECT_EQ(strongestSite({-80, -70, -70}), 1);
+}
+
+// The strongest few sites, in site order, a tie to the lower site: by hand, then equal to
+// the first of a stable sort by descending RSRP over RSRPs drawn from five values (ties
+// everywhere), for every count.
+TEST(Interference, TheStrongestSitesAreTheStableSortsFirstInSiteOrder) {
+  std::vector<int> picked;
+  strongestSites({-80, -70, -90, -70, -60}, 3, picked);
+  EXPECT_EQ(picked, (std::vector<int>{1, 3, 4}));
+  strongestSites({-80, -70, -90, -70, -60}, 2, picked);
+  EXPECT_EQ(picked, (std::vector<int>{1, 4}));
+  strongestSites({-80, -70}, 2, picked);
+  EXPECT_EQ(picked, (std::vector<int>{0, 1}));
+  Rng rng(7);
+  for (int trial = 0; trial < 50; ++trial) {
+    std::vector<double> rsrp(40);
+    for (double& r : rsrp) r = -100.0 + 5.0 * static_cast<double>(rng.next() % 5);
+    std::vector<int> order(rsrp.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return rsrp[static_cast<std::size_t>(a)] > rsrp[static_cast<std::size_t>(b)];
+    });
+    for (int count = 0; count <= 40; ++count) {
+      std::vector<int> expected(order.begin(), order.begin() + count);
+      std::sort(expected.begin(), expected.end());
+      strongestSites(rsrp, count, picked);
+      ASSERT_EQ(picked, expected) << "trial " << trial << ", count " << count;
+    }
+  }
 }
 
 TEST(Shadowing, IsSeededUnitVarianceAndDecorrelatesWithDistance) {
