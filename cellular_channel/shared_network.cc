@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 
 #include "cellular_channel/interference.h"
 #include "cellular_channel/shared_network_terms.h"
 #include "common/parallel.h"
+#include "common/vector_clones.h"
 
 namespace skyroute {
 namespace {
@@ -24,39 +26,130 @@ double riseDb(const NetworkMap& map, double interference_mw) {
   return 10.0 * std::log10(1.0 + interference_mw / map.site_noise_mw);
 }
 
-// The UAV's uplink at every site it does not use, each received share x P_RB / PL (mW),
-// PL = P_RS / RSRP in mW, added into `interference_mw` (per site), with the sites'
-// 1 / P_RS (`rs_inverse_mw`) for the division; when every site is heard, in two runs
-// around the serving site that the compiler vectorises.
-void addUplink(const NetworkMap& map, int state, double share, double rb_dbm,
-               const double* rs_inverse_mw, double* interference_mw) {
-  const int serving = map.serving[static_cast<std::size_t>(state)];
-  const double sent_mw = share * milliwatts(rb_dbm);
-  const std::size_t first = map.firstHeard(state);
-  const double* rsrp_mw = map.heard_rsrp_mw.data() + first;
-  if (map.heard != map.sites) {
+// The UAVs' uplink at every site each does not use, each received share x P_RB / PL
+// (mW), PL = P_RS / RSRP in mW, added into `interference_mw` (per site) UAV after UAV,
+// with the sites' 1 / P_RS (`rs_inverse_mw`) for the division; `sent_mw` per UAV its
+// share x P_RB.
+void addUplinkAtHeardSites(const NetworkMap& map, const std::vector<int>& states,
+                           const std::vector<double>& sent_mw, const double* rs_inverse_mw,
+                           double* interference_mw) {
+  for (std::size_t u = 0; u < states.size(); ++u) {
+    const int serving = map.serving[static_cast<std::size_t>(states[u])];
+    const std::size_t first = map.firstHeard(states[u]);
+    const double* rsrp_mw = map.heard_rsrp_mw.data() + first;
     const int* sites = map.heard_site.data() + first;
     for (int i = 0; i < map.heard; ++i)
       if (sites[i] != serving)
-        interference_mw[sites[i]] += sent_mw * rsrp_mw[i] * rs_inverse_mw[sites[i]];
-    return;
+        interference_mw[sites[i]] += sent_mw[u] * rsrp_mw[i] * rs_inverse_mw[sites[i]];
   }
-  const auto run = [&](int begin, int end) {
-    for (int j = begin; j < end; ++j) interference_mw[j] += sent_mw * rsrp_mw[j] * rs_inverse_mw[j];
-  };
-  run(0, serving);
-  run(serving + 1, map.sites);
+}
+
+// Four doubles as one value (GCC's and Clang's vector extension): one AVX2 register, or
+// two SSE2 ones; element-wise arithmetic, so the same bits either way.
+using Lanes = double __attribute__((vector_size(32)));
+constexpr std::size_t kLanes = 4, kVectors = 4;  // kBlock sums held in registers
+constexpr std::size_t kBlock = kVectors * kLanes;
+
+// (By reference: a vector value returned changes the ABI between the clones.)
+void load(Lanes& v, const double* p) {
+  std::memcpy(&v, p, sizeof v);
+}
+
+// sinr[u] = signal[u] / (floor[u] + sum_j above[j] gain[j x stride + u]), j in order, the
+// UAVs (`stride` of them, a multiple of kBlock) kBlock at a time.
+SKYROUTE_VECTOR_CLONES
+void blockedSinr(const double* gain, std::size_t stride, const double* above, std::size_t loaded,
+                 const double* floor, const double* signal, double* sinr) {
+  for (std::size_t first = 0; first < stride; first += kBlock) {
+    Lanes sum[kVectors];
+    for (std::size_t b = 0; b < kVectors; ++b) load(sum[b], floor + first + b * kLanes);
+    for (std::size_t j = 0; j < loaded; ++j) {
+      const Lanes a = Lanes{} + above[j];
+      const double* row = gain + j * stride + first;
+      for (std::size_t b = 0; b < kVectors; ++b) {
+        Lanes g;
+        load(g, row + b * kLanes);
+        sum[b] += a * g;
+      }
+    }
+    for (std::size_t b = 0; b < kVectors; ++b) {
+      Lanes ratio;
+      load(ratio, signal + first + b * kLanes);
+      ratio /= sum[b];
+      std::memcpy(sinr + first + b * kLanes, &ratio, sizeof ratio);
+    }
+  }
+}
+
+// The same where every site is heard (`rows[u]` UAV u's RSRP in mW at every site), the
+// sites kBlock at a time, each block's sums held in registers over the UAVs in order: a
+// UAV adds an exact +0 at its serving site, so the same bits.
+SKYROUTE_VECTOR_CLONES
+void blockedUplink(const double* const* rows, const int* serving, const double* sent_mw,
+                   std::size_t uavs, const double* rs_inverse_mw, std::size_t sites,
+                   double* interference_mw) {
+  std::size_t first = 0;
+  for (; first + kBlock <= sites; first += kBlock) {
+    Lanes sum[kVectors], inverse[kVectors];
+    for (std::size_t b = 0; b < kVectors; ++b) {
+      load(sum[b], interference_mw + first + b * kLanes);
+      load(inverse[b], rs_inverse_mw + first + b * kLanes);
+    }
+    for (std::size_t u = 0; u < uavs; ++u) {
+      const Lanes sent = Lanes{} + sent_mw[u];
+      for (std::size_t b = 0; b < kVectors; ++b) {
+        Lanes rsrp;
+        load(rsrp, rows[u] + first + b * kLanes);
+        Lanes term = sent * rsrp * inverse[b];
+        const std::size_t at = static_cast<std::size_t>(serving[u]) - (first + b * kLanes);
+        if (at < kLanes) term[at] = 0.0;
+        sum[b] += term;
+      }
+    }
+    for (std::size_t b = 0; b < kVectors; ++b)
+      std::memcpy(interference_mw + first + b * kLanes, &sum[b], sizeof sum[b]);
+  }
+  for (; first < sites; ++first)
+    for (std::size_t u = 0; u < uavs; ++u)
+      if (static_cast<std::size_t>(serving[u]) != first)
+        interference_mw[first] += sent_mw[u] * rows[u][first] * rs_inverse_mw[first];
+}
+
+// Per site, the UAVs' uplink received there (mW per resource block), `sent_mw` per UAV
+// its share x P_RB.
+std::vector<double> uplinkInterference(const NetworkMap& map, const std::vector<int>& states,
+                                       const std::vector<int>& serving,
+                                       const std::vector<double>& sent_mw) {
+  const std::size_t sites = static_cast<std::size_t>(map.sites);
+  std::vector<double> interference_mw(sites, 0.0), rs_inverse_mw(sites);
+  for (std::size_t j = 0; j < sites; ++j) rs_inverse_mw[j] = 1.0 / map.rs_power_mw[j];
+  if (map.heard != map.sites) {
+    addUplinkAtHeardSites(map, states, sent_mw, rs_inverse_mw.data(), interference_mw.data());
+    return interference_mw;
+  }
+  std::vector<const double*> rows(states.size());
+  for (std::size_t u = 0; u < states.size(); ++u)
+    rows[u] = map.heard_rsrp_mw.data() + map.firstHeard(states[u]);
+  blockedUplink(rows.data(), serving.data(), sent_mw.data(), states.size(), rs_inverse_mw.data(),
+                sites, interference_mw.data());
+  return interference_mw;
 }
 
 // What each UAV of an instant hears of the sites serving UAVs, gathered once for the
-// iterations: gain[j x uavs + u] = P_uj of loaded site j (0 for u's own, so that adding
+// iterations: gain[j x stride + u] = P_uj of loaded site j (0 for u's own, so that adding
 // its term adds nothing), and the rest of its SINR's terms,
 //   N + g sum_{j != s} P_j + sum_{j loaded, j != s} (L_j - g) P_j,
-// every other heard site at the ground load; the loop over UAVs vectorised.
+// every other heard site at the ground load. The UAVs padded to whole blocks of kBlock:
+// each block's sums held in registers over all the loaded sites (j in order, as one sum
+// per UAV would take them: the same bits), not loaded and stored again for every site.
 struct LoadedGains {
   LoadedGains(const NetworkMap& map, const std::vector<int>& states,
               const std::vector<int>& serving, const std::vector<int>& loaded)
-      : uavs(states.size()), gain(loaded.size() * uavs), floor(uavs), signal(uavs) {
+      : uavs(states.size()),
+        stride((uavs + kBlock - 1) / kBlock * kBlock),
+        gain(loaded.size() * stride, 0.0),
+        floor(stride, 1.0),
+        signal(stride, 0.0) {
     for (std::size_t u = 0; u < uavs; ++u) {
       const std::size_t state = static_cast<std::size_t>(states[u]);
       floor[u] = map.ue_noise_mw + map.ground_load * map.others_mw[state];
@@ -65,25 +158,31 @@ struct LoadedGains {
     for (std::size_t u = 0; u < uavs; ++u) {
       const double* row =
           map.heard == map.sites ? map.heard_rsrp_mw.data() + map.firstHeard(states[u]) : nullptr;
+      // The row two UAVs on fetched meanwhile: rows of some 2.7 kB in a map of some
+      // 100 MB, read here at the loaded sites only (a fixed point over 78 UAVs on rows
+      // not in cache measured 62 -> 44 us with it).
+      if (row && u + 2 < uavs) {
+        const double* ahead = map.heard_rsrp_mw.data() + map.firstHeard(states[u + 2]);
+        for (int k = 0; k < map.sites; k += 8) __builtin_prefetch(ahead + k);
+      }
       for (std::size_t j = 0; j < loaded.size(); ++j)
-        gain[j * uavs + u] = loaded[j] == serving[u] ? 0.0
-                             : row                   ? row[loaded[j]]
-                                                     : heardMw(map, states[u], loaded[j]);
+        gain[j * stride + u] = loaded[j] == serving[u] ? 0.0
+                               : row                   ? row[loaded[j]]
+                                                       : heardMw(map, states[u], loaded[j]);
     }
   }
-  // Every UAV's SINR (linear) at the sites' `load`.
+  // Every UAV's SINR (linear) at the sites' `load` (sinr sized `stride`).
   void sinr(const NetworkMap& map, const std::vector<double>& load, const std::vector<int>& loaded,
-            std::vector<double>& sinr, std::vector<double>& interference_mw) const {
-    interference_mw = floor;
-    for (std::size_t j = 0; j < loaded.size(); ++j) {
-      const double above = load[static_cast<std::size_t>(loaded[j])] - map.ground_load;
-      const double* row = gain.data() + j * uavs;
-      for (std::size_t u = 0; u < uavs; ++u) interference_mw[u] += above * row[u];
-    }
-    for (std::size_t u = 0; u < uavs; ++u) sinr[u] = signal[u] / interference_mw[u];
+            std::vector<double>& sinr) const {
+    above.resize(loaded.size());
+    for (std::size_t j = 0; j < loaded.size(); ++j)
+      above[j] = load[static_cast<std::size_t>(loaded[j])] - map.ground_load;
+    blockedSinr(gain.data(), stride, above.data(), above.size(), floor.data(), signal.data(),
+                sinr.data());
   }
-  std::size_t uavs;
+  std::size_t uavs, stride;
   std::vector<double> gain, floor, signal;
+  mutable std::vector<double> above;  // the loaded sites' load above the ground's, per call
 };
 
 // The downlink's least fixed point of the loads, and every UAV's SINR (linear) at it.
@@ -95,13 +194,13 @@ std::vector<double> solveLoads(const NetworkMap& map, const std::vector<int>& st
   std::sort(n.loaded_sites.begin(), n.loaded_sites.end());
   n.loaded_sites.erase(std::unique(n.loaded_sites.begin(), n.loaded_sites.end()),
                        n.loaded_sites.end());
-  std::vector<double> sinr(states.size());
-  if (states.empty()) return sinr;
+  if (states.empty()) return {};
   const LoadedGains gains(map, states, n.serving, n.loaded_sites);
-  std::vector<double> next(sites, map.ground_load), interference(states.size());
+  std::vector<double> sinr(gains.stride);
+  std::vector<double> next(sites, map.ground_load);
   for (int iteration = 0; iteration < kMaxLoadIterations; ++iteration) {
     for (const int j : n.loaded_sites) next[static_cast<std::size_t>(j)] = map.ground_load;
-    gains.sinr(map, n.site_load, n.loaded_sites, sinr, interference);
+    gains.sinr(map, n.site_load, n.loaded_sites, sinr);
     for (std::size_t u = 0; u < states.size(); ++u)
       next[static_cast<std::size_t>(n.serving[u])] += neededShare(map, sinr[u]);
     double change = 0.0;
@@ -113,7 +212,8 @@ std::vector<double> solveLoads(const NetworkMap& map, const std::vector<int>& st
     n.site_load.swap(next);
     if (change < kLoadTolerance) break;
   }
-  gains.sinr(map, n.site_load, n.loaded_sites, sinr, interference);  // at the loads reached
+  gains.sinr(map, n.site_load, n.loaded_sites, sinr);  // at the loads reached
+  sinr.resize(states.size());
   return sinr;
 }
 
@@ -215,31 +315,34 @@ NetworkMap buildNetworkMap(const Scenario& scenario, const ChannelModel& model) 
 NetworkInstant shareNetwork(const NetworkMap& map, const std::vector<int>& states,
                             InstantParts parts) {
   NetworkInstant n;
-  const std::size_t sites = static_cast<std::size_t>(map.sites);
+  const bool all = parts == InstantParts::kAll;
+  const std::size_t sites = static_cast<std::size_t>(map.sites), uavs = states.size();
+  for (std::vector<double>* per_uav : {&n.sinr_db, &n.share, &n.rate_kbps, &n.rb_power_dbm})
+    per_uav->reserve(uavs);
+  n.outage.reserve(uavs);
+  n.serving.reserve(uavs);
   for (const int state : states) n.serving.push_back(map.serving[static_cast<std::size_t>(state)]);
   const std::vector<double> sinr = solveLoads(map, states, n);
   n.uav_need.assign(sites, 0.0);
-  std::vector<double> need(states.size());
-  for (std::size_t u = 0; u < states.size(); ++u) {
-    n.sinr_db.push_back(10.0 * std::log10(sinr[u]));
+  std::vector<double> need(uavs), sent_mw(uavs);
+  for (std::size_t u = 0; u < uavs; ++u) {
+    if (all) n.sinr_db.push_back(10.0 * std::log10(sinr[u]));
     need[u] = neededShare(map, sinr[u]);
     n.uav_need[static_cast<std::size_t>(n.serving[u])] += need[u];
   }
-  n.interference_mw.assign(sites, 0.0);
-  std::vector<double> rs_inverse_mw(sites);
-  for (std::size_t j = 0; j < sites; ++j) rs_inverse_mw[j] = 1.0 / map.rs_power_mw[j];
   const double room = 1.0 - map.ground_load;
-  for (std::size_t u = 0; u < states.size(); ++u) {
+  for (std::size_t u = 0; u < uavs; ++u) {
     const std::size_t s = static_cast<std::size_t>(n.serving[u]);
     const double scale = n.uav_need[s] > room ? room / n.uav_need[s] : 1.0;
     n.share.push_back(need[u] * scale);
-    n.rate_kbps.push_back(n.share.back() * map.bandwidth_hz * std::log2(1.0 + sinr[u]) / 1e3);
+    if (all)
+      n.rate_kbps.push_back(n.share.back() * map.bandwidth_hz * std::log2(1.0 + sinr[u]) / 1e3);
     n.outage.push_back(scale < 1.0 ? 1 : 0);
     n.rb_power_dbm.push_back(rbPowerDbm(map, n.share.back(), servingPathLossDb(map, states[u])));
-    addUplink(map, states[u], n.share.back(), n.rb_power_dbm.back(), rs_inverse_mw.data(),
-              n.interference_mw.data());
+    sent_mw[u] = n.share.back() * milliwatts(n.rb_power_dbm.back());
   }
-  if (parts == InstantParts::kAll)
+  n.interference_mw = uplinkInterference(map, states, n.serving, sent_mw);
+  if (all)
     for (std::size_t j = 0; j < sites; ++j) n.rise_db.push_back(riseDb(map, n.interference_mw[j]));
   return n;
 }

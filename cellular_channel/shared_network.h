@@ -88,8 +88,8 @@ struct NetworkInstant {
 };
 
 // The network with UAVs at `states` (each a state index). No UAV: the ground load alone.
-// kForPricing leaves rise_db empty: the pricing (PricingInstant, AddedUavs, meanInstant)
-// does not read it.
+// kForPricing leaves rise_db, sinr_db and rate_kbps empty: the pricing (PricingInstant,
+// AddedUavs, meanInstant) does not read them.
 enum class InstantParts { kAll, kForPricing };
 NetworkInstant shareNetwork(const NetworkMap& map, const std::vector<int>& states,
                             InstantParts parts = InstantParts::kAll);

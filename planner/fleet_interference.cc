@@ -13,6 +13,49 @@
 namespace skyroute {
 namespace {
 
+// The price of a second in the air of a UAV added as `added`.
+double ratePerSecond(const FleetInterferenceSpec& prices, const AddedUav& added) {
+  return -prices.outage_per_s * (added.outage ? 1.0 : 0.0) - prices.rise_per_db_s * added.rise_db;
+}
+
+// Per state, the price of a second in the air there beside an instant (the others'
+// network averaged over their flights): each state's when first asked, or every state's
+// at once on every core (the same bits).
+class RatesBeside {
+ public:
+  RatesBeside(const NetworkMap& map, const PricingInstant& instant,
+              const FleetInterferenceSpec& prices)
+      : prices_(prices),
+        free_(prices.outage_per_s == 0.0 && prices.rise_per_db_s == 0.0),
+        beside_(map, instant),
+        rate_(static_cast<std::size_t>(map.states), 0.0),
+        known_(static_cast<std::size_t>(map.states), free_ ? 1 : 0) {}
+  double operator()(int state) const {
+    const std::size_t at = static_cast<std::size_t>(state);
+    if (!known_[at]) {
+      rate_[at] = ratePerSecond(prices_, beside_.at(state));
+      known_[at] = 1;
+    }
+    return rate_[at];
+  }
+  std::vector<double> all() const {
+    if (free_) return rate_;
+    std::vector<double> rates(rate_.size());
+    parallelBlocks(static_cast<int>(rates.size()), [&](int begin, int end) {
+      for (int state = begin; state < end; ++state)
+        rates[static_cast<std::size_t>(state)] = ratePerSecond(prices_, beside_.at(state));
+    });
+    return rates;
+  }
+
+ private:
+  const FleetInterferenceSpec& prices_;
+  const bool free_;
+  const AddedUavs beside_;
+  mutable std::vector<double> rate_;
+  mutable std::vector<char> known_;
+};
+
 // What the shared network charges one UAV for its motions, the others' routes fixed.
 class NetworkPrice : public MotionCost {
  public:
@@ -42,31 +85,14 @@ class NetworkPrice : public MotionCost {
     const FleetInterferenceSpec& prices = scenario_.fleet.interference;
     double price = 0.0;
     for (long long k = firstSampleAt(step.t0, sample_s_); sampleTime(k) < t1; ++k) {
-      const AddedUav& added = addedAt(k, stateDuring(step, t1, sampleTime(k)));
-      price += sample_s_ * (-prices.outage_per_s * (added.outage ? 1.0 : 0.0) -
-                            prices.rise_per_db_s * added.rise_db);
+      price += sample_s_ * ratePerSecond(prices, addedAt(k, stateDuring(step, t1, sampleTime(k))));
     }
     return price;
   }
 
-  // Per state, the price of a second in the air there beside the others' network
-  // averaged over their flights (every sample until the last of them lands).
-  std::vector<double> ratesBesideTheMean() const {
-    const PricingInstant mean = meanInstant(map_, othersOverTheirFlights());
-    const FleetInterferenceSpec& prices = scenario_.fleet.interference;
-    std::vector<double> rates(static_cast<std::size_t>(map_.states), 0.0);
-    if (prices.outage_per_s == 0.0 && prices.rise_per_db_s == 0.0) return rates;
-    // Each state's rate on its own: on every core, the same bits.
-    const AddedUavs beside(map_, mean);
-    parallelBlocks(map_.states, [&](int begin, int end) {
-      for (int state = begin; state < end; ++state) {
-        const AddedUav added = beside.at(state);
-        rates[static_cast<std::size_t>(state)] = -prices.outage_per_s * (added.outage ? 1.0 : 0.0) -
-                                                 prices.rise_per_db_s * added.rise_db;
-      }
-    });
-    return rates;
-  }
+  // The others' network averaged over their flights (every sample until the last of them
+  // lands): what the planning prices a second in the air beside.
+  PricingInstant othersOnAverage() const { return meanInstant(map_, othersOverTheirFlights()); }
 
   // The price of a whole route, summed as the A* sums it (motion by motion, in order).
   double priceOf(const TimedRoute& route) const {
@@ -154,7 +180,7 @@ class NetworkPrice : public MotionCost {
 // free airspace.
 class StaticPrice : public MotionCost {
  public:
-  explicit StaticPrice(const std::vector<double>& rates) : rates_(rates) {}
+  explicit StaticPrice(const RatesBeside& rates) : rates_(rates) {}
   double cost(const MotionStep& step, double t1) const override {
     const double d = t1 - step.t0;
     if (step.from == kOnTheGround) return d * rate(step.to);
@@ -163,8 +189,8 @@ class StaticPrice : public MotionCost {
   }
 
  private:
-  double rate(int state) const { return rates_[static_cast<std::size_t>(state)]; }
-  const std::vector<double>& rates_;
+  double rate(int state) const { return rates_(state); }
+  const RatesBeside& rates_;
 };
 
 bool sameRoute(const TimedRoute& a, const TimedRoute& b) {
@@ -237,19 +263,19 @@ bool respond(const Scenario& scenario, const RadioMap& radio, const NetworkMap& 
   const OthersThan others(memory.airspace, static_cast<int>(u));
   const NetworkPrice price(scenario, map, plan.routes, static_cast<int>(u), instants.sampled,
                            instants.own[u], instants.fleet);
-  const std::vector<double> rates = price.ratesBesideTheMean();
+  const RatesBeside rates(map, price.othersOnAverage(), scenario.fleet.interference);
   // What follows runs on one core: the next responder's instants solved on the other.
   std::optional<SolvingAhead> ahead;
   if (next >= 0 && static_cast<std::size_t>(next) != u)
     ahead.emplace(map, instants.sampled, instants.own[static_cast<std::size_t>(next)],
                   static_cast<std::size_t>(next));
   const Motion landing = landingMotion(scenario, m.goal, 0.0);
-  const std::vector<double> values = priced.solve(rates, landing.t1 - landing.t0);
+  priced.aim([&rates](int state) { return rates(state); }, landing.t1 - landing.t0);
   const StaticPrice planning(rates);
   TimedRoute& current = plan.routes[u];
   const double current_price = current.cost + price.priceOf(current);
   TimedRoute candidate =
-      planInSpaceTime(s, world, radio, values, m, others, plan.expansions, &planning);
+      planInSpaceTime(s, world, radio, priced, m, others, plan.expansions, &planning);
   if (!candidate.arrived || sameRoute(candidate, current)) return false;
   candidate.network_cost = price.priceOf(candidate);  // in time, as the current one's
   if (!(candidate.cost + candidate.network_cost < current_price)) return false;
@@ -294,9 +320,9 @@ class Turns {
 std::vector<double> networkPriceRates(const Scenario& scenario, const NetworkMap& network,
                                       const std::vector<TimedRoute>& routes, int uav) {
   FleetInstants instants(scenario, routes);
-  return NetworkPrice(scenario, network, routes, uav, instants.sampled,
-                      instants.own[static_cast<std::size_t>(uav)], instants.fleet)
-      .ratesBesideTheMean();
+  const NetworkPrice price(scenario, network, routes, uav, instants.sampled,
+                           instants.own[static_cast<std::size_t>(uav)], instants.fleet);
+  return RatesBeside(network, price.othersOnAverage(), scenario.fleet.interference).all();
 }
 
 double networkPriceOf(const Scenario& scenario, const NetworkMap& network,

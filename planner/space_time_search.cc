@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "common/state_moves.h"
+#include "planner/priced_values.h"
 #include "planner/resumable_values.h"
 #include "sim_world/flight_energy.h"
 
@@ -335,6 +336,13 @@ TimedRoute planInSpaceTime(const Scenario& s, const GridWorld& world, const Radi
                            long long& expansions, SpaceTimeBudget budget) {
   const auto value = [&values](int state) { return values.value(state); };
   return SpaceTimeSearch(s, world, radio, value, airspace, nullptr, budget).plan(m, expansions);
+}
+
+TimedRoute planInSpaceTime(const Scenario& s, const GridWorld& world, const RadioMap& radio,
+                           PricedValues& values, const Mission& m, const Airspace& airspace,
+                           long long& expansions, const MotionCost* extra) {
+  const auto value = [&values](int state) { return values.value(state); };
+  return SpaceTimeSearch(s, world, radio, value, airspace, extra).plan(m, expansions);
 }
 
 std::vector<MotionStep> motionStepsOf(const TimedRoute& route, const Scenario& scenario) {

@@ -28,6 +28,7 @@
 namespace skyroute {
 
 class ResumableValues;  // planner/resumable_values.h
+class PricedValues;     // planner/priced_values.h
 
 inline constexpr long long kMaxSpaceTimeExpansions = 2'000'000;
 inline constexpr int kOnTheGround = -1;  // a motion's `from` before the take-off
@@ -109,6 +110,11 @@ TimedRoute planInSpaceTime(const Scenario& s, const GridWorld& world, const Radi
                            ResumableValues& values, const Mission& m, const Airspace& airspace,
                            long long& expansions, SpaceTimeBudget budget = {});
 
+// The same with the priced values computed as the search asks for them (the
+// interference-aware planner's; `extra` the exact price).
+TimedRoute planInSpaceTime(const Scenario& s, const GridWorld& world, const RadioMap& radio,
+                           PricedValues& values, const Mission& m, const Airspace& airspace,
+                           long long& expansions, const MotionCost* extra);
 // The MDP cost of a hover of one straight move's time in `state`'s cell, as the search
 // prices a wait: a move into the cell, its hover energy and its outage time.
 double hoverCost(const Scenario& s, const RadioMap& radio, int state);

@@ -2,12 +2,14 @@
 // fixed point (checked against a bisection of its scalar equation), the overloaded site,
 // the uplink power and rise over thermal, one UAV alone seeing interference.h's SINR, and
 // a UAV added beside others (addUav) against the formulas summed term by term on a map of
-// 301 sites, where the product of its rises leaves a double's range.
+// 301 sites, where the product of its rises leaves a double's range; and many UAVs at
+// many sites against plain loops summing the same terms in the same order, bit for bit.
 #include "cellular_channel/shared_network.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -226,6 +228,99 @@ TEST(SharedNetwork, TheMeanInstantIsTheSiteBySiteMean) {
   EXPECT_NEAR(mean.interference_mw[0], 2e-12, 1e-27);
   EXPECT_NEAR(mean.interference_mw[1], 4e-12, 1e-27);
   EXPECT_TRUE(meanInstant(m, {}).loaded_sites.empty());  // nobody: the ground load alone
+}
+
+// The instant by plain loops, one term at a time in the order the header's sums name
+// them (UAVs in the order given, loaded sites in site order): what the blocked kernels of
+// shared_network.cc, vectorised across UAVs and across sites, must give bit for bit.
+struct PlainInstant {
+  std::vector<double> load, interference_mw;
+  std::vector<char> outage;
+};
+PlainInstant plainInstant(const NetworkMap& m, const std::vector<int>& states) {
+  const std::size_t sites = static_cast<std::size_t>(m.sites), uavs = states.size();
+  const auto rsrp = [&](std::size_t u, std::size_t j) {
+    return m.heard_rsrp_mw[m.firstHeard(states[u]) + j];
+  };
+  std::vector<std::size_t> serving(uavs), loaded;
+  for (std::size_t u = 0; u < uavs; ++u) {
+    serving[u] = static_cast<std::size_t>(m.serving[static_cast<std::size_t>(states[u])]);
+    loaded.push_back(serving[u]);
+  }
+  std::sort(loaded.begin(), loaded.end());
+  loaded.erase(std::unique(loaded.begin(), loaded.end()), loaded.end());
+  const auto sinrAt = [&](const std::vector<double>& load, std::size_t u) {
+    double sum = m.ue_noise_mw + m.ground_load * m.others_mw[static_cast<std::size_t>(states[u])];
+    for (const std::size_t j : loaded)
+      sum += (load[j] - m.ground_load) * (j == serving[u] ? 0.0 : rsrp(u, j));
+    return rsrp(u, serving[u]) / sum;
+  };
+  const auto needAt = [&](double sinr) {
+    return m.demand_bps / (m.bandwidth_hz * std::log2(1.0 + sinr));
+  };
+  PlainInstant p;
+  p.load.assign(sites, m.ground_load);
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    std::vector<double> next(sites, m.ground_load);
+    for (std::size_t u = 0; u < uavs; ++u) next[serving[u]] += needAt(sinrAt(p.load, u));
+    double change = 0.0;
+    for (const std::size_t j : loaded) {
+      next[j] = std::min(1.0, next[j]);
+      change = std::max(change, next[j] - p.load[j]);
+    }
+    p.load = next;
+    if (change < 1e-12) break;
+  }
+  std::vector<double> need(uavs), site_need(sites, 0.0);
+  for (std::size_t u = 0; u < uavs; ++u)
+    site_need[serving[u]] += need[u] = needAt(sinrAt(p.load, u));
+  p.interference_mw.assign(sites, 0.0);
+  const double room = 1.0 - m.ground_load;
+  for (std::size_t u = 0; u < uavs; ++u) {
+    const double scale = site_need[serving[u]] > room ? room / site_need[serving[u]] : 1.0;
+    p.outage.push_back(scale < 1.0 ? 1 : 0);
+    const double share = need[u] * scale;
+    const double path_loss_db =
+        m.rs_power_dbm[serving[u]] - m.serving_rsrp_dbm[static_cast<std::size_t>(states[u])];
+    const double rb_dbm =
+        std::min(m.ue_max_power_dbm - 10.0 * std::log10(std::max(share * m.resource_blocks, 1.0)),
+                 m.p0_dbm + m.alpha * path_loss_db);
+    const double sent_mw = share * milliwatts(rb_dbm);
+    for (std::size_t j = 0; j < sites; ++j)
+      if (j != serving[u]) p.interference_mw[j] += sent_mw * rsrp(u, j) * (1.0 / m.rs_power_mw[j]);
+  }
+  return p;
+}
+
+TEST(SharedNetwork, ManyUavsAtManySitesAreThePlainSumsBitForBit) {
+  // 37 sites (two blocks of 16 and 5 more), 60 states, 21 UAVs (a block and 5 more).
+  std::mt19937 draw(3);
+  std::uniform_real_distribution<double> dbm(-110.0, -60.0);
+  std::vector<double> rsrp(37 * 60);
+  for (double& r : rsrp) r = dbm(draw);
+  NetworkMap m = NetworkMap::everySite(37, rsrp);
+  m.others_mw.assign(60, 0.0);
+  for (int state = 0; state < 60; ++state)
+    for (int j = 0; j < 37; ++j)
+      if (j != m.serving[static_cast<std::size_t>(state)])
+        m.others_mw[static_cast<std::size_t>(state)] +=
+            m.heard_rsrp_mw[m.firstHeard(state) + static_cast<std::size_t>(j)];
+  m.ground_load = 0.3;
+  m.ue_noise_mw = 1e-12;
+  m.site_noise_mw = 1e-13;
+  m.demand_bps = 3e5;
+  std::uniform_int_distribution<int> state(0, 59);
+  for (int draws = 0; draws < 20; ++draws) {
+    std::vector<int> states(21);
+    for (int& s : states) s = state(draw);
+    const NetworkInstant n = shareNetwork(m, states);
+    const PlainInstant p = plainInstant(m, states);
+    ASSERT_EQ(n.site_load, p.load) << "draw " << draws;
+    ASSERT_EQ(n.interference_mw, p.interference_mw) << "draw " << draws;
+    ASSERT_EQ(n.outage, p.outage) << "draw " << draws;
+    const NetworkInstant priced = shareNetwork(m, states, InstantParts::kForPricing);
+    ASSERT_EQ(priced.interference_mw, p.interference_mw);
+  }
 }
 
 }  // namespace

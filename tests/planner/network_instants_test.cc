@@ -3,10 +3,12 @@
 // it stands for: the sampled states against stateAt at every sample, a kept instant only
 // for exactly its states, a reservation set with an owner taken out against asking every
 // other reserved motion, and the priced values with no price against the whole Dijkstra
-// of the exact planner, mission after mission on one world.
+// of the exact planner and with random prices against relaxing every move, mission after
+// mission on one world, asking a rate only of the states they reach.
 #include "planner/network_instants.h"
 
 #include <algorithm>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -113,28 +115,87 @@ TEST(PricedValues, WithNoPriceTheyAreTheWholeDijkstrasMissionAfterMission) {
   const std::vector<Mission>& missions = c.scenario.fleet.missions;
   GridWorld world(missionScenario(c.scenario, missions.front()), c.radio);
   PricedValues priced(world);
-  const std::vector<double> free(static_cast<std::size_t>(world.stateCount()), 0.0);
   for (const Mission& m : missions) {
     aimWorld(world, m);
-    const std::vector<double> values = priced.solve(free, 30.0);
+    priced.aim([](int) { return 0.0; }, 30.0);
     const std::optional<OptimalPlan> whole = solveShortestPath(world, 1.0);
     ASSERT_TRUE(whole.has_value()) << m.id;
     for (int s = 0; s < world.stateCount(); ++s) {
       if (world.isNoFly(s)) continue;  // the exact planner's 0; never entered
-      ASSERT_NEAR(values[static_cast<std::size_t>(s)], whole->values[static_cast<std::size_t>(s)],
-                  1e-9)
+      ASSERT_NEAR(priced.value(s), whole->values[static_cast<std::size_t>(s)], 1e-9)
           << m.id << ", state " << s;
     }
   }
-  // A price of 1 a second in every state: a state's value falls by its route's time in
-  // the air, the landing's 30 s at least.
+}
+
+// Minus the cheapest priced cost to the destination by relaxing every move until none
+// lowers a cost (Bellman and Ford): what the header's formula says, by another road.
+std::vector<double> pricedByRelaxation(const GridWorld& world, const std::vector<double>& rate,
+                                       double landing_s) {
+  const std::size_t states = static_cast<std::size_t>(world.stateCount());
+  std::vector<double> cost(states, std::numeric_limits<double>::infinity());
+  for (std::size_t s = 0; s < states; ++s)
+    if (world.isGoal(static_cast<int>(s))) cost[s] = landing_s * rate[s];
+  for (bool lowered = true; lowered;) {
+    lowered = false;
+    for (int s = 0; s < world.stateCount(); ++s) {
+      if (world.isGoal(s)) continue;
+      for (int a = 0; a < world.actionCount(); ++a) {
+        const Transition& t = world.transition(s, a);
+        if (t.invalid) continue;
+        const std::size_t from = static_cast<std::size_t>(s), to = static_cast<std::size_t>(t.next);
+        const double via =
+            cost[to] + (-t.reward + 0.5 * world.flightSeconds(t) * (rate[from] + rate[to]));
+        if (via < cost[from] - 1e-12) {
+          cost[from] = via;
+          lowered = true;
+        }
+      }
+    }
+  }
+  for (double& c : cost) c = -c;
+  return cost;
+}
+
+TEST(PricedValues, ArePricedCostsToGoAskingARateOnlyOfTheStatesTheyReach) {
+  const test::FleetScenario c("challita_fleet");
+  const std::vector<Mission>& missions = c.scenario.fleet.missions;
+  GridWorld world(missionScenario(c.scenario, missions.front()), c.radio);
+  PricedValues priced(world);
+  std::mt19937 draw(7);
+  std::uniform_real_distribution<double> price(0.0, 0.05);  // a second in the air at most
+  std::vector<double> rate(static_cast<std::size_t>(world.stateCount()));
+  for (double& r : rate) r = price(draw);
+  for (const Mission& m : missions) {
+    aimWorld(world, m);
+    std::vector<char> asked(rate.size(), 0);
+    priced.aim(
+        [&](int s) {
+          asked[static_cast<std::size_t>(s)] = 1;
+          return rate[static_cast<std::size_t>(s)];
+        },
+        30.0);
+    // The take-off alone first: not the whole map (the whole Dijkstra settled and rated
+    // every state).
+    const double take_off = priced.value(world.startCell());
+    const long long rated = std::count(asked.begin(), asked.end(), 1);
+    EXPECT_LT(priced.settled(), world.stateCount()) << m.id;
+    EXPECT_LT(rated, world.stateCount()) << m.id;
+    const std::vector<double> relaxed = pricedByRelaxation(world, rate, 30.0);
+    EXPECT_NEAR(take_off, relaxed[static_cast<std::size_t>(world.startCell())], 1e-9) << m.id;
+    for (int s = 0; s < world.stateCount(); ++s) {
+      if (world.isNoFly(s)) continue;
+      ASSERT_NEAR(priced.value(s), relaxed[static_cast<std::size_t>(s)], 1e-9)
+          << m.id << ", state " << s;
+    }
+  }
+  // A price of 1 a second in every state: the take-off's value falls by its route's time
+  // in the air, the landing's 30 s at least.
   aimWorld(world, missions.front());
-  const std::vector<double> unpriced = priced.solve(free, 30.0);
-  const std::vector<double> one(free.size(), 1.0);
-  const std::vector<double> priced_values = priced.solve(one, 30.0);
-  const int take_off = world.startCell();
-  EXPECT_LT(priced_values[static_cast<std::size_t>(take_off)],
-            unpriced[static_cast<std::size_t>(take_off)] - 30.0);
+  priced.aim([](int) { return 0.0; }, 30.0);
+  const double unpriced = priced.value(world.startCell());
+  priced.aim([](int) { return 1.0; }, 30.0);
+  EXPECT_LT(priced.value(world.startCell()), unpriced - 30.0);
 }
 
 }  // namespace
