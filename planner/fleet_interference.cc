@@ -1,7 +1,12 @@
 #include "planner/fleet_interference.h"
 
+#include <algorithm>
+#include <atomic>
+#include <cmath>
 #include <map>
+#include <memory>
 #include <optional>
+#include <thread>
 #include <utility>
 
 #include "common/parallel.h"
@@ -19,8 +24,9 @@ double ratePerSecond(const FleetInterferenceSpec& prices, const AddedUav& added)
 }
 
 // Per state, the price of a second in the air there beside an instant (the others'
-// network averaged over their flights): each state's when first asked, or every state's
-// at once on every core (the same bits).
+// network averaged over their flights): each state's when first asked, by whichever
+// thread asks first (the search, or ahead of it the other core: the same value either
+// way), or every state's at once on every core (the same bits).
 class RatesBeside {
  public:
   RatesBeside(const NetworkMap& map, const PricingInstant& instant,
@@ -29,14 +35,24 @@ class RatesBeside {
         free_(prices.outage_per_s == 0.0 && prices.rise_per_db_s == 0.0),
         beside_(map, instant),
         rate_(static_cast<std::size_t>(map.states), 0.0),
-        known_(static_cast<std::size_t>(map.states), free_ ? 1 : 0) {}
+        known_(new std::atomic<unsigned char>[rate_.size()]) {
+    for (std::size_t at = 0; at < rate_.size(); ++at) known_[at] = free_ ? kKnown : kUnknown;
+  }
   double operator()(int state) const {
-    const std::size_t at = static_cast<std::size_t>(state);
-    if (!known_[at]) {
-      rate_[at] = ratePerSecond(prices_, beside_.at(state));
-      known_[at] = 1;
+    std::atomic<unsigned char>& known = known_[static_cast<std::size_t>(state)];
+    unsigned char seen = known.load(std::memory_order_acquire);
+    if (seen == kUnknown && known.compare_exchange_strong(seen, kPricing)) return price(state);
+    while (known.load(std::memory_order_acquire) != kKnown) std::this_thread::yield();
+    return rate_[static_cast<std::size_t>(state)];
+  }
+  // Those of `order` not asked yet, in that order, until `stop`.
+  void priceAhead(const std::vector<int>& order, const std::atomic<bool>& stop) const {
+    for (const int state : order) {
+      if (stop.load(std::memory_order_relaxed)) return;
+      unsigned char unknown = kUnknown;
+      if (known_[static_cast<std::size_t>(state)].compare_exchange_strong(unknown, kPricing))
+        price(state);
     }
-    return rate_[at];
   }
   std::vector<double> all() const {
     if (free_) return rate_;
@@ -49,12 +65,39 @@ class RatesBeside {
   }
 
  private:
+  enum : unsigned char { kUnknown, kPricing, kKnown };
+  double price(int state) const {
+    const std::size_t at = static_cast<std::size_t>(state);
+    rate_[at] = ratePerSecond(prices_, beside_.at(state));
+    known_[at].store(kKnown, std::memory_order_release);
+    return rate_[at];
+  }
   const FleetInterferenceSpec& prices_;
   const bool free_;
   const AddedUavs beside_;
   mutable std::vector<double> rate_;
-  mutable std::vector<char> known_;
+  std::unique_ptr<std::atomic<unsigned char>[]> known_;
 };
+
+// A mission's states by how far out of its way they lie (the distances from the take-off
+// and to the destination summed, in cells; ties in state order), nearest first: about
+// the order in which its priced values' search reaches them.
+std::vector<int> wayOrder(const Scenario& scenario, const Mission& m, int states) {
+  const Grid& grid = scenario.grid;
+  const auto away = [&](int state) {
+    const Cell c = grid.cellAt(state % grid.cellCount());
+    return std::hypot(c.x - m.start.x, c.y - m.start.y) +
+           std::hypot(c.x - m.goal.x, c.y - m.goal.y);
+  };
+  std::vector<std::pair<double, int>> keyed(static_cast<std::size_t>(states));
+  for (int state = 0; state < states; ++state)
+    keyed[static_cast<std::size_t>(state)] = {away(state), state};
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<int> order;
+  order.reserve(keyed.size());
+  for (const auto& [key, state] : keyed) order.push_back(state);
+  return order;
+}
 
 // What the shared network charges one UAV for its motions, the others' routes fixed.
 class NetworkPrice : public MotionCost {
@@ -264,11 +307,15 @@ bool respond(const Scenario& scenario, const RadioMap& radio, const NetworkMap& 
   const NetworkPrice price(scenario, map, plan.routes, static_cast<int>(u), instants.sampled,
                            instants.own[u], instants.fleet);
   const RatesBeside rates(map, price.othersOnAverage(), scenario.fleet.interference);
-  // What follows runs on one core: the next responder's instants solved on the other.
-  std::optional<SolvingAhead> ahead;
-  if (next >= 0 && static_cast<std::size_t>(next) != u)
-    ahead.emplace(map, instants.sampled, instants.own[static_cast<std::size_t>(next)],
-                  static_cast<std::size_t>(next));
+  // What follows runs on one core; on the other the next responder's instants, then this
+  // response's rates along its way.
+  std::optional<OnTheOtherCore> ahead;
+  ahead.emplace([&, next](const std::atomic<bool>& stop) {
+    if (next >= 0 && static_cast<std::size_t>(next) != u)
+      solveAhead(map, instants.sampled, instants.own[static_cast<std::size_t>(next)],
+                 static_cast<std::size_t>(next), stop);
+    if (!stop.load()) rates.priceAhead(wayOrder(scenario, m, map.states), stop);
+  });
   const Motion landing = landingMotion(scenario, m.goal, 0.0);
   priced.aim([&rates](int state) { return rates(state); }, landing.t1 - landing.t0);
   const StaticPrice planning(rates);

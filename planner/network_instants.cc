@@ -47,21 +47,22 @@ std::vector<int> SampledStates::airborneAt(long long k, int skip) const {
   return states;
 }
 
-SolvingAhead::SolvingAhead(const NetworkMap& map, const SampledStates& sampled, SampleInstants& own,
-                           std::size_t uav)
-    : thread_([this, &map, &sampled, &own, uav] {
-        for (long long k = 0; k < sampled.samples(uav) && !stop_.load(); ++k) {
-          if (sampled.at(uav, k) < 0) continue;
-          std::vector<int> states = sampled.airborneAt(k, static_cast<int>(uav));
-          if (own.find(k, states)) continue;
-          own.store(k, states,
-                    PricingInstant(shareNetwork(map, states, InstantParts::kForPricing)));
-        }
-      }) {}
+OnTheOtherCore::OnTheOtherCore(Work work)
+    : thread_([this, work = std::move(work)] { work(stop_); }) {}
 
-SolvingAhead::~SolvingAhead() {
+OnTheOtherCore::~OnTheOtherCore() {
   stop_ = true;
   thread_.join();
+}
+
+void solveAhead(const NetworkMap& map, const SampledStates& sampled, SampleInstants& own,
+                std::size_t uav, const std::atomic<bool>& stop) {
+  for (long long k = 0; k < sampled.samples(uav) && !stop.load(); ++k) {
+    if (sampled.at(uav, k) < 0) continue;
+    std::vector<int> states = sampled.airborneAt(k, static_cast<int>(uav));
+    if (own.find(k, states)) continue;
+    own.store(k, states, PricingInstant(shareNetwork(map, states, InstantParts::kForPricing)));
+  }
 }
 
 }  // namespace skyroute

@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <deque>
+#include <functional>
 #include <thread>
 #include <vector>
 
@@ -67,24 +68,28 @@ struct FleetInstants {
   std::vector<SampleInstants> own;
 };
 
-// Solves, on a thread of its own until stopped, the instants that UAV `uav`'s response
-// will ask where it is in the air (the others' states there as `sampled` has them now),
-// into `own`: the next response's work done on the core the current one leaves idle
-// (its heuristic's Dijkstra and its search run on one). A store answers only for exactly
-// the states an instant was solved for, so one that a route changed meanwhile made stale
-// is never found, only solved again. Neither `sampled` nor `own` may be touched by
-// anything else until it stops.
-class SolvingAhead {
+// Work on a thread of its own until it ends or is stopped: what a best response's one-core
+// part (its heuristic's search and its A*) leaves the other core to do.
+class OnTheOtherCore {
  public:
-  SolvingAhead(const NetworkMap& map, const SampledStates& sampled, SampleInstants& own,
-               std::size_t uav);
-  ~SolvingAhead();  // stops after the instant being solved, and waits for it
-  SolvingAhead(const SolvingAhead&) = delete;
-  SolvingAhead& operator=(const SolvingAhead&) = delete;
+  using Work = std::function<void(const std::atomic<bool>& stop)>;
+  explicit OnTheOtherCore(Work work);
+  ~OnTheOtherCore();  // stops the work (at its next look at `stop`) and waits for it
+  OnTheOtherCore(const OnTheOtherCore&) = delete;
+  OnTheOtherCore& operator=(const OnTheOtherCore&) = delete;
 
  private:
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };
+
+// Solves, until `stop`, the instants that UAV `uav`'s response will ask where it is in the
+// air (the others' states there as `sampled` has them now), into `own`: the next
+// response's work done while the current one runs. A store answers only for exactly the
+// states an instant was solved for, so one that a route changed meanwhile made stale is
+// never found, only solved again. Neither `sampled` nor `own` may be touched by anything
+// else until it returns.
+void solveAhead(const NetworkMap& map, const SampledStates& sampled, SampleInstants& own,
+                std::size_t uav, const std::atomic<bool>& stop);
 
 }  // namespace skyroute
