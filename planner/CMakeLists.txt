@@ -9,6 +9,7 @@ add_library(skyroute_planner
   fleet_separation.cc
   leg_mdp.cc
   network_instants.cc
+  network_rates.cc
   optimal_planner.cc
   priced_values.cc
   resumable_values.cc

@@ -1,103 +1,19 @@
 #include "planner/fleet_interference.h"
 
-#include <algorithm>
 #include <atomic>
-#include <cmath>
 #include <map>
-#include <memory>
 #include <optional>
-#include <thread>
 #include <utility>
 
 #include "common/parallel.h"
 #include "planner/fleet_network.h"
 #include "planner/network_instants.h"
+#include "planner/network_rates.h"
 #include "planner/priced_values.h"
 #include "planner/space_time_search.h"
 
 namespace skyroute {
 namespace {
-
-// The price of a second in the air of a UAV added as `added`.
-double ratePerSecond(const FleetInterferenceSpec& prices, const AddedUav& added) {
-  return -prices.outage_per_s * (added.outage ? 1.0 : 0.0) - prices.rise_per_db_s * added.rise_db;
-}
-
-// Per state, the price of a second in the air there beside an instant (the others'
-// network averaged over their flights): each state's when first asked, by whichever
-// thread asks first (the search, or ahead of it the other core: the same value either
-// way), or every state's at once on every core (the same bits).
-class RatesBeside {
- public:
-  RatesBeside(const NetworkMap& map, const PricingInstant& instant,
-              const FleetInterferenceSpec& prices)
-      : prices_(prices),
-        free_(prices.outage_per_s == 0.0 && prices.rise_per_db_s == 0.0),
-        beside_(map, instant),
-        rate_(static_cast<std::size_t>(map.states), 0.0),
-        known_(new std::atomic<unsigned char>[rate_.size()]) {
-    for (std::size_t at = 0; at < rate_.size(); ++at) known_[at] = free_ ? kKnown : kUnknown;
-  }
-  double operator()(int state) const {
-    std::atomic<unsigned char>& known = known_[static_cast<std::size_t>(state)];
-    unsigned char seen = known.load(std::memory_order_acquire);
-    if (seen == kUnknown && known.compare_exchange_strong(seen, kPricing)) return price(state);
-    while (known.load(std::memory_order_acquire) != kKnown) std::this_thread::yield();
-    return rate_[static_cast<std::size_t>(state)];
-  }
-  // Those of `order` not asked yet, in that order, until `stop`.
-  void priceAhead(const std::vector<int>& order, const std::atomic<bool>& stop) const {
-    for (const int state : order) {
-      if (stop.load(std::memory_order_relaxed)) return;
-      unsigned char unknown = kUnknown;
-      if (known_[static_cast<std::size_t>(state)].compare_exchange_strong(unknown, kPricing))
-        price(state);
-    }
-  }
-  std::vector<double> all() const {
-    if (free_) return rate_;
-    std::vector<double> rates(rate_.size());
-    parallelBlocks(static_cast<int>(rates.size()), [&](int begin, int end) {
-      for (int state = begin; state < end; ++state)
-        rates[static_cast<std::size_t>(state)] = ratePerSecond(prices_, beside_.at(state));
-    });
-    return rates;
-  }
-
- private:
-  enum : unsigned char { kUnknown, kPricing, kKnown };
-  double price(int state) const {
-    const std::size_t at = static_cast<std::size_t>(state);
-    rate_[at] = ratePerSecond(prices_, beside_.at(state));
-    known_[at].store(kKnown, std::memory_order_release);
-    return rate_[at];
-  }
-  const FleetInterferenceSpec& prices_;
-  const bool free_;
-  const AddedUavs beside_;
-  mutable std::vector<double> rate_;
-  std::unique_ptr<std::atomic<unsigned char>[]> known_;
-};
-
-// A mission's states by how far out of its way they lie (the distances from the take-off
-// and to the destination summed, in cells; ties in state order), nearest first: about
-// the order in which its priced values' search reaches them.
-std::vector<int> wayOrder(const Scenario& scenario, const Mission& m, int states) {
-  const Grid& grid = scenario.grid;
-  const auto away = [&](int state) {
-    const Cell c = grid.cellAt(state % grid.cellCount());
-    return std::hypot(c.x - m.start.x, c.y - m.start.y) +
-           std::hypot(c.x - m.goal.x, c.y - m.goal.y);
-  };
-  std::vector<std::pair<double, int>> keyed(static_cast<std::size_t>(states));
-  for (int state = 0; state < states; ++state)
-    keyed[static_cast<std::size_t>(state)] = {away(state), state};
-  std::sort(keyed.begin(), keyed.end());
-  std::vector<int> order;
-  order.reserve(keyed.size());
-  for (const auto& [key, state] : keyed) order.push_back(state);
-  return order;
-}
 
 // What the shared network charges one UAV for its motions, the others' routes fixed.
 class NetworkPrice : public MotionCost {
