@@ -76,9 +76,7 @@ void PricedValues::aim(Rate rate, double landing_s) {
   if (heuristic_holds_) return;
   // Label correction over every state: a move may lower a settled state's cost.
   while (!frontier_.empty()) {
-    std::pop_heap(frontier_.begin(), frontier_.end(), std::greater<>());
-    const auto [estimate, cost, cell] = frontier_.back();
-    frontier_.pop_back();
+    const auto [estimate, cost, cell] = pop();
     if (cost > cost_[static_cast<std::size_t>(cell)]) continue;
     settle(cell, cost);
   }
@@ -93,6 +91,13 @@ double PricedValues::estimate(double cost, int state) const {
 void PricedValues::push(double cost, int state) {
   frontier_.emplace_back(estimate(cost, state), cost, state);
   std::push_heap(frontier_.begin(), frontier_.end(), std::greater<>());
+}
+
+std::tuple<double, double, int> PricedValues::pop() {
+  std::pop_heap(frontier_.begin(), frontier_.end(), std::greater<>());
+  const std::tuple<double, double, int> cheapest = frontier_.back();
+  frontier_.pop_back();
+  return cheapest;
 }
 
 // Relaxes the moves into `cell` at its cost (those out of the destination aside).
@@ -113,9 +118,7 @@ void PricedValues::settle(int cell, double cost) {
 
 void PricedValues::settleUntil(int state) {
   while (!settled_[static_cast<std::size_t>(state)] && !frontier_.empty()) {
-    std::pop_heap(frontier_.begin(), frontier_.end(), std::greater<>());
-    const auto [estimate, cost, cell] = frontier_.back();
-    frontier_.pop_back();
+    const auto [estimate, cost, cell] = pop();
     const std::size_t c = static_cast<std::size_t>(cell);
     if (settled_[c] || cost != cost_[c]) continue;
     settled_[c] = 1;

@@ -48,6 +48,7 @@ class PricedValues {
   void refreshInto(int state);
   double estimate(double cost, int state) const;
   void push(double cost, int state);
+  std::tuple<double, double, int> pop();  // the frontier's least estimate
   void settle(int cell, double cost);
   void settleUntil(int state);
   const GridWorld& world_;
